@@ -1,0 +1,13 @@
+add_library(vsclab_controllers)
+add_library(vsclab::controllers ALIAS vsclab_controllers)
+set_target_properties(vsclab_controllers PROPERTIES EXPORT_NAME controllers)
+target_include_directories(vsclab_controllers PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(vsclab_controllers PUBLIC vsclab::core PRIVATE fmt::fmt vsclab_warnings)
+
+# One line per controller: the file defines vsclab::builtin::register_<name>(Catalog&).
+vsclab_component(vsclab_controllers vsc2 src/suboptimal_2vsc.cpp)
+vsclab_component(vsclab_controllers pi src/pi.cpp)
+vsclab_component(vsclab_controllers passive src/passive.cpp)
+vsclab_generate_registration(vsclab_controllers register_controllers)

@@ -1,0 +1,46 @@
+#pragma once
+/// \file suboptimal_2vsc.h
+/// The "generalized sub-optimal" second-order sliding-mode controller (2-VSC) of Bartolini,
+/// Ferrara, Usai [17], as used by Allotta et al., eq. (16) and (19):
+///
+///   v = −V sgn(e − β e_M),    e = y_measured − y_ref,    V > 0,  β ∈ (0.5, 1),
+///
+/// where e_M is the most recent extremal value of e. The law is meant to drive a
+/// chattering-avoidance integrator (ḟ_c = v, eq. 16), so the discontinuity acts on the
+/// derivative of the actuator command and the relative degree from v to e is two.
+/// Convergence in finite time with monotonically shrinking extrema needs
+/// V > Φ / (γ (2β − 1)), Φ a bound of the drift of ë and γ its input gain.
+///
+/// Extremum detection (sampled, "first difference" as in Section III): with d_k = e_k − e_{k−1},
+/// the sign of the last non-zero difference is remembered; when a non-zero d_k has the opposite
+/// sign, e_{k−1} was an extremum and becomes e_M. An exactly zero difference therefore never
+/// hides an extremum. e_M starts at e(0).
+///
+/// Memory: [e_prev, e_M, sign of the last non-zero difference].
+
+#include "vsclab/core/controller.h"
+#include "vsclab/core/params.h"
+
+namespace vsclab {
+
+struct Suboptimal2VscParams {
+  double V = 3000.0;  ///< control magnitude [command unit], N/s with the integrator
+  double beta = 0.9;  ///< anticipation factor β ∈ (0.5, 1)
+  static const ParamSchema<Suboptimal2VscParams>& schema();
+};
+
+class Suboptimal2Vsc final : public Controller {
+ public:
+  using Params = Suboptimal2VscParams;
+  static constexpr const char* kName = "vsc2";
+  explicit Suboptimal2Vsc(const Params& p = {});
+  const Params& params() const { return p_; }
+  std::vector<std::string> memory_names() const override { return {"e_prev", "e_M", "last_sign"}; }
+
+ private:
+  void do_reset(const ControllerSample& first, Span memory, Span x) const override;
+  void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
+  Params p_;
+};
+
+}  // namespace vsclab

@@ -1,0 +1,20 @@
+#include "vsclab/controllers/passive.h"
+
+#include "vsclab/core/catalog.h"
+
+namespace vsclab {
+
+const ParamSchema<PassiveParams>& PassiveParams::schema() {
+  static const auto s = ParamSchema<PassiveParams>(Passive::kName)
+      .real("u0", &PassiveParams::u0, "command unit", Range::any(), "constant command");
+  return s;
+}
+
+Passive::Passive(const Params& p) : Controller(kName, 1, 1, 0, 0), p_(p) { Params::schema().validate(p_); }
+
+namespace builtin {
+void register_passive(Catalog& c) {
+  add_component<Passive>(c.controllers, Passive::kName, "constant command u = u0 (no control)");
+}
+}  // namespace builtin
+}  // namespace vsclab

@@ -1,0 +1,44 @@
+#include "vsclab/controllers/pi.h"
+
+#include <algorithm>
+
+#include "vsclab/core/catalog.h"
+
+namespace vsclab {
+
+const ParamSchema<PiParams>& PiParams::schema() {
+  using P = PiParams;
+  static const auto s = ParamSchema<P>(Pi::kName)
+      .real("kp", &P::kp, "command unit / output unit", Range::any(), "proportional gain")
+      .real("ki", &P::ki, "command unit / (output unit s)", Range::any(), "integral gain")
+      .real("u0", &P::u0, "command unit", Range::any(), "constant command offset")
+      .real("u_min", &P::u_min, "command unit", Range::any().with_infinite(), "lower command limit (-inf: none)")
+      .real("u_max", &P::u_max, "command unit", Range::any().with_infinite(), "upper command limit (inf: none)")
+      .choice("anti_windup", &P::anti_windup, {"clamping", "none"}, "conditional integration while saturated");
+  return s;
+}
+
+Pi::Pi(const Params& p) : Controller(kName, 1, 1, 1, 0), p_(p) {
+  Params::schema().validate(p_);
+  if (!(p_.u_min < p_.u_max))
+    throw ParamError(kName, "u_min", std::to_string(p_.u_min), "must be < u_max = " + std::to_string(p_.u_max));
+  clamping_ = p_.anti_windup == "clamping";
+}
+
+void Pi::do_reset(const ControllerSample&, Span m, Span) const { m[0] = 0.0; }
+
+void Pi::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
+  const double err = s.reference[0] - s.measured[0];
+  const double raw = p_.u0 + p_.kp * err + m[0];
+  const double out = std::clamp(raw, p_.u_min, p_.u_max);
+  const bool pushing_further = (raw > p_.u_max && p_.ki * err > 0.0) || (raw < p_.u_min && p_.ki * err < 0.0);
+  if (!(clamping_ && pushing_further)) m[0] += p_.ki * s.period_s * err;
+  u[0] = out;
+}
+
+namespace builtin {
+void register_pi(Catalog& c) {
+  add_component<Pi>(c.controllers, Pi::kName, "PI on the error r - y with clamping anti-windup");
+}
+}  // namespace builtin
+}  // namespace vsclab

@@ -1,0 +1,44 @@
+#include "vsclab/controllers/suboptimal_2vsc.h"
+
+#include "vsclab/core/catalog.h"
+
+namespace vsclab {
+namespace {
+double sgn(double v) { return (v > 0.0) - (v < 0.0); }
+}  // namespace
+
+const ParamSchema<Suboptimal2VscParams>& Suboptimal2VscParams::schema() {
+  using P = Suboptimal2VscParams;
+  static const auto s = ParamSchema<P>(Suboptimal2Vsc::kName)
+      .real("V", &P::V, "command unit", Range::positive(), "control magnitude V of eq. (16)")
+      .real("beta", &P::beta, "", Range::open(0.5, 1.0), "anticipation factor beta of eq. (16)");
+  return s;
+}
+
+Suboptimal2Vsc::Suboptimal2Vsc(const Params& p) : Controller(kName, 1, 1, 3, 0), p_(p) { Params::schema().validate(p_); }
+
+void Suboptimal2Vsc::do_reset(const ControllerSample& first, Span m, Span) const {
+  const double e0 = first.measured[0] - first.reference[0];
+  m[0] = e0;   // e_prev
+  m[1] = e0;   // e_M starts at e(0)
+  m[2] = 0.0;  // no difference seen yet
+}
+
+void Suboptimal2Vsc::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
+  const double e = s.measured[0] - s.reference[0];
+  const double d = sgn(e - m[0]);
+  if (d != 0.0) {
+    if (m[2] != 0.0 && d != m[2]) m[1] = m[0];  // e_{k-1} was an extremum
+    m[2] = d;
+  }
+  m[0] = e;
+  u[0] = -p_.V * sgn(e - p_.beta * m[1]);  // eq. (16)
+}
+
+namespace builtin {
+void register_vsc2(Catalog& c) {
+  add_component<Suboptimal2Vsc>(c.controllers, Suboptimal2Vsc::kName,
+                                "generalized sub-optimal 2-VSC v = -V sgn(e - beta e_M), eq. (16)");
+}
+}  // namespace builtin
+}  // namespace vsclab

@@ -1,0 +1,26 @@
+add_library(vsclab_core
+  src/error.cpp
+  src/params.cpp
+  src/block.cpp
+  src/registry.cpp
+  src/saturation.cpp
+  src/sensor.cpp
+  src/metrics.cpp
+  src/csv_writer.cpp
+  src/simulator.cpp
+  src/linearize.cpp
+)
+add_library(vsclab::core ALIAS vsclab_core)
+set_target_properties(vsclab_core PROPERTIES EXPORT_NAME core OUTPUT_NAME vsclab_core)
+target_include_directories(vsclab_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(vsclab_core PUBLIC Eigen3::Eigen PRIVATE Boost::headers fmt::fmt vsclab_warnings)
+
+# Generic blocks: one file and one line each.
+vsclab_component(vsclab_core integrator src/integrator.cpp)
+vsclab_component(vsclab_core first_order_lag src/first_order_lag.cpp)
+vsclab_component(vsclab_core transfer_function src/transfer_function.cpp)
+vsclab_component(vsclab_core ideal_gain src/ideal_gain.cpp)
+vsclab_component(vsclab_core second_order src/second_order.cpp)
+vsclab_generate_registration(vsclab_core register_core)

@@ -1,0 +1,41 @@
+#pragma once
+/// \file second_order.h
+/// Second-order actuator, eq. (6) of the paper:
+///
+///   f̈ + 2ζω_n ḟ + ω_n² f = ω_n² K u,     states x = [f, ḟ], output f.
+///
+/// G(s) = K ω_n² / (s² + 2ζω_n s + ω_n²). For ζ < 1/√2 the magnitude peaks at
+/// ω_r = ω_n √(1 − 2ζ²) with |G| = K / (2ζ√(1 − ζ²)). The paper's wire actuator:
+/// ω_n = 508.0354 rad/s, ζ = 0.1772, K = 1 (peak ≈ 2.87, +9.2 dB, at 491.9 rad/s).
+
+#include "vsclab/core/actuator.h"
+#include "vsclab/core/params.h"
+
+namespace vsclab {
+
+struct SecondOrderActuatorParams {
+  double omega_n_rad_s = 508.0354;  ///< natural frequency ω_n [rad/s]
+  double zeta = 0.1772;             ///< damping ratio ζ
+  double gain = 1.0;                ///< static gain K
+  static const ParamSchema<SecondOrderActuatorParams>& schema();
+};
+
+class SecondOrderActuator final : public Actuator {
+ public:
+  using Params = SecondOrderActuatorParams;
+  static constexpr const char* kName = "second_order";
+  explicit SecondOrderActuator(const Params& p = {});
+  const Params& params() const { return p_; }
+  std::vector<std::string> state_names() const override { return {"f", "f_dot"}; }
+
+ private:
+  void do_derivatives(double, ConstSpan x, ConstSpan u, Span dx) const override {
+    const double w = p_.omega_n_rad_s;
+    dx[0] = x[1];
+    dx[1] = w * w * (p_.gain * u[0] - x[0]) - 2.0 * p_.zeta * w * x[1];
+  }
+  void do_output(double, ConstSpan x, ConstSpan, Span y) const override { y[0] = x[0]; }
+  Params p_;
+};
+
+}  // namespace vsclab

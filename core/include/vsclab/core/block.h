@@ -1,0 +1,71 @@
+#pragma once
+/// \file block.h
+/// The continuous-time block: the common base of Plant, Actuator and Filter.
+///
+///   ẋ = f(t, x, u)        derivatives()   x ∈ R^num_states, u ∈ R^num_inputs
+///   y = g(t, x, u)        output()        y ∈ R^num_outputs (u only if direct_feedthrough)
+///
+/// A block is immutable after construction and every evaluation is `const`: the state lives in
+/// the simulator's stacked state vector and is handed in as a span. Public methods are
+/// non-virtual; sizes are checked by the simulator once at setup and asserted here. Authors
+/// override the private `do_*` hooks.
+
+#include <cassert>
+#include <string>
+#include <vector>
+
+#include "vsclab/core/span.h"
+
+namespace vsclab {
+
+class ContinuousBlock {
+ public:
+  ContinuousBlock(const ContinuousBlock&) = delete;
+  ContinuousBlock& operator=(const ContinuousBlock&) = delete;
+  virtual ~ContinuousBlock();
+
+  /// The registered type name ("pantograph", "first_order_lag", ...), used in messages.
+  const std::string& type_name() const { return type_name_; }
+  int num_states() const { return num_states_; }
+  int num_inputs() const { return num_inputs_; }
+  int num_outputs() const { return num_outputs_; }
+  /// True when the output depends on the input (e.g. an ideal gain, a biproper transfer function).
+  bool direct_feedthrough() const { return feedthrough_; }
+
+  void derivatives(double t, ConstSpan x, ConstSpan u, Span dx) const {
+    assert(static_cast<int>(x.size()) == num_states_ && static_cast<int>(dx.size()) == num_states_);
+    assert(static_cast<int>(u.size()) == num_inputs_);
+    do_derivatives(t, x, u, dx);
+  }
+  void output(double t, ConstSpan x, ConstSpan u, Span y) const {
+    assert(static_cast<int>(x.size()) == num_states_ && static_cast<int>(y.size()) == num_outputs_);
+    assert(static_cast<int>(u.size()) == num_inputs_);
+    do_output(t, x, u, y);
+  }
+  /// The state at the start of a run; may depend on parameters (e.g. a static equilibrium).
+  void initial_state(Span x0) const {
+    assert(static_cast<int>(x0.size()) == num_states_);
+    do_initial_state(x0);
+  }
+  /// Names of the states, for recording (default "x0", "x1", ...).
+  virtual std::vector<std::string> state_names() const;
+  /// Extra named signals a block can report on request (a plant's speed, its parameters...).
+  virtual std::vector<std::string> aux_names() const { return {}; }
+  void aux(double t, ConstSpan x, ConstSpan u, Span out) const { do_aux(t, x, u, out); }
+
+ protected:
+  ContinuousBlock(std::string type_name, int num_states, int num_inputs, int num_outputs,
+                  bool direct_feedthrough);
+
+ private:
+  virtual void do_derivatives(double t, ConstSpan x, ConstSpan u, Span dx) const = 0;
+  virtual void do_output(double t, ConstSpan x, ConstSpan u, Span y) const = 0;
+  virtual void do_initial_state(Span x0) const;  ///< default: zeros
+  virtual void do_aux(double, ConstSpan, ConstSpan, Span) const {}
+
+  std::string type_name_;
+  int num_states_, num_inputs_, num_outputs_;
+  bool feedthrough_;
+};
+
+}  // namespace vsclab

@@ -1,0 +1,73 @@
+#pragma once
+/// \file controller.h
+/// A sampled control law. The simulator calls `sample()` every `sample_period_s` (an integer
+/// multiple of the integration step) and holds the returned command (zero-order hold) until the
+/// next sample; a discontinuous law therefore never sits inside the integrator's right-hand side.
+///
+/// The controller object is immutable. Everything that evolves is state the simulator owns:
+///  - `memory` (size memory_size()): discrete state updated in place at each sample, e.g. the
+///    last extremum of the 2-VSC, the integral of a PI;
+///  - continuous states (size num_states()): integrated with the plant between samples, with the
+///    measurement and the command held, e.g. a high-gain observer.
+
+#include <cassert>
+#include <string>
+#include <vector>
+
+#include "vsclab/core/span.h"
+
+namespace vsclab {
+
+/// What a controller sees at a sample instant.
+struct ControllerSample {
+  double t = 0.0;          ///< sample time [s]
+  double period_s = 0.0;   ///< sample period [s]
+  ConstSpan measured;      ///< measured output (sensor output), size num_inputs()
+  ConstSpan reference;     ///< reference, size num_inputs()
+};
+
+class Controller {
+ public:
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
+  virtual ~Controller();
+
+  const std::string& type_name() const { return type_name_; }
+  int num_inputs() const { return num_inputs_; }
+  int num_outputs() const { return num_outputs_; }
+  int memory_size() const { return memory_size_; }
+  int num_states() const { return num_states_; }
+
+  /// Initialises memory and continuous states from the first sample (e.g. e_M = e(0)).
+  void reset(const ControllerSample& first, Span memory, Span x) const {
+    assert(static_cast<int>(memory.size()) == memory_size_ && static_cast<int>(x.size()) == num_states_);
+    do_reset(first, memory, x);
+  }
+  /// Computes the command `u` (size num_outputs()) and updates `memory` in place.
+  void sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const {
+    assert(static_cast<int>(memory.size()) == memory_size_ && static_cast<int>(x.size()) == num_states_);
+    assert(static_cast<int>(u.size()) == num_outputs_ && static_cast<int>(s.measured.size()) == num_inputs_);
+    do_sample(s, memory, x, u);
+  }
+  /// Time derivative of the continuous states, with the held measurement and command.
+  void derivatives(double t, ConstSpan x, ConstSpan measured, ConstSpan reference, ConstSpan u,
+                   Span dx) const {
+    assert(static_cast<int>(x.size()) == num_states_ && static_cast<int>(dx.size()) == num_states_);
+    do_derivatives(t, x, measured, reference, u, dx);
+  }
+  virtual std::vector<std::string> memory_names() const;
+  virtual std::vector<std::string> state_names() const;
+
+ protected:
+  Controller(std::string type_name, int num_inputs, int num_outputs, int memory_size, int num_states);
+
+ private:
+  virtual void do_reset(const ControllerSample& first, Span memory, Span x) const = 0;
+  virtual void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const = 0;
+  virtual void do_derivatives(double, ConstSpan, ConstSpan, ConstSpan, ConstSpan, Span dx) const;
+
+  std::string type_name_;
+  int num_inputs_, num_outputs_, memory_size_, num_states_;
+};
+
+}  // namespace vsclab

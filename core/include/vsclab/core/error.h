@@ -1,0 +1,47 @@
+#pragma once
+/// \file error.h
+/// Error types. Policy (after Drake): caller mistakes throw and are unit-tested;
+/// framework invariants are asserts.
+///  - ConfigError: bad input (parameter, study file, name). The CLI exits with 2.
+///  - SimulationError: a run failed numerically (non-finite or exploding state). Exit 1.
+
+#include <stdexcept>
+#include <string>
+
+namespace vsclab {
+
+/// Bad input from the caller: a parameter out of range, an unknown name, a malformed file.
+class ConfigError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// A parameter that violates its rule. Carries the pieces so callers (the study loader)
+/// can prefix the file and line: "pantograph: m2_kg = -7.6 must be > 0 (kg)".
+class ParamError : public ConfigError {
+ public:
+  ParamError(std::string component, std::string key, std::string value, std::string rule);
+  const std::string& component() const { return component_; }
+  const std::string& key() const { return key_; }
+  const std::string& value() const { return value_; }
+  const std::string& rule() const { return rule_; }
+
+ private:
+  std::string component_, key_, value_, rule_;
+};
+
+/// A run that failed while integrating: names the time, the block and the state index.
+class SimulationError : public std::runtime_error {
+ public:
+  SimulationError(double time_s, std::string block, int state_index, std::string what);
+  double time_s() const { return time_s_; }
+  const std::string& block() const { return block_; }
+  int state_index() const { return state_index_; }
+
+ private:
+  double time_s_;
+  std::string block_;
+  int state_index_;
+};
+
+}  // namespace vsclab

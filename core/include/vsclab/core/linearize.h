@@ -1,0 +1,34 @@
+#pragma once
+/// \file linearize.h
+/// Linearisation and frequency response of a continuous block, for analysis and Bode plots.
+///
+///   δẋ = A δx + B δu,   δy = C δx + D δu   around (t, x, u),
+///
+/// by central differences of derivatives() and output() (exact up to rounding for linear
+/// blocks), and the SISO frequency response G(jω) = C (jωI − A)⁻¹ B + D.
+
+#include <complex>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "vsclab/core/block.h"
+
+namespace vsclab {
+
+struct StateSpace {
+  Eigen::MatrixXd A, B, C, D;
+};
+
+/// Linearises `block` around (t, x, u); empty x/u mean zeros. `rel_step` scales the
+/// perturbation: δ = rel_step · max(1, |value|).
+StateSpace linearize(const ContinuousBlock& block, double t = 0.0, std::vector<double> x = {},
+                     std::vector<double> u = {}, double rel_step = 1e-6);
+
+/// Series connection: the output of `first` drives `second` (SISO or matching sizes).
+StateSpace series(const StateSpace& first, const StateSpace& second);
+
+/// G(jω) of input `in` to output `out`.
+std::complex<double> frequency_response(const StateSpace& ss, double omega_rad_s, int out = 0, int in = 0);
+
+}  // namespace vsclab

@@ -1,0 +1,86 @@
+#pragma once
+/// \file registry.h
+/// Registry<Interface>: component name → factory, one-line description and parameter schema.
+/// Components are added by explicit registration functions (see catalog.h), never by static
+/// self-registration objects, which linkers drop from static libraries.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vsclab/core/params.h"
+
+namespace vsclab {
+
+/// Message for an unknown name: lists the known ones and the nearest.
+[[noreturn]] void throw_unknown_component(std::string_view kind, std::string_view name,
+                                          const std::vector<std::string>& known);
+[[noreturn]] void throw_duplicate_component(std::string_view kind, std::string_view name,
+                                            std::string_view existing_origin, std::string_view new_origin);
+
+template <class Interface>
+class Registry {
+ public:
+  using Factory = std::function<std::unique_ptr<const Interface>(const ParamMap&)>;
+  struct Entry {
+    std::string name;
+    std::string description;  ///< one line
+    std::vector<ParamSpec> params;
+    Factory factory;
+    std::string origin = "built-in";  ///< "built-in" or the plug-in file it came from
+  };
+
+  /// `kind` is the plural used in listings and messages ("plants", "controllers").
+  explicit Registry(std::string kind) : kind_(std::move(kind)) {}
+
+  const std::string& kind() const { return kind_; }
+
+  /// Throws ConfigError if the name is taken.
+  void add(Entry e) {
+    if (auto it = entries_.find(e.name); it != entries_.end())
+      throw_duplicate_component(kind_, e.name, it->second.origin, e.origin);
+    std::string key = e.name;
+    entries_.emplace(std::move(key), std::move(e));
+  }
+  bool contains(std::string_view name) const { return entries_.find(name) != entries_.end(); }
+  /// Throws ConfigError naming the known components if `name` is unknown.
+  const Entry& at(std::string_view name) const {
+    auto it = entries_.find(name);
+    if (it == entries_.end()) throw_unknown_component(kind_, name, names());
+    return it->second;
+  }
+  std::unique_ptr<const Interface> create(std::string_view name, const ParamMap& params = {}) const {
+    return at(name).factory(params);
+  }
+  std::vector<std::string> names() const {
+    std::vector<std::string> out;
+    out.reserve(entries_.size());
+    for (const auto& kv : entries_) out.push_back(kv.first);
+    return out;
+  }
+  const std::map<std::string, Entry, std::less<>>& entries() const { return entries_; }
+
+ private:
+  std::string kind_;
+  std::map<std::string, Entry, std::less<>> entries_;
+};
+
+/// Registers a component class `C` that has `using Params = ...;` with a static
+/// `Params::schema()` and a constructor `C(const Params&)`.
+template <class C, class Interface>
+void add_component(Registry<Interface>& r, std::string name, std::string description) {
+  using P = typename C::Params;
+  typename Registry<Interface>::Entry e;
+  e.name = std::move(name);
+  e.description = std::move(description);
+  e.params = P::schema().specs();
+  e.factory = [](const ParamMap& m) -> std::unique_ptr<const Interface> {
+    return std::make_unique<C>(P::schema().from_map(m));
+  };
+  r.add(std::move(e));
+}
+
+}  // namespace vsclab

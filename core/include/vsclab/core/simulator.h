@@ -1,0 +1,100 @@
+#pragma once
+/// \file simulator.h
+/// The closed loop and its simulator.
+///
+///   reference r ──► controller ──► filter 1 ─► … ─► filter n ─► actuator ─► saturation ─► plant ─► y
+///        (sampled, ZOH)   ▲                                                                    │
+///                         └────────────────────────── sensor (sampled, noise, ZOH) ◄───────────┘
+///
+/// All continuous states — plant, actuator, filters, controller — are stacked in one vector
+/// [plant | actuator | filter 1 … n | controller] and integrated together by a fixed-step
+/// Boost.Odeint stepper (euler, midpoint, rk4). At each step t_k = t0 + k h the simulator
+///  1. evaluates y(t_k); 2. samples the sensor if due; 3. samples the controller if due and holds
+///  its command; 4. records and accumulates metrics; 5. integrates [t_k, t_k + h] with the held
+///  command and measurement. The simulator object is immutable: run() keeps all state local,
+///  so one Simulator can run in several threads. No heap allocation happens inside the loop.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vsclab/core/actuator.h"
+#include "vsclab/core/controller.h"
+#include "vsclab/core/filter.h"
+#include "vsclab/core/metrics.h"
+#include "vsclab/core/params.h"
+#include "vsclab/core/plant.h"
+#include "vsclab/core/saturation.h"
+#include "vsclab/core/sensor.h"
+#include "vsclab/core/signal_sink.h"
+
+namespace vsclab {
+
+/// Names accepted for RunSettings::stepper.
+const std::vector<std::string>& stepper_names();
+
+/// The settings of one run (a `[run]` table of a study file minus its components).
+struct RunSettings {
+  double t0_s = 0.0;              ///< start time [s]
+  double t_end_s = 10.0;          ///< end time [s]
+  double step_s = 1e-4;           ///< integration step h [s]
+  std::string stepper = "rk4";    ///< euler | midpoint | rk4
+  double reference = 0.0;         ///< constant reference r [y]
+  double t_eval_start_s = 0.0;    ///< start of the evaluation window [s]
+  double reach_band = 0.0;        ///< |e| band for reaching_time_s [y]; 0: 2 % of |r| (1e-3 if r = 0)
+  double exceed_band = 0.0;       ///< |e| band for exceedances [y]; 0: not analysed
+  double profile_window_s = 0.0;  ///< window of the error profile (max |e| per window) [s]; 0: none
+  double divergence_limit = 1e9;  ///< a state with |x| above this stops the run as exploding
+  std::int64_t decimation = 1;    ///< record every n-th step (the last step is always recorded)
+  bool record_states = false;     ///< add every continuous state to the recorded signals
+  bool record_aux = true;         ///< add the plant's auxiliary signals
+  static const ParamSchema<RunSettings>& schema();
+};
+
+/// The components of the loop. The actuator is required (use ideal_gain for none).
+struct ClosedLoop {
+  std::shared_ptr<const Plant> plant;
+  std::shared_ptr<const Actuator> actuator;
+  std::vector<std::shared_ptr<const Filter>> filters;
+  std::shared_ptr<const Controller> controller;
+  double controller_period_s = 0.0;  ///< 0: every integration step
+  Saturation saturation;
+  Sensor sensor;
+};
+
+struct RunResult {
+  bool ok = true;
+  std::string reason;        ///< why the run failed ("" if ok)
+  double t_stop_s = 0.0;     ///< last time reached
+  std::int64_t steps = 0;    ///< integration steps taken
+  Metrics metrics;
+};
+
+class Simulator {
+ public:
+  /// Checks that sizes agree along the loop and that the sample periods are integer multiples
+  /// of the step; throws ConfigError otherwise.
+  Simulator(ClosedLoop loop, RunSettings settings);
+  ~Simulator();
+  Simulator(Simulator&&) noexcept;
+
+  const ClosedLoop& loop() const;
+  const RunSettings& settings() const;
+  int num_states() const;
+  std::int64_t num_steps() const;
+  /// Columns written to a SignalSink: t, reference, y_measured, y, command, filter<i>, actuator,
+  /// plant_input, then states ("plant.x2", "actuator.f", ...) and aux signals on request.
+  std::vector<std::string> signal_names() const;
+
+  /// Runs from t0_s to t_end_s. A non-finite or exploding state ends the run early with
+  /// ok = false and a reason naming the time, the block and the state; metrics then cover what
+  /// was simulated. The sink (optional) receives every decimation-th row.
+  RunResult run(SignalSink* sink = nullptr) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vsclab

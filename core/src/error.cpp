@@ -1,0 +1,17 @@
+#include "vsclab/core/error.h"
+
+#include <fmt/format.h>
+
+namespace vsclab {
+
+ParamError::ParamError(std::string component, std::string key, std::string value, std::string rule)
+    : ConfigError(fmt::format("{}: {} = {} {}", component, key, value, rule)),
+      component_(std::move(component)),
+      key_(std::move(key)),
+      value_(std::move(value)),
+      rule_(std::move(rule)) {}
+
+SimulationError::SimulationError(double time_s, std::string block, int state_index, std::string what)
+    : std::runtime_error(std::move(what)), time_s_(time_s), block_(std::move(block)), state_index_(state_index) {}
+
+}  // namespace vsclab

@@ -1,0 +1,25 @@
+#include "vsclab/core/filters/first_order_lag.h"
+
+#include "vsclab/core/catalog.h"
+
+namespace vsclab {
+
+const ParamSchema<FirstOrderLagParams>& FirstOrderLagParams::schema() {
+  static const auto s = ParamSchema<FirstOrderLagParams>(FirstOrderLag::kName)
+      .real("tau_s", &FirstOrderLagParams::tau_s, "s", Range::positive(), "time constant tau")
+      .real("gain", &FirstOrderLagParams::gain, "", Range::any(), "DC gain K")
+      .real("initial_output", &FirstOrderLagParams::initial_output, "output unit", Range::any(), "output at t0");
+  return s;
+}
+
+FirstOrderLag::FirstOrderLag(const Params& p) : Filter(kName, 1, 1, 1, false), p_(p) {
+  Params::schema().validate(p_);
+  inv_tau_ = 1.0 / p_.tau_s;
+}
+
+namespace builtin {
+void register_first_order_lag(Catalog& c) {
+  add_component<FirstOrderLag>(c.filters, FirstOrderLag::kName, "first-order lag K/(tau s + 1) (pre-filter, eq. 19)");
+}
+}  // namespace builtin
+}  // namespace vsclab

@@ -1,0 +1,20 @@
+#include "vsclab/core/actuators/ideal_gain.h"
+
+#include "vsclab/core/catalog.h"
+
+namespace vsclab {
+
+const ParamSchema<IdealGainParams>& IdealGainParams::schema() {
+  static const auto s = ParamSchema<IdealGainParams>(IdealGain::kName)
+      .real("gain", &IdealGainParams::gain, "force unit / command unit", Range::any(), "gain K: f = K u");
+  return s;
+}
+
+IdealGain::IdealGain(const Params& p) : Actuator(kName, 0, 1, 1, true), p_(p) { Params::schema().validate(p_); }
+
+namespace builtin {
+void register_ideal_gain(Catalog& c) {
+  add_component<IdealGain>(c.actuators, IdealGain::kName, "ideal actuator f = K u, no dynamics (paper Test 1)");
+}
+}  // namespace builtin
+}  // namespace vsclab

@@ -1,0 +1,21 @@
+#include "vsclab/core/filters/integrator.h"
+
+#include "vsclab/core/catalog.h"
+
+namespace vsclab {
+
+const ParamSchema<IntegratorParams>& IntegratorParams::schema() {
+  static const auto s = ParamSchema<IntegratorParams>(Integrator::kName)
+      .real("gain", &IntegratorParams::gain, "1/s", Range::any(), "integrator gain K in K/s")
+      .real("initial_output", &IntegratorParams::initial_output, "output unit", Range::any(), "output at t0");
+  return s;
+}
+
+Integrator::Integrator(const Params& p) : Filter(kName, 1, 1, 1, false), p_(p) { Params::schema().validate(p_); }
+
+namespace builtin {
+void register_integrator(Catalog& c) {
+  add_component<Integrator>(c.filters, Integrator::kName, "integrator K/s (chattering avoidance)");
+}
+}  // namespace builtin
+}  // namespace vsclab

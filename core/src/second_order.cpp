@@ -1,0 +1,27 @@
+#include "vsclab/core/actuators/second_order.h"
+
+#include "vsclab/core/catalog.h"
+
+namespace vsclab {
+
+const ParamSchema<SecondOrderActuatorParams>& SecondOrderActuatorParams::schema() {
+  static const auto s = ParamSchema<SecondOrderActuatorParams>(SecondOrderActuator::kName)
+      .real("omega_n_rad_s", &SecondOrderActuatorParams::omega_n_rad_s, "rad/s", Range::positive(),
+            "natural frequency omega_n, eq. (6)")
+      .real("zeta", &SecondOrderActuatorParams::zeta, "", Range::non_negative(), "damping ratio zeta, eq. (6)")
+      .real("gain", &SecondOrderActuatorParams::gain, "force unit / command unit", Range::any(),
+            "static gain K_a, eq. (6)");
+  return s;
+}
+
+SecondOrderActuator::SecondOrderActuator(const Params& p) : Actuator(kName, 2, 1, 1, false), p_(p) {
+  Params::schema().validate(p_);
+}
+
+namespace builtin {
+void register_second_order(Catalog& c) {
+  add_component<SecondOrderActuator>(c.actuators, SecondOrderActuator::kName,
+                                     "second-order actuator f'' + 2 zeta w f' + w^2 f = w^2 K u (eq. 6)");
+}
+}  // namespace builtin
+}  // namespace vsclab

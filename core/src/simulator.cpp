@@ -1,0 +1,529 @@
+#include "vsclab/core/simulator.h"
+
+#include <fmt/format.h>
+
+#include <boost/numeric/odeint/stepper/euler.hpp>
+#include <boost/numeric/odeint/stepper/explicit_generic_rk.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "vsclab/core/error.h"
+
+namespace vsclab {
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+using State = std::vector<double>;
+
+// Explicit midpoint rule (RK2): k1 = f(t, x), k2 = f(t + h/2, x + h/2 k1), x⁺ = x + h k2.
+struct MidpointA1 : boost::array<double, 1> {
+  MidpointA1() { (*this)[0] = 0.5; }
+};
+struct MidpointB : boost::array<double, 2> {
+  MidpointB() { (*this)[0] = 0.0, (*this)[1] = 1.0; }
+};
+struct MidpointC : boost::array<double, 2> {
+  MidpointC() { (*this)[0] = 0.0, (*this)[1] = 0.5; }
+};
+class Midpoint : public odeint::explicit_generic_rk<2, 2, State, double, State, double> {
+ public:
+  Midpoint()
+      : odeint::explicit_generic_rk<2, 2, State, double, State, double>(
+            boost::fusion::make_vector(MidpointA1()), MidpointB(), MidpointC()) {}
+};
+
+enum class StepperKind { Euler, Midpoint, Rk4 };
+
+StepperKind stepper_kind(const std::string& name) {
+  if (name == "euler") return StepperKind::Euler;
+  if (name == "midpoint") return StepperKind::Midpoint;
+  return StepperKind::Rk4;
+}
+
+/// Number of steps h in `period`, which must be a positive integer multiple of h.
+std::int64_t multiple_of_step(double period, double h, const char* key) {
+  const double ratio = period / h;
+  const auto n = static_cast<std::int64_t>(std::llround(ratio));
+  if (n < 1 || std::fabs(ratio - static_cast<double>(n)) > 1e-6 * ratio)
+    throw ParamError("run", key, fmt::format("{}", period),
+                     fmt::format("must be a positive integer multiple of step_s = {} s", h));
+  return n;
+}
+
+std::vector<std::string> channel_names(const std::string& base, int n) {
+  if (n == 1) return {base};
+  std::vector<std::string> out;
+  for (int i = 0; i < n; ++i) out.push_back(fmt::format("{}_{}", base, i));
+  return out;
+}
+
+/// Online metrics of channel 0 over the evaluation window (metrics.h).
+class MetricsAccumulator {
+ public:
+  MetricsAccumulator(const RunSettings& s, double reach_band, std::vector<std::string> aux_names)
+      : s_(s), reach_band_(reach_band) {
+    m_.aux_at_max.reserve(aux_names.size());
+    m_.aux_names = std::move(aux_names);
+    if (s.profile_window_s > 0.0)
+      m_.profile.reserve(static_cast<std::size_t>((s.t_end_s - s.t_eval_start_s) / s.profile_window_s) + 2);
+  }
+
+  /// Returns true when the plant's aux signals at this sample are wanted (a new maximum of the
+  /// run, of a profile window or of an exceedance interval); the caller then calls store_aux().
+  bool add(double t, double r, double y, double cmd, double plant_in, bool lost, bool saturated) {
+    const double e = y - r;
+    const double ae = std::fabs(e);
+    if (ae > reach_band_) ever_outside_ = true, settled_ = false;
+    else if (!settled_) settled_ = true, settle_t_ = t;
+    last_t_ = t;
+    if (t < s_.t_eval_start_s - 1e-12 * std::max(1.0, std::fabs(t))) return false;
+    if (n_ == 0) first_t_ = t;
+    ++n_;
+    bool want = false;
+    if (n_ == 1 || ae > m_.max_abs_error) {
+      m_.max_abs_error = ae, m_.t_max_abs_error_s = t;
+      want = pending_max_ = true;
+    }
+    sum_e2_ += e * e;
+    const double d = y - mean_;  // Welford
+    mean_ += d / static_cast<double>(n_);
+    m2_ += d * (y - mean_);
+    m_.min_force = n_ == 1 ? y : std::min(m_.min_force, y);
+    m_.max_force = n_ == 1 ? y : std::max(m_.max_force, y);
+    if (lost) {
+      ++lost_;
+      if (!was_lost_) m_.contact_loss_events += 1;
+    }
+    was_lost_ = lost;
+    if (saturated) ++saturated_;
+    sum_cmd2_ += cmd * cmd;
+    m_.command_peak = std::max(m_.command_peak, std::fabs(cmd));
+    if (n_ > 1) tv_ += std::fabs(cmd - last_cmd_);
+    last_cmd_ = cmd;
+    sum_in2_ += plant_in * plant_in;
+    m_.effort_peak = std::max(m_.effort_peak, std::fabs(plant_in));
+    if (s_.exceed_band > 0.0) {
+      if (ae > s_.exceed_band) {
+        ++exceed_;
+        if (!in_exceed_) {
+          in_exceed_ = true;
+          m_.exceedances.push_back({t, t, t, ae, {}});
+          want = pending_exceed_ = true;
+        } else if (ae > m_.exceedances.back().peak_abs_error) {
+          m_.exceedances.back().peak_abs_error = ae;
+          m_.exceedances.back().t_peak_s = t;
+          want = pending_exceed_ = true;
+        }
+        m_.exceedances.back().t_end_s = t;
+      } else {
+        in_exceed_ = false;
+      }
+    }
+    if (s_.profile_window_s > 0.0) {
+      const double w = s_.profile_window_s;
+      double idx = std::floor((t - s_.t_eval_start_s) / w + 1e-9);
+      // The last sample (t = t_end) belongs to the last full window, not to a window of its own.
+      if (idx > 0 && s_.t_eval_start_s + idx * w >= s_.t_end_s - 1e-9 * w) idx -= 1;
+      const double start = s_.t_eval_start_s + w * idx;
+      if (m_.profile.empty() || start > m_.profile.back().t_start_s + 0.5 * w) {
+        close_window();
+        m_.profile.push_back({start, start + w, t, ae, 0.0, {}});
+        want = pending_window_ = true;
+      } else if (ae > m_.profile.back().max_abs_error) {
+        m_.profile.back().max_abs_error = ae, m_.profile.back().t_peak_s = t;
+        want = pending_window_ = true;
+      }
+      window_e2_ += e * e;
+      ++window_n_;
+      m_.profile.back().t_end_s = std::min(start + w, s_.t_end_s);
+    }
+    return want;
+  }
+
+  /// Copies the aux values into the pending targets (no allocation once their sizes are set).
+  void store_aux(const std::vector<double>& values) {
+    if (pending_max_) m_.aux_at_max.assign(values.begin(), values.end());
+    if (pending_exceed_) m_.exceedances.back().aux_at_peak.assign(values.begin(), values.end());
+    if (pending_window_) m_.profile.back().aux_at_peak.assign(values.begin(), values.end());
+    pending_max_ = pending_exceed_ = pending_window_ = false;
+  }
+
+  Metrics finish() {
+    close_window();
+    const double n = static_cast<double>(n_);
+    m_.eval_samples = n;
+    if (n_ == 0) {
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      for (const auto& info : metric_infos())
+        if (std::string_view(info.name) != "eval_samples") m_.*info.member = nan;
+      m_.eval_samples = 0;
+      return m_;
+    }
+    m_.rms_error = std::sqrt(sum_e2_ / n);
+    m_.mean_force = mean_;
+    m_.std_force = std::sqrt(m2_ / n);
+    m_.stat_min_force = mean_ - 3.0 * m_.std_force;
+    m_.stat_max_force = mean_ + 3.0 * m_.std_force;
+    m_.contact_loss_fraction = static_cast<double>(lost_) / n;
+    m_.saturation_fraction = static_cast<double>(saturated_) / n;
+    m_.exceed_fraction = static_cast<double>(exceed_) / n;
+    m_.command_rms = std::sqrt(sum_cmd2_ / n);
+    m_.effort_rms = std::sqrt(sum_in2_ / n);
+    m_.eval_duration_s = last_t_ - first_t_;
+    m_.command_tv_per_s = m_.eval_duration_s > 0 ? tv_ / m_.eval_duration_s : 0.0;
+    // Reaching time: the error must be inside the band from then to the end of the run.
+    if (!settled_) m_.reaching_time_s = std::numeric_limits<double>::quiet_NaN();
+    else m_.reaching_time_s = (ever_outside_ ? settle_t_ : s_.t0_s) - s_.t0_s;
+    return m_;
+  }
+
+ private:
+  void close_window() {
+    if (!m_.profile.empty() && window_n_ > 0) m_.profile.back().rms_error = std::sqrt(window_e2_ / window_n_);
+    window_e2_ = 0.0, window_n_ = 0;
+  }
+
+  const RunSettings& s_;
+  double reach_band_;
+  double window_e2_ = 0.0;
+  std::int64_t window_n_ = 0;
+  bool pending_max_ = false, pending_exceed_ = false, pending_window_ = false;
+  Metrics m_;
+  std::int64_t n_ = 0, lost_ = 0, saturated_ = 0, exceed_ = 0;
+  double sum_e2_ = 0, mean_ = 0, m2_ = 0, sum_cmd2_ = 0, sum_in2_ = 0, tv_ = 0, last_cmd_ = 0;
+  double first_t_ = 0, last_t_ = 0, settle_t_ = 0;
+  bool was_lost_ = false, in_exceed_ = false, ever_outside_ = false, settled_ = false;
+};
+
+}  // namespace
+
+const std::vector<std::string>& stepper_names() {
+  static const std::vector<std::string> names = {"euler", "midpoint", "rk4"};
+  return names;
+}
+
+const ParamSchema<RunSettings>& RunSettings::schema() {
+  static const auto s = ParamSchema<RunSettings>("run")
+      .real("t0_s", &RunSettings::t0_s, "s", Range::any(), "start time")
+      .real("t_end_s", &RunSettings::t_end_s, "s", Range::any(), "end time, > t0_s")
+      .real("step_s", &RunSettings::step_s, "s", Range::positive(), "fixed integration step h")
+      .choice("stepper", &RunSettings::stepper, stepper_names(), "Boost.Odeint fixed-step stepper")
+      .real("reference", &RunSettings::reference, "output unit", Range::any(), "constant reference r")
+      .real("t_eval_start_s", &RunSettings::t_eval_start_s, "s", Range::any(),
+            "start of the evaluation window for the metrics, in [t0_s, t_end_s)")
+      .real("reach_band", &RunSettings::reach_band, "output unit", Range::non_negative(),
+            "|y - r| band that defines the reaching time; 0: 2 % of |reference|")
+      .real("exceed_band", &RunSettings::exceed_band, "output unit", Range::non_negative(),
+            "|y - r| band whose exceedances are listed in the summary; 0: none")
+      .real("profile_window_s", &RunSettings::profile_window_s, "s", Range::non_negative(),
+            "window length of the error profile (max |y - r| per window, with the plant's aux signals); 0: none")
+      .real("divergence_limit", &RunSettings::divergence_limit, "state unit", Range::positive(),
+            "a state whose magnitude exceeds this stops the run as diverged")
+      .integer("decimation", &RunSettings::decimation, "-", Range::at_least(1),
+               "record every n-th integration step to the CSV")
+      .flag("record_states", &RunSettings::record_states, "record every continuous state")
+      .flag("record_aux", &RunSettings::record_aux, "record the plant's auxiliary signals");
+  return s;
+}
+
+struct Simulator::Impl {
+  ClosedLoop loop;
+  RunSettings s;
+  StepperKind stepper = StepperKind::Rk4;
+  int n_total = 0, off_a = 0, off_c = 0;
+  std::vector<int> off_f;  // filter state offsets
+  std::vector<int> fout_off;  // filter output offsets in the flat output buffer
+  int fout_total = 0;
+  std::int64_t steps = 0, ctrl_every = 1, sensor_every = 1, noise_every = 0, decimation = 1;
+  double reach_band = 0.0;
+  std::vector<std::string> columns, aux_names;
+
+  const Plant& plant() const { return *loop.plant; }
+  const Actuator& actuator() const { return *loop.actuator; }
+  const Controller& controller() const { return *loop.controller; }
+
+  struct Workspace {
+    std::vector<double> cmd, ref, y_meas, y_true, fout, act_out, plant_in, memory, row, aux;
+  };
+
+  Workspace make_workspace() const {
+    Workspace w;
+    w.cmd.assign(controller().num_outputs(), 0.0);
+    w.ref.assign(controller().num_inputs(), s.reference);
+    w.y_meas.assign(plant().num_outputs(), 0.0);
+    w.y_true.assign(plant().num_outputs(), 0.0);
+    w.fout.assign(fout_total, 0.0);
+    w.act_out.assign(actuator().num_outputs(), 0.0);
+    w.plant_in.assign(plant().num_inputs(), 0.0);
+    w.memory.assign(controller().memory_size(), 0.0);
+    w.row.assign(columns.size(), 0.0);
+    w.aux.assign(aux_names.size(), 0.0);
+    return w;
+  }
+
+  ConstSpan filter_input(const Workspace& w, std::size_t i) const {
+    if (i == 0) return w.cmd;
+    return ConstSpan(w.fout).subspan(fout_off[i - 1], loop.filters[i - 1]->num_outputs());
+  }
+  ConstSpan actuator_input(const Workspace& w) const { return filter_input(w, loop.filters.size()); }
+
+  /// The forward chain with the held command: filter outputs, actuator output, saturation.
+  void forward(double t, const double* x, Workspace& w) const {
+    for (std::size_t i = 0; i < loop.filters.size(); ++i) {
+      const Filter& f = *loop.filters[i];
+      f.output(t, ConstSpan(x + off_f[i], f.num_states()), filter_input(w, i),
+               Span(w.fout).subspan(fout_off[i], f.num_outputs()));
+    }
+    actuator().output(t, ConstSpan(x + off_a, actuator().num_states()), actuator_input(w), w.act_out);
+    loop.saturation.apply(w.act_out, w.plant_in);
+  }
+
+  void derivatives(double t, const State& xs, State& dxs, Workspace& w) const {
+    const double* x = xs.data();
+    double* dx = dxs.data();
+    forward(t, x, w);
+    for (std::size_t i = 0; i < loop.filters.size(); ++i) {
+      const Filter& f = *loop.filters[i];
+      const int n = f.num_states();
+      f.derivatives(t, ConstSpan(x + off_f[i], n), filter_input(w, i), Span(dx + off_f[i], n));
+    }
+    const int na = actuator().num_states();
+    actuator().derivatives(t, ConstSpan(x + off_a, na), actuator_input(w), Span(dx + off_a, na));
+    const int np = plant().num_states();
+    plant().derivatives(t, ConstSpan(x, np), w.plant_in, Span(dx, np));
+    const int nc = controller().num_states();
+    if (nc > 0)
+      controller().derivatives(t, ConstSpan(x + off_c, nc), w.y_meas, w.ref, w.cmd, Span(dx + off_c, nc));
+  }
+
+  /// "plant (pantograph) state x2 [index 2]" for a stacked-state index.
+  std::string describe_state(int i) const {
+    auto name = [](const std::vector<std::string>& names, int j) {
+      return j < static_cast<int>(names.size()) ? names[j] : std::to_string(j);
+    };
+    if (i < off_a) return fmt::format("plant ({}) state {}", plant().type_name(), name(plant().state_names(), i));
+    if (i < (loop.filters.empty() ? off_c : off_f[0]))
+      return fmt::format("actuator ({}) state {}", actuator().type_name(),
+                         name(actuator().state_names(), i - off_a));
+    for (std::size_t f = 0; f < loop.filters.size(); ++f) {
+      const int end = off_f[f] + loop.filters[f]->num_states();
+      if (i < end)
+        return fmt::format("filter {} ({}) state {}", f + 1, loop.filters[f]->type_name(),
+                           name(loop.filters[f]->state_names(), i - off_f[f]));
+    }
+    return fmt::format("controller ({}) state {}", controller().type_name(),
+                       name(controller().state_names(), i - off_c));
+  }
+
+  void fill_row(double t, const State& x, Workspace& w) const {
+    std::size_t c = 0;
+    auto put = [&](ConstSpan v) {
+      for (double d : v) w.row[c++] = d;
+    };
+    w.row[c++] = t;
+    put(w.ref);
+    put(w.y_meas);
+    put(w.y_true);
+    put(w.cmd);
+    put(w.fout);
+    put(w.act_out);
+    put(w.plant_in);
+    if (s.record_states) put(x);
+    if (!aux_names.empty()) {
+      plant().aux(t, ConstSpan(x.data(), plant().num_states()), w.plant_in, w.aux);
+      put(w.aux);
+    }
+  }
+
+  template <class Stepper>
+  RunResult integrate(Stepper& stepper, SignalSink* sink) const {
+    Workspace w = make_workspace();
+    State x(n_total, 0.0);
+    plant().initial_state(Span(x.data(), plant().num_states()));
+    actuator().initial_state(Span(x.data() + off_a, actuator().num_states()));
+    for (std::size_t i = 0; i < loop.filters.size(); ++i)
+      loop.filters[i]->initial_state(Span(x.data() + off_f[i], loop.filters[i]->num_states()));
+
+    struct Rhs {
+      const Impl* impl;
+      Workspace* w;
+      void operator()(const State& xs, State& dxs, double t) const { impl->derivatives(t, xs, dxs, *w); }
+    } rhs{this, &w};
+
+    const std::vector<std::string> plant_aux = plant().aux_names();
+    std::vector<double> aux_values(plant_aux.size());
+    MetricsAccumulator acc(s, reach_band, plant_aux);
+    RunResult res;
+    if (sink) sink->begin(columns);
+    const double h = s.step_s;
+    const int np = plant().num_states(), nc = controller().num_states();
+    for (std::int64_t k = 0;; ++k) {
+      const double t = s.t0_s + static_cast<double>(k) * h;
+      forward(t, x.data(), w);
+      plant().output(t, ConstSpan(x.data(), np), w.plant_in, w.y_true);
+      if (k % sensor_every == 0)
+        loop.sensor.measure(static_cast<std::uint64_t>(noise_every > 0 ? k / noise_every : k / sensor_every), w.y_true,
+                            w.y_meas);
+      if (k % ctrl_every == 0) {
+        const ControllerSample cs{t, h * static_cast<double>(ctrl_every), w.y_meas, w.ref};
+        if (k == 0) controller().reset(cs, w.memory, Span(x.data() + off_c, nc));
+        controller().sample(cs, w.memory, ConstSpan(x.data() + off_c, nc), w.cmd);
+        forward(t, x.data(), w);
+      }
+      const bool lost = plant().contact_lost(t, ConstSpan(x.data(), np));
+      if (acc.add(t, w.ref[0], w.y_true[0], w.cmd[0], w.plant_in[0], lost, loop.saturation.active(w.act_out[0]))) {
+        plant().aux(t, ConstSpan(x.data(), np), w.plant_in, aux_values);
+        acc.store_aux(aux_values);
+      }
+      if (sink && (k % decimation == 0 || k == steps)) {
+        fill_row(t, x, w);
+        sink->row(w.row);
+      }
+      res.t_stop_s = t;
+      res.steps = k;
+      if (k == steps) break;
+      stepper.do_step(std::ref(rhs), x, t, h);
+      for (int i = 0; i < n_total; ++i) {
+        if (!std::isfinite(x[i]) || std::fabs(x[i]) > s.divergence_limit) {
+          res.ok = false;
+          res.reason = fmt::format("{} became {} in the step from t = {} s to t = {} s (state index {})",
+                                   describe_state(i), std::isfinite(x[i]) ? fmt::format("{} (beyond divergence_limit = {})", x[i], s.divergence_limit)
+                                                                        : fmt::format("{}", x[i]),
+                                   t, t + h, i);
+          res.t_stop_s = t + h;
+          res.steps = k + 1;
+          break;
+        }
+      }
+      if (!res.ok) break;
+    }
+    if (sink) sink->end();
+    res.metrics = acc.finish();
+    return res;
+  }
+};
+
+Simulator::Simulator(ClosedLoop loop, RunSettings settings) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  RunSettings::schema().validate(settings);
+  if (!loop.plant) throw ConfigError("closed loop: a plant is required");
+  if (!loop.actuator) throw ConfigError("closed loop: an actuator is required (use \"ideal_gain\" for none)");
+  if (!loop.controller) throw ConfigError("closed loop: a controller is required");
+  for (std::size_t i = 0; i < loop.filters.size(); ++i)
+    if (!loop.filters[i]) throw ConfigError(fmt::format("closed loop: filter {} is empty", i + 1));
+  // Sizes along the loop.
+  int width = loop.controller->num_outputs();
+  std::string from = fmt::format("the controller ({})", loop.controller->type_name());
+  auto expect = [&](int inputs, const std::string& who) {
+    if (inputs != width)
+      throw ConfigError(fmt::format("closed loop: {} has {} input(s) but {} gives {} output(s)", who, inputs, from, width));
+  };
+  for (std::size_t i = 0; i < loop.filters.size(); ++i) {
+    const std::string who = fmt::format("filter {} ({})", i + 1, loop.filters[i]->type_name());
+    expect(loop.filters[i]->num_inputs(), who);
+    width = loop.filters[i]->num_outputs();
+    from = who;
+  }
+  expect(loop.actuator->num_inputs(), fmt::format("the actuator ({})", loop.actuator->type_name()));
+  width = loop.actuator->num_outputs();
+  from = fmt::format("the actuator ({})", loop.actuator->type_name());
+  expect(loop.plant->num_inputs(), fmt::format("the plant ({})", loop.plant->type_name()));
+  width = loop.plant->num_outputs();
+  from = fmt::format("the plant ({})", loop.plant->type_name());
+  expect(loop.controller->num_inputs(), fmt::format("the controller ({})", loop.controller->type_name()));
+
+  // Time grid.
+  const auto& s = settings;
+  if (!(s.t_end_s > s.t0_s))
+    throw ParamError("run", "t_end_s", fmt::format("{}", s.t_end_s), fmt::format("must be > t0_s = {} s", s.t0_s));
+  m.steps = multiple_of_step(s.t_end_s - s.t0_s, s.step_s, "t_end_s - t0_s");
+  if (!(s.t_eval_start_s >= s.t0_s && s.t_eval_start_s < s.t_end_s))
+    throw ParamError("run", "t_eval_start_s", fmt::format("{}", s.t_eval_start_s),
+                     fmt::format("must be in [t0_s, t_end_s) = [{}, {}) s", s.t0_s, s.t_end_s));
+  m.ctrl_every = loop.controller_period_s > 0.0
+                     ? multiple_of_step(loop.controller_period_s, s.step_s, "controller.sample_period_s")
+                     : 1;
+  m.sensor_every = loop.sensor.sample_period_s() > 0.0
+                       ? multiple_of_step(loop.sensor.sample_period_s(), s.step_s, "sensor.sample_period_s")
+                       : 1;
+  m.noise_every = loop.sensor.noise_period_s() > 0.0
+                      ? multiple_of_step(loop.sensor.noise_period_s(), s.step_s, "sensor.noise_period_s")
+                      : 0;
+  if (loop.controller_period_s < 0.0)
+    throw ParamError("run", "controller.sample_period_s", fmt::format("{}", loop.controller_period_s), "must be >= 0 (s)");
+  m.decimation = s.decimation;
+  m.reach_band = s.reach_band > 0.0 ? s.reach_band : (s.reference != 0.0 ? 0.02 * std::fabs(s.reference) : 1e-3);
+  m.stepper = stepper_kind(s.stepper);
+
+  // State layout [plant | actuator | filters | controller].
+  int off = loop.plant->num_states();
+  m.off_a = off;
+  off += loop.actuator->num_states();
+  for (const auto& f : loop.filters) {
+    m.off_f.push_back(off);
+    off += f->num_states();
+    m.fout_off.push_back(m.fout_total);
+    m.fout_total += f->num_outputs();
+  }
+  m.off_c = off;
+  off += loop.controller->num_states();
+  m.n_total = off;
+
+  // Recorded columns.
+  auto add = [&](const std::vector<std::string>& names) { m.columns.insert(m.columns.end(), names.begin(), names.end()); };
+  m.columns.push_back("t");
+  add(channel_names("reference", loop.controller->num_inputs()));
+  add(channel_names("y_measured", loop.plant->num_outputs()));
+  add(channel_names("y", loop.plant->num_outputs()));
+  add(channel_names("command", loop.controller->num_outputs()));
+  for (std::size_t i = 0; i < loop.filters.size(); ++i)
+    add(channel_names(fmt::format("filter{}", i + 1), loop.filters[i]->num_outputs()));
+  add(channel_names("actuator", loop.actuator->num_outputs()));
+  add(channel_names("plant_input", loop.plant->num_inputs()));
+  if (s.record_states) {
+    auto prefixed = [&](const std::string& p, const std::vector<std::string>& names) {
+      for (const auto& n : names) m.columns.push_back(p + "." + n);
+    };
+    prefixed("plant", loop.plant->state_names());
+    prefixed("actuator", loop.actuator->state_names());
+    for (std::size_t i = 0; i < loop.filters.size(); ++i)
+      prefixed(fmt::format("filter{}", i + 1), loop.filters[i]->state_names());
+    prefixed("controller", loop.controller->state_names());
+  }
+  if (s.record_aux) m.aux_names = loop.plant->aux_names();
+  add(m.aux_names);
+
+  m.loop = std::move(loop);
+  m.s = settings;
+}
+
+Simulator::~Simulator() = default;
+Simulator::Simulator(Simulator&&) noexcept = default;
+
+const ClosedLoop& Simulator::loop() const { return impl_->loop; }
+const RunSettings& Simulator::settings() const { return impl_->s; }
+int Simulator::num_states() const { return impl_->n_total; }
+std::int64_t Simulator::num_steps() const { return impl_->steps; }
+std::vector<std::string> Simulator::signal_names() const { return impl_->columns; }
+
+RunResult Simulator::run(SignalSink* sink) const {
+  switch (impl_->stepper) {
+    case StepperKind::Euler: {
+      odeint::euler<State> st;
+      return impl_->integrate(st, sink);
+    }
+    case StepperKind::Midpoint: {
+      Midpoint st;
+      return impl_->integrate(st, sink);
+    }
+    case StepperKind::Rk4:
+    default: {
+      odeint::runge_kutta4<State> st;
+      return impl_->integrate(st, sink);
+    }
+  }
+}
+
+}  // namespace vsclab

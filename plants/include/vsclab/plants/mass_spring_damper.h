@@ -1,0 +1,46 @@
+#pragma once
+/// \file mass_spring_damper.h
+/// Mass–spring–damper driven by a force:
+///
+///   m ẍ + c ẋ + k x = u + d,     states [x, ẋ] (m, m/s), input u (N), output x (m),
+///
+/// with a constant disturbance force d. Natural frequency ω_n = √(k/m), damping ratio
+/// ζ = c / (2√(k m)), static gain 1/k. The framework's second, simple plant.
+
+#include "vsclab/core/params.h"
+#include "vsclab/core/plant.h"
+
+namespace vsclab {
+
+struct MassSpringDamperParams {
+  double mass_kg = 1.0;
+  double damping_N_s_per_m = 2.0;
+  double stiffness_N_per_m = 100.0;
+  double disturbance_N = 0.0;
+  double x0_m = 0.0;
+  double v0_m_s = 0.0;
+  static const ParamSchema<MassSpringDamperParams>& schema();
+};
+
+class MassSpringDamper final : public Plant {
+ public:
+  using Params = MassSpringDamperParams;
+  static constexpr const char* kName = "mass_spring_damper";
+  explicit MassSpringDamper(const Params& p = {});
+  const Params& params() const { return p_; }
+  std::vector<std::string> state_names() const override { return {"x", "v"}; }
+
+ private:
+  void do_derivatives(double, ConstSpan x, ConstSpan u, Span dx) const override {
+    dx[0] = x[1];
+    dx[1] = (u[0] + p_.disturbance_N - p_.damping_N_s_per_m * x[1] - p_.stiffness_N_per_m * x[0]) / p_.mass_kg;
+  }
+  void do_output(double, ConstSpan x, ConstSpan, Span y) const override { y[0] = x[0]; }
+  void do_initial_state(Span x0) const override {
+    x0[0] = p_.x0_m;
+    x0[1] = p_.v0_m_s;
+  }
+  Params p_;
+};
+
+}  // namespace vsclab

@@ -1,0 +1,28 @@
+#include "vsclab/plants/mass_spring_damper.h"
+
+#include "vsclab/core/catalog.h"
+
+namespace vsclab {
+
+const ParamSchema<MassSpringDamperParams>& MassSpringDamperParams::schema() {
+  using P = MassSpringDamperParams;
+  static const auto s = ParamSchema<P>(MassSpringDamper::kName)
+      .real("mass_kg", &P::mass_kg, "kg", Range::positive(), "moving mass m")
+      .real("damping_N_s_per_m", &P::damping_N_s_per_m, "N s/m", Range::non_negative(), "viscous damping c")
+      .real("stiffness_N_per_m", &P::stiffness_N_per_m, "N/m", Range::non_negative(), "spring stiffness k")
+      .real("disturbance_N", &P::disturbance_N, "N", Range::any(), "constant disturbance force d")
+      .real("x0_m", &P::x0_m, "m", Range::any(), "initial position")
+      .real("v0_m_s", &P::v0_m_s, "m/s", Range::any(), "initial velocity");
+  return s;
+}
+
+MassSpringDamper::MassSpringDamper(const Params& p) : Plant(kName, 2, 1, 1, false), p_(p) {
+  Params::schema().validate(p_);
+}
+
+namespace builtin {
+void register_mass_spring_damper(Catalog& c) {
+  add_component<MassSpringDamper>(c.plants, MassSpringDamper::kName, "mass-spring-damper m x'' + c x' + k x = u + d");
+}
+}  // namespace builtin
+}  // namespace vsclab

@@ -1,0 +1,142 @@
+// vsclab: the command-line front end. Exit codes: 0 success, 1 a run failed (or an I/O error),
+// 2 bad input (study file, --set, names, command line).
+
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <iostream>
+
+#include "vsclab/core/error.h"
+#include "vsclab/core/saturation.h"
+#include "vsclab/core/sensor.h"
+#include "vsclab/core/simulator.h"
+#include "vsclab/studies/builtin.h"
+#include "vsclab/studies/runner.h"
+#include "vsclab/studies/study.h"
+
+namespace {
+
+using namespace vsclab;
+
+template <class R>
+void list_registry(const R& reg) {
+  fmt::print("{}:\n", reg.kind());
+  for (const auto& [name, e] : reg.entries()) fmt::print("  {:<20} {}\n", name, e.description);
+}
+
+void print_params(const std::string& title, const std::string& description, const std::vector<ParamSpec>& specs) {
+  fmt::print("{}\n  {}\n\n", title, description);
+  if (specs.empty()) {
+    fmt::print("  (no parameters)\n");
+    return;
+  }
+  fmt::print("  {:<22} {:<13} {:<12} {:<14} {}\n", "parameter", "type", "unit", "default", "rule");
+  for (const auto& s : specs) {
+    fmt::print("  {:<22} {:<13} {:<12} {:<14} {}\n", s.name, s.type_name(), s.unit.empty() ? "1" : s.unit,
+               to_string(s.default_value), s.rule());
+    fmt::print("  {:<22} {}\n", "", s.doc);
+  }
+}
+
+int describe(const Catalog& c, const std::string& name) {
+  bool found = false;
+  auto try_reg = [&](const auto& reg, const char* kind) {
+    if (!reg.contains(name)) return;
+    const auto& e = reg.at(name);
+    print_params(fmt::format("{} ({}, {})", name, kind, e.origin), e.description, e.params);
+    found = true;
+  };
+  try_reg(c.plants, "plant");
+  try_reg(c.actuators, "actuator");
+  try_reg(c.filters, "filter");
+  try_reg(c.controllers, "controller");
+  if (name == "sensor")
+    print_params("sensor ([run.sensor] table)", "measurement noise, sample-and-hold and quantization", SensorParams::schema().specs()), found = true;
+  if (name == "saturation")
+    print_params("saturation ([run.saturation] table)", "bounds of the input applied to the plant", SaturationParams::schema().specs()), found = true;
+  if (name == "run")
+    print_params("run (keys of a [[run]] or [defaults] table)", "time grid, stepper, reference, metrics and recording",
+                 RunSettings::schema().specs()), found = true;
+  if (!found) {
+    std::vector<std::string> all{"run", "sensor", "saturation"};
+    for (const auto& n : c.plants.names()) all.push_back(n);
+    for (const auto& n : c.actuators.names()) all.push_back(n);
+    for (const auto& n : c.filters.names()) all.push_back(n);
+    for (const auto& n : c.controllers.names()) all.push_back(n);
+    const std::string near = nearest_name(name, all);
+    std::string list;
+    for (const auto& n : all) list += (list.empty() ? "" : ", ") + n;
+    throw ConfigError(fmt::format("describe: unknown component \"{}\"{}; known: {}", name,
+                                  near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near), list));
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"vsclab: design and compare sliding-mode and other controllers on simulated plants"};
+  app.set_version_flag("--version", "vsclab 0.1.0");
+  app.require_subcommand(1);
+
+  auto* run = app.add_subcommand("run", "run a study file: simulate every run, write CSV signals, summary.json, report.md and figures");
+  std::string study_file, out_dir;
+  std::vector<std::string> sets;
+  bool no_plots = false, quiet = false;
+  run->add_option("study", study_file, "study file (TOML)")->required();
+  run->add_option("--out,-o", out_dir, "output folder (default: results/<study name>)");
+  run->add_option("--set,-s", sets,
+                  "override a study key, validated like the file: defaults.<key>=V, all.<key>=V or <run>.<key>=V "
+                  "(e.g. test1.controller.V=2500); repeatable");
+  run->add_flag("--no-plots", no_plots, "write figure scripts but do not call gnuplot");
+  run->add_flag("--quiet,-q", quiet, "no progress lines");
+
+  auto* list = app.add_subcommand("list", "list the registered components");
+  std::string kind;
+  list->add_option("kind", kind, "plants | actuators | filters | controllers (default: all)")
+      ->check(CLI::IsMember({"plants", "actuators", "filters", "controllers"}));
+
+  auto* desc = app.add_subcommand("describe", "print a component's parameters: unit, default, allowed range, doc");
+  std::string name;
+  desc->add_option("name", name, "component name (see `vsclab list`), or run | sensor | saturation")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    const Catalog& catalog = builtin_catalog();
+    if (*list) {
+      if (kind.empty() || kind == "plants") list_registry(catalog.plants);
+      if (kind.empty() || kind == "actuators") list_registry(catalog.actuators);
+      if (kind.empty() || kind == "filters") list_registry(catalog.filters);
+      if (kind.empty() || kind == "controllers") list_registry(catalog.controllers);
+      return 0;
+    }
+    if (*desc) return describe(catalog, name);
+    if (*run) {
+      const PreparedStudy ps = load_study(study_file, catalog, sets);
+      const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("results") / ps.study.name : std::filesystem::path(out_dir);
+      if (!quiet) fmt::print("study {}: {} run(s) -> {}\n", ps.study.name, ps.study.runs.size(), out.string());
+      const StudyOutcome o = run_study(ps, out, {!no_plots, quiet});
+      if (!quiet) fmt::print("simulation wall time {:.3f} s; summary: {}\n", o.simulation_wall_time_s, (out / "summary.json").string());
+      if (!o.all_ok()) {
+        for (const auto& r : o.runs)
+          if (!r.result.ok) fmt::print(stderr, "vsclab: run {} failed: {}\n", r.name, r.result.reason);
+        return 1;
+      }
+      return 0;
+    }
+  } catch (const ConfigError& e) {
+    fmt::print(stderr, "vsclab: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "vsclab: error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

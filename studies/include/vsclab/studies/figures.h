@@ -1,0 +1,24 @@
+#pragma once
+/// \file figures.h
+/// Figures of a study as gnuplot scripts (and data, for Bode plots) under <out>/figures/, and
+/// PNGs when gnuplot is available and plotting is asked for.
+///  - kind "time": chosen signals of chosen runs against time, with an optional lower panel.
+///  - kind "bode": magnitude (dB) and phase (deg) of blocks of a run in series, from their
+///    linearisation (core/linearize.h).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "vsclab/studies/study.h"
+
+namespace vsclab {
+
+/// Returns the PNG files produced, relative to `out`.
+std::vector<std::string> write_figures(const PreparedStudy& study, const std::filesystem::path& out, bool plot);
+
+/// Bode data of blocks of a loop in series: rows of [ω, |G| dB, ∠G deg (unwrapped)].
+std::vector<std::array<double, 3>> bode_data(const ClosedLoop& loop, const std::vector<std::string>& blocks,
+                                             double omega_min, double omega_max, int points);
+
+}  // namespace vsclab

@@ -1,0 +1,40 @@
+#pragma once
+/// \file runner.h
+/// Runs a prepared study and writes its results into an output folder:
+///   <run>.csv       signals of each run (decimated), complete when present
+///   summary.json    {"study", "runs": [{"name", "status", "reason", "metrics", "files", ...}]}
+///   report.md       tables of metrics, convergence, exceedances, and the figures
+///   figures/*.png   gnuplot figures (with their .gp scripts and data)
+/// summary.json is written last, under a temporary name renamed when complete.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "vsclab/studies/study.h"
+
+namespace vsclab {
+
+struct RunOptions {
+  bool plots = true;   ///< run gnuplot on the figure scripts
+  bool quiet = false;  ///< no progress lines on stdout
+};
+
+struct RunOutcome {
+  std::string name;
+  RunResult result;
+  double wall_time_s = 0.0;
+};
+
+struct StudyOutcome {
+  std::vector<RunOutcome> runs;
+  double simulation_wall_time_s = 0.0;  ///< sum over runs, without writing figures
+  bool all_ok() const;
+};
+
+/// Writes `content` to "<path>.part" and renames it to `path` when complete.
+void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+
+StudyOutcome run_study(const PreparedStudy& study, const std::filesystem::path& out_dir, const RunOptions& options = {});
+
+}  // namespace vsclab

@@ -1,0 +1,91 @@
+#pragma once
+/// \file study.h
+/// A study: a set of runs (closed loops and their settings), figures and a report, read from
+/// a TOML file. Loading validates everything — every key, value, component name, size and
+/// period — and builds every simulator before anything runs, so a bad study fails with exit 2
+/// and leaves no files. The file format is documented in docs/study-files.md.
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "vsclab/core/catalog.h"
+#include "vsclab/core/simulator.h"
+
+namespace vsclab {
+
+/// A component as configured: its registered type and the parameters the user set.
+struct ComponentConfig {
+  std::string type;
+  ParamMap params;  ///< only the keys given by the user
+  /// Every parameter with its effective value (defaults filled in), for the summary.
+  ParamMap effective;
+  /// Where each key was set ("file:line:col" or "--set ..."), and the table itself, for messages.
+  std::map<std::string, std::string> locations;
+  std::string table_location;
+};
+
+struct RunConfig {
+  std::string name;
+  std::string description;
+  std::string paper;  ///< what the paper reports for this run (shown in the report)
+  RunSettings settings;
+  ComponentConfig plant, actuator, controller;
+  std::vector<ComponentConfig> filters;
+  double controller_period_s = 0.0;
+  SaturationParams saturation;
+  SensorParams sensor;
+  /// The run settings, sensor and saturation as read (with locations), for messages and the summary.
+  ComponentConfig settings_config, sensor_config, saturation_config;
+};
+
+struct FigureConfig {
+  std::string name, kind, title;  ///< kind: "time" | "bode"
+  // time
+  std::vector<std::string> runs, signals, lower_signals;
+  std::string ylabel, lower_ylabel;
+  std::vector<double> yrange, xrange;
+  // bode
+  std::string run;
+  std::vector<std::vector<std::string>> curves;  ///< blocks in series: "filter1", "actuator", ...
+  std::vector<std::string> labels;
+  double omega_min_rad_s = 1.0, omega_max_rad_s = 1e4;
+};
+
+struct ConvergenceConfig {
+  std::vector<std::string> runs;
+  std::string metric = "max_abs_error";
+  std::string title;
+};
+
+struct ReportConfig {
+  std::string title;
+  std::vector<std::string> metrics;
+  std::vector<ConvergenceConfig> convergence;
+};
+
+struct Study {
+  std::string name, description;
+  std::filesystem::path source;
+  std::vector<RunConfig> runs;
+  std::vector<FigureConfig> figures;
+  ReportConfig report;
+};
+
+/// A validated study with one simulator per run, ready to run.
+struct PreparedStudy {
+  Study study;
+  std::vector<Simulator> simulators;
+};
+
+/// Reads and validates a study file. `overrides` are "KEY=VALUE" strings as given to
+/// `vsclab run --set` (KEY: defaults.<key>, all.<key> or <run name>.<key>). Throws ConfigError
+/// naming the file (or the override), the line, the key, the value and the rule.
+PreparedStudy load_study(const std::filesystem::path& file, const Catalog& catalog,
+                         const std::vector<std::string>& overrides = {});
+
+/// Builds the loop of one run from its configuration (throws ConfigError).
+ClosedLoop build_loop(const RunConfig& run, const Catalog& catalog);
+
+}  // namespace vsclab

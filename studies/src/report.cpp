@@ -1,0 +1,147 @@
+#include "vsclab/studies/report.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace vsclab {
+namespace {
+
+std::string num(double v) {
+  if (std::isnan(v)) return "—";
+  return fmt::format("{:.4g}", v);
+}
+
+const MetricInfo* info(const std::string& name) {
+  for (const auto& m : metric_infos())
+    if (name == m.name) return &m;
+  return nullptr;
+}
+
+std::string escape(std::string s) {
+  std::string out;
+  for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+}  // namespace
+
+std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, const std::vector<std::string>& figures) {
+  const Study& st = ps.study;
+  std::string r;
+  r += fmt::format("# {}\n\n", st.report.title.empty() ? "Study " + st.name : st.report.title);
+  if (!st.description.empty()) r += st.description + "\n\n";
+  r += fmt::format("Produced by `vsclab run {}` (study `{}`). Metrics are evaluated on the true plant output "
+                   "over each run's evaluation window; units: [y] is the unit of the controlled output "
+                   "(N for the pantograph's contact force), see docs/metrics.md.\n\n",
+                   st.source.filename().string(), st.name);
+
+  r += "## Runs\n\n| run | status |";
+  for (const auto& m : st.report.metrics) r += fmt::format(" {} {} |", m, info(m)->unit);
+  r += " paper |\n|---|---|";
+  for (std::size_t i = 0; i < st.report.metrics.size(); ++i) r += "---:|";
+  r += "---|\n";
+  for (std::size_t i = 0; i < st.runs.size(); ++i) {
+    const RunResult& res = outcome.runs[i].result;
+    r += fmt::format("| {} | {} |", st.runs[i].name, res.ok ? "ok" : "failed");
+    for (const auto& m : st.report.metrics) {
+      const double v = res.metrics.*(info(m)->member);
+      r += " " + (std::string(info(m)->unit) == "1" && std::string(m).find("fraction") != std::string::npos
+                      ? (std::isnan(v) ? "—" : fmt::format("{:.3g} %", 100.0 * v))
+                      : num(v)) + " |";
+    }
+    r += fmt::format(" {} |\n", escape(st.runs[i].paper));
+  }
+  r += "\n";
+  for (std::size_t i = 0; i < st.runs.size(); ++i) {
+    const auto& rc = st.runs[i];
+    r += fmt::format("- **{}**: {}", rc.name, rc.description.empty() ? "(no description)" : rc.description);
+    r += fmt::format(" — h = {} s, {}, window t ≥ {} s", rc.settings.step_s, rc.settings.stepper, rc.settings.t_eval_start_s);
+    if (!outcome.runs[i].result.ok) r += fmt::format(". **Failed**: {}", outcome.runs[i].result.reason);
+    r += "\n";
+  }
+  r += "\n";
+
+  for (const auto& c : st.report.convergence) {
+    r += fmt::format("## {}\n\n", c.title.empty() ? "Convergence of " + c.metric : c.title);
+    r += fmt::format("| run | step h [s] | {} | ratio to previous | observed order log(ratio)/log(h ratio) |\n", c.metric);
+    r += "|---|---:|---:|---:|---:|\n";
+    double prev_v = 0, prev_h = 0;
+    for (std::size_t k = 0; k < c.runs.size(); ++k) {
+      std::size_t i = 0;
+      while (st.runs[i].name != c.runs[k]) ++i;
+      const double v = outcome.runs[i].result.metrics.*(info(c.metric)->member);
+      const double h = st.runs[i].settings.step_s;
+      if (k == 0) r += fmt::format("| {} | {} | {} | | |\n", c.runs[k], h, num(v));
+      else
+        r += fmt::format("| {} | {} | {} | {} | {} |\n", c.runs[k], h, num(v), num(prev_v / v),
+                         num(std::log(prev_v / v) / std::log(prev_h / h)));
+      prev_v = v, prev_h = h;
+    }
+    r += "\n";
+  }
+
+  // Where the largest deviation happened, with the plant's aux signals (e.g. the train speed).
+  auto aux_text = [](const Metrics& m, const std::vector<double>& v) {
+    std::string t;
+    for (std::size_t k = 0; k < v.size() && k < m.aux_names.size(); ++k)
+      if (m.aux_names[k] == "speed_kmh" || m.aux_names[k] == "span_position_m")
+        t += fmt::format(", {} = {:.1f}", m.aux_names[k], v[k]);
+    return t;
+  };
+  r += "## Largest deviation\n\n| run | max abs(y − r) | at t [s] | where |\n|---|---:|---:|---|\n";
+  for (std::size_t i = 0; i < st.runs.size(); ++i) {
+    const Metrics& m = outcome.runs[i].result.metrics;
+    const std::string where = aux_text(m, m.aux_at_max);
+    r += fmt::format("| {} | {} | {:.4f} | {} |\n", st.runs[i].name, num(m.max_abs_error), m.t_max_abs_error_s,
+                     where.empty() ? "" : where.substr(2));
+  }
+  r += "\n";
+
+  for (std::size_t i = 0; i < st.runs.size(); ++i) {
+    const Metrics& m = outcome.runs[i].result.metrics;
+    if (m.profile.empty()) continue;
+    r += fmt::format("## Error profile of {} (max abs(y − r) per {} s window)\n\n", st.runs[i].name,
+                     st.runs[i].settings.profile_window_s);
+    r += "| window [s] | max abs(y − r) | RMS | at t [s] | where |\n|---|---:|---:|---:|---|\n";
+    for (const auto& p : m.profile) {
+      const std::string where = aux_text(m, p.aux_at_peak);
+      r += fmt::format("| {:.2f}–{:.2f} | {} | {} | {:.3f} | {} |\n", p.t_start_s, p.t_end_s, num(p.max_abs_error),
+                       num(p.rms_error), p.t_peak_s, where.empty() ? "" : where.substr(2));
+    }
+    r += "\n";
+  }
+
+  bool any_ex = false;
+  for (std::size_t i = 0; i < st.runs.size(); ++i) {
+    if (!(st.runs[i].settings.exceed_band > 0)) continue;
+    if (!any_ex) r += "## Exceedances\n\n", any_ex = true;
+    const Metrics& m = outcome.runs[i].result.metrics;
+    r += fmt::format("**{}**: abs(y − r) > {} during {:.3g} % of the window, in {} interval(s){}\n\n", st.runs[i].name,
+                     st.runs[i].settings.exceed_band, 100.0 * m.exceed_fraction, m.exceedances.size(),
+                     m.exceedances.empty() ? fmt::format(": the true output stays within ±{} over the whole window",
+                                                         st.runs[i].settings.exceed_band)
+                                           : ".");
+    if (m.exceedances.empty()) continue;
+    r += "| from [s] | to [s] | peak abs(y − r) | at t [s] | where |\n|---:|---:|---:|---:|---|\n";
+    for (const auto& e : m.exceedances) {
+      const std::string where = aux_text(m, e.aux_at_peak);
+      r += fmt::format("| {:.4f} | {:.4f} | {} | {:.4f} | {} |\n", e.t_start_s, e.t_end_s, num(e.peak_abs_error), e.t_peak_s,
+                       where.empty() ? "" : where.substr(2));
+    }
+    r += "\n";
+  }
+
+  if (!figures.empty()) {
+    r += "## Figures\n\n";
+    for (const auto& f : figures) {
+      std::string title;
+      for (const auto& fc : st.figures)
+        if ("figures/" + fc.name + ".png" == f) title = fc.title.empty() ? fc.name : fc.title;
+      r += fmt::format("### {}\n\n![{}]({})\n\n", title, title, f);
+    }
+  }
+  return r;
+}
+
+}  // namespace vsclab

@@ -1,0 +1,148 @@
+#include "vsclab/studies/runner.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "vsclab/core/csv_writer.h"
+#include "vsclab/core/error.h"
+#include "vsclab/studies/builtin.h"
+#include "vsclab/studies/figures.h"
+#include "vsclab/studies/report.h"
+
+namespace vsclab {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json to_json(const ParamValue& v) {
+  struct V {
+    json operator()(double d) const { return std::isfinite(d) ? json(d) : json(d > 0 ? "inf" : d < 0 ? "-inf" : "nan"); }
+    json operator()(std::int64_t i) const { return json(i); }
+    json operator()(bool b) const { return json(b); }
+    json operator()(const std::string& s) const { return json(s); }
+    json operator()(const std::vector<double>& xs) const {
+      json a = json::array();
+      for (double x : xs) a.push_back((*this)(x));
+      return a;
+    }
+  };
+  return std::visit(V{}, v);
+}
+
+json params_json(const ParamMap& m) {
+  json o = json::object();
+  for (const auto& [k, v] : m) o[k] = to_json(v);
+  return o;
+}
+
+json component_json(const ComponentConfig& c) { return json{{"type", c.type}, {"params", params_json(c.effective)}}; }
+
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+}  // namespace
+
+bool StudyOutcome::all_ok() const {
+  for (const auto& r : runs)
+    if (!r.result.ok) return false;
+  return true;
+}
+
+void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
+  std::filesystem::path part = path;
+  part += ".part";
+  {
+    std::ofstream os(part, std::ios::binary);
+    os << content;
+    if (!os) throw std::runtime_error(fmt::format("cannot write {}", part.string()));
+  }
+  std::filesystem::rename(part, path);
+}
+
+StudyOutcome run_study(const PreparedStudy& ps, const std::filesystem::path& out, const RunOptions& opt) {
+  const Study& st = ps.study;
+  std::filesystem::create_directories(out);
+  // An old summary or report must not pass for this run's while it is being produced.
+  for (const char* stale : {"summary.json", "report.md"}) std::filesystem::remove(out / stale);
+
+  StudyOutcome outcome;
+  json runs = json::array();
+  for (std::size_t i = 0; i < st.runs.size(); ++i) {
+    const RunConfig& rc = st.runs[i];
+    const Simulator& sim = ps.simulators[i];
+    const std::string csv_name = rc.name + ".csv";
+    CsvWriter csv(out / csv_name);
+    const auto t0 = std::chrono::steady_clock::now();
+    RunResult r = sim.run(&csv);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    outcome.simulation_wall_time_s += wall;
+    if (!opt.quiet)
+      fmt::print("{:<14} {:>6}  {:>9} steps  {:8.3f} s wall  max|e| = {:.6g}{}\n", rc.name, r.ok ? "ok" : "FAILED",
+                 r.steps, wall, r.metrics.max_abs_error, r.ok ? "" : "  (" + r.reason + ")");
+
+    json metrics = json::object();
+    for (const auto& m : metric_infos()) metrics[m.name] = number_or_null(r.metrics.*m.member);
+    const auto& names = r.metrics.aux_names;
+    auto aux = [&](const std::vector<double>& v) {
+      json o = json::object();
+      for (std::size_t k = 0; k < v.size() && k < names.size(); ++k) o[names[k]] = v[k];
+      return o;
+    };
+    json ex = json::array();
+    for (const auto& e : r.metrics.exceedances)
+      ex.push_back({{"t_start_s", e.t_start_s}, {"t_end_s", e.t_end_s}, {"t_peak_s", e.t_peak_s},
+                    {"peak_abs_error", e.peak_abs_error}, {"at_peak", aux(e.aux_at_peak)}});
+    json profile = json::array();
+    for (const auto& p : r.metrics.profile)
+      profile.push_back({{"t_start_s", p.t_start_s}, {"t_end_s", p.t_end_s}, {"t_peak_s", p.t_peak_s},
+                         {"max_abs_error", p.max_abs_error}, {"rms_error", p.rms_error}, {"at_peak", aux(p.aux_at_peak)}});
+    json filters = json::array();
+    for (const auto& f : rc.filters) filters.push_back(component_json(f));
+    json run = {{"name", rc.name},
+                {"status", r.ok ? "ok" : "failed"},
+                {"reason", r.ok ? json(nullptr) : json(r.reason)},
+                {"description", rc.description},
+                {"paper", rc.paper},
+                {"t_stop_s", r.t_stop_s},
+                {"steps", r.steps},
+                {"metrics", metrics},
+                {"at_max_abs_error", aux(r.metrics.aux_at_max)},
+                {"exceedances", ex},
+                {"error_profile", profile},
+                {"settings", params_json(rc.settings_config.effective)},
+                {"components",
+                 {{"plant", component_json(rc.plant)},
+                  {"filters", filters},
+                  {"actuator", component_json(rc.actuator)},
+                  {"controller", component_json(rc.controller)},
+                  {"controller_sample_period_s", rc.controller_period_s > 0 ? rc.controller_period_s : rc.settings.step_s},
+                  {"saturation", params_json(rc.saturation_config.effective)},
+                  {"sensor", params_json(rc.sensor_config.effective)}}},
+                {"files", {{"signals", csv_name}}}};
+    runs.push_back(std::move(run));
+    outcome.runs.push_back({rc.name, std::move(r), wall});
+  }
+
+  std::vector<std::string> figure_files = write_figures(ps, out, opt.plots);
+  write_file_atomic(out / "report.md", make_report(ps, outcome, figure_files));
+
+  json summary = {{"study", st.name},
+                  {"description", st.description},
+                  {"source", st.source.filename().string()},
+                  {"vsclab_version", "0.1.0"},
+                  {"metric_units", [] {
+                     json u = json::object();
+                     for (const auto& m : metric_infos()) u[m.name] = m.unit;
+                     return u;
+                   }()},
+                  {"runs", runs},
+                  {"figures", figure_files},
+                  {"report", "report.md"}};
+  write_file_atomic(out / "summary.json", summary.dump(2) + "\n");
+  return outcome;
+}
+
+}  // namespace vsclab

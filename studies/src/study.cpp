@@ -1,0 +1,642 @@
+#include "vsclab/studies/study.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <toml++/toml.h>
+
+#include "vsclab/core/error.h"
+
+namespace vsclab {
+namespace {
+
+/// One source of keys for a run: a table of the study file or of a --set override.
+struct Layer {
+  const toml::table* table;
+  std::string origin;  ///< file path, or "--set KEY=VALUE"
+  bool from_file;
+};
+
+std::string where(const Layer& l, const toml::source_region& src) {
+  if (l.from_file && src.begin.line > 0) return fmt::format("{}:{}:{}", l.origin, src.begin.line, src.begin.column);
+  return l.origin;
+}
+
+std::string join(const std::vector<std::string>& xs) {
+  std::string out;
+  for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + xs[i];
+  return out;
+}
+
+[[noreturn]] void unknown_key(const std::string& loc, const std::string& context, const std::string& key,
+                              const std::vector<std::string>& known) {
+  const std::string near = nearest_name(key, known);
+  throw ConfigError(fmt::format("{}: {}: unknown key \"{}\"{}; allowed keys: {}", loc, context, key,
+                                near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near), join(known)));
+}
+
+/// A TOML value as a parameter value, or an error naming where it is.
+ParamValue to_param(const toml::node& n, const std::string& loc, const std::string& context, const std::string& key) {
+  if (auto v = n.as_integer()) return static_cast<std::int64_t>(v->get());
+  if (auto v = n.as_floating_point()) return v->get();
+  if (auto v = n.as_boolean()) return v->get();
+  if (auto v = n.as_string()) return v->get();
+  if (auto a = n.as_array()) {
+    std::vector<double> xs;
+    for (const auto& e : *a) {
+      if (auto i = e.as_integer()) xs.push_back(static_cast<double>(i->get()));
+      else if (auto d = e.as_floating_point()) xs.push_back(d->get());
+      else throw ConfigError(fmt::format("{}: {}: {} must be a list of numbers", loc, context, key));
+    }
+    return xs;
+  }
+  throw ConfigError(fmt::format("{}: {}: {} has a value type that is not supported here (a table or a date)", loc,
+                                context, key));
+}
+
+std::string node_text(const toml::node& n) {
+  std::ostringstream os;
+  n.visit([&](auto&& v) {
+    if constexpr (toml::is_table<decltype(v)>) os << "{...}";
+    else os << v;
+  });
+  return os.str();
+}
+
+const toml::table* subtable(const Layer& l, const std::string& key, const std::string& context) {
+  const toml::node* n = l.table->get(key);
+  if (!n) return nullptr;
+  if (!n->is_table())
+    throw ConfigError(fmt::format("{}: {}: \"{}\" must be a table", where(l, n->source()), context, key));
+  return n->as_table();
+}
+
+void collect_into(ComponentConfig& out, const Layer& l, const toml::table& t, const std::vector<ParamSpec>& specs,
+                  const std::string& context, const std::string& component, const std::set<std::string>& skip) {
+  std::vector<std::string> known(skip.begin(), skip.end());
+  for (const auto& s : specs) known.push_back(s.name);
+  if (out.table_location.empty() || l.from_file) out.table_location = where(l, t.source());
+  for (auto&& [k, node] : t) {
+    const std::string key(k.str());
+    if (skip.count(key)) continue;
+    const std::string loc = where(l, k.source());
+    auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
+    if (it == specs.end()) unknown_key(loc, context, key, known);
+    const ParamValue raw = to_param(node, loc, context, key);
+    try {
+      out.params[key] = it->coerce(raw, component);
+    } catch (const ParamError& e) {
+      throw ConfigError(fmt::format("{}: {}: {} = {} {}", loc, context, key, node_text(node), e.rule()));
+    }
+    out.locations[key] = loc;
+  }
+}
+
+/// Rethrows a component's own check (a ParamError from its constructor) at the key's location.
+[[noreturn]] void relocate(const ParamError& e, const ComponentConfig& c, const std::string& context) {
+  auto it = c.locations.find(e.key());
+  if (it == c.locations.end() && e.key().find('.') != std::string::npos) it = c.locations.find(e.key().substr(e.key().find('.') + 1));
+  const std::string loc = it != c.locations.end() ? it->second : c.table_location;
+  throw ConfigError(fmt::format("{}: {}: {} = {} {}", loc, context, e.key(), e.value(), e.rule()));
+}
+
+ParamMap effective_params(const std::vector<ParamSpec>& specs, const ParamMap& given) {
+  ParamMap out;
+  for (const auto& s : specs) {
+    auto it = given.find(s.name);
+    out.emplace(s.name, it != given.end() ? it->second : s.default_value);
+  }
+  return out;
+}
+
+const std::vector<std::string> kRunSpecialKeys = {"name", "description", "paper", "extends", "plant", "actuator",
+                                                  "controller", "filters", "saturation", "sensor"};
+
+/// The study file and the overrides, resolved into runs.
+class Loader {
+ public:
+  Loader(const std::filesystem::path& file, const Catalog& catalog, const std::vector<std::string>& overrides)
+      : file_(file.string()), catalog_(catalog) {
+    try {
+      doc_ = toml::parse_file(file_);
+    } catch (const toml::parse_error& e) {
+      const auto& b = e.source().begin;
+      if (!std::filesystem::exists(file))
+        throw ConfigError(fmt::format("{}: cannot open the study file (no such file)", file_));
+      throw ConfigError(fmt::format("{}:{}:{}: malformed TOML: {}", file_, b.line, b.column, e.description()));
+    }
+    for (const auto& o : overrides) parse_override(o);
+  }
+
+  PreparedStudy load() {
+    PreparedStudy ps;
+    prepared_ = &ps;
+    Study& st = ps.study;
+    st.source = file_;
+    check_top_level();
+    const Layer root{&doc_, file_, true};
+    if (const toml::table* s = subtable(root, "study", "study file")) {
+      check_keys(root, *s, "[study]", {"name", "description"});
+      st.name = get_string(root, *s, "name", "[study]", true);
+      st.description = get_string(root, *s, "description", "[study]", false);
+    } else {
+      throw ConfigError(fmt::format("{}: missing the [study] table (with at least name = \"...\")", file_));
+    }
+    const toml::node* runs = doc_.get("run");
+    if (!runs || !runs->is_array_of_tables() || runs->as_array()->empty())
+      throw ConfigError(fmt::format("{}: a study needs at least one [[run]] table", file_));
+    // Index runs by name.
+    for (const auto& n : *runs->as_array()) {
+      const toml::table& t = *n.as_table();
+      const Layer l{&t, file_, true};
+      const std::string name = get_string(l, t, "name", "[[run]]", true);
+      if (name.empty() || name.find_first_of("/\\. \t") != std::string::npos)
+        throw ConfigError(fmt::format("{}: [[run]] name = \"{}\" must be non-empty without '/', '\\', '.' or spaces",
+                                      where(l, t.source()), name));
+      if (run_tables_.count(name))
+        throw ConfigError(fmt::format("{}: a run named \"{}\" is already defined", where(l, t.source()), name));
+      run_tables_[name] = &t;
+      run_order_.push_back(name);
+    }
+    for (const auto& [name, _] : overrides_)
+      if (name != "defaults" && name != "all" && !run_tables_.count(name))
+        throw ConfigError(fmt::format("--set: \"{}\" is neither \"defaults\", \"all\" nor a run of {} (runs: {})", name,
+                                      file_, join(run_order_)));
+    for (const auto& name : run_order_) {
+      st.runs.push_back(resolve_run(name));
+      RunConfig& rc = st.runs.back();
+      try {
+        ps.simulators.emplace_back(build_loop(rc, catalog_), rc.settings);
+      } catch (const ParamError& e) {
+        // A component's own cross-field check: report it where the key was set.
+        std::vector<std::pair<const ComponentConfig*, std::string>> parts = {
+            {&rc.settings_config, "run settings"}, {&rc.plant, "plant"}, {&rc.actuator, "actuator"},
+            {&rc.controller, "controller"}, {&rc.sensor_config, "sensor"}, {&rc.saturation_config, "saturation"}};
+        for (std::size_t i = 0; i < rc.filters.size(); ++i) parts.emplace_back(&rc.filters[i], fmt::format("filters[{}]", i + 1));
+        for (const auto& [cfg, label] : parts)
+          if (cfg->type == e.component() || (e.component() == "run" && cfg == &rc.settings_config)) {
+            std::string key = e.key();
+            if (key.rfind("controller.", 0) == 0 && cfg == &rc.settings_config) continue;
+            relocate(e, *cfg, fmt::format("run \"{}\", {} ({})", name, label, cfg->type));
+          }
+        if (e.key().rfind("controller.", 0) == 0) relocate(e, rc.controller, fmt::format("run \"{}\", controller", name));
+        if (e.key().rfind("sensor.", 0) == 0) relocate(e, rc.sensor_config, fmt::format("run \"{}\", sensor", name));
+        throw ConfigError(fmt::format("{}: run \"{}\": {}", run_location(name), name, e.what()));
+      } catch (const ConfigError& e) {
+        throw ConfigError(fmt::format("{}: run \"{}\": {}", run_location(name), name, e.what()));
+      }
+    }
+    read_figures(st);
+    read_report(st);
+    return ps;
+  }
+
+ private:
+  void parse_override(const std::string& text) {
+    const auto eq = text.find('=');
+    const std::string origin = "--set " + text;
+    if (eq == std::string::npos || eq == 0)
+      throw ConfigError(fmt::format("{}: expected KEY=VALUE (KEY: defaults.<key>, all.<key> or <run>.<key>)", origin));
+    const std::string key = text.substr(0, eq), value = text.substr(eq + 1);
+    const auto dot = key.find('.');
+    if (dot == std::string::npos)
+      throw ConfigError(fmt::format("{}: KEY must start with defaults., all. or a run name, e.g. test1.controller.V", origin));
+    const std::string head = key.substr(0, dot), rest = key.substr(dot + 1);
+    toml::table t;
+    try {
+      t = toml::parse(rest + " = " + value);
+    } catch (const toml::parse_error&) {
+      try {  // a bare word is taken as a string
+        t = toml::parse(rest + " = \"" + value + "\"");
+      } catch (const toml::parse_error& e) {
+        throw ConfigError(fmt::format("{}: cannot read the value: {}", origin, e.description()));
+      }
+    }
+    override_tables_.push_back(std::make_unique<toml::table>(std::move(t)));
+    overrides_.emplace_back(head, Layer{override_tables_.back().get(), origin, false});
+  }
+
+  void check_top_level() {
+    const Layer root{&doc_, file_, true};
+    check_keys(root, doc_, "study file", {"study", "defaults", "run", "figure", "report"});
+  }
+
+  void check_keys(const Layer& l, const toml::table& t, const std::string& context, const std::vector<std::string>& allowed) {
+    for (auto&& [k, v] : t) {
+      const std::string key(k.str());
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) unknown_key(where(l, k.source()), context, key, allowed);
+    }
+  }
+
+  std::string get_string(const Layer& l, const toml::table& t, const std::string& key, const std::string& context,
+                         bool required) {
+    const toml::node* n = t.get(key);
+    if (!n) {
+      if (required) throw ConfigError(fmt::format("{}: {}: missing required key \"{}\"", where(l, t.source()), context, key));
+      return {};
+    }
+    if (!n->is_string())
+      throw ConfigError(fmt::format("{}: {}: {} = {} must be a string", where(l, n->source()), context, key, node_text(*n)));
+    return n->as_string()->get();
+  }
+
+  std::string run_location(const std::string& name) const {
+    return fmt::format("{}:{}", file_, run_tables_.at(name)->source().begin.line);
+  }
+
+  /// Layers of a run, lowest priority first.
+  std::vector<Layer> layers_of(const std::string& name) {
+    std::vector<Layer> out;
+    const Layer root{&doc_, file_, true};
+    if (const toml::table* d = subtable(root, "defaults", "study file")) {
+      for (auto&& [k, v] : *d)
+        if (k.str() == "name" || k.str() == "extends")
+          throw ConfigError(fmt::format("{}: [defaults]: \"{}\" belongs in a [[run]]", where(root, k.source()), k.str()));
+      out.push_back({d, file_, true});
+    }
+    for (const auto& [head, l] : overrides_)
+      if (head == "defaults") out.push_back(l);
+    // extends chain, oldest ancestor first
+    std::vector<const toml::table*> chain;
+    std::set<std::string> seen;
+    std::string cur = name;
+    while (true) {
+      if (!seen.insert(cur).second)
+        throw ConfigError(fmt::format("{}: run \"{}\": extends forms a cycle", run_location(name), name));
+      const toml::table* t = run_tables_.at(cur);
+      chain.push_back(t);
+      const toml::node* e = t->get("extends");
+      if (!e) break;
+      const Layer l{t, file_, true};
+      if (!e->is_string()) throw ConfigError(fmt::format("{}: extends must be a run name", where(l, e->source())));
+      const std::string parent = e->as_string()->get();
+      if (!run_tables_.count(parent)) {
+        const std::string near = nearest_name(parent, run_order_);
+        throw ConfigError(fmt::format("{}: run \"{}\": extends = \"{}\" is not a run of this study{}; runs: {}",
+                                      where(l, e->source()), cur, parent,
+                                      near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near), join(run_order_)));
+      }
+      cur = parent;
+    }
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) out.push_back({*it, file_, true});
+    for (const auto& [head, l] : overrides_)
+      if (head == "all") out.push_back(l);
+    for (const auto& [head, l] : overrides_)
+      if (head == name) out.push_back(l);
+    return out;
+  }
+
+  RunConfig resolve_run(const std::string& name);
+  const std::vector<ParamSpec>& component_specs(const std::string& kind, const std::string& type, const std::string& loc,
+                                               const std::string& context);
+  ComponentConfig read_filter(const Layer& l, const toml::node& n, const std::string& run, std::size_t index);
+  ComponentConfig collect_component(const std::vector<Layer>& layers, const std::string& key, const std::string& run,
+                                    const std::string& default_type, const std::string& kind);
+  void read_figures(Study& st);
+  void read_report(Study& st);
+
+  std::string file_;
+  const Catalog& catalog_;
+  toml::table doc_;
+  std::map<std::string, const toml::table*> run_tables_;
+  std::vector<std::string> run_order_;
+  std::vector<std::unique_ptr<toml::table>> override_tables_;
+  std::vector<std::pair<std::string, Layer>> overrides_;
+  const PreparedStudy* prepared_ = nullptr;
+};
+
+
+const std::vector<ParamSpec>& Loader::component_specs(const std::string& kind, const std::string& type,
+                                                      const std::string& loc, const std::string& context) {
+  try {
+    if (kind == "plant") return catalog_.plants.at(type).params;
+    if (kind == "actuator") return catalog_.actuators.at(type).params;
+    if (kind == "filter") return catalog_.filters.at(type).params;
+    return catalog_.controllers.at(type).params;
+  } catch (const ConfigError& e) {
+    throw ConfigError(fmt::format("{}: {}: {}", loc, context, e.what()));
+  }
+}
+
+ComponentConfig Loader::collect_component(const std::vector<Layer>& layers, const std::string& key,
+                                          const std::string& run, const std::string& default_type,
+                                          const std::string& kind) {
+  const std::string context = fmt::format("run \"{}\", {}", run, key);
+  // The topmost `type` decides; a layer that changes the type discards what lower layers set.
+  std::string type = default_type, type_loc = run_location(run);
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const toml::table* t = subtable(layers[i], key, fmt::format("run \"{}\"", run));
+    if (!t) continue;
+    if (const toml::node* n = t->get("type")) {
+      if (!n->is_string())
+        throw ConfigError(fmt::format("{}: {}: type = {} must be a string (a {} name)", where(layers[i], n->source()),
+                                      context, node_text(*n), kind));
+      const std::string v = n->as_string()->get();
+      if (v != type) start = i;
+      type = v;
+      type_loc = where(layers[i], n->source());
+    }
+  }
+  if (type.empty())
+    throw ConfigError(fmt::format("{}: {}: missing [{}] table with type = \"<{} name>\"", run_location(run), context, key, kind));
+  const auto& specs = component_specs(kind, type, type_loc, context);
+  ComponentConfig c;
+  c.type = type;
+  std::set<std::string> skip{"type"};
+  if (kind == "controller") skip.insert("sample_period_s");
+  for (std::size_t i = start; i < layers.size(); ++i)
+    if (const toml::table* t = subtable(layers[i], key, context))
+      collect_into(c, layers[i], *t, specs, fmt::format("{} ({})", context, type), type, skip);
+  if (c.table_location.empty()) c.table_location = type_loc;
+  c.effective = effective_params(specs, c.params);
+  return c;
+}
+
+ComponentConfig Loader::read_filter(const Layer& l, const toml::node& n, const std::string& run, std::size_t index) {
+  const std::string context = fmt::format("run \"{}\", filters[{}]", run, index + 1);
+  if (!n.is_table())
+    throw ConfigError(fmt::format("{}: {}: each filter must be a table such as {{ type = \"integrator\" }}",
+                                  where(l, n.source()), context));
+  const toml::table& t = *n.as_table();
+  ComponentConfig c;
+  c.type = get_string(l, t, "type", context, true);
+  const auto& specs = component_specs("filter", c.type, where(l, t.source()), context);
+  collect_into(c, l, t, specs, fmt::format("{} ({})", context, c.type), c.type, {"type"});
+  c.effective = effective_params(specs, c.params);
+  return c;
+}
+
+RunConfig Loader::resolve_run(const std::string& name) {
+  const std::vector<Layer> layers = layers_of(name);
+  const std::string context = fmt::format("run \"{}\"", name);
+  RunConfig rc;
+  rc.name = name;
+  for (const auto& l : layers) {
+    if (l.table->get("description")) rc.description = get_string(l, *l.table, "description", context, false);
+    if (l.table->get("paper")) rc.paper = get_string(l, *l.table, "paper", context, false);
+  }
+  // Run settings: the top-level keys of every layer except the component tables.
+  rc.settings_config.type = "run";
+  const std::set<std::string> special(kRunSpecialKeys.begin(), kRunSpecialKeys.end());
+  for (const auto& l : layers) collect_into(rc.settings_config, l, *l.table, RunSettings::schema().specs(), context, "run", special);
+  rc.settings_config.table_location = run_location(name);
+  rc.settings = RunSettings::schema().from_map(rc.settings_config.params);
+  rc.settings_config.effective = RunSettings::schema().to_map(rc.settings);
+
+  rc.plant = collect_component(layers, "plant", name, "", "plant");
+  rc.actuator = collect_component(layers, "actuator", name, "ideal_gain", "actuator");
+  rc.controller = collect_component(layers, "controller", name, "", "controller");
+  for (const auto& l : layers) {
+    const toml::table* t = subtable(l, "controller", context);
+    if (!t) continue;
+    if (const toml::node* n = t->get("sample_period_s")) {
+      const std::string loc = where(l, n->source());
+      double v = -1.0;
+      if (auto d = n->as_floating_point()) v = d->get();
+      else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
+      if (!(v >= 0.0) || !std::isfinite(v))
+        throw ConfigError(fmt::format("{}: {}, controller: sample_period_s = {} must be >= 0 (s); 0 means every step",
+                                      loc, context, node_text(*n)));
+      rc.controller_period_s = v;
+      rc.controller.locations["sample_period_s"] = loc;
+    }
+  }
+  const Layer* filter_layer = nullptr;
+  const toml::node* filter_node = nullptr;
+  for (const auto& l : layers)
+    if (const toml::node* n = l.table->get("filters")) filter_layer = &l, filter_node = n;
+  if (filter_node) {
+    if (!filter_node->is_array())
+      throw ConfigError(fmt::format("{}: {}: filters must be a list of tables, e.g. filters = [{{ type = \"integrator\" }}]",
+                                    where(*filter_layer, filter_node->source()), context));
+    std::size_t i = 0;
+    for (const auto& f : *filter_node->as_array()) rc.filters.push_back(read_filter(*filter_layer, f, name, i++));
+  }
+  auto fixed = [&](const char* key, const std::vector<ParamSpec>& specs) {
+    ComponentConfig c;
+    c.type = key;
+    for (const auto& l : layers)
+      if (const toml::table* t = subtable(l, key, context)) collect_into(c, l, *t, specs, context + ", " + key, key, {});
+    if (c.table_location.empty()) c.table_location = run_location(name);
+    c.effective = effective_params(specs, c.params);
+    return c;
+  };
+  rc.sensor_config = fixed("sensor", SensorParams::schema().specs());
+  rc.sensor = SensorParams::schema().from_map(rc.sensor_config.params);
+  rc.saturation_config = fixed("saturation", SaturationParams::schema().specs());
+  rc.saturation = SaturationParams::schema().from_map(rc.saturation_config.params);
+  return rc;
+}
+
+namespace {
+
+struct Getter {
+  const Layer& l;
+  const toml::table& t;
+  std::string context;
+
+  const toml::node* node(const char* key) const { return t.get(key); }
+  std::string loc(const toml::node* n) const { return where(l, n ? n->source() : t.source()); }
+  std::string str(const char* key, bool required, std::string def = {}) const {
+    const toml::node* n = node(key);
+    if (!n) {
+      if (required) throw ConfigError(fmt::format("{}: {}: missing required key \"{}\"", loc(nullptr), context, key));
+      return def;
+    }
+    if (!n->is_string()) throw ConfigError(fmt::format("{}: {}: {} = {} must be a string", loc(n), context, key, node_text(*n)));
+    return n->as_string()->get();
+  }
+  std::vector<std::string> strs(const char* key, bool required) const {
+    const toml::node* n = node(key);
+    if (!n) {
+      if (required) throw ConfigError(fmt::format("{}: {}: missing required key \"{}\"", loc(nullptr), context, key));
+      return {};
+    }
+    std::vector<std::string> out;
+    if (n->is_array())
+      for (const auto& e : *n->as_array()) {
+        if (!e.is_string()) throw ConfigError(fmt::format("{}: {}: {} must be a list of strings", loc(n), context, key));
+        out.push_back(e.as_string()->get());
+      }
+    else
+      throw ConfigError(fmt::format("{}: {}: {} must be a list of strings", loc(n), context, key));
+    return out;
+  }
+  double num(const char* key, double def, Range r) const {
+    const toml::node* n = node(key);
+    if (!n) return def;
+    double v;
+    if (auto d = n->as_floating_point()) v = d->get();
+    else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
+    else throw ConfigError(fmt::format("{}: {}: {} = {} must be a number", loc(n), context, key, node_text(*n)));
+    if (!r.contains(v)) throw ConfigError(fmt::format("{}: {}: {} = {} must be {}", loc(n), context, key, node_text(*n), r.describe()));
+    return v;
+  }
+  std::vector<double> pair(const char* key) const {
+    const toml::node* n = node(key);
+    if (!n) return {};
+    std::vector<double> out;
+    if (n->is_array())
+      for (const auto& e : *n->as_array()) {
+        if (auto d = e.as_floating_point()) out.push_back(d->get());
+        else if (auto i = e.as_integer()) out.push_back(static_cast<double>(i->get()));
+      }
+    if (out.size() != 2 || !(out[0] < out[1]) || !std::isfinite(out[0]) || !std::isfinite(out[1]))
+      throw ConfigError(fmt::format("{}: {}: {} = {} must be [min, max] with min < max", loc(n), context, key, node_text(*n)));
+    return out;
+  }
+};
+
+bool safe_file_name(const std::string& s) {
+  return !s.empty() && s.find_first_of("/\\ \t.") == std::string::npos;
+}
+
+}  // namespace
+
+void Loader::read_figures(Study& st) {
+  const toml::node* figs = doc_.get("figure");
+  if (!figs) return;
+  const Layer root{&doc_, file_, true};
+  if (!figs->is_array_of_tables())
+    throw ConfigError(fmt::format("{}: figure must be an array of tables ([[figure]])", where(root, figs->source())));
+  std::set<std::string> names;
+  for (const auto& n : *figs->as_array()) {
+    const toml::table& t = *n.as_table();
+    Getter g{root, t, "[[figure]]"};
+    FigureConfig f;
+    f.name = g.str("name", true);
+    g.context = fmt::format("figure \"{}\"", f.name);
+    if (!safe_file_name(f.name))
+      throw ConfigError(fmt::format("{}: {}: name must be non-empty without '/', '\\', '.' or spaces", g.loc(&n), g.context));
+    if (!names.insert(f.name).second) throw ConfigError(fmt::format("{}: {}: a figure with this name already exists", g.loc(&n), g.context));
+    f.kind = g.str("kind", false, "time");
+    f.title = g.str("title", false);
+    auto run_index = [&](const std::string& r, const toml::node* where_node) -> std::size_t {
+      for (std::size_t i = 0; i < st.runs.size(); ++i)
+        if (st.runs[i].name == r) return i;
+      const std::string near = nearest_name(r, run_order_);
+      throw ConfigError(fmt::format("{}: {}: \"{}\" is not a run of this study{}; runs: {}", g.loc(where_node), g.context, r,
+                                    near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near), join(run_order_)));
+    };
+    if (f.kind == "time") {
+      check_keys(root, t, g.context, {"name", "kind", "title", "runs", "signals", "lower_signals", "ylabel", "lower_ylabel", "yrange", "xrange"});
+      f.runs = g.strs("runs", true);
+      f.signals = g.strs("signals", true);
+      f.lower_signals = g.strs("lower_signals", false);
+      f.ylabel = g.str("ylabel", false);
+      f.lower_ylabel = g.str("lower_ylabel", false);
+      f.yrange = g.pair("yrange");
+      f.xrange = g.pair("xrange");
+      if (f.runs.empty() || f.signals.empty())
+        throw ConfigError(fmt::format("{}: {}: runs and signals must not be empty", g.loc(&n), g.context));
+      for (const auto& r : f.runs) {
+        const auto cols = prepared_->simulators[run_index(r, g.node("runs"))].signal_names();
+        std::vector<std::string> wanted = f.signals;
+        wanted.insert(wanted.end(), f.lower_signals.begin(), f.lower_signals.end());
+        for (const auto& sname : wanted)
+          if (std::find(cols.begin(), cols.end(), sname) == cols.end()) {
+            const std::string near = nearest_name(sname, cols);
+            throw ConfigError(fmt::format("{}: {}: run \"{}\" records no signal \"{}\"{}; it records: {}", g.loc(g.node("signals")),
+                                          g.context, r, sname, near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near),
+                                          join(cols)));
+          }
+      }
+    } else if (f.kind == "bode") {
+      check_keys(root, t, g.context, {"name", "kind", "title", "run", "curves", "labels", "omega_min_rad_s", "omega_max_rad_s"});
+      f.run = g.str("run", true);
+      const RunConfig& rc = st.runs[run_index(f.run, g.node("run"))];
+      const toml::node* cn = g.node("curves");
+      if (!cn || !cn->is_array() || cn->as_array()->empty())
+        throw ConfigError(fmt::format("{}: {}: curves must be a non-empty list of block lists, e.g. [[\"actuator\"]]", g.loc(cn), g.context));
+      std::vector<std::string> blocks{"actuator"};
+      for (std::size_t i = 0; i < rc.filters.size(); ++i) blocks.push_back(fmt::format("filter{}", i + 1));
+      for (const auto& c : *cn->as_array()) {
+        std::vector<std::string> curve;
+        if (c.is_array())
+          for (const auto& b : *c.as_array())
+            if (b.is_string()) curve.push_back(b.as_string()->get());
+        if (curve.empty())
+          throw ConfigError(fmt::format("{}: {}: each curve must be a non-empty list of block names ({})", g.loc(cn), g.context, join(blocks)));
+        for (const auto& b : curve)
+          if (std::find(blocks.begin(), blocks.end(), b) == blocks.end())
+            throw ConfigError(fmt::format("{}: {}: run \"{}\" has no block \"{}\"; blocks: {}", g.loc(cn), g.context, f.run, b, join(blocks)));
+        f.curves.push_back(curve);
+      }
+      f.labels = g.strs("labels", false);
+      if (!f.labels.empty() && f.labels.size() != f.curves.size())
+        throw ConfigError(fmt::format("{}: {}: labels must have one entry per curve ({})", g.loc(g.node("labels")), g.context, f.curves.size()));
+      f.omega_min_rad_s = g.num("omega_min_rad_s", 1.0, Range::positive());
+      f.omega_max_rad_s = g.num("omega_max_rad_s", 1e4, Range::positive());
+      if (!(f.omega_min_rad_s < f.omega_max_rad_s))
+        throw ConfigError(fmt::format("{}: {}: omega_min_rad_s must be < omega_max_rad_s", g.loc(&n), g.context));
+    } else {
+      throw ConfigError(fmt::format("{}: {}: kind = \"{}\" must be one of: time, bode", g.loc(g.node("kind")), g.context, f.kind));
+    }
+    st.figures.push_back(std::move(f));
+  }
+}
+
+void Loader::read_report(Study& st) {
+  const Layer root{&doc_, file_, true};
+  const toml::table* r = subtable(root, "report", "study file");
+  std::vector<std::string> metric_names;
+  for (const auto& m : metric_infos()) metric_names.push_back(m.name);
+  st.report.metrics = {"max_abs_error", "rms_error", "mean_force", "std_force", "min_force", "max_force",
+                       "contact_loss_fraction"};
+  if (!r) return;
+  check_keys(root, *r, "[report]", {"title", "metrics", "convergence"});
+  Getter g{root, *r, "[report]"};
+  st.report.title = g.str("title", false);
+  if (g.node("metrics")) st.report.metrics = g.strs("metrics", true);
+  for (const auto& m : st.report.metrics)
+    if (std::find(metric_names.begin(), metric_names.end(), m) == metric_names.end()) {
+      const std::string near = nearest_name(m, metric_names);
+      throw ConfigError(fmt::format("{}: [report]: unknown metric \"{}\"{}; metrics: {}", g.loc(g.node("metrics")), m,
+                                    near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near), join(metric_names)));
+    }
+  if (const toml::node* c = g.node("convergence")) {
+    if (!c->is_array_of_tables())
+      throw ConfigError(fmt::format("{}: [report]: convergence must be an array of tables ([[report.convergence]])", g.loc(c)));
+    for (const auto& e : *c->as_array()) {
+      const toml::table& t = *e.as_table();
+      check_keys(root, t, "[[report.convergence]]", {"runs", "metric", "title"});
+      Getter cg{root, t, "[[report.convergence]]"};
+      ConvergenceConfig cc;
+      cc.runs = cg.strs("runs", true);
+      cc.metric = cg.str("metric", false, "max_abs_error");
+      cc.title = cg.str("title", false);
+      if (cc.runs.size() < 2) throw ConfigError(fmt::format("{}: [[report.convergence]]: runs needs at least two runs", cg.loc(&e)));
+      for (const auto& rn : cc.runs)
+        if (!run_tables_.count(rn))
+          throw ConfigError(fmt::format("{}: [[report.convergence]]: \"{}\" is not a run; runs: {}", cg.loc(cg.node("runs")), rn, join(run_order_)));
+      if (std::find(metric_names.begin(), metric_names.end(), cc.metric) == metric_names.end())
+        throw ConfigError(fmt::format("{}: [[report.convergence]]: unknown metric \"{}\"", cg.loc(cg.node("metric")), cc.metric));
+      st.report.convergence.push_back(std::move(cc));
+    }
+  }
+}
+
+}  // namespace
+
+ClosedLoop build_loop(const RunConfig& rc, const Catalog& catalog) {
+  ClosedLoop loop;
+  loop.plant = catalog.plants.create(rc.plant.type, rc.plant.params);
+  loop.actuator = catalog.actuators.create(rc.actuator.type, rc.actuator.params);
+  for (const auto& f : rc.filters) loop.filters.push_back(catalog.filters.create(f.type, f.params));
+  loop.controller = catalog.controllers.create(rc.controller.type, rc.controller.params);
+  loop.controller_period_s = rc.controller_period_s;
+  loop.saturation = Saturation(rc.saturation);
+  loop.sensor = Sensor(rc.sensor);
+  return loop;
+}
+
+PreparedStudy load_study(const std::filesystem::path& file, const Catalog& catalog,
+                         const std::vector<std::string>& overrides) {
+  Loader loader(file, catalog, overrides);
+  return loader.load();
+}
+
+}  // namespace vsclab
