@@ -1,1 +1,17 @@
 find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# vsclab_test(<name> <sources...>): one GoogleTest executable, its tests registered with CTest.
+function(vsclab_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE vsclab::studies GTest::gtest_main fmt::fmt vsclab_warnings)
+  target_compile_definitions(${name} PRIVATE
+    VSCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    VSCLAB_CLI="$<TARGET_FILE:vsclab>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(plants)
+add_subdirectory(controllers)
+add_subdirectory(studies)

@@ -1,0 +1,1 @@
+vsclab_test(test_controllers test_vsc2.cpp)

@@ -1,0 +1,1 @@
+vsclab_test(test_plants test_pantograph.cpp)

@@ -1,0 +1,217 @@
+// The `vsclab` command line: listings, and bad input refused with exit code 2, a message naming
+// file, line, key, value and rule, and no result files left behind.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(VSCLAB_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("vsclab_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  /// A small valid pantograph study, with `extra` appended to its only run.
+  fs::path study(const std::string& run_extra, const std::string& head = "") {
+    const fs::path f = dir_ / "s.toml";
+    std::ofstream(f) << head
+                     << "[study]\nname = \"s\"\n\n[[run]]\nname = \"r\"\nt_end_s = 0.2\nstep_s = 1e-4\nreference = 100.0\n"
+                        "plant = { type = \"pantograph\" }\nfilters = [{ type = \"integrator\" }]\n"
+                        "saturation = { upper = 0.0 }\n"
+                     << run_extra;
+    return f;
+  }
+  Result run_study(const fs::path& f, const std::string& more = "") {
+    return run("run " + f.string() + " --out " + (dir_ / "out").string() + " --no-plots --quiet " + more);
+  }
+  bool output_left() const { return fs::exists(dir_ / "out"); }
+  fs::path dir_;
+};
+
+constexpr const char* kController = "controller = { type = \"vsc2\", V = 3000.0, beta = 0.9 }\n";
+
+TEST_F(Cli, ListShowsEveryBuiltIn) {
+  const Result r = run("list");
+  EXPECT_EQ(r.code, 0);
+  for (const char* n : {"pantograph", "mass_spring_damper", "ideal_gain", "second_order", "integrator",
+                        "first_order_lag", "transfer_function", "vsc2", "pi", "passive"})
+    EXPECT_NE(r.out.find(n), std::string::npos) << n;
+  const Result c = run("list controllers");
+  EXPECT_EQ(c.code, 0);
+  EXPECT_EQ(c.out.find("pantograph"), std::string::npos);
+  EXPECT_EQ(run("list gizmos").code, 2);
+}
+
+TEST_F(Cli, DescribePrintsParameters) {
+  const Result r = run("describe vsc2");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("beta"), std::string::npos);
+  EXPECT_NE(r.out.find("must be in (0.5, 1)"), std::string::npos);
+  EXPECT_NE(run("describe pantograph").out.find("m2_kg"), std::string::npos);
+  EXPECT_NE(run("describe run").out.find("t_eval_start_s"), std::string::npos);
+  const Result bad = run("describe vsc3");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("did you mean \"vsc2\""), std::string::npos) << bad.out;
+}
+
+TEST_F(Cli, HelpEverywhere) {
+  EXPECT_EQ(run("--help").code, 0);
+  EXPECT_NE(run("run --help").out.find("--set"), std::string::npos);
+  EXPECT_EQ(run("").code, 2);
+}
+
+TEST_F(Cli, ValidStudyWritesCompleteResults) {
+  const Result r = run_study(study(kController));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const fs::path out = dir_ / "out";
+  ASSERT_TRUE(fs::exists(out / "summary.json"));
+  EXPECT_TRUE(fs::exists(out / "r.csv"));
+  EXPECT_TRUE(fs::exists(out / "report.md"));
+  for (const auto& e : fs::directory_iterator(out)) EXPECT_NE(e.path().extension(), ".part") << e.path();
+  const auto j = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  EXPECT_EQ(j["study"], "s");
+  ASSERT_EQ(j["runs"].size(), 1u);
+  EXPECT_EQ(j["runs"][0]["name"], "r");
+  EXPECT_EQ(j["runs"][0]["status"], "ok");
+  EXPECT_TRUE(j["runs"][0]["reason"].is_null());
+  EXPECT_TRUE(j["runs"][0]["metrics"]["max_abs_error"].is_number());
+  EXPECT_TRUE(j["runs"][0]["metrics"]["rms_error"].is_number());
+  EXPECT_EQ(j["runs"][0]["files"]["signals"], "r.csv");
+}
+
+TEST_F(Cli, TypoInAKeyIsRefusedWithASuggestion) {
+  const Result r = run_study(study(std::string(kController) + "stepr = \"rk4\"\n"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("s.toml:12:1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("unknown key \"stepr\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("did you mean \"stepper\""), std::string::npos) << r.out;
+  EXPECT_FALSE(output_left());
+}
+
+TEST_F(Cli, TypoInAComponentParameter) {
+  const Result r = run_study(study("controller = { type = \"vsc2\", V = 3000.0, betta = 0.9 }\n"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("betta"), std::string::npos);
+  EXPECT_NE(r.out.find("did you mean \"beta\""), std::string::npos) << r.out;
+  EXPECT_FALSE(output_left());
+}
+
+TEST_F(Cli, NegativeMassIsRefused) {
+  const fs::path f = dir_ / "s.toml";
+  std::ofstream(f) << "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nt_end_s = 0.1\n"
+                      "[run.plant]\ntype = \"pantograph\"\nm2_kg = -7.6\n"
+                   << "[run.controller]\ntype = \"passive\"\n";
+  const Result r = run_study(f);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("s.toml:8:1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("m2_kg = -7.6 must be > 0 (kg)"), std::string::npos) << r.out;
+  EXPECT_FALSE(output_left());
+}
+
+TEST_F(Cli, BetaOutOfRange) {
+  const Result r = run_study(study("controller = { type = \"vsc2\", V = 3000.0, beta = 1.2 }\n"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("beta = 1.2 must be in (0.5, 1)"), std::string::npos) << r.out;
+  EXPECT_FALSE(output_left());
+}
+
+TEST_F(Cli, UnknownControllerListsTheKnownOnes) {
+  const Result r = run_study(study("controller = { type = \"vsc3\" }\n"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("unknown controller \"vsc3\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("passive, pi, vsc2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("s.toml:12"), std::string::npos) << r.out;
+  EXPECT_FALSE(output_left());
+}
+
+TEST_F(Cli, MalformedTomlNamesTheLine) {
+  const Result r = run_study(study(std::string(kController) + "decimation = = 3\n"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("s.toml:12:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("malformed TOML"), std::string::npos) << r.out;
+  EXPECT_FALSE(output_left());
+}
+
+TEST_F(Cli, MissingFile) {
+  const Result r = run("run " + (dir_ / "nope.toml").string() + " --quiet");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("nope.toml"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, InconsistentSettingsAreRefusedBeforeRunning) {
+  // A controller period that is not a multiple of the step.
+  Result r = run_study(study("controller = { type = \"vsc2\", sample_period_s = 1.5e-4 }\n"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("sample_period_s = 0.00015 must be a positive integer multiple of step_s"), std::string::npos)
+      << r.out;
+  // An evaluation window after the end of the run.
+  r = run_study(study(std::string(kController) + "t_eval_start_s = 5.0\n"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("t_eval_start_s = 5"), std::string::npos) << r.out;
+  EXPECT_FALSE(output_left());
+}
+
+TEST_F(Cli, SetOverridesAreValidatedLikeTheFile) {
+  const fs::path f = study(kController);
+  Result r = run_study(f, "--set r.controller.beta=0.4");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("--set r.controller.beta=0.4"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("must be in (0.5, 1)"), std::string::npos) << r.out;
+  r = run_study(f, "--set q.step_s=1e-3");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("\"q\""), std::string::npos) << r.out;
+  EXPECT_FALSE(output_left());
+  r = run_study(f, "--set r.controller.V=2500 --set all.stepper=midpoint");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(std::ifstream(dir_ / "out" / "summary.json"));
+  EXPECT_EQ(j["runs"][0]["components"]["controller"]["params"]["V"], 2500.0);
+  EXPECT_EQ(j["runs"][0]["settings"]["stepper"], "midpoint");
+}
+
+TEST_F(Cli, DivergingRunFailsWithExit1AndAFailedStatus) {
+  // A PI with a huge negative gain makes the loop unstable; the state explodes.
+  const fs::path f = dir_ / "s.toml";
+  std::ofstream(f) << "[study]\nname = \"s\"\n[[run]]\nname = \"bad\"\nt_end_s = 5.0\nstep_s = 1e-3\nreference = 1.0\n"
+                      "divergence_limit = 1e6\nplant = { type = \"mass_spring_damper\" }\n"
+                      "controller = { type = \"pi\", kp = -1000.0, ki = 0.0 }\n"
+                      "[[run]]\nname = \"good\"\nt_end_s = 1.0\nstep_s = 1e-3\nreference = 0.01\n"
+                      "plant = { type = \"mass_spring_damper\" }\ncontroller = { type = \"pi\" }\n";
+  const Result r = run_study(f);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find("plant (mass_spring_damper) state"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(std::ifstream(dir_ / "out" / "summary.json"));
+  EXPECT_EQ(j["runs"][0]["status"], "failed");
+  EXPECT_NE(j["runs"][0]["reason"].get<std::string>().find("beyond divergence_limit"), std::string::npos);
+  EXPECT_EQ(j["runs"][1]["status"], "ok");  // the other runs go on
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "bad.csv"));  // partial signals are kept
+}
+
+}  // namespace

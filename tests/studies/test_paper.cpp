@@ -1,0 +1,117 @@
+// The paper study (studies/paper.toml) against the acceptance figures of the case study:
+// Test 1 ≤ 0.15 N and second-order shrinking of the band with h, Test 2 ≤ 1 N, Test 3 within the
+// noise level except near the main resonance, no loss of contact, the passive pantograph worse.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <fstream>
+
+#include "vsclab/studies/builtin.h"
+#include "vsclab/studies/runner.h"
+#include "vsclab/studies/study.h"
+
+namespace vsclab {
+namespace {
+
+namespace fs = std::filesystem;
+
+class PaperStudy : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    out_ = fs::temp_directory_path() / "vsclab_test_paper";
+    fs::remove_all(out_);
+    study_ = new PreparedStudy(load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / "paper.toml", builtin_catalog()));
+    outcome_ = new StudyOutcome(run_study(*study_, out_, {false, true}));
+  }
+  static void TearDownTestSuite() {
+    delete study_;
+    delete outcome_;
+    fs::remove_all(out_);
+  }
+  static const Metrics& m(const std::string& run) {
+    for (const auto& r : outcome_->runs)
+      if (r.name == run) return r.result.metrics;
+    throw std::runtime_error("no run " + run);
+  }
+  static std::size_t aux(const Metrics& mm, const std::string& name) {
+    return std::find(mm.aux_names.begin(), mm.aux_names.end(), name) - mm.aux_names.begin();
+  }
+  static fs::path out_;
+  static PreparedStudy* study_;
+  static StudyOutcome* outcome_;
+};
+fs::path PaperStudy::out_;
+PreparedStudy* PaperStudy::study_ = nullptr;
+StudyOutcome* PaperStudy::outcome_ = nullptr;
+
+TEST_F(PaperStudy, HasTheRunsTheSummaryPromises) {
+  const auto j = nlohmann::json::parse(std::ifstream(out_ / "summary.json"));
+  std::vector<std::string> names;
+  for (const auto& r : j["runs"]) {
+    names.push_back(r["name"]);
+    EXPECT_EQ(r["status"], "ok") << r["name"];
+    for (const char* k : {"max_abs_error", "rms_error", "mean_force", "std_force", "min_force", "max_force",
+                          "contact_loss_fraction"})
+      EXPECT_TRUE(r["metrics"][k].is_number()) << r["name"] << " " << k;
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"test1", "test2", "test3", "literal19", "test1_h50us", "test1_h25us",
+                                             "passive"}));
+  EXPECT_TRUE(fs::exists(out_ / "report.md"));
+}
+
+TEST_F(PaperStudy, Test1IdealActuator) {
+  EXPECT_LE(m("test1").max_abs_error, 0.15);  // paper: ±0.04 N
+  EXPECT_EQ(m("test1").contact_loss_fraction, 0.0);
+  EXPECT_NEAR(m("test1").mean_force, 100.0, 0.01);
+}
+
+TEST_F(PaperStudy, Test1BandShrinksAsHSquared) {
+  const double r1 = m("test1").max_abs_error / m("test1_h50us").max_abs_error;
+  const double r2 = m("test1_h50us").max_abs_error / m("test1_h25us").max_abs_error;
+  EXPECT_GT(r1, 3.0);
+  EXPECT_LT(r1, 5.3);
+  EXPECT_GT(r2, 3.0);
+  EXPECT_LT(r2, 5.3);
+}
+
+TEST_F(PaperStudy, Test2PrecompensatedActuator) {
+  EXPECT_LE(m("test2").max_abs_error, 1.0);  // paper: ±1 N
+  EXPECT_EQ(m("test2").contact_loss_fraction, 0.0);
+  EXPECT_GT(m("test2").max_abs_error, m("test1").max_abs_error);  // "a small detriment"
+}
+
+TEST_F(PaperStudy, Test3NoiseOnlyMattersNearTheResonance) {
+  const Metrics& t3 = m("test3");
+  EXPECT_EQ(t3.contact_loss_fraction, 0.0);
+  const std::size_t v = aux(t3, "speed_kmh");
+  ASSERT_LT(v, t3.aux_names.size());
+  // Every excursion beyond the ±2 N noise level (if any) is near the main resonance.
+  for (const auto& e : t3.exceedances) {
+    EXPECT_GT(e.aux_at_peak[v], 150.0) << "exceedance at t = " << e.t_peak_s;
+    EXPECT_LT(e.aux_at_peak[v], 250.0) << "exceedance at t = " << e.t_peak_s;
+  }
+  // The worst deviation is close to the noise level and happens near 200 km/h.
+  EXPECT_LT(t3.max_abs_error, 2.5);
+  EXPECT_GT(t3.aux_at_max[v], 150.0);
+  EXPECT_LT(t3.aux_at_max[v], 250.0);
+  EXPECT_GT(t3.max_abs_error, m("test2").max_abs_error);
+}
+
+TEST_F(PaperStudy, PassivePantographIsFarWorse) {
+  const Metrics& p = m("passive");
+  EXPECT_GT(p.max_force - p.min_force, 10.0 * (m("test2").max_force - m("test2").min_force));
+  EXPECT_NEAR(p.mean_force, 100.0, 2.0);  // −40 N of wire force leaves F − 40 = 100 N on average
+}
+
+TEST_F(PaperStudy, LiteralReadingOfEq19LosesContact) {
+  // Without the integrator the discontinuity reaches the actuator command: the loop is not a
+  // second-order sliding mode any more (docs/pantograph.md).
+  EXPECT_GT(m("literal19").contact_loss_fraction, 0.0);
+  EXPECT_GT(m("literal19").max_abs_error, 10.0 * m("test2").max_abs_error);
+}
+
+}  // namespace
+}  // namespace vsclab
