@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   static const vsclab::PreparedStudy study =
       vsclab::load_study(std::filesystem::path(VSCLAB_SOURCE_DIR) / "studies" / "paper.toml", vsclab::builtin_catalog());
-  for (std::size_t i = 0; i < study.runs.size(); ++i)
+  for (std::size_t i = 0; i < study.study.runs.size(); ++i)
     benchmark::RegisterBenchmark(("paper/" + study.study.runs[i].name).c_str(), run_loop, &study.simulators[i])
         ->Unit(benchmark::kMillisecond);
   benchmark::RunSpecifiedBenchmarks();

@@ -10,4 +10,7 @@ target_link_libraries(vsclab_controllers PUBLIC vsclab::core PRIVATE fmt::fmt vs
 vsclab_component(vsclab_controllers vsc2 src/suboptimal_2vsc.cpp)
 vsclab_component(vsclab_controllers pi src/pi.cpp)
 vsclab_component(vsclab_controllers passive src/passive.cpp)
+vsclab_component(vsclab_controllers smc1 src/first_order_smc.cpp)
+vsclab_component(vsclab_controllers super_twisting src/super_twisting.cpp)
+vsclab_component(vsclab_controllers hgo_vsc src/hgo_vsc.cpp)
 vsclab_generate_registration(vsclab_controllers register_controllers)

@@ -9,6 +9,7 @@ add_library(vsclab_core
   src/csv_writer.cpp
   src/simulator.cpp
   src/linearize.cpp
+  src/spectrum.cpp
 )
 add_library(vsclab::core ALIAS vsclab_core)
 set_target_properties(vsclab_core PROPERTIES EXPORT_NAME core OUTPUT_NAME vsclab_core)

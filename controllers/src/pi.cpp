@@ -1,5 +1,7 @@
 #include "vsclab/controllers/pi.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "vsclab/core/catalog.h"
@@ -21,7 +23,7 @@ const ParamSchema<PiParams>& PiParams::schema() {
 Pi::Pi(const Params& p) : Controller(kName, 1, 1, 1, 0), p_(p) {
   Params::schema().validate(p_);
   if (!(p_.u_min < p_.u_max))
-    throw ParamError(kName, "u_min", std::to_string(p_.u_min), "must be < u_max = " + std::to_string(p_.u_max));
+    throw ParamError(kName, "u_min", fmt::format("{}", p_.u_min), fmt::format("must be < u_max = {}", p_.u_max));
   clamping_ = p_.anti_windup == "clamping";
 }
 

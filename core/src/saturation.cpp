@@ -1,5 +1,7 @@
 #include "vsclab/core/saturation.h"
 
+#include <fmt/format.h>
+
 #include "vsclab/core/error.h"
 
 namespace vsclab {
@@ -16,8 +18,11 @@ const ParamSchema<SaturationParams>& SaturationParams::schema() {
 Saturation::Saturation(const Params& p) : p_(p) {
   Params::schema().validate(p_);
   if (!(p_.lower <= p_.upper))
-    throw ParamError("saturation", "lower", std::to_string(p_.lower),
-                     "must be <= upper = " + std::to_string(p_.upper));
+    throw ParamError("saturation", "lower", fmt::format("{}", p_.lower), fmt::format("must be <= upper = {}", p_.upper));
+  if (p_.lower == std::numeric_limits<double>::infinity())
+    throw ParamError("saturation", "lower", "inf", "must be < inf (it would clamp every input to +inf)");
+  if (p_.upper == -std::numeric_limits<double>::infinity())
+    throw ParamError("saturation", "upper", "-inf", "must be > -inf (it would clamp every input to -inf)");
 }
 
 }  // namespace vsclab

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "vsclab/core/error.h"
+#include "vsclab/core/spectrum.h"
 
 namespace vsclab {
 namespace {
@@ -66,6 +67,10 @@ class MetricsAccumulator {
       : s_(s), reach_band_(reach_band) {
     m_.aux_at_max.reserve(aux_names.size());
     m_.aux_names = std::move(aux_names);
+    // The error over the window, for its spectrum; block means keep at most 2^20 values.
+    const double window_steps = (s.t_end_s - s.t_eval_start_s) / s.step_s + 1.0;
+    block_ = static_cast<std::int64_t>(std::ceil(window_steps / static_cast<double>(1 << 20)));
+    errors_.reserve(static_cast<std::size_t>(window_steps / static_cast<double>(block_)) + 2);
     if (s.profile_window_s > 0.0)
       m_.profile.reserve(static_cast<std::size_t>((s.t_end_s - s.t_eval_start_s) / s.profile_window_s) + 2);
   }
@@ -87,6 +92,8 @@ class MetricsAccumulator {
       want = pending_max_ = true;
     }
     sum_e2_ += e * e;
+    block_sum_ += e;
+    if (++block_n_ == block_) errors_.push_back(block_sum_ / static_cast<double>(block_)), block_sum_ = 0.0, block_n_ = 0;
     const double d = y - mean_;  // Welford
     mean_ += d / static_cast<double>(n_);
     m2_ += d * (y - mean_);
@@ -173,6 +180,7 @@ class MetricsAccumulator {
     m_.effort_rms = std::sqrt(sum_in2_ / n);
     m_.eval_duration_s = last_t_ - first_t_;
     m_.command_tv_per_s = m_.eval_duration_s > 0 ? tv_ / m_.eval_duration_s : 0.0;
+    m_.chatter_frequency_hz = dominant_frequency_hz(errors_, s_.step_s * static_cast<double>(block_), s_.chatter_min_hz);
     // Reaching time: the error must be inside the band from then to the end of the run.
     if (!settled_) m_.reaching_time_s = std::numeric_limits<double>::quiet_NaN();
     else m_.reaching_time_s = (ever_outside_ ? settle_t_ : s_.t0_s) - s_.t0_s;
@@ -188,6 +196,9 @@ class MetricsAccumulator {
   const RunSettings& s_;
   double reach_band_;
   double window_e2_ = 0.0;
+  std::vector<double> errors_;
+  std::int64_t block_ = 1, block_n_ = 0;
+  double block_sum_ = 0.0;
   std::int64_t window_n_ = 0;
   bool pending_max_ = false, pending_exceed_ = false, pending_window_ = false;
   Metrics m_;
@@ -219,6 +230,9 @@ const ParamSchema<RunSettings>& RunSettings::schema() {
             "|y - r| band whose exceedances are listed in the summary; 0: none")
       .real("profile_window_s", &RunSettings::profile_window_s, "s", Range::non_negative(),
             "window length of the error profile (max |y - r| per window, with the plant's aux signals); 0: none")
+      .real("chatter_min_hz", &RunSettings::chatter_min_hz, "Hz", Range::non_negative(),
+            "chatter_frequency_hz looks for the largest spectral peak of y - r at or above this frequency "
+            "(default 5 Hz: above the catenary's 0-10 rad/s disturbance band)")
       .real("divergence_limit", &RunSettings::divergence_limit, "state unit", Range::positive(),
             "a state whose magnitude exceeds this stops the run as diverged")
       .integer("decimation", &RunSettings::decimation, "-", Range::at_least(1),

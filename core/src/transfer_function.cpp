@@ -17,11 +17,19 @@ const ParamSchema<TransferFunctionParams>& TransferFunctionParams::schema() {
   return s;
 }
 
+namespace {
+/// Checks the coefficients before the base class is built from them.
+// (Both base-class arguments use it: their evaluation order is unspecified.)
+const TransferFunctionParams& validated(const TransferFunctionParams& p) {
+  TransferFunctionParams::schema().validate(p);
+  return p;
+}
+}  // namespace
+
 TransferFunction::TransferFunction(const Params& p)
-    : Filter(kName, static_cast<int>(p.denominator.empty() ? 0 : p.denominator.size() - 1), 1, 1,
-             p.numerator.size() == p.denominator.size() && p.numerator.front() != 0.0),
+    : Filter(kName, static_cast<int>(validated(p).denominator.size() - 1), 1, 1,
+             validated(p).numerator.size() == p.denominator.size() && p.numerator.front() != 0.0),
       p_(p) {
-  Params::schema().validate(p_);
   if (p_.denominator.front() == 0.0)
     throw ParamError(kName, "denominator", to_string(p_.denominator), "must have a non-zero leading coefficient a0");
   if (p_.numerator.size() > p_.denominator.size())
@@ -40,10 +48,18 @@ TransferFunction::TransferFunction(const Params& p)
 }
 
 double TransferFunction::dc_gain() const {
-  const double an = p_.denominator.back();
-  const double bm = p_.numerator.back();
-  if (an == 0.0) return std::numeric_limits<double>::infinity();
-  return bm / an;
+  // G(s) → (b_i s^kn) / (a_j s^kd) as s → 0, with the lowest-order non-zero coefficients.
+  auto lowest = [](const std::vector<double>& c, double& coef) {
+    for (std::size_t k = 0; k < c.size(); ++k)
+      if (c[c.size() - 1 - k] != 0.0) return coef = c[c.size() - 1 - k], static_cast<int>(k);
+    return coef = 0.0, -1;
+  };
+  double b = 0.0, a = 0.0;
+  const int kn = lowest(p_.numerator, b), kd = lowest(p_.denominator, a);
+  if (kn < 0) return 0.0;  // zero numerator
+  if (kn > kd) return 0.0;
+  if (kn == kd) return b / a;
+  return std::copysign(std::numeric_limits<double>::infinity(), b / a);  // poles at the origin
 }
 
 void TransferFunction::do_derivatives(double, ConstSpan x, ConstSpan u, Span dx) const {

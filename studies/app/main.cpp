@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
       if (!quiet) fmt::print("simulation wall time {:.3f} s; summary: {}\n", o.simulation_wall_time_s, (out / "summary.json").string());
       if (!o.all_ok()) {
         for (const auto& r : o.runs)
-          if (!r.result.ok) fmt::print(stderr, "vsclab: run {} failed: {}\n", r.name, r.result.reason);
+          if (!r.result.ok && !r.failure_allowed) fmt::print(stderr, "vsclab: run {} failed: {}\n", r.name, r.result.reason);
         return 1;
       }
       return 0;

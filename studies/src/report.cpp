@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace vsclab {
@@ -42,6 +43,7 @@ std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, co
   for (std::size_t i = 0; i < st.report.metrics.size(); ++i) r += "---:|";
   r += "---|\n";
   for (std::size_t i = 0; i < st.runs.size(); ++i) {
+    if (!st.runs[i].sweep.empty()) continue;
     const RunResult& res = outcome.runs[i].result;
     r += fmt::format("| {} | {} |", st.runs[i].name, res.ok ? "ok" : "failed");
     for (const auto& m : st.report.metrics) {
@@ -55,6 +57,7 @@ std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, co
   r += "\n";
   for (std::size_t i = 0; i < st.runs.size(); ++i) {
     const auto& rc = st.runs[i];
+    if (!rc.sweep.empty()) continue;
     r += fmt::format("- **{}**: {}", rc.name, rc.description.empty() ? "(no description)" : rc.description);
     r += fmt::format(" — h = {} s, {}, window t ≥ {} s", rc.settings.step_s, rc.settings.stepper, rc.settings.t_eval_start_s);
     if (!outcome.runs[i].result.ok) r += fmt::format(". **Failed**: {}", outcome.runs[i].result.reason);
@@ -81,6 +84,32 @@ std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, co
     r += "\n";
   }
 
+  for (const auto& sc : st.sweeps) {
+    const std::string best = best_case(ps, outcome, sc);
+    r += fmt::format("## Sweep {} (base run {}, {} cases)\n\n", sc.name, sc.base, sc.runs.size());
+    if (!sc.select.empty())
+      r += best.empty() ? fmt::format("No case finished; nothing selected by {}.\n\n", sc.select)
+                        : fmt::format("Selected by the smallest {}: **{}**.\n\n", sc.select, best);
+    r += "| case |";
+    for (const auto& k : sc.keys) r += fmt::format(" {} |", k);
+    std::vector<std::string> cols = st.report.metrics;
+    if (!sc.select.empty() && std::find(cols.begin(), cols.end(), sc.select) == cols.end()) cols.insert(cols.begin(), sc.select);
+    for (const auto& m : cols) r += fmt::format(" {} |", m);
+    r += " status |\n|---|";
+    for (std::size_t k = 0; k < sc.keys.size() + cols.size(); ++k) r += "---:|";
+    r += "---|\n";
+    for (std::size_t c = 0; c < sc.runs.size(); ++c) {
+      const std::size_t i = sc.runs[c];
+      const RunResult& res = outcome.runs[i].result;
+      const bool is_best = st.runs[i].name == best;
+      r += fmt::format("| {} |", is_best ? "**" + st.runs[i].name + "**" : st.runs[i].name);
+      for (const auto& v : sc.values[c]) r += fmt::format(" {} |", escape(v));
+      for (const auto& m : cols) r += " " + num(res.metrics.*(info(m)->member)) + " |";
+      r += fmt::format(" {} |\n", res.ok ? "ok" : "failed");
+    }
+    r += "\n";
+  }
+
   // Where the largest deviation happened, with the plant's aux signals (e.g. the train speed).
   auto aux_text = [](const Metrics& m, const std::vector<double>& v) {
     std::string t;
@@ -91,6 +120,7 @@ std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, co
   };
   r += "## Largest deviation\n\n| run | max abs(y − r) | at t [s] | where |\n|---|---:|---:|---|\n";
   for (std::size_t i = 0; i < st.runs.size(); ++i) {
+    if (!st.runs[i].sweep.empty()) continue;
     const Metrics& m = outcome.runs[i].result.metrics;
     const std::string where = aux_text(m, m.aux_at_max);
     r += fmt::format("| {} | {} | {:.4f} | {} |\n", st.runs[i].name, num(m.max_abs_error), m.t_max_abs_error_s,

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "vsclab/core/csv_writer.h"
@@ -45,9 +46,24 @@ json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 
 }  // namespace
 
+std::string best_case(const PreparedStudy& ps, const StudyOutcome& outcome, const SweepConfig& sc) {
+  if (sc.select.empty()) return {};
+  const MetricInfo* info = nullptr;
+  for (const auto& m : metric_infos())
+    if (sc.select == m.name) info = &m;
+  std::string best;
+  double best_v = std::numeric_limits<double>::infinity();
+  for (std::size_t i : sc.runs) {
+    const RunResult& r = outcome.runs[i].result;
+    const double v = r.metrics.*(info->member);
+    if (r.ok && std::isfinite(v) && v < best_v) best_v = v, best = ps.study.runs[i].name;  // ties: the first case
+  }
+  return best;
+}
+
 bool StudyOutcome::all_ok() const {
   for (const auto& r : runs)
-    if (!r.result.ok) return false;
+    if (!r.result.ok && !r.failure_allowed) return false;
   return true;
 }
 
@@ -66,7 +82,7 @@ StudyOutcome run_study(const PreparedStudy& ps, const std::filesystem::path& out
   const Study& st = ps.study;
   std::filesystem::create_directories(out);
   // An old summary or report must not pass for this run's while it is being produced.
-  for (const char* stale : {"summary.json", "report.md"}) std::filesystem::remove(out / stale);
+  for (const std::string& stale : {std::string("summary.json"), st.report.file}) std::filesystem::remove(out / stale);
 
   StudyOutcome outcome;
   json runs = json::array();
@@ -123,11 +139,27 @@ StudyOutcome run_study(const PreparedStudy& ps, const std::filesystem::path& out
                   {"sensor", params_json(rc.sensor_config.effective)}}},
                 {"files", {{"signals", csv_name}}}};
     runs.push_back(std::move(run));
-    outcome.runs.push_back({rc.name, std::move(r), wall});
+    bool allowed = false;
+    for (const auto& sc : st.sweeps)
+      if (sc.name == rc.sweep) allowed = sc.allow_failures;
+    outcome.runs.push_back({rc.name, std::move(r), wall, allowed});
   }
 
   std::vector<std::string> figure_files = write_figures(ps, out, opt.plots);
-  write_file_atomic(out / "report.md", make_report(ps, outcome, figure_files));
+  write_file_atomic(out / st.report.file, make_report(ps, outcome, figure_files));
+  json sweeps = json::array();
+  for (const auto& sc : st.sweeps) {
+    json cases = json::array();
+    for (std::size_t c = 0; c < sc.runs.size(); ++c) {
+      json values = json::object();
+      for (std::size_t k = 0; k < sc.keys.size(); ++k) values[sc.keys[k]] = sc.values[c][k];
+      cases.push_back({{"run", st.runs[sc.runs[c]].name}, {"values", values}});
+    }
+    const std::string best = best_case(ps, outcome, sc);
+    sweeps.push_back({{"name", sc.name}, {"base", sc.base}, {"keys", sc.keys}, {"select", sc.select},
+                      {"allow_failures", sc.allow_failures},
+                      {"best", best.empty() ? json(nullptr) : json(best)}, {"cases", cases}});
+  }
 
   json summary = {{"study", st.name},
                   {"description", st.description},
@@ -139,8 +171,9 @@ StudyOutcome run_study(const PreparedStudy& ps, const std::filesystem::path& out
                      return u;
                    }()},
                   {"runs", runs},
+                  {"sweeps", sweeps},
                   {"figures", figure_files},
-                  {"report", "report.md"}};
+                  {"report", st.report.file}};
   write_file_atomic(out / "summary.json", summary.dump(2) + "\n");
   return outcome;
 }

@@ -57,6 +57,8 @@ ParamValue to_param(const toml::node& n, const std::string& loc, const std::stri
 }
 
 std::string node_text(const toml::node& n) {
+  if (n.is_number()) return to_string(n.is_integer() ? ParamValue(static_cast<std::int64_t>(n.as_integer()->get()))
+                                                     : ParamValue(n.as_floating_point()->get()));
   std::ostringstream os;
   n.visit([&](auto&& v) {
     if constexpr (toml::is_table<decltype(v)>) os << "{...}";
@@ -160,11 +162,14 @@ class Loader {
       run_tables_[name] = &t;
       run_order_.push_back(name);
     }
+    read_sweeps(st);
     for (const auto& [name, _] : overrides_)
-      if (name != "defaults" && name != "all" && !run_tables_.count(name))
+      if (name != "defaults" && name != "all" && !run_tables_.count(name) && !generated_.count(name))
         throw ConfigError(fmt::format("--set: \"{}\" is neither \"defaults\", \"all\" nor a run of {} (runs: {})", name,
                                       file_, join(run_order_)));
-    for (const auto& name : run_order_) {
+    std::vector<std::string> all_runs = run_order_;
+    all_runs.insert(all_runs.end(), sweep_case_names_.begin(), sweep_case_names_.end());
+    for (const auto& name : all_runs) {
       st.runs.push_back(resolve_run(name));
       RunConfig& rc = st.runs.back();
       try {
@@ -188,6 +193,12 @@ class Loader {
         throw ConfigError(fmt::format("{}: run \"{}\": {}", run_location(name), name, e.what()));
       }
     }
+    for (auto& sc : st.sweeps)
+      for (std::size_t c = 0; c < sc.values.size(); ++c) {
+        const std::string run_name = fmt::format("{}_{:03}", sc.name, c);
+        for (std::size_t i = 0; i < st.runs.size(); ++i)
+          if (st.runs[i].name == run_name) sc.runs.push_back(i);
+      }
     read_figures(st);
     read_report(st);
     return ps;
@@ -220,7 +231,7 @@ class Loader {
 
   void check_top_level() {
     const Layer root{&doc_, file_, true};
-    check_keys(root, doc_, "study file", {"study", "defaults", "run", "figure", "report"});
+    check_keys(root, doc_, "study file", {"study", "defaults", "run", "sweep", "figure", "report"});
   }
 
   void check_keys(const Layer& l, const toml::table& t, const std::string& context, const std::vector<std::string>& allowed) {
@@ -243,11 +254,33 @@ class Loader {
   }
 
   std::string run_location(const std::string& name) const {
+    if (auto g = generated_.find(name); g != generated_.end()) return g->second.layer.origin;
     return fmt::format("{}:{}", file_, run_tables_.at(name)->source().begin.line);
   }
 
   /// Layers of a run, lowest priority first.
   std::vector<Layer> layers_of(const std::string& name) {
+    std::vector<Layer> out;
+    if (auto g = generated_.find(name); g != generated_.end()) {
+      out = layers_of(g->second.base, false);
+      out.push_back(g->second.layer);
+      append_overrides(out, name);
+      return out;
+    }
+    out = layers_of(name, false);
+    append_overrides(out, name);
+    return out;
+  }
+
+  void append_overrides(std::vector<Layer>& out, const std::string& name) const {
+    for (const auto& [head, l] : overrides_)
+      if (head == "all") out.push_back(l);
+    for (const auto& [head, l] : overrides_)
+      if (head == name) out.push_back(l);
+  }
+
+  /// Layers of a file run without the all./<run>. overrides.
+  std::vector<Layer> layers_of(const std::string& name, bool) {
     std::vector<Layer> out;
     const Layer root{&doc_, file_, true};
     if (const toml::table* d = subtable(root, "defaults", "study file")) {
@@ -281,11 +314,99 @@ class Loader {
       cur = parent;
     }
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) out.push_back({*it, file_, true});
-    for (const auto& [head, l] : overrides_)
-      if (head == "all") out.push_back(l);
-    for (const auto& [head, l] : overrides_)
-      if (head == name) out.push_back(l);
     return out;
+  }
+
+  void read_sweeps(Study& st) {
+    const toml::node* sw = doc_.get("sweep");
+    if (!sw) return;
+    const Layer root{&doc_, file_, true};
+    if (!sw->is_array_of_tables())
+      throw ConfigError(fmt::format("{}: sweep must be an array of tables ([[sweep]])", where(root, sw->source())));
+    for (const auto& n : *sw->as_array()) {
+      const toml::table& t = *n.as_table();
+      check_keys(root, t, "[[sweep]]", {"name", "base", "grid", "select", "allow_failures"});
+      SweepConfig sc;
+      sc.name = get_string(root, t, "name", "[[sweep]]", true);
+      const std::string ctx = fmt::format("sweep \"{}\"", sc.name);
+      if (sc.name.empty() || sc.name.find_first_of("/\\. \t") != std::string::npos)
+        throw ConfigError(fmt::format("{}: {}: name must be non-empty without '/', '\\', '.' or spaces", where(root, t.source()), ctx));
+      sc.base = get_string(root, t, "base", ctx, true);
+      if (!run_tables_.count(sc.base)) {
+        const std::string near = nearest_name(sc.base, run_order_);
+        throw ConfigError(fmt::format("{}: {}: base = \"{}\" is not a [[run]] of this study{}; runs: {}", where(root, t.get("base")->source()),
+                                      ctx, sc.base, near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near), join(run_order_)));
+      }
+      sc.select = get_string(root, t, "select", ctx, false);
+      if (const toml::node* af = t.get("allow_failures")) {
+        if (!af->is_boolean())
+          throw ConfigError(fmt::format("{}: {}: allow_failures = {} must be true or false", where(root, af->source()), ctx, node_text(*af)));
+        sc.allow_failures = af->as_boolean()->get();
+      }
+      if (!sc.select.empty()) {
+        std::vector<std::string> metric_names;
+        for (const auto& m : metric_infos()) metric_names.push_back(m.name);
+        if (std::find(metric_names.begin(), metric_names.end(), sc.select) == metric_names.end())
+          throw ConfigError(fmt::format("{}: {}: select = \"{}\" is not a metric{}", where(root, t.get("select")->source()), ctx,
+                                        sc.select, [&] { const auto nn = nearest_name(sc.select, metric_names); return nn.empty() ? std::string() : fmt::format(" (did you mean \"{}\"?)", nn); }()));
+      }
+      const toml::node* g = t.get("grid");
+      if (!g || !g->is_table() || g->as_table()->empty())
+        throw ConfigError(fmt::format("{}: {}: grid must be a table of key = [values], e.g. grid = {{ \"controller.V\" = [1000, 3000] }}",
+                                      where(root, g ? g->source() : t.source()), ctx));
+      std::vector<std::vector<std::string>> toml_values, shown;
+      for (auto&& [k, v] : *g->as_table()) {
+        sc.keys.emplace_back(k.str());
+        if (!v.is_array() || v.as_array()->empty())
+          throw ConfigError(fmt::format("{}: {}: grid.\"{}\" must be a non-empty list of values", where(root, v.source()), ctx, k.str()));
+        toml_values.emplace_back();
+        shown.emplace_back();
+        for (const auto& e : *v.as_array()) {
+          std::ostringstream os;
+          e.visit([&](auto&& x) {
+            if constexpr (toml::is_table<decltype(x)> || toml::is_array<decltype(x)>) os << "";
+            else os << x;
+          });
+          if (os.str().empty())
+            throw ConfigError(fmt::format("{}: {}: grid.\"{}\" values must be numbers, strings or booleans", where(root, v.source()), ctx, k.str()));
+          toml_values.back().push_back(os.str());
+          shown.back().push_back(to_string(to_param(e, where(root, e.source()), ctx, std::string(k.str()))));
+        }
+      }
+      std::size_t cases = 1;
+      for (const auto& v : toml_values) cases *= v.size();
+      if (cases > 100000) throw ConfigError(fmt::format("{}: {}: {} cases is more than 100000", where(root, t.source()), ctx, cases));
+      for (std::size_t c = 0; c < cases; ++c) {
+        std::string text, label;
+        std::vector<std::string> row;
+        std::size_t rest = c;
+        for (std::size_t k = sc.keys.size(); k-- > 0;) {  // the last key varies fastest
+          const std::size_t i = rest % toml_values[k].size();
+          rest /= toml_values[k].size();
+          text = sc.keys[k] + " = " + toml_values[k][i] + "\n" + text;
+          row.insert(row.begin(), shown[k][i]);
+        }
+        for (std::size_t k = 0; k < sc.keys.size(); ++k) label += (k ? ", " : "") + sc.keys[k] + " = " + row[k];
+        const std::string run_name = fmt::format("{}_{:03}", sc.name, c);
+        if (run_tables_.count(run_name) || generated_.count(run_name))
+          throw ConfigError(fmt::format("{}: {}: generated run name \"{}\" is already taken", where(root, t.source()), ctx, run_name));
+        toml::table layer_table;
+        try {
+          layer_table = toml::parse(text);
+        } catch (const toml::parse_error& e) {
+          throw ConfigError(fmt::format("{}: {}: grid keys must be run keys such as \"controller.V\": {}", where(root, g->source()), ctx,
+                                        e.description()));
+        }
+        layer_table.insert_or_assign("description", fmt::format("{} case {}: {}", sc.name, c, label));
+        sweep_tables_.push_back(std::make_unique<toml::table>(std::move(layer_table)));
+        generated_[run_name] = {sc.base, Layer{sweep_tables_.back().get(),
+                                               fmt::format("{} (sweep \"{}\", case {}: {})", where(root, g->source()), sc.name, c, label),
+                                               false}};
+        sweep_case_names_.push_back(run_name);
+        sc.values.push_back(row);
+      }
+      st.sweeps.push_back(std::move(sc));
+    }
   }
 
   RunConfig resolve_run(const std::string& name);
@@ -305,6 +426,13 @@ class Loader {
   std::vector<std::unique_ptr<toml::table>> override_tables_;
   std::vector<std::pair<std::string, Layer>> overrides_;
   const PreparedStudy* prepared_ = nullptr;
+  struct Generated {
+    std::string base;
+    Layer layer;
+  };
+  std::map<std::string, Generated> generated_;
+  std::vector<std::unique_ptr<toml::table>> sweep_tables_;
+  std::vector<std::string> sweep_case_names_;
 };
 
 
@@ -374,6 +502,9 @@ RunConfig Loader::resolve_run(const std::string& name) {
   const std::string context = fmt::format("run \"{}\"", name);
   RunConfig rc;
   rc.name = name;
+  if (auto g = generated_.find(name); g != generated_.end())
+    for (const auto& sc : prepared_->study.sweeps)
+      if (name.rfind(sc.name + "_", 0) == 0 && name.size() == sc.name.size() + 4) rc.sweep = sc.name;
   for (const auto& l : layers) {
     if (l.table->get("description")) rc.description = get_string(l, *l.table, "description", context, false);
     if (l.table->get("paper")) rc.paper = get_string(l, *l.table, "paper", context, false);
@@ -587,9 +718,13 @@ void Loader::read_report(Study& st) {
   st.report.metrics = {"max_abs_error", "rms_error", "mean_force", "std_force", "min_force", "max_force",
                        "contact_loss_fraction"};
   if (!r) return;
-  check_keys(root, *r, "[report]", {"title", "metrics", "convergence"});
+  check_keys(root, *r, "[report]", {"title", "file", "metrics", "convergence"});
   Getter g{root, *r, "[report]"};
   st.report.title = g.str("title", false);
+  st.report.file = g.str("file", false, "report.md");
+  if (st.report.file.empty() || st.report.file.find_first_of("/\\") != std::string::npos || st.report.file == "summary.json")
+    throw ConfigError(fmt::format("{}: [report]: file = \"{}\" must be a plain file name other than summary.json",
+                                  g.loc(g.node("file")), st.report.file));
   if (g.node("metrics")) st.report.metrics = g.strs("metrics", true);
   for (const auto& m : st.report.metrics)
     if (std::find(metric_names.begin(), metric_names.end(), m) == metric_names.end()) {
@@ -610,7 +745,7 @@ void Loader::read_report(Study& st) {
       cc.title = cg.str("title", false);
       if (cc.runs.size() < 2) throw ConfigError(fmt::format("{}: [[report.convergence]]: runs needs at least two runs", cg.loc(&e)));
       for (const auto& rn : cc.runs)
-        if (!run_tables_.count(rn))
+        if (!run_tables_.count(rn) && !generated_.count(rn))
           throw ConfigError(fmt::format("{}: [[report.convergence]]: \"{}\" is not a run; runs: {}", cg.loc(cg.node("runs")), rn, join(run_order_)));
       if (std::find(metric_names.begin(), metric_names.end(), cc.metric) == metric_names.end())
         throw ConfigError(fmt::format("{}: [[report.convergence]]: unknown metric \"{}\"", cg.loc(cg.node("metric")), cc.metric));

@@ -108,10 +108,10 @@ TEST_F(Cli, ValidStudyWritesCompleteResults) {
 }
 
 TEST_F(Cli, TypoInAKeyIsRefusedWithASuggestion) {
-  const Result r = run_study(study(std::string(kController) + "stepr = \"rk4\"\n"));
+  const Result r = run_study(study(std::string(kController) + "steper = \"rk4\"\n"));
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("s.toml:12:1"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("unknown key \"stepr\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("s.toml:13:1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("unknown key \"steper\""), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("did you mean \"stepper\""), std::string::npos) << r.out;
   EXPECT_FALSE(output_left());
 }
@@ -147,7 +147,7 @@ TEST_F(Cli, UnknownControllerListsTheKnownOnes) {
   const Result r = run_study(study("controller = { type = \"vsc3\" }\n"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("unknown controller \"vsc3\""), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("passive, pi, vsc2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("known controllers: hgo_vsc, passive, pi, smc1, super_twisting, vsc2"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("s.toml:12"), std::string::npos) << r.out;
   EXPECT_FALSE(output_left());
 }
@@ -155,7 +155,7 @@ TEST_F(Cli, UnknownControllerListsTheKnownOnes) {
 TEST_F(Cli, MalformedTomlNamesTheLine) {
   const Result r = run_study(study(std::string(kController) + "decimation = = 3\n"));
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("s.toml:12:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("s.toml:13:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("malformed TOML"), std::string::npos) << r.out;
   EXPECT_FALSE(output_left());
 }

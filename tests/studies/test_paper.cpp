@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <fstream>
+#include <unistd.h>
 
 #include "vsclab/studies/builtin.h"
 #include "vsclab/studies/runner.h"
@@ -21,11 +22,17 @@ namespace fs = std::filesystem;
 class PaperStudy : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    out_ = fs::temp_directory_path() / "vsclab_test_paper";
+    // ctest runs every test of this suite as its own process, possibly in parallel: one folder each.
+    out_ = fs::temp_directory_path() / ("vsclab_test_paper_" + std::to_string(::getpid()));
     fs::remove_all(out_);
-    study_ = new PreparedStudy(load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / "paper.toml", builtin_catalog()));
-    outcome_ = new StudyOutcome(run_study(*study_, out_, {false, true}));
+    try {
+      study_ = new PreparedStudy(load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / "paper.toml", builtin_catalog()));
+      outcome_ = new StudyOutcome(run_study(*study_, out_, {false, true}));
+    } catch (const std::exception& e) {
+      setup_error_ = e.what();  // reported as a failure by every test, not as a skip
+    }
   }
+  void SetUp() override { ASSERT_TRUE(setup_error_.empty()) << setup_error_; }
   static void TearDownTestSuite() {
     delete study_;
     delete outcome_;
@@ -40,10 +47,12 @@ class PaperStudy : public ::testing::Test {
     return std::find(mm.aux_names.begin(), mm.aux_names.end(), name) - mm.aux_names.begin();
   }
   static fs::path out_;
+  static std::string setup_error_;
   static PreparedStudy* study_;
   static StudyOutcome* outcome_;
 };
 fs::path PaperStudy::out_;
+std::string PaperStudy::setup_error_;
 PreparedStudy* PaperStudy::study_ = nullptr;
 StudyOutcome* PaperStudy::outcome_ = nullptr;
 

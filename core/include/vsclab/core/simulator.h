@@ -45,6 +45,7 @@ struct RunSettings {
   double reach_band = 0.0;        ///< |e| band for reaching_time_s [y]; 0: 2 % of |r| (1e-3 if r = 0)
   double exceed_band = 0.0;       ///< |e| band for exceedances [y]; 0: not analysed
   double profile_window_s = 0.0;  ///< window of the error profile (max |e| per window) [s]; 0: none
+  double chatter_min_hz = 5.0;    ///< lowest frequency considered by chatter_frequency_hz [Hz]
   double divergence_limit = 1e9;  ///< a state with |x| above this stops the run as exploding
   std::int64_t decimation = 1;    ///< record every n-th step (the last step is always recorded)
   bool record_states = false;     ///< add every continuous state to the recorded signals

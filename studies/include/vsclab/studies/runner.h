@@ -24,16 +24,22 @@ struct RunOutcome {
   std::string name;
   RunResult result;
   double wall_time_s = 0.0;
+  bool failure_allowed = false;  ///< a case of a sweep with allow_failures
 };
 
 struct StudyOutcome {
   std::vector<RunOutcome> runs;
   double simulation_wall_time_s = 0.0;  ///< sum over runs, without writing figures
+  /// True when no run failed, except cases of sweeps that allow failures.
   bool all_ok() const;
 };
 
 /// Writes `content` to "<path>.part" and renames it to `path` when complete.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+
+/// The case of a sweep with the smallest `select` metric among the runs that finished ("" if the
+/// sweep selects nothing or no case finished). Ties go to the first case.
+std::string best_case(const PreparedStudy& study, const StudyOutcome& outcome, const SweepConfig& sweep);
 
 StudyOutcome run_study(const PreparedStudy& study, const std::filesystem::path& out_dir, const RunOptions& options = {});
 

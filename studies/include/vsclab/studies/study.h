@@ -30,6 +30,7 @@ struct RunConfig {
   std::string name;
   std::string description;
   std::string paper;  ///< what the paper reports for this run (shown in the report)
+  std::string sweep;  ///< the sweep that generated this run ("" for a [[run]] of the file)
   RunSettings settings;
   ComponentConfig plant, actuator, controller;
   std::vector<ComponentConfig> filters;
@@ -61,8 +62,19 @@ struct ConvergenceConfig {
 
 struct ReportConfig {
   std::string title;
+  std::string file = "report.md";  ///< file name of the report in the output folder
   std::vector<std::string> metrics;
   std::vector<ConvergenceConfig> convergence;
+};
+
+/// A Cartesian grid of runs generated from a base run: every combination of the values of
+/// `keys` (run keys such as "controller.kp" or "step_s"). Cases are named <name>_000, …
+struct SweepConfig {
+  std::string name, base, select;  ///< select: metric minimised over ok cases ("" = none)
+  bool allow_failures = false;     ///< failed cases do not make the study fail (exit 0)
+  std::vector<std::string> keys;
+  std::vector<std::size_t> runs;                ///< indices into Study::runs
+  std::vector<std::vector<std::string>> values;  ///< per case, the value of each key (as text)
 };
 
 struct Study {
@@ -70,6 +82,7 @@ struct Study {
   std::filesystem::path source;
   std::vector<RunConfig> runs;
   std::vector<FigureConfig> figures;
+  std::vector<SweepConfig> sweeps;
   ReportConfig report;
 };
 

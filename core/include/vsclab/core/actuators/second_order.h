@@ -6,7 +6,7 @@
 ///
 /// G(s) = K ω_n² / (s² + 2ζω_n s + ω_n²). For ζ < 1/√2 the magnitude peaks at
 /// ω_r = ω_n √(1 − 2ζ²) with |G| = K / (2ζ√(1 − ζ²)). The paper's wire actuator:
-/// ω_n = 508.0354 rad/s, ζ = 0.1772, K = 1 (peak ≈ 2.87, +9.2 dB, at 491.9 rad/s).
+/// ω_n = 508.0354 rad/s, ζ = 0.1772, K = 1 (peak ≈ 2.868, +9.15 dB, at 491.8 rad/s).
 
 #include "vsclab/core/actuator.h"
 #include "vsclab/core/params.h"

@@ -29,7 +29,8 @@ class TransferFunction final : public Filter {
   static constexpr const char* kName = "transfer_function";
   explicit TransferFunction(const Params& p = {});
   const Params& params() const { return p_; }
-  /// G(0) (infinite for a pure integrator).
+  /// G(0) as the limit s → 0: ±inf when poles at the origin remain after cancelling
+  /// common factors s^k, 0 when zeros do.
   double dc_gain() const;
 
  private:

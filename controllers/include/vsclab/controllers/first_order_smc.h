@@ -1,0 +1,39 @@
+#pragma once
+/// \file first_order_smc.h
+/// Classical first-order sliding-mode control (Utkin [12]):
+///
+///   σ = e = y_measured − y_ref,     u = u0 − K sgn(σ)          (phi = 0)
+///                                   u = u0 − K sat(σ / phi)    (boundary layer, phi > 0)
+///
+/// For the pantograph σ has relative degree one from the wire force (C B1 = b1/m2 ≠ 0), so the
+/// law drives the actuator command directly, as a classical SMC would; u0 is the static wire force
+/// (F − y_ref). With a sampled relay the sliding accuracy is first order in the sample period,
+/// |σ| = O(T); an unmodelled resonant actuator turns the switching into a limit cycle (the paper's
+/// motivation for the 2-VSC).
+
+#include "vsclab/core/controller.h"
+#include "vsclab/core/params.h"
+
+namespace vsclab {
+
+struct FirstOrderSmcParams {
+  double K = 200.0;   ///< switching gain [command unit]
+  double phi = 0.0;   ///< boundary-layer width [output unit]; 0: pure sign
+  double u0 = -40.0;  ///< constant offset [command unit]
+  static const ParamSchema<FirstOrderSmcParams>& schema();
+};
+
+class FirstOrderSmc final : public Controller {
+ public:
+  using Params = FirstOrderSmcParams;
+  static constexpr const char* kName = "smc1";
+  explicit FirstOrderSmc(const Params& p = {});
+  const Params& params() const { return p_; }
+
+ private:
+  void do_reset(const ControllerSample&, Span, Span) const override {}
+  void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
+  Params p_;
+};
+
+}  // namespace vsclab

@@ -1,0 +1,41 @@
+#pragma once
+/// \file super_twisting.h
+/// Super-twisting algorithm (Levant [21]), sampled with period T:
+///
+///   σ = y_measured − y_ref,   u = u0 − λ |σ|^½ sgn σ + w,   w_{k+1} = w_k − α T sgn σ_k,
+///
+/// a second-order sliding mode for a relative-degree-one σ with a continuous control. With
+/// |d/dt of the perturbation| ≤ C, the usual gains are λ = 1.5 √C, α = 1.1 C (defaults when
+/// lambda or alpha is 0). Memory: [w].
+
+#include "vsclab/core/controller.h"
+#include "vsclab/core/params.h"
+
+namespace vsclab {
+
+struct SuperTwistingParams {
+  double C = 1e5;       ///< bound of the perturbation's derivative [command unit / s]
+  double lambda = 0.0;  ///< [command unit / output unit^½]; 0: 1.5 √C
+  double alpha = 0.0;   ///< [command unit / s]; 0: 1.1 C
+  double u0 = -40.0;    ///< constant offset [command unit]
+  static const ParamSchema<SuperTwistingParams>& schema();
+};
+
+class SuperTwisting final : public Controller {
+ public:
+  using Params = SuperTwistingParams;
+  static constexpr const char* kName = "super_twisting";
+  explicit SuperTwisting(const Params& p = {});
+  const Params& params() const { return p_; }
+  double lambda() const { return lambda_; }
+  double alpha() const { return alpha_; }
+  std::vector<std::string> memory_names() const override { return {"w"}; }
+
+ private:
+  void do_reset(const ControllerSample&, Span memory, Span) const override { memory[0] = 0.0; }
+  void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
+  Params p_;
+  double lambda_, alpha_;
+};
+
+}  // namespace vsclab

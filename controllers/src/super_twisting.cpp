@@ -1,0 +1,38 @@
+#include "vsclab/controllers/super_twisting.h"
+
+#include <cmath>
+
+#include "vsclab/core/catalog.h"
+
+namespace vsclab {
+
+const ParamSchema<SuperTwistingParams>& SuperTwistingParams::schema() {
+  using P = SuperTwistingParams;
+  static const auto s = ParamSchema<P>(SuperTwisting::kName)
+      .real("C", &P::C, "command unit/s", Range::positive(), "bound of the perturbation's derivative")
+      .real("lambda", &P::lambda, "command unit/output unit^0.5", Range::non_negative(), "gain of |e|^1/2; 0: 1.5 sqrt(C)")
+      .real("alpha", &P::alpha, "command unit/s", Range::non_negative(), "integral gain; 0: 1.1 C")
+      .real("u0", &P::u0, "command unit", Range::any(), "constant command offset");
+  return s;
+}
+
+SuperTwisting::SuperTwisting(const Params& p) : Controller(kName, 1, 1, 1, 0), p_(p) {
+  Params::schema().validate(p_);
+  lambda_ = p_.lambda > 0.0 ? p_.lambda : 1.5 * std::sqrt(p_.C);
+  alpha_ = p_.alpha > 0.0 ? p_.alpha : 1.1 * p_.C;
+}
+
+void SuperTwisting::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
+  const double sigma = s.measured[0] - s.reference[0];
+  const double sg = (sigma > 0.0) - (sigma < 0.0);
+  u[0] = p_.u0 - lambda_ * std::sqrt(std::fabs(sigma)) * sg + m[0];
+  m[0] -= alpha_ * s.period_s * sg;
+}
+
+namespace builtin {
+void register_super_twisting(Catalog& c) {
+  add_component<SuperTwisting>(c.controllers, SuperTwisting::kName,
+                               "super-twisting u = u0 - lambda |e|^1/2 sgn e + w, w' = -alpha sgn e (Levant)");
+}
+}  // namespace builtin
+}  // namespace vsclab

@@ -1,0 +1,20 @@
+#pragma once
+/// \file spectrum.h
+/// Spectral helpers for metrics: the dominant frequency of a uniformly sampled signal.
+
+#include <complex>
+#include <vector>
+
+namespace vsclab {
+
+/// In-place radix-2 FFT; `x.size()` must be a power of two.
+void fft(std::vector<std::complex<double>>& x);
+
+/// Frequency [Hz] of the largest peak of the amplitude spectrum of `x` sampled every `dt_s`:
+/// mean removed, Hann window, zero-padded to a power of two, bins below 2/(N dt) skipped
+/// (less than two periods in the record), peak refined by parabolic interpolation of the
+/// log-magnitude. 0 for a constant signal or fewer than 8 samples.
+/// Only frequencies >= `min_hz` are considered.
+double dominant_frequency_hz(const std::vector<double>& x, double dt_s, double min_hz = 0.0);
+
+}  // namespace vsclab

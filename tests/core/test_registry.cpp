@@ -1,0 +1,150 @@
+// Registry: names → factories, error messages for unknown and duplicate names, the built-in
+// catalog.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "vsclab/core/catalog.h"
+#include "vsclab/core/error.h"
+#include "vsclab/core/filters/first_order_lag.h"
+#include "vsclab/core/filters/integrator.h"
+#include "vsclab/core/registry.h"
+#include "vsclab/studies/builtin.h"
+
+namespace vsclab {
+namespace {
+
+Registry<Filter> two_filters() {
+  Registry<Filter> r("filters");
+  add_component<FirstOrderLag>(r, "first_order_lag", "lag");
+  add_component<Integrator>(r, "integrator", "integrator");
+  return r;
+}
+
+bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
+TEST(coreRegistry, UnknownNameListsTheKnownNames) {
+  const auto r = two_filters();
+  try {
+    r.at("first_order_lagg");
+    FAIL() << "unknown name accepted";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_TRUE(contains(m, "unknown filter \"first_order_lagg\"")) << m;
+    EXPECT_TRUE(contains(m, "did you mean \"first_order_lag\"")) << m;
+    EXPECT_TRUE(contains(m, "known filters: first_order_lag, integrator")) << m;
+  }
+  EXPECT_THROW(r.create("no_such_filter"), ConfigError);
+  EXPECT_FALSE(r.contains("no_such_filter"));
+  EXPECT_TRUE(r.contains("integrator"));
+}
+
+TEST(coreRegistry, DuplicateNameIsRefused) {
+  auto r = two_filters();
+  try {
+    add_component<Integrator>(r, "first_order_lag", "another one");
+    FAIL() << "duplicate name accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_TRUE(contains(e.what(), "\"first_order_lag\"")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "already registered")) << e.what();
+  }
+  // The first registration is kept.
+  EXPECT_NE(dynamic_cast<const FirstOrderLag*>(r.create("first_order_lag").get()), nullptr);
+  EXPECT_EQ(r.names().size(), 2u);
+}
+
+TEST(coreRegistry, DuplicateMessageNamesBothOrigins) {
+  auto r = two_filters();
+  Registry<Filter>::Entry e;
+  e.name = "integrator";
+  e.origin = "plugin_x.so";
+  e.factory = [](const ParamMap&) { return std::make_unique<Integrator>(); };
+  try {
+    r.add(std::move(e));
+    FAIL() << "duplicate name accepted";
+  } catch (const ConfigError& err) {
+    EXPECT_TRUE(contains(err.what(), "plugin_x.so")) << err.what();
+    EXPECT_TRUE(contains(err.what(), "built-in")) << err.what();
+  }
+}
+
+TEST(coreRegistry, CreatePassesTheParameters) {
+  const auto r = two_filters();
+  const auto f = r.create("first_order_lag", {{"tau_s", 0.5}, {"gain", std::int64_t{3}}});
+  const auto* lag = dynamic_cast<const FirstOrderLag*>(f.get());
+  ASSERT_NE(lag, nullptr);
+  EXPECT_EQ(lag->params().tau_s, 0.5);
+  EXPECT_EQ(lag->params().gain, 3.0);
+  EXPECT_EQ(lag->params().initial_output, 0.0);
+  EXPECT_EQ(lag->type_name(), "first_order_lag");
+  // Defaults without parameters.
+  const auto* def = dynamic_cast<const FirstOrderLag*>(r.create("first_order_lag").get());
+  ASSERT_NE(def, nullptr);
+  EXPECT_EQ(def->params().tau_s, 0.1);
+}
+
+TEST(coreRegistry, CreateRefusesBadParameters) {
+  const auto r = two_filters();
+  EXPECT_THROW(r.create("first_order_lag", {{"tau_s", -0.5}}), ParamError);
+  EXPECT_THROW(r.create("first_order_lag", {{"tau", 0.5}}), ConfigError);
+}
+
+TEST(coreRegistry, EntryCarriesTheSchema) {
+  const auto r = two_filters();
+  const auto& e = r.at("first_order_lag");
+  std::vector<std::string> names;
+  for (const auto& s : e.params) names.push_back(s.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"tau_s", "gain", "initial_output"}));
+  EXPECT_EQ(e.description, "lag");
+  EXPECT_EQ(e.origin, "built-in");
+  EXPECT_EQ(r.kind(), "filters");
+}
+
+TEST(coreRegistry, NamesAreSorted) {
+  Registry<Filter> r("filters");
+  add_component<Integrator>(r, "zeta_filter", "");
+  add_component<Integrator>(r, "alpha_filter", "");
+  add_component<Integrator>(r, "mid_filter", "");
+  EXPECT_EQ(r.names(), (std::vector<std::string>{"alpha_filter", "mid_filter", "zeta_filter"}));
+}
+
+TEST(coreRegistry, RegisteringTheCoreTwiceIsRefused) {
+  Catalog c;
+  register_core(c);
+  EXPECT_THROW(register_core(c), ConfigError);
+}
+
+TEST(coreCatalog, BuiltinCatalogHasEveryComponent) {
+  const Catalog& c = builtin_catalog();
+  for (const char* n : {"integrator", "first_order_lag", "transfer_function"})
+    EXPECT_TRUE(c.filters.contains(n)) << n;
+  for (const char* n : {"ideal_gain", "second_order"}) EXPECT_TRUE(c.actuators.contains(n)) << n;
+  for (const char* n : {"mass_spring_damper", "pantograph"}) EXPECT_TRUE(c.plants.contains(n)) << n;
+  for (const char* n : {"vsc2", "pi", "passive"}) EXPECT_TRUE(c.controllers.contains(n)) << n;
+  // Each component sits in its own registry only.
+  EXPECT_FALSE(c.plants.contains("pi"));
+  EXPECT_FALSE(c.filters.contains("ideal_gain"));
+  EXPECT_EQ(c.plants.kind(), "plants");
+  EXPECT_EQ(c.controllers.kind(), "controllers");
+}
+
+TEST(coreCatalog, MakeBuiltinCatalogIsFreshAndEqual) {
+  Catalog fresh = make_builtin_catalog();
+  const Catalog& shared = builtin_catalog();
+  EXPECT_EQ(fresh.plants.names(), shared.plants.names());
+  EXPECT_EQ(fresh.controllers.names(), shared.controllers.names());
+  EXPECT_EQ(fresh.filters.names(), shared.filters.names());
+  EXPECT_EQ(fresh.actuators.names(), shared.actuators.names());
+  // Adding to the fresh one leaves the shared one alone.
+  add_component<Integrator>(fresh.filters, "extra_integrator", "");
+  EXPECT_TRUE(fresh.filters.contains("extra_integrator"));
+  EXPECT_FALSE(shared.filters.contains("extra_integrator"));
+}
+
+}  // namespace
+}  // namespace vsclab
