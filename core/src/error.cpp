@@ -11,7 +11,4 @@ ParamError::ParamError(std::string component, std::string key, std::string value
       value_(std::move(value)),
       rule_(std::move(rule)) {}
 
-SimulationError::SimulationError(double time_s, std::string block, int state_index, std::string what)
-    : std::runtime_error(std::move(what)), time_s_(time_s), block_(std::move(block)), state_index_(state_index) {}
-
 }  // namespace vsclab

@@ -67,9 +67,10 @@ class MetricsAccumulator {
       : s_(s), reach_band_(reach_band) {
     m_.aux_at_max.reserve(aux_names.size());
     m_.aux_names = std::move(aux_names);
-    // The error over the window, for its spectrum; block means keep at most 2^20 values.
+    // The error over the window, for its spectrum; means over blocks of steps keep at most 2^16
+    // values (a 2^16-point FFT: resolution 1/window, Nyquist ≥ 2.5 kHz for 10 s at h = 1e-4).
     const double window_steps = (s.t_end_s - s.t_eval_start_s) / s.step_s + 1.0;
-    block_ = static_cast<std::int64_t>(std::ceil(window_steps / static_cast<double>(1 << 20)));
+    block_ = static_cast<std::int64_t>(std::ceil(window_steps / static_cast<double>(1 << 16)));
     errors_.reserve(static_cast<std::size_t>(window_steps / static_cast<double>(block_)) + 2);
     if (s.profile_window_s > 0.0)
       m_.profile.reserve(static_cast<std::size_t>((s.t_end_s - s.t_eval_start_s) / s.profile_window_s) + 2);
@@ -520,6 +521,7 @@ const ClosedLoop& Simulator::loop() const { return impl_->loop; }
 const RunSettings& Simulator::settings() const { return impl_->s; }
 int Simulator::num_states() const { return impl_->n_total; }
 std::int64_t Simulator::num_steps() const { return impl_->steps; }
+double Simulator::reach_band() const { return impl_->reach_band; }
 std::vector<std::string> Simulator::signal_names() const { return impl_->columns; }
 
 RunResult Simulator::run(SignalSink* sink) const {

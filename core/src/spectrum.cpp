@@ -14,18 +14,23 @@ void fft(std::vector<std::complex<double>>& a) {
     j ^= bit;
     if (i < j) std::swap(a[i], a[j]);
   }
+  // Products written out: std::complex's operator* calls the Annex G inf/NaN helper (__muldc3).
+  std::vector<double> wr(n / 2), wi(n / 2);
+  for (std::size_t k = 0; k < n / 2; ++k) {
+    const double ang = -2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n);
+    wr[k] = std::cos(ang), wi[k] = std::sin(ang);
+  }
   for (std::size_t len = 2; len <= n; len <<= 1) {
-    const double ang = -2.0 * std::numbers::pi / static_cast<double>(len);
-    const std::complex<double> wl(std::cos(ang), std::sin(ang));
-    for (std::size_t i = 0; i < n; i += len) {
-      std::complex<double> w(1.0);
-      for (std::size_t k = 0; k < len / 2; ++k) {
-        const std::complex<double> u = a[i + k], v = a[i + k + len / 2] * w;
-        a[i + k] = u + v;
-        a[i + k + len / 2] = u - v;
-        w *= wl;
+    const std::size_t half = len / 2, stride = n / len;
+    for (std::size_t i = 0; i < n; i += len)
+      for (std::size_t k = 0; k < half; ++k) {
+        const double cr = wr[k * stride], ci = wi[k * stride];
+        const std::complex<double> v = a[i + k + half];
+        const double vr = v.real() * cr - v.imag() * ci, vi = v.real() * ci + v.imag() * cr;
+        const std::complex<double> u = a[i + k];
+        a[i + k] = {u.real() + vr, u.imag() + vi};
+        a[i + k + half] = {u.real() - vr, u.imag() - vi};
       }
-    }
   }
 }
 

@@ -83,7 +83,7 @@ double Pantograph::position_m(double t) const {
 }
 
 CatenaryPoint Pantograph::catenary(double s) const {
-  const double c1 = std::cos(wave_ * s), c2 = std::cos(2.0 * wave_ * s);  // eq. (1)
+  const double c1 = std::cos(wave_ * s), c2 = 2.0 * c1 * c1 - 1.0;  // eq. (1); cos 2θ = 2 cos²θ − 1
   return {p_.mc0_kg + p_.mc1_kg * c1 + p_.mc2_kg * c2, p_.bc0_N_s_per_m + p_.bc1_N_s_per_m * c1 + p_.bc2_N_s_per_m * c2,
           p_.kc0_N_per_m + p_.kc1_N_per_m * c1 + p_.kc2_N_per_m * c2};
 }

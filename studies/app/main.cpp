@@ -88,7 +88,8 @@ int main(int argc, char** argv) {
   run->add_option("--out,-o", out_dir, "output folder (default: results/<study name>)");
   run->add_option("--set,-s", sets,
                   "override a study key, validated like the file: defaults.<key>=V, all.<key>=V or <run>.<key>=V "
-                  "(e.g. test1.controller.V=2500); repeatable");
+                  "(e.g. test1.controller.V=2500); repeatable")
+      ->allow_extra_args(false);
   run->add_flag("--no-plots", no_plots, "write figure scripts but do not call gnuplot");
   run->add_flag("--quiet,-q", quiet, "no progress lines");
 

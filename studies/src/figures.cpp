@@ -67,25 +67,25 @@ std::string time_script(const FigureConfig& f) {
   s += lower ? "set format x ''\nunset xlabel\n" : "set xlabel 'time [s]'\n";
   if (!f.xrange.empty()) s += fmt::format("set xrange [{}:{}]\n", f.xrange[0], f.xrange[1]);
   if (!f.yrange.empty()) s += fmt::format("set yrange [{}:{}]\n", f.yrange[0], f.yrange[1]);
-  auto plot = [&](const std::vector<std::string>& sigs) {
+  auto plot = [&](const std::vector<std::string>& runs, const std::vector<std::string>& sigs) {
     std::string p = "plot ";
     int c = 0;
-    for (std::size_t r = 0; r < f.runs.size(); ++r)
+    for (std::size_t r = 0; r < runs.size(); ++r)
       for (const auto& sig : sigs) {
-        const std::string title = f.runs.size() > 1 ? f.runs[r] + ": " + sig : sig;
+        const std::string title = f.runs.size() > 1 ? runs[r] + ": " + sig : sig;
         if (c) p += ", \\\n     ";
         p += fmt::format("{} using (column('t')):(column({})) with lines lw {} lc rgb '{}' title {}",
-                         quoted(f.runs[r] + ".csv"), quoted(sig), sig == "reference" ? "1.5 dt 2" : "1.2",
+                         quoted(runs[r] + ".csv"), quoted(sig), sig == "reference" ? "1.5 dt 2" : "1.2",
                          kColors[c % 8], quoted(title));
         ++c;
       }
     return p + "\n";
   };
-  s += plot(f.signals);
+  s += plot(f.runs, f.signals);
   if (lower) {
     s += "unset title\nset origin 0,0\nset size 1,0.36\nset format x '%g'\nset xlabel 'time [s]'\nset autoscale y\n";
     s += fmt::format("set ylabel {}\n", quoted(f.lower_ylabel.empty() ? "value" : f.lower_ylabel));
-    s += plot(f.lower_signals);
+    s += plot(f.lower_runs, f.lower_signals);
   }
   s += "unset multiplot\n";
   return s;

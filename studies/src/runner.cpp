@@ -129,6 +129,7 @@ StudyOutcome run_study(const PreparedStudy& ps, const std::filesystem::path& out
                 {"exceedances", ex},
                 {"error_profile", profile},
                 {"settings", params_json(rc.settings_config.effective)},
+                {"reach_band_used", sim.reach_band()},
                 {"components",
                  {{"plant", component_json(rc.plant)},
                   {"filters", filters},

@@ -142,6 +142,9 @@ class Loader {
     if (const toml::table* s = subtable(root, "study", "study file")) {
       check_keys(root, *s, "[study]", {"name", "description"});
       st.name = get_string(root, *s, "name", "[study]", true);
+      if (st.name.empty() || st.name.find_first_of("/\\ \t") != std::string::npos || st.name == "." || st.name == "..")
+        throw ConfigError(fmt::format("{}: [study]: name = \"{}\" must be a plain folder name (no '/', '\\' or spaces): "
+                                      "it names the default output folder results/<name>", where(root, s->get("name")->source()), st.name));
       st.description = get_string(root, *s, "description", "[study]", false);
     } else {
       throw ConfigError(fmt::format("{}: missing the [study] table (with at least name = \"...\")", file_));
@@ -183,7 +186,7 @@ class Loader {
         for (const auto& [cfg, label] : parts)
           if (cfg->type == e.component() || (e.component() == "run" && cfg == &rc.settings_config)) {
             std::string key = e.key();
-            if (key.rfind("controller.", 0) == 0 && cfg == &rc.settings_config) continue;
+            if ((key.rfind("controller.", 0) == 0 || key.rfind("sensor.", 0) == 0) && cfg == &rc.settings_config) continue;
             relocate(e, *cfg, fmt::format("run \"{}\", {} ({})", name, label, cfg->type));
           }
         if (e.key().rfind("controller.", 0) == 0) relocate(e, rc.controller, fmt::format("run \"{}\", controller", name));
@@ -225,6 +228,9 @@ class Loader {
         throw ConfigError(fmt::format("{}: cannot read the value: {}", origin, e.description()));
       }
     }
+    for (const char* fixed : {"name", "extends", "paper", "description"})
+      if (t.contains(fixed))
+        throw ConfigError(fmt::format("{}: \"{}\" cannot be overridden from the command line", origin, fixed));
     override_tables_.push_back(std::make_unique<toml::table>(std::move(t)));
     overrides_.emplace_back(head, Layer{override_tables_.back().get(), origin, false});
   }
@@ -401,7 +407,8 @@ class Loader {
         sweep_tables_.push_back(std::make_unique<toml::table>(std::move(layer_table)));
         generated_[run_name] = {sc.base, Layer{sweep_tables_.back().get(),
                                                fmt::format("{} (sweep \"{}\", case {}: {})", where(root, g->source()), sc.name, c, label),
-                                               false}};
+                                               false},
+                                sc.name};
         sweep_case_names_.push_back(run_name);
         sc.values.push_back(row);
       }
@@ -429,6 +436,7 @@ class Loader {
   struct Generated {
     std::string base;
     Layer layer;
+    std::string sweep;
   };
   std::map<std::string, Generated> generated_;
   std::vector<std::unique_ptr<toml::table>> sweep_tables_;
@@ -452,9 +460,20 @@ ComponentConfig Loader::collect_component(const std::vector<Layer>& layers, cons
                                           const std::string& run, const std::string& default_type,
                                           const std::string& kind) {
   const std::string context = fmt::format("run \"{}\", {}", run, key);
-  // The topmost `type` decides; a layer that changes the type discards what lower layers set.
+  // Layers without `type` add parameters to whatever type is in effect. A layer that changes an
+  // explicitly set type to another discards the parameters set for the old one (after checking
+  // them against it, so a typo there is still reported).
+  std::set<std::string> skip{"type"};
+  if (kind == "controller") skip.insert("sample_period_s");
   std::string type = default_type, type_loc = run_location(run);
-  std::size_t start = 0;
+  bool explicit_type = false;
+  std::vector<std::size_t> included;
+  auto check_against = [&](const std::string& ty, const std::string& loc, const std::vector<std::size_t>& idx) {
+    ComponentConfig scratch;
+    const auto& specs = component_specs(kind, ty, loc, context);
+    for (std::size_t i : idx)
+      collect_into(scratch, layers[i], *subtable(layers[i], key, context), specs, fmt::format("{} ({})", context, ty), ty, skip);
+  };
   for (std::size_t i = 0; i < layers.size(); ++i) {
     const toml::table* t = subtable(layers[i], key, fmt::format("run \"{}\"", run));
     if (!t) continue;
@@ -463,21 +482,23 @@ ComponentConfig Loader::collect_component(const std::vector<Layer>& layers, cons
         throw ConfigError(fmt::format("{}: {}: type = {} must be a string (a {} name)", where(layers[i], n->source()),
                                       context, node_text(*n), kind));
       const std::string v = n->as_string()->get();
-      if (v != type) start = i;
+      if (explicit_type && v != type) {
+        check_against(type, type_loc, included);
+        included.clear();
+      }
       type = v;
+      explicit_type = true;
       type_loc = where(layers[i], n->source());
     }
+    included.push_back(i);
   }
   if (type.empty())
     throw ConfigError(fmt::format("{}: {}: missing [{}] table with type = \"<{} name>\"", run_location(run), context, key, kind));
   const auto& specs = component_specs(kind, type, type_loc, context);
   ComponentConfig c;
   c.type = type;
-  std::set<std::string> skip{"type"};
-  if (kind == "controller") skip.insert("sample_period_s");
-  for (std::size_t i = start; i < layers.size(); ++i)
-    if (const toml::table* t = subtable(layers[i], key, context))
-      collect_into(c, layers[i], *t, specs, fmt::format("{} ({})", context, type), type, skip);
+  for (std::size_t i : included)
+    collect_into(c, layers[i], *subtable(layers[i], key, context), specs, fmt::format("{} ({})", context, type), type, skip);
   if (c.table_location.empty()) c.table_location = type_loc;
   c.effective = effective_params(specs, c.params);
   return c;
@@ -502,9 +523,7 @@ RunConfig Loader::resolve_run(const std::string& name) {
   const std::string context = fmt::format("run \"{}\"", name);
   RunConfig rc;
   rc.name = name;
-  if (auto g = generated_.find(name); g != generated_.end())
-    for (const auto& sc : prepared_->study.sweeps)
-      if (name.rfind(sc.name + "_", 0) == 0 && name.size() == sc.name.size() + 4) rc.sweep = sc.name;
+  if (auto g = generated_.find(name); g != generated_.end()) rc.sweep = g->second.sweep;
   for (const auto& l : layers) {
     if (l.table->get("description")) rc.description = get_string(l, *l.table, "description", context, false);
     if (l.table->get("paper")) rc.paper = get_string(l, *l.table, "paper", context, false);
@@ -653,28 +672,34 @@ void Loader::read_figures(Study& st) {
                                     near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near), join(run_order_)));
     };
     if (f.kind == "time") {
-      check_keys(root, t, g.context, {"name", "kind", "title", "runs", "signals", "lower_signals", "ylabel", "lower_ylabel", "yrange", "xrange"});
+      check_keys(root, t, g.context, {"name", "kind", "title", "runs", "signals", "lower_signals", "lower_runs", "ylabel", "lower_ylabel", "yrange", "xrange"});
       f.runs = g.strs("runs", true);
       f.signals = g.strs("signals", true);
       f.lower_signals = g.strs("lower_signals", false);
+      f.lower_runs = g.node("lower_runs") ? g.strs("lower_runs", true) : f.runs;
+      for (const auto& lr : f.lower_runs)
+        if (std::find(f.runs.begin(), f.runs.end(), lr) == f.runs.end())
+          throw ConfigError(fmt::format("{}: {}: lower_runs: \"{}\" is not one of the figure's runs", g.loc(g.node("lower_runs")), g.context, lr));
       f.ylabel = g.str("ylabel", false);
       f.lower_ylabel = g.str("lower_ylabel", false);
       f.yrange = g.pair("yrange");
       f.xrange = g.pair("xrange");
       if (f.runs.empty() || f.signals.empty())
         throw ConfigError(fmt::format("{}: {}: runs and signals must not be empty", g.loc(&n), g.context));
-      for (const auto& r : f.runs) {
-        const auto cols = prepared_->simulators[run_index(r, g.node("runs"))].signal_names();
-        std::vector<std::string> wanted = f.signals;
-        wanted.insert(wanted.end(), f.lower_signals.begin(), f.lower_signals.end());
-        for (const auto& sname : wanted)
-          if (std::find(cols.begin(), cols.end(), sname) == cols.end()) {
-            const std::string near = nearest_name(sname, cols);
-            throw ConfigError(fmt::format("{}: {}: run \"{}\" records no signal \"{}\"{}; it records: {}", g.loc(g.node("signals")),
-                                          g.context, r, sname, near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near),
-                                          join(cols)));
-          }
-      }
+      auto check_signals = [&](const std::vector<std::string>& runs, const std::vector<std::string>& sigs, const char* key) {
+        for (const auto& r : runs) {
+          const auto cols = prepared_->simulators[run_index(r, g.node("runs"))].signal_names();
+          for (const auto& sname : sigs)
+            if (std::find(cols.begin(), cols.end(), sname) == cols.end()) {
+              const std::string near = nearest_name(sname, cols);
+              throw ConfigError(fmt::format("{}: {}: {}: run \"{}\" records no signal \"{}\"{}; it records: {}", g.loc(g.node(key)),
+                                            g.context, key, r, sname, near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near),
+                                            join(cols)));
+            }
+        }
+      };
+      check_signals(f.runs, f.signals, "signals");
+      check_signals(f.lower_runs, f.lower_signals, "lower_signals");
     } else if (f.kind == "bode") {
       check_keys(root, t, g.context, {"name", "kind", "title", "run", "curves", "labels", "omega_min_rad_s", "omega_max_rad_s"});
       f.run = g.str("run", true);
@@ -687,8 +712,11 @@ void Loader::read_figures(Study& st) {
       for (const auto& c : *cn->as_array()) {
         std::vector<std::string> curve;
         if (c.is_array())
-          for (const auto& b : *c.as_array())
-            if (b.is_string()) curve.push_back(b.as_string()->get());
+          for (const auto& b : *c.as_array()) {
+            if (!b.is_string())
+              throw ConfigError(fmt::format("{}: {}: curves: {} is not a block name", g.loc(cn), g.context, node_text(b)));
+            curve.push_back(b.as_string()->get());
+          }
         if (curve.empty())
           throw ConfigError(fmt::format("{}: {}: each curve must be a non-empty list of block names ({})", g.loc(cn), g.context, join(blocks)));
         for (const auto& b : curve)

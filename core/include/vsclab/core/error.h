@@ -2,8 +2,9 @@
 /// \file error.h
 /// Error types. Policy (after Drake): caller mistakes throw and are unit-tested;
 /// framework invariants are asserts.
-///  - ConfigError: bad input (parameter, study file, name). The CLI exits with 2.
-///  - SimulationError: a run failed numerically (non-finite or exploding state). Exit 1.
+///  - ConfigError / ParamError: bad input (parameter, study file, name). The CLI exits with 2.
+/// A run that fails numerically (a non-finite or exploding state) is not an exception: the
+/// simulator returns RunResult{ok = false, reason} so a study can go on with its other runs.
 
 #include <stdexcept>
 #include <string>
@@ -28,20 +29,6 @@ class ParamError : public ConfigError {
 
  private:
   std::string component_, key_, value_, rule_;
-};
-
-/// A run that failed while integrating: names the time, the block and the state index.
-class SimulationError : public std::runtime_error {
- public:
-  SimulationError(double time_s, std::string block, int state_index, std::string what);
-  double time_s() const { return time_s_; }
-  const std::string& block() const { return block_; }
-  int state_index() const { return state_index_; }
-
- private:
-  double time_s_;
-  std::string block_;
-  int state_index_;
 };
 
 }  // namespace vsclab

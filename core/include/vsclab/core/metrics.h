@@ -1,9 +1,10 @@
 #pragma once
 /// \file metrics.h
-/// Run metrics, computed online at every integration step (no signal is stored), over the
+/// Run metrics, computed online at every integration step, over the
 /// evaluation window t ≥ t_eval_start_s unless stated. `e = y − r` is the error of the TRUE
 /// plant output y (not the measurement). "[y]" is the unit of the controlled output (N for the
-/// pantograph's contact force), "[u]" the unit of the controller command. Every metric, its
+/// pantograph's contact force), "[u]" the unit of the controller command. Only the error is kept
+/// (block-averaged to at most 2^16 values) for its spectrum; nothing else is stored. Every metric, its
 /// unit and its definition is listed by metric_infos() and in docs/metrics.md.
 
 #include <cstdint>
@@ -50,6 +51,7 @@ struct Metrics {
   double command_peak = 0.0;         ///< max |command|                          [u]
   double command_tv_per_s = 0.0;     ///< Σ|Δcommand| / window length            [u/s]
   double chatter_frequency_hz = 0;   ///< largest spectral peak of e above chatter_min_hz [Hz]
+                                     ///< (e averaged over blocks of steps to at most 2^16 samples)
   double effort_rms = 0.0;           ///< RMS of the plant input (after saturation)  [plant input]
   double effort_peak = 0.0;          ///< max |plant input|                      [plant input]
   double saturation_fraction = 0.0;  ///< fraction of window samples with the saturation active [1]

@@ -30,7 +30,7 @@ class Registry {
     std::string description;  ///< one line
     std::vector<ParamSpec> params;
     Factory factory;
-    std::string origin = "built-in";  ///< "built-in" or the plug-in file it came from
+    std::string origin = "built-in";  ///< where it came from, for listings and duplicate-name messages
   };
 
   /// `kind` is the plural used in listings and messages ("plants", "controllers").

@@ -12,7 +12,9 @@
 ///  1. evaluates y(t_k); 2. samples the sensor if due; 3. samples the controller if due and holds
 ///  its command; 4. records and accumulates metrics; 5. integrates [t_k, t_k + h] with the held
 ///  command and measurement. The simulator object is immutable: run() keeps all state local,
-///  so one Simulator can run in several threads. No heap allocation happens inside the loop.
+///  so one Simulator can run in several threads. Buffers are sized before the loop; inside it
+///  the only allocations are odeint's one-time resize on the first step and a new record when
+///  an exceedance interval or a profile window opens.
 
 #include <cstdint>
 #include <memory>
@@ -84,6 +86,8 @@ class Simulator {
   const RunSettings& settings() const;
   int num_states() const;
   std::int64_t num_steps() const;
+  /// The |e| band used for reaching_time_s (reach_band, or its default when reach_band = 0).
+  double reach_band() const;
   /// Columns written to a SignalSink: t, reference, y_measured, y, command, filter<i>, actuator,
   /// plant_input, then states ("plant.x2", "actuator.f", ...) and aux signals on request.
   std::vector<std::string> signal_names() const;

@@ -45,6 +45,7 @@ struct FigureConfig {
   std::string name, kind, title;  ///< kind: "time" | "bode"
   // time
   std::vector<std::string> runs, signals, lower_signals;
+  std::vector<std::string> lower_runs;  ///< runs plotted in the lower panel (default: runs)
   std::string ylabel, lower_ylabel;
   std::vector<double> yrange, xrange;
   // bode
