@@ -1,5 +1,5 @@
 // Per-step cost of the closed loops of the paper study (studies/paper.toml), one benchmark case
-// per run, registered at run time. Reports ns per integration step and steps per second.
+// per run, registered at run time. Reports the time per integration step and steps per second.
 //   build/bench/vsclab_bench --benchmark_format=json --benchmark_out=bench.json
 
 #include <benchmark/benchmark.h>
@@ -18,8 +18,9 @@ void run_loop(benchmark::State& state, const vsclab::Simulator* sim) {
     benchmark::DoNotOptimize(r.metrics.max_abs_error);
     steps += r.steps;
   }
-  state.counters["ns_per_step"] = benchmark::Counter(static_cast<double>(steps) * 1e-9,
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  // Seconds per integration step (shown with an SI prefix, e.g. "330n"); JSON holds seconds.
+  state.counters["time_per_step"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 

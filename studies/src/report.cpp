@@ -35,7 +35,7 @@ std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, co
   r += fmt::format("Produced by `vsclab run {}` (study `{}`). Metrics are evaluated on the true plant output "
                    "over each run's evaluation window; units: [y] is the unit of the controlled output "
                    "(N for the pantograph's contact force), see docs/metrics.md.\n\n",
-                   st.source.filename().string(), st.name);
+                   st.source.generic_string(), st.name);
 
   r += "## Runs\n\n| run | status |";
   for (const auto& m : st.report.metrics) r += fmt::format(" {} {} |", m, info(m)->unit);

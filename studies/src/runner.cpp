@@ -164,7 +164,7 @@ StudyOutcome run_study(const PreparedStudy& ps, const std::filesystem::path& out
 
   json summary = {{"study", st.name},
                   {"description", st.description},
-                  {"source", st.source.filename().string()},
+                  {"source", st.source.generic_string()},
                   {"vsclab_version", "0.1.0"},
                   {"metric_units", [] {
                      json u = json::object();
