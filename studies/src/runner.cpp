@@ -138,7 +138,8 @@ StudyOutcome run_study(const PreparedStudy& ps, const std::filesystem::path& out
                   {"controller_sample_period_s", rc.controller_period_s > 0 ? rc.controller_period_s : rc.settings.step_s},
                   {"saturation", params_json(rc.saturation_config.effective)},
                   {"sensor", params_json(rc.sensor_config.effective)}}},
-                {"files", {{"signals", csv_name}}}};
+                {"files", {{"signals", csv_name}, {"summary", rc.name + ".json"}}}};
+    write_file_atomic(out / (rc.name + ".json"), run.dump(2) + "\n");
     runs.push_back(std::move(run));
     bool allowed = false;
     for (const auto& sc : st.sweeps)

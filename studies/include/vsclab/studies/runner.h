@@ -2,6 +2,7 @@
 /// \file runner.h
 /// Runs a prepared study and writes its results into an output folder:
 ///   <run>.csv       signals of each run (decimated), complete when present
+///   <run>.json      that run's entry of summary.json
 ///   summary.json    {"study", "runs": [{"name", "status", "reason", "metrics", "files", ...}]}
 ///   report.md       tables of metrics, convergence, exceedances, and the figures
 ///   figures/*.png   gnuplot figures (with their .gp scripts and data)
