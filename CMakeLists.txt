@@ -17,15 +17,21 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(VsclabComponents)
 include(GNUInstallDirs)
+if(BUILD_SHARED_LIBS)
+  # Installed libraries find each other, and bin/vsclab finds them: lib/ relative to their own folder.
+  set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.71 REQUIRED)
 find_package(fmt REQUIRED)
 
-add_library(vsclab_warnings INTERFACE)
-target_compile_options(vsclab_warnings INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>
-  # GCC 12 reports a false -Wrestrict inside libstdc++'s string concatenation (GCC bug 105329).
-  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+# Warnings for the project's own targets (a function, not a target: nothing to export).
+function(vsclab_warnings target)
+  target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>
+    # GCC 12 reports a false -Wrestrict inside libstdc++'s string concatenation (GCC bug 105329).
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+endfunction()
 
 add_subdirectory(core)
 add_subdirectory(plants)
@@ -40,3 +46,27 @@ if(VSCLAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Installed package: find_package(vsclab CONFIG) gives vsclab::core, ::plants, ::controllers,
+# ::studies; export() makes the build tree usable the same way.
+include(CMakePackageConfigHelpers)
+set(VSCLAB_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/vsclab)
+set(vsclab_exported vsclab_core vsclab_plants vsclab_controllers)
+if(VSCLAB_BUILD_STUDIES)
+  list(APPEND vsclab_exported vsclab_studies)
+endif()
+install(TARGETS ${vsclab_exported} EXPORT vsclabTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(dir core plants controllers studies)
+  install(DIRECTORY ${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+install(FILES cmake/VsclabComponents.cmake DESTINATION ${VSCLAB_INSTALL_CMAKEDIR})
+install(EXPORT vsclabTargets NAMESPACE vsclab:: DESTINATION ${VSCLAB_INSTALL_CMAKEDIR})
+export(EXPORT vsclabTargets NAMESPACE vsclab:: FILE ${PROJECT_BINARY_DIR}/vsclabTargets.cmake)
+configure_package_config_file(cmake/vsclabConfig.cmake.in ${PROJECT_BINARY_DIR}/vsclabConfig.cmake
+  INSTALL_DESTINATION ${VSCLAB_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/vsclabConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/vsclabConfig.cmake ${PROJECT_BINARY_DIR}/vsclabConfigVersion.cmake
+  DESTINATION ${VSCLAB_INSTALL_CMAKEDIR})

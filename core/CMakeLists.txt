@@ -10,13 +10,16 @@ add_library(vsclab_core
   src/simulator.cpp
   src/linearize.cpp
   src/spectrum.cpp
+  src/plugin.cpp
 )
 add_library(vsclab::core ALIAS vsclab_core)
+vsclab_warnings(vsclab_core)
 set_target_properties(vsclab_core PROPERTIES EXPORT_NAME core OUTPUT_NAME vsclab_core)
 target_include_directories(vsclab_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(vsclab_core PUBLIC Eigen3::Eigen PRIVATE Boost::headers fmt::fmt vsclab_warnings)
+target_compile_features(vsclab_core PUBLIC cxx_std_20)  # public headers use std::span
+target_link_libraries(vsclab_core PUBLIC Eigen3::Eigen PRIVATE Boost::headers fmt::fmt ${CMAKE_DL_LIBS})
 
 # Generic blocks: one file and one line each.
 vsclab_component(vsclab_core integrator src/integrator.cpp)

@@ -1,10 +1,11 @@
 add_library(vsclab_plants)
 add_library(vsclab::plants ALIAS vsclab_plants)
+vsclab_warnings(vsclab_plants)
 set_target_properties(vsclab_plants PROPERTIES EXPORT_NAME plants)
 target_include_directories(vsclab_plants PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(vsclab_plants PUBLIC vsclab::core PRIVATE fmt::fmt vsclab_warnings)
+target_link_libraries(vsclab_plants PUBLIC vsclab::core PRIVATE fmt::fmt)
 
 vsclab_component(vsclab_plants mass_spring_damper src/mass_spring_damper.cpp)
 vsclab_component(vsclab_plants pantograph src/pantograph.cpp)

@@ -9,13 +9,16 @@ add_library(vsclab_studies
   src/figures.cpp
   src/report.cpp)
 add_library(vsclab::studies ALIAS vsclab_studies)
+vsclab_warnings(vsclab_studies)
 set_target_properties(vsclab_studies PROPERTIES EXPORT_NAME studies)
 target_include_directories(vsclab_studies PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vsclab_studies
   PUBLIC vsclab::core vsclab::plants vsclab::controllers
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt vsclab_warnings)
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(vsclab app/main.cpp)
-target_link_libraries(vsclab PRIVATE vsclab::studies CLI11::CLI11 fmt::fmt vsclab_warnings)
+vsclab_warnings(vsclab)
+target_link_libraries(vsclab PRIVATE vsclab::studies CLI11::CLI11 fmt::fmt)
+install(TARGETS vsclab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

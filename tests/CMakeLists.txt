@@ -4,7 +4,8 @@ include(GoogleTest)
 # vsclab_test(<name> <sources...>): one GoogleTest executable, its tests registered with CTest.
 function(vsclab_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE vsclab::studies GTest::gtest_main fmt::fmt vsclab_warnings)
+  vsclab_warnings(${name})
+  target_link_libraries(${name} PRIVATE vsclab::studies GTest::gtest_main fmt::fmt)
   target_compile_definitions(${name} PRIVATE
     VSCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VSCLAB_CLI="$<TARGET_FILE:vsclab>")

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "vsclab/core/error.h"
+#include "vsclab/core/plugin.h"
 #include "vsclab/core/saturation.h"
 #include "vsclab/core/sensor.h"
 #include "vsclab/core/simulator.h"
@@ -22,7 +23,8 @@ using namespace vsclab;
 template <class R>
 void list_registry(const R& reg) {
   fmt::print("{}:\n", reg.kind());
-  for (const auto& [name, e] : reg.entries()) fmt::print("  {:<20} {}\n", name, e.description);
+  for (const auto& [name, e] : reg.entries())
+    fmt::print("  {:<20} {}{}\n", name, e.description, e.origin == "built-in" ? "" : "  [plug-in " + e.origin + "]");
 }
 
 void print_params(const std::string& title, const std::string& description, const std::vector<ParamSpec>& specs) {
@@ -79,6 +81,11 @@ int main(int argc, char** argv) {
   CLI::App app{"vsclab: design and compare sliding-mode and other controllers on simulated plants"};
   app.set_version_flag("--version", "vsclab 0.1.0");
   app.require_subcommand(1);
+  app.fallthrough();  // --plugin may follow the subcommand
+  std::vector<std::string> plugin_files;
+  app.add_option("--plugin", plugin_files,
+                 "load a plug-in (a shared library with a VSCLAB_PLUGIN entry point) before anything else; repeatable")
+      ->allow_extra_args(false);
 
   auto* run = app.add_subcommand("run", "run a study file: simulate every run, write CSV signals, summary.json, report.md and figures");
   std::string study_file, out_dir;
@@ -110,7 +117,10 @@ int main(int argc, char** argv) {
   }
 
   try {
-    const Catalog& catalog = builtin_catalog();
+    Catalog catalog = make_builtin_catalog();
+    for (const auto& p : plugin_files) load_plugin(p, catalog);
+    if (*run)
+      for (const auto& p : study_plugins(study_file)) load_plugin(p, catalog);
     if (*list) {
       if (kind.empty() || kind == "plants") list_registry(catalog.plants);
       if (kind.empty() || kind == "actuators") list_registry(catalog.actuators);

@@ -140,7 +140,15 @@ class Loader {
     check_top_level();
     const Layer root{&doc_, file_, true};
     if (const toml::table* s = subtable(root, "study", "study file")) {
-      check_keys(root, *s, "[study]", {"name", "description"});
+      check_keys(root, *s, "[study]", {"name", "description", "plugins"});
+      if (const toml::node* pl = s->get("plugins")) {
+        bool ok = pl->is_array();
+        if (ok)
+          for (const auto& e : *pl->as_array()) ok = ok && e.is_string();
+        if (!ok)
+          throw ConfigError(fmt::format("{}: [study]: plugins must be a list of plug-in file paths (relative to the study file)",
+                                        where(root, pl->source())));
+      }
       st.name = get_string(root, *s, "name", "[study]", true);
       if (st.name.empty() || st.name.find_first_of("/\\ \t") != std::string::npos || st.name == "." || st.name == "..")
         throw ConfigError(fmt::format("{}: [study]: name = \"{}\" must be a plain folder name (no '/', '\\' or spaces): "
@@ -783,6 +791,21 @@ void Loader::read_report(Study& st) {
 }
 
 }  // namespace
+
+std::vector<std::filesystem::path> study_plugins(const std::filesystem::path& file) {
+  std::vector<std::filesystem::path> out;
+  try {
+    const toml::table doc = toml::parse_file(file.string());
+    if (const toml::array* a = doc["study"]["plugins"].as_array())
+      for (const auto& e : *a)
+        if (const auto* s = e.as_string()) {
+          std::filesystem::path p(s->get());
+          out.push_back(p.is_absolute() ? p : file.parent_path() / p);
+        }
+  } catch (const toml::parse_error&) {
+  }
+  return out;
+}
 
 ClosedLoop build_loop(const RunConfig& rc, const Catalog& catalog) {
   ClosedLoop loop;

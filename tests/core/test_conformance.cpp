@@ -23,10 +23,33 @@
 #include "vsclab/core/catalog.h"
 #include "vsclab/core/error.h"
 #include "vsclab/core/linearize.h"
+#include "vsclab/core/plugin.h"
 #include "vsclab/studies/builtin.h"
 
 namespace vsclab {
 namespace {
+
+/// The built-in catalog plus the plug-ins named in VSCLAB_PLUGINS (paths separated by ':'), so a
+/// plug-in author can run this conformance suite on their own components:
+///   VSCLAB_PLUGINS=./libtwisting.so build/tests/core/test_conformance
+const Catalog& catalog() {
+  static const Catalog c = [] {
+    Catalog cat = make_builtin_catalog();
+    if (const char* env = std::getenv("VSCLAB_PLUGINS")) {
+      std::string list(env);
+      std::size_t start = 0;
+      while (start <= list.size()) {
+        const std::size_t end = list.find(':', start);
+        const std::string path = list.substr(start, end == std::string::npos ? std::string::npos : end - start);
+        if (!path.empty()) load_plugin(path, cat);
+        if (end == std::string::npos) break;
+        start = end + 1;
+      }
+    }
+    return cat;
+  }();
+  return c;
+}
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -47,7 +70,7 @@ void collect(const Registry<I>& r, std::vector<Component>& out) {
 }
 
 std::vector<Component> block_components() {
-  const Catalog& c = builtin_catalog();
+  const Catalog& c = catalog();
   std::vector<Component> out;
   collect(c.plants, out);
   collect(c.actuators, out);
@@ -57,7 +80,7 @@ std::vector<Component> block_components() {
 
 std::vector<Component> controller_components() {
   std::vector<Component> out;
-  collect(builtin_catalog().controllers, out);
+  collect(catalog().controllers, out);
   return out;
 }
 
@@ -79,7 +102,7 @@ std::string component_test_name(const ::testing::TestParamInfo<Component>& info)
 }
 
 const std::vector<ParamSpec>& specs_of(const Component& c) {
-  const Catalog& cat = builtin_catalog();
+  const Catalog& cat = catalog();
   if (c.kind == "plants") return cat.plants.at(c.name).params;
   if (c.kind == "actuators") return cat.actuators.at(c.name).params;
   if (c.kind == "filters") return cat.filters.at(c.name).params;
@@ -87,7 +110,7 @@ const std::vector<ParamSpec>& specs_of(const Component& c) {
 }
 
 std::unique_ptr<const ContinuousBlock> make_block(const Component& c, const ParamMap& m = {}) {
-  const Catalog& cat = builtin_catalog();
+  const Catalog& cat = catalog();
   if (c.kind == "plants") return cat.plants.create(c.name, m);
   if (c.kind == "actuators") return cat.actuators.create(c.name, m);
   if (c.kind == "filters") return cat.filters.create(c.name, m);
@@ -96,7 +119,7 @@ std::unique_ptr<const ContinuousBlock> make_block(const Component& c, const Para
 
 /// Builds any component (the result is discarded).
 void make_any(const Component& c, const ParamMap& m) {
-  if (c.kind == "controllers") builtin_catalog().controllers.create(c.name, m);
+  if (c.kind == "controllers") catalog().controllers.create(c.name, m);
   else make_block(c, m);
 }
 
@@ -157,7 +180,7 @@ TEST_P(EntryConformance, UnknownParameterIsRefused) {
 INSTANTIATE_TEST_SUITE_P(Conformance, EntryConformance, ::testing::ValuesIn(all_components()), component_test_name);
 
 TEST(ConformanceCatalog, EveryRegistryHasComponentsWithDescriptions) {
-  const Catalog& c = builtin_catalog();
+  const Catalog& c = catalog();
   EXPECT_FALSE(c.plants.entries().empty());
   EXPECT_FALSE(c.actuators.entries().empty());
   EXPECT_FALSE(c.filters.entries().empty());
@@ -273,7 +296,7 @@ GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(BlockConformance);
 class ControllerConformance : public ::testing::TestWithParam<Component> {
  protected:
   std::unique_ptr<const Controller> make() const {
-    return builtin_catalog().controllers.create(GetParam().name);
+    return catalog().controllers.create(GetParam().name);
   }
 };
 

@@ -19,6 +19,14 @@ struct Catalog {
   Registry<Actuator> actuators{"actuators"};
   Registry<Filter> filters{"filters"};
   Registry<Controller> controllers{"controllers"};
+
+  /// The origin recorded for components added from now on (see Registry::set_origin).
+  void set_origin(const std::string& origin) {
+    plants.set_origin(origin);
+    actuators.set_origin(origin);
+    filters.set_origin(origin);
+    controllers.set_origin(origin);
+  }
 };
 
 /// Adds the generic blocks of vsclab_core (filters and actuators).

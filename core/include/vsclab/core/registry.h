@@ -30,16 +30,19 @@ class Registry {
     std::string description;  ///< one line
     std::vector<ParamSpec> params;
     Factory factory;
-    std::string origin = "built-in";  ///< where it came from, for listings and duplicate-name messages
+    std::string origin;  ///< where it came from ("" on add(): the registry's origin)
   };
 
   /// `kind` is the plural used in listings and messages ("plants", "controllers").
   explicit Registry(std::string kind) : kind_(std::move(kind)) {}
 
   const std::string& kind() const { return kind_; }
+  /// The origin given to entries added without one ("built-in" by default; a plug-in's file).
+  void set_origin(std::string origin) { origin_ = std::move(origin); }
 
   /// Throws ConfigError if the name is taken.
   void add(Entry e) {
+    if (e.origin.empty()) e.origin = origin_;
     if (auto it = entries_.find(e.name); it != entries_.end())
       throw_duplicate_component(kind_, e.name, it->second.origin, e.origin);
     std::string key = e.name;
@@ -65,6 +68,7 @@ class Registry {
 
  private:
   std::string kind_;
+  std::string origin_ = "built-in";
   std::map<std::string, Entry, std::less<>> entries_;
 };
 

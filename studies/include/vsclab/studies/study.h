@@ -99,6 +99,10 @@ struct PreparedStudy {
 PreparedStudy load_study(const std::filesystem::path& file, const Catalog& catalog,
                          const std::vector<std::string>& overrides = {});
 
+/// The plug-in files a study asks for (`[study] plugins = [...]`), resolved relative to the study
+/// file's folder; empty if there are none or the file cannot be read (load_study reports that).
+std::vector<std::filesystem::path> study_plugins(const std::filesystem::path& file);
+
 /// Builds the loop of one run from its configuration (throws ConfigError).
 ClosedLoop build_loop(const RunConfig& run, const Catalog& catalog);
 

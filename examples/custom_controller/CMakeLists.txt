@@ -1,0 +1,13 @@
+# An out-of-tree project that adds a controller to vsclab.
+#   cmake -S . -B build -DCMAKE_PREFIX_PATH=<vsclab install prefix or build tree> && cmake --build build
+cmake_minimum_required(VERSION 3.20)
+project(custom_controller LANGUAGES CXX)
+find_package(vsclab 0.1 CONFIG REQUIRED)
+
+# The controller as a run-time plug-in: vsclab --plugin build/libtwisting.so run twisting.toml
+add_library(twisting MODULE twisting.cpp)
+target_link_libraries(twisting PRIVATE vsclab::core)
+
+# The controller linked into a program that runs a study through the same machinery.
+add_executable(run_twisting main.cpp twisting.cpp)
+target_link_libraries(run_twisting PRIVATE vsclab::studies)

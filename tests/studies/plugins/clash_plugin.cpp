@@ -1,0 +1,9 @@
+// A plug-in whose controller name clashes with the built-in "vsc2".
+#include "vsclab/controllers/passive.h"
+#include "vsclab/core/plugin.h"
+
+namespace {
+void register_clash(vsclab::Catalog& c) { vsclab::add_component<vsclab::Passive>(c.controllers, "vsc2", "clashing name"); }
+}  // namespace
+
+VSCLAB_PLUGIN(register_clash)

@@ -1,0 +1,136 @@
+// Run-time plug-ins: a valid one is first-class (listed, described, usable in a study, conformance
+// over it), and each kind of bad file is refused with a message naming the file and the problem.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "vsclab/core/error.h"
+#include "vsclab/core/plugin.h"
+#include "vsclab/studies/builtin.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out;
+};
+
+Result cli(const std::string& args) {
+  FILE* p = popen((std::string(VSCLAB_CLI) + " " + args + " 2>&1").c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string expect_refused(const std::string& file) {
+  vsclab::Catalog c = vsclab::make_builtin_catalog();
+  try {
+    vsclab::load_plugin(file, c);
+  } catch (const vsclab::ConfigError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << file << " was accepted";
+  return {};
+}
+
+TEST(Plugins, ValidPluginIsFirstClass) {
+  vsclab::Catalog c = vsclab::make_builtin_catalog();
+  vsclab::load_plugin(GOOD_PLUGIN, c);
+  ASSERT_TRUE(c.controllers.contains("test_constant"));
+  EXPECT_EQ(c.controllers.at("test_constant").origin, GOOD_PLUGIN);
+  EXPECT_EQ(c.controllers.create("test_constant", {{"u0", 3.0}})->num_outputs(), 1);
+
+  const Result list = cli(std::string("--plugin ") + GOOD_PLUGIN + " list controllers");
+  EXPECT_EQ(list.code, 0);
+  EXPECT_NE(list.out.find("test_constant"), std::string::npos) << list.out;
+  EXPECT_NE(list.out.find(std::string("[plug-in ") + GOOD_PLUGIN + "]"), std::string::npos) << list.out;
+  const Result desc = cli(std::string("describe test_constant --plugin ") + GOOD_PLUGIN);
+  EXPECT_EQ(desc.code, 0);
+  EXPECT_NE(desc.out.find("u0"), std::string::npos) << desc.out;
+
+  // In a study, through --plugin and through [study] plugins.
+  const fs::path dir = fs::temp_directory_path() / ("vsclab_plugin_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string body =
+      "[[run]]\nname = \"r\"\nt_end_s = 0.1\nplant = { type = \"mass_spring_damper\" }\n"
+      "controller = { type = \"test_constant\", u0 = 2.0 }\n";
+  std::ofstream(dir / "a.toml") << "[study]\nname = \"a\"\n" << body;
+  std::ofstream(dir / "b.toml") << "[study]\nname = \"b\"\nplugins = [\"" << GOOD_PLUGIN << "\"]\n" << body;
+  Result r = cli("run " + (dir / "a.toml").string() + " --out " + (dir / "oa").string() + " --no-plots --quiet");
+  EXPECT_EQ(r.code, 2);  // without the plug-in the controller is unknown
+  EXPECT_NE(r.out.find("unknown controller \"test_constant\""), std::string::npos) << r.out;
+  r = cli("run --plugin " + std::string(GOOD_PLUGIN) + " " + (dir / "a.toml").string() + " --out " +
+          (dir / "oa").string() + " --no-plots --quiet");
+  EXPECT_EQ(r.code, 0) << r.out;
+  r = cli("run " + (dir / "b.toml").string() + " --out " + (dir / "ob").string() + " --no-plots --quiet");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "ob" / "summary.json"));
+  fs::remove_all(dir);
+}
+
+TEST(Plugins, OtherApiVersionIsRefused) {
+  const std::string msg = expect_refused(OLD_VERSION_PLUGIN);
+  EXPECT_NE(msg.find(OLD_VERSION_PLUGIN), std::string::npos) << msg;
+  EXPECT_NE(msg.find("plug-in API version 999, this vsclab has version " + std::to_string(VSCLAB_PLUGIN_API_VERSION)),
+            std::string::npos)
+      << msg;
+  const Result r = cli(std::string("--plugin ") + OLD_VERSION_PLUGIN + " list");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("version 999"), std::string::npos) << r.out;
+}
+
+TEST(Plugins, LibraryWithoutEntryPointIsRefused) {
+  const std::string msg = expect_refused(NO_ENTRY_LIBRARY);
+  EXPECT_NE(msg.find(NO_ENTRY_LIBRARY), std::string::npos) << msg;
+  EXPECT_NE(msg.find("not a vsclab plug-in: the entry point vsclab_plugin_api_version is missing"), std::string::npos)
+      << msg;
+}
+
+TEST(Plugins, NameClashIsRefusedAndLeavesTheCatalogUntouched) {
+  vsclab::Catalog c = vsclab::make_builtin_catalog();
+  try {
+    vsclab::load_plugin(CLASH_PLUGIN, c);
+    FAIL() << "clash accepted";
+  } catch (const vsclab::ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(CLASH_PLUGIN), std::string::npos) << msg;
+    EXPECT_NE(msg.find("controller \"vsc2\" clashes with an existing component of that name (from built-in)"),
+              std::string::npos)
+        << msg;
+  }
+  EXPECT_EQ(c.controllers.at("vsc2").origin, "built-in");
+  // Loading the same valid plug-in twice is a clash too.
+  vsclab::load_plugin(GOOD_PLUGIN, c);
+  try {
+    vsclab::load_plugin(GOOD_PLUGIN, c);
+    FAIL() << "second load accepted";
+  } catch (const vsclab::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(std::string("(from ") + GOOD_PLUGIN + ")"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Plugins, NotALibraryIsRefused) {
+  const fs::path f = fs::temp_directory_path() / ("vsclab_not_a_lib_" + std::to_string(::getpid()) + ".so");
+  std::ofstream(f) << "this is a text file\n";
+  const std::string msg = expect_refused(f.string());
+  EXPECT_NE(msg.find(f.string()), std::string::npos) << msg;
+  EXPECT_NE(msg.find("not a shared library"), std::string::npos) << msg;
+  const Result r = cli("--plugin " + f.string() + " list");
+  EXPECT_EQ(r.code, 2);
+  fs::remove(f);
+  const std::string missing = expect_refused("/nonexistent/libnothing.so");
+  EXPECT_NE(missing.find("/nonexistent/libnothing.so: no such file"), std::string::npos) << missing;
+}
+
+}  // namespace
