@@ -9,6 +9,8 @@ option(VSCLAB_BUILD_TESTS "Build the unit tests" ${PROJECT_IS_TOP_LEVEL})
 option(VSCLAB_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(VSCLAB_BUILD_STUDIES "Build the vsclab CLI and the study machinery" ON)
 option(BUILD_SHARED_LIBS "Build shared libraries" OFF)
+option(VSCLAB_BUILD_FUZZERS "Build the libFuzzer targets (needs Clang)" OFF)
+set(VSCLAB_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (docs/reliability.md)")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -20,6 +22,17 @@ include(GNUInstallDirs)
 if(BUILD_SHARED_LIBS)
   # Installed libraries find each other, and bin/vsclab finds them: lib/ relative to their own folder.
   set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
+
+if(VSCLAB_SANITIZE)
+  add_compile_options(-fsanitize=${VSCLAB_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${VSCLAB_SANITIZE})
+endif()
+if(VSCLAB_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VSCLAB_BUILD_FUZZERS needs Clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for every library the fuzzers reach
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -45,6 +58,9 @@ endif()
 if(VSCLAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(VSCLAB_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Installed package: find_package(vsclab CONFIG) gives vsclab::core, ::plants, ::controllers,

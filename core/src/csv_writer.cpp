@@ -50,6 +50,14 @@ void CsvWriter::flush_buffer() {
   buffer_.clear();
 }
 
+void CsvWriter::abort() {
+  if (!file_) return;
+  std::fclose(file_);
+  file_ = nullptr;
+  std::error_code ec;
+  std::filesystem::remove(part_, ec);
+}
+
 void CsvWriter::end() {
   if (!file_) return;
   flush_buffer();

@@ -353,7 +353,7 @@ struct Simulator::Impl {
   }
 
   template <class Stepper>
-  RunResult integrate(Stepper& stepper, SignalSink* sink) const {
+  RunResult integrate(Stepper& stepper, SignalSink* sink, const std::atomic<bool>* cancel) const {
     Workspace w = make_workspace();
     State x(n_total, 0.0);
     plant().initial_state(Span(x.data(), plant().num_states()));
@@ -399,6 +399,12 @@ struct Simulator::Impl {
       res.t_stop_s = t;
       res.steps = k;
       if (k == steps) break;
+      if (cancel && (k & 1023) == 0 && cancel->load(std::memory_order_relaxed)) {
+        res.ok = false;
+        res.interrupted = true;
+        res.reason = fmt::format("interrupted at t = {} s", t);
+        break;
+      }
       stepper.do_step(std::ref(rhs), x, t, h);
       for (int i = 0; i < n_total; ++i) {
         if (!std::isfinite(x[i]) || std::fabs(x[i]) > s.divergence_limit) {
@@ -414,7 +420,10 @@ struct Simulator::Impl {
       }
       if (!res.ok) break;
     }
-    if (sink) sink->end();
+    if (sink) {
+      if (res.interrupted) sink->abort();
+      else sink->end();
+    }
     res.metrics = acc.finish();
     return res;
   }
@@ -524,20 +533,20 @@ std::int64_t Simulator::num_steps() const { return impl_->steps; }
 double Simulator::reach_band() const { return impl_->reach_band; }
 std::vector<std::string> Simulator::signal_names() const { return impl_->columns; }
 
-RunResult Simulator::run(SignalSink* sink) const {
+RunResult Simulator::run(SignalSink* sink, const std::atomic<bool>* cancel) const {
   switch (impl_->stepper) {
     case StepperKind::Euler: {
       odeint::euler<State> st;
-      return impl_->integrate(st, sink);
+      return impl_->integrate(st, sink, cancel);
     }
     case StepperKind::Midpoint: {
       Midpoint st;
-      return impl_->integrate(st, sink);
+      return impl_->integrate(st, sink, cancel);
     }
     case StepperKind::Rk4:
     default: {
       odeint::runge_kutta4<State> st;
-      return impl_->integrate(st, sink);
+      return impl_->integrate(st, sink, cancel);
     }
   }
 }

@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
 #include <chrono>
 #include <iostream>
 
@@ -19,6 +21,19 @@
 namespace {
 
 using namespace vsclab;
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) { g_stop.store(true); }
+
+/// SIGINT/SIGTERM ask the running study to stop cleanly; a second signal kills as usual.
+void install_signal_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sa.sa_flags = SA_RESETHAND;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
 
 template <class R>
 void list_registry(const R& reg) {
@@ -133,7 +148,15 @@ int main(int argc, char** argv) {
       const PreparedStudy ps = load_study(study_file, catalog, sets);
       const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("results") / ps.study.name : std::filesystem::path(out_dir);
       if (!quiet) fmt::print("study {}: {} run(s) -> {}\n", ps.study.name, ps.study.runs.size(), out.string());
-      const StudyOutcome o = run_study(ps, out, {!no_plots, quiet});
+      install_signal_handlers();
+      const StudyOutcome o = run_study(ps, out, {!no_plots, quiet, &g_stop});
+      if (o.interrupted) {
+        fmt::print(stderr,
+                   "vsclab: interrupted: {} of {} run(s) complete in {} (their .csv and .json files are complete); "
+                   "the interrupted run's files were removed and no summary.json or report was written\n",
+                   o.runs.size(), ps.study.runs.size(), out.string());
+        return 130;
+      }
       if (!quiet) fmt::print("simulation wall time {:.3f} s; summary: {}\n", o.simulation_wall_time_s, (out / "summary.json").string());
       if (!o.all_ok()) {
         for (const auto& r : o.runs)

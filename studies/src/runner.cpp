@@ -87,12 +87,20 @@ StudyOutcome run_study(const PreparedStudy& ps, const std::filesystem::path& out
   StudyOutcome outcome;
   json runs = json::array();
   for (std::size_t i = 0; i < st.runs.size(); ++i) {
+    if (opt.cancel && opt.cancel->load()) {
+      outcome.interrupted = true;
+      break;
+    }
     const RunConfig& rc = st.runs[i];
     const Simulator& sim = ps.simulators[i];
     const std::string csv_name = rc.name + ".csv";
     CsvWriter csv(out / csv_name);
     const auto t0 = std::chrono::steady_clock::now();
-    RunResult r = sim.run(&csv);
+    RunResult r = sim.run(&csv, opt.cancel);
+    if (r.interrupted) {  // the CSV removed itself; nothing of this run is kept
+      outcome.interrupted = true;
+      break;
+    }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     outcome.simulation_wall_time_s += wall;
     if (!opt.quiet)
@@ -147,6 +155,7 @@ StudyOutcome run_study(const PreparedStudy& ps, const std::filesystem::path& out
     outcome.runs.push_back({rc.name, std::move(r), wall, allowed});
   }
 
+  if (outcome.interrupted) return outcome;  // no summary, report or figures for an incomplete study
   std::vector<std::string> figure_files = write_figures(ps, out, opt.plots);
   write_file_atomic(out / st.report.file, make_report(ps, outcome, figure_files));
   json sweeps = json::array();

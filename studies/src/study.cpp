@@ -57,6 +57,8 @@ ParamValue to_param(const toml::node& n, const std::string& loc, const std::stri
 }
 
 std::string node_text(const toml::node& n) {
+  if (const auto* s = n.as_string()) return to_string(ParamValue(s->get()));
+  if (const auto* b = n.as_boolean()) return to_string(ParamValue(b->get()));
   if (n.is_number()) return to_string(n.is_integer() ? ParamValue(static_cast<std::int64_t>(n.as_integer()->get()))
                                                      : ParamValue(n.as_floating_point()->get()));
   std::ostringstream os;
@@ -119,13 +121,15 @@ const std::vector<std::string> kRunSpecialKeys = {"name", "description", "paper"
 /// The study file and the overrides, resolved into runs.
 class Loader {
  public:
-  Loader(const std::filesystem::path& file, const Catalog& catalog, const std::vector<std::string>& overrides)
+  /// `text` null: read the file; otherwise parse `text`, naming it `file` in messages.
+  Loader(const std::filesystem::path& file, const Catalog& catalog, const std::vector<std::string>& overrides,
+         const std::string* text = nullptr)
       : file_(file.string()), catalog_(catalog) {
     try {
-      doc_ = toml::parse_file(file_);
+      doc_ = text ? toml::parse(*text, file_) : toml::parse_file(file_);
     } catch (const toml::parse_error& e) {
       const auto& b = e.source().begin;
-      if (!std::filesystem::exists(file))
+      if (!text && !std::filesystem::exists(file))
         throw ConfigError(fmt::format("{}: cannot open the study file (no such file)", file_));
       throw ConfigError(fmt::format("{}:{}:{}: malformed TOML: {}", file_, b.line, b.column, e.description()));
     }
@@ -822,6 +826,12 @@ ClosedLoop build_loop(const RunConfig& rc, const Catalog& catalog) {
 PreparedStudy load_study(const std::filesystem::path& file, const Catalog& catalog,
                          const std::vector<std::string>& overrides) {
   Loader loader(file, catalog, overrides);
+  return loader.load();
+}
+
+PreparedStudy load_study_text(const std::string& text, const std::string& source_name, const Catalog& catalog,
+                              const std::vector<std::string>& overrides) {
+  Loader loader(source_name, catalog, overrides, &text);
   return loader.load();
 }
 

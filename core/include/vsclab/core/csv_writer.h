@@ -23,6 +23,7 @@ class CsvWriter final : public SignalSink {
   void begin(const std::vector<std::string>& columns) override;
   void row(ConstSpan values) override;
   void end() override;
+  void abort() override;  ///< closes and removes the partial file
   const std::filesystem::path& path() const { return path_; }
   std::size_t rows() const { return rows_; }
 

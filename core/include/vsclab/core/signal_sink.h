@@ -17,6 +17,8 @@ class SignalSink {
   virtual void row(ConstSpan values) = 0;
   /// Called once after the last row (also after a failed run, with what was recorded).
   virtual void end() = 0;
+  /// Called instead of end() when the run was interrupted: what was written is not a result.
+  virtual void abort() {}
 };
 
 }  // namespace vsclab

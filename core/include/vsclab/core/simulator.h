@@ -16,6 +16,7 @@
 ///  the only allocations are odeint's one-time resize on the first step and a new record when
 ///  an exceedance interval or a profile window opens.
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -68,6 +69,7 @@ struct ClosedLoop {
 
 struct RunResult {
   bool ok = true;
+  bool interrupted = false;  ///< stopped by the cancel flag (then ok = false too)
   std::string reason;        ///< why the run failed ("" if ok)
   double t_stop_s = 0.0;     ///< last time reached
   std::int64_t steps = 0;    ///< integration steps taken
@@ -94,8 +96,10 @@ class Simulator {
 
   /// Runs from t0_s to t_end_s. A non-finite or exploding state ends the run early with
   /// ok = false and a reason naming the time, the block and the state; metrics then cover what
-  /// was simulated. The sink (optional) receives every decimation-th row.
-  RunResult run(SignalSink* sink = nullptr) const;
+  /// was simulated, and the sink's end() is called. If `cancel` becomes true (checked every 1024
+  /// steps) the run stops with interrupted = true and the sink's abort() is called instead.
+  /// The sink (optional) receives every decimation-th row.
+  RunResult run(SignalSink* sink = nullptr, const std::atomic<bool>* cancel = nullptr) const;
 
  private:
   struct Impl;

@@ -8,6 +8,7 @@
 ///   figures/*.png   gnuplot figures (with their .gp scripts and data)
 /// summary.json is written last, under a temporary name renamed when complete.
 
+#include <atomic>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -19,6 +20,9 @@ namespace vsclab {
 struct RunOptions {
   bool plots = true;   ///< run gnuplot on the figure scripts
   bool quiet = false;  ///< no progress lines on stdout
+  /// When this becomes true (e.g. from a SIGINT handler) the current run stops, its partial
+  /// files are removed, no further run starts and no summary, report or figure is written.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct RunOutcome {
@@ -31,6 +35,7 @@ struct RunOutcome {
 struct StudyOutcome {
   std::vector<RunOutcome> runs;
   double simulation_wall_time_s = 0.0;  ///< sum over runs, without writing figures
+  bool interrupted = false;             ///< stopped by RunOptions::cancel: runs holds the complete ones
   /// True when no run failed, except cases of sweeps that allow failures.
   bool all_ok() const;
 };

@@ -99,6 +99,10 @@ struct PreparedStudy {
 PreparedStudy load_study(const std::filesystem::path& file, const Catalog& catalog,
                          const std::vector<std::string>& overrides = {});
 
+/// The same from the text of a study file; `source_name` stands for the file in messages.
+PreparedStudy load_study_text(const std::string& text, const std::string& source_name, const Catalog& catalog,
+                              const std::vector<std::string>& overrides = {});
+
 /// The plug-in files a study asks for (`[study] plugins = [...]`), resolved relative to the study
 /// file's folder; empty if there are none or the file cannot be read (load_study reports that).
 std::vector<std::filesystem::path> study_plugins(const std::filesystem::path& file);

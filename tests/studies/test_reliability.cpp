@@ -1,0 +1,158 @@
+// Reliability of the study command: identical results for identical inputs, a clean stop on
+// SIGINT (complete files or none), and bad study files refused before anything runs.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+fs::path scratch(const std::string& what) {
+  const fs::path d = fs::temp_directory_path() / ("vsclab_rel_" + what + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+int run_cli(const std::string& args, std::string* out = nullptr) {
+  FILE* p = popen((std::string(VSCLAB_CLI) + " " + args + " 2>&1").c_str(), "r");
+  std::string text;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) text += buf.data();
+  const int status = pclose(p);
+  if (out) *out = text;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Reliability, SameStudyAndSeedGiveByteIdenticalFiles) {
+  const fs::path d = scratch("determinism");
+  const std::string study = std::string(VSCLAB_SOURCE_DIR) + "/studies/paper.toml";
+  ASSERT_EQ(run_cli("run " + study + " --out " + (d / "a").string() + " --no-plots --quiet"), 0);
+  ASSERT_EQ(run_cli("run " + study + " --out " + (d / "b").string() + " --no-plots --quiet"), 0);
+  std::size_t compared = 0;
+  for (const auto& e : fs::directory_iterator(d / "a")) {
+    if (!e.is_regular_file()) continue;
+    const fs::path other = d / "b" / e.path().filename();
+    ASSERT_TRUE(fs::exists(other)) << other;
+    EXPECT_TRUE(slurp(e.path()) == slurp(other)) << e.path().filename() << " differs between two identical runs";
+    ++compared;
+  }
+  EXPECT_GE(compared, 2u * 7u + 2u);  // a .csv and a .json per run, summary.json, report.md
+  fs::remove_all(d);
+}
+
+TEST(Reliability, SigintLeavesCompleteFilesOrNone) {
+  const fs::path d = scratch("sigint");
+  const fs::path out = d / "out", err = d / "stderr.txt";
+  const std::string study = std::string(VSCLAB_SOURCE_DIR) + "/studies/paper.toml";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen(err.c_str(), "w", stderr);
+    std::freopen("/dev/null", "w", stdout);
+    execl(VSCLAB_CLI, VSCLAB_CLI, "run", study.c_str(), "--out", out.c_str(), "--no-plots", "--set", "all.t_end_s=200",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Interrupt during the second run: the first is complete, the second is not.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(out / "test1.json") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_TRUE(fs::exists(out / "test1.json")) << "the first run did not finish in time";
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_FALSE(fs::exists(out / "report.md"));
+  for (const auto& e : fs::directory_iterator(out)) {
+    EXPECT_NE(e.path().extension(), ".part") << e.path();
+    if (e.path().extension() == ".csv") {  // every CSV left is complete: its run's JSON exists
+      fs::path json = e.path();
+      json.replace_extension(".json");
+      EXPECT_TRUE(fs::exists(json)) << e.path() << " has no summary: it is a partial result";
+    }
+  }
+  EXPECT_TRUE(fs::exists(out / "test1.csv"));
+  EXPECT_FALSE(fs::exists(out / "test2.csv") && !fs::exists(out / "test2.json"));
+  const std::string msg = slurp(err);
+  EXPECT_NE(msg.find("interrupted"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("no summary.json or report was written"), std::string::npos) << msg;
+  fs::remove_all(d);
+}
+
+struct BadStudy {
+  const char* name;
+  const char* text;
+  const char* expect;  ///< a piece of the message
+  bool add_run = false;  ///< append a valid [[run]] named "r" (so the error is the only one)
+};
+
+constexpr const char* kRun =
+    "[[run]]\nname = \"r\"\nt_end_s = 0.1\nplant = { type = \"mass_spring_damper\" }\ncontroller = { type = \"pi\" }\n";
+
+class BadStudies : public ::testing::TestWithParam<BadStudy> {};
+
+TEST_P(BadStudies, RefusedWithExit2AndNoOutput) {
+  const BadStudy& b = GetParam();
+  const fs::path d = scratch(std::string("bad_") + b.name);
+  std::ofstream(d / "s.toml") << b.text << (b.add_run ? kRun : "");
+  std::string out;
+  EXPECT_EQ(run_cli("run " + (d / "s.toml").string() + " --out " + (d / "out").string() + " --no-plots --quiet", &out), 2);
+  EXPECT_NE(out.find(b.expect), std::string::npos) << out;
+  EXPECT_NE(out.find("s.toml"), std::string::npos) << out;  // names the file
+  EXPECT_FALSE(fs::exists(d / "out"));
+  fs::remove_all(d);
+}
+
+const BadStudy kBad[] = {
+    {"no_study_table", "[[run]]\nname = \"r\"\n", "missing the [study] table"},
+    {"no_study_name", "[study]\ndescription = \"x\"\n", "missing required key \"name\""},
+    {"no_runs", "[study]\nname = \"s\"\n", "at least one [[run]]"},
+    {"unknown_section", "[study]\nname = \"s\"\n[[runs]]\nname = \"r\"\n", "did you mean \"run\""},
+    {"no_plant_type", "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\ncontroller = { type = \"pi\" }\n", "missing [plant] table"},
+    {"no_controller", "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"pantograph\" }\n", "missing [controller]"},
+    {"unknown_plant", "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"pantografh\" }\ncontroller = { type = \"pi\" }\n",
+     "did you mean \"pantograph\""},
+    {"duplicate_run", "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\n[[run]]\nname = \"r\"\n", "already defined"},
+    {"extends_cycle",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"a\"\nextends = \"b\"\n[[run]]\nname = \"b\"\nextends = \"a\"\n", "cycle"},
+    {"eval_window_after_end", "[study]\nname = \"s\"\n[defaults]\nt_eval_start_s = 1.0\n", "t_eval_start_s = 1", true},
+    {"period_not_multiple", "[study]\nname = \"s\"\n[defaults]\nstep_s = 1e-3\nsensor = { sample_period_s = 1.5e-3 }\n",
+     "sensor.sample_period_s", true},
+    {"wrong_type", "[study]\nname = \"s\"\n[defaults]\nstep_s = \"fast\"\n", "step_s = \"fast\" has the wrong type", true},
+    {"nan_value", "[study]\nname = \"s\"\n[defaults]\nreference = nan\n", "reference = nan must be a finite number", true},
+    {"negative_step", "[study]\nname = \"s\"\n[defaults]\nstep_s = -1e-4\n", "step_s = -0.0001 must be > 0", true},
+    {"bad_figure_signal", "[study]\nname = \"s\"\n[[figure]]\nname = \"f\"\nruns = [\"r\"]\nsignals = [\"yy\"]\n",
+     "did you mean \"y\"", true},
+    {"bad_sweep_key", "[study]\nname = \"s\"\n[[sweep]]\nname = \"w\"\nbase = \"r\"\ngrid = { \"controller.kpp\" = [1.0] }\n",
+     "did you mean \"kp\"", true},
+    {"study_name_path", "[study]\nname = \"../x\"\n", "must be a plain folder name"},
+    {"malformed", "[study\nname = \"s\"\n", "malformed TOML"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Study, BadStudies, ::testing::ValuesIn(kBad),
+                         [](const ::testing::TestParamInfo<BadStudy>& i) { return std::string(i.param.name); });
+
+}  // namespace
