@@ -28,8 +28,14 @@ const ParamSchema<HgoVscParams>& HgoVscParams::schema() {
   return s;
 }
 
-HgoVsc::HgoVsc(const Params& p) : Controller(kName, 1, 1, 0, static_cast<int>(p.order)), p_(p) {
-  Params::schema().validate(p_);
+namespace {
+const HgoVscParams& validated(const HgoVscParams& p) {  // before the base class uses p.order
+  HgoVscParams::schema().validate(p);
+  return p;
+}
+}  // namespace
+
+HgoVsc::HgoVsc(const Params& p) : Controller(kName, 1, 1, 0, static_cast<int>(validated(p).order)), p_(p) {
   const auto rho = static_cast<std::size_t>(p_.order);
   auto size_rule = [&](const char* key, const std::vector<double>& v, std::size_t n, bool empty_ok) {
     if (v.size() != n && !(empty_ok && v.empty()))

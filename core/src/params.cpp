@@ -47,7 +47,7 @@ std::string Range::describe() const {
   else if (hi_inf) s = fmt::format("{} {}", lo_open ? ">" : ">=", number(lo));
   else if (lo_inf) s = fmt::format("{} {}", hi_open ? "<" : "<=", number(hi));
   else s = fmt::format("in {}{}, {}{}", lo_open ? "(" : "[", number(lo), number(hi), hi_open ? ")" : "]");
-  if (allow_infinite) s += lo_inf && hi_inf ? " or ±inf" : " (±inf allowed)";
+  if (allow_infinite) s += lo_inf && hi_inf ? " or ±inf" : hi_inf ? " (inf allowed)" : " (-inf allowed)";
   return s;
 }
 

@@ -238,6 +238,8 @@ const ParamSchema<RunSettings>& RunSettings::schema() {
             "a state whose magnitude exceeds this stops the run as diverged")
       .integer("decimation", &RunSettings::decimation, "-", Range::at_least(1),
                "record every n-th integration step to the CSV")
+      .real("record_period_s", &RunSettings::record_period_s, "s", Range::non_negative(),
+            "record every record_period_s (a multiple of step_s) instead of every decimation-th step; 0: use decimation")
       .flag("record_states", &RunSettings::record_states, "record every continuous state")
       .flag("record_aux", &RunSettings::record_aux, "record the plant's auxiliary signals");
   return s;
@@ -477,7 +479,7 @@ Simulator::Simulator(ClosedLoop loop, RunSettings settings) : impl_(std::make_un
                       : 0;
   if (loop.controller_period_s < 0.0)
     throw ParamError("run", "controller.sample_period_s", fmt::format("{}", loop.controller_period_s), "must be >= 0 (s)");
-  m.decimation = s.decimation;
+  m.decimation = s.record_period_s > 0.0 ? multiple_of_step(s.record_period_s, s.step_s, "record_period_s") : s.decimation;
   m.reach_band = s.reach_band > 0.0 ? s.reach_band : (s.reference != 0.0 ? 0.02 * std::fabs(s.reference) : 1e-3);
   m.stepper = stepper_kind(s.stepper);
 

@@ -8,6 +8,7 @@
 #include <csignal>
 #include <chrono>
 #include <iostream>
+#include <set>
 
 #include "vsclab/core/error.h"
 #include "vsclab/core/plugin.h"
@@ -133,9 +134,21 @@ int main(int argc, char** argv) {
 
   try {
     Catalog catalog = make_builtin_catalog();
-    for (const auto& p : plugin_files) load_plugin(p, catalog);
+    std::set<std::filesystem::path> loaded;  // the same file named twice is loaded once
+    auto load_once = [&](const std::filesystem::path& p) {
+      std::error_code ec;
+      const auto key = std::filesystem::weakly_canonical(p, ec);
+      if (loaded.insert(ec ? p : key).second) load_plugin(p, catalog);
+    };
+    for (const auto& p : plugin_files) load_once(p);
     if (*run)
-      for (const auto& p : study_plugins(study_file)) load_plugin(p, catalog);
+      for (const auto& p : study_plugins(study_file)) {
+        try {
+          load_once(p);
+        } catch (const ConfigError& e) {
+          throw ConfigError(fmt::format("{}: [study] plugins: {}", study_file, e.what()));
+        }
+      }
     if (*list) {
       if (kind.empty() || kind == "plants") list_registry(catalog.plants);
       if (kind.empty() || kind == "actuators") list_registry(catalog.actuators);

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 
 namespace vsclab {
 namespace {
@@ -25,7 +27,50 @@ std::string escape(std::string s) {
   return out;
 }
 
+std::size_t run_index(const Study& st, const std::string& name) {
+  for (std::size_t i = 0; i < st.runs.size(); ++i)
+    if (st.runs[i].name == name) return i;
+  return st.runs.size();
+}
+
 }  // namespace
+
+std::vector<ConvergenceRow> convergence_rows(const PreparedStudy& ps, const StudyOutcome& outcome,
+                                             const ConvergenceConfig& c) {
+  const Study& st = ps.study;
+  std::map<long long, double> ref;
+  if (!c.reference.empty()) {
+    const auto& series = outcome.runs[run_index(st, c.reference)].series;
+    if (auto it = series.find(c.signal); it != series.end())
+      for (const auto& [t, v] : it->second) ref[std::llround(t * 1e9)] = v;  // match times to the nanosecond
+  }
+  std::vector<ConvergenceRow> rows;
+  for (const auto& name : c.runs) {
+    const std::size_t i = run_index(st, name);
+    const RunOutcome& o = outcome.runs[i];
+    ConvergenceRow row;
+    row.run = name;
+    row.stepper = st.runs[i].settings.stepper;
+    row.step_s = st.runs[i].settings.step_s;
+    row.ok = o.result.ok;
+    row.metric = o.result.metrics.*(info(c.metric)->member);
+    row.max_diff = row.rms_diff = std::numeric_limits<double>::quiet_NaN();
+    if (!c.reference.empty() && o.result.ok) {
+      double mx = 0.0, s2 = 0.0;
+      std::size_t n = 0;
+      if (auto it = o.series.find(c.signal); it != o.series.end())
+        for (const auto& [t, v] : it->second)
+          if (auto r = ref.find(std::llround(t * 1e9)); r != ref.end()) {
+            const double d = std::fabs(v - r->second);
+            mx = std::max(mx, d), s2 += d * d, ++n;
+          }
+      row.compared = n;
+      if (n > 0) row.max_diff = mx, row.rms_diff = std::sqrt(s2 / static_cast<double>(n));
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
 
 std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, const std::vector<std::string>& figures) {
   const Study& st = ps.study;
@@ -67,19 +112,32 @@ std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, co
 
   for (const auto& c : st.report.convergence) {
     r += fmt::format("## {}\n\n", c.title.empty() ? "Convergence of " + c.metric : c.title);
-    r += fmt::format("| run | step h [s] | {} | ratio to previous | observed order log(ratio)/log(h ratio) |\n", c.metric);
-    r += "|---|---:|---:|---:|---:|\n";
-    double prev_v = 0, prev_h = 0;
-    for (std::size_t k = 0; k < c.runs.size(); ++k) {
-      std::size_t i = 0;
-      while (st.runs[i].name != c.runs[k]) ++i;
-      const double v = outcome.runs[i].result.metrics.*(info(c.metric)->member);
-      const double h = st.runs[i].settings.step_s;
-      if (k == 0) r += fmt::format("| {} | {} | {} | | |\n", c.runs[k], h, num(v));
-      else
-        r += fmt::format("| {} | {} | {} | {} | {} |\n", c.runs[k], h, num(v), num(prev_v / v),
-                         num(std::log(prev_v / v) / std::log(prev_h / h)));
-      prev_v = v, prev_h = h;
+    const auto rows = convergence_rows(ps, outcome, c);
+    auto order = [](double a, double b, double ha, double hb) { return num(std::log(a / b) / std::log(ha / hb)); };
+    if (c.reference.empty()) {
+      r += fmt::format("| run | step h [s] | {} | ratio to previous | observed order log(ratio)/log(h ratio) |\n", c.metric);
+      r += "|---|---:|---:|---:|---:|\n";
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        const auto& w = rows[k];
+        if (k == 0) r += fmt::format("| {} | {} | {} | | |\n", w.run, w.step_s, num(w.metric));
+        else
+          r += fmt::format("| {} | {} | {} | {} | {} |\n", w.run, w.step_s, num(w.metric), num(rows[k - 1].metric / w.metric),
+                           order(rows[k - 1].metric, w.metric, rows[k - 1].step_s, w.step_s));
+      }
+    } else {
+      r += fmt::format("Reference: run `{}` (h = {} s); `{}` compared at the times both record.\n\n", c.reference,
+                       st.runs[run_index(st, c.reference)].settings.step_s, c.signal);
+      r += fmt::format("| run | stepper | step h [s] | max abs(Δ{}) | RMS Δ{} | order (max) | {} | order ({}) |\n", c.signal,
+                       c.signal, c.metric, c.metric);
+      r += "|---|---|---:|---:|---:|---:|---:|---:|\n";
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        const auto& w = rows[k];
+        const bool prev = k > 0 && rows[k - 1].ok && w.ok;
+        r += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", w.run, w.stepper, w.step_s,
+                         w.ok ? num(w.max_diff) : "failed", num(w.rms_diff),
+                         prev ? order(rows[k - 1].max_diff, w.max_diff, rows[k - 1].step_s, w.step_s) : "",
+                         num(w.metric), prev ? order(rows[k - 1].metric, w.metric, rows[k - 1].step_s, w.step_s) : "");
+      }
     }
     r += "\n";
   }
@@ -168,6 +226,8 @@ std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, co
       std::string title;
       for (const auto& fc : st.figures)
         if ("figures/" + fc.name + ".png" == f) title = fc.title.empty() ? fc.name : fc.title;
+      for (const auto& cc : st.report.convergence)
+        if (!cc.figure.empty() && "figures/" + cc.figure + ".png" == f) title = cc.title.empty() ? cc.figure : cc.title;
       r += fmt::format("### {}\n\n![{}]({})\n\n", title, title, f);
     }
   }

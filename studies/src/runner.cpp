@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <nlohmann/json.hpp>
 
 #include "vsclab/core/csv_writer.h"
@@ -18,6 +19,31 @@ namespace vsclab {
 namespace {
 
 using json = nlohmann::ordered_json;
+
+/// Passes rows to the CSV file and keeps (t, value) of some signals in memory.
+class CaptureSink final : public SignalSink {
+ public:
+  CaptureSink(SignalSink& next, const std::set<std::string>& signals,
+              std::map<std::string, std::vector<std::pair<double, double>>>& into)
+      : next_(next), signals_(signals), into_(into) {}
+  void begin(const std::vector<std::string>& columns) override {
+    for (std::size_t i = 0; i < columns.size(); ++i)
+      if (signals_.count(columns[i])) cols_.emplace_back(i, &into_[columns[i]]);
+    next_.begin(columns);
+  }
+  void row(ConstSpan v) override {
+    for (auto& [i, series] : cols_) series->emplace_back(v[0], v[i]);
+    next_.row(v);
+  }
+  void end() override { next_.end(); }
+  void abort() override { next_.abort(); }
+
+ private:
+  SignalSink& next_;
+  const std::set<std::string>& signals_;
+  std::map<std::string, std::vector<std::pair<double, double>>>& into_;
+  std::vector<std::pair<std::size_t, std::vector<std::pair<double, double>>*>> cols_;
+};
 
 json to_json(const ParamValue& v) {
   struct V {
@@ -86,6 +112,12 @@ StudyOutcome run_study(const PreparedStudy& ps, const std::filesystem::path& out
 
   StudyOutcome outcome;
   json runs = json::array();
+  std::map<std::string, std::set<std::string>> capture;  // run → signals compared with a reference
+  for (const auto& c : st.report.convergence)
+    if (!c.reference.empty()) {
+      capture[c.reference].insert(c.signal);
+      for (const auto& r : c.runs) capture[r].insert(c.signal);
+    }
   for (std::size_t i = 0; i < st.runs.size(); ++i) {
     if (opt.cancel && opt.cancel->load()) {
       outcome.interrupted = true;
@@ -95,8 +127,12 @@ StudyOutcome run_study(const PreparedStudy& ps, const std::filesystem::path& out
     const Simulator& sim = ps.simulators[i];
     const std::string csv_name = rc.name + ".csv";
     CsvWriter csv(out / csv_name);
+    std::map<std::string, std::vector<std::pair<double, double>>> series;
+    static const std::set<std::string> kNone;
+    const auto cap = capture.find(rc.name);
+    CaptureSink tee(csv, cap == capture.end() ? kNone : cap->second, series);
     const auto t0 = std::chrono::steady_clock::now();
-    RunResult r = sim.run(&csv, opt.cancel);
+    RunResult r = sim.run(cap == capture.end() ? static_cast<SignalSink*>(&csv) : &tee, opt.cancel);
     if (r.interrupted) {  // the CSV removed itself; nothing of this run is kept
       outcome.interrupted = true;
       break;
@@ -152,11 +188,12 @@ StudyOutcome run_study(const PreparedStudy& ps, const std::filesystem::path& out
     bool allowed = false;
     for (const auto& sc : st.sweeps)
       if (sc.name == rc.sweep) allowed = sc.allow_failures;
-    outcome.runs.push_back({rc.name, std::move(r), wall, allowed});
+    outcome.runs.push_back({rc.name, std::move(r), wall, allowed, std::move(series)});
   }
 
   if (outcome.interrupted) return outcome;  // no summary, report or figures for an incomplete study
   std::vector<std::string> figure_files = write_figures(ps, out, opt.plots);
+  for (const auto& f : write_convergence_figures(ps, outcome, out, opt.plots)) figure_files.push_back(f);
   write_file_atomic(out / st.report.file, make_report(ps, outcome, figure_files));
   json sweeps = json::array();
   for (const auto& sc : st.sweeps) {

@@ -777,12 +777,38 @@ void Loader::read_report(Study& st) {
       throw ConfigError(fmt::format("{}: [report]: convergence must be an array of tables ([[report.convergence]])", g.loc(c)));
     for (const auto& e : *c->as_array()) {
       const toml::table& t = *e.as_table();
-      check_keys(root, t, "[[report.convergence]]", {"runs", "metric", "title"});
+      check_keys(root, t, "[[report.convergence]]", {"runs", "sweep", "metric", "title", "reference", "signal", "figure"});
       Getter cg{root, t, "[[report.convergence]]"};
       ConvergenceConfig cc;
-      cc.runs = cg.strs("runs", true);
+      cc.runs = cg.strs("runs", false);
+      cc.sweep = cg.str("sweep", false);
+      if (!cc.sweep.empty()) {
+        const SweepConfig* sc = nullptr;
+        for (const auto& s : st.sweeps)
+          if (s.name == cc.sweep) sc = &s;
+        if (!sc) throw ConfigError(fmt::format("{}: [[report.convergence]]: sweep = \"{}\" is not a sweep of this study", cg.loc(cg.node("sweep")), cc.sweep));
+        for (std::size_t i : sc->runs) cc.runs.push_back(st.runs[i].name);
+      }
       cc.metric = cg.str("metric", false, "max_abs_error");
       cc.title = cg.str("title", false);
+      cc.reference = cg.str("reference", false);
+      cc.signal = cg.str("signal", false, "y");
+      cc.figure = cg.str("figure", false);
+      if (!cc.figure.empty() && !safe_file_name(cc.figure))
+        throw ConfigError(fmt::format("{}: [[report.convergence]]: figure = \"{}\" must be a plain name", cg.loc(cg.node("figure")), cc.figure));
+      if (!cc.reference.empty()) {
+        if (!run_tables_.count(cc.reference) && !generated_.count(cc.reference))
+          throw ConfigError(fmt::format("{}: [[report.convergence]]: reference = \"{}\" is not a run", cg.loc(cg.node("reference")), cc.reference));
+        std::vector<std::string> with_ref = cc.runs;
+        with_ref.push_back(cc.reference);
+        for (const auto& rn : with_ref)
+          for (std::size_t i = 0; i < st.runs.size(); ++i)
+            if (st.runs[i].name == rn) {
+              const auto cols = prepared_->simulators[i].signal_names();
+              if (std::find(cols.begin(), cols.end(), cc.signal) == cols.end())
+                throw ConfigError(fmt::format("{}: [[report.convergence]]: run \"{}\" records no signal \"{}\"", cg.loc(cg.node("signal")), rn, cc.signal));
+            }
+      }
       if (cc.runs.size() < 2) throw ConfigError(fmt::format("{}: [[report.convergence]]: runs needs at least two runs", cg.loc(&e)));
       for (const auto& rn : cc.runs)
         if (!run_tables_.count(rn) && !generated_.count(rn))

@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -41,7 +43,14 @@ const Catalog& catalog() {
       while (start <= list.size()) {
         const std::size_t end = list.find(':', start);
         const std::string path = list.substr(start, end == std::string::npos ? std::string::npos : end - start);
-        if (!path.empty()) load_plugin(path, cat);
+        if (!path.empty()) {
+          try {
+            load_plugin(path, cat);
+          } catch (const ConfigError& e) {
+            std::fprintf(stderr, "VSCLAB_PLUGINS: %s\n", e.what());
+            std::exit(2);
+          }
+        }
         if (end == std::string::npos) break;
         start = end + 1;
       }

@@ -83,7 +83,8 @@ TEST(coreRegistry, CreatePassesTheParameters) {
   EXPECT_EQ(lag->params().initial_output, 0.0);
   EXPECT_EQ(lag->type_name(), "first_order_lag");
   // Defaults without parameters.
-  const auto* def = dynamic_cast<const FirstOrderLag*>(r.create("first_order_lag").get());
+  const auto def_owner = r.create("first_order_lag");
+  const auto* def = dynamic_cast<const FirstOrderLag*>(def_owner.get());
   ASSERT_NE(def, nullptr);
   EXPECT_EQ(def->params().tau_s, 0.1);
 }

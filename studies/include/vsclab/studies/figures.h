@@ -10,12 +10,17 @@
 #include <string>
 #include <vector>
 
+#include "vsclab/studies/runner.h"
 #include "vsclab/studies/study.h"
 
 namespace vsclab {
 
 /// Returns the PNG files produced, relative to `out`.
 std::vector<std::string> write_figures(const PreparedStudy& study, const std::filesystem::path& out, bool plot);
+
+/// Log-log figures of the convergence tables that name a `figure`; returns the PNGs made.
+std::vector<std::string> write_convergence_figures(const PreparedStudy& study, const StudyOutcome& outcome,
+                                                   const std::filesystem::path& out, bool plot);
 
 /// Bode data of blocks of a loop in series: rows of [ω, |G| dB, ∠G deg (unwrapped)].
 std::vector<std::array<double, 3>> bode_data(const ClosedLoop& loop, const std::vector<std::string>& blocks,

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,8 @@ struct RunOutcome {
   RunResult result;
   double wall_time_s = 0.0;
   bool failure_allowed = false;  ///< a case of a sweep with allow_failures
+  /// Recorded (t, value) of the signals a convergence table compares with a reference run.
+  std::map<std::string, std::vector<std::pair<double, double>>> series;
 };
 
 struct StudyOutcome {

@@ -55,10 +55,17 @@ struct FigureConfig {
   double omega_min_rad_s = 1.0, omega_max_rad_s = 1e4;
 };
 
+/// A table (and a log-log figure) of how runs converge as their step shrinks: the chosen metric
+/// and, with a `reference` run, the difference of their recorded `signal` from the reference's
+/// at the times both record (max and RMS), with the observed order between consecutive runs.
 struct ConvergenceConfig {
-  std::vector<std::string> runs;
+  std::vector<std::string> runs;  ///< explicit runs, then the cases of `sweep`
+  std::string sweep;
   std::string metric = "max_abs_error";
   std::string title;
+  std::string reference;          ///< a run computed at a much finer step ("" = none)
+  std::string signal = "y";       ///< the signal compared with the reference
+  std::string figure;             ///< a file name for the log-log figure ("" = none)
 };
 
 struct ReportConfig {
@@ -105,6 +112,8 @@ PreparedStudy load_study_text(const std::string& text, const std::string& source
 
 /// The plug-in files a study asks for (`[study] plugins = [...]`), resolved relative to the study
 /// file's folder; empty if there are none or the file cannot be read (load_study reports that).
+/// load_study does not load them: the caller does, into the catalog it then passes (the CLI
+/// does this before load_study).
 std::vector<std::filesystem::path> study_plugins(const std::filesystem::path& file);
 
 /// Builds the loop of one run from its configuration (throws ConfigError).
