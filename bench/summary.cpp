@@ -111,10 +111,13 @@ void SummaryReporter::Finalize() {
   // marginal cost of a step, a · run_s the fixed cost of a run (setup and the end-of-run spectrum).
   std::vector<double> inv_h, cost;
   double run_s = kNaN;
-  for (const auto& name : order_) {
-    if (!starts_with(name, "scaling/")) continue;
+  std::vector<std::pair<double, std::string>> ladder;  // by decreasing h (the run order may be shuffled)
+  for (const auto& name : order_)
+    if (starts_with(name, "scaling/")) ladder.emplace_back(median(name, "h"), name);
+  std::sort(ladder.rbegin(), ladder.rend());
+  for (const auto& [h, name] : ladder) {
     if (inv_h.empty()) o << "scaling (cost per simulated second; proportional to 1/h up to a fixed cost per run):\n";
-    const double h = median(name, "h"), c = median(name, "time_per_sim_s");
+    const double c = median(name, "time_per_sim_s");
     run_s = median(name, "run_s");
     inv_h.push_back(1.0 / h), cost.push_back(c);
     o << fmt::format("  h = {:<8g} {:>10} / simulated s, {} / step\n", h, si_time(c), si_time(median(name, "time_per_step")));

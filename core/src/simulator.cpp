@@ -72,8 +72,14 @@ class MetricsAccumulator {
     const double window_steps = (s.t_end_s - s.t_eval_start_s) / s.step_s + 1.0;
     block_ = static_cast<std::int64_t>(std::ceil(window_steps / static_cast<double>(1 << 16)));
     errors_.reserve(static_cast<std::size_t>(window_steps / static_cast<double>(block_)) + 2);
-    if (s.profile_window_s > 0.0)
-      m_.profile.reserve(static_cast<std::size_t>((s.t_end_s - s.t_eval_start_s) / s.profile_window_s) + 2);
+    if (s.profile_window_s > 0.0) {
+      // Every window's record, with room for its aux values, made here: opening a window in the
+      // loop then moves a ready vector in and allocates nothing.
+      const auto windows = static_cast<std::size_t>((s.t_end_s - s.t_eval_start_s) / s.profile_window_s) + 2;
+      m_.profile.reserve(windows);
+      window_aux_.resize(windows);
+      for (auto& v : window_aux_) v.reserve(m_.aux_names.size());
+    }
   }
 
   /// Returns true when the plant's aux signals at this sample are wanted (a new maximum of the
@@ -138,6 +144,7 @@ class MetricsAccumulator {
       if (m_.profile.empty() || start > m_.profile.back().t_start_s + 0.5 * w) {
         close_window();
         m_.profile.push_back({start, start + w, t, ae, 0.0, {}});
+        if (m_.profile.size() <= window_aux_.size()) m_.profile.back().aux_at_peak = std::move(window_aux_[m_.profile.size() - 1]);
         want = pending_window_ = true;
       } else if (ae > m_.profile.back().max_abs_error) {
         m_.profile.back().max_abs_error = ae, m_.profile.back().t_peak_s = t;
@@ -185,7 +192,7 @@ class MetricsAccumulator {
     // Reaching time: the error must be inside the band from then to the end of the run.
     if (!settled_) m_.reaching_time_s = std::numeric_limits<double>::quiet_NaN();
     else m_.reaching_time_s = (ever_outside_ ? settle_t_ : s_.t0_s) - s_.t0_s;
-    return m_;
+    return std::move(m_);  // called once, at the end: the records are handed over, not copied
   }
 
  private:
@@ -198,6 +205,7 @@ class MetricsAccumulator {
   double reach_band_;
   double window_e2_ = 0.0;
   std::vector<double> errors_;
+  std::vector<std::vector<double>> window_aux_;  ///< the profile windows' aux storage, sized up front
   std::int64_t block_ = 1, block_n_ = 0;
   double block_sum_ = 0.0;
   std::int64_t window_n_ = 0;
@@ -257,12 +265,29 @@ struct Simulator::Impl {
   double reach_band = 0.0;
   std::vector<std::string> columns, aux_names;
 
-  const Plant& plant() const { return *loop.plant; }
-  const Actuator& actuator() const { return *loop.actuator; }
-  const Controller& controller() const { return *loop.controller; }
+  // Raw views of the loop's blocks and their sizes, set once by the constructor: the per-stage
+  // path reads no shared_ptr, no vector of offsets and no virtual size getter.
+  const Plant* plant_ = nullptr;
+  const Actuator* actuator_ = nullptr;
+  const Controller* controller_ = nullptr;
+  int np = 0, na = 0, nc = 0;
+
+  const Plant& plant() const { return *plant_; }
+  const Actuator& actuator() const { return *actuator_; }
+  const Controller& controller() const { return *controller_; }
+
+  /// A filter of the chain with its state slice and its input and output signals resolved.
+  struct Link {
+    const Filter* filter;
+    int x_off, nx;
+    ConstSpan in;
+    Span out;
+  };
 
   struct Workspace {
     std::vector<double> cmd, ref, y_meas, y_true, fout, act_out, plant_in, memory, row, aux;
+    std::vector<Link> links;  ///< into cmd and fout: set by link(), never resized after
+    ConstSpan act_in;         ///< the actuator's input (cmd or the last filter's output)
   };
 
   Workspace make_workspace() const {
@@ -280,6 +305,17 @@ struct Simulator::Impl {
     return w;
   }
 
+  /// Resolves the chain's signals in `w` (whose buffers are not resized afterwards).
+  void link(Workspace& w) const {
+    w.links.clear();
+    for (std::size_t i = 0; i < loop.filters.size(); ++i) {
+      const Filter* f = loop.filters[i].get();
+      w.links.push_back({f, off_f[i], f->num_states(), filter_input(w, i),
+                         Span(w.fout).subspan(fout_off[i], f->num_outputs())});
+    }
+    w.act_in = actuator_input(w);
+  }
+
   ConstSpan filter_input(const Workspace& w, std::size_t i) const {
     if (i == 0) return w.cmd;
     return ConstSpan(w.fout).subspan(fout_off[i - 1], loop.filters[i - 1]->num_outputs());
@@ -288,31 +324,28 @@ struct Simulator::Impl {
 
   /// The forward chain with the held command: filter outputs, actuator output, saturation.
   void forward(double t, const double* x, Workspace& w) const {
-    for (std::size_t i = 0; i < loop.filters.size(); ++i) {
-      const Filter& f = *loop.filters[i];
-      f.output(t, ConstSpan(x + off_f[i], f.num_states()), filter_input(w, i),
-               Span(w.fout).subspan(fout_off[i], f.num_outputs()));
-    }
-    actuator().output(t, ConstSpan(x + off_a, actuator().num_states()), actuator_input(w), w.act_out);
+    for (const Link& l : w.links) l.filter->output(t, ConstSpan(x + l.x_off, l.nx), l.in, l.out);
+    actuator_->output(t, ConstSpan(x + off_a, na), w.act_in, w.act_out);
     loop.saturation.apply(w.act_out, w.plant_in);
   }
 
+  /// ẋ of the stacked state with the held command and measurement. One pass along the chain:
+  /// each filter's output, then its derivative from the same input (the output of the block
+  /// before it), so the forward chain is not walked twice.
   void derivatives(double t, const State& xs, State& dxs, Workspace& w) const {
     const double* x = xs.data();
     double* dx = dxs.data();
-    forward(t, x, w);
-    for (std::size_t i = 0; i < loop.filters.size(); ++i) {
-      const Filter& f = *loop.filters[i];
-      const int n = f.num_states();
-      f.derivatives(t, ConstSpan(x + off_f[i], n), filter_input(w, i), Span(dx + off_f[i], n));
+    for (const Link& l : w.links) {
+      const ConstSpan xi(x + l.x_off, l.nx);
+      l.filter->output(t, xi, l.in, l.out);
+      l.filter->derivatives(t, xi, l.in, Span(dx + l.x_off, l.nx));
     }
-    const int na = actuator().num_states();
-    actuator().derivatives(t, ConstSpan(x + off_a, na), actuator_input(w), Span(dx + off_a, na));
-    const int np = plant().num_states();
-    plant().derivatives(t, ConstSpan(x, np), w.plant_in, Span(dx, np));
-    const int nc = controller().num_states();
-    if (nc > 0)
-      controller().derivatives(t, ConstSpan(x + off_c, nc), w.y_meas, w.ref, w.cmd, Span(dx + off_c, nc));
+    const ConstSpan xa(x + off_a, na);
+    actuator_->output(t, xa, w.act_in, w.act_out);
+    loop.saturation.apply(w.act_out, w.plant_in);
+    actuator_->derivatives(t, xa, w.act_in, Span(dx + off_a, na));
+    plant_->derivatives(t, ConstSpan(x, np), w.plant_in, Span(dx, np));
+    if (nc > 0) controller_->derivatives(t, ConstSpan(x + off_c, nc), w.y_meas, w.ref, w.cmd, Span(dx + off_c, nc));
   }
 
   /// "plant (pantograph) state x2 [index 2]" for a stacked-state index.
@@ -357,6 +390,7 @@ struct Simulator::Impl {
   template <class Stepper>
   RunResult integrate(Stepper& stepper, SignalSink* sink, const std::atomic<bool>* cancel) const {
     Workspace w = make_workspace();
+    link(w);
     State x(n_total, 0.0);
     plant().initial_state(Span(x.data(), plant().num_states()));
     actuator().initial_state(Span(x.data() + off_a, actuator().num_states()));
@@ -375,21 +409,32 @@ struct Simulator::Impl {
     RunResult res;
     if (sink) sink->begin(columns);
     const double h = s.step_s;
-    const int np = plant().num_states(), nc = controller().num_states();
+    const bool feedthrough = plant().direct_feedthrough();
+    // Countdowns to the next sensor and controller samples, and the noise sample number
+    // (k / noise_every, or k / sensor_every), kept without a division per step.
+    std::int64_t to_sensor = 0, to_ctrl = 0, to_noise = noise_every, noise_j = 0, sensor_j = 0;
+    const double limit = std::min(s.divergence_limit, std::numeric_limits<double>::max());
     for (std::int64_t k = 0;; ++k) {
       const double t = s.t0_s + static_cast<double>(k) * h;
-      forward(t, x.data(), w);
-      plant().output(t, ConstSpan(x.data(), np), w.plant_in, w.y_true);
-      if (k % sensor_every == 0)
-        loop.sensor.measure(static_cast<std::uint64_t>(noise_every > 0 ? k / noise_every : k / sensor_every), w.y_true,
-                            w.y_meas);
-      if (k % ctrl_every == 0) {
+      const bool sample_sensor = to_sensor-- == 0, sample_ctrl = to_ctrl-- == 0;
+      if (sample_sensor) to_sensor = sensor_every - 1;
+      if (sample_ctrl) to_ctrl = ctrl_every - 1;
+      if (noise_every > 0 && k > 0 && --to_noise == 0) to_noise = noise_every, ++noise_j;
+      // Without feedthrough y(t_k) does not read the plant input, and a controller sample
+      // recomputes the chain below: the chain is evaluated once per step.
+      if (feedthrough || !sample_ctrl) forward(t, x.data(), w);
+      plant_->output(t, ConstSpan(x.data(), np), w.plant_in, w.y_true);
+      if (sample_sensor) {
+        loop.sensor.measure(static_cast<std::uint64_t>(noise_every > 0 ? noise_j : sensor_j), w.y_true, w.y_meas);
+        ++sensor_j;
+      }
+      if (sample_ctrl) {
         const ControllerSample cs{t, h * static_cast<double>(ctrl_every), w.y_meas, w.ref};
-        if (k == 0) controller().reset(cs, w.memory, Span(x.data() + off_c, nc));
-        controller().sample(cs, w.memory, ConstSpan(x.data() + off_c, nc), w.cmd);
+        if (k == 0) controller_->reset(cs, w.memory, Span(x.data() + off_c, nc));
+        controller_->sample(cs, w.memory, ConstSpan(x.data() + off_c, nc), w.cmd);
         forward(t, x.data(), w);
       }
-      const bool lost = plant().contact_lost(t, ConstSpan(x.data(), np));
+      const bool lost = plant_->contact_lost(t, ConstSpan(x.data(), np));
       if (acc.add(t, w.ref[0], w.y_true[0], w.cmd[0], w.plant_in[0], lost, loop.saturation.active(w.act_out[0]))) {
         plant().aux(t, ConstSpan(x.data(), np), w.plant_in, aux_values);
         acc.store_aux(aux_values);
@@ -408,7 +453,9 @@ struct Simulator::Impl {
         break;
       }
       stepper.do_step(std::ref(rhs), x, t, h);
-      for (int i = 0; i < n_total; ++i) {
+      bool bad = false;  // NaN fails the comparison, ±inf exceeds the (finite) limit
+      for (int i = 0; i < n_total; ++i) bad |= !(std::fabs(x[i]) <= limit);
+      for (int i = 0; bad && i < n_total; ++i) {
         if (!std::isfinite(x[i]) || std::fabs(x[i]) > s.divergence_limit) {
           res.ok = false;
           res.reason = fmt::format("{} became {} in the step from t = {} s to t = {} s (state index {})",
@@ -523,6 +570,8 @@ Simulator::Simulator(ClosedLoop loop, RunSettings settings) : impl_(std::make_un
 
   m.loop = std::move(loop);
   m.s = settings;
+  m.plant_ = m.loop.plant.get(), m.actuator_ = m.loop.actuator.get(), m.controller_ = m.loop.controller.get();
+  m.np = m.plant_->num_states(), m.na = m.actuator_->num_states(), m.nc = m.controller_->num_states();
 }
 
 Simulator::~Simulator() = default;

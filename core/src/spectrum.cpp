@@ -6,6 +6,42 @@
 
 namespace vsclab {
 
+namespace {
+
+/// One stage: the butterflies of the block [a, a + len) (interleaved re, im) with the twiddles
+/// w^(k n/len).
+void stage(double* a, std::size_t len, std::size_t n, const double* w) {
+  const std::size_t half = len / 2, stride = n / len;
+  double* const v = a + 2 * half;
+  for (std::size_t k = 0; k < half; ++k) {
+    const double cr = w[2 * k * stride], ci = w[2 * k * stride + 1];
+    const double xr = v[2 * k], xi = v[2 * k + 1];
+    // Products written out: std::complex's operator* calls the Annex G inf/NaN helper (__muldc3).
+    const double vr = xr * cr - xi * ci, vi = xr * ci + xi * cr;
+    const double ur = a[2 * k], ui = a[2 * k + 1];
+    a[2 * k] = ur + vr, a[2 * k + 1] = ui + vi;
+    v[2 * k] = ur - vr, v[2 * k + 1] = ui - vi;
+  }
+}
+
+/// The stages 2 … len of the block [a, a + len), depth first so that a block that fits in the
+/// cache is finished before the next one is touched (breadth first, every stage streamed all
+/// 16 n bytes through the cache). The butterflies and their twiddles are those of the usual
+/// iterative loop, in another order across independent blocks: the result is the same.
+void butterflies(double* a, std::size_t len, std::size_t n, const double* w) {
+  constexpr std::size_t kInCache = 1024;  // 16 KiB of data
+  if (len <= kInCache) {
+    for (std::size_t l = 2; l <= len; l <<= 1)
+      for (std::size_t i = 0; i < len; i += l) stage(a + 2 * i, l, n, w);
+    return;
+  }
+  butterflies(a, len / 2, n, w);
+  butterflies(a + len, len / 2, n, w);
+  stage(a, len, n, w);
+}
+
+}  // namespace
+
 void fft(std::vector<std::complex<double>>& a) {
   const std::size_t n = a.size();
   for (std::size_t i = 1, j = 0; i < n; ++i) {  // bit reversal
@@ -14,24 +50,14 @@ void fft(std::vector<std::complex<double>>& a) {
     j ^= bit;
     if (i < j) std::swap(a[i], a[j]);
   }
-  // Products written out: std::complex's operator* calls the Annex G inf/NaN helper (__muldc3).
-  std::vector<double> wr(n / 2), wi(n / 2);
+  if (n < 2) return;
+  std::vector<double> w(n);  // w^k = exp(-2πik/n), k < n/2, as [re, im]
   for (std::size_t k = 0; k < n / 2; ++k) {
     const double ang = -2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(n);
-    wr[k] = std::cos(ang), wi[k] = std::sin(ang);
+    w[2 * k] = std::cos(ang), w[2 * k + 1] = std::sin(ang);
   }
-  for (std::size_t len = 2; len <= n; len <<= 1) {
-    const std::size_t half = len / 2, stride = n / len;
-    for (std::size_t i = 0; i < n; i += len)
-      for (std::size_t k = 0; k < half; ++k) {
-        const double cr = wr[k * stride], ci = wi[k * stride];
-        const std::complex<double> v = a[i + k + half];
-        const double vr = v.real() * cr - v.imag() * ci, vi = v.real() * ci + v.imag() * cr;
-        const std::complex<double> u = a[i + k];
-        a[i + k] = {u.real() + vr, u.imag() + vi};
-        a[i + k + half] = {u.real() - vr, u.imag() - vi};
-      }
-  }
+  // std::complex<double> is an array of two doubles ([complex.numbers.general] p4).
+  butterflies(reinterpret_cast<double*>(a.data()), n, n, w.data());
 }
 
 double dominant_frequency_hz(const std::vector<double>& x, double dt, double min_hz) {
