@@ -7,7 +7,12 @@ add_library(vsclab_studies
   src/study.cpp
   src/runner.cpp
   src/figures.cpp
-  src/report.cpp)
+  src/report.cpp
+  src/case_record.cpp
+  src/journal.cpp
+  src/progress.cpp
+  src/sweep_random.cpp
+  src/sweep_table.cpp)
 add_library(vsclab::studies ALIAS vsclab_studies)
 vsclab_warnings(vsclab_studies)
 set_target_properties(vsclab_studies PROPERTIES EXPORT_NAME studies)
@@ -21,4 +26,21 @@ target_link_libraries(vsclab_studies
 add_executable(vsclab app/main.cpp)
 vsclab_warnings(vsclab)
 target_link_libraries(vsclab PRIVATE vsclab::studies CLI11::CLI11 fmt::fmt)
+
+# MPI: `mpirun -np N vsclab sweep study.toml` spreads a study's runs over N processes. On by
+# default when an MPI implementation is found (Debian: libopenmpi-dev); the library does not
+# depend on it, only the program.
+find_package(MPI COMPONENTS CXX QUIET)
+option(VSCLAB_WITH_MPI "build the vsclab program with MPI (mpirun -np N vsclab sweep ...)" ${MPI_CXX_FOUND})
+if(VSCLAB_WITH_MPI)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "VSCLAB_WITH_MPI is ON but no MPI for C++ was found (Debian: apt-get install libopenmpi-dev openmpi-bin)")
+  endif()
+  target_sources(vsclab PRIVATE app/mpi_transport.cpp)
+  target_compile_definitions(vsclab PRIVATE VSCLAB_WITH_MPI=1)
+  target_link_libraries(vsclab PRIVATE MPI::MPI_CXX)
+  message(STATUS "vsclab: MPI support on (MPI ${MPI_CXX_VERSION})")
+else()
+  message(STATUS "vsclab: MPI support off")
+endif()
 install(TARGETS vsclab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
     vsclab::Catalog catalog = vsclab::make_builtin_catalog();
     example::register_twisting(catalog);
     const vsclab::PreparedStudy study = vsclab::load_study(argv[1], catalog);
-    const vsclab::StudyOutcome outcome = vsclab::run_study(study, argc > 2 ? argv[2] : "results/twisting", {false, false});
+    const vsclab::StudyOutcome outcome = vsclab::run_study(study, argc > 2 ? argv[2] : "results/twisting", {.plots = false, .quiet = false});
     return outcome.all_ok() ? 0 : 1;
   } catch (const vsclab::ConfigError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

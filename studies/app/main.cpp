@@ -8,7 +8,9 @@
 #include <csignal>
 #include <chrono>
 #include <iostream>
+#include <memory>
 #include <set>
+#include <thread>
 
 #include "vsclab/core/error.h"
 #include "vsclab/core/plugin.h"
@@ -16,8 +18,13 @@
 #include "vsclab/core/sensor.h"
 #include "vsclab/core/simulator.h"
 #include "vsclab/studies/builtin.h"
+#include "vsclab/studies/progress.h"
 #include "vsclab/studies/runner.h"
 #include "vsclab/studies/study.h"
+#include "vsclab/studies/transport.h"
+#ifdef VSCLAB_WITH_MPI
+#include "mpi_transport.h"
+#endif
 
 namespace {
 
@@ -103,10 +110,16 @@ int main(int argc, char** argv) {
                  "load a plug-in (a shared library with a VSCLAB_PLUGIN entry point) before anything else; repeatable")
       ->allow_extra_args(false);
 
-  auto* run = app.add_subcommand("run", "run a study file: simulate every run, write CSV signals, summary.json, report.md and figures");
+  auto* run = app.add_subcommand(
+      "run",
+      "run a study file: simulate every run (on all cores), write CSV signals, sweep tables, summary.json, report.md and "
+      "figures. `vsclab sweep` is the same command. An interrupted study, run again into the same folder, resumes: the "
+      "runs its journal records are not simulated again. Under mpirun the runs are shared among the processes.");
+  run->alias("sweep");
   std::string study_file, out_dir;
   std::vector<std::string> sets;
-  bool no_plots = false, quiet = false;
+  bool no_plots = false, quiet = false, fresh = false;
+  int threads = -1;
   run->add_option("study", study_file, "study file (TOML)")->required();
   run->add_option("--out,-o", out_dir, "output folder (default: results/<study name>)");
   run->add_option("--set,-s", sets,
@@ -114,7 +127,12 @@ int main(int argc, char** argv) {
                   "(e.g. test1.controller.V=2500); repeatable")
       ->allow_extra_args(false);
   run->add_flag("--no-plots", no_plots, "write figure scripts but do not call gnuplot");
-  run->add_flag("--quiet,-q", quiet, "no progress lines");
+  run->add_flag("--quiet,-q", quiet, "no per-run lines on stdout and no progress line on stderr");
+  run->add_option("--threads,-j", threads,
+                  "worker threads (default: one per hardware thread; under mpirun: the hardware threads shared among the "
+                  "node's processes)")
+      ->check(CLI::Range(1, 1024));
+  run->add_flag("--fresh", fresh, "do not resume: simulate every run even if an interrupted run left a journal in the folder");
 
   auto* list = app.add_subcommand("list", "list the registered components");
   std::string kind;
@@ -160,17 +178,55 @@ int main(int argc, char** argv) {
     if (*run) {
       const PreparedStudy ps = load_study(study_file, catalog, sets);
       const std::filesystem::path out = out_dir.empty() ? std::filesystem::path("results") / ps.study.name : std::filesystem::path(out_dir);
-      if (!quiet) fmt::print("study {}: {} run(s) -> {}\n", ps.study.name, ps.study.runs.size(), out.string());
+      std::unique_ptr<CaseTransport> transport;
+      int processes_per_node = 1;
+#ifdef VSCLAB_WITH_MPI
+      if (launched_by_mpi()) {
+        transport = std::make_unique<MpiTransport>(&argc, &argv);
+        processes_per_node = MpiTransport::local_size();
+      }
+#endif
+      const bool rank0 = !transport || transport->rank() == 0;
+      RunOptions opt;
+      opt.plots = !no_plots;
+      opt.quiet = quiet || !rank0;
+      opt.progress = !quiet && stderr_is_terminal() && rank0;
+      opt.threads = threads > 0 ? threads
+                                : std::max(1, static_cast<int>(std::max(1u, std::thread::hardware_concurrency())) / processes_per_node);
+      opt.fresh = fresh;
+      opt.cancel = &g_stop;
+      opt.transport = transport.get();
+      if (!opt.quiet)
+        fmt::print("study {}: {} run(s) -> {}  ({} thread{}{})\n", ps.study.name, ps.study.runs.size(), out.string(), opt.threads,
+                   opt.threads > 1 ? "s" : "", transport ? fmt::format(" x {} MPI processes", transport->size()) : "");
       install_signal_handlers();
-      const StudyOutcome o = run_study(ps, out, {!no_plots, quiet, &g_stop});
+      StudyOutcome o;
+      try {
+        o = run_study(ps, out, opt);
+      } catch (const std::exception& e) {
+#ifdef VSCLAB_WITH_MPI
+        if (transport && transport->size() > 1) {
+          fmt::print(stderr, "vsclab: error: {}\n", e.what());
+          static_cast<MpiTransport*>(transport.get())->abort(1);
+        }
+#endif
+        throw;
+      }
       if (o.interrupted) {
-        fmt::print(stderr,
-                   "vsclab: interrupted: {} of {} run(s) complete in {} (their .csv and .json files are complete); "
-                   "the interrupted run's files were removed and no summary.json or report was written\n",
-                   o.runs.size(), ps.study.runs.size(), out.string());
+        if (rank0)
+          fmt::print(stderr,
+                     "vsclab: interrupted: {} of {} run(s) complete in {} ({} resumed, {} simulated now; each has its record in "
+                     "{}/journal, and its .csv and .json if it writes signals); no summary.json or report was written: run the "
+                     "same command again to complete the study (--fresh to start over)\n",
+                     o.runs.size(), ps.study.runs.size(), out.string(), o.resumed, o.computed, out.string());
         return 130;
       }
-      if (!quiet) fmt::print("simulation wall time {:.3f} s; summary: {}\n", o.simulation_wall_time_s, (out / "summary.json").string());
+      if (!rank0) return 0;
+      if (!quiet) {
+        if (o.resumed) fmt::print("resumed {} run(s) from {}; simulated {}\n", o.resumed, (out / "journal").string(), o.computed);
+        fmt::print("simulation wall time {:.3f} s (sum over runs), elapsed {:.3f} s; summary: {}\n", o.simulation_wall_time_s,
+                   o.wall_time_s, (out / "summary.json").string());
+      }
       if (!o.all_ok()) {
         for (const auto& r : o.runs)
           if (!r.result.ok && !r.failure_allowed) fmt::print(stderr, "vsclab: run {} failed: {}\n", r.name, r.result.reason);
@@ -178,6 +234,7 @@ int main(int argc, char** argv) {
       }
       return 0;
     }
+
   } catch (const ConfigError& e) {
     fmt::print(stderr, "vsclab: error: {}\n", e.what());
     return 2;

@@ -1,5 +1,7 @@
 #include "vsclab/studies/report.h"
 
+#include "vsclab/studies/sweep_table.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -26,6 +28,9 @@ std::string escape(std::string s) {
   for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
   return out;
 }
+
+/// Sweeps with more cases than this list them in their table file only.
+constexpr std::size_t kMaxCaseRows = 200;
 
 std::size_t run_index(const Study& st, const std::string& name) {
   for (std::size_t i = 0; i < st.runs.size(); ++i)
@@ -144,23 +149,69 @@ std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, co
 
   for (const auto& sc : st.sweeps) {
     const std::string best = best_case(ps, outcome, sc);
-    r += fmt::format("## Sweep {} (base run {}, {} cases)\n\n", sc.name, sc.base, sc.runs.size());
+    std::string bases;
+    for (const auto& b : sc.bases) bases += (bases.empty() ? "" : ", ") + b;
+    std::size_t grid_points = sc.bases.empty() ? 0 : sc.runs.size() / sc.bases.size();
+    if (sc.draws > 0) grid_points /= static_cast<std::size_t>(sc.draws);
+    r += fmt::format("## Sweep {} ({} {}, {} cases", sc.name, sc.bases.size() > 1 ? "base runs" : "base run", bases, sc.runs.size());
+    if (sc.bases.size() > 1 || sc.draws > 0) {
+      r += fmt::format(" = {} base{} × {} grid point{}", sc.bases.size(), sc.bases.size() > 1 ? "s" : "", grid_points,
+                       grid_points > 1 ? "s" : "");
+      if (sc.draws > 0) r += fmt::format(" × {} random draws", sc.draws);
+    }
+    r += ")\n\n";
+    if (!sc.random.empty()) {
+      r += fmt::format("Random keys (study seed {}, {}):\n\n", st.seed,
+                       sc.common_random_numbers ? "common random numbers: draw d is the same for every base and grid point"
+                                                : "an independent stream per case");
+      for (const auto& p : sc.random) {
+        std::string d;
+        if (p.dist == "uniform_rel") d = fmt::format("uniform, ±{} % of the base run's value", 100.0 * p.a);
+        else if (p.dist == "normal_rel") d = fmt::format("normal, standard deviation {} % of the base run's value", 100.0 * p.a);
+        else if (p.dist == "normal") d = fmt::format("normal, mean {}, standard deviation {}", p.a, p.b);
+        else if (p.dist == "uniform") d = fmt::format("uniform on [{}, {}]", p.a, p.b);
+        else d = fmt::format("integers {} … {}", p.a, p.b);
+        r += fmt::format("- `{}`: {}{}\n", p.key, d, p.group.empty() ? "" : fmt::format(" (group `{}`)", p.group));
+      }
+      r += "\n";
+    }
+    r += fmt::format("Every case: `sweep_{}.csv` and `sweep_{}.json`.\n\n", sc.name, sc.name);
+    if (sc.bases.size() > 1 || sc.draws > 0) {
+      const auto metrics = sweep_stat_metrics(st, sc);
+      r += "Statistics over the cases that finished (p5, p95: 5th and 95th percentiles; worst: the largest value):\n\n";
+      r += "| base | metric | cases | failed | mean | median | p5 | p95 | worst | worst case |\n"
+           "|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
+      for (const auto& bs : sweep_stats(ps, outcome, sc, metrics))
+        for (const auto& m : bs.metrics)
+          r += fmt::format("| {} | {} {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", bs.base, m.metric, info(m.metric)->unit,
+                           bs.cases, bs.failures, num(m.mean), num(m.median), num(m.p5), num(m.p95), num(m.worst),
+                           m.worst_case.empty() ? "—" : m.worst_case);
+      r += "\n";
+    }
     if (!sc.select.empty())
       r += best.empty() ? fmt::format("No case finished; nothing selected by {}.\n\n", sc.select)
                         : fmt::format("Selected by the smallest {}: **{}**.\n\n", sc.select, best);
+    if (sc.runs.size() > kMaxCaseRows) {
+      r += fmt::format("({} cases: the table of every case is in `sweep_{}.csv`.)\n\n", sc.runs.size(), sc.name);
+      continue;
+    }
     r += "| case |";
+    if (sc.bases.size() > 1) r += " base |";
+    if (sc.draws > 0) r += " draw |";
     for (const auto& k : sc.keys) r += fmt::format(" {} |", k);
     std::vector<std::string> cols = st.report.metrics;
     if (!sc.select.empty() && std::find(cols.begin(), cols.end(), sc.select) == cols.end()) cols.insert(cols.begin(), sc.select);
     for (const auto& m : cols) r += fmt::format(" {} |", m);
     r += " status |\n|---|";
-    for (std::size_t k = 0; k < sc.keys.size() + cols.size(); ++k) r += "---:|";
+    for (std::size_t k = 0; k < sc.keys.size() + cols.size() + (sc.bases.size() > 1) + (sc.draws > 0); ++k) r += "---:|";
     r += "---|\n";
     for (std::size_t c = 0; c < sc.runs.size(); ++c) {
       const std::size_t i = sc.runs[c];
       const RunResult& res = outcome.runs[i].result;
       const bool is_best = st.runs[i].name == best;
       r += fmt::format("| {} |", is_best ? "**" + st.runs[i].name + "**" : st.runs[i].name);
+      if (sc.bases.size() > 1) r += fmt::format(" {} |", sc.bases[sc.case_base[c]]);
+      if (sc.draws > 0) r += fmt::format(" {} |", sc.case_draw[c]);
       for (const auto& v : sc.values[c]) r += fmt::format(" {} |", escape(v));
       for (const auto& m : cols) r += " " + num(res.metrics.*(info(m)->member)) + " |";
       r += fmt::format(" {} |\n", res.ok ? "ok" : "failed");
@@ -188,7 +239,7 @@ std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, co
 
   for (std::size_t i = 0; i < st.runs.size(); ++i) {
     const Metrics& m = outcome.runs[i].result.metrics;
-    if (m.profile.empty()) continue;
+    if (m.profile.empty() || !st.runs[i].write_signals) continue;
     r += fmt::format("## Error profile of {} (max abs(y − r) per {} s window)\n\n", st.runs[i].name,
                      st.runs[i].settings.profile_window_s);
     r += "| window [s] | max abs(y − r) | RMS | at t [s] | where |\n|---|---:|---:|---:|---|\n";
@@ -202,7 +253,7 @@ std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, co
 
   bool any_ex = false;
   for (std::size_t i = 0; i < st.runs.size(); ++i) {
-    if (!(st.runs[i].settings.exceed_band > 0)) continue;
+    if (!(st.runs[i].settings.exceed_band > 0) || !st.runs[i].write_signals) continue;
     if (!any_ex) r += "## Exceedances\n\n", any_ex = true;
     const Metrics& m = outcome.runs[i].result.metrics;
     r += fmt::format("**{}**: abs(y − r) > {} during {:.3g} % of the window, in {} interval(s){}\n\n", st.runs[i].name,

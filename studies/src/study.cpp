@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include "vsclab/core/error.h"
+#include "vsclab/studies/sweep_random.h"
 
 namespace vsclab {
 namespace {
@@ -115,6 +116,63 @@ ParamMap effective_params(const std::vector<ParamSpec>& specs, const ParamMap& g
   return out;
 }
 
+struct Getter {
+  const Layer& l;
+  const toml::table& t;
+  std::string context;
+
+  const toml::node* node(const char* key) const { return t.get(key); }
+  std::string loc(const toml::node* n) const { return where(l, n ? n->source() : t.source()); }
+  std::string str(const char* key, bool required, std::string def = {}) const {
+    const toml::node* n = node(key);
+    if (!n) {
+      if (required) throw ConfigError(fmt::format("{}: {}: missing required key \"{}\"", loc(nullptr), context, key));
+      return def;
+    }
+    if (!n->is_string()) throw ConfigError(fmt::format("{}: {}: {} = {} must be a string", loc(n), context, key, node_text(*n)));
+    return n->as_string()->get();
+  }
+  std::vector<std::string> strs(const char* key, bool required) const {
+    const toml::node* n = node(key);
+    if (!n) {
+      if (required) throw ConfigError(fmt::format("{}: {}: missing required key \"{}\"", loc(nullptr), context, key));
+      return {};
+    }
+    std::vector<std::string> out;
+    if (n->is_array())
+      for (const auto& e : *n->as_array()) {
+        if (!e.is_string()) throw ConfigError(fmt::format("{}: {}: {} must be a list of strings", loc(n), context, key));
+        out.push_back(e.as_string()->get());
+      }
+    else
+      throw ConfigError(fmt::format("{}: {}: {} must be a list of strings", loc(n), context, key));
+    return out;
+  }
+  double num(const char* key, double def, Range r) const {
+    const toml::node* n = node(key);
+    if (!n) return def;
+    double v;
+    if (auto d = n->as_floating_point()) v = d->get();
+    else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
+    else throw ConfigError(fmt::format("{}: {}: {} = {} must be a number", loc(n), context, key, node_text(*n)));
+    if (!r.contains(v)) throw ConfigError(fmt::format("{}: {}: {} = {} must be {}", loc(n), context, key, node_text(*n), r.describe()));
+    return v;
+  }
+  std::vector<double> pair(const char* key) const {
+    const toml::node* n = node(key);
+    if (!n) return {};
+    std::vector<double> out;
+    if (n->is_array())
+      for (const auto& e : *n->as_array()) {
+        if (auto d = e.as_floating_point()) out.push_back(d->get());
+        else if (auto i = e.as_integer()) out.push_back(static_cast<double>(i->get()));
+      }
+    if (out.size() != 2 || !(out[0] < out[1]) || !std::isfinite(out[0]) || !std::isfinite(out[1]))
+      throw ConfigError(fmt::format("{}: {}: {} = {} must be [min, max] with min < max", loc(n), context, key, node_text(*n)));
+    return out;
+  }
+};
+
 const std::vector<std::string> kRunSpecialKeys = {"name", "description", "paper", "extends", "plant", "actuator",
                                                   "controller", "filters", "saturation", "sensor"};
 
@@ -144,7 +202,13 @@ class Loader {
     check_top_level();
     const Layer root{&doc_, file_, true};
     if (const toml::table* s = subtable(root, "study", "study file")) {
-      check_keys(root, *s, "[study]", {"name", "description", "plugins"});
+      check_keys(root, *s, "[study]", {"name", "description", "plugins", "seed"});
+      if (const toml::node* sd = s->get("seed")) {
+        if (!sd->as_integer() || sd->as_integer()->get() < 0)
+          throw ConfigError(fmt::format("{}: [study]: seed = {} must be an integer >= 0 (the root of the sweeps' random draws)",
+                                        where(root, sd->source()), node_text(*sd)));
+        st.seed = static_cast<std::uint64_t>(sd->as_integer()->get());
+      }
       if (const toml::node* pl = s->get("plugins")) {
         bool ok = pl->is_array();
         if (ok)
@@ -187,6 +251,8 @@ class Loader {
     for (const auto& name : all_runs) {
       st.runs.push_back(resolve_run(name));
       RunConfig& rc = st.runs.back();
+      for (const auto& sc : st.sweeps)
+        if (sc.name == rc.sweep) rc.write_signals = sc.signals;
       try {
         ps.simulators.emplace_back(build_loop(rc, catalog_), rc.settings);
       } catch (const ParamError& e) {
@@ -208,12 +274,10 @@ class Loader {
         throw ConfigError(fmt::format("{}: run \"{}\": {}", run_location(name), name, e.what()));
       }
     }
+    std::map<std::string, std::size_t> index_of;
+    for (std::size_t i = 0; i < st.runs.size(); ++i) index_of[st.runs[i].name] = i;
     for (auto& sc : st.sweeps)
-      for (std::size_t c = 0; c < sc.values.size(); ++c) {
-        const std::string run_name = fmt::format("{}_{:03}", sc.name, c);
-        for (std::size_t i = 0; i < st.runs.size(); ++i)
-          if (st.runs[i].name == run_name) sc.runs.push_back(i);
-      }
+      for (std::size_t c = 0; c < sc.values.size(); ++c) sc.runs.push_back(index_of.at(fmt::format("{}_{:03}", sc.name, c)));
     read_figures(st);
     read_report(st);
     return ps;
@@ -335,6 +399,90 @@ class Loader {
     return out;
   }
 
+  /// The effective value of a run key ("plant.kc0_N_per_m", "step_s", ...) in a resolved run.
+  static const ParamValue* effective_value(const RunConfig& rc, const std::string& key) {
+    const auto dot = key.find('.');
+    const ComponentConfig* c = &rc.settings_config;
+    std::string name = key;
+    if (dot != std::string::npos) {
+      const std::string head = key.substr(0, dot);
+      name = key.substr(dot + 1);
+      if (head == "plant") c = &rc.plant;
+      else if (head == "actuator") c = &rc.actuator;
+      else if (head == "controller") c = &rc.controller;
+      else if (head == "sensor") c = &rc.sensor_config;
+      else if (head == "saturation") c = &rc.saturation_config;
+      else return nullptr;
+    }
+    auto it = c->effective.find(name);
+    return it == c->effective.end() ? nullptr : &it->second;
+  }
+
+  /// A number of a sweep table (integer or float), or an error naming where it is.
+  static double sweep_number(const Layer& root, const toml::node& n, const std::string& ctx, const std::string& what) {
+    if (auto i = n.as_integer()) return static_cast<double>(i->get());
+    if (auto d = n.as_floating_point(); d && std::isfinite(d->get())) return d->get();
+    throw ConfigError(fmt::format("{}: {}: {} = {} must be a finite number", where(root, n.source()), ctx, what, node_text(n)));
+  }
+
+  /// random = { "<key>" = { <dist> = ..., group = "..." }, ... } of a [[sweep]].
+  std::vector<RandomParam> read_random(const Layer& root, const toml::node& r, const std::string& ctx) {
+    if (!r.is_table() || r.as_table()->empty())
+      throw ConfigError(fmt::format("{}: {}: random must be a table of key = {{ distribution }}, e.g. "
+                                    "random = {{ \"plant.kc0_N_per_m\" = {{ uniform_rel = 0.2 }} }}",
+                                    where(root, r.source()), ctx));
+    std::vector<RandomParam> out;
+    const auto& dists = random_distribution_names();
+    for (auto&& [k, v] : *r.as_table()) {
+      RandomParam p;
+      p.key = std::string(k.str());
+      const std::string kctx = fmt::format("{}: random.\"{}\"", ctx, p.key);
+      if (!v.is_table())
+        throw ConfigError(fmt::format("{}: {} must be a table such as {{ uniform_rel = 0.2 }} (distributions: {})",
+                                      where(root, v.source()), kctx, join(dists)));
+      std::vector<std::string> allowed = dists;
+      allowed.push_back("group");
+      check_keys(root, *v.as_table(), kctx, allowed);
+      for (auto&& [dk, dv] : *v.as_table()) {
+        const std::string d(dk.str());
+        if (d == "group") {
+          if (!dv.is_string() || dv.as_string()->get().empty())
+            throw ConfigError(fmt::format("{}: {}: group = {} must be a non-empty string", where(root, dv.source()), kctx, node_text(dv)));
+          p.group = dv.as_string()->get();
+          continue;
+        }
+        if (!p.dist.empty())
+          throw ConfigError(fmt::format("{}: {}: two distributions ({} and {}); give one", where(root, dk.source()), kctx, p.dist, d));
+        p.dist = d;
+        const std::string loc = where(root, dv.source());
+        if (d == "uniform_rel" || d == "normal_rel") {
+          p.a = sweep_number(root, dv, kctx, d);
+          const double hi = d == "uniform_rel" ? 1.0 : 0.5;
+          if (!(p.a >= 0.0 && p.a < hi))
+            throw ConfigError(fmt::format("{}: {}: {} = {} must be in [0, {}) (a relative spread: 0.2 = ±20 %)", loc, kctx, d,
+                                          node_text(dv), hi));
+        } else {
+          const toml::array* a = dv.as_array();
+          if (!a || a->size() != 2)
+            throw ConfigError(fmt::format("{}: {}: {} = {} must be a list of two numbers, {}", loc, kctx, d, node_text(dv),
+                                          d == "normal" ? "[mean, standard deviation]" : "[low, high]"));
+          p.a = sweep_number(root, (*a)[0], kctx, d + "[0]");
+          p.b = sweep_number(root, (*a)[1], kctx, d + "[1]");
+          if (d == "normal" && !(p.b >= 0.0))
+            throw ConfigError(fmt::format("{}: {}: normal = {}: the standard deviation must be >= 0", loc, kctx, node_text(dv)));
+          if (d != "normal" && !(p.a <= p.b))
+            throw ConfigError(fmt::format("{}: {}: {} = {}: low must be <= high", loc, kctx, d, node_text(dv)));
+          if (d == "integers" && ((*a)[0].as_integer() == nullptr || (*a)[1].as_integer() == nullptr))
+            throw ConfigError(fmt::format("{}: {}: integers = {} must be two integers [low, high]", loc, kctx, node_text(dv)));
+        }
+      }
+      if (p.dist.empty())
+        throw ConfigError(fmt::format("{}: {}: no distribution; give one of: {}", where(root, v.source()), kctx, join(dists)));
+      out.push_back(std::move(p));
+    }
+    return out;
+  }
+
   void read_sweeps(Study& st) {
     const toml::node* sw = doc_.get("sweep");
     if (!sw) return;
@@ -343,68 +491,154 @@ class Loader {
       throw ConfigError(fmt::format("{}: sweep must be an array of tables ([[sweep]])", where(root, sw->source())));
     for (const auto& n : *sw->as_array()) {
       const toml::table& t = *n.as_table();
-      check_keys(root, t, "[[sweep]]", {"name", "base", "grid", "select", "allow_failures"});
+      check_keys(root, t, "[[sweep]]", {"name", "base", "bases", "grid", "random", "draws", "common_random_numbers",
+                                        "signals", "select", "stats", "allow_failures"});
       SweepConfig sc;
       sc.name = get_string(root, t, "name", "[[sweep]]", true);
       const std::string ctx = fmt::format("sweep \"{}\"", sc.name);
       if (sc.name.empty() || sc.name.find_first_of("/\\. \t") != std::string::npos)
         throw ConfigError(fmt::format("{}: {}: name must be non-empty without '/', '\\', '.' or spaces", where(root, t.source()), ctx));
-      sc.base = get_string(root, t, "base", ctx, true);
-      if (!run_tables_.count(sc.base)) {
-        const std::string near = nearest_name(sc.base, run_order_);
-        throw ConfigError(fmt::format("{}: {}: base = \"{}\" is not a [[run]] of this study{}; runs: {}", where(root, t.get("base")->source()),
-                                      ctx, sc.base, near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near), join(run_order_)));
+      const Getter get{root, t, ctx};
+      if (t.get("base") && t.get("bases"))
+        throw ConfigError(fmt::format("{}: {}: give base (one run) or bases (a list of runs), not both", where(root, t.source()), ctx));
+      if (t.get("bases")) {
+        sc.bases = get.strs("bases", true);
+        if (sc.bases.empty())
+          throw ConfigError(fmt::format("{}: {}: bases must be a non-empty list of [[run]] names", get.loc(t.get("bases")), ctx));
+      } else {
+        sc.bases = {get_string(root, t, "base", ctx, true)};
       }
+      const toml::node* base_node = t.get("bases") ? t.get("bases") : t.get("base");
+      std::set<std::string> seen_bases;
+      for (const auto& b : sc.bases) {
+        if (!run_tables_.count(b)) {
+          const std::string near = nearest_name(b, run_order_);
+          throw ConfigError(fmt::format("{}: {}: {} = \"{}\" is not a [[run]] of this study{}; runs: {}", where(root, base_node->source()),
+                                        ctx, t.get("bases") ? "bases" : "base", b,
+                                        near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near), join(run_order_)));
+        }
+        if (!seen_bases.insert(b).second)
+          throw ConfigError(fmt::format("{}: {}: bases lists \"{}\" twice", where(root, base_node->source()), ctx, b));
+      }
+      sc.base = sc.bases.front();
       sc.select = get_string(root, t, "select", ctx, false);
-      if (const toml::node* af = t.get("allow_failures")) {
-        if (!af->is_boolean())
-          throw ConfigError(fmt::format("{}: {}: allow_failures = {} must be true or false", where(root, af->source()), ctx, node_text(*af)));
-        sc.allow_failures = af->as_boolean()->get();
-      }
-      if (!sc.select.empty()) {
-        std::vector<std::string> metric_names;
-        for (const auto& m : metric_infos()) metric_names.push_back(m.name);
-        if (std::find(metric_names.begin(), metric_names.end(), sc.select) == metric_names.end())
-          throw ConfigError(fmt::format("{}: {}: select = \"{}\" is not a metric{}", where(root, t.get("select")->source()), ctx,
-                                        sc.select, [&] { const auto nn = nearest_name(sc.select, metric_names); return nn.empty() ? std::string() : fmt::format(" (did you mean \"{}\"?)", nn); }()));
-      }
+      auto flag = [&](const char* key, bool& into) {
+        if (const toml::node* f = t.get(key)) {
+          if (!f->is_boolean())
+            throw ConfigError(fmt::format("{}: {}: {} = {} must be true or false", where(root, f->source()), ctx, key, node_text(*f)));
+          into = f->as_boolean()->get();
+        }
+      };
+      flag("allow_failures", sc.allow_failures);
+      flag("signals", sc.signals);
+      flag("common_random_numbers", sc.common_random_numbers);
+      std::vector<std::string> metric_names;
+      for (const auto& m : metric_infos()) metric_names.push_back(m.name);
+      auto check_metric = [&](const std::string& m, const toml::node* where_node, const char* key) {
+        if (std::find(metric_names.begin(), metric_names.end(), m) == metric_names.end())
+          throw ConfigError(fmt::format("{}: {}: {} = \"{}\" is not a metric{}", where(root, where_node->source()), ctx, key, m, [&] {
+            const auto nn = nearest_name(m, metric_names);
+            return nn.empty() ? std::string() : fmt::format(" (did you mean \"{}\"?)", nn);
+          }()));
+      };
+      if (!sc.select.empty()) check_metric(sc.select, t.get("select"), "select");
+      sc.stats = get.strs("stats", false);
+      for (const auto& m : sc.stats) check_metric(m, t.get("stats"), "stats");
+
+      // grid: the Cartesian product, in the TOML library's (alphabetical) key order.
       const toml::node* g = t.get("grid");
-      if (!g || !g->is_table() || g->as_table()->empty())
-        throw ConfigError(fmt::format("{}: {}: grid must be a table of key = [values], e.g. grid = {{ \"controller.V\" = [1000, 3000] }}",
-                                      where(root, g ? g->source() : t.source()), ctx));
+      const toml::node* rnd = t.get("random");
+      if (!g && !rnd)
+        throw ConfigError(fmt::format("{}: {}: a sweep needs a grid (grid = {{ \"controller.V\" = [1000, 3000] }}) and/or "
+                                      "random draws (random = {{ ... }} with draws = N)", where(root, t.source()), ctx));
       std::vector<std::vector<std::string>> toml_values, shown;
-      for (auto&& [k, v] : *g->as_table()) {
-        sc.keys.emplace_back(k.str());
-        if (!v.is_array() || v.as_array()->empty())
-          throw ConfigError(fmt::format("{}: {}: grid.\"{}\" must be a non-empty list of values", where(root, v.source()), ctx, k.str()));
-        toml_values.emplace_back();
-        shown.emplace_back();
-        for (const auto& e : *v.as_array()) {
-          std::ostringstream os;
-          e.visit([&](auto&& x) {
-            if constexpr (toml::is_table<decltype(x)> || toml::is_array<decltype(x)>) os << "";
-            else os << x;
-          });
-          if (os.str().empty())
-            throw ConfigError(fmt::format("{}: {}: grid.\"{}\" values must be numbers, strings or booleans", where(root, v.source()), ctx, k.str()));
-          toml_values.back().push_back(os.str());
-          shown.back().push_back(to_string(to_param(e, where(root, e.source()), ctx, std::string(k.str()))));
+      if (g) {
+        if (!g->is_table() || g->as_table()->empty())
+          throw ConfigError(fmt::format("{}: {}: grid must be a table of key = [values], e.g. grid = {{ \"controller.V\" = [1000, 3000] }}",
+                                        where(root, g->source()), ctx));
+        for (auto&& [k, v] : *g->as_table()) {
+          sc.keys.emplace_back(k.str());
+          if (!v.is_array() || v.as_array()->empty())
+            throw ConfigError(fmt::format("{}: {}: grid.\"{}\" must be a non-empty list of values", where(root, v.source()), ctx, k.str()));
+          toml_values.emplace_back();
+          shown.emplace_back();
+          for (const auto& e : *v.as_array()) {
+            std::ostringstream os;
+            e.visit([&](auto&& x) {
+              if constexpr (toml::is_table<decltype(x)> || toml::is_array<decltype(x)>) os << "";
+              else os << x;
+            });
+            if (os.str().empty())
+              throw ConfigError(fmt::format("{}: {}: grid.\"{}\" values must be numbers, strings or booleans", where(root, v.source()), ctx, k.str()));
+            toml_values.back().push_back(os.str());
+            shown.back().push_back(to_string(to_param(e, where(root, e.source()), ctx, std::string(k.str()))));
+          }
         }
       }
-      std::size_t cases = 1;
-      for (const auto& v : toml_values) cases *= v.size();
-      if (cases > 100000) throw ConfigError(fmt::format("{}: {}: {} cases is more than 100000", where(root, t.source()), ctx, cases));
+      sc.grid_keys = sc.keys.size();
+      if (rnd) {
+        sc.random = read_random(root, *rnd, ctx);
+        for (const auto& p : sc.random) {
+          if (std::find(sc.keys.begin(), sc.keys.end(), p.key) != sc.keys.end())
+            throw ConfigError(fmt::format("{}: {}: \"{}\" is both a grid key and a random key", where(root, rnd->source()), ctx, p.key));
+          sc.keys.push_back(p.key);
+        }
+        const toml::node* d = t.get("draws");
+        if (!d || !d->as_integer() || d->as_integer()->get() < 1 || d->as_integer()->get() > 100000)
+          throw ConfigError(fmt::format("{}: {}: draws = {} must be an integer in [1, 100000] (the random draws per base run "
+                                        "and grid point)", where(root, d ? d->source() : t.source()), ctx, d ? node_text(*d) : "(missing)"));
+        sc.draws = d->as_integer()->get();
+      } else if (const toml::node* d = t.get("draws")) {
+        throw ConfigError(fmt::format("{}: {}: draws = {} needs a random table of the keys to draw", where(root, d->source()), ctx, node_text(*d)));
+      }
+      std::size_t grid_cases = 1;
+      for (const auto& v : toml_values) grid_cases *= v.size();
+      const std::size_t per_base = grid_cases * static_cast<std::size_t>(std::max<std::int64_t>(sc.draws, 1));
+      const std::size_t cases = per_base * sc.bases.size();
+      if (per_base > 100000 || cases > 100000)
+        throw ConfigError(fmt::format("{}: {}: {} cases is more than 100000", where(root, t.source()), ctx,
+                                      per_base > 100000 ? per_base : cases));
+
+      // The base runs' values of the relative random keys.
+      std::vector<std::vector<double>> base_values(sc.bases.size());
+      for (std::size_t b = 0; b < sc.bases.size(); ++b)
+        for (const auto& p : sc.random) {
+          double v = 0.0;
+          if (p.dist == "uniform_rel" || p.dist == "normal_rel") {
+            const RunConfig rc = resolve_run(sc.bases[b]);
+            const ParamValue* pv = effective_value(rc, p.key);
+            if (!pv || !std::holds_alternative<double>(*pv))
+              throw ConfigError(fmt::format("{}: {}: random.\"{}\" = {{ {} }} needs a real parameter of the base run \"{}\"; {}",
+                                            where(root, rnd->source()), ctx, p.key, p.dist, sc.bases[b],
+                                            pv ? "this one is not a real number" : "the run has no such key (keys look like plant.kc0_N_per_m or step_s)"));
+            v = std::get<double>(*pv);
+          }
+          base_values[b].push_back(v);
+        }
+
       for (std::size_t c = 0; c < cases; ++c) {
+        const std::size_t draws = static_cast<std::size_t>(std::max<std::int64_t>(sc.draws, 1));
+        const std::size_t b = c / per_base, gpt = (c % per_base) / draws, d = c % draws;
         std::string text, label;
         std::vector<std::string> row;
-        std::size_t rest = c;
-        for (std::size_t k = sc.keys.size(); k-- > 0;) {  // the last key varies fastest
+        std::size_t rest = gpt;
+        for (std::size_t k = sc.grid_keys; k-- > 0;) {  // the last grid key varies fastest
           const std::size_t i = rest % toml_values[k].size();
           rest /= toml_values[k].size();
           text = sc.keys[k] + " = " + toml_values[k][i] + "\n" + text;
           row.insert(row.begin(), shown[k][i]);
         }
-        for (std::size_t k = 0; k < sc.keys.size(); ++k) label += (k ? ", " : "") + sc.keys[k] + " = " + row[k];
+        for (std::size_t r = 0; r < sc.random.size(); ++r) {
+          RandomParam p = sc.random[r];
+          p.base_value = base_values[b][r];
+          const double v = draw_random(p, st.seed, sc.name, sc.common_random_numbers ? d : c);
+          const std::string vt = p.dist == "integers" ? fmt::format("{}", static_cast<std::int64_t>(v)) : fmt::format("{}", v);
+          text += p.key + " = " + vt + "\n";
+          row.push_back(vt);
+        }
+        if (sc.bases.size() > 1) label = "base = " + sc.bases[b];
+        if (sc.draws > 0) label += fmt::format("{}draw {}", label.empty() ? "" : ", ", d);
+        for (std::size_t k = 0; k < sc.keys.size(); ++k) label += (label.empty() ? "" : ", ") + sc.keys[k] + " = " + row[k];
         const std::string run_name = fmt::format("{}_{:03}", sc.name, c);
         if (run_tables_.count(run_name) || generated_.count(run_name))
           throw ConfigError(fmt::format("{}: {}: generated run name \"{}\" is already taken", where(root, t.source()), ctx, run_name));
@@ -412,17 +646,20 @@ class Loader {
         try {
           layer_table = toml::parse(text);
         } catch (const toml::parse_error& e) {
-          throw ConfigError(fmt::format("{}: {}: grid keys must be run keys such as \"controller.V\": {}", where(root, g->source()), ctx,
-                                        e.description()));
+          throw ConfigError(fmt::format("{}: {}: grid and random keys must be run keys such as \"controller.V\": {}",
+                                        where(root, (g ? g : rnd)->source()), ctx, e.description()));
         }
         layer_table.insert_or_assign("description", fmt::format("{} case {}: {}", sc.name, c, label));
         sweep_tables_.push_back(std::make_unique<toml::table>(std::move(layer_table)));
-        generated_[run_name] = {sc.base, Layer{sweep_tables_.back().get(),
-                                               fmt::format("{} (sweep \"{}\", case {}: {})", where(root, g->source()), sc.name, c, label),
-                                               false},
+        generated_[run_name] = {sc.bases[b],
+                                Layer{sweep_tables_.back().get(),
+                                      fmt::format("{} (sweep \"{}\", case {}: {})", where(root, (g ? g : rnd)->source()), sc.name, c, label),
+                                      false},
                                 sc.name};
         sweep_case_names_.push_back(run_name);
         sc.values.push_back(row);
+        sc.case_base.push_back(b);
+        sc.case_draw.push_back(static_cast<std::int64_t>(d));
       }
       st.sweeps.push_back(std::move(sc));
     }
@@ -595,63 +832,6 @@ RunConfig Loader::resolve_run(const std::string& name) {
 
 namespace {
 
-struct Getter {
-  const Layer& l;
-  const toml::table& t;
-  std::string context;
-
-  const toml::node* node(const char* key) const { return t.get(key); }
-  std::string loc(const toml::node* n) const { return where(l, n ? n->source() : t.source()); }
-  std::string str(const char* key, bool required, std::string def = {}) const {
-    const toml::node* n = node(key);
-    if (!n) {
-      if (required) throw ConfigError(fmt::format("{}: {}: missing required key \"{}\"", loc(nullptr), context, key));
-      return def;
-    }
-    if (!n->is_string()) throw ConfigError(fmt::format("{}: {}: {} = {} must be a string", loc(n), context, key, node_text(*n)));
-    return n->as_string()->get();
-  }
-  std::vector<std::string> strs(const char* key, bool required) const {
-    const toml::node* n = node(key);
-    if (!n) {
-      if (required) throw ConfigError(fmt::format("{}: {}: missing required key \"{}\"", loc(nullptr), context, key));
-      return {};
-    }
-    std::vector<std::string> out;
-    if (n->is_array())
-      for (const auto& e : *n->as_array()) {
-        if (!e.is_string()) throw ConfigError(fmt::format("{}: {}: {} must be a list of strings", loc(n), context, key));
-        out.push_back(e.as_string()->get());
-      }
-    else
-      throw ConfigError(fmt::format("{}: {}: {} must be a list of strings", loc(n), context, key));
-    return out;
-  }
-  double num(const char* key, double def, Range r) const {
-    const toml::node* n = node(key);
-    if (!n) return def;
-    double v;
-    if (auto d = n->as_floating_point()) v = d->get();
-    else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
-    else throw ConfigError(fmt::format("{}: {}: {} = {} must be a number", loc(n), context, key, node_text(*n)));
-    if (!r.contains(v)) throw ConfigError(fmt::format("{}: {}: {} = {} must be {}", loc(n), context, key, node_text(*n), r.describe()));
-    return v;
-  }
-  std::vector<double> pair(const char* key) const {
-    const toml::node* n = node(key);
-    if (!n) return {};
-    std::vector<double> out;
-    if (n->is_array())
-      for (const auto& e : *n->as_array()) {
-        if (auto d = e.as_floating_point()) out.push_back(d->get());
-        else if (auto i = e.as_integer()) out.push_back(static_cast<double>(i->get()));
-      }
-    if (out.size() != 2 || !(out[0] < out[1]) || !std::isfinite(out[0]) || !std::isfinite(out[1]))
-      throw ConfigError(fmt::format("{}: {}: {} = {} must be [min, max] with min < max", loc(n), context, key, node_text(*n)));
-    return out;
-  }
-};
-
 bool safe_file_name(const std::string& s) {
   return !s.empty() && s.find_first_of("/\\ \t.") == std::string::npos;
 }
@@ -700,6 +880,9 @@ void Loader::read_figures(Study& st) {
         throw ConfigError(fmt::format("{}: {}: runs and signals must not be empty", g.loc(&n), g.context));
       auto check_signals = [&](const std::vector<std::string>& runs, const std::vector<std::string>& sigs, const char* key) {
         for (const auto& r : runs) {
+          if (!st.runs[run_index(r, g.node("runs"))].write_signals)
+            throw ConfigError(fmt::format("{}: {}: run \"{}\" is a case of sweep \"{}\", which writes no signals (signals = false)",
+                                          g.loc(g.node("runs")), g.context, r, st.runs[run_index(r, g.node("runs"))].sweep));
           const auto cols = prepared_->simulators[run_index(r, g.node("runs"))].signal_names();
           for (const auto& sname : sigs)
             if (std::find(cols.begin(), cols.end(), sname) == cols.end()) {
@@ -743,8 +926,53 @@ void Loader::read_figures(Study& st) {
       f.omega_max_rad_s = g.num("omega_max_rad_s", 1e4, Range::positive());
       if (!(f.omega_min_rad_s < f.omega_max_rad_s))
         throw ConfigError(fmt::format("{}: {}: omega_min_rad_s must be < omega_max_rad_s", g.loc(&n), g.context));
+    } else if (f.kind == "sweep_map" || f.kind == "sweep_box") {
+      const bool map = f.kind == "sweep_map";
+      check_keys(root, t, g.context,
+                 map ? std::vector<std::string>{"name", "kind", "title", "sweep", "x", "y", "x_scale", "xlabel", "ylabel", "logscale_y"}
+                     : std::vector<std::string>{"name", "kind", "title", "sweep", "y", "ylabel", "logscale_y"});
+      f.sweep = g.str("sweep", true);
+      const SweepConfig* sc = nullptr;
+      std::vector<std::string> sweep_names;
+      for (const auto& s : st.sweeps) {
+        sweep_names.push_back(s.name);
+        if (s.name == f.sweep) sc = &s;
+      }
+      if (!sc)
+        throw ConfigError(fmt::format("{}: {}: sweep = \"{}\" is not a sweep of this study; sweeps: {}", g.loc(g.node("sweep")),
+                                      g.context, f.sweep, sweep_names.empty() ? "(none)" : join(sweep_names)));
+      f.y = g.str("y", true);
+      std::vector<std::string> metric_names;
+      for (const auto& m : metric_infos()) metric_names.push_back(m.name);
+      if (std::find(metric_names.begin(), metric_names.end(), f.y) == metric_names.end()) {
+        const auto nn = nearest_name(f.y, metric_names);
+        throw ConfigError(fmt::format("{}: {}: y = \"{}\" is not a metric{}", g.loc(g.node("y")), g.context, f.y,
+                                      nn.empty() ? std::string() : fmt::format(" (did you mean \"{}\"?)", nn)));
+      }
+      if (map) {
+        f.x = g.str("x", true);
+        const auto k = std::find(sc->keys.begin(), sc->keys.end(), f.x);
+        if (k == sc->keys.end())
+          throw ConfigError(fmt::format("{}: {}: x = \"{}\" is not a key of sweep \"{}\"; its keys: {}", g.loc(g.node("x")), g.context,
+                                        f.x, sc->name, join(sc->keys)));
+        for (const auto& row : sc->values) {
+          const std::string& v = row[static_cast<std::size_t>(k - sc->keys.begin())];
+          char* end = nullptr;
+          std::strtod(v.c_str(), &end);
+          if (v.empty() || *end != '\0')
+            throw ConfigError(fmt::format("{}: {}: x = \"{}\" takes the value {}, which is not a number", g.loc(g.node("x")), g.context, f.x, v));
+        }
+        f.x_scale = g.num("x_scale", 1.0, Range::positive());
+        f.xlabel = g.str("xlabel", false, f.x);
+      }
+      f.ylabel = g.str("ylabel", false);
+      if (const toml::node* ly = g.node("logscale_y")) {
+        if (!ly->is_boolean())
+          throw ConfigError(fmt::format("{}: {}: logscale_y = {} must be true or false", g.loc(ly), g.context, node_text(*ly)));
+        f.logscale_y = ly->as_boolean()->get();
+      }
     } else {
-      throw ConfigError(fmt::format("{}: {}: kind = \"{}\" must be one of: time, bode", g.loc(g.node("kind")), g.context, f.kind));
+      throw ConfigError(fmt::format("{}: {}: kind = \"{}\" must be one of: time, bode, sweep_map, sweep_box", g.loc(g.node("kind")), g.context, f.kind));
     }
     st.figures.push_back(std::move(f));
   }

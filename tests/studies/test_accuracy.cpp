@@ -25,7 +25,7 @@ class Accuracy : public ::testing::Test {
     try {
       const fs::path out = fs::temp_directory_path() / ("vsclab_accuracy_" + std::to_string(::getpid()));
       study_ = new PreparedStudy(load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / "accuracy.toml", builtin_catalog()));
-      outcome_ = new StudyOutcome(run_study(*study_, out, {false, true}));
+      outcome_ = new StudyOutcome(run_study(*study_, out, {.plots = false, .quiet = true}));
       fs::remove_all(out);
     } catch (const std::exception& e) {
       error_ = e.what();

@@ -36,7 +36,7 @@ struct Ran {
 Ran run_file(const std::string& file) {
   const fs::path out = fs::temp_directory_path() / ("vsclab_test_" + file + "_" + std::to_string(::getpid()));
   Ran r{load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / file, builtin_catalog()), {}};
-  r.outcome = run_study(r.study, out, {false, true});
+  r.outcome = run_study(r.study, out, {.plots = false, .quiet = true});
   fs::remove_all(out);
   return r;
 }

@@ -27,7 +27,7 @@ class PaperStudy : public ::testing::Test {
     fs::remove_all(out_);
     try {
       study_ = new PreparedStudy(load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / "paper.toml", builtin_catalog()));
-      outcome_ = new StudyOutcome(run_study(*study_, out_, {false, true}));
+      outcome_ = new StudyOutcome(run_study(*study_, out_, {.plots = false, .quiet = true}));
     } catch (const std::exception& e) {
       setup_error_ = e.what();  // reported as a failure by every test, not as a skip
     }

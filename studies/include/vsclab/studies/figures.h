@@ -5,6 +5,7 @@
 ///  - kind "time": chosen signals of chosen runs against time, with an optional lower panel.
 ///  - kind "bode": magnitude (dB) and phase (deg) of blocks of a run in series, from their
 ///    linearisation (core/linearize.h).
+///  - kinds "sweep_map" and "sweep_box": statistics of a sweep's results (write_sweep_figures).
 
 #include <filesystem>
 #include <string>
@@ -21,6 +22,14 @@ std::vector<std::string> write_figures(const PreparedStudy& study, const std::fi
 /// Log-log figures of the convergence tables that name a `figure`; returns the PNGs made.
 std::vector<std::string> write_convergence_figures(const PreparedStudy& study, const StudyOutcome& outcome,
                                                    const std::filesystem::path& out, bool plot);
+
+/// Figures of sweep results (kinds sweep_map and sweep_box); returns the PNGs made.
+///  - sweep_map: for each base run, the median of metric `y` against key `x` (scaled by
+///    x_scale), with the 5–95 % band of the cases at each x value: e.g. the regulation band
+///    against train speed per controller, a resonance map.
+///  - sweep_box: one box per base run: 25–75 % box, 5–95 % whiskers, the median.
+std::vector<std::string> write_sweep_figures(const PreparedStudy& study, const StudyOutcome& outcome,
+                                             const std::filesystem::path& out, bool plot);
 
 /// Bode data of blocks of a loop in series: rows of [ω, |G| dB, ∠G deg (unwrapped)].
 std::vector<std::array<double, 3>> bode_data(const ClosedLoop& loop, const std::vector<std::string>& blocks,

@@ -5,6 +5,7 @@
 /// period — and builds every simulator before anything runs, so a bad study fails with exit 2
 /// and leaves no files. The file format is documented in docs/study-files.md.
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -31,6 +32,9 @@ struct RunConfig {
   std::string description;
   std::string paper;  ///< what the paper reports for this run (shown in the report)
   std::string sweep;  ///< the sweep that generated this run ("" for a [[run]] of the file)
+  /// false for the cases of a sweep with `signals = false`: no CSV, no <run>.json, not listed
+  /// under `runs` in summary.json (their results are in the sweep's table).
+  bool write_signals = true;
   RunSettings settings;
   ComponentConfig plant, actuator, controller;
   std::vector<ComponentConfig> filters;
@@ -42,10 +46,16 @@ struct RunConfig {
 };
 
 struct FigureConfig {
-  std::string name, kind, title;  ///< kind: "time" | "bode"
+  std::string name, kind, title;  ///< kind: "time" | "bode" | "sweep_map" | "sweep_box"
   // time
   std::vector<std::string> runs, signals, lower_signals;
   std::vector<std::string> lower_runs;  ///< runs plotted in the lower panel (default: runs)
+  // sweep_map (a metric against a key, median and 5–95 % band per base) and sweep_box (a box
+  // plot of a metric per base: 5, 25, 50, 75, 95 % percentiles)
+  std::string sweep, x, y;  ///< the sweep, the key on the x axis (sweep_map), the metric
+  double x_scale = 1.0;     ///< x values are multiplied by this (e.g. 3.6: m/s to km/h)
+  std::string xlabel;
+  bool logscale_y = false;
   std::string ylabel, lower_ylabel;
   std::vector<double> yrange, xrange;
   // bode
@@ -75,18 +85,45 @@ struct ReportConfig {
   std::vector<ConvergenceConfig> convergence;
 };
 
-/// A Cartesian grid of runs generated from a base run: every combination of the values of
-/// `keys` (run keys such as "controller.kp" or "step_s"). Cases are named <name>_000, …
+/// A random parameter of a Monte-Carlo sweep. Each draw d gives every random key a value from
+/// its distribution; keys of the same `group` share one underlying variate (e.g. the mean and the
+/// harmonic of the catenary stiffness scaled together).
+struct RandomParam {
+  std::string key;    ///< a run key, as in `grid`
+  std::string dist;   ///< uniform | uniform_rel | normal | normal_rel | integers
+  std::string group;  ///< keys with the same group draw the same variate ("" = the key itself)
+  double a = 0.0;     ///< uniform: low; normal: mean; integers: low; *_rel: the relative spread
+  double b = 0.0;     ///< uniform: high; normal: standard deviation; integers: high
+  double base_value = 0.0;  ///< *_rel: the value of the key in each base run (set per base)
+};
+
+/// A sweep: runs generated from one or several base runs (e.g. one per controller), over every
+/// combination of the values of the `grid` keys and, with `draws = N`, N random draws of the
+/// `random` keys. Case c = (base b, grid point g, draw d) with c = (b·G + g)·D + d; cases are
+/// named <name>_000, … The random values of draw d come from a counter-based generator keyed by
+/// the study seed, the sweep name, the key's group and d (with common_random_numbers, the
+/// default: every base and grid point sees the same draws) or c (without): they do not depend
+/// on the order runs are executed in, the thread count or the MPI rank count.
 struct SweepConfig {
-  std::string name, base, select;  ///< select: metric minimised over ok cases ("" = none)
+  std::string name, base, select;  ///< base: the first base run; select: metric minimised over ok cases ("" = none)
+  std::vector<std::string> bases;  ///< the base runs (at least one)
   bool allow_failures = false;     ///< failed cases do not make the study fail (exit 0)
-  std::vector<std::string> keys;
-  std::vector<std::size_t> runs;                ///< indices into Study::runs
+  bool signals = true;             ///< false: cases write no CSV (only the sweep table)
+  bool common_random_numbers = true;
+  std::int64_t draws = 0;          ///< random draws per base and grid point (0: no random keys)
+  std::vector<std::string> keys;   ///< the grid keys, then the random keys
+  std::size_t grid_keys = 0;       ///< how many of `keys` are grid keys
+  std::vector<RandomParam> random;
+  std::vector<std::size_t> runs;                ///< indices into Study::runs, per case
   std::vector<std::vector<std::string>> values;  ///< per case, the value of each key (as text)
+  std::vector<std::size_t> case_base;            ///< per case, the index of its base in `bases`
+  std::vector<std::int64_t> case_draw;           ///< per case, its draw (0 without random keys)
+  std::vector<std::string> stats;  ///< metrics summarised per base in the report ("" = report.metrics)
 };
 
 struct Study {
   std::string name, description;
+  std::uint64_t seed = 0;  ///< [study] seed: the root of every sweep's random draws
   std::filesystem::path source;
   std::vector<RunConfig> runs;
   std::vector<FigureConfig> figures;

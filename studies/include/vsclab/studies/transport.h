@@ -1,0 +1,38 @@
+#pragma once
+/// \file transport.h
+/// How the runs of a study are shared among processes and their results brought together.
+/// run_study gives process `rank` of `size` every size-th run still to do (round robin over the
+/// runs in study order) and gathers every process's records on rank 0, which alone writes the
+/// summary, the tables, the report and the figures. A single process is rank 0 of 1
+/// (SingleProcess); the `vsclab` program provides an MPI implementation when built with MPI.
+/// The library itself does not depend on MPI.
+
+#include <string>
+#include <vector>
+
+namespace vsclab {
+
+class CaseTransport {
+ public:
+  virtual ~CaseTransport() = default;
+  virtual int rank() const = 0;
+  virtual int size() const = 0;
+  /// Returns when every process has called it.
+  virtual void barrier() = 0;
+  /// Every process passes a text; rank 0 receives all of them in rank order, the others nothing.
+  virtual std::vector<std::string> gather(const std::string& mine) = 0;
+  /// The logical or of `v` over all processes, on every process.
+  virtual bool any(bool v) = 0;
+};
+
+/// One process: rank 0 of 1.
+class SingleProcess final : public CaseTransport {
+ public:
+  int rank() const override { return 0; }
+  int size() const override { return 1; }
+  void barrier() override {}
+  std::vector<std::string> gather(const std::string& mine) override { return {mine}; }
+  bool any(bool v) override { return v; }
+};
+
+}  // namespace vsclab
