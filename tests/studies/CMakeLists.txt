@@ -6,7 +6,8 @@ foreach(p good_plugin clash_plugin old_version_plugin no_entry_library)
   target_link_libraries(${p} PRIVATE vsclab::controllers)
 endforeach()
 
-vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugins.cpp test_reliability.cpp test_accuracy.cpp)
+vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugins.cpp test_reliability.cpp test_accuracy.cpp
+  test_sweeps.cpp)
 target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(test_studies vsclab good_plugin clash_plugin old_version_plugin no_entry_library)
 target_compile_definitions(test_studies PRIVATE
@@ -14,3 +15,11 @@ target_compile_definitions(test_studies PRIVATE
   CLASH_PLUGIN="$<TARGET_FILE:clash_plugin>"
   OLD_VERSION_PLUGIN="$<TARGET_FILE:old_version_plugin>"
   NO_ENTRY_LIBRARY="$<TARGET_FILE:no_entry_library>")
+
+# The same sweep under `mpirun -np 2` and with two threads: byte-identical files.
+if(VSCLAB_WITH_MPI AND MPIEXEC_EXECUTABLE)
+  add_test(NAME Mpi.TwoRanksGiveTheFilesOfTheThreadedRun
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.sh $<TARGET_FILE:vsclab> ${MPIEXEC_EXECUTABLE}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_small.toml ${CMAKE_CURRENT_BINARY_DIR}/mpi_sweep)
+  set_tests_properties(Mpi.TwoRanksGiveTheFilesOfTheThreadedRun PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+endif()

@@ -1,0 +1,518 @@
+// Sweeps: Monte-Carlo draws (reproducible, in range, shared by groups and across bases), the case
+// layout, results independent of the thread count, resuming an interrupted study (in process
+// and through the CLI with SIGINT), the run records, the statistics, and bad sweep tables.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "vsclab/core/error.h"
+#include "vsclab/studies/builtin.h"
+#include "vsclab/studies/case_record.h"
+#include "vsclab/studies/journal.h"
+#include "vsclab/studies/runner.h"
+#include "vsclab/studies/study.h"
+#include "vsclab/studies/sweep_random.h"
+#include "vsclab/studies/sweep_table.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace vsclab;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+fs::path scratch(const std::string& what) {
+  const fs::path d = fs::temp_directory_path() / ("vsclab_sweep_" + what + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+int run_cli(const std::string& args, std::string* out = nullptr) {
+  FILE* p = popen((std::string(VSCLAB_CLI) + " " + args + " 2>&1").c_str(), "r");
+  std::string text;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) text += buf.data();
+  const int status = pclose(p);
+  if (out) *out = text;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// Two controllers on the pantograph, 3 speeds × 5 random catenaries each, Test 3's noise with
+/// a random seed: 30 cases of 0.3 s, plus the two base runs (which write signals).
+std::string sweep_study(double t_end_s = 0.3, const std::string& extra_sweep_keys = "") {
+  return "[study]\nname = \"mc\"\nseed = 11\n"
+         "[defaults]\nt_end_s = " + std::to_string(t_end_s) + "\nstep_s = 1e-4\nreference = 100.0\nt_eval_start_s = 0.1\n"
+         "decimation = 50\n"
+         "plant = { type = \"pantograph\", t_ramp_s = 0.0 }\nsaturation = { upper = 0.0 }\n"
+         "sensor = { noise = \"uniform\", amplitude = 2.0, noise_period_s = 1e-3, seed = 1 }\n"
+         "[[run]]\nname = \"vsc2\"\nfilters = [{ type = \"integrator\" }]\ncontroller = { type = \"vsc2\", V = 500.0, beta = 0.52 }\n"
+         "[[run]]\nname = \"smc1\"\ncontroller = { type = \"smc1\", K = 50.0, phi = 3.0, u0 = -40.0 }\n"
+         "[[sweep]]\nname = \"robust\"\nbases = [\"vsc2\", \"smc1\"]\ndraws = 5\nsignals = false\nallow_failures = true\n" +
+         extra_sweep_keys +
+         "[sweep.grid]\n\"plant.v_max_m_s\" = [30.0, 60.0, 90.0]\n"
+         "[sweep.random]\n"
+         "\"plant.kc0_N_per_m\" = { uniform_rel = 0.2, group = \"stiffness\" }\n"
+         "\"plant.kc1_N_per_m\" = { uniform_rel = 0.2, group = \"stiffness\" }\n"
+         "\"plant.mc0_kg\" = { uniform_rel = 0.2 }\n"
+         "\"sensor.seed\" = { integers = [1, 1000000] }\n"
+         "[[figure]]\nname = \"map\"\nkind = \"sweep_map\"\nsweep = \"robust\"\nx = \"plant.v_max_m_s\"\nx_scale = 3.6\n"
+         "y = \"max_abs_error\"\n"
+         "[[figure]]\nname = \"box\"\nkind = \"sweep_box\"\nsweep = \"robust\"\ny = \"rms_error\"\n"
+         "[report]\nmetrics = [\"max_abs_error\", \"rms_error\"]\n";
+}
+
+PreparedStudy load(const std::string& text, const std::vector<std::string>& sets = {}) {
+  return load_study_text(text, "mc.toml", builtin_catalog(), sets);
+}
+
+RunOptions options(int threads) {
+  RunOptions o;
+  o.plots = false;
+  o.quiet = true;
+  o.threads = threads;
+  return o;
+}
+
+/// The result files of a study folder that must not depend on how it was computed.
+const std::vector<std::string> kResultFiles = {"sweep_robust.csv", "sweep_robust.json", "summary.json", "report.md",
+                                               "vsc2.csv",         "vsc2.json",         "smc1.csv",     "smc1.json",
+                                               "figures/map.dat",  "figures/box.dat"};
+
+void expect_same_results(const fs::path& a, const fs::path& b) {
+  for (const auto& f : kResultFiles) {
+    ASSERT_TRUE(fs::exists(a / f)) << (a / f);
+    ASSERT_TRUE(fs::exists(b / f)) << (b / f);
+    EXPECT_TRUE(slurp(a / f) == slurp(b / f)) << f << " differs between " << a << " and " << b;
+  }
+}
+
+std::size_t journal_lines(const fs::path& out) {
+  std::size_t n = 0;
+  if (!fs::is_directory(out / "journal")) return 0;
+  for (const auto& e : fs::directory_iterator(out / "journal")) {
+    std::ifstream in(e.path());
+    std::string line;
+    while (std::getline(in, line)) ++n;
+  }
+  return n;
+}
+
+// ---------------------------------------------------------------------------------------------
+TEST(SweepRandom, DrawsAreReproducibleAndFollowTheirDistribution) {
+  RandomParam k{"plant.kc0_N_per_m", "uniform_rel", "", 0.2, 0.0, 7000.0};
+  double sum = 0.0, lo = 1e300, hi = -1e300;
+  const int n = 20000;
+  for (int d = 0; d < n; ++d) {
+    const double v = draw_random(k, 3, "s", static_cast<std::uint64_t>(d));
+    EXPECT_EQ(v, draw_random(k, 3, "s", static_cast<std::uint64_t>(d)));  // a pure function of its inputs
+    sum += v, lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  EXPECT_GE(lo, 5600.0);
+  EXPECT_LE(hi, 8400.0);
+  EXPECT_LT(lo, 5620.0);  // the whole interval is reached
+  EXPECT_GT(hi, 8380.0);
+  EXPECT_NEAR(sum / n, 7000.0, 7000.0 * 0.2 * 0.03);  // 0.58 sd/√n ≈ 0.004 of the half-width
+
+  RandomParam g{"x", "normal", "", 5.0, 2.0, 0.0};
+  double s1 = 0.0, s2 = 0.0;
+  for (int d = 0; d < n; ++d) {
+    const double v = draw_random(g, 3, "s", static_cast<std::uint64_t>(d));
+    s1 += v, s2 += v * v;
+  }
+  const double mean = s1 / n, sd = std::sqrt(s2 / n - mean * mean);
+  EXPECT_NEAR(mean, 5.0, 0.05);
+  EXPECT_NEAR(sd, 2.0, 0.05);
+
+  RandomParam die{"sensor.seed", "integers", "", 1.0, 6.0, 0.0};
+  std::map<double, int> faces;
+  for (int d = 0; d < 6000; ++d) ++faces[draw_random(die, 3, "s", static_cast<std::uint64_t>(d))];
+  ASSERT_EQ(faces.size(), 6u);
+  for (const auto& [v, c] : faces) {
+    EXPECT_EQ(v, std::floor(v));
+    EXPECT_GE(v, 1.0);
+    EXPECT_LE(v, 6.0);
+    EXPECT_NEAR(c, 1000, 150) << "face " << v;
+  }
+
+  // Keys of one group share the variate; other groups, sweeps and seeds do not.
+  RandomParam k1{"plant.kc1_N_per_m", "uniform_rel", "stiffness", 0.2, 0.0, 3360.0};
+  RandomParam k0{"plant.kc0_N_per_m", "uniform_rel", "stiffness", 0.2, 0.0, 7000.0};
+  RandomParam m0{"plant.mc0_kg", "uniform_rel", "", 0.2, 0.0, 7000.0};
+  for (std::uint64_t d = 0; d < 50; ++d) {
+    EXPECT_DOUBLE_EQ(draw_random(k0, 3, "s", d) / 7000.0, draw_random(k1, 3, "s", d) / 3360.0);
+    EXPECT_NE(draw_random(k0, 3, "s", d), draw_random(m0, 3, "s", d));
+    EXPECT_NE(draw_random(k0, 3, "s", d), draw_random(k0, 4, "s", d));
+    EXPECT_NE(draw_random(k0, 3, "s", d), draw_random(k0, 3, "t", d));
+  }
+}
+
+TEST(SweepLoad, CasesAreBasesTimesGridTimesDrawsWithCommonRandomNumbers) {
+  const PreparedStudy ps = load(sweep_study());
+  ASSERT_EQ(ps.study.sweeps.size(), 1u);
+  const SweepConfig& sc = ps.study.sweeps[0];
+  ASSERT_EQ(sc.runs.size(), 2u * 3u * 5u);
+  ASSERT_EQ(ps.study.runs.size(), 2u + 30u);
+  ASSERT_EQ(sc.keys, (std::vector<std::string>{"plant.v_max_m_s", "plant.kc0_N_per_m", "plant.kc1_N_per_m", "plant.mc0_kg",
+                                                "sensor.seed"}));
+  EXPECT_EQ(sc.grid_keys, 1u);
+  for (std::size_t c = 0; c < sc.runs.size(); ++c) {
+    const RunConfig& rc = ps.study.runs[sc.runs[c]];
+    char name[32];
+    std::snprintf(name, sizeof name, "robust_%03zu", c);
+    EXPECT_EQ(rc.name, name);
+    EXPECT_FALSE(rc.write_signals);
+    EXPECT_EQ(sc.case_base[c], c / 15);                             // c = (b·G + g)·D + d
+    EXPECT_EQ(sc.case_draw[c], static_cast<std::int64_t>(c % 5));
+    EXPECT_EQ(rc.controller.type, c < 15 ? "vsc2" : "smc1");
+    EXPECT_EQ(std::get<double>(rc.plant.effective.at("v_max_m_s")), (std::vector<double>{30.0, 60.0, 90.0})[(c / 5) % 3]);
+    // The case's plant has the drawn values, mean and harmonic scaled by one factor.
+    const double kc0 = std::get<double>(rc.plant.effective.at("kc0_N_per_m"));
+    const double kc1 = std::get<double>(rc.plant.effective.at("kc1_N_per_m"));
+    EXPECT_DOUBLE_EQ(kc0 / 7000.0, kc1 / 3360.0);
+    EXPECT_GE(kc0, 5600.0);
+    EXPECT_LE(kc0, 8400.0);
+    EXPECT_EQ(std::to_string(std::get<std::int64_t>(rc.sensor_config.effective.at("seed"))), sc.values[c][4]);
+    // Common random numbers: draw d is the same catenary for every base and speed.
+    const std::size_t same_draw_other_base = (c + 15) % 30, same_draw_other_speed = (c + 5) % 30;
+    for (std::size_t k = 1; k < sc.keys.size(); ++k) {
+      EXPECT_EQ(sc.values[c][k], sc.values[same_draw_other_base][k]);
+      EXPECT_EQ(sc.values[c][k], sc.values[same_draw_other_speed][k]);
+    }
+  }
+  EXPECT_NE(sc.values[0][1], sc.values[1][1]);  // different draws differ
+
+  // Without common random numbers every case has its own stream; another seed, other values.
+  const PreparedStudy independent = load(sweep_study(0.3, "common_random_numbers = false\n"));
+  const SweepConfig& si = independent.study.sweeps[0];
+  EXPECT_EQ(si.values[0], sc.values[0]);  // case 0 is draw 0 either way
+  EXPECT_NE(si.values[5][1], sc.values[5][1]);
+  EXPECT_NE(si.values[15][1], sc.values[15][1]);
+  std::string reseeded = sweep_study();
+  reseeded.replace(reseeded.find("seed = 11"), 9, "seed = 12");
+  EXPECT_NE(load(reseeded).study.sweeps[0].values[0][1], sc.values[0][1]);
+  // Loading twice gives the same cases.
+  EXPECT_EQ(load(sweep_study()).study.sweeps[0].values, sc.values);
+}
+
+TEST(SweepRun, SameBytesWhateverTheThreadCount) {
+  const fs::path d = scratch("threads");
+  const PreparedStudy ps = load(sweep_study());
+  const StudyOutcome one = run_study(ps, d / "one", options(1));
+  const StudyOutcome three = run_study(ps, d / "three", options(3));
+  ASSERT_TRUE(one.all_ok());
+  ASSERT_FALSE(one.interrupted);
+  EXPECT_EQ(one.computed, 32u);
+  EXPECT_EQ(three.computed, 32u);
+  expect_same_results(d / "one", d / "three");
+  // The table has a row per case with its values and metrics.
+  const std::string table = slurp(d / "one" / "sweep_robust.csv");
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 31);
+  EXPECT_EQ(table.rfind("case,base,draw,plant.v_max_m_s,plant.kc0_N_per_m,", 0), 0u) << table.substr(0, 200);
+  // Signal-less cases write no per-run files and are not under "runs" in summary.json.
+  EXPECT_FALSE(fs::exists(d / "one" / "robust_000.csv"));
+  EXPECT_FALSE(fs::exists(d / "one" / "robust_000.json"));
+  EXPECT_EQ(slurp(d / "one" / "summary.json").find("\"robust_000\""), std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST(SweepRun, InterruptedThenRerunCompletesTheSameFiles) {
+  const fs::path d = scratch("resume");
+  const PreparedStudy ps = load(sweep_study());
+  ASSERT_TRUE(run_study(ps, d / "reference", options(2)).all_ok());
+
+  std::atomic<bool> cancel{false};
+  RunOptions o = options(2);
+  o.cancel = &cancel;
+  o.on_run_done = [&](std::size_t done) {
+    if (done == 9) cancel = true;
+  };
+  const StudyOutcome cut = run_study(ps, d / "out", o);
+  ASSERT_TRUE(cut.interrupted);
+  EXPECT_GE(cut.computed, 9u);
+  EXPECT_LT(cut.computed, 32u);
+  EXPECT_FALSE(fs::exists(d / "out" / "summary.json"));
+  EXPECT_FALSE(fs::exists(d / "out" / "report.md"));
+  EXPECT_FALSE(fs::exists(d / "out" / "sweep_robust.csv"));
+  EXPECT_EQ(journal_lines(d / "out"), cut.computed);
+
+  const StudyOutcome rest = run_study(ps, d / "out", options(2));
+  ASSERT_FALSE(rest.interrupted);
+  EXPECT_EQ(rest.resumed, cut.computed);
+  EXPECT_EQ(rest.computed, 32u - cut.computed);
+  expect_same_results(d / "reference", d / "out");
+
+  // A complete folder is not resumed: a new run of the study recomputes everything.
+  const StudyOutcome again = run_study(ps, d / "out", options(2));
+  EXPECT_EQ(again.resumed, 0u);
+  EXPECT_EQ(again.computed, 32u);
+  expect_same_results(d / "reference", d / "out");
+  fs::remove_all(d);
+}
+
+TEST(SweepRun, ResumeSkipsOnlyRunsWithTheSameConfigurationAndIgnoresACutLine) {
+  const fs::path d = scratch("resume_changed");
+  const PreparedStudy ps = load(sweep_study());
+  std::atomic<bool> cancel{false};
+  RunOptions o = options(1);
+  o.cancel = &cancel;
+  o.on_run_done = [&](std::size_t done) {
+    if (done == 6) cancel = true;
+  };
+  const StudyOutcome cut = run_study(ps, d / "out", o);
+  ASSERT_TRUE(cut.interrupted);
+  ASSERT_EQ(cut.computed, 6u);
+
+  // A journal line cut short by a kill is skipped, not misread.
+  {
+    std::ofstream j(d / "out" / "journal" / "runs-0.jsonl", std::ios::app);
+    j << "{\"index\": 7, \"run\": \"robust_005\", \"fingerprint\": \"00";
+  }
+  std::size_t skipped = 0;
+  EXPECT_EQ(Journal::read(d / "out" / "journal", &skipped).size(), 6u);
+  EXPECT_EQ(skipped, 1u);
+
+  // The same study with another reference: no record matches its fingerprints.
+  const PreparedStudy changed = load(sweep_study(), {"all.reference=99.0"});
+  const StudyOutcome fresh = run_study(changed, d / "out", options(2));
+  EXPECT_EQ(fresh.resumed, 0u);
+  EXPECT_EQ(fresh.computed, 32u);
+
+  // --fresh ignores a journal.
+  std::atomic<bool> cancel2{false};
+  RunOptions o2 = options(1);
+  o2.cancel = &cancel2;
+  o2.on_run_done = [&](std::size_t done) {
+    if (done == 4) cancel2 = true;
+  };
+  ASSERT_TRUE(run_study(ps, d / "out2", o2).interrupted);
+  RunOptions o3 = options(2);
+  o3.fresh = true;
+  const StudyOutcome f = run_study(ps, d / "out2", o3);
+  EXPECT_EQ(f.resumed, 0u);
+  EXPECT_EQ(f.computed, 32u);
+  fs::remove_all(d);
+}
+
+TEST(CaseRecord, RoundTripIsExact) {
+  CaseRecord r;
+  r.index = 17;
+  r.run = "robust_017";
+  r.fingerprint = fingerprint_of("x");
+  r.wall_time_s = 0.1 + 0.2;
+  r.result.ok = false;
+  r.result.reason = "t = 0.1 s: plant state 2 is not finite, \"quoted\"\n";
+  r.result.t_stop_s = 0.1;
+  r.result.steps = 1234567890123;
+  Metrics& m = r.result.metrics;
+  m.max_abs_error = 1.0 / 3.0;
+  m.rms_error = std::nextafter(1.0, 2.0);
+  m.reaching_time_s = std::numeric_limits<double>::quiet_NaN();
+  m.command_peak = std::numeric_limits<double>::infinity();
+  m.min_force = -std::numeric_limits<double>::infinity();
+  m.mean_force = -0.0;
+  m.std_force = 5e-324;
+  m.aux_names = {"speed_kmh", "span_position_m"};
+  m.aux_at_max = {350.0, 12.5};
+  m.exceedances.push_back({1.0, 1.5, 1.25, 2.0 / 7.0, {300.0, 1.0 / 9.0}});
+  m.profile.push_back({0.0, 0.5, 0.25, 1e-300, 3e-17, {1.0, 2.0}});
+  r.series["y"] = {{0.0, 100.0}, {1e-4, 100.0 + 1e-13}};
+  const std::string line = format_case_record(r);
+  ASSERT_EQ(line.back(), '\n');
+  EXPECT_EQ(std::count(line.begin(), line.end(), '\n'), 1);
+  const auto back = parse_case_record(line);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->index, r.index);
+  EXPECT_EQ(back->run, r.run);
+  EXPECT_EQ(back->fingerprint, r.fingerprint);
+  EXPECT_EQ(back->result.reason, r.result.reason);
+  EXPECT_EQ(back->result.steps, r.result.steps);
+  EXPECT_FALSE(back->result.ok);
+  auto bits = [](double x) {
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+  };
+  for (const auto& info : metric_infos())
+    EXPECT_EQ(bits(back->result.metrics.*info.member), bits(m.*info.member)) << info.name;
+  EXPECT_EQ(back->result.metrics.aux_names, m.aux_names);
+  EXPECT_EQ(back->result.metrics.aux_at_max, m.aux_at_max);
+  ASSERT_EQ(back->result.metrics.exceedances.size(), 1u);
+  EXPECT_EQ(back->result.metrics.exceedances[0].peak_abs_error, 2.0 / 7.0);
+  EXPECT_EQ(back->result.metrics.exceedances[0].aux_at_peak, m.exceedances[0].aux_at_peak);
+  ASSERT_EQ(back->result.metrics.profile.size(), 1u);
+  EXPECT_EQ(back->result.metrics.profile[0].rms_error, 3e-17);
+  EXPECT_EQ(back->series.at("y"), r.series.at("y"));
+  EXPECT_EQ(format_case_record(*back), line);
+  EXPECT_FALSE(parse_case_record(line.substr(0, line.size() / 2)).has_value());
+  EXPECT_FALSE(parse_case_record("{}").has_value());
+}
+
+TEST(SweepStats, QuantilesInterpolateBetweenOrderStatistics) {
+  const std::vector<double> v = {1.0, 2.0, 3.0, 4.0};
+  EXPECT_DOUBLE_EQ(quantile(v, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(quantile(v, 0.05), 1.15);
+  EXPECT_DOUBLE_EQ(quantile(v, 0.95), 3.85);
+  EXPECT_DOUBLE_EQ(quantile(v, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(quantile(v, 1.0), 4.0);
+  EXPECT_DOUBLE_EQ(quantile({7.0}, 0.3), 7.0);
+  EXPECT_TRUE(std::isnan(quantile({}, 0.5)));
+}
+
+TEST(SweepStats, PerBaseStatisticsMatchTheTable) {
+  const fs::path d = scratch("stats");
+  const PreparedStudy ps = load(sweep_study());
+  const StudyOutcome o = run_study(ps, d, options(2));
+  const SweepConfig& sc = ps.study.sweeps[0];
+  const auto stats = sweep_stats(ps, o, sc, {"max_abs_error"});
+  ASSERT_EQ(stats.size(), 2u);
+  for (std::size_t b = 0; b < 2; ++b) {
+    std::vector<double> v;
+    for (std::size_t c = 0; c < sc.runs.size(); ++c)
+      if (sc.case_base[c] == b && o.runs[sc.runs[c]].result.ok) v.push_back(o.runs[sc.runs[c]].result.metrics.max_abs_error);
+    std::sort(v.begin(), v.end());
+    const MetricStats& s = stats[b].metrics[0];
+    EXPECT_EQ(stats[b].cases, 15u);
+    EXPECT_EQ(stats[b].failures, 15u - v.size());
+    ASSERT_EQ(s.n, v.size());
+    EXPECT_EQ(s.worst, v.back());
+    EXPECT_DOUBLE_EQ(s.median, quantile(v, 0.5));
+    double sum = 0.0;
+    for (double x : v) sum += x;
+    EXPECT_DOUBLE_EQ(s.mean, sum / static_cast<double>(v.size()));
+    EXPECT_LE(s.p5, s.median);
+    EXPECT_LE(s.median, s.p95);
+  }
+  // The 2-VSC regulates far more tightly than the first-order SMC here: the statistics say so.
+  EXPECT_LT(stats[0].metrics[0].p95, stats[1].metrics[0].p5);
+  fs::remove_all(d);
+}
+
+struct BadSweep {
+  const char* name;
+  const char* from;  ///< replaced in sweep_study() by `to`
+  const char* to;
+  const char* expect;
+};
+
+class BadSweeps : public ::testing::TestWithParam<BadSweep> {};
+
+TEST_P(BadSweeps, RefusedWithAMessageNamingTheKey) {
+  const BadSweep& b = GetParam();
+  std::string text = sweep_study();
+  const auto at = text.find(b.from);
+  ASSERT_NE(at, std::string::npos) << b.from;
+  text.replace(at, std::string(b.from).size(), b.to);
+  try {
+    load(text);
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(b.expect), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("mc.toml:"), std::string::npos) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Sweep, BadSweeps,
+    ::testing::Values(
+        BadSweep{"unknown_base", "bases = [\"vsc2\", \"smc1\"]", "bases = [\"vsc2\", \"smc\"]",
+                 "bases = \"smc\" is not a [[run]] of this study (did you mean \"smc1\"?)"},
+        BadSweep{"base_twice", "bases = [\"vsc2\", \"smc1\"]", "bases = [\"vsc2\", \"vsc2\"]", "bases lists \"vsc2\" twice"},
+        BadSweep{"unknown_distribution", "{ uniform_rel = 0.2 }", "{ uniform_relative = 0.2 }",
+                 "unknown key \"uniform_relative\" (did you mean \"uniform_rel\"?)"},
+        BadSweep{"spread_too_large", "{ uniform_rel = 0.2 }", "{ uniform_rel = 1.5 }",
+                 "random.\"plant.mc0_kg\": uniform_rel = 1.5 must be in [0, 1)"},
+        BadSweep{"two_distributions", "{ uniform_rel = 0.2 }", "{ uniform_rel = 0.2, normal = [1, 2] }", "two distributions"},
+        BadSweep{"no_draws", "draws = 5\n", "", "draws = (missing) must be an integer in [1, 100000]"},
+        BadSweep{"zero_draws", "draws = 5\n", "draws = 0\n", "draws = 0 must be an integer in [1, 100000]"},
+        BadSweep{"integers_not_integers", "integers = [1, 1000000]", "integers = [1.5, 10]", "must be two integers"},
+        BadSweep{"low_above_high", "integers = [1, 1000000]", "integers = [10, 1]", "low must be <= high"},
+        BadSweep{"grid_and_random", "\"plant.mc0_kg\" = { uniform_rel = 0.2 }", "\"plant.v_max_m_s\" = { uniform_rel = 0.2 }",
+                 "\"plant.v_max_m_s\" is both a grid key and a random key"},
+        BadSweep{"relative_on_a_choice", "\"plant.mc0_kg\" = { uniform_rel = 0.2 }", "\"plant.contact\" = { uniform_rel = 0.2 }",
+                 "needs a real parameter of the base run \"vsc2\"; this one is not a real number"},
+        BadSweep{"relative_on_no_key", "\"plant.mc0_kg\" = { uniform_rel = 0.2 }", "\"plant.mc9_kg\" = { uniform_rel = 0.2 }",
+                 "the run has no such key"},
+        BadSweep{"random_key_typo", "\"sensor.seed\" = { integers", "\"sensor.sed\" = { integers", "unknown key \"sed\""},
+        BadSweep{"negative_seed", "seed = 11", "seed = -1", "seed = -1 must be an integer >= 0"},
+        BadSweep{"map_x_not_a_key", "x = \"plant.v_max_m_s\"", "x = \"plant.span_m\"",
+                 "x = \"plant.span_m\" is not a key of sweep \"robust\""},
+        BadSweep{"map_unknown_sweep", "sweep = \"robust\"\nx", "sweep = \"robst\"\nx", "sweep = \"robst\" is not a sweep of this study"},
+        BadSweep{"map_unknown_metric", "y = \"max_abs_error\"", "y = \"max_abs_eror\"", "(did you mean \"max_abs_error\"?)"},
+        BadSweep{"time_figure_of_a_signal_less_case", "[[figure]]\nname = \"map\"",
+                 "[[figure]]\nname = \"t\"\nruns = [\"robust_003\"]\nsignals = [\"y\"]\n[[figure]]\nname = \"map\"",
+                 "run \"robust_003\" is a case of sweep \"robust\", which writes no signals"},
+        BadSweep{"bad_flag", "signals = false", "signals = \"no\"", "signals = \"no\" must be true or false"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+// ---------------------------------------------------------------------------------------------
+TEST(SweepCli, HelpNamesTheSweepOptions) {
+  std::string out;
+  EXPECT_EQ(run_cli("sweep --help", &out), 0);
+  for (const char* o : {"--threads", "--fresh", "--quiet", "--set", "--out"}) EXPECT_NE(out.find(o), std::string::npos) << o << "\n" << out;
+}
+
+TEST(SweepCli, SigintThenRerunGivesTheTableOfAnUninterruptedRun) {
+  const fs::path d = scratch("cli_sigint");
+  std::ofstream(d / "mc.toml") << sweep_study(2.0);
+  ASSERT_EQ(run_cli("sweep " + (d / "mc.toml").string() + " --out " + (d / "reference").string() + " --no-plots --quiet -j 2"), 0);
+
+  const fs::path out = d / "out";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen((d / "stderr.txt").c_str(), "w", stderr);
+    std::freopen("/dev/null", "w", stdout);
+    execl(VSCLAB_CLI, VSCLAB_CLI, "sweep", (d / "mc.toml").c_str(), "--out", out.c_str(), "--no-plots", "--quiet", "-j", "2",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (journal_lines(out) < 6 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the sweep finished before the signal arrived";
+  ASSERT_EQ(WEXITSTATUS(status), 130) << slurp(d / "stderr.txt");
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_FALSE(fs::exists(out / "sweep_robust.csv"));
+  const std::size_t recorded = journal_lines(out);
+  EXPECT_GE(recorded, 6u);
+  EXPECT_LT(recorded, 32u);
+
+  std::string text;
+  ASSERT_EQ(run_cli("sweep " + (d / "mc.toml").string() + " --out " + out.string() + " --no-plots -j 2", &text), 0) << text;
+  EXPECT_NE(text.find("resumed " + std::to_string(recorded) + " run(s)"), std::string::npos) << text;
+  for (const char* f : {"sweep_robust.csv", "sweep_robust.json", "report.md", "vsc2.csv", "smc1.json"})
+    EXPECT_TRUE(slurp(d / "reference" / f) == slurp(out / f)) << f;
+  // summary.json names the study file the same way in both: compare it too.
+  EXPECT_TRUE(slurp(d / "reference" / "summary.json") == slurp(out / "summary.json"));
+  fs::remove_all(d);
+}
+
+}  // namespace
