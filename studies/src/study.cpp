@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 #include <toml++/toml.h>
 
@@ -407,7 +408,10 @@ class Loader {
     if (dot != std::string::npos) {
       const std::string head = key.substr(0, dot);
       name = key.substr(dot + 1);
-      if (head == "plant") c = &rc.plant;
+      if (const std::size_t f = filter_index(head); f > 0) {
+        if (f > rc.filters.size()) return nullptr;
+        c = &rc.filters[f - 1];
+      } else if (head == "plant") c = &rc.plant;
       else if (head == "actuator") c = &rc.actuator;
       else if (head == "controller") c = &rc.controller;
       else if (head == "sensor") c = &rc.sensor_config;
@@ -416,6 +420,35 @@ class Loader {
     }
     auto it = c->effective.find(name);
     return it == c->effective.end() ? nullptr : &it->second;
+  }
+
+  /// N for "filterN" (N ≥ 1), else 0: sweep keys "filterN.<key>" set a parameter of the N-th
+  /// filter of the chain (numbered from 1, as in Bode figures).
+  static std::size_t filter_index(const std::string& head) {
+    if (head.size() < 7 || head.rfind("filter", 0) != 0) return 0;
+    std::size_t n = 0;
+    for (std::size_t i = 6; i < head.size(); ++i) {
+      if (head[i] < '0' || head[i] > '9' || n > 1000) return 0;
+      n = 10 * n + static_cast<std::size_t>(head[i] - '0');
+    }
+    return n;
+  }
+
+  /// `filters = [...]` for a case: the base run's filters as given, with `overrides` (per filter
+  /// number, key → TOML value text) applied.
+  static std::string filters_line(const RunConfig& base, const std::map<std::size_t, std::map<std::string, std::string>>& overrides) {
+    std::string line = "filters = [";
+    for (std::size_t i = 0; i < base.filters.size(); ++i) {
+      const ComponentConfig& f = base.filters[i];
+      std::map<std::string, std::string> kv;
+      for (const auto& [k, v] : f.params) kv[k] = to_string(v);
+      if (auto o = overrides.find(i + 1); o != overrides.end())
+        for (const auto& [k, v] : o->second) kv[k] = v;
+      line += fmt::format("{}{{ type = \"{}\"", i ? ", " : "", f.type);
+      for (const auto& [k, v] : kv) line += fmt::format(", {} = {}", k, v);
+      line += " }";
+    }
+    return line + "]\n";
   }
 
   /// A number of a sweep table (integer or float), or an error naming where it is.
@@ -599,13 +632,29 @@ class Loader {
         throw ConfigError(fmt::format("{}: {}: {} cases is more than 100000", where(root, t.source()), ctx,
                                       per_base > 100000 ? per_base : cases));
 
-      // The base runs' values of the relative random keys.
+      // The base runs, resolved when a key needs them: the values of the relative random keys,
+      // and the filter chains that filterN.<key> keys modify.
+      std::vector<std::optional<RunConfig>> base_rc(sc.bases.size());
+      auto base_run = [&](std::size_t b) -> const RunConfig& {
+        if (!base_rc[b]) base_rc[b] = resolve_run(sc.bases[b]);
+        return *base_rc[b];
+      };
+      for (std::size_t k = 0; k < sc.keys.size(); ++k) {
+        const auto dot = sc.keys[k].find('.');
+        const std::size_t f = dot == std::string::npos ? 0 : filter_index(sc.keys[k].substr(0, dot));
+        if (f == 0) continue;
+        for (std::size_t b = 0; b < sc.bases.size(); ++b)
+          if (f > base_run(b).filters.size())
+            throw ConfigError(fmt::format("{}: {}: key \"{}\": base run \"{}\" has {} filter(s) (keys filter1.<key> … filter{}.<key>)",
+                                          where(root, (k < sc.grid_keys ? g : rnd)->source()), ctx, sc.keys[k], sc.bases[b],
+                                          base_run(b).filters.size(), base_run(b).filters.size()));
+      }
       std::vector<std::vector<double>> base_values(sc.bases.size());
       for (std::size_t b = 0; b < sc.bases.size(); ++b)
         for (const auto& p : sc.random) {
           double v = 0.0;
           if (p.dist == "uniform_rel" || p.dist == "normal_rel") {
-            const RunConfig rc = resolve_run(sc.bases[b]);
+            const RunConfig& rc = base_run(b);
             const ParamValue* pv = effective_value(rc, p.key);
             if (!pv || !std::holds_alternative<double>(*pv))
               throw ConfigError(fmt::format("{}: {}: random.\"{}\" = {{ {} }} needs a real parameter of the base run \"{}\"; {}",
@@ -621,21 +670,32 @@ class Loader {
         const std::size_t b = c / per_base, gpt = (c % per_base) / draws, d = c % draws;
         std::string text, label;
         std::vector<std::string> row;
+        std::map<std::size_t, std::map<std::string, std::string>> filter_overrides;
+        auto set_key = [&](const std::string& key, const std::string& value) {
+          const auto dot = key.find('.');
+          const std::size_t f = dot == std::string::npos ? 0 : filter_index(key.substr(0, dot));
+          if (f > 0) filter_overrides[f][key.substr(dot + 1)] = value;
+          else text += key + " = " + value + "\n";
+        };
+        std::vector<std::size_t> pick(sc.grid_keys);
         std::size_t rest = gpt;
         for (std::size_t k = sc.grid_keys; k-- > 0;) {  // the last grid key varies fastest
-          const std::size_t i = rest % toml_values[k].size();
+          pick[k] = rest % toml_values[k].size();
           rest /= toml_values[k].size();
-          text = sc.keys[k] + " = " + toml_values[k][i] + "\n" + text;
-          row.insert(row.begin(), shown[k][i]);
+        }
+        for (std::size_t k = 0; k < sc.grid_keys; ++k) {
+          set_key(sc.keys[k], toml_values[k][pick[k]]);
+          row.push_back(shown[k][pick[k]]);
         }
         for (std::size_t r = 0; r < sc.random.size(); ++r) {
           RandomParam p = sc.random[r];
           p.base_value = base_values[b][r];
           const double v = draw_random(p, st.seed, sc.name, sc.common_random_numbers ? d : c);
           const std::string vt = p.dist == "integers" ? fmt::format("{}", static_cast<std::int64_t>(v)) : fmt::format("{}", v);
-          text += p.key + " = " + vt + "\n";
+          set_key(p.key, vt);
           row.push_back(vt);
         }
+        if (!filter_overrides.empty()) text += filters_line(base_run(b), filter_overrides);
         if (sc.bases.size() > 1) label = "base = " + sc.bases[b];
         if (sc.draws > 0) label += fmt::format("{}draw {}", label.empty() ? "" : ", ", d);
         for (std::size_t k = 0; k < sc.keys.size(); ++k) label += (label.empty() ? "" : ", ") + sc.keys[k] + " = " + row[k];

@@ -218,6 +218,39 @@ TEST(SweepLoad, CasesAreBasesTimesGridTimesDrawsWithCommonRandomNumbers) {
   EXPECT_EQ(load(sweep_study()).study.sweeps[0].values, sc.values);
 }
 
+TEST(SweepLoad, FilterKeysSetAParameterOfTheNthFilter) {
+  std::string text = sweep_study();
+  auto sub = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  sub("[sweep.grid]\n", "[sweep.grid]\n\"filter1.gain\" = [0.5, 2.0]\n");
+  sub("\"plant.mc0_kg\" = { uniform_rel = 0.2 }", "\"filter1.initial_output\" = { uniform = [-1, 1] }");
+  sub("bases = [\"vsc2\", \"smc1\"]", "base = \"vsc2\"");
+  const PreparedStudy ps = load(text);
+  const SweepConfig& sc = ps.study.sweeps[0];
+  ASSERT_EQ(sc.runs.size(), 2u * 3u * 5u);
+  for (std::size_t c = 0; c < sc.runs.size(); ++c) {
+    const RunConfig& rc = ps.study.runs[sc.runs[c]];
+    ASSERT_EQ(rc.filters.size(), 1u);
+    EXPECT_EQ(rc.filters[0].type, "integrator");
+    EXPECT_EQ(std::get<double>(rc.filters[0].effective.at("gain")), c < 15 ? 0.5 : 2.0);
+    const double y0 = std::get<double>(rc.filters[0].effective.at("initial_output"));
+    EXPECT_EQ(to_string(ParamValue(y0)), sc.values[c][2]);
+    EXPECT_GE(y0, -1.0);
+    EXPECT_LE(y0, 1.0);
+    EXPECT_EQ(rc.controller.type, "vsc2");
+  }
+  sub("\"filter1.gain\"", "\"filter2.gain\"");
+  try {
+    load(text);
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("key \"filter2.gain\": base run \"vsc2\" has 1 filter(s)"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SweepRun, SameBytesWhateverTheThreadCount) {
   const fs::path d = scratch("threads");
   const PreparedStudy ps = load(sweep_study());
