@@ -27,6 +27,7 @@
 #include "vsclab/studies/builtin.h"
 #include "vsclab/studies/case_record.h"
 #include "vsclab/studies/journal.h"
+#include "vsclab/studies/progress.h"
 #include "vsclab/studies/runner.h"
 #include "vsclab/studies/study.h"
 #include "vsclab/studies/sweep_random.h"
@@ -500,6 +501,34 @@ INSTANTIATE_TEST_SUITE_P(
                  "run \"robust_003\" is a case of sweep \"robust\", which writes no signals"},
         BadSweep{"bad_flag", "signals = false", "signals = \"no\"", "signals = \"no\" must be true or false"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+TEST(SweepProgress, ALineWithCountRateAndEtaOnlyWhenEnabled) {
+  const fs::path d = scratch("progress");
+  {
+    std::FILE* f = std::fopen((d / "on.txt").c_str(), "w");
+    Progress p(true, "robust", 10, 2, f);
+    for (int i = 0; i < 3; ++i) p.step(i == 1);
+    p.finish();
+    std::fclose(f);
+  }
+  {
+    std::FILE* f = std::fopen((d / "off.txt").c_str(), "w");
+    Progress p(false, "robust", 10, 0, f);
+    p.step(false);
+    p.finish();
+    std::fclose(f);
+  }
+  const std::string on = slurp(d / "on.txt");
+  EXPECT_NE(on.find("robust: 3/10 runs"), std::string::npos) << on;  // the first step draws at once
+  EXPECT_NE(on.find("robust: 5/10 runs (50 %)"), std::string::npos) << on;  // finish() draws the final state
+  EXPECT_NE(on.find("runs/s"), std::string::npos) << on;
+  EXPECT_NE(on.find("ETA"), std::string::npos) << on;
+  EXPECT_NE(on.find("1 failed"), std::string::npos) << on;
+  EXPECT_NE(on.find("(2 resumed)"), std::string::npos) << on;
+  EXPECT_NE(on.find("\r"), std::string::npos) << "the line is redrawn in place";
+  EXPECT_TRUE(slurp(d / "off.txt").empty());
+  fs::remove_all(d);
+}
 
 // ---------------------------------------------------------------------------------------------
 TEST(SweepCli, HelpNamesTheSweepOptions) {
