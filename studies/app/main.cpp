@@ -224,8 +224,8 @@ int main(int argc, char** argv) {
       if (!rank0) return 0;
       if (!quiet) {
         if (o.resumed) fmt::print("resumed {} run(s) from {}; simulated {}\n", o.resumed, (out / "journal").string(), o.computed);
-        fmt::print("simulation wall time {:.3f} s (sum over runs), elapsed {:.3f} s; summary: {}\n", o.simulation_wall_time_s,
-                   o.wall_time_s, (out / "summary.json").string());
+        fmt::print("simulation wall time {:.3f} s (sum over the runs simulated by {}), elapsed {:.3f} s; summary: {}\n",
+                   o.simulation_wall_time_s, transport ? "rank 0" : "this process", o.wall_time_s, (out / "summary.json").string());
       }
       if (!o.all_ok()) {
         for (const auto& r : o.runs)

@@ -10,8 +10,19 @@ namespace vsclab {
 
 Journal::Journal(const std::filesystem::path& dir, int rank) : path_(dir / fmt::format("runs-{}.jsonl", rank)) {
   std::filesystem::create_directories(dir);
+  // A line cut short by a kill must stay a line of its own (read() skips it), not swallow the
+  // first record appended now.
+  bool cut = false;
+  {
+    std::ifstream is(path_, std::ios::binary | std::ios::ate);
+    if (is && is.tellg() > 0) {
+      is.seekg(-1, std::ios::end);
+      cut = is.get() != '\n';
+    }
+  }
   os_.open(path_, std::ios::binary | std::ios::app);
   if (!os_) throw std::runtime_error(fmt::format("cannot open the journal {} for appending", path_.string()));
+  if (cut) os_ << '\n' << std::flush;
 }
 
 void Journal::append(const std::string& line) {

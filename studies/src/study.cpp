@@ -345,7 +345,11 @@ class Loader {
   std::vector<Layer> layers_of(const std::string& name) {
     std::vector<Layer> out;
     if (auto g = generated_.find(name); g != generated_.end()) {
+      // The base run as it is run (its file layers and --set <base>.*), the case's values, then
+      // --set all.* and --set <case>.*.
       out = layers_of(g->second.base, false);
+      for (const auto& [head, l] : overrides_)
+        if (head == g->second.base) out.push_back(l);
       out.push_back(g->second.layer);
       append_overrides(out, name);
       return out;
@@ -645,9 +649,12 @@ class Loader {
         if (f == 0) continue;
         for (std::size_t b = 0; b < sc.bases.size(); ++b)
           if (f > base_run(b).filters.size())
-            throw ConfigError(fmt::format("{}: {}: key \"{}\": base run \"{}\" has {} filter(s) (keys filter1.<key> … filter{}.<key>)",
+            throw ConfigError(fmt::format("{}: {}: key \"{}\": base run \"{}\" has {} filter(s){}",
                                           where(root, (k < sc.grid_keys ? g : rnd)->source()), ctx, sc.keys[k], sc.bases[b],
-                                          base_run(b).filters.size(), base_run(b).filters.size()));
+                                          base_run(b).filters.size(),
+                                          base_run(b).filters.empty() ? std::string(" and takes no filterN keys")
+                                                                      : fmt::format(" (keys filter1.<key> … filter{}.<key>)",
+                                                                                    base_run(b).filters.size())));
       }
       std::vector<std::vector<double>> base_values(sc.bases.size());
       for (std::size_t b = 0; b < sc.bases.size(); ++b)

@@ -351,6 +351,45 @@ TEST(SweepRun, ResumeSkipsOnlyRunsWithTheSameConfigurationAndIgnoresACutLine) {
   fs::remove_all(d);
 }
 
+TEST(SweepJournal, ARecordAppendedAfterACutLineIsKept) {
+  const fs::path d = scratch("journal");
+  {
+    std::ofstream j(d / "runs-0.jsonl", std::ios::binary);
+    j << "{\"index\": 3, \"run\": \"robust_0";  // a kill in the middle of a line
+  }
+  CaseRecord r;
+  r.index = 4;
+  r.run = "robust_004";
+  r.fingerprint = fingerprint_of("y");
+  {
+    Journal j(d, 0);
+    j.append(format_case_record(r));
+  }
+  std::size_t skipped = 0;
+  const auto records = Journal::read(d, &skipped);
+  EXPECT_EQ(skipped, 1u);
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(records.begin()->second.run, "robust_004");
+  fs::remove_all(d);
+}
+
+TEST(SweepLoad, SetOnABaseRunReachesItsCases) {
+  const PreparedStudy ps = load(sweep_study(), {"vsc2.controller.V=700", "smc1.plant.kc0_N_per_m=8000"});
+  const SweepConfig& sc = ps.study.sweeps[0];
+  for (std::size_t c = 0; c < sc.runs.size(); ++c) {
+    const RunConfig& rc = ps.study.runs[sc.runs[c]];
+    if (sc.case_base[c] == 0) {
+      EXPECT_EQ(std::get<double>(rc.controller.effective.at("V")), 700.0) << rc.name;
+      const double kc0 = std::get<double>(rc.plant.effective.at("kc0_N_per_m"));
+      EXPECT_TRUE(kc0 >= 5600.0 && kc0 <= 8400.0) << kc0;
+    } else {
+      const double kc0 = std::get<double>(rc.plant.effective.at("kc0_N_per_m"));  // drawn around the base's 8000
+      EXPECT_TRUE(kc0 >= 6400.0 && kc0 <= 9600.0) << kc0;
+      EXPECT_DOUBLE_EQ(kc0 / 8000.0, std::get<double>(ps.study.runs[sc.runs[c - 15]].plant.effective.at("kc0_N_per_m")) / 7000.0);
+    }
+  }
+}
+
 TEST(CaseRecord, RoundTripIsExact) {
   CaseRecord r;
   r.index = 17;

@@ -17,7 +17,8 @@ namespace vsclab {
 
 class Journal {
  public:
-  /// Opens (creating the folder) <dir>/runs-<rank>.jsonl for appending.
+  /// Opens (creating the folder) <dir>/runs-<rank>.jsonl for appending; a last line without
+  /// its newline (cut short) is terminated first, so that it is skipped alone.
   Journal(const std::filesystem::path& dir, int rank);
   /// Appends one record line and flushes it; safe to call from several threads.
   void append(const std::string& line);
