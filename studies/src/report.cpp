@@ -160,6 +160,15 @@ std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, co
       if (sc.draws > 0) r += fmt::format(" × {} random draws", sc.draws);
     }
     r += ")\n\n";
+    if (sc.bases.size() > 1 || sc.draws > 0)
+      for (std::size_t k = 0; k < sc.grid_keys; ++k) {
+        std::vector<std::string> seen;
+        for (const auto& row : sc.values)
+          if (std::find(seen.begin(), seen.end(), row[k]) == seen.end()) seen.push_back(row[k]);
+        std::string list;
+        for (const auto& v : seen) list += (list.empty() ? "" : ", ") + escape(v);
+        r += fmt::format("Grid: `{}` = {}.\n\n", sc.keys[k], list);
+      }
     if (!sc.random.empty()) {
       r += fmt::format("Random keys (study seed {}, {}):\n\n", st.seed,
                        sc.common_random_numbers ? "common random numbers: draw d is the same for every base and grid point"
