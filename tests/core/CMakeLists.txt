@@ -8,6 +8,7 @@ vsclab_test(test_core
   test_saturation.cpp
   test_linearize.cpp
   test_csv_writer.cpp
+  test_spectrum.cpp
 )
 vsclab_test(test_simulator
   test_simulator.cpp
