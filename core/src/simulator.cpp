@@ -5,8 +5,10 @@
 #include <boost/numeric/odeint/stepper/euler.hpp>
 #include <boost/numeric/odeint/stepper/explicit_generic_rk.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+#include <array>
 #include <cmath>
 #include <functional>
+#include <utility>
 #include <limits>
 
 #include "vsclab/core/error.h"
@@ -16,7 +18,6 @@ namespace vsclab {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
-using State = std::vector<double>;
 
 // Explicit midpoint rule (RK2): k1 = f(t, x), k2 = f(t + h/2, x + h/2 k1), x⁺ = x + h k2.
 struct MidpointA1 : boost::array<double, 1> {
@@ -28,12 +29,24 @@ struct MidpointB : boost::array<double, 2> {
 struct MidpointC : boost::array<double, 2> {
   MidpointC() { (*this)[0] = 0.0, (*this)[1] = 0.5; }
 };
+template <class State>
 class Midpoint : public odeint::explicit_generic_rk<2, 2, State, double, State, double> {
  public:
   Midpoint()
       : odeint::explicit_generic_rk<2, 2, State, double, State, double>(
             boost::fusion::make_vector(MidpointA1()), MidpointB(), MidpointC()) {}
 };
+template <class State>
+using Euler = odeint::euler<State>;
+template <class State>
+using Rk4 = odeint::runge_kutta4<State>;
+
+/// Stacked states of up to this many entries are stepped as std::array<double, n>: odeint then
+/// uses its array_algebra, loops of a compile-time length over a local array (unrolled, no
+/// aliasing to assume, no resizing), instead of range_algebra over a heap std::vector. The
+/// operations, element by element, are the same: the trajectory is bit-identical. Larger
+/// states keep std::vector.
+constexpr std::size_t kMaxFixedStates = 16;
 
 enum class StepperKind { Euler, Midpoint, Rk4 };
 
@@ -270,7 +283,8 @@ struct Simulator::Impl {
   const Plant* plant_ = nullptr;
   const Actuator* actuator_ = nullptr;
   const Controller* controller_ = nullptr;
-  int np = 0, na = 0, nc = 0;
+  int np = 0, na = 0, nc = 0, nu = 0;  ///< plant, actuator, controller states; plant inputs
+  double sat_lo = 0.0, sat_hi = 0.0;  ///< the saturation's bounds
 
   const Plant& plant() const { return *plant_; }
   const Actuator& actuator() const { return *actuator_; }
@@ -322,19 +336,25 @@ struct Simulator::Impl {
   }
   ConstSpan actuator_input(const Workspace& w) const { return filter_input(w, loop.filters.size()); }
 
+  /// The saturation (saturation.h) of the actuator output into the plant input, one clamp per
+  /// channel, without the aliasing checks of a general loop.
+  static void saturate(const double* __restrict in, double* __restrict out, int n, double lo, double hi) {
+    if (n == 1) out[0] = std::clamp(in[0], lo, hi);
+    else
+      for (int i = 0; i < n; ++i) out[i] = std::clamp(in[i], lo, hi);
+  }
+
   /// The forward chain with the held command: filter outputs, actuator output, saturation.
   void forward(double t, const double* x, Workspace& w) const {
     for (const Link& l : w.links) l.filter->output(t, ConstSpan(x + l.x_off, l.nx), l.in, l.out);
     actuator_->output(t, ConstSpan(x + off_a, na), w.act_in, w.act_out);
-    loop.saturation.apply(w.act_out, w.plant_in);
+    saturate(w.act_out.data(), w.plant_in.data(), nu, sat_lo, sat_hi);
   }
 
   /// ẋ of the stacked state with the held command and measurement. One pass along the chain:
   /// each filter's output, then its derivative from the same input (the output of the block
   /// before it), so the forward chain is not walked twice.
-  void derivatives(double t, const State& xs, State& dxs, Workspace& w) const {
-    const double* x = xs.data();
-    double* dx = dxs.data();
+  void derivatives(double t, const double* x, double* dx, Workspace& w) const {
     for (const Link& l : w.links) {
       const ConstSpan xi(x + l.x_off, l.nx);
       l.filter->output(t, xi, l.in, l.out);
@@ -342,7 +362,7 @@ struct Simulator::Impl {
     }
     const ConstSpan xa(x + off_a, na);
     actuator_->output(t, xa, w.act_in, w.act_out);
-    loop.saturation.apply(w.act_out, w.plant_in);
+    saturate(w.act_out.data(), w.plant_in.data(), nu, sat_lo, sat_hi);
     actuator_->derivatives(t, xa, w.act_in, Span(dx + off_a, na));
     plant_->derivatives(t, ConstSpan(x, np), w.plant_in, Span(dx, np));
     if (nc > 0) controller_->derivatives(t, ConstSpan(x + off_c, nc), w.y_meas, w.ref, w.cmd, Span(dx + off_c, nc));
@@ -367,7 +387,7 @@ struct Simulator::Impl {
                        name(controller().state_names(), i - off_c));
   }
 
-  void fill_row(double t, const State& x, Workspace& w) const {
+  void fill_row(double t, const double* x, Workspace& w) const {
     std::size_t c = 0;
     auto put = [&](ConstSpan v) {
       for (double d : v) w.row[c++] = d;
@@ -380,28 +400,73 @@ struct Simulator::Impl {
     put(w.fout);
     put(w.act_out);
     put(w.plant_in);
-    if (s.record_states) put(x);
+    if (s.record_states) put(ConstSpan(x, n_total));
     if (!aux_names.empty()) {
-      plant().aux(t, ConstSpan(x.data(), plant().num_states()), w.plant_in, w.aux);
+      plant().aux(t, ConstSpan(x, np), w.plant_in, w.aux);
       put(w.aux);
     }
   }
 
-  template <class Stepper>
-  RunResult integrate(Stepper& stepper, SignalSink* sink, const std::atomic<bool>* cancel) const {
+  /// One step of the stacked state in place, [t, t + h]: the run's odeint stepper, type-erased
+  /// so that the loop below is compiled once and not once per stepper and state type.
+  struct StepRef {
+    void (*fn)(void*, double, double);
+    void* ctx;
+    void operator()(double t, double h) const { fn(ctx, t, h); }
+  };
+
+  /// The run with odeint's StepperT on the state type State (std::array<double, n_total> or
+  /// std::vector<double>), both local to this call.
+  template <template <class> class StepperT, class State>
+  RunResult run_with(SignalSink* sink, const std::atomic<bool>* cancel) const {
     Workspace w = make_workspace();
     link(w);
-    State x(n_total, 0.0);
-    plant().initial_state(Span(x.data(), plant().num_states()));
-    actuator().initial_state(Span(x.data() + off_a, actuator().num_states()));
-    for (std::size_t i = 0; i < loop.filters.size(); ++i)
-      loop.filters[i]->initial_state(Span(x.data() + off_f[i], loop.filters[i]->num_states()));
-
+    State xs{};
+    if constexpr (requires { xs.resize(0); }) xs.assign(n_total, 0.0);
     struct Rhs {
       const Impl* impl;
       Workspace* w;
-      void operator()(const State& xs, State& dxs, double t) const { impl->derivatives(t, xs, dxs, *w); }
+      void operator()(const State& x, State& dx, double t) const { impl->derivatives(t, x.data(), dx.data(), *w); }
     } rhs{this, &w};
+    StepperT<State> st;
+    struct Ctx {
+      StepperT<State>* stepper;
+      Rhs* rhs;
+      State* x;
+    } ctx{&st, &rhs, &xs};
+    const StepRef step{[](void* c, double t, double h) {
+                         Ctx& k = *static_cast<Ctx*>(c);
+                         k.stepper->do_step(std::ref(*k.rhs), *k.x, t, h);
+                       },
+                       &ctx};
+    return integrate(xs.data(), w, step, sink, cancel);
+  }
+
+  /// run_with for the stepper StepperT and the state type that fits n_total.
+  template <template <class> class StepperT, std::size_t... I>
+  RunResult run_sized(std::index_sequence<I...>, SignalSink* sink, const std::atomic<bool>* cancel) const {
+    using Fn = RunResult (Impl::*)(SignalSink*, const std::atomic<bool>*) const;
+    static constexpr Fn fixed[] = {&Impl::run_with<StepperT, std::array<double, I + 1>>...};
+    if (n_total >= 1 && static_cast<std::size_t>(n_total) <= sizeof...(I)) return (this->*fixed[n_total - 1])(sink, cancel);
+    return run_with<StepperT, std::vector<double>>(sink, cancel);
+  }
+
+  RunResult run(SignalSink* sink, const std::atomic<bool>* cancel) const {
+    using Sizes = std::make_index_sequence<kMaxFixedStates>;
+    switch (stepper) {
+      case StepperKind::Euler: return run_sized<Euler>(Sizes{}, sink, cancel);
+      case StepperKind::Midpoint: return run_sized<Midpoint>(Sizes{}, sink, cancel);
+      case StepperKind::Rk4:
+      default: return run_sized<Rk4>(Sizes{}, sink, cancel);
+    }
+  }
+
+  /// The loop. `x` is the stacked state (n_total values), stepped in place by `step`.
+  RunResult integrate(double* x, Workspace& w, StepRef step, SignalSink* sink, const std::atomic<bool>* cancel) const {
+    plant().initial_state(Span(x, np));
+    actuator().initial_state(Span(x + off_a, na));
+    for (std::size_t i = 0; i < loop.filters.size(); ++i)
+      loop.filters[i]->initial_state(Span(x + off_f[i], loop.filters[i]->num_states()));
 
     const std::vector<std::string> plant_aux = plant().aux_names();
     std::vector<double> aux_values(plant_aux.size());
@@ -422,21 +487,21 @@ struct Simulator::Impl {
       if (noise_every > 0 && k > 0 && --to_noise == 0) to_noise = noise_every, ++noise_j;
       // Without feedthrough y(t_k) does not read the plant input, and a controller sample
       // recomputes the chain below: the chain is evaluated once per step.
-      if (feedthrough || !sample_ctrl) forward(t, x.data(), w);
-      plant_->output(t, ConstSpan(x.data(), np), w.plant_in, w.y_true);
+      if (feedthrough || !sample_ctrl) forward(t, x, w);
+      plant_->output(t, ConstSpan(x, np), w.plant_in, w.y_true);
       if (sample_sensor) {
         loop.sensor.measure(static_cast<std::uint64_t>(noise_every > 0 ? noise_j : sensor_j), w.y_true, w.y_meas);
         ++sensor_j;
       }
       if (sample_ctrl) {
         const ControllerSample cs{t, h * static_cast<double>(ctrl_every), w.y_meas, w.ref};
-        if (k == 0) controller_->reset(cs, w.memory, Span(x.data() + off_c, nc));
-        controller_->sample(cs, w.memory, ConstSpan(x.data() + off_c, nc), w.cmd);
-        forward(t, x.data(), w);
+        if (k == 0) controller_->reset(cs, w.memory, Span(x + off_c, nc));
+        controller_->sample(cs, w.memory, ConstSpan(x + off_c, nc), w.cmd);
+        forward(t, x, w);
       }
-      const bool lost = plant_->contact_lost(t, ConstSpan(x.data(), np));
+      const bool lost = plant_->contact_lost(t, ConstSpan(x, np));
       if (acc.add(t, w.ref[0], w.y_true[0], w.cmd[0], w.plant_in[0], lost, loop.saturation.active(w.act_out[0]))) {
-        plant().aux(t, ConstSpan(x.data(), np), w.plant_in, aux_values);
+        plant().aux(t, ConstSpan(x, np), w.plant_in, aux_values);
         acc.store_aux(aux_values);
       }
       if (sink && (k % decimation == 0 || k == steps)) {
@@ -452,7 +517,7 @@ struct Simulator::Impl {
         res.reason = fmt::format("interrupted at t = {} s", t);
         break;
       }
-      stepper.do_step(std::ref(rhs), x, t, h);
+      step(t, h);
       bool bad = false;  // NaN fails the comparison, ±inf exceeds the (finite) limit
       for (int i = 0; i < n_total; ++i) bad |= !(std::fabs(x[i]) <= limit);
       for (int i = 0; bad && i < n_total; ++i) {
@@ -572,6 +637,8 @@ Simulator::Simulator(ClosedLoop loop, RunSettings settings) : impl_(std::make_un
   m.s = settings;
   m.plant_ = m.loop.plant.get(), m.actuator_ = m.loop.actuator.get(), m.controller_ = m.loop.controller.get();
   m.np = m.plant_->num_states(), m.na = m.actuator_->num_states(), m.nc = m.controller_->num_states();
+  m.nu = m.plant_->num_inputs();
+  m.sat_lo = m.loop.saturation.lower(), m.sat_hi = m.loop.saturation.upper();
 }
 
 Simulator::~Simulator() = default;
@@ -584,22 +651,6 @@ std::int64_t Simulator::num_steps() const { return impl_->steps; }
 double Simulator::reach_band() const { return impl_->reach_band; }
 std::vector<std::string> Simulator::signal_names() const { return impl_->columns; }
 
-RunResult Simulator::run(SignalSink* sink, const std::atomic<bool>* cancel) const {
-  switch (impl_->stepper) {
-    case StepperKind::Euler: {
-      odeint::euler<State> st;
-      return impl_->integrate(st, sink, cancel);
-    }
-    case StepperKind::Midpoint: {
-      Midpoint st;
-      return impl_->integrate(st, sink, cancel);
-    }
-    case StepperKind::Rk4:
-    default: {
-      odeint::runge_kutta4<State> st;
-      return impl_->integrate(st, sink, cancel);
-    }
-  }
-}
+RunResult Simulator::run(SignalSink* sink, const std::atomic<bool>* cancel) const { return impl_->run(sink, cancel); }
 
 }  // namespace vsclab
