@@ -150,22 +150,32 @@ class MetricsAccumulator {
     }
     if (s_.profile_window_s > 0.0) {
       const double w = s_.profile_window_s;
-      double idx = std::floor((t - s_.t_eval_start_s) / w + 1e-9);
-      // The last sample (t = t_end) belongs to the last full window, not to a window of its own.
-      if (idx > 0 && s_.t_eval_start_s + idx * w >= s_.t_end_s - 1e-9 * w) idx -= 1;
-      const double start = s_.t_eval_start_s + w * idx;
-      if (m_.profile.empty() || start > m_.profile.back().t_start_s + 0.5 * w) {
-        close_window();
-        m_.profile.push_back({start, start + w, t, ae, 0.0, {}});
-        if (m_.profile.size() <= window_aux_.size()) m_.profile.back().aux_at_peak = std::move(window_aux_[m_.profile.size() - 1]);
-        want = pending_window_ = true;
-      } else if (ae > m_.profile.back().max_abs_error) {
+      // The window index floor((t − t_eval_start)/w + 1e-9) changes only at a window boundary:
+      // it is evaluated at the first sample at or after window_check_t_, a time safely before
+      // the next boundary (1e-6 w ahead), and holds in between. Same windows, no division and
+      // no floor per step.
+      bool opened = false;
+      if (!(t < window_check_t_)) {
+        const double raw = std::floor((t - s_.t_eval_start_s) / w + 1e-9);
+        window_check_t_ = s_.t_eval_start_s + (raw + 1.0 - 1e-6) * w;
+        double idx = raw;
+        // The last sample (t = t_end) belongs to the last full window, not to a window of its own.
+        if (idx > 0 && s_.t_eval_start_s + idx * w >= s_.t_end_s - 1e-9 * w) idx -= 1;
+        const double start = s_.t_eval_start_s + w * idx;
+        if (m_.profile.empty() || start > m_.profile.back().t_start_s + 0.5 * w) {
+          close_window();
+          m_.profile.push_back({start, start + w, t, ae, 0.0, {}});
+          if (m_.profile.size() <= window_aux_.size()) m_.profile.back().aux_at_peak = std::move(window_aux_[m_.profile.size() - 1]);
+          m_.profile.back().t_end_s = std::min(start + w, s_.t_end_s);
+          want = pending_window_ = opened = true;
+        }
+      }
+      if (!opened && ae > m_.profile.back().max_abs_error) {
         m_.profile.back().max_abs_error = ae, m_.profile.back().t_peak_s = t;
         want = pending_window_ = true;
       }
       window_e2_ += e * e;
       ++window_n_;
-      m_.profile.back().t_end_s = std::min(start + w, s_.t_end_s);
     }
     return want;
   }
@@ -222,6 +232,7 @@ class MetricsAccumulator {
   std::int64_t block_ = 1, block_n_ = 0;
   double block_sum_ = 0.0;
   std::int64_t window_n_ = 0;
+  double window_check_t_ = -std::numeric_limits<double>::infinity();  ///< re-evaluate the window index from here
   bool pending_max_ = false, pending_exceed_ = false, pending_window_ = false;
   Metrics m_;
   std::int64_t n_ = 0, lost_ = 0, saturated_ = 0, exceed_ = 0;
@@ -285,6 +296,7 @@ struct Simulator::Impl {
   const Controller* controller_ = nullptr;
   int np = 0, na = 0, nc = 0, nu = 0;  ///< plant, actuator, controller states; plant inputs
   double sat_lo = 0.0, sat_hi = 0.0;  ///< the saturation's bounds
+  bool exact_sensor = false;          ///< no noise, no quantization
 
   const Plant& plant() const { return *plant_; }
   const Actuator& actuator() const { return *actuator_; }
@@ -354,7 +366,7 @@ struct Simulator::Impl {
   /// ẋ of the stacked state with the held command and measurement. One pass along the chain:
   /// each filter's output, then its derivative from the same input (the output of the block
   /// before it), so the forward chain is not walked twice.
-  void derivatives(double t, const double* x, double* dx, Workspace& w) const {
+  [[gnu::always_inline]] void derivatives(double t, const double* x, double* dx, Workspace& w) const {
     for (const Link& l : w.links) {
       const ConstSpan xi(x + l.x_off, l.nx);
       l.filter->output(t, xi, l.in, l.out);
@@ -410,9 +422,10 @@ struct Simulator::Impl {
   /// One step of the stacked state in place, [t, t + h]: the run's odeint stepper, type-erased
   /// so that the loop below is compiled once and not once per stepper and state type.
   struct StepRef {
-    void (*fn)(void*, double, double);
+    bool (*fn)(void*, double, double);
     void* ctx;
-    void operator()(double t, double h) const { fn(ctx, t, h); }
+    /// Steps, then returns true when a state is NaN or beyond the divergence limit.
+    bool operator()(double t, double h) const { return fn(ctx, t, h); }
   };
 
   /// The run with odeint's StepperT on the state type State (std::array<double, n_total> or
@@ -433,10 +446,14 @@ struct Simulator::Impl {
       StepperT<State>* stepper;
       Rhs* rhs;
       State* x;
-    } ctx{&st, &rhs, &xs};
+      double limit;
+    } ctx{&st, &rhs, &xs, std::min(s.divergence_limit, std::numeric_limits<double>::max())};
     const StepRef step{[](void* c, double t, double h) {
                          Ctx& k = *static_cast<Ctx*>(c);
                          k.stepper->do_step(std::ref(*k.rhs), *k.x, t, h);
+                         bool bad = false;  // NaN fails the comparison, ±inf exceeds the (finite) limit
+                         for (const double v : *k.x) bad |= !(std::fabs(v) <= k.limit);
+                         return bad;
                        },
                        &ctx};
     return integrate(xs.data(), w, step, sink, cancel);
@@ -478,7 +495,6 @@ struct Simulator::Impl {
     // Countdowns to the next sensor and controller samples, and the noise sample number
     // (k / noise_every, or k / sensor_every), kept without a division per step.
     std::int64_t to_sensor = 0, to_ctrl = 0, to_noise = noise_every, noise_j = 0, sensor_j = 0;
-    const double limit = std::min(s.divergence_limit, std::numeric_limits<double>::max());
     for (std::int64_t k = 0;; ++k) {
       const double t = s.t0_s + static_cast<double>(k) * h;
       const bool sample_sensor = to_sensor-- == 0, sample_ctrl = to_ctrl-- == 0;
@@ -490,7 +506,10 @@ struct Simulator::Impl {
       if (feedthrough || !sample_ctrl) forward(t, x, w);
       plant_->output(t, ConstSpan(x, np), w.plant_in, w.y_true);
       if (sample_sensor) {
-        loop.sensor.measure(static_cast<std::uint64_t>(noise_every > 0 ? noise_j : sensor_j), w.y_true, w.y_meas);
+        if (exact_sensor)  // Sensor::measure without noise and quantization: y + 0
+          for (std::size_t c = 0; c < w.y_true.size(); ++c) w.y_meas[c] = w.y_true[c] + 0.0;
+        else
+          loop.sensor.measure(static_cast<std::uint64_t>(noise_every > 0 ? noise_j : sensor_j), w.y_true, w.y_meas);
         ++sensor_j;
       }
       if (sample_ctrl) {
@@ -517,9 +536,7 @@ struct Simulator::Impl {
         res.reason = fmt::format("interrupted at t = {} s", t);
         break;
       }
-      step(t, h);
-      bool bad = false;  // NaN fails the comparison, ±inf exceeds the (finite) limit
-      for (int i = 0; i < n_total; ++i) bad |= !(std::fabs(x[i]) <= limit);
+      const bool bad = step(t, h);
       for (int i = 0; bad && i < n_total; ++i) {
         if (!std::isfinite(x[i]) || std::fabs(x[i]) > s.divergence_limit) {
           res.ok = false;
@@ -639,6 +656,7 @@ Simulator::Simulator(ClosedLoop loop, RunSettings settings) : impl_(std::make_un
   m.np = m.plant_->num_states(), m.na = m.actuator_->num_states(), m.nc = m.controller_->num_states();
   m.nu = m.plant_->num_inputs();
   m.sat_lo = m.loop.saturation.lower(), m.sat_hi = m.loop.saturation.upper();
+  m.exact_sensor = m.loop.sensor.params().noise == "none" && m.loop.sensor.params().quantization_step == 0.0;
 }
 
 Simulator::~Simulator() = default;

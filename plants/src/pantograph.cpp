@@ -76,20 +76,28 @@ double Pantograph::speed_m_s(double t) const {
   return t < p_.t_ramp_s ? accel_ * t : p_.v_max_m_s;
 }
 
-double Pantograph::position_m(double t) const {
-  if (t <= 0.0) return p_.s0_m;
-  if (t < p_.t_ramp_s) return p_.s0_m + 0.5 * accel_ * t * t;
-  return p_.s0_m + 0.5 * p_.v_max_m_s * p_.t_ramp_s + p_.v_max_m_s * (t - p_.t_ramp_s);
+namespace {
+// The bodies of position_m() and catenary(), inlined into do_derivatives(), which calls both at
+// every stage of every step (as out-of-line calls they cost a quarter of the plant's time).
+[[gnu::always_inline]] inline double position_at(const PantographParams& p, double accel, double t) {
+  if (t <= 0.0) return p.s0_m;
+  if (t < p.t_ramp_s) return p.s0_m + 0.5 * accel * t * t;
+  return p.s0_m + 0.5 * p.v_max_m_s * p.t_ramp_s + p.v_max_m_s * (t - p.t_ramp_s);
 }
 
-CatenaryPoint Pantograph::catenary(double s) const {
-  const double c1 = std::cos(wave_ * s), c2 = 2.0 * c1 * c1 - 1.0;  // eq. (1); cos 2θ = 2 cos²θ − 1
-  return {p_.mc0_kg + p_.mc1_kg * c1 + p_.mc2_kg * c2, p_.bc0_N_s_per_m + p_.bc1_N_s_per_m * c1 + p_.bc2_N_s_per_m * c2,
-          p_.kc0_N_per_m + p_.kc1_N_per_m * c1 + p_.kc2_N_per_m * c2};
+[[gnu::always_inline]] inline CatenaryPoint catenary_at(const PantographParams& p, double wave, double s) {
+  const double c1 = std::cos(wave * s), c2 = 2.0 * c1 * c1 - 1.0;  // eq. (1); cos 2θ = 2 cos²θ − 1
+  return {p.mc0_kg + p.mc1_kg * c1 + p.mc2_kg * c2, p.bc0_N_s_per_m + p.bc1_N_s_per_m * c1 + p.bc2_N_s_per_m * c2,
+          p.kc0_N_per_m + p.kc1_N_per_m * c1 + p.kc2_N_per_m * c2};
 }
+}  // namespace
+
+double Pantograph::position_m(double t) const { return position_at(p_, accel_, t); }
+
+CatenaryPoint Pantograph::catenary(double s) const { return catenary_at(p_, wave_, s); }
 
 void Pantograph::do_derivatives(double t, ConstSpan z, ConstSpan u, Span dz) const {
-  const CatenaryPoint c = catenary(position_m(t));
+  const CatenaryPoint c = catenary_at(p_, wave_, position_at(p_, accel_, t));
   double lambda = contact_force_raw(z);  // eq. (4)
   if (unilateral_ && lambda < 0.0) lambda = 0.0;
   const double fc = u[0];
