@@ -363,9 +363,11 @@ struct Simulator::Impl {
     saturate(w.act_out.data(), w.plant_in.data(), nu, sat_lo, sat_hi);
   }
 
-  /// ẋ of the stacked state with the held command and measurement. One pass along the chain:
-  /// each filter's output, then its derivative from the same input (the output of the block
-  /// before it), so the forward chain is not walked twice.
+  /// ẋ of the stacked state with the held command and measurement: the forward chain (filter
+  /// outputs, actuator output, saturation), then the plant's derivative, then the others. Every
+  /// block writes its own slice, so the order of the calls does not change the result; the
+  /// plant, usually the longest dependency chain (a cos and divisions for the pantograph), goes
+  /// first so that the cheap derivatives after it overlap with its latency.
   [[gnu::always_inline]] void derivatives(double t, const double* x, double* dx, Workspace& w) const {
     for (const Link& l : w.links) {
       const ConstSpan xi(x + l.x_off, l.nx);
@@ -451,9 +453,11 @@ struct Simulator::Impl {
     const StepRef step{[](void* c, double t, double h) {
                          Ctx& k = *static_cast<Ctx*>(c);
                          k.stepper->do_step(std::ref(*k.rhs), *k.x, t, h);
-                         bool bad = false;  // NaN fails the comparison, ±inf exceeds the (finite) limit
-                         for (const double v : *k.x) bad |= !(std::fabs(v) <= k.limit);
-                         return bad;
+                         // NaN fails the comparison, ±inf exceeds the (finite) limit; counted
+                         // without a branch per state.
+                         int within = 0;
+                         for (const double v : *k.x) within += std::fabs(v) <= k.limit;
+                         return within != static_cast<int>(k.x->size());
                        },
                        &ctx};
     return integrate(xs.data(), w, step, sink, cancel);
