@@ -363,11 +363,10 @@ struct Simulator::Impl {
     saturate(w.act_out.data(), w.plant_in.data(), nu, sat_lo, sat_hi);
   }
 
-  /// ẋ of the stacked state with the held command and measurement: the forward chain (filter
-  /// outputs, actuator output, saturation), then the plant's derivative, then the others. Every
-  /// block writes its own slice, so the order of the calls does not change the result; the
-  /// plant, usually the longest dependency chain (a cos and divisions for the pantograph), goes
-  /// first so that the cheap derivatives after it overlap with its latency.
+  /// ẋ of the stacked state with the held command and measurement. One pass along the chain:
+  /// each filter's output, then its derivative from the same input (the output of the block
+  /// before it), so the forward chain is not walked twice. (Calling the plant's derivative
+  /// before the cheap ones, to overlap its latency, was measured: no gain.)
   [[gnu::always_inline]] void derivatives(double t, const double* x, double* dx, Workspace& w) const {
     for (const Link& l : w.links) {
       const ConstSpan xi(x + l.x_off, l.nx);
