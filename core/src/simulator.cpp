@@ -149,26 +149,14 @@ class MetricsAccumulator {
       }
     }
     if (s_.profile_window_s > 0.0) {
-      const double w = s_.profile_window_s;
       // The window index floor((t − t_eval_start)/w + 1e-9) changes only at a window boundary:
       // it is evaluated at the first sample at or after window_check_t_, a time safely before
       // the next boundary (1e-6 w ahead), and holds in between. Same windows, no division and
       // no floor per step.
       bool opened = false;
-      if (!(t < window_check_t_)) {
-        const double raw = std::floor((t - s_.t_eval_start_s) / w + 1e-9);
-        window_check_t_ = s_.t_eval_start_s + (raw + 1.0 - 1e-6) * w;
-        double idx = raw;
-        // The last sample (t = t_end) belongs to the last full window, not to a window of its own.
-        if (idx > 0 && s_.t_eval_start_s + idx * w >= s_.t_end_s - 1e-9 * w) idx -= 1;
-        const double start = s_.t_eval_start_s + w * idx;
-        if (m_.profile.empty() || start > m_.profile.back().t_start_s + 0.5 * w) {
-          close_window();
-          m_.profile.push_back({start, start + w, t, ae, 0.0, {}});
-          if (m_.profile.size() <= window_aux_.size()) m_.profile.back().aux_at_peak = std::move(window_aux_[m_.profile.size() - 1]);
-          m_.profile.back().t_end_s = std::min(start + w, s_.t_end_s);
-          want = pending_window_ = opened = true;
-        }
+      if (!(t < window_check_t_)) [[unlikely]] {
+        opened = check_window(t, ae);
+        want |= opened;
       }
       if (!opened && ae > m_.profile.back().max_abs_error) {
         m_.profile.back().max_abs_error = ae, m_.profile.back().t_peak_s = t;
@@ -178,6 +166,24 @@ class MetricsAccumulator {
       ++window_n_;
     }
     return want;
+  }
+
+  /// At a window boundary: the window index, and a new window if it changed (then true).
+  [[gnu::noinline]] bool check_window(double t, double ae) {
+    const double w = s_.profile_window_s;
+    const double raw = std::floor((t - s_.t_eval_start_s) / w + 1e-9);
+    window_check_t_ = s_.t_eval_start_s + (raw + 1.0 - 1e-6) * w;
+    double idx = raw;
+    // The last sample (t = t_end) belongs to the last full window, not to a window of its own.
+    if (idx > 0 && s_.t_eval_start_s + idx * w >= s_.t_end_s - 1e-9 * w) idx -= 1;
+    const double start = s_.t_eval_start_s + w * idx;
+    if (!m_.profile.empty() && !(start > m_.profile.back().t_start_s + 0.5 * w)) return false;
+    close_window();
+    m_.profile.push_back({start, start + w, t, ae, 0.0, {}});
+    if (m_.profile.size() <= window_aux_.size()) m_.profile.back().aux_at_peak = std::move(window_aux_[m_.profile.size() - 1]);
+    m_.profile.back().t_end_s = std::min(start + w, s_.t_end_s);
+    pending_window_ = true;
+    return true;
   }
 
   /// Copies the aux values into the pending targets (no allocation once their sizes are set).
@@ -297,6 +303,7 @@ struct Simulator::Impl {
   int np = 0, na = 0, nc = 0, nu = 0;  ///< plant, actuator, controller states; plant inputs
   double sat_lo = 0.0, sat_hi = 0.0;  ///< the saturation's bounds
   bool exact_sensor = false;          ///< no noise, no quantization
+  int ny = 0;                         ///< plant outputs
 
   const Plant& plant() const { return *plant_; }
   const Actuator& actuator() const { return *actuator_; }
@@ -510,7 +517,7 @@ struct Simulator::Impl {
       plant_->output(t, ConstSpan(x, np), w.plant_in, w.y_true);
       if (sample_sensor) {
         if (exact_sensor)  // Sensor::measure without noise and quantization: y + 0
-          for (std::size_t c = 0; c < w.y_true.size(); ++c) w.y_meas[c] = w.y_true[c] + 0.0;
+          for (int c = 0; c < ny; ++c) w.y_meas[c] = w.y_true[c] + 0.0;
         else
           loop.sensor.measure(static_cast<std::uint64_t>(noise_every > 0 ? noise_j : sensor_j), w.y_true, w.y_meas);
         ++sensor_j;
@@ -657,7 +664,7 @@ Simulator::Simulator(ClosedLoop loop, RunSettings settings) : impl_(std::make_un
   m.s = settings;
   m.plant_ = m.loop.plant.get(), m.actuator_ = m.loop.actuator.get(), m.controller_ = m.loop.controller.get();
   m.np = m.plant_->num_states(), m.na = m.actuator_->num_states(), m.nc = m.controller_->num_states();
-  m.nu = m.plant_->num_inputs();
+  m.nu = m.plant_->num_inputs(), m.ny = m.plant_->num_outputs();
   m.sat_lo = m.loop.saturation.lower(), m.sat_hi = m.loop.saturation.upper();
   m.exact_sensor = m.loop.sensor.params().noise == "none" && m.loop.sensor.params().quantization_step == 0.0;
 }

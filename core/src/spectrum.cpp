@@ -64,8 +64,8 @@ std::shared_ptr<const T> cached(std::size_t n) {
 }
 
 /// One stage: the butterflies of the block [a, a + len) with the stage's twiddles.
-void stage(double* __restrict re, double* __restrict im, std::size_t len, const double* __restrict wr,
-           const double* __restrict wi) {
+[[gnu::always_inline]] inline void stage_body(double* __restrict re, double* __restrict im, std::size_t len,
+                                              const double* __restrict wr, const double* __restrict wi) {
   const std::size_t half = len / 2;
   double* __restrict vre = re + half;
   double* __restrict vim = im + half;
@@ -78,6 +78,26 @@ void stage(double* __restrict re, double* __restrict im, std::size_t len, const 
     vre[k] = ur - vr, vim[k] = ui - vi;
   }
 }
+
+using StageFn = void (*)(double*, double*, std::size_t, const double*, const double*);
+
+void stage_generic(double* re, double* im, std::size_t len, const double* wr, const double* wi) {
+  stage_body(re, im, len, wr, wi);
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+// The same loop compiled for AVX2 (4 butterflies per instruction instead of 2), chosen at run
+// time. AVX2 brings no fused multiply-add (that is the separate FMA extension, not enabled
+// here), so every lane computes exactly the products, sums and differences above: the values
+// are the same bits as the generic code's.
+__attribute__((target("avx2"))) void stage_avx2(double* re, double* im, std::size_t len, const double* wr,
+                                                const double* wi) {
+  stage_body(re, im, len, wr, wi);
+}
+StageFn pick_stage() { return __builtin_cpu_supports("avx2") ? stage_avx2 : stage_generic; }
+#else
+StageFn pick_stage() { return stage_generic; }
+#endif
 
 /// The first two stages (len 2 and 4) of every block of four, whose loops over k are too short
 /// to vectorise: the same butterflies, written out.
@@ -107,15 +127,15 @@ void first_stages(double* re, double* im, std::size_t n, const Twiddles& w) {
 /// cache is finished before the next one is touched. The butterflies and their twiddles are
 /// those of the usual iterative loop, in another order across independent blocks: the result
 /// is the same.
-void butterflies(double* re, double* im, std::size_t len, const Twiddles& w) {
+void butterflies(double* re, double* im, std::size_t len, const Twiddles& w, StageFn stage) {
   constexpr std::size_t kInCache = 1024;  // 16 KiB of data
   if (len <= kInCache) {
     for (std::size_t l = 8; l <= len; l <<= 1)
       for (std::size_t i = 0; i < len; i += l) stage(re + i, im + i, l, w.re.data() + l / 2 - 1, w.im.data() + l / 2 - 1);
     return;
   }
-  butterflies(re, im, len / 2, w);
-  butterflies(re + len / 2, im + len / 2, len / 2, w);
+  butterflies(re, im, len / 2, w, stage);
+  butterflies(re + len / 2, im + len / 2, len / 2, w, stage);
   stage(re, im, len, w.re.data() + len / 2 - 1, w.im.data() + len / 2 - 1);
 }
 
@@ -124,8 +144,39 @@ void butterflies(double* re, double* im, std::size_t len, const Twiddles& w) {
 void transform_bit_reversed(double* re, double* im, std::size_t n) {
   if (n < 2) return;
   const auto w = cached<Twiddles, make_twiddles>(n);
+  static const StageFn stage = pick_stage();
   first_stages(re, im, n, *w);
-  butterflies(re, im, n, *w);
+  butterflies(re, im, n, *w, stage);
+}
+
+std::size_t reverse_bits(std::size_t v, unsigned bits) {
+  std::size_t r = 0;
+  for (unsigned i = 0; i < bits; ++i) r = (r << 1) | ((v >> i) & 1u);
+  return r;
+}
+
+/// dst[rev(i)] = src[i] for i < 2^p, rev reversing p bits. Scattered one by one, the stores
+/// miss the cache at nearly every element; here (Carter and Gatlin's COBRA) i is split into
+/// [a | c | b] with a and b of 3 bits, rev(i) = [rev b | rev c | rev a], and for every middle
+/// part c an 8 × 8 tile is read as 8 whole source lines and written as 8 whole destination lines.
+void bit_reversed_copy(const double* src, double* dst, unsigned p) {
+  constexpr unsigned q = 3;
+  constexpr std::size_t Q = std::size_t{1} << q;
+  if (p < 2 * q) {
+    for (std::size_t i = 0; i < (std::size_t{1} << p); ++i) dst[reverse_bits(i, p)] = src[i];
+    return;
+  }
+  const unsigned pc = p - 2 * q, hi = p - q;
+  std::size_t rq[Q];
+  for (std::size_t b = 0; b < Q; ++b) rq[b] = reverse_bits(b, q);
+  double tile[Q][Q];
+  for (std::size_t c = 0; c < (std::size_t{1} << pc); ++c) {
+    const std::size_t rc = reverse_bits(c, pc);
+    for (std::size_t a = 0; a < Q; ++a)
+      for (std::size_t b = 0; b < Q; ++b) tile[rq[a]][b] = src[(a << hi) | (c << q) | b];
+    for (std::size_t b = 0; b < Q; ++b)
+      for (std::size_t a = 0; a < Q; ++a) dst[(rq[b] << hi) | (rc << q) | a] = tile[a][b];
+  }
 }
 
 }  // namespace
@@ -151,25 +202,25 @@ double dominant_frequency_hz(const std::vector<double>& x, double dt, double min
   mean /= static_cast<double>(n);
   std::size_t m = 1;
   while (m < n) m <<= 1;
-  // The windowed signal, zero-padded to m, straight into bit-reversed order; imaginary parts 0.
-  // The 16 m bytes live in a per-thread scratch buffer that is reused: freshly allocated at
-  // every call, the megabyte came back from the kernel page by page (page faults cost more
+  // The windowed signal, zero-padded to m, then put in bit-reversed order; imaginary parts 0.
+  // The 24 m bytes live in a per-thread scratch buffer that is reused: freshly allocated at
+  // every call, the megabytes came back from the kernel page by page (page faults cost more
   // than the transform).
   thread_local std::vector<double> scratch;
-  if (scratch.size() < 2 * m) scratch.assign(2 * m, 0.0);
+  if (scratch.size() < 3 * m) scratch.assign(3 * m, 0.0);
   double* const re = scratch.data();
   double* const im = re + m;
-  std::fill(re, re + 2 * m, 0.0);
+  double* const windowed = im + m;
   {
     const auto hann = cached<std::vector<double>, make_hann>(n);
     const double* w = hann->data();
-    for (std::size_t i = 0, j = 0; i < n; ++i) {
-      re[j] = (x[i] - mean) * w[i];
-      std::size_t bit = m >> 1;
-      for (; j & bit; bit >>= 1) j ^= bit;
-      j ^= bit;
-    }
+    for (std::size_t i = 0; i < n; ++i) windowed[i] = (x[i] - mean) * w[i];
+    std::fill(windowed + n, windowed + m, 0.0);
   }
+  unsigned p = 0;
+  while ((std::size_t{1} << p) < m) ++p;
+  bit_reversed_copy(windowed, re, p);
+  std::fill(im, im + m, 0.0);
   transform_bit_reversed(re, im, m);
   auto mag = [&](std::size_t k) { return std::abs(std::complex<double>(re[k], im[k])); };
   const double df = 1.0 / (static_cast<double>(m) * dt);
