@@ -2,6 +2,7 @@ add_library(vsclab_core
   src/error.cpp
   src/params.cpp
   src/block.cpp
+  src/block_kernel.cpp
   src/registry.cpp
   src/saturation.cpp
   src/sensor.cpp

@@ -1,5 +1,6 @@
 #include "vsclab/core/actuators/ideal_gain.h"
 
+#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -10,7 +11,11 @@ const ParamSchema<IdealGainParams>& IdealGainParams::schema() {
   return s;
 }
 
-IdealGain::IdealGain(const Params& p) : Actuator(kName, 0, 1, 1, true), p_(p) { Params::schema().validate(p_); }
+IdealGain::IdealGain(const Params& p) : Actuator(kName, 0, 1, 1, true), p_(p) {
+  static const bool kernel = (register_block_kernel<IdealGain>(), true);  // block_kernel.h
+  (void)kernel;
+  Params::schema().validate(p_);
+}
 
 namespace builtin {
 void register_ideal_gain(Catalog& c) {

@@ -1,5 +1,6 @@
 #include "vsclab/core/filters/integrator.h"
 
+#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -11,7 +12,11 @@ const ParamSchema<IntegratorParams>& IntegratorParams::schema() {
   return s;
 }
 
-Integrator::Integrator(const Params& p) : Filter(kName, 1, 1, 1, false), p_(p) { Params::schema().validate(p_); }
+Integrator::Integrator(const Params& p) : Filter(kName, 1, 1, 1, false), p_(p) {
+  static const bool kernel = (register_block_kernel<Integrator>(), true);  // block_kernel.h
+  (void)kernel;
+  Params::schema().validate(p_);
+}
 
 namespace builtin {
 void register_integrator(Catalog& c) {

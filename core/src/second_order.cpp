@@ -1,5 +1,6 @@
 #include "vsclab/core/actuators/second_order.h"
 
+#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -15,6 +16,8 @@ const ParamSchema<SecondOrderActuatorParams>& SecondOrderActuatorParams::schema(
 }
 
 SecondOrderActuator::SecondOrderActuator(const Params& p) : Actuator(kName, 2, 1, 1, false), p_(p) {
+  static const bool kernel = (register_block_kernel<SecondOrderActuator>(), true);  // block_kernel.h
+  (void)kernel;
   Params::schema().validate(p_);
 }
 

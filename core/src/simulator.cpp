@@ -11,6 +11,7 @@
 #include <utility>
 #include <limits>
 
+#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/error.h"
 #include "vsclab/core/spectrum.h"
 
@@ -303,6 +304,9 @@ struct Simulator::Impl {
   int np = 0, na = 0, nc = 0, nu = 0;  ///< plant, actuator, controller states; plant inputs
   double sat_lo = 0.0, sat_hi = 0.0;  ///< the saturation's bounds
   bool exact_sensor = false;          ///< no noise, no quantization
+  // The blocks' kernels (block_kernel.h): registered ones call the blocks' hooks directly.
+  BlockKernel plant_kernel_ = nullptr, actuator_kernel_ = nullptr;
+  std::vector<BlockKernel> filter_kernels_;
   int ny = 0;                         ///< plant outputs
 
   const Plant& plant() const { return *plant_; }
@@ -312,6 +316,7 @@ struct Simulator::Impl {
   /// A filter of the chain with its state slice and its input and output signals resolved.
   struct Link {
     const Filter* filter;
+    BlockKernel kernel;  ///< the filter's output and derivative in one call (block_kernel.h)
     int x_off, nx;
     ConstSpan in;
     Span out;
@@ -343,7 +348,7 @@ struct Simulator::Impl {
     w.links.clear();
     for (std::size_t i = 0; i < loop.filters.size(); ++i) {
       const Filter* f = loop.filters[i].get();
-      w.links.push_back({f, off_f[i], f->num_states(), filter_input(w, i),
+      w.links.push_back({f, filter_kernels_[i], off_f[i], f->num_states(), filter_input(w, i),
                          Span(w.fout).subspan(fout_off[i], f->num_outputs())});
     }
     w.act_in = actuator_input(w);
@@ -365,26 +370,20 @@ struct Simulator::Impl {
 
   /// The forward chain with the held command: filter outputs, actuator output, saturation.
   void forward(double t, const double* x, Workspace& w) const {
-    for (const Link& l : w.links) l.filter->output(t, ConstSpan(x + l.x_off, l.nx), l.in, l.out);
-    actuator_->output(t, ConstSpan(x + off_a, na), w.act_in, w.act_out);
+    for (const Link& l : w.links) l.kernel(*l.filter, t, x + l.x_off, l.in.data(), l.out.data(), nullptr);
+    actuator_kernel_(*actuator_, t, x + off_a, w.act_in.data(), w.act_out.data(), nullptr);
     saturate(w.act_out.data(), w.plant_in.data(), nu, sat_lo, sat_hi);
   }
 
   /// ẋ of the stacked state with the held command and measurement. One pass along the chain:
-  /// each filter's output, then its derivative from the same input (the output of the block
-  /// before it), so the forward chain is not walked twice. (Calling the plant's derivative
-  /// before the cheap ones, to overlap its latency, was measured: no gain.)
+  /// each filter's output and derivative from the same input (the output of the block before
+  /// it), the actuator's likewise, the saturation, then the plant: one kernel call per block
+  /// (block_kernel.h), so the forward chain is not walked twice.
   [[gnu::always_inline]] void derivatives(double t, const double* x, double* dx, Workspace& w) const {
-    for (const Link& l : w.links) {
-      const ConstSpan xi(x + l.x_off, l.nx);
-      l.filter->output(t, xi, l.in, l.out);
-      l.filter->derivatives(t, xi, l.in, Span(dx + l.x_off, l.nx));
-    }
-    const ConstSpan xa(x + off_a, na);
-    actuator_->output(t, xa, w.act_in, w.act_out);
+    for (const Link& l : w.links) l.kernel(*l.filter, t, x + l.x_off, l.in.data(), l.out.data(), dx + l.x_off);
+    actuator_kernel_(*actuator_, t, x + off_a, w.act_in.data(), w.act_out.data(), dx + off_a);
     saturate(w.act_out.data(), w.plant_in.data(), nu, sat_lo, sat_hi);
-    actuator_->derivatives(t, xa, w.act_in, Span(dx + off_a, na));
-    plant_->derivatives(t, ConstSpan(x, np), w.plant_in, Span(dx, np));
+    plant_kernel_(*plant_, t, x, w.plant_in.data(), nullptr, dx);
     if (nc > 0) controller_->derivatives(t, ConstSpan(x + off_c, nc), w.y_meas, w.ref, w.cmd, Span(dx + off_c, nc));
   }
 
@@ -514,7 +513,7 @@ struct Simulator::Impl {
       // Without feedthrough y(t_k) does not read the plant input, and a controller sample
       // recomputes the chain below: the chain is evaluated once per step.
       if (feedthrough || !sample_ctrl) forward(t, x, w);
-      plant_->output(t, ConstSpan(x, np), w.plant_in, w.y_true);
+      plant_kernel_(*plant_, t, x, w.plant_in.data(), w.y_true.data(), nullptr);
       if (sample_sensor) {
         if (exact_sensor)  // Sensor::measure without noise and quantization: y + 0
           for (int c = 0; c < ny; ++c) w.y_meas[c] = w.y_true[c] + 0.0;
@@ -665,6 +664,8 @@ Simulator::Simulator(ClosedLoop loop, RunSettings settings) : impl_(std::make_un
   m.plant_ = m.loop.plant.get(), m.actuator_ = m.loop.actuator.get(), m.controller_ = m.loop.controller.get();
   m.np = m.plant_->num_states(), m.na = m.actuator_->num_states(), m.nc = m.controller_->num_states();
   m.nu = m.plant_->num_inputs(), m.ny = m.plant_->num_outputs();
+  m.plant_kernel_ = find_block_kernel(*m.plant_), m.actuator_kernel_ = find_block_kernel(*m.actuator_);
+  for (const auto& f : m.loop.filters) m.filter_kernels_.push_back(find_block_kernel(*f));
   m.sat_lo = m.loop.saturation.lower(), m.sat_hi = m.loop.saturation.upper();
   m.exact_sensor = m.loop.sensor.params().noise == "none" && m.loop.sensor.params().quantization_step == 0.0;
 }

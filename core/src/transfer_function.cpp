@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -30,6 +31,8 @@ TransferFunction::TransferFunction(const Params& p)
     : Filter(kName, static_cast<int>(validated(p).denominator.size() - 1), 1, 1,
              validated(p).numerator.size() == p.denominator.size() && p.numerator.front() != 0.0),
       p_(p) {
+  static const bool kernel = (register_block_kernel<TransferFunction>(), true);  // block_kernel.h
+  (void)kernel;
   if (p_.denominator.front() == 0.0)
     throw ParamError(kName, "denominator", to_string(p_.denominator), "must have a non-zero leading coefficient a0");
   if (p_.numerator.size() > p_.denominator.size())

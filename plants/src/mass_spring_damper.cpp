@@ -1,5 +1,6 @@
 #include "vsclab/plants/mass_spring_damper.h"
 
+#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -17,6 +18,8 @@ const ParamSchema<MassSpringDamperParams>& MassSpringDamperParams::schema() {
 }
 
 MassSpringDamper::MassSpringDamper(const Params& p) : Plant(kName, 2, 1, 1, false), p_(p) {
+  static const bool kernel = (register_block_kernel<MassSpringDamper>(), true);  // block_kernel.h
+  (void)kernel;
   Params::schema().validate(p_);
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -46,6 +47,8 @@ const ParamSchema<PantographParams>& PantographParams::schema() {
 }
 
 Pantograph::Pantograph(const Params& p) : Plant(kName, 6, 1, 1, false), p_(p) {
+  static const bool kernel = (register_block_kernel<Pantograph>(), true);  // block_kernel.h
+  (void)kernel;
   Params::schema().validate(p_);
   // The equivalent parameters of eq. (1) must never vanish (the paper's assumption).
   auto check = [&](const char* key, double p0, double p1, double p2, bool strict, const char* what) {
@@ -96,7 +99,8 @@ double Pantograph::position_m(double t) const { return position_at(p_, accel_, t
 
 CatenaryPoint Pantograph::catenary(double s) const { return catenary_at(p_, wave_, s); }
 
-void Pantograph::do_derivatives(double t, ConstSpan z, ConstSpan u, Span dz) const {
+// Inlined into block_kernel<Pantograph> (registered below), the per-stage call of the simulator.
+[[gnu::always_inline]] inline void Pantograph::do_derivatives(double t, ConstSpan z, ConstSpan u, Span dz) const {
   const CatenaryPoint c = catenary_at(p_, wave_, position_at(p_, accel_, t));
   double lambda = contact_force_raw(z);  // eq. (4)
   if (unilateral_ && lambda < 0.0) lambda = 0.0;

@@ -8,6 +8,7 @@
 /// ζ = c / (2√(k m)), static gain 1/k. The framework's second, simple plant.
 
 #include "vsclab/core/params.h"
+#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/plant.h"
 
 namespace vsclab {
@@ -31,6 +32,7 @@ class MassSpringDamper final : public Plant {
   std::vector<std::string> state_names() const override { return {"x", "v"}; }
 
  private:
+  VSCLAB_BLOCK_KERNEL_FRIEND(MassSpringDamper);
   void do_derivatives(double, ConstSpan x, ConstSpan u, Span dx) const override {
     dx[0] = x[1];
     dx[1] = (u[0] + p_.disturbance_N - p_.damping_N_s_per_m * x[1] - p_.stiffness_N_per_m * x[0]) / p_.mass_kg;

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "vsclab/core/params.h"
+#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/plant.h"
 
 namespace vsclab {
@@ -102,6 +103,7 @@ class Pantograph final : public Plant {
   std::vector<std::string> aux_names() const override;
 
  private:
+  VSCLAB_BLOCK_KERNEL_FRIEND(Pantograph);
   void do_derivatives(double t, ConstSpan z, ConstSpan u, Span dz) const override;
   void do_output(double t, ConstSpan z, ConstSpan u, Span y) const override;
   void do_initial_state(Span z0) const override;

@@ -8,6 +8,7 @@
 /// ω_r = ω_n √(1 − 2ζ²) with |G| = K / (2ζ√(1 − ζ²)). The paper's wire actuator:
 /// ω_n = 508.0354 rad/s, ζ = 0.1772, K = 1 (peak ≈ 2.868, +9.15 dB, at 491.8 rad/s).
 
+#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/actuator.h"
 #include "vsclab/core/params.h"
 
@@ -29,6 +30,7 @@ class SecondOrderActuator final : public Actuator {
   std::vector<std::string> state_names() const override { return {"f", "f_dot"}; }
 
  private:
+  VSCLAB_BLOCK_KERNEL_FRIEND(SecondOrderActuator);
   void do_derivatives(double, ConstSpan x, ConstSpan u, Span dx) const override {
     const double w = p_.omega_n_rad_s;
     dx[0] = x[1];

@@ -4,6 +4,7 @@
 /// Transfer function K/(τ s + 1): DC gain K, −3 dB (|G| = K/√2) and −45° at ω = 1/τ,
 /// −20 dB/decade above. The paper's pre-filter, eq. (19), is τ = 0.1 s, K = 1.
 
+#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/filter.h"
 #include "vsclab/core/params.h"
 
@@ -24,6 +25,7 @@ class FirstOrderLag final : public Filter {
   const Params& params() const { return p_; }
 
  private:
+  VSCLAB_BLOCK_KERNEL_FRIEND(FirstOrderLag);
   void do_derivatives(double, ConstSpan x, ConstSpan u, Span dx) const override {
     dx[0] = (p_.gain * u[0] - x[0]) * inv_tau_;
   }

@@ -4,6 +4,7 @@
 /// The chattering-avoidance integrator of a second-order sliding-mode scheme: the
 /// discontinuous law acts on the derivative of the actuator command (paper, Section II.A).
 
+#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/filter.h"
 #include "vsclab/core/params.h"
 
@@ -23,6 +24,7 @@ class Integrator final : public Filter {
   const Params& params() const { return p_; }
 
  private:
+  VSCLAB_BLOCK_KERNEL_FRIEND(Integrator);
   void do_derivatives(double, ConstSpan, ConstSpan u, Span dx) const override { dx[0] = p_.gain * u[0]; }
   void do_output(double, ConstSpan x, ConstSpan, Span y) const override { y[0] = x[0]; }
   void do_initial_state(Span x0) const override { x0[0] = p_.initial_output; }

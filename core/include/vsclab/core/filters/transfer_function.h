@@ -12,6 +12,7 @@
 
 #include <vector>
 
+#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/filter.h"
 #include "vsclab/core/params.h"
 
@@ -34,6 +35,7 @@ class TransferFunction final : public Filter {
   double dc_gain() const;
 
  private:
+  VSCLAB_BLOCK_KERNEL_FRIEND(TransferFunction);
   void do_derivatives(double, ConstSpan x, ConstSpan u, Span dx) const override;
   void do_output(double, ConstSpan x, ConstSpan u, Span y) const override;
   Params p_;
