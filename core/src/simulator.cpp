@@ -446,7 +446,9 @@ struct Simulator::Impl {
     struct Rhs {
       const Impl* impl;
       Workspace* w;
-      void operator()(const State& x, State& dx, double t) const { impl->derivatives(t, x.data(), dx.data(), *w); }
+      [[gnu::always_inline]] void operator()(const State& x, State& dx, double t) const {
+        impl->derivatives(t, x.data(), dx.data(), *w);
+      }
     } rhs{this, &w};
     StepperT<State> st;
     struct Ctx {
@@ -458,11 +460,16 @@ struct Simulator::Impl {
     const StepRef step{[](void* c, double t, double h) {
                          Ctx& k = *static_cast<Ctx*>(c);
                          k.stepper->do_step(std::ref(*k.rhs), *k.x, t, h);
-                         // NaN fails the comparison, ±inf exceeds the (finite) limit; counted
-                         // without a branch per state.
-                         int within = 0;
-                         for (const double v : *k.x) within += std::fabs(v) <= k.limit;
-                         return within != static_cast<int>(k.x->size());
+                         // NaN fails the comparison, ±inf exceeds the (finite) limit. A
+                         // floating-point sum of magnitudes is at least the largest one (and NaN
+                         // or inf if a state is): when it is within the limit, every state is,
+                         // and the states are compared one by one only otherwise.
+                         double sum = 0.0;
+                         for (const double v : *k.x) sum += std::fabs(v);
+                         if (sum <= k.limit) return false;
+                         bool bad = false;
+                         for (const double v : *k.x) bad |= !(std::fabs(v) <= k.limit);
+                         return bad;
                        },
                        &ctx};
     return integrate(xs.data(), w, step, sink, cancel);
