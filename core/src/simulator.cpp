@@ -429,10 +429,16 @@ struct Simulator::Impl {
   /// One step of the stacked state in place, [t, t + h]: the run's odeint stepper, type-erased
   /// so that the loop below is compiled once and not once per stepper and state type.
   struct StepRef {
-    bool (*fn)(void*, double, double);
+    void (*prepare_fn)(void*, double);
+    bool (*step_fn)(void*, double, double);
     void* ctx;
-    /// Steps, then returns true when a state is NaN or beyond the divergence limit.
-    bool operator()(double t, double h) const { return fn(ctx, t, h); }
+    /// ẋ(t, x) for the next step, which also evaluates the chain (filter outputs, actuator
+    /// output, plant input) at (t, x) with the held command: the step's first stage, done
+    /// before the metrics and the recording, which read the chain, so it is not evaluated twice.
+    void prepare(double t) const { prepare_fn(ctx, t); }
+    /// Steps from t with the ẋ of prepare(t), then returns true when a state is NaN or beyond
+    /// the divergence limit.
+    bool operator()(double t, double h) const { return step_fn(ctx, t, h); }
   };
 
   /// The run with odeint's StepperT on the state type State (std::array<double, n_total> or
@@ -451,15 +457,24 @@ struct Simulator::Impl {
       }
     } rhs{this, &w};
     StepperT<State> st;
+    State dxdt{};
+    if constexpr (requires { dxdt.resize(0); }) dxdt.assign(n_total, 0.0);
     struct Ctx {
       StepperT<State>* stepper;
       Rhs* rhs;
       State* x;
+      State* dxdt;
       double limit;
-    } ctx{&st, &rhs, &xs, std::min(s.divergence_limit, std::numeric_limits<double>::max())};
-    const StepRef step{[](void* c, double t, double h) {
+    } ctx{&st, &rhs, &xs, &dxdt, std::min(s.divergence_limit, std::numeric_limits<double>::max())};
+    const StepRef step{[](void* c, double t) {
                          Ctx& k = *static_cast<Ctx*>(c);
-                         k.stepper->do_step(std::ref(*k.rhs), *k.x, t, h);
+                         (*k.rhs)(*k.x, *k.dxdt, t);
+                       },
+                       [](void* c, double t, double h) {
+                         Ctx& k = *static_cast<Ctx*>(c);
+                         // odeint's step from a given ẋ(t, x): the same stages as do_step(sys, x,
+                         // t, h), which computes that ẋ itself first.
+                         k.stepper->do_step(std::ref(*k.rhs), *k.x, *k.dxdt, t, h);
                          // NaN fails the comparison, ±inf exceeds the (finite) limit. A
                          // floating-point sum of magnitudes is at least the largest one (and NaN
                          // or inf if a state is): when it is within the limit, every state is,
@@ -517,9 +532,9 @@ struct Simulator::Impl {
       if (sample_sensor) to_sensor = sensor_every - 1;
       if (sample_ctrl) to_ctrl = ctrl_every - 1;
       if (noise_every > 0 && k > 0 && --to_noise == 0) to_noise = noise_every, ++noise_j;
-      // Without feedthrough y(t_k) does not read the plant input, and a controller sample
-      // recomputes the chain below: the chain is evaluated once per step.
-      if (feedthrough || !sample_ctrl) forward(t, x, w);
+      // Without feedthrough y(t_k) does not read the plant input, and step.prepare() below
+      // evaluates the chain with the command of this step: once per step.
+      if (feedthrough) forward(t, x, w);
       plant_kernel_(*plant_, t, x, w.plant_in.data(), w.y_true.data(), nullptr);
       if (sample_sensor) {
         if (exact_sensor)  // Sensor::measure without noise and quantization: y + 0
@@ -532,8 +547,8 @@ struct Simulator::Impl {
         const ControllerSample cs{t, h * static_cast<double>(ctrl_every), w.y_meas, w.ref};
         if (k == 0) controller_->reset(cs, w.memory, Span(x + off_c, nc));
         controller_->sample(cs, w.memory, ConstSpan(x + off_c, nc), w.cmd);
-        forward(t, x, w);
       }
+      step.prepare(t);
       const bool lost = plant_->contact_lost(t, ConstSpan(x, np));
       if (acc.add(t, w.ref[0], w.y_true[0], w.cmd[0], w.plant_in[0], lost, loop.saturation.active(w.act_out[0]))) {
         plant().aux(t, ConstSpan(x, np), w.plant_in, aux_values);
