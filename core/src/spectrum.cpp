@@ -102,8 +102,7 @@ StageFn pick_stage() { return stage_generic; }
 /// The first two stages (len 2 and 4) of every block of four, whose loops over k are too short
 /// to vectorise: the same butterflies, written out.
 void first_stages(double* re, double* im, std::size_t n, const Twiddles& w) {
-  const double c1r = w.re[0], c1i = w.im[0];                                   // len 2: w^0
-  const double c2r0 = w.re[1], c2i0 = w.im[1], c2r1 = w.re[2], c2i1 = w.im[2];  // len 4: w^0, w^(n/4)
+  const double c1r = w.re[0], c1i = w.im[0];  // len 2: w^0
   auto fly = [](double* r, double* i, std::size_t a, std::size_t b, double cr, double ci) {
     const double xr = r[b], xi = i[b];
     const double vr = xr * cr - xi * ci, vi = xr * ci + xi * cr;
@@ -115,6 +114,7 @@ void first_stages(double* re, double* im, std::size_t n, const Twiddles& w) {
     fly(re, im, 0, 1, c1r, c1i);
     return;
   }
+  const double c2r0 = w.re[1], c2i0 = w.im[1], c2r1 = w.re[2], c2i1 = w.im[2];  // len 4: w^0, w^(n/4)
   for (std::size_t a = 0; a < n; a += 4) {
     fly(re, im, a, a + 1, c1r, c1i);
     fly(re, im, a + 2, a + 3, c1r, c1i);
