@@ -5,10 +5,13 @@
 #include <boost/numeric/odeint/stepper/euler.hpp>
 #include <boost/numeric/odeint/stepper/explicit_generic_rk.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+#include <array>
 #include <cmath>
 #include <functional>
+#include <utility>
 #include <limits>
 
+#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/error.h"
 #include "vsclab/core/spectrum.h"
 
@@ -16,7 +19,6 @@ namespace vsclab {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
-using State = std::vector<double>;
 
 // Explicit midpoint rule (RK2): k1 = f(t, x), k2 = f(t + h/2, x + h/2 k1), x⁺ = x + h k2.
 struct MidpointA1 : boost::array<double, 1> {
@@ -28,12 +30,24 @@ struct MidpointB : boost::array<double, 2> {
 struct MidpointC : boost::array<double, 2> {
   MidpointC() { (*this)[0] = 0.0, (*this)[1] = 0.5; }
 };
+template <class State>
 class Midpoint : public odeint::explicit_generic_rk<2, 2, State, double, State, double> {
  public:
   Midpoint()
       : odeint::explicit_generic_rk<2, 2, State, double, State, double>(
             boost::fusion::make_vector(MidpointA1()), MidpointB(), MidpointC()) {}
 };
+template <class State>
+using Euler = odeint::euler<State>;
+template <class State>
+using Rk4 = odeint::runge_kutta4<State>;
+
+/// Stacked states of up to this many entries are stepped as std::array<double, n>: odeint then
+/// uses its array_algebra, loops of a compile-time length over a local array (unrolled, no
+/// aliasing to assume, no resizing), instead of range_algebra over a heap std::vector. The
+/// operations, element by element, are the same: the trajectory is bit-identical. Larger
+/// states keep std::vector.
+constexpr std::size_t kMaxFixedStates = 16;
 
 enum class StepperKind { Euler, Midpoint, Rk4 };
 
@@ -136,25 +150,41 @@ class MetricsAccumulator {
       }
     }
     if (s_.profile_window_s > 0.0) {
-      const double w = s_.profile_window_s;
-      double idx = std::floor((t - s_.t_eval_start_s) / w + 1e-9);
-      // The last sample (t = t_end) belongs to the last full window, not to a window of its own.
-      if (idx > 0 && s_.t_eval_start_s + idx * w >= s_.t_end_s - 1e-9 * w) idx -= 1;
-      const double start = s_.t_eval_start_s + w * idx;
-      if (m_.profile.empty() || start > m_.profile.back().t_start_s + 0.5 * w) {
-        close_window();
-        m_.profile.push_back({start, start + w, t, ae, 0.0, {}});
-        if (m_.profile.size() <= window_aux_.size()) m_.profile.back().aux_at_peak = std::move(window_aux_[m_.profile.size() - 1]);
-        want = pending_window_ = true;
-      } else if (ae > m_.profile.back().max_abs_error) {
+      // The window index floor((t − t_eval_start)/w + 1e-9) changes only at a window boundary:
+      // it is evaluated at the first sample at or after window_check_t_, a time safely before
+      // the next boundary (1e-6 w ahead), and holds in between. Same windows, no division and
+      // no floor per step.
+      bool opened = false;
+      if (!(t < window_check_t_)) [[unlikely]] {
+        opened = check_window(t, ae);
+        want |= opened;
+      }
+      if (!opened && ae > m_.profile.back().max_abs_error) {
         m_.profile.back().max_abs_error = ae, m_.profile.back().t_peak_s = t;
         want = pending_window_ = true;
       }
       window_e2_ += e * e;
       ++window_n_;
-      m_.profile.back().t_end_s = std::min(start + w, s_.t_end_s);
     }
     return want;
+  }
+
+  /// At a window boundary: the window index, and a new window if it changed (then true).
+  [[gnu::noinline]] bool check_window(double t, double ae) {
+    const double w = s_.profile_window_s;
+    const double raw = std::floor((t - s_.t_eval_start_s) / w + 1e-9);
+    window_check_t_ = s_.t_eval_start_s + (raw + 1.0 - 1e-6) * w;
+    double idx = raw;
+    // The last sample (t = t_end) belongs to the last full window, not to a window of its own.
+    if (idx > 0 && s_.t_eval_start_s + idx * w >= s_.t_end_s - 1e-9 * w) idx -= 1;
+    const double start = s_.t_eval_start_s + w * idx;
+    if (!m_.profile.empty() && !(start > m_.profile.back().t_start_s + 0.5 * w)) return false;
+    close_window();
+    m_.profile.push_back({start, start + w, t, ae, 0.0, {}});
+    if (m_.profile.size() <= window_aux_.size()) m_.profile.back().aux_at_peak = std::move(window_aux_[m_.profile.size() - 1]);
+    m_.profile.back().t_end_s = std::min(start + w, s_.t_end_s);
+    pending_window_ = true;
+    return true;
   }
 
   /// Copies the aux values into the pending targets (no allocation once their sizes are set).
@@ -209,6 +239,7 @@ class MetricsAccumulator {
   std::int64_t block_ = 1, block_n_ = 0;
   double block_sum_ = 0.0;
   std::int64_t window_n_ = 0;
+  double window_check_t_ = -std::numeric_limits<double>::infinity();  ///< re-evaluate the window index from here
   bool pending_max_ = false, pending_exceed_ = false, pending_window_ = false;
   Metrics m_;
   std::int64_t n_ = 0, lost_ = 0, saturated_ = 0, exceed_ = 0;
@@ -270,7 +301,13 @@ struct Simulator::Impl {
   const Plant* plant_ = nullptr;
   const Actuator* actuator_ = nullptr;
   const Controller* controller_ = nullptr;
-  int np = 0, na = 0, nc = 0;
+  int np = 0, na = 0, nc = 0, nu = 0;  ///< plant, actuator, controller states; plant inputs
+  double sat_lo = 0.0, sat_hi = 0.0;  ///< the saturation's bounds
+  bool exact_sensor = false;          ///< no noise, no quantization
+  // The blocks' kernels (block_kernel.h): registered ones call the blocks' hooks directly.
+  BlockKernel plant_kernel_ = nullptr, actuator_kernel_ = nullptr;
+  std::vector<BlockKernel> filter_kernels_;
+  int ny = 0;                         ///< plant outputs
 
   const Plant& plant() const { return *plant_; }
   const Actuator& actuator() const { return *actuator_; }
@@ -279,6 +316,7 @@ struct Simulator::Impl {
   /// A filter of the chain with its state slice and its input and output signals resolved.
   struct Link {
     const Filter* filter;
+    BlockKernel kernel;  ///< the filter's output and derivative in one call (block_kernel.h)
     int x_off, nx;
     ConstSpan in;
     Span out;
@@ -310,7 +348,7 @@ struct Simulator::Impl {
     w.links.clear();
     for (std::size_t i = 0; i < loop.filters.size(); ++i) {
       const Filter* f = loop.filters[i].get();
-      w.links.push_back({f, off_f[i], f->num_states(), filter_input(w, i),
+      w.links.push_back({f, filter_kernels_[i], off_f[i], f->num_states(), filter_input(w, i),
                          Span(w.fout).subspan(fout_off[i], f->num_outputs())});
     }
     w.act_in = actuator_input(w);
@@ -322,29 +360,30 @@ struct Simulator::Impl {
   }
   ConstSpan actuator_input(const Workspace& w) const { return filter_input(w, loop.filters.size()); }
 
+  /// The saturation (saturation.h) of the actuator output into the plant input, one clamp per
+  /// channel, without the aliasing checks of a general loop.
+  static void saturate(const double* __restrict in, double* __restrict out, int n, double lo, double hi) {
+    if (n == 1) out[0] = std::clamp(in[0], lo, hi);
+    else
+      for (int i = 0; i < n; ++i) out[i] = std::clamp(in[i], lo, hi);
+  }
+
   /// The forward chain with the held command: filter outputs, actuator output, saturation.
   void forward(double t, const double* x, Workspace& w) const {
-    for (const Link& l : w.links) l.filter->output(t, ConstSpan(x + l.x_off, l.nx), l.in, l.out);
-    actuator_->output(t, ConstSpan(x + off_a, na), w.act_in, w.act_out);
-    loop.saturation.apply(w.act_out, w.plant_in);
+    for (const Link& l : w.links) l.kernel(*l.filter, t, x + l.x_off, l.in.data(), l.out.data(), nullptr);
+    actuator_kernel_(*actuator_, t, x + off_a, w.act_in.data(), w.act_out.data(), nullptr);
+    saturate(w.act_out.data(), w.plant_in.data(), nu, sat_lo, sat_hi);
   }
 
   /// ẋ of the stacked state with the held command and measurement. One pass along the chain:
-  /// each filter's output, then its derivative from the same input (the output of the block
-  /// before it), so the forward chain is not walked twice.
-  void derivatives(double t, const State& xs, State& dxs, Workspace& w) const {
-    const double* x = xs.data();
-    double* dx = dxs.data();
-    for (const Link& l : w.links) {
-      const ConstSpan xi(x + l.x_off, l.nx);
-      l.filter->output(t, xi, l.in, l.out);
-      l.filter->derivatives(t, xi, l.in, Span(dx + l.x_off, l.nx));
-    }
-    const ConstSpan xa(x + off_a, na);
-    actuator_->output(t, xa, w.act_in, w.act_out);
-    loop.saturation.apply(w.act_out, w.plant_in);
-    actuator_->derivatives(t, xa, w.act_in, Span(dx + off_a, na));
-    plant_->derivatives(t, ConstSpan(x, np), w.plant_in, Span(dx, np));
+  /// each filter's output and derivative from the same input (the output of the block before
+  /// it), the actuator's likewise, the saturation, then the plant: one kernel call per block
+  /// (block_kernel.h), so the forward chain is not walked twice.
+  [[gnu::always_inline]] void derivatives(double t, const double* x, double* dx, Workspace& w) const {
+    for (const Link& l : w.links) l.kernel(*l.filter, t, x + l.x_off, l.in.data(), l.out.data(), dx + l.x_off);
+    actuator_kernel_(*actuator_, t, x + off_a, w.act_in.data(), w.act_out.data(), dx + off_a);
+    saturate(w.act_out.data(), w.plant_in.data(), nu, sat_lo, sat_hi);
+    plant_kernel_(*plant_, t, x, w.plant_in.data(), nullptr, dx);
     if (nc > 0) controller_->derivatives(t, ConstSpan(x + off_c, nc), w.y_meas, w.ref, w.cmd, Span(dx + off_c, nc));
   }
 
@@ -367,7 +406,7 @@ struct Simulator::Impl {
                        name(controller().state_names(), i - off_c));
   }
 
-  void fill_row(double t, const State& x, Workspace& w) const {
+  void fill_row(double t, const double* x, Workspace& w) const {
     std::size_t c = 0;
     auto put = [&](ConstSpan v) {
       for (double d : v) w.row[c++] = d;
@@ -380,28 +419,102 @@ struct Simulator::Impl {
     put(w.fout);
     put(w.act_out);
     put(w.plant_in);
-    if (s.record_states) put(x);
+    if (s.record_states) put(ConstSpan(x, n_total));
     if (!aux_names.empty()) {
-      plant().aux(t, ConstSpan(x.data(), plant().num_states()), w.plant_in, w.aux);
+      plant().aux(t, ConstSpan(x, np), w.plant_in, w.aux);
       put(w.aux);
     }
   }
 
-  template <class Stepper>
-  RunResult integrate(Stepper& stepper, SignalSink* sink, const std::atomic<bool>* cancel) const {
+  /// One step of the stacked state in place, [t, t + h]: the run's odeint stepper, type-erased
+  /// so that the loop below is compiled once and not once per stepper and state type.
+  struct StepRef {
+    void (*prepare_fn)(void*, double);
+    bool (*step_fn)(void*, double, double);
+    void* ctx;
+    /// ẋ(t, x) for the next step, which also evaluates the chain (filter outputs, actuator
+    /// output, plant input) at (t, x) with the held command: the step's first stage, done
+    /// before the metrics and the recording, which read the chain, so it is not evaluated twice.
+    void prepare(double t) const { prepare_fn(ctx, t); }
+    /// Steps from t with the ẋ of prepare(t), then returns true when a state is NaN or beyond
+    /// the divergence limit.
+    bool operator()(double t, double h) const { return step_fn(ctx, t, h); }
+  };
+
+  /// The run with odeint's StepperT on the state type State (std::array<double, n_total> or
+  /// std::vector<double>), both local to this call.
+  template <template <class> class StepperT, class State>
+  RunResult run_with(SignalSink* sink, const std::atomic<bool>* cancel) const {
     Workspace w = make_workspace();
     link(w);
-    State x(n_total, 0.0);
-    plant().initial_state(Span(x.data(), plant().num_states()));
-    actuator().initial_state(Span(x.data() + off_a, actuator().num_states()));
-    for (std::size_t i = 0; i < loop.filters.size(); ++i)
-      loop.filters[i]->initial_state(Span(x.data() + off_f[i], loop.filters[i]->num_states()));
-
+    State xs{};
+    if constexpr (requires { xs.resize(0); }) xs.assign(n_total, 0.0);
     struct Rhs {
       const Impl* impl;
       Workspace* w;
-      void operator()(const State& xs, State& dxs, double t) const { impl->derivatives(t, xs, dxs, *w); }
+      [[gnu::always_inline]] void operator()(const State& x, State& dx, double t) const {
+        impl->derivatives(t, x.data(), dx.data(), *w);
+      }
     } rhs{this, &w};
+    StepperT<State> st;
+    State dxdt{};
+    if constexpr (requires { dxdt.resize(0); }) dxdt.assign(n_total, 0.0);
+    struct Ctx {
+      StepperT<State>* stepper;
+      Rhs* rhs;
+      State* x;
+      State* dxdt;
+      double limit;
+    } ctx{&st, &rhs, &xs, &dxdt, std::min(s.divergence_limit, std::numeric_limits<double>::max())};
+    const StepRef step{[](void* c, double t) {
+                         Ctx& k = *static_cast<Ctx*>(c);
+                         (*k.rhs)(*k.x, *k.dxdt, t);
+                       },
+                       [](void* c, double t, double h) {
+                         Ctx& k = *static_cast<Ctx*>(c);
+                         // odeint's step from a given ẋ(t, x): the same stages as do_step(sys, x,
+                         // t, h), which computes that ẋ itself first.
+                         k.stepper->do_step(std::ref(*k.rhs), *k.x, *k.dxdt, t, h);
+                         // NaN fails the comparison, ±inf exceeds the (finite) limit. A
+                         // floating-point sum of magnitudes is at least the largest one (and NaN
+                         // or inf if a state is): when it is within the limit, every state is,
+                         // and the states are compared one by one only otherwise.
+                         double sum = 0.0;
+                         for (const double v : *k.x) sum += std::fabs(v);
+                         if (sum <= k.limit) return false;
+                         bool bad = false;
+                         for (const double v : *k.x) bad |= !(std::fabs(v) <= k.limit);
+                         return bad;
+                       },
+                       &ctx};
+    return integrate(xs.data(), w, step, sink, cancel);
+  }
+
+  /// run_with for the stepper StepperT and the state type that fits n_total.
+  template <template <class> class StepperT, std::size_t... I>
+  RunResult run_sized(std::index_sequence<I...>, SignalSink* sink, const std::atomic<bool>* cancel) const {
+    using Fn = RunResult (Impl::*)(SignalSink*, const std::atomic<bool>*) const;
+    static constexpr Fn fixed[] = {&Impl::run_with<StepperT, std::array<double, I + 1>>...};
+    if (n_total >= 1 && static_cast<std::size_t>(n_total) <= sizeof...(I)) return (this->*fixed[n_total - 1])(sink, cancel);
+    return run_with<StepperT, std::vector<double>>(sink, cancel);
+  }
+
+  RunResult run(SignalSink* sink, const std::atomic<bool>* cancel) const {
+    using Sizes = std::make_index_sequence<kMaxFixedStates>;
+    switch (stepper) {
+      case StepperKind::Euler: return run_sized<Euler>(Sizes{}, sink, cancel);
+      case StepperKind::Midpoint: return run_sized<Midpoint>(Sizes{}, sink, cancel);
+      case StepperKind::Rk4:
+      default: return run_sized<Rk4>(Sizes{}, sink, cancel);
+    }
+  }
+
+  /// The loop. `x` is the stacked state (n_total values), stepped in place by `step`.
+  RunResult integrate(double* x, Workspace& w, StepRef step, SignalSink* sink, const std::atomic<bool>* cancel) const {
+    plant().initial_state(Span(x, np));
+    actuator().initial_state(Span(x + off_a, na));
+    for (std::size_t i = 0; i < loop.filters.size(); ++i)
+      loop.filters[i]->initial_state(Span(x + off_f[i], loop.filters[i]->num_states()));
 
     const std::vector<std::string> plant_aux = plant().aux_names();
     std::vector<double> aux_values(plant_aux.size());
@@ -413,30 +526,32 @@ struct Simulator::Impl {
     // Countdowns to the next sensor and controller samples, and the noise sample number
     // (k / noise_every, or k / sensor_every), kept without a division per step.
     std::int64_t to_sensor = 0, to_ctrl = 0, to_noise = noise_every, noise_j = 0, sensor_j = 0;
-    const double limit = std::min(s.divergence_limit, std::numeric_limits<double>::max());
     for (std::int64_t k = 0;; ++k) {
       const double t = s.t0_s + static_cast<double>(k) * h;
       const bool sample_sensor = to_sensor-- == 0, sample_ctrl = to_ctrl-- == 0;
       if (sample_sensor) to_sensor = sensor_every - 1;
       if (sample_ctrl) to_ctrl = ctrl_every - 1;
       if (noise_every > 0 && k > 0 && --to_noise == 0) to_noise = noise_every, ++noise_j;
-      // Without feedthrough y(t_k) does not read the plant input, and a controller sample
-      // recomputes the chain below: the chain is evaluated once per step.
-      if (feedthrough || !sample_ctrl) forward(t, x.data(), w);
-      plant_->output(t, ConstSpan(x.data(), np), w.plant_in, w.y_true);
+      // Without feedthrough y(t_k) does not read the plant input, and step.prepare() below
+      // evaluates the chain with the command of this step: once per step.
+      if (feedthrough) forward(t, x, w);
+      plant_kernel_(*plant_, t, x, w.plant_in.data(), w.y_true.data(), nullptr);
       if (sample_sensor) {
-        loop.sensor.measure(static_cast<std::uint64_t>(noise_every > 0 ? noise_j : sensor_j), w.y_true, w.y_meas);
+        if (exact_sensor)  // Sensor::measure without noise and quantization: y + 0
+          for (int c = 0; c < ny; ++c) w.y_meas[c] = w.y_true[c] + 0.0;
+        else
+          loop.sensor.measure(static_cast<std::uint64_t>(noise_every > 0 ? noise_j : sensor_j), w.y_true, w.y_meas);
         ++sensor_j;
       }
       if (sample_ctrl) {
         const ControllerSample cs{t, h * static_cast<double>(ctrl_every), w.y_meas, w.ref};
-        if (k == 0) controller_->reset(cs, w.memory, Span(x.data() + off_c, nc));
-        controller_->sample(cs, w.memory, ConstSpan(x.data() + off_c, nc), w.cmd);
-        forward(t, x.data(), w);
+        if (k == 0) controller_->reset(cs, w.memory, Span(x + off_c, nc));
+        controller_->sample(cs, w.memory, ConstSpan(x + off_c, nc), w.cmd);
       }
-      const bool lost = plant_->contact_lost(t, ConstSpan(x.data(), np));
+      step.prepare(t);
+      const bool lost = plant_->contact_lost(t, ConstSpan(x, np));
       if (acc.add(t, w.ref[0], w.y_true[0], w.cmd[0], w.plant_in[0], lost, loop.saturation.active(w.act_out[0]))) {
-        plant().aux(t, ConstSpan(x.data(), np), w.plant_in, aux_values);
+        plant().aux(t, ConstSpan(x, np), w.plant_in, aux_values);
         acc.store_aux(aux_values);
       }
       if (sink && (k % decimation == 0 || k == steps)) {
@@ -452,9 +567,7 @@ struct Simulator::Impl {
         res.reason = fmt::format("interrupted at t = {} s", t);
         break;
       }
-      stepper.do_step(std::ref(rhs), x, t, h);
-      bool bad = false;  // NaN fails the comparison, ±inf exceeds the (finite) limit
-      for (int i = 0; i < n_total; ++i) bad |= !(std::fabs(x[i]) <= limit);
+      const bool bad = step(t, h);
       for (int i = 0; bad && i < n_total; ++i) {
         if (!std::isfinite(x[i]) || std::fabs(x[i]) > s.divergence_limit) {
           res.ok = false;
@@ -572,6 +685,11 @@ Simulator::Simulator(ClosedLoop loop, RunSettings settings) : impl_(std::make_un
   m.s = settings;
   m.plant_ = m.loop.plant.get(), m.actuator_ = m.loop.actuator.get(), m.controller_ = m.loop.controller.get();
   m.np = m.plant_->num_states(), m.na = m.actuator_->num_states(), m.nc = m.controller_->num_states();
+  m.nu = m.plant_->num_inputs(), m.ny = m.plant_->num_outputs();
+  m.plant_kernel_ = find_block_kernel(*m.plant_), m.actuator_kernel_ = find_block_kernel(*m.actuator_);
+  for (const auto& f : m.loop.filters) m.filter_kernels_.push_back(find_block_kernel(*f));
+  m.sat_lo = m.loop.saturation.lower(), m.sat_hi = m.loop.saturation.upper();
+  m.exact_sensor = m.loop.sensor.params().noise == "none" && m.loop.sensor.params().quantization_step == 0.0;
 }
 
 Simulator::~Simulator() = default;
@@ -584,22 +702,6 @@ std::int64_t Simulator::num_steps() const { return impl_->steps; }
 double Simulator::reach_band() const { return impl_->reach_band; }
 std::vector<std::string> Simulator::signal_names() const { return impl_->columns; }
 
-RunResult Simulator::run(SignalSink* sink, const std::atomic<bool>* cancel) const {
-  switch (impl_->stepper) {
-    case StepperKind::Euler: {
-      odeint::euler<State> st;
-      return impl_->integrate(st, sink, cancel);
-    }
-    case StepperKind::Midpoint: {
-      Midpoint st;
-      return impl_->integrate(st, sink, cancel);
-    }
-    case StepperKind::Rk4:
-    default: {
-      odeint::runge_kutta4<State> st;
-      return impl_->integrate(st, sink, cancel);
-    }
-  }
-}
+RunResult Simulator::run(SignalSink* sink, const std::atomic<bool>* cancel) const { return impl_->run(sink, cancel); }
 
 }  // namespace vsclab

@@ -8,6 +8,8 @@ vsclab_test(test_core
   test_saturation.cpp
   test_linearize.cpp
   test_csv_writer.cpp
+  test_spectrum.cpp
+  test_block_kernel.cpp
 )
 vsclab_test(test_simulator
   test_simulator.cpp
