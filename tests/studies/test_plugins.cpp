@@ -15,6 +15,8 @@
 #include "vsclab/core/plugin.h"
 #include "vsclab/studies/builtin.h"
 
+#include "cli_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -25,12 +27,9 @@ struct Result {
 };
 
 Result cli(const std::string& args) {
-  FILE* p = popen((std::string(VSCLAB_CLI) + " " + args + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  Result r;
+  r.code = vsclab_test::run_cli(args, &r.out);
+  return r;
 }
 
 std::string expect_refused(const std::string& file) {

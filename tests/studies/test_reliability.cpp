@@ -15,33 +15,16 @@
 #include <string>
 #include <thread>
 
+#include "cli_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
+using vsclab_test::run_cli;
+using vsclab_test::slurp;
 
-fs::path scratch(const std::string& what) {
-  const fs::path d = fs::temp_directory_path() / ("vsclab_rel_" + what + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-int run_cli(const std::string& args, std::string* out = nullptr) {
-  FILE* p = popen((std::string(VSCLAB_CLI) + " " + args + " 2>&1").c_str(), "r");
-  std::string text;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) text += buf.data();
-  const int status = pclose(p);
-  if (out) *out = text;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+fs::path scratch(const std::string& what) { return vsclab_test::scratch("rel", what); }
 
 TEST(Reliability, SameStudyAndSeedGiveByteIdenticalFiles) {
   const fs::path d = scratch("determinism");

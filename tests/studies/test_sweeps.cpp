@@ -33,34 +33,17 @@
 #include "vsclab/studies/sweep_random.h"
 #include "vsclab/studies/sweep_table.h"
 
+#include "cli_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 using namespace vsclab;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
+using vsclab_test::run_cli;
+using vsclab_test::slurp;
 
-fs::path scratch(const std::string& what) {
-  const fs::path d = fs::temp_directory_path() / ("vsclab_sweep_" + what + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-int run_cli(const std::string& args, std::string* out = nullptr) {
-  FILE* p = popen((std::string(VSCLAB_CLI) + " " + args + " 2>&1").c_str(), "r");
-  std::string text;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) text += buf.data();
-  const int status = pclose(p);
-  if (out) *out = text;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+fs::path scratch(const std::string& what) { return vsclab_test::scratch("sweep", what); }
 
 /// Two controllers on the pantograph, 3 speeds × 5 random catenaries each, Test 3's noise with
 /// a random seed: 30 cases of 0.3 s, plus the two base runs (which write signals).
@@ -109,6 +92,17 @@ void expect_same_results(const fs::path& a, const fs::path& b) {
     ASSERT_TRUE(fs::exists(b / f)) << (b / f);
     EXPECT_TRUE(slurp(a / f) == slurp(b / f)) << f << " differs between " << a << " and " << b;
   }
+}
+
+/// Runs the study and stops it (as a SIGINT would) once `after` runs have completed.
+StudyOutcome run_interrupted(const PreparedStudy& ps, const fs::path& out, std::size_t after, int threads) {
+  std::atomic<bool> cancel{false};
+  RunOptions o = options(threads);
+  o.cancel = &cancel;
+  o.on_run_done = [&](std::size_t done) {
+    if (done == after) cancel = true;
+  };
+  return run_study(ps, out, o);
 }
 
 std::size_t journal_lines(const fs::path& out) {
@@ -278,13 +272,7 @@ TEST(SweepRun, InterruptedThenRerunCompletesTheSameFiles) {
   const PreparedStudy ps = load(sweep_study());
   ASSERT_TRUE(run_study(ps, d / "reference", options(2)).all_ok());
 
-  std::atomic<bool> cancel{false};
-  RunOptions o = options(2);
-  o.cancel = &cancel;
-  o.on_run_done = [&](std::size_t done) {
-    if (done == 9) cancel = true;
-  };
-  const StudyOutcome cut = run_study(ps, d / "out", o);
+  const StudyOutcome cut = run_interrupted(ps, d / "out", 9, 2);
   ASSERT_TRUE(cut.interrupted);
   EXPECT_GE(cut.computed, 9u);
   EXPECT_LT(cut.computed, 32u);
@@ -310,13 +298,7 @@ TEST(SweepRun, InterruptedThenRerunCompletesTheSameFiles) {
 TEST(SweepRun, ResumeSkipsOnlyRunsWithTheSameConfigurationAndIgnoresACutLine) {
   const fs::path d = scratch("resume_changed");
   const PreparedStudy ps = load(sweep_study());
-  std::atomic<bool> cancel{false};
-  RunOptions o = options(1);
-  o.cancel = &cancel;
-  o.on_run_done = [&](std::size_t done) {
-    if (done == 6) cancel = true;
-  };
-  const StudyOutcome cut = run_study(ps, d / "out", o);
+  const StudyOutcome cut = run_interrupted(ps, d / "out", 6, 1);
   ASSERT_TRUE(cut.interrupted);
   ASSERT_EQ(cut.computed, 6u);
 
@@ -336,13 +318,7 @@ TEST(SweepRun, ResumeSkipsOnlyRunsWithTheSameConfigurationAndIgnoresACutLine) {
   EXPECT_EQ(fresh.computed, 32u);
 
   // --fresh ignores a journal.
-  std::atomic<bool> cancel2{false};
-  RunOptions o2 = options(1);
-  o2.cancel = &cancel2;
-  o2.on_run_done = [&](std::size_t done) {
-    if (done == 4) cancel2 = true;
-  };
-  ASSERT_TRUE(run_study(ps, d / "out2", o2).interrupted);
+  ASSERT_TRUE(run_interrupted(ps, d / "out2", 4, 1).interrupted);
   RunOptions o3 = options(2);
   o3.fresh = true;
   const StudyOutcome f = run_study(ps, d / "out2", o3);
