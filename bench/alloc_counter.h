@@ -8,6 +8,10 @@
 /// else running.
 
 #include <cstdint>
+#include <string>
+#include <vector>
+
+#include "vsclab/core/signal_sink.h"
 
 namespace vsclab::bench {
 
@@ -21,5 +25,22 @@ std::uint64_t allocations_during(F&& f) {
   f();
   return allocation_count() - before;
 }
+
+/// A sink for a run with decimation 1 that records the allocation count at its second and at
+/// its last row: what the stepping loop itself allocates, setup and finish excluded.
+class AllocationProbe final : public SignalSink {
+ public:
+  void begin(const std::vector<std::string>&) override {}
+  void row(ConstSpan) override {
+    if (rows_++ == 1) first_ = allocation_count();
+    last_ = allocation_count();
+  }
+  void end() override {}
+  std::uint64_t loop_allocations() const { return rows_ > 1 ? last_ - first_ : 0; }
+  std::int64_t rows() const { return static_cast<std::int64_t>(rows_); }
+
+ private:
+  std::uint64_t rows_ = 0, first_ = 0, last_ = 0;
+};
 
 }  // namespace vsclab::bench

@@ -42,23 +42,6 @@ void run_loop(benchmark::State& state, const LoopCase* c) {
   state.SetLabel(label);
 }
 
-/// Records the allocation count at the second and at the last row of a run with decimation 1:
-/// what the stepping loop itself allocates, setup and finish excluded.
-class AllocationProbe final : public SignalSink {
- public:
-  void begin(const std::vector<std::string>&) override {}
-  void row(ConstSpan) override {
-    if (rows_++ == 1) first_ = allocation_count();
-    last_ = allocation_count();
-  }
-  void end() override {}
-  std::uint64_t loop_allocations() const { return rows_ > 1 ? last_ - first_ : 0; }
-  std::int64_t rows() const { return static_cast<std::int64_t>(rows_); }
-
- private:
-  std::uint64_t rows_ = 0, first_ = 0, last_ = 0;
-};
-
 /// allocs_per_step = (allocs(2N) − allocs(N)) / N for whole runs of N and 2N steps (setup and
 /// finish cancel, what remains grows with the run); the same with the metrics that keep
 /// per-window records switched off (profile_window_s = exceed_band = 0); and loop_allocs, the

@@ -40,9 +40,10 @@ const ParamSchema<SensorParams>& SensorParams::schema() {
 Sensor::Sensor(const Params& p) : p_(p) {
   Params::schema().validate(p_);
   noise_ = p_.noise == "uniform" ? Noise::Uniform : p_.noise == "gaussian" ? Noise::Gaussian : Noise::None;
+  exact_ = noise_ == Noise::None && p_.quantization_step == 0.0;
 }
 
-void Sensor::measure(std::uint64_t j, ConstSpan y, Span y_meas) const {
+void Sensor::measure_noisy(std::uint64_t j, ConstSpan y, Span y_meas) const {
   const auto seed = static_cast<std::uint64_t>(p_.seed);
   for (std::size_t c = 0; c < y.size(); ++c) {
     double n = 0.0;

@@ -303,11 +303,9 @@ struct Simulator::Impl {
   const Controller* controller_ = nullptr;
   int np = 0, na = 0, nc = 0, nu = 0;  ///< plant, actuator, controller states; plant inputs
   double sat_lo = 0.0, sat_hi = 0.0;  ///< the saturation's bounds
-  bool exact_sensor = false;          ///< no noise, no quantization
   // The blocks' kernels (block_kernel.h): registered ones call the blocks' hooks directly.
   BlockKernel plant_kernel_ = nullptr, actuator_kernel_ = nullptr;
   std::vector<BlockKernel> filter_kernels_;
-  int ny = 0;                         ///< plant outputs
 
   const Plant& plant() const { return *plant_; }
   const Actuator& actuator() const { return *actuator_; }
@@ -537,10 +535,7 @@ struct Simulator::Impl {
       if (feedthrough) forward(t, x, w);
       plant_kernel_(*plant_, t, x, w.plant_in.data(), w.y_true.data(), nullptr);
       if (sample_sensor) {
-        if (exact_sensor)  // Sensor::measure without noise and quantization: y + 0
-          for (int c = 0; c < ny; ++c) w.y_meas[c] = w.y_true[c] + 0.0;
-        else
-          loop.sensor.measure(static_cast<std::uint64_t>(noise_every > 0 ? noise_j : sensor_j), w.y_true, w.y_meas);
+        loop.sensor.measure(static_cast<std::uint64_t>(noise_every > 0 ? noise_j : sensor_j), w.y_true, w.y_meas);
         ++sensor_j;
       }
       if (sample_ctrl) {
@@ -685,11 +680,10 @@ Simulator::Simulator(ClosedLoop loop, RunSettings settings) : impl_(std::make_un
   m.s = settings;
   m.plant_ = m.loop.plant.get(), m.actuator_ = m.loop.actuator.get(), m.controller_ = m.loop.controller.get();
   m.np = m.plant_->num_states(), m.na = m.actuator_->num_states(), m.nc = m.controller_->num_states();
-  m.nu = m.plant_->num_inputs(), m.ny = m.plant_->num_outputs();
+  m.nu = m.plant_->num_inputs();
   m.plant_kernel_ = find_block_kernel(*m.plant_), m.actuator_kernel_ = find_block_kernel(*m.actuator_);
   for (const auto& f : m.loop.filters) m.filter_kernels_.push_back(find_block_kernel(*f));
   m.sat_lo = m.loop.saturation.lower(), m.sat_hi = m.loop.saturation.upper();
-  m.exact_sensor = m.loop.sensor.params().noise == "none" && m.loop.sensor.params().quantization_step == 0.0;
 }
 
 Simulator::~Simulator() = default;

@@ -20,21 +20,6 @@
 namespace vsclab::bench {
 namespace {
 
-/// Allocation count at the second and the last row of a decimation-1 run.
-class AllocationProbe final : public SignalSink {
- public:
-  void begin(const std::vector<std::string>&) override {}
-  void row(ConstSpan) override {
-    if (rows_++ == 1) first_ = allocation_count();
-    last_ = allocation_count();
-  }
-  void end() override {}
-  std::uint64_t loop_allocations() const { return last_ - first_; }
-
- private:
-  std::uint64_t rows_ = 0, first_ = 0, last_ = 0;
-};
-
 struct Loop {
   std::string key;
   RunConfig run;

@@ -40,4 +40,16 @@ inline int run_cli(const std::string& args, std::string* out = nullptr) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+struct CliResult {
+  int code;
+  std::string out;
+};
+
+/// run_cli's exit code and output together.
+inline CliResult cli(const std::string& args) {
+  CliResult r;
+  r.code = run_cli(args, &r.out);
+  return r;
+}
+
 }  // namespace vsclab_test

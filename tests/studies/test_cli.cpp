@@ -11,24 +11,15 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string out;
-};
+using Result = vsclab_test::CliResult;
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(VSCLAB_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+Result run(const std::string& args) { return vsclab_test::cli(args); }
 
 class Cli : public ::testing::Test {
  protected:

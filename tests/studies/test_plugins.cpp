@@ -21,16 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result cli(const std::string& args) {
-  Result r;
-  r.code = vsclab_test::run_cli(args, &r.out);
-  return r;
-}
+using Result = vsclab_test::CliResult;
+using vsclab_test::cli;
 
 std::string expect_refused(const std::string& file) {
   vsclab::Catalog c = vsclab::make_builtin_catalog();

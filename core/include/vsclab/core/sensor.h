@@ -38,13 +38,19 @@ class Sensor {
   const Params& params() const { return p_; }
   double sample_period_s() const { return p_.sample_period_s; }
   double noise_period_s() const { return p_.noise_period_s; }
-  /// The measurement of the true output `y` with noise sample number `j`.
-  void measure(std::uint64_t j, ConstSpan y, Span y_meas) const;
+  /// The measurement of the true output `y` with noise sample number `j`. Without noise and
+  /// quantization it is y + 0, done inline (it is called at every sensor sample of a run).
+  void measure(std::uint64_t j, ConstSpan y, Span y_meas) const {
+    if (!exact_) return measure_noisy(j, y, y_meas);
+    for (std::size_t c = 0; c < y.size(); ++c) y_meas[c] = y[c] + 0.0;
+  }
 
  private:
+  void measure_noisy(std::uint64_t j, ConstSpan y, Span y_meas) const;
   enum class Noise { None, Uniform, Gaussian };
   Params p_;
   Noise noise_;
+  bool exact_ = false;  ///< no noise, no quantization
 };
 
 /// Counter-based uniform random number in [0, 1): a SplitMix64 hash of (seed, stream, index).
