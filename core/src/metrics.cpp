@@ -36,4 +36,19 @@ const std::vector<MetricInfo>& metric_infos() {
   return infos;
 }
 
+const MetricInfo* find_metric(const std::string& name) {
+  for (const auto& m : metric_infos())
+    if (name == m.name) return &m;
+  return nullptr;
+}
+
+const std::vector<std::string>& metric_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (const auto& m : metric_infos()) v.emplace_back(m.name);
+    return v;
+  }();
+  return names;
+}
+
 }  // namespace vsclab

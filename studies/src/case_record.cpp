@@ -6,6 +6,8 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "vsclab/studies/sweep_random.h"
+
 namespace vsclab {
 namespace {
 
@@ -108,10 +110,6 @@ std::optional<CaseRecord> parse_case_record(const std::string& line) {
   }
 }
 
-std::string fingerprint_of(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
-  return fmt::format("{:016x}", h);
-}
+std::string fingerprint_of(const std::string& text) { return fmt::format("{:016x}", stable_hash(text)); }
 
 }  // namespace vsclab

@@ -196,9 +196,7 @@ std::vector<std::string> write_sweep_figures(const PreparedStudy& ps, const Stud
     const SweepConfig* sc = nullptr;
     for (const auto& s : st.sweeps)
       if (s.name == f.sweep) sc = &s;
-    const MetricInfo* mi = nullptr;
-    for (const auto& m : metric_infos())
-      if (f.y == m.name) mi = &m;
+    const MetricInfo* mi = find_metric(f.y);
     const std::filesystem::path dir = out / "figures";
     std::filesystem::create_directories(dir);
     // The finite values of the metric over the ok cases, per base (and per x value for a map).

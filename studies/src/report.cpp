@@ -17,12 +17,6 @@ std::string num(double v) {
   return fmt::format("{:.4g}", v);
 }
 
-const MetricInfo* info(const std::string& name) {
-  for (const auto& m : metric_infos())
-    if (name == m.name) return &m;
-  return nullptr;
-}
-
 std::string escape(std::string s) {
   std::string out;
   for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
@@ -58,7 +52,7 @@ std::vector<ConvergenceRow> convergence_rows(const PreparedStudy& ps, const Stud
     row.stepper = st.runs[i].settings.stepper;
     row.step_s = st.runs[i].settings.step_s;
     row.ok = o.result.ok;
-    row.metric = o.result.metrics.*(info(c.metric)->member);
+    row.metric = o.result.metrics.*(find_metric(c.metric)->member);
     row.max_diff = row.rms_diff = std::numeric_limits<double>::quiet_NaN();
     if (!c.reference.empty() && o.result.ok) {
       double mx = 0.0, s2 = 0.0;
@@ -88,7 +82,7 @@ std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, co
                    st.source.generic_string(), st.name);
 
   r += "## Runs\n\n| run | status |";
-  for (const auto& m : st.report.metrics) r += fmt::format(" {} {} |", m, info(m)->unit);
+  for (const auto& m : st.report.metrics) r += fmt::format(" {} {} |", m, find_metric(m)->unit);
   r += " paper |\n|---|---|";
   for (std::size_t i = 0; i < st.report.metrics.size(); ++i) r += "---:|";
   r += "---|\n";
@@ -97,8 +91,8 @@ std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, co
     const RunResult& res = outcome.runs[i].result;
     r += fmt::format("| {} | {} |", st.runs[i].name, res.ok ? "ok" : "failed");
     for (const auto& m : st.report.metrics) {
-      const double v = res.metrics.*(info(m)->member);
-      r += " " + (std::string(info(m)->unit) == "1" && std::string(m).find("fraction") != std::string::npos
+      const double v = res.metrics.*(find_metric(m)->member);
+      r += " " + (std::string(find_metric(m)->unit) == "1" && std::string(m).find("fraction") != std::string::npos
                       ? (std::isnan(v) ? "—" : fmt::format("{:.3g} %", 100.0 * v))
                       : num(v)) + " |";
     }
@@ -192,7 +186,7 @@ std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, co
            "|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
       for (const auto& bs : sweep_stats(ps, outcome, sc, metrics))
         for (const auto& m : bs.metrics)
-          r += fmt::format("| {} | {} {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", bs.base, m.metric, info(m.metric)->unit,
+          r += fmt::format("| {} | {} {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", bs.base, m.metric, find_metric(m.metric)->unit,
                            bs.cases, bs.failures, num(m.mean), num(m.median), num(m.p5), num(m.p95), num(m.worst),
                            m.worst_case.empty() ? "—" : m.worst_case);
       r += "\n";
@@ -222,7 +216,7 @@ std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome, co
       if (sc.bases.size() > 1) r += fmt::format(" {} |", sc.bases[sc.case_base[c]]);
       if (sc.draws > 0) r += fmt::format(" {} |", sc.case_draw[c]);
       for (const auto& v : sc.values[c]) r += fmt::format(" {} |", escape(v));
-      for (const auto& m : cols) r += " " + num(res.metrics.*(info(m)->member)) + " |";
+      for (const auto& m : cols) r += " " + num(res.metrics.*(find_metric(m)->member)) + " |";
       r += fmt::format(" {} |\n", res.ok ? "ok" : "failed");
     }
     r += "\n";

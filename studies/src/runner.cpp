@@ -84,9 +84,7 @@ json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr
 
 std::string best_case(const PreparedStudy& ps, const StudyOutcome& outcome, const SweepConfig& sc) {
   if (sc.select.empty()) return {};
-  const MetricInfo* info = nullptr;
-  for (const auto& m : metric_infos())
-    if (sc.select == m.name) info = &m;
+  const MetricInfo* info = find_metric(sc.select);
   std::string best;
   double best_v = std::numeric_limits<double>::infinity();
   for (std::size_t i : sc.runs) {

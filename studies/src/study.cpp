@@ -174,6 +174,14 @@ struct Getter {
   }
 };
 
+/// Throws unless `m` names a metric: "<loc>: <context>: <key> = "m" is not a metric (did you mean ...?)".
+void require_metric(const std::string& m, const std::string& loc, const std::string& context, const std::string& key) {
+  if (find_metric(m)) return;
+  const std::string near = nearest_name(m, metric_names());
+  throw ConfigError(fmt::format("{}: {}: {} = \"{}\" is not a metric{}", loc, context, key, m,
+                                near.empty() ? std::string() : fmt::format(" (did you mean \"{}\"?)", near)));
+}
+
 const std::vector<std::string> kRunSpecialKeys = {"name", "description", "paper", "extends", "plant", "actuator",
                                                   "controller", "filters", "saturation", "sensor"};
 
@@ -569,14 +577,8 @@ class Loader {
       flag("allow_failures", sc.allow_failures);
       flag("signals", sc.signals);
       flag("common_random_numbers", sc.common_random_numbers);
-      std::vector<std::string> metric_names;
-      for (const auto& m : metric_infos()) metric_names.push_back(m.name);
       auto check_metric = [&](const std::string& m, const toml::node* where_node, const char* key) {
-        if (std::find(metric_names.begin(), metric_names.end(), m) == metric_names.end())
-          throw ConfigError(fmt::format("{}: {}: {} = \"{}\" is not a metric{}", where(root, where_node->source()), ctx, key, m, [&] {
-            const auto nn = nearest_name(m, metric_names);
-            return nn.empty() ? std::string() : fmt::format(" (did you mean \"{}\"?)", nn);
-          }()));
+        require_metric(m, where(root, where_node->source()), ctx, key);
       };
       if (!sc.select.empty()) check_metric(sc.select, t.get("select"), "select");
       sc.stats = get.strs("stats", false);
@@ -1009,13 +1011,7 @@ void Loader::read_figures(Study& st) {
         throw ConfigError(fmt::format("{}: {}: sweep = \"{}\" is not a sweep of this study; sweeps: {}", g.loc(g.node("sweep")),
                                       g.context, f.sweep, sweep_names.empty() ? "(none)" : join(sweep_names)));
       f.y = g.str("y", true);
-      std::vector<std::string> metric_names;
-      for (const auto& m : metric_infos()) metric_names.push_back(m.name);
-      if (std::find(metric_names.begin(), metric_names.end(), f.y) == metric_names.end()) {
-        const auto nn = nearest_name(f.y, metric_names);
-        throw ConfigError(fmt::format("{}: {}: y = \"{}\" is not a metric{}", g.loc(g.node("y")), g.context, f.y,
-                                      nn.empty() ? std::string() : fmt::format(" (did you mean \"{}\"?)", nn)));
-      }
+      require_metric(f.y, g.loc(g.node("y")), g.context, "y");
       if (map) {
         f.x = g.str("x", true);
         const auto k = std::find(sc->keys.begin(), sc->keys.end(), f.x);
@@ -1048,8 +1044,7 @@ void Loader::read_figures(Study& st) {
 void Loader::read_report(Study& st) {
   const Layer root{&doc_, file_, true};
   const toml::table* r = subtable(root, "report", "study file");
-  std::vector<std::string> metric_names;
-  for (const auto& m : metric_infos()) metric_names.push_back(m.name);
+  const std::vector<std::string>& names = metric_names();
   st.report.metrics = {"max_abs_error", "rms_error", "mean_force", "std_force", "min_force", "max_force",
                        "contact_loss_fraction"};
   if (!r) return;
@@ -1062,10 +1057,10 @@ void Loader::read_report(Study& st) {
                                   g.loc(g.node("file")), st.report.file));
   if (g.node("metrics")) st.report.metrics = g.strs("metrics", true);
   for (const auto& m : st.report.metrics)
-    if (std::find(metric_names.begin(), metric_names.end(), m) == metric_names.end()) {
-      const std::string near = nearest_name(m, metric_names);
+    if (!find_metric(m)) {
+      const std::string near = nearest_name(m, names);
       throw ConfigError(fmt::format("{}: [report]: unknown metric \"{}\"{}; metrics: {}", g.loc(g.node("metrics")), m,
-                                    near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near), join(metric_names)));
+                                    near.empty() ? "" : fmt::format(" (did you mean \"{}\"?)", near), join(names)));
     }
   if (const toml::node* c = g.node("convergence")) {
     if (!c->is_array_of_tables())
@@ -1108,7 +1103,7 @@ void Loader::read_report(Study& st) {
       for (const auto& rn : cc.runs)
         if (!run_tables_.count(rn) && !generated_.count(rn))
           throw ConfigError(fmt::format("{}: [[report.convergence]]: \"{}\" is not a run; runs: {}", cg.loc(cg.node("runs")), rn, join(run_order_)));
-      if (std::find(metric_names.begin(), metric_names.end(), cc.metric) == metric_names.end())
+      if (!find_metric(cc.metric))
         throw ConfigError(fmt::format("{}: [[report.convergence]]: unknown metric \"{}\"", cg.loc(cg.node("metric")), cc.metric));
       st.report.convergence.push_back(std::move(cc));
     }

@@ -6,16 +6,11 @@
 #include "vsclab/core/sensor.h"
 
 namespace vsclab {
-namespace {
-
-/// FNV-1a: a stable 64-bit hash of a name (the stream of a group of keys).
-std::uint64_t fnv1a(const std::string& s) {
+std::uint64_t stable_hash(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ULL;
+  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
   return h;
 }
-
-}  // namespace
 
 const std::vector<std::string>& random_distribution_names() {
   static const std::vector<std::string> names = {"uniform", "uniform_rel", "normal", "normal_rel", "integers"};
@@ -23,7 +18,7 @@ const std::vector<std::string>& random_distribution_names() {
 }
 
 double draw_random(const RandomParam& p, std::uint64_t seed, const std::string& sweep, std::uint64_t index) {
-  const std::uint64_t stream = fnv1a(sweep + "/" + (p.group.empty() ? p.key : p.group));
+  const std::uint64_t stream = stable_hash(sweep + "/" + (p.group.empty() ? p.key : p.group));
   const double u = counter_uniform(seed, stream, 2 * index);
   auto gauss = [&] {
     const double u2 = counter_uniform(seed, stream, 2 * index + 1);

@@ -12,12 +12,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-const MetricInfo& info(const std::string& name) {
-  for (const auto& m : metric_infos())
-    if (name == m.name) return m;
-  throw std::logic_error("unknown metric " + name);
-}
-
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string out = "\"";
@@ -57,7 +51,7 @@ std::vector<BaseStats> sweep_stats(const PreparedStudy& ps, const StudyOutcome& 
     BaseStats bs;
     bs.base = sc.bases[b];
     for (const auto& name : metrics) {
-      const MetricInfo& mi = info(name);
+      const MetricInfo& mi = *find_metric(name);  // names validated by the loader
       MetricStats s;
       s.metric = name;
       std::vector<double> v;

@@ -73,5 +73,9 @@ struct MetricInfo {
 
 /// Every scalar metric in output order: the one list that summary.json and docs use.
 const std::vector<MetricInfo>& metric_infos();
+/// The metric called `name`, or nullptr.
+const MetricInfo* find_metric(const std::string& name);
+/// The names of metric_infos(), in the same order.
+const std::vector<std::string>& metric_names();
 
 }  // namespace vsclab

@@ -35,7 +35,7 @@ std::string format_case_record(const CaseRecord& r);
 /// a journal cut short by a kill).
 std::optional<CaseRecord> parse_case_record(const std::string& line);
 
-/// A 64-bit FNV-1a hash of `text`, as 16 hex digits.
+/// stable_hash(text) (sweep_random.h) as 16 hex digits.
 std::string fingerprint_of(const std::string& text);
 
 }  // namespace vsclab

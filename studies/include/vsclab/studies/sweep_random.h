@@ -11,6 +11,10 @@
 
 namespace vsclab {
 
+/// FNV-1a, 64 bits: a hash of a text that is the same on every platform and in every run (the
+/// streams of the random keys, the fingerprints of run configurations).
+std::uint64_t stable_hash(const std::string& text);
+
 /// Names accepted for RandomParam::dist.
 const std::vector<std::string>& random_distribution_names();
 
