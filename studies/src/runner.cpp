@@ -30,26 +30,31 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-/// Passes rows to the CSV file and keeps (t, value) of some signals in memory.
+/// Passes rows on to `next` (the CSV file; none for a run without signals) and keeps (t, value)
+/// of some signals in memory.
 class CaptureSink final : public SignalSink {
  public:
-  CaptureSink(SignalSink& next, const std::set<std::string>& signals,
+  CaptureSink(SignalSink* next, const std::set<std::string>& signals,
               std::map<std::string, std::vector<std::pair<double, double>>>& into)
       : next_(next), signals_(signals), into_(into) {}
   void begin(const std::vector<std::string>& columns) override {
     for (std::size_t i = 0; i < columns.size(); ++i)
       if (signals_.count(columns[i])) cols_.emplace_back(i, &into_[columns[i]]);
-    next_.begin(columns);
+    if (next_) next_->begin(columns);
   }
   void row(ConstSpan v) override {
     for (auto& [i, series] : cols_) series->emplace_back(v[0], v[i]);
-    next_.row(v);
+    if (next_) next_->row(v);
   }
-  void end() override { next_.end(); }
-  void abort() override { next_.abort(); }
+  void end() override {
+    if (next_) next_->end();
+  }
+  void abort() override {
+    if (next_) next_->abort();
+  }
 
  private:
-  SignalSink& next_;
+  SignalSink* next_;
   const std::set<std::string>& signals_;
   std::map<std::string, std::vector<std::pair<double, double>>>& into_;
   std::vector<std::pair<std::size_t, std::vector<std::pair<double, double>>*>> cols_;
@@ -113,14 +118,6 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
 }
 
 namespace {
-
-/// Receives rows and drops them (a run whose signals are not written but partly captured).
-class NullSink final : public SignalSink {
- public:
-  void begin(const std::vector<std::string>&) override {}
-  void row(ConstSpan) override {}
-  void end() override {}
-};
 
 /// The configuration of a run as JSON: what its fingerprint covers and what summary.json shows.
 json config_json(const RunConfig& rc, const Simulator& sim) {
@@ -280,12 +277,11 @@ StudyOutcome run_study(const PreparedStudy& ps, const std::filesystem::path& out
         const Simulator& sim = ps.simulators[i];
         const std::set<std::string>& cap = captured(rc.name);
         std::optional<CsvWriter> csv;
-        NullSink null;
         if (rc.write_signals) csv.emplace(out / (rc.name + ".csv"));
-        SignalSink* inner = csv ? static_cast<SignalSink*>(&*csv) : &null;
+        SignalSink* file = csv ? &*csv : nullptr;
         CaseRecord rec;
-        CaptureSink tee(*inner, cap, rec.series);
-        SignalSink* sink = cap.empty() ? (csv ? inner : nullptr) : &tee;
+        CaptureSink tee(file, cap, rec.series);
+        SignalSink* sink = cap.empty() ? file : &tee;
         const auto t0 = std::chrono::steady_clock::now();
         RunResult r = sim.run(sink, opt.cancel);
         if (r.interrupted) {  // the CSV removed itself; nothing of this run is kept
