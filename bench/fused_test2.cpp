@@ -209,7 +209,7 @@ FusedTest2Config fused_config(const Simulator& sim) {
   if (!integ || !lag) fail("the filters are not [integrator, first_order_lag]");
   const RunSettings& s = sim.settings();
   if (s.stepper != "rk4") fail("the stepper is " + s.stepper + ", not rk4");
-  if (loop.controller_period_s != 0.0 && loop.controller_period_s != s.step_s)
+  if (loop.controller_slot.sample_period_s != 0.0 && loop.controller_slot.sample_period_s != s.step_s)
     fail("the controller is not sampled every step");
   const SensorParams& sp = loop.sensor.params();
   if (sp.noise != "none" || sp.quantization_step != 0.0 || (sp.sample_period_s != 0.0 && sp.sample_period_s != s.step_s))

@@ -8,6 +8,8 @@ add_library(vsclab_core
   src/sensor.cpp
   src/metrics.cpp
   src/csv_writer.cpp
+  src/run_settings.cpp
+  src/closed_loop.cpp
   src/simulator.cpp
   src/linearize.cpp
   src/spectrum.cpp
@@ -16,8 +18,14 @@ add_library(vsclab_core
 add_library(vsclab::core ALIAS vsclab_core)
 vsclab_warnings(vsclab_core)
 set_target_properties(vsclab_core PROPERTIES EXPORT_NAME core OUTPUT_NAME vsclab_core)
+# The version header, generated from project(vsclab VERSION ...): the one place it is written.
+set(VSCLAB_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/generated/include)
+configure_file(version.h.in ${VSCLAB_GENERATED_INCLUDE}/vsclab/core/version.h @ONLY)
+install(FILES ${VSCLAB_GENERATED_INCLUDE}/vsclab/core/version.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vsclab/core)
 target_include_directories(vsclab_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${VSCLAB_GENERATED_INCLUDE}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(vsclab_core PUBLIC cxx_std_20)  # public headers use std::span
 target_link_libraries(vsclab_core PUBLIC Eigen3::Eigen PRIVATE Boost::headers fmt::fmt ${CMAKE_DL_LIBS})

@@ -16,14 +16,13 @@ const ParamSchema<PiParams>& PiParams::schema() {
       .real("u0", &P::u0, "command unit", Range::any(), "constant command offset")
       .real("u_min", &P::u_min, "command unit", Range::any().with_infinite(), "lower command limit (-inf: none)")
       .real("u_max", &P::u_max, "command unit", Range::any().with_infinite(), "upper command limit (inf: none)")
-      .choice("anti_windup", &P::anti_windup, {"clamping", "none"}, "conditional integration while saturated");
+      .choice("anti_windup", &P::anti_windup, {"clamping", "none"}, "conditional integration while saturated")
+      .rule("u_min < u_max", {"u_min", "u_max"}, [](const P& p) { return p.u_min < p.u_max; });
   return s;
 }
 
 Pi::Pi(const Params& p) : Controller(kName, 1, 1, 1, 0), p_(p) {
   Params::schema().validate(p_);
-  if (!(p_.u_min < p_.u_max))
-    throw ParamError(kName, "u_min", fmt::format("{}", p_.u_min), fmt::format("must be < u_max = {}", p_.u_max));
   clamping_ = p_.anti_windup == "clamping";
 }
 

@@ -32,6 +32,19 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 }  // namespace
 
+void throw_rule_violation(std::string_view component, const ParamRule& rule, const ParamMap& values) {
+  auto value_of = [&](const std::string& key) {
+    const auto it = values.find(key);
+    return it == values.end() ? std::string("?") : to_string(it->second);
+  };
+  std::string others;
+  for (std::size_t i = 1; i < rule.keys.size(); ++i)
+    others += fmt::format("{}{} = {}", i > 1 ? ", " : "", rule.keys[i], value_of(rule.keys[i]));
+  const std::string& key = rule.keys.at(0);
+  throw ParamError(std::string(component), key, value_of(key),
+                   fmt::format("must satisfy {}{}", rule.text, others.empty() ? "" : " (" + others + ")"));
+}
+
 bool Range::contains(double v) const {
   if (std::isnan(v)) return false;
   if (std::isinf(v) && !allow_infinite) return false;

@@ -57,12 +57,14 @@ StepperKind stepper_kind(const std::string& name) {
   return StepperKind::Rk4;
 }
 
-/// Number of steps h in `period`, which must be a positive integer multiple of h.
-std::int64_t multiple_of_step(double period, double h, const char* key) {
+/// Number of steps h in `period`, which must be a positive integer multiple of h. The error
+/// names the table the key belongs to (`component`: "run", "controller", "sensor"), so a study
+/// loader can point at the line that set it.
+std::int64_t multiple_of_step(double period, double h, const char* component, const char* key) {
   const double ratio = period / h;
   const auto n = static_cast<std::int64_t>(std::llround(ratio));
   if (n < 1 || std::fabs(ratio - static_cast<double>(n)) > 1e-6 * ratio)
-    throw ParamError("run", key, fmt::format("{}", period),
+    throw ParamError(component, key, fmt::format("{}", period),
                      fmt::format("must be a positive integer multiple of step_s = {} s", h));
   return n;
 }
@@ -249,40 +251,6 @@ class MetricsAccumulator {
 };
 
 }  // namespace
-
-const std::vector<std::string>& stepper_names() {
-  static const std::vector<std::string> names = {"euler", "midpoint", "rk4"};
-  return names;
-}
-
-const ParamSchema<RunSettings>& RunSettings::schema() {
-  static const auto s = ParamSchema<RunSettings>("run")
-      .real("t0_s", &RunSettings::t0_s, "s", Range::any(), "start time")
-      .real("t_end_s", &RunSettings::t_end_s, "s", Range::any(), "end time, > t0_s")
-      .real("step_s", &RunSettings::step_s, "s", Range::positive(), "fixed integration step h")
-      .choice("stepper", &RunSettings::stepper, stepper_names(), "Boost.Odeint fixed-step stepper")
-      .real("reference", &RunSettings::reference, "output unit", Range::any(), "constant reference r")
-      .real("t_eval_start_s", &RunSettings::t_eval_start_s, "s", Range::any(),
-            "start of the evaluation window for the metrics, in [t0_s, t_end_s)")
-      .real("reach_band", &RunSettings::reach_band, "output unit", Range::non_negative(),
-            "|y - r| band that defines the reaching time; 0: 2 % of |reference|")
-      .real("exceed_band", &RunSettings::exceed_band, "output unit", Range::non_negative(),
-            "|y - r| band whose exceedances are listed in the summary; 0: none")
-      .real("profile_window_s", &RunSettings::profile_window_s, "s", Range::non_negative(),
-            "window length of the error profile (max |y - r| per window, with the plant's aux signals); 0: none")
-      .real("chatter_min_hz", &RunSettings::chatter_min_hz, "Hz", Range::non_negative(),
-            "chatter_frequency_hz looks for the largest spectral peak of y - r at or above this frequency "
-            "(default 5 Hz: above the catenary's 0-10 rad/s disturbance band)")
-      .real("divergence_limit", &RunSettings::divergence_limit, "state unit", Range::positive(),
-            "a state whose magnitude exceeds this stops the run as diverged")
-      .integer("decimation", &RunSettings::decimation, "-", Range::at_least(1),
-               "record every n-th integration step to the CSV")
-      .real("record_period_s", &RunSettings::record_period_s, "s", Range::non_negative(),
-            "record every record_period_s (a multiple of step_s) instead of every decimation-th step; 0: use decimation")
-      .flag("record_states", &RunSettings::record_states, "record every continuous state")
-      .flag("record_aux", &RunSettings::record_aux, "record the plant's auxiliary signals");
-  return s;
-}
 
 struct Simulator::Impl {
   ClosedLoop loop;
@@ -619,22 +587,22 @@ Simulator::Simulator(ClosedLoop loop, RunSettings settings) : impl_(std::make_un
   const auto& s = settings;
   if (!(s.t_end_s > s.t0_s))
     throw ParamError("run", "t_end_s", fmt::format("{}", s.t_end_s), fmt::format("must be > t0_s = {} s", s.t0_s));
-  m.steps = multiple_of_step(s.t_end_s - s.t0_s, s.step_s, "t_end_s - t0_s");
+  m.steps = multiple_of_step(s.t_end_s - s.t0_s, s.step_s, "run", "t_end_s - t0_s");
   if (!(s.t_eval_start_s >= s.t0_s && s.t_eval_start_s < s.t_end_s))
     throw ParamError("run", "t_eval_start_s", fmt::format("{}", s.t_eval_start_s),
                      fmt::format("must be in [t0_s, t_end_s) = [{}, {}) s", s.t0_s, s.t_end_s));
-  m.ctrl_every = loop.controller_period_s > 0.0
-                     ? multiple_of_step(loop.controller_period_s, s.step_s, "controller.sample_period_s")
+  ControllerSlotParams::schema().validate(loop.controller_slot);
+  m.ctrl_every = loop.controller_slot.sample_period_s > 0.0
+                     ? multiple_of_step(loop.controller_slot.sample_period_s, s.step_s, "controller", "sample_period_s")
                      : 1;
   m.sensor_every = loop.sensor.sample_period_s() > 0.0
-                       ? multiple_of_step(loop.sensor.sample_period_s(), s.step_s, "sensor.sample_period_s")
+                       ? multiple_of_step(loop.sensor.sample_period_s(), s.step_s, "sensor", "sample_period_s")
                        : 1;
   m.noise_every = loop.sensor.noise_period_s() > 0.0
-                      ? multiple_of_step(loop.sensor.noise_period_s(), s.step_s, "sensor.noise_period_s")
+                      ? multiple_of_step(loop.sensor.noise_period_s(), s.step_s, "sensor", "noise_period_s")
                       : 0;
-  if (loop.controller_period_s < 0.0)
-    throw ParamError("run", "controller.sample_period_s", fmt::format("{}", loop.controller_period_s), "must be >= 0 (s)");
-  m.decimation = s.record_period_s > 0.0 ? multiple_of_step(s.record_period_s, s.step_s, "record_period_s") : s.decimation;
+
+  m.decimation = s.record_period_s > 0.0 ? multiple_of_step(s.record_period_s, s.step_s, "run", "record_period_s") : s.decimation;
   m.reach_band = s.reach_band > 0.0 ? s.reach_band : (s.reference != 0.0 ? 0.02 * std::fabs(s.reference) : 1e-3);
   m.stepper = stepper_kind(s.stepper);
 

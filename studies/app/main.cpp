@@ -17,6 +17,7 @@
 #include "vsclab/core/saturation.h"
 #include "vsclab/core/sensor.h"
 #include "vsclab/core/simulator.h"
+#include "vsclab/core/version.h"
 #include "vsclab/studies/builtin.h"
 #include "vsclab/studies/progress.h"
 #include "vsclab/studies/runner.h"
@@ -102,7 +103,7 @@ int describe(const Catalog& c, const std::string& name) {
 
 int main(int argc, char** argv) {
   CLI::App app{"vsclab: design and compare sliding-mode and other controllers on simulated plants"};
-  app.set_version_flag("--version", "vsclab 0.1.0");
+  app.set_version_flag("--version", std::string("vsclab ") + kVersion);
   app.require_subcommand(1);
   app.fallthrough();  // --plugin may follow the subcommand
   std::vector<std::string> plugin_files;

@@ -16,6 +16,7 @@
 
 #include "vsclab/core/csv_writer.h"
 #include "vsclab/core/error.h"
+#include "vsclab/core/version.h"
 #include "vsclab/studies/builtin.h"
 #include "vsclab/studies/case_record.h"
 #include "vsclab/studies/figures.h"
@@ -130,7 +131,7 @@ json config_json(const RunConfig& rc, const Simulator& sim) {
             {"filters", filters},
             {"actuator", component_json(rc.actuator)},
             {"controller", component_json(rc.controller)},
-            {"controller_sample_period_s", rc.controller_period_s > 0 ? rc.controller_period_s : rc.settings.step_s},
+            {"controller_sample_period_s", rc.controller_slot.sample_period_s > 0 ? rc.controller_slot.sample_period_s : rc.settings.step_s},
             {"saturation", params_json(rc.saturation_config.effective)},
             {"sensor", params_json(rc.sensor_config.effective)}}}};
 }
@@ -221,7 +222,7 @@ StudyOutcome run_study(const PreparedStudy& ps, const std::filesystem::path& out
   std::vector<std::string> fingerprints(n);
   for (std::size_t i = 0; i < n; ++i) {
     json key = config_json(st.runs[i], ps.simulators[i]);
-    key["vsclab_version"] = "0.1.0";
+    key["vsclab_version"] = kVersion;
     key["name"] = st.runs[i].name;
     key["description"] = st.runs[i].description;
     key["write_signals"] = st.runs[i].write_signals;
@@ -401,7 +402,7 @@ StudyOutcome run_study(const PreparedStudy& ps, const std::filesystem::path& out
   json summary = {{"study", st.name},
                   {"description", st.description},
                   {"source", st.source.generic_string()},
-                  {"vsclab_version", "0.1.0"},
+                  {"vsclab_version", kVersion},
                   {"seed", st.seed},
                   {"metric_units", [] {
                      json u = json::object();

@@ -868,7 +868,7 @@ RunConfig Loader::resolve_run(const std::string& name) {
       if (!(v >= 0.0) || !std::isfinite(v))
         throw ConfigError(fmt::format("{}: {}, controller: sample_period_s = {} must be >= 0 (s); 0 means every step",
                                       loc, context, node_text(*n)));
-      rc.controller_period_s = v;
+      rc.controller_slot.sample_period_s = v;
       rc.controller.locations["sample_period_s"] = loc;
     }
   }
@@ -1133,7 +1133,7 @@ ClosedLoop build_loop(const RunConfig& rc, const Catalog& catalog) {
   loop.actuator = catalog.actuators.create(rc.actuator.type, rc.actuator.params);
   for (const auto& f : rc.filters) loop.filters.push_back(catalog.filters.create(f.type, f.params));
   loop.controller = catalog.controllers.create(rc.controller.type, rc.controller.params);
-  loop.controller_period_s = rc.controller_period_s;
+  loop.controller_slot.sample_period_s = rc.controller_slot.sample_period_s;
   loop.saturation = Saturation(rc.saturation);
   loop.sensor = Sensor(rc.sensor);
   return loop;

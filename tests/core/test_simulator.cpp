@@ -259,7 +259,7 @@ TEST(simulatorZoh, CommandIsHeldBetweenControllerSamples) {
   const double h = 1e-3;
   const double kp = 100.0, ki = 1000.0, r = 0.01;
   ClosedLoop loop = msd_loop(kStiff, std::make_shared<Pi>(PiParams{.kp = kp, .ki = ki}));
-  loop.controller_period_s = 10 * h;
+  loop.controller_slot.sample_period_s = 10 * h;
   RunSettings s = settings(1.0, h);
   s.reference = r;
   const MemorySink out = run_ok(Simulator(std::move(loop), s));
@@ -482,7 +482,7 @@ TEST(simulatorConfig, MissingComponentsAreRefused) {
 
 TEST(simulatorConfig, ControllerPeriodMustBeAMultipleOfTheStep) {
   ClosedLoop loop = msd_loop({}, passive(0.0));
-  loop.controller_period_s = 1.5e-3;
+  loop.controller_slot.sample_period_s = 1.5e-3;
   try {
     Simulator sim(loop, settings(1.0, 1e-3));
     FAIL() << "period 1.5 h accepted";
@@ -490,20 +490,20 @@ TEST(simulatorConfig, ControllerPeriodMustBeAMultipleOfTheStep) {
     EXPECT_TRUE(has(e.what(), "sample_period_s")) << e.what();
     EXPECT_TRUE(has(e.what(), "multiple")) << e.what();
   }
-  loop.controller_period_s = 0.5e-3;  // shorter than the step
+  loop.controller_slot.sample_period_s = 0.5e-3;  // shorter than the step
   EXPECT_THROW(Simulator(loop, settings(1.0, 1e-3)), ParamError);
-  loop.controller_period_s = -1e-3;
+  loop.controller_slot.sample_period_s = -1e-3;
   EXPECT_THROW(Simulator(loop, settings(1.0, 1e-3)), ParamError);
-  loop.controller_period_s = 3e-3;  // an exact multiple, even though 3e-3 / 1e-3 is not exactly 3
+  loop.controller_slot.sample_period_s = 3e-3;  // an exact multiple, even though 3e-3 / 1e-3 is not exactly 3
   EXPECT_NO_THROW(Simulator(loop, settings(1.0, 1e-3)));
 }
 
 TEST(simulatorConfig, SensorPeriodsMustBeMultiplesOfTheStep) {
   ClosedLoop loop = msd_loop({}, passive(0.0));
   loop.sensor = Sensor({.sample_period_s = 2.5e-3});
-  EXPECT_TRUE(has(config_error_message([&] { Simulator(loop, settings(1.0, 1e-3)); }), "sensor.sample_period_s"));
+  EXPECT_TRUE(has(config_error_message([&] { Simulator(loop, settings(1.0, 1e-3)); }), "sensor: sample_period_s"));
   loop.sensor = Sensor({.noise_period_s = 1.2e-3});
-  EXPECT_TRUE(has(config_error_message([&] { Simulator(loop, settings(1.0, 1e-3)); }), "sensor.noise_period_s"));
+  EXPECT_TRUE(has(config_error_message([&] { Simulator(loop, settings(1.0, 1e-3)); }), "sensor: noise_period_s"));
 }
 
 TEST(simulatorConfig, TimeGridIsChecked) {
@@ -664,7 +664,7 @@ TEST(simulatorFailure, HugePiGainDiverges) {
 Simulator noisy_pi_simulator() {
   ClosedLoop loop = msd_loop(kStiff, std::make_shared<Pi>(PiParams{.kp = 100.0, .ki = 1000.0}));
   loop.sensor = Sensor({.noise = "gaussian", .std_dev = 1e-4, .noise_period_s = 2e-3, .seed = 12});
-  loop.controller_period_s = 1e-3;
+  loop.controller_slot.sample_period_s = 1e-3;
   loop.filters.push_back(std::make_shared<FirstOrderLag>(FirstOrderLagParams{.tau_s = 0.02}));
   RunSettings s = settings(2.0, 1e-4);
   s.reference = 0.01;
@@ -771,7 +771,7 @@ TEST(simulatorMetrics, WindowedMetricsMatchTheRecordedSignals) {
   RunSettings s = pi_settings(1.0, r);
   s.t_eval_start_s = t_eval;
   ClosedLoop loop = msd_loop(kStiff, std::make_shared<Pi>(PiParams{.kp = 100.0, .ki = 1000.0}));
-  loop.controller_period_s = 5e-3;
+  loop.controller_slot.sample_period_s = 5e-3;
   RunResult res;
   const MemorySink out = run_ok(Simulator(std::move(loop), s), &res);
   const auto t = out.column("t"), y = out.column("y"), u = out.column("command"), pin = out.column("plant_input");

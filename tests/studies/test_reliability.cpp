@@ -123,7 +123,7 @@ const BadStudy kBad[] = {
      "[study]\nname = \"s\"\n[[run]]\nname = \"a\"\nextends = \"b\"\n[[run]]\nname = \"b\"\nextends = \"a\"\n", "cycle"},
     {"eval_window_after_end", "[study]\nname = \"s\"\n[defaults]\nt_eval_start_s = 1.0\n", "t_eval_start_s = 1", true},
     {"period_not_multiple", "[study]\nname = \"s\"\n[defaults]\nstep_s = 1e-3\nsensor = { sample_period_s = 1.5e-3 }\n",
-     "sensor.sample_period_s", true},
+     "sample_period_s = 0.0015 must be a positive integer multiple", true},
     {"wrong_type", "[study]\nname = \"s\"\n[defaults]\nstep_s = \"fast\"\n", "step_s = \"fast\" has the wrong type", true},
     {"nan_value", "[study]\nname = \"s\"\n[defaults]\nreference = nan\n", "reference = nan must be a finite number", true},
     {"negative_step", "[study]\nname = \"s\"\n[defaults]\nstep_s = -1e-4\n", "step_s = -0.0001 must be > 0", true},

@@ -63,6 +63,19 @@ struct Range {
   std::string describe() const;
 };
 
+/// A rule that relates several fields of one parameter struct ("u_min < u_max"): checked by
+/// ParamSchema::from_map() and validate() after each field's own rule, listed by `vsclab
+/// describe`. A violation is reported on the first key, with the values of the others.
+struct ParamRule {
+  std::string text;               ///< the rule in words, e.g. "u_min < u_max"
+  std::vector<std::string> keys;  ///< the fields it relates (at least one)
+};
+
+/// Throws the ParamError of a violated rule: "<component>: <key> = <value> must satisfy <text>
+/// (<other key> = <value>, ...)", blaming keys[0]; `values` holds every field.
+[[noreturn]] void throw_rule_violation(std::string_view component, const ParamRule& rule,
+                                       const ParamMap& values);
+
 /// The type-erased description of one parameter (what the registry and tools see).
 struct ParamSpec {
   std::string name;
@@ -126,8 +139,16 @@ class ParamSchema {
                [m](const P& p) { return ParamValue(p.*m); });
   }
 
+  /// A cross-field rule: `holds(p)` must be true for every accepted struct (see ParamRule).
+  ParamSchema& rule(const char* text, std::vector<std::string> keys, std::function<bool(const P&)> holds) {
+    rules_.push_back({text, std::move(keys)});
+    holds_.push_back(std::move(holds));
+    return *this;
+  }
+
   const std::string& component() const { return component_; }
   const std::vector<ParamSpec>& specs() const { return specs_; }
+  const std::vector<ParamRule>& rules() const { return rules_; }
 
   /// Defaults overridden by `values`; every value coerced and checked; unknown keys refused.
   P from_map(const ParamMap& values) const {
@@ -136,11 +157,13 @@ class ParamSchema {
       const std::size_t i = index_of(key);
       fields_[i].set(p, specs_[i].coerce(value, component_));
     }
+    check_rules(p);
     return p;
   }
   /// Checks every field of a struct built in C++ (components call this in their constructor).
   void validate(const P& p) const {
     for (std::size_t i = 0; i < fields_.size(); ++i) specs_[i].coerce(fields_[i].get(p), component_);
+    check_rules(p);
   }
   /// Every field's current value (effective parameters, e.g. echoed into summary.json).
   ParamMap to_map(const P& p) const {
@@ -160,6 +183,10 @@ class ParamSchema {
     fields_.push_back({std::move(set), std::move(get)});
     return *this;
   }
+  void check_rules(const P& p) const {
+    for (std::size_t i = 0; i < rules_.size(); ++i)
+      if (!holds_[i](p)) throw_rule_violation(component_, rules_[i], to_map(p));
+  }
   std::size_t index_of(std::string_view key) const {
     for (std::size_t i = 0; i < specs_.size(); ++i)
       if (specs_[i].name == key) return i;
@@ -169,6 +196,8 @@ class ParamSchema {
   std::string component_;
   std::vector<ParamSpec> specs_;
   std::vector<Field> fields_;
+  std::vector<ParamRule> rules_;
+  std::vector<std::function<bool(const P&)>> holds_;
 };
 
 }  // namespace vsclab

@@ -29,6 +29,7 @@ class Registry {
     std::string name;
     std::string description;  ///< one line
     std::vector<ParamSpec> params;
+    std::vector<ParamRule> rules;  ///< cross-field rules of the parameters (ParamSchema::rule)
     Factory factory;
     std::string origin;  ///< where it came from ("" on add(): the registry's origin)
   };
@@ -81,6 +82,7 @@ void add_component(Registry<Interface>& r, std::string name, std::string descrip
   e.name = std::move(name);
   e.description = std::move(description);
   e.params = P::schema().specs();
+  e.rules = P::schema().rules();
   e.factory = [](const ParamMap& m) -> std::unique_ptr<const Interface> {
     return std::make_unique<C>(P::schema().from_map(m));
   };

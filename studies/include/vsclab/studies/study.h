@@ -38,7 +38,7 @@ struct RunConfig {
   RunSettings settings;
   ComponentConfig plant, actuator, controller;
   std::vector<ComponentConfig> filters;
-  double controller_period_s = 0.0;
+  ControllerSlotParams controller_slot;  ///< the controller slot (sample_period_s)
   SaturationParams saturation;
   SensorParams sensor;
   /// The run settings, sensor and saturation as read (with locations), for messages and the summary.
