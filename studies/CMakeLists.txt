@@ -4,7 +4,19 @@ find_package(CLI11 REQUIRED)
 
 add_library(vsclab_studies
   src/builtin.cpp
+  src/dotted_key.cpp
+  src/figure_config.cpp
+  src/key_location.cpp
+  src/layer.cpp
+  src/loop_builder.cpp
+  src/report_config.cpp
+  src/run_key.cpp
+  src/run_resolver.cpp
   src/study.cpp
+  src/study_file.cpp
+  src/sweep_cases.cpp
+  src/sweep_config.cpp
+  src/toml_reader.cpp
   src/runner.cpp
   src/figures.cpp
   src/report.cpp

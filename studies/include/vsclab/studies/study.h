@@ -5,137 +5,16 @@
 /// period — and builds every simulator before anything runs, so a bad study fails with exit 2
 /// and leaves no files. The file format is documented in docs/study-files.md.
 
-#include <cstdint>
 #include <filesystem>
-#include <map>
 #include <string>
 #include <vector>
 
 #include "vsclab/core/catalog.h"
 #include "vsclab/core/simulator.h"
+#include "vsclab/studies/loop_builder.h"
+#include "vsclab/studies/study_config.h"
 
 namespace vsclab {
-
-/// A component as configured: its registered type and the parameters the user set.
-struct ComponentConfig {
-  std::string type;
-  ParamMap params;  ///< only the keys given by the user
-  /// Every parameter with its effective value (defaults filled in), for the summary.
-  ParamMap effective;
-  /// Where each key was set ("file:line:col" or "--set ..."), and the table itself, for messages.
-  std::map<std::string, std::string> locations;
-  std::string table_location;
-};
-
-struct RunConfig {
-  std::string name;
-  std::string description;
-  std::string paper;  ///< what the paper reports for this run (shown in the report)
-  std::string sweep;  ///< the sweep that generated this run ("" for a [[run]] of the file)
-  /// false for the cases of a sweep with `signals = false`: no CSV, no <run>.json, not listed
-  /// under `runs` in summary.json (their results are in the sweep's table).
-  bool write_signals = true;
-  RunSettings settings;
-  ComponentConfig plant, actuator, controller;
-  std::vector<ComponentConfig> filters;
-  ControllerSlotParams controller_slot;  ///< the controller slot (sample_period_s)
-  SaturationParams saturation;
-  SensorParams sensor;
-  /// The run settings, sensor and saturation as read (with locations), for messages and the summary.
-  ComponentConfig settings_config, sensor_config, saturation_config;
-};
-
-struct FigureConfig {
-  std::string name, kind, title;  ///< kind: "time" | "bode" | "sweep_map" | "sweep_box"
-  // time
-  std::vector<std::string> runs, signals, lower_signals;
-  std::vector<std::string> lower_runs;  ///< runs plotted in the lower panel (default: runs)
-  // sweep_map (a metric against a key, median and 5–95 % band per base) and sweep_box (a box
-  // plot of a metric per base: 5, 25, 50, 75, 95 % percentiles)
-  std::string sweep, x, y;  ///< the sweep, the key on the x axis (sweep_map), the metric
-  double x_scale = 1.0;     ///< x values are multiplied by this (e.g. 3.6: m/s to km/h)
-  std::string xlabel;
-  bool logscale_y = false;
-  std::string ylabel, lower_ylabel;
-  std::vector<double> yrange, xrange;
-  // bode
-  std::string run;
-  std::vector<std::vector<std::string>> curves;  ///< blocks in series: "filter1", "actuator", ...
-  std::vector<std::string> labels;
-  double omega_min_rad_s = 1.0, omega_max_rad_s = 1e4;
-};
-
-/// A table (and a log-log figure) of how runs converge as their step shrinks: the chosen metric
-/// and, with a `reference` run, the difference of their recorded `signal` from the reference's
-/// at the times both record (max and RMS), with the observed order between consecutive runs.
-struct ConvergenceConfig {
-  std::vector<std::string> runs;  ///< explicit runs, then the cases of `sweep`
-  std::string sweep;
-  std::string metric = "max_abs_error";
-  std::string title;
-  std::string reference;          ///< a run computed at a much finer step ("" = none)
-  std::string signal = "y";       ///< the signal compared with the reference
-  std::string figure;             ///< a file name for the log-log figure ("" = none)
-};
-
-struct ReportConfig {
-  std::string title;
-  std::string file = "report.md";  ///< file name of the report in the output folder
-  std::vector<std::string> metrics;
-  std::vector<ConvergenceConfig> convergence;
-};
-
-/// A random parameter of a Monte-Carlo sweep. Each draw d gives every random key a value from
-/// its distribution; keys of the same `group` share one underlying variate (e.g. the mean and the
-/// harmonic of the catenary stiffness scaled together).
-struct RandomParam {
-  std::string key;    ///< a run key, as in `grid`
-  std::string dist;   ///< uniform | uniform_rel | normal | normal_rel | integers
-  std::string group;  ///< keys with the same group draw the same variate ("" = the key itself)
-  double a = 0.0;     ///< uniform: low; normal: mean; integers: low; *_rel: the relative spread
-  double b = 0.0;     ///< uniform: high; normal: standard deviation; integers: high
-  double base_value = 0.0;  ///< *_rel: the value of the key in each base run (set per base)
-};
-
-/// A sweep: runs generated from one or several base runs (e.g. one per controller), over every
-/// combination of the values of the `grid` keys and, with `draws = N`, N random draws of the
-/// `random` keys. Case c = (base b, grid point g, draw d) with c = (b·G + g)·D + d; cases are
-/// named <name>_000, … The random values of draw d come from a counter-based generator keyed by
-/// the study seed, the sweep name, the key's group and d (with common_random_numbers, the
-/// default: every base and grid point sees the same draws) or c (without): they do not depend
-/// on the order runs are executed in, the thread count or the MPI rank count.
-struct SweepConfig {
-  std::string name, base, select;  ///< base: the first base run; select: metric minimised over ok cases ("" = none)
-  std::vector<std::string> bases;  ///< the base runs (at least one)
-  bool allow_failures = false;     ///< failed cases do not make the study fail (exit 0)
-  bool signals = true;             ///< false: cases write no CSV (only the sweep table)
-  bool common_random_numbers = true;
-  std::int64_t draws = 0;          ///< random draws per base and grid point (0: no random keys)
-  std::vector<std::string> keys;   ///< the grid keys, then the random keys
-  std::size_t grid_keys = 0;       ///< how many of `keys` are grid keys
-  std::vector<RandomParam> random;
-  std::vector<std::size_t> runs;                ///< indices into Study::runs, per case
-  std::vector<std::vector<std::string>> values;  ///< per case, the value of each key (as text)
-  std::vector<std::size_t> case_base;            ///< per case, the index of its base in `bases`
-  std::vector<std::int64_t> case_draw;           ///< per case, its draw (0 without random keys)
-  std::vector<std::string> stats;  ///< metrics summarised per base in the report ("" = report.metrics)
-};
-
-struct Study {
-  std::string name, description;
-  std::uint64_t seed = 0;  ///< [study] seed: the root of every sweep's random draws
-  std::filesystem::path source;
-  std::vector<RunConfig> runs;
-  std::vector<FigureConfig> figures;
-  std::vector<SweepConfig> sweeps;
-  ReportConfig report;
-};
-
-/// A validated study with one simulator per run, ready to run.
-struct PreparedStudy {
-  Study study;
-  std::vector<Simulator> simulators;
-};
 
 /// Reads and validates a study file. `overrides` are "KEY=VALUE" strings as given to
 /// `vsclab run --set` (KEY: defaults.<key>, all.<key> or <run name>.<key>). Throws ConfigError
@@ -144,7 +23,8 @@ PreparedStudy load_study(const std::filesystem::path& file, const Catalog& catal
                          const std::vector<std::string>& overrides = {});
 
 /// The same from the text of a study file; `source_name` stands for the file in messages.
-PreparedStudy load_study_text(const std::string& text, const std::string& source_name, const Catalog& catalog,
+PreparedStudy load_study_text(const std::string& text, const std::string& source_name,
+                              const Catalog& catalog,
                               const std::vector<std::string>& overrides = {});
 
 /// The plug-in files a study asks for (`[study] plugins = [...]`), resolved relative to the study
@@ -152,8 +32,5 @@ PreparedStudy load_study_text(const std::string& text, const std::string& source
 /// load_study does not load them: the caller does, into the catalog it then passes (the CLI
 /// does this before load_study).
 std::vector<std::filesystem::path> study_plugins(const std::filesystem::path& file);
-
-/// Builds the loop of one run from its configuration (throws ConfigError).
-ClosedLoop build_loop(const RunConfig& run, const Catalog& catalog);
 
 }  // namespace vsclab

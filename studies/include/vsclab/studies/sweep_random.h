@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "vsclab/studies/study.h"
+#include "vsclab/studies/study_config.h"
 
 namespace vsclab {
 

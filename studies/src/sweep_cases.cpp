@@ -1,0 +1,246 @@
+#include "sweep_cases.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <type_traits>
+#include <variant>
+
+#include "dotted_key.h"
+#include "run_key.h"
+#include "sweep_config.h"
+#include "toml_reader.h"
+#include "vsclab/core/error.h"
+#include "vsclab/studies/sweep_random.h"
+
+namespace vsclab::loader {
+namespace {
+
+/// The base runs of a sweep, resolved when a key needs them.
+class BaseRuns {
+ public:
+  BaseRuns(const std::vector<std::string>& names, const ResolveRun& resolve)
+      : names_(names), resolve_(resolve), runs_(names.size()) {}
+  const RunConfig& operator[](std::size_t b) {
+    if (!runs_[b]) runs_[b] = resolve_(names_[b]);
+    return *runs_[b];
+  }
+
+ private:
+  std::vector<std::string> names_;
+  const ResolveRun& resolve_;
+  std::vector<std::optional<RunConfig>> runs_;
+};
+
+std::string context(const SweepTable& s) { return fmt::format("sweep \"{}\"", s.config.name); }
+
+/// Refuses a filterN.<key> key for a base run with fewer than N filters.
+void check_filter_keys(const SweepTable& s, BaseRuns& bases) {
+  const SweepConfig& sc = s.config;
+  for (std::size_t k = 0; k < sc.keys.size(); ++k) {
+    const std::size_t f = filter_of_key(sc.keys[k]);
+    if (f == 0) continue;
+    for (std::size_t b = 0; b < sc.bases.size(); ++b) {
+      const std::size_t n = bases[b].filters.size();
+      if (f <= n) continue;
+      throw ConfigError(
+          fmt::format("{}: {}: key \"{}\": base run \"{}\" has {} filter(s){}",
+                      k < sc.grid_keys ? s.grid_location : s.random_location, context(s),
+                      sc.keys[k], sc.bases[b], n,
+                      n == 0 ? std::string(" and takes no filterN keys")
+                             : fmt::format(" (keys filter1.<key> … filter{}.<key>)", n)));
+    }
+  }
+}
+
+/// Per base run, the value in it of each random key with a relative distribution (0 for the
+/// others).
+std::vector<std::vector<double>> relative_base_values(const SweepTable& s, BaseRuns& bases) {
+  const SweepConfig& sc = s.config;
+  std::vector<std::vector<double>> out(sc.bases.size());
+  for (std::size_t b = 0; b < sc.bases.size(); ++b)
+    for (const auto& p : sc.random) {
+      double v = 0.0;
+      if (p.dist == "uniform_rel" || p.dist == "normal_rel") {
+        const ParamValue* pv = effective_value(bases[b], p.key);
+        if (!pv || !std::holds_alternative<double>(*pv))
+          throw ConfigError(fmt::format(
+              "{}: {}: random.\"{}\" = {{ {} }} needs a real parameter of the base run \"{}\"; {}",
+              s.random_location, context(s), p.key, p.dist, sc.bases[b],
+              pv ? "this one is not a real number"
+                 : "the run has no such key (keys look like plant.kc0_N_per_m or step_s)"));
+        v = std::get<double>(*pv);
+      }
+      out[b].push_back(v);
+    }
+  return out;
+}
+
+/// Sets a parameter value at `key` of a filter's table.
+void assign_param(toml::table& t, const std::string& key, const ParamValue& v) {
+  std::visit(
+      [&](const auto& x) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(x)>, std::vector<double>>) {
+          toml::array a;
+          for (double e : x) a.push_back(e);
+          t.insert_or_assign(key, std::move(a));
+        } else {
+          t.insert_or_assign(key, x);
+        }
+      },
+      v);
+}
+
+/// The layer of one case, built key by key.
+class CaseLayer {
+ public:
+  explicit CaseLayer(const SweepTable& s)
+      : location_(s.grid_location.empty() ? s.random_location : s.grid_location),
+        context_(context(s)) {}
+
+  /// Sets `value` at the run key `key` ("controller.V", "filter2.tau_s", "step_s").
+  void set(const std::string& key, const toml::node& value) {
+    std::vector<std::string> parts = dotted_key_parts(key);
+    if (parts.empty()) refuse(key, "has an empty part");
+    const std::size_t f = filter_of_key(key);
+    if (f == 0) {
+      if (!insert_at(table_, parts, value)) refuse(key, "conflicts with another key of the sweep");
+      return;
+    }
+    parts.erase(parts.begin());
+    if (parts.front() == "type") refuse(key, "would change the type of the base run's filter");
+    if (!insert_at(filters_[f], parts, value))
+      refuse(key, "conflicts with another key of the sweep");
+  }
+
+  /// Repeats the base run's filter chain in the layer, with this case's filterN values in it.
+  void add_filter_chain(const RunConfig& base) {
+    toml::array chain;
+    for (std::size_t i = 0; i < base.filters.size(); ++i) {
+      const ComponentConfig& f = base.filters[i];
+      toml::table t;
+      t.insert("type", f.type);
+      for (const auto& [k, v] : f.params) assign_param(t, k, v);
+      if (auto set = filters_.find(i + 1); set != filters_.end())
+        for (auto&& [k, v] : set->second) t.insert_or_assign(k, v);
+      chain.push_back(std::move(t));
+    }
+    if (!table_.insert("filters", std::move(chain)).second)
+      refuse("filters", "conflicts with the filterN keys of the sweep");
+  }
+
+  /// Whether a filterN.<key> was set (the layer then needs the base run's filter chain).
+  bool sets_filters() const { return !filters_.empty(); }
+  toml::table take() { return std::move(table_); }
+
+ private:
+  [[noreturn]] void refuse(const std::string& key, const char* why) const {
+    throw ConfigError(fmt::format(
+        "{}: {}: grid and random keys must be run keys such as \"controller.V\": \"{}\" {}",
+        location_, context_, key, why));
+  }
+
+  std::string location_, context_;
+  toml::table table_;
+  std::map<std::size_t, toml::table> filters_;  ///< per filter number, the keys set in it
+};
+
+/// "base = vsc2, draw 3, plant.v_max_m_s = 30, ...": what makes a case, for its description.
+std::string case_label(const SweepConfig& sc, std::size_t b, std::size_t d,
+                       const std::vector<std::string>& row) {
+  std::string label;
+  if (sc.bases.size() > 1) label = "base = " + sc.bases[b];
+  if (sc.draws > 0) label += fmt::format("{}draw {}", label.empty() ? "" : ", ", d);
+  for (std::size_t k = 0; k < sc.keys.size(); ++k)
+    label += (label.empty() ? "" : ", ") + sc.keys[k] + " = " + row[k];
+  return label;
+}
+
+/// Case c of the sweep: base b, grid point g and draw d with c = (b·G + g)·D + d. Appends its
+/// values as text to `row`.
+GeneratedRun make_case(const SweepTable& s, std::size_t c, std::uint64_t seed, BaseRuns& bases,
+                       const std::vector<std::vector<double>>& base_values,
+                       std::vector<std::string>& row) {
+  const SweepConfig& sc = s.config;
+  const std::size_t draws = static_cast<std::size_t>(std::max<std::int64_t>(sc.draws, 1));
+  const std::size_t b = c / s.per_base, d = c % draws;
+  CaseLayer layer(s);
+  std::vector<std::size_t> pick(sc.grid_keys);
+  std::size_t rest = (c % s.per_base) / draws;
+  for (std::size_t k = sc.grid_keys; k-- > 0;) {  // the last grid key varies fastest
+    pick[k] = rest % s.grid[k].size();
+    rest /= s.grid[k].size();
+  }
+  for (std::size_t k = 0; k < sc.grid_keys; ++k) {
+    layer.set(sc.keys[k], *s.grid[k][pick[k]]);
+    row.push_back(s.shown[k][pick[k]]);
+  }
+  for (std::size_t r = 0; r < sc.random.size(); ++r) {
+    RandomParam p = sc.random[r];
+    p.base_value = base_values[b][r];
+    const double v = draw_random(p, seed, sc.name, sc.common_random_numbers ? d : c);
+    if (p.dist == "integers") {
+      const auto i = static_cast<std::int64_t>(v);
+      layer.set(p.key, toml::value<std::int64_t>(i));
+      row.push_back(fmt::format("{}", i));
+    } else {
+      layer.set(p.key, toml::value<double>(v));
+      row.push_back(fmt::format("{}", v));
+    }
+  }
+  GeneratedRun out;
+  if (layer.sets_filters()) layer.add_filter_chain(bases[b]);
+  out.table = layer.take();
+  const std::string label = case_label(sc, b, d, row);
+  out.table.insert_or_assign("description", fmt::format("{} case {}: {}", sc.name, c, label));
+  out.name = fmt::format("{}_{:03}", sc.name, c);
+  out.base = sc.bases[b];
+  out.sweep = sc.name;
+  out.origin =
+      fmt::format("{} (sweep \"{}\", case {}: {})",
+                  s.grid_location.empty() ? s.random_location : s.grid_location, sc.name, c, label);
+  return out;
+}
+
+/// Adds the cases of one sweep to `file` and records them in the sweep's configuration.
+void add_cases(StudyFile& file, SweepTable& s, std::uint64_t seed, BaseRuns& bases) {
+  SweepConfig& sc = s.config;
+  const auto base_values = relative_base_values(s, bases);
+  const std::size_t draws = static_cast<std::size_t>(std::max<std::int64_t>(sc.draws, 1));
+  for (std::size_t c = 0; c < s.cases; ++c) {
+    std::vector<std::string> row;
+    GeneratedRun run = make_case(s, c, seed, bases, base_values, row);
+    if (file.has_run(run.name))
+      throw ConfigError(fmt::format("{}: {}: generated run name \"{}\" is already taken",
+                                    s.location, context(s), run.name));
+    file.add_generated(std::move(run));
+    sc.values.push_back(std::move(row));
+    sc.case_base.push_back(c / s.per_base);
+    sc.case_draw.push_back(static_cast<std::int64_t>(c % draws));
+  }
+}
+
+}  // namespace
+
+std::vector<SweepConfig> read_sweeps(StudyFile& file, std::uint64_t seed,
+                                     const ResolveRun& resolve) {
+  const Layer& root = file.root();
+  const toml::node* sw = root.table->get("sweep");
+  if (!sw) return {};
+  if (!sw->is_array_of_tables())
+    throw ConfigError(
+        fmt::format("{}: sweep must be an array of tables ([[sweep]])", root.where(*sw)));
+  std::vector<SweepConfig> out;
+  for (const auto& n : *sw->as_array()) {
+    SweepTable s = read_sweep_table(file, *n.as_table());
+    BaseRuns bases(s.config.bases, resolve);
+    check_filter_keys(s, bases);
+    add_cases(file, s, seed, bases);
+    out.push_back(std::move(s.config));
+  }
+  return out;
+}
+
+}  // namespace vsclab::loader

@@ -1,0 +1,32 @@
+#pragma once
+/// \file sweep_config.h
+/// A `[[sweep]]` table read into its SweepConfig — name, base runs, flags, metrics, grid keys,
+/// random keys and their distributions, draws — with the grid's values as the file gives them,
+/// before its cases are made (sweep_cases.h).
+
+#include <toml++/toml.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "study_file.h"
+#include "vsclab/studies/study_config.h"
+
+namespace vsclab::loader {
+
+struct SweepTable {
+  SweepConfig config;  ///< everything but the cases (runs, values, case_base, case_draw)
+  std::vector<std::vector<const toml::node*>> grid;  ///< per grid key, its values
+  std::vector<std::vector<std::string>> shown;       ///< per grid key, its values as text
+  std::string location;                              ///< the [[sweep]] table
+  std::string grid_location;                         ///< the grid table ("" without one)
+  std::string random_location;                       ///< the random table ("" without one)
+  std::size_t per_base = 0;                          ///< cases per base run: grid points × draws
+  std::size_t cases = 0;                             ///< per_base × base runs
+};
+
+/// Reads one [[sweep]] table of `file` (throws ConfigError at the offending key).
+SweepTable read_sweep_table(const StudyFile& file, const toml::table& t);
+
+}  // namespace vsclab::loader
