@@ -7,7 +7,7 @@ foreach(p good_plugin clash_plugin old_version_plugin no_entry_library)
 endforeach()
 
 vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugins.cpp test_reliability.cpp test_accuracy.cpp
-  test_sweeps.cpp)
+  test_sweeps.cpp test_study_loader.cpp)
 target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(test_studies vsclab good_plugin clash_plugin old_version_plugin no_entry_library)
 target_compile_definitions(test_studies PRIVATE

@@ -140,6 +140,11 @@ TEST_F(Cli, UnknownControllerListsTheKnownOnes) {
   EXPECT_NE(r.out.find("unknown controller \"vsc3\""), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("known controllers: hgo_vsc, passive, pi, smc1, super_twisting, vsc2"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("s.toml:12"), std::string::npos) << r.out;
+  // The name may come from a plug-in: the message says how to load one.
+  EXPECT_NE(r.out.find("plug-ins add components: [study] plugins = [\"libmine.so\"] or vsclab "
+                       "--plugin FILE"),
+            std::string::npos)
+      << r.out;
   EXPECT_FALSE(output_left());
 }
 
@@ -161,7 +166,16 @@ TEST_F(Cli, InconsistentSettingsAreRefusedBeforeRunning) {
   // A controller period that is not a multiple of the step.
   Result r = run_study(study("controller = { type = \"vsc2\", sample_period_s = 1.5e-4 }\n"));
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("sample_period_s = 0.00015 must be a positive integer multiple of step_s"), std::string::npos)
+  EXPECT_NE(r.out.find("s.toml:12:31: run \"r\", controller (vsc2): sample_period_s = 0.00015 must "
+                       "be a positive integer multiple of step_s = 0.0001 s"),
+            std::string::npos)
+      << r.out;
+  // A negative period, refused by the controller slot's schema.
+  r = run_study(study("controller = { type = \"vsc2\", sample_period_s = -1e-4 }\n"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("s.toml:12:31: run \"r\", controller (vsc2): sample_period_s = -0.0001 must "
+                       "be >= 0 (s)"),
+            std::string::npos)
       << r.out;
   // An evaluation window after the end of the run.
   r = run_study(study(std::string(kController) + "t_eval_start_s = 5.0\n"));

@@ -246,6 +246,37 @@ TEST(SweepLoad, FilterKeysSetAParameterOfTheNthFilter) {
   }
 }
 
+TEST(SweepLoad, AFilterKeyKeepsTheFiltersOtherParametersAndTheOtherFilters) {
+  std::string text = sweep_study();
+  auto sub = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  sub("filters = [{ type = \"integrator\" }]",
+      "filters = [{ type = \"first_order_lag\", tau_s = 0.02, gain = 1.5, initial_output = 0.25 }, "
+      "{ type = \"transfer_function\", numerator = [2.0], denominator = [0.01, 1.0] }]");
+  sub("[sweep.grid]\n", "[sweep.grid]\n\"filter1.tau_s\" = [0.01, 0.03]\n");
+  sub("bases = [\"vsc2\", \"smc1\"]", "base = \"vsc2\"");
+  const PreparedStudy ps = load(text);
+  const SweepConfig& sc = ps.study.sweeps[0];
+  ASSERT_EQ(sc.runs.size(), 2u * 3u * 5u);
+  for (std::size_t c = 0; c < sc.runs.size(); ++c) {
+    const RunConfig& rc = ps.study.runs[sc.runs[c]];
+    ASSERT_EQ(rc.filters.size(), 2u);
+    const ComponentConfig& lag = rc.filters[0];
+    EXPECT_EQ(lag.type, "first_order_lag");
+    EXPECT_EQ(std::get<double>(lag.params.at("tau_s")), c < 15 ? 0.01 : 0.03);
+    EXPECT_EQ(std::get<double>(lag.params.at("gain")), 1.5);
+    EXPECT_EQ(std::get<double>(lag.params.at("initial_output")), 0.25);
+    const ComponentConfig& tf = rc.filters[1];
+    EXPECT_EQ(tf.type, "transfer_function");
+    EXPECT_EQ(std::get<std::vector<double>>(tf.params.at("numerator")), std::vector<double>{2.0});
+    EXPECT_EQ(std::get<std::vector<double>>(tf.params.at("denominator")),
+              (std::vector<double>{0.01, 1.0}));
+  }
+}
+
 TEST(SweepRun, SameBytesWhateverTheThreadCount) {
   const fs::path d = scratch("threads");
   const PreparedStudy ps = load(sweep_study());
