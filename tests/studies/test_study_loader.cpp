@@ -232,6 +232,16 @@ TEST(LoaderSweep, CasesCarryTheGridsValuesAndTheDrawsExactly) {
   }
 }
 
+TEST(LoaderSweep, ARelativeDrawFindsASlotKeyOfTheBaseRun) {
+  // A spread of 0 keeps the base run's value, which must therefore be found in the slot.
+  const PreparedStudy ps = load(sweep_study(
+      "draws = 2\n[sweep.random]\n\"controller.sample_period_s\" = { uniform_rel = 0.0 }\n",
+      "controller = { sample_period_s = 1e-3 }\n"));
+  const SweepConfig& sc = ps.study.sweeps.at(0);
+  ASSERT_EQ(sc.runs.size(), 2u);
+  for (std::size_t i : sc.runs) EXPECT_EQ(ps.study.runs[i].controller_slot.sample_period_s, 1e-3);
+}
+
 TEST(LoaderSweep, KeysThatCannotBeOneRunKeyAreRefused) {
   std::string text = sweep_study("[sweep.grid]\n\"controller\" = [1]\n\"controller.kp\" = [1.0]\n");
   EXPECT_EQ(error_of(text),

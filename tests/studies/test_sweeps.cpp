@@ -69,6 +69,13 @@ std::string sweep_study(double t_end_s = 0.3, const std::string& extra_sweep_key
          "[report]\nmetrics = [\"max_abs_error\", \"rms_error\"]\n";
 }
 
+/// Replaces the first `from` in `text` by `to` (a test failure if `from` is not there).
+void replace_once(std::string& text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+}
+
 PreparedStudy load(const std::string& text, const std::vector<std::string>& sets = {}) {
   return load_study_text(text, "mc.toml", builtin_catalog(), sets);
 }
@@ -215,11 +222,7 @@ TEST(SweepLoad, CasesAreBasesTimesGridTimesDrawsWithCommonRandomNumbers) {
 
 TEST(SweepLoad, FilterKeysSetAParameterOfTheNthFilter) {
   std::string text = sweep_study();
-  auto sub = [&](const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-  };
+  auto sub = [&](const std::string& from, const std::string& to) { replace_once(text, from, to); };
   sub("[sweep.grid]\n", "[sweep.grid]\n\"filter1.gain\" = [0.5, 2.0]\n");
   sub("\"plant.mc0_kg\" = { uniform_rel = 0.2 }", "\"filter1.initial_output\" = { uniform = [-1, 1] }");
   sub("bases = [\"vsc2\", \"smc1\"]", "base = \"vsc2\"");
@@ -248,11 +251,7 @@ TEST(SweepLoad, FilterKeysSetAParameterOfTheNthFilter) {
 
 TEST(SweepLoad, AFilterKeyKeepsTheFiltersOtherParametersAndTheOtherFilters) {
   std::string text = sweep_study();
-  auto sub = [&](const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-  };
+  auto sub = [&](const std::string& from, const std::string& to) { replace_once(text, from, to); };
   sub("filters = [{ type = \"integrator\" }]",
       "filters = [{ type = \"first_order_lag\", tau_s = 0.02, gain = 1.5, initial_output = 0.25 }, "
       "{ type = \"transfer_function\", numerator = [2.0], denominator = [0.01, 1.0] }]");
