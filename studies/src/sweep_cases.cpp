@@ -96,9 +96,7 @@ void assign_param(toml::table& t, const std::string& key, const ParamValue& v) {
 /// The layer of one case, built key by key.
 class CaseLayer {
  public:
-  explicit CaseLayer(const SweepTable& s)
-      : location_(s.grid_location.empty() ? s.random_location : s.grid_location),
-        context_(context(s)) {}
+  explicit CaseLayer(const SweepTable& s) : location_(s.keys_location()), context_(context(s)) {}
 
   /// Sets `value` at the run key `key` ("controller.V", "filter2.tau_s", "step_s").
   void set(const std::string& key, const toml::node& value) {
@@ -164,11 +162,10 @@ GeneratedRun make_case(const SweepTable& s, std::size_t c, std::uint64_t seed, B
                        const std::vector<std::vector<double>>& base_values,
                        std::vector<std::string>& row) {
   const SweepConfig& sc = s.config;
-  const std::size_t draws = static_cast<std::size_t>(std::max<std::int64_t>(sc.draws, 1));
-  const std::size_t b = c / s.per_base, d = c % draws;
+  const std::size_t b = c / s.per_base, d = c % s.draws;
   CaseLayer layer(s);
   std::vector<std::size_t> pick(sc.grid_keys);
-  std::size_t rest = (c % s.per_base) / draws;
+  std::size_t rest = (c % s.per_base) / s.draws;
   for (std::size_t k = sc.grid_keys; k-- > 0;) {  // the last grid key varies fastest
     pick[k] = rest % s.grid[k].size();
     rest /= s.grid[k].size();
@@ -198,9 +195,7 @@ GeneratedRun make_case(const SweepTable& s, std::size_t c, std::uint64_t seed, B
   out.name = fmt::format("{}_{:03}", sc.name, c);
   out.base = sc.bases[b];
   out.sweep = sc.name;
-  out.origin =
-      fmt::format("{} (sweep \"{}\", case {}: {})",
-                  s.grid_location.empty() ? s.random_location : s.grid_location, sc.name, c, label);
+  out.origin = fmt::format("{} (sweep \"{}\", case {}: {})", s.keys_location(), sc.name, c, label);
   return out;
 }
 
@@ -208,7 +203,6 @@ GeneratedRun make_case(const SweepTable& s, std::size_t c, std::uint64_t seed, B
 void add_cases(StudyFile& file, SweepTable& s, std::uint64_t seed, BaseRuns& bases) {
   SweepConfig& sc = s.config;
   const auto base_values = relative_base_values(s, bases);
-  const std::size_t draws = static_cast<std::size_t>(std::max<std::int64_t>(sc.draws, 1));
   for (std::size_t c = 0; c < s.cases; ++c) {
     std::vector<std::string> row;
     GeneratedRun run = make_case(s, c, seed, bases, base_values, row);
@@ -218,7 +212,7 @@ void add_cases(StudyFile& file, SweepTable& s, std::uint64_t seed, BaseRuns& bas
     file.add_generated(std::move(run));
     sc.values.push_back(std::move(row));
     sc.case_base.push_back(c / s.per_base);
-    sc.case_draw.push_back(static_cast<std::int64_t>(c % draws));
+    sc.case_draw.push_back(static_cast<std::int64_t>(c % s.draws));
   }
 }
 

@@ -229,7 +229,8 @@ SweepTable read_sweep_table(const StudyFile& file, const toml::table& t) {
   s.random_location = rnd ? root.where(*rnd) : "";
   std::size_t grid_cases = 1;
   for (const auto& v : s.grid) grid_cases *= v.size();
-  s.per_base = grid_cases * static_cast<std::size_t>(std::max<std::int64_t>(sc.draws, 1));
+  s.draws = static_cast<std::size_t>(std::max<std::int64_t>(sc.draws, 1));
+  s.per_base = grid_cases * s.draws;
   s.cases = s.per_base * sc.bases.size();
   if (s.per_base > 100000 || s.cases > 100000)
     throw ConfigError(fmt::format("{}: {}: {} cases is more than 100000", s.location, ctx,

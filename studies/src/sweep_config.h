@@ -22,8 +22,14 @@ struct SweepTable {
   std::string location;                              ///< the [[sweep]] table
   std::string grid_location;                         ///< the grid table ("" without one)
   std::string random_location;                       ///< the random table ("" without one)
-  std::size_t per_base = 0;                          ///< cases per base run: grid points × draws
-  std::size_t cases = 0;                             ///< per_base × base runs
+  std::size_t draws = 1;     ///< cases per base run and grid point (1 without random keys)
+  std::size_t per_base = 0;  ///< cases per base run: grid points × draws
+  std::size_t cases = 0;     ///< per_base × base runs
+
+  /// Where the sweep's keys are given: the grid table, or the random table without a grid.
+  const std::string& keys_location() const {
+    return grid_location.empty() ? random_location : grid_location;
+  }
 };
 
 /// Reads one [[sweep]] table of `file` (throws ConfigError at the offending key).
