@@ -39,6 +39,12 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.71 REQUIRED)
 find_package(fmt REQUIRED)
 
+# GCC assumes that a global function of position-independent code may be interposed at load
+# time and does not inline it into its callers; vsclab relies on no such interposition, and its
+# per-stage path (a block's calc() inlined into its fused hook, fused_block.h) needs the
+# inlining. Clang behaves this way by default.
+add_compile_options($<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
+
 # Warnings for the project's own targets (a function, not a target: nothing to export).
 function(vsclab_warnings target)
   target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>

@@ -2,14 +2,19 @@ add_library(vsclab_core
   src/error.cpp
   src/params.cpp
   src/block.cpp
-  src/block_kernel.cpp
+  src/controller.cpp
+  src/signal_sink.cpp
   src/registry.cpp
   src/saturation.cpp
   src/sensor.cpp
   src/metrics.cpp
+  src/metrics_accumulator.cpp
   src/csv_writer.cpp
   src/run_settings.cpp
   src/closed_loop.cpp
+  src/chain.cpp
+  src/recorder.cpp
+  src/fixed_steppers.cpp
   src/simulator.cpp
   src/linearize.cpp
   src/spectrum.cpp

@@ -2,9 +2,7 @@
 
 #include <algorithm>
 
-#include "vsclab/core/controller.h"
 #include "vsclab/core/error.h"
-#include "vsclab/core/signal_sink.h"
 
 namespace vsclab {
 
@@ -29,34 +27,11 @@ std::vector<std::string> ContinuousBlock::state_names() const {
 
 void ContinuousBlock::do_initial_state(Span x0) const { std::fill(x0.begin(), x0.end(), 0.0); }
 
-Controller::Controller(std::string type_name, int num_inputs, int num_outputs, int memory_size, int num_states)
-    : type_name_(std::move(type_name)),
-      num_inputs_(num_inputs),
-      num_outputs_(num_outputs),
-      memory_size_(memory_size),
-      num_states_(num_states) {
-  if (num_inputs < 1 || num_outputs < 1 || memory_size < 0 || num_states < 0)
-    throw ConfigError(type_name_ + ": a controller needs >= 1 input, >= 1 output, >= 0 memory and states");
+void ContinuousBlock::do_evaluate(double t, const double* x, const double* u, double* y, double* dx) const {
+  const ConstSpan xs(x, static_cast<std::size_t>(num_states_)), us(u, static_cast<std::size_t>(num_inputs_));
+  if (y) do_output(t, xs, us, Span(y, static_cast<std::size_t>(num_outputs_)));
+  if (dx) do_derivatives(t, xs, us, Span(dx, static_cast<std::size_t>(num_states_)));
 }
 
-Controller::~Controller() = default;
-
-std::vector<std::string> Controller::memory_names() const {
-  std::vector<std::string> out;
-  for (int i = 0; i < memory_size_; ++i) out.push_back("m" + std::to_string(i));
-  return out;
-}
-
-std::vector<std::string> Controller::state_names() const {
-  std::vector<std::string> out;
-  for (int i = 0; i < num_states_; ++i) out.push_back("x" + std::to_string(i));
-  return out;
-}
-
-void Controller::do_derivatives(double, ConstSpan, ConstSpan, ConstSpan, ConstSpan, Span dx) const {
-  std::fill(dx.begin(), dx.end(), 0.0);
-}
-
-SignalSink::~SignalSink() = default;
 
 }  // namespace vsclab

@@ -1,6 +1,5 @@
 #include "vsclab/core/filters/first_order_lag.h"
 
-#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -13,9 +12,7 @@ const ParamSchema<FirstOrderLagParams>& FirstOrderLagParams::schema() {
   return s;
 }
 
-FirstOrderLag::FirstOrderLag(const Params& p) : Filter(kName, 1, 1, 1, false), p_(p) {
-  static const bool kernel = (register_block_kernel<FirstOrderLag>(), true);  // block_kernel.h
-  (void)kernel;
+FirstOrderLag::FirstOrderLag(const Params& p) : Base(kName, 1, 1, 1, false), p_(p) {
   Params::schema().validate(p_);
   inv_tau_ = 1.0 / p_.tau_s;
 }

@@ -1,6 +1,5 @@
 #include "vsclab/core/actuators/ideal_gain.h"
 
-#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -11,9 +10,7 @@ const ParamSchema<IdealGainParams>& IdealGainParams::schema() {
   return s;
 }
 
-IdealGain::IdealGain(const Params& p) : Actuator(kName, 0, 1, 1, true), p_(p) {
-  static const bool kernel = (register_block_kernel<IdealGain>(), true);  // block_kernel.h
-  (void)kernel;
+IdealGain::IdealGain(const Params& p) : Base(kName, 0, 1, 1, true), p_(p) {
   Params::schema().validate(p_);
 }
 

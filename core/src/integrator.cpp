@@ -1,6 +1,5 @@
 #include "vsclab/core/filters/integrator.h"
 
-#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -12,9 +11,7 @@ const ParamSchema<IntegratorParams>& IntegratorParams::schema() {
   return s;
 }
 
-Integrator::Integrator(const Params& p) : Filter(kName, 1, 1, 1, false), p_(p) {
-  static const bool kernel = (register_block_kernel<Integrator>(), true);  // block_kernel.h
-  (void)kernel;
+Integrator::Integrator(const Params& p) : Base(kName, 1, 1, 1, false), p_(p) {
   Params::schema().validate(p_);
 }
 

@@ -31,7 +31,9 @@ const ParamSchema<RunSettings>& RunSettings::schema() {
                "record every n-th integration step to the CSV")
       .real("record_period_s", &RunSettings::record_period_s, "s", Range::non_negative(),
             "record every record_period_s (a multiple of step_s) instead of every decimation-th step; 0: use decimation")
-      .flag("record_states", &RunSettings::record_states, "record every continuous state")
+      .flag("record_states", &RunSettings::record_states,
+            "record every continuous state (columns <block>.<state>) and the controller memory, its "
+            "discrete state (memory.<name>)")
       .flag("record_aux", &RunSettings::record_aux, "record the plant's auxiliary signals");
   return s;
 }

@@ -1,6 +1,5 @@
 #include "vsclab/core/actuators/second_order.h"
 
-#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -15,9 +14,7 @@ const ParamSchema<SecondOrderActuatorParams>& SecondOrderActuatorParams::schema(
   return s;
 }
 
-SecondOrderActuator::SecondOrderActuator(const Params& p) : Actuator(kName, 2, 1, 1, false), p_(p) {
-  static const bool kernel = (register_block_kernel<SecondOrderActuator>(), true);  // block_kernel.h
-  (void)kernel;
+SecondOrderActuator::SecondOrderActuator(const Params& p) : Base(kName, 2, 1, 1, false), p_(p) {
   Params::schema().validate(p_);
 }
 

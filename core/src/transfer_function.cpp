@@ -3,7 +3,6 @@
 #include <cmath>
 #include <limits>
 
-#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -28,11 +27,9 @@ const TransferFunctionParams& validated(const TransferFunctionParams& p) {
 }  // namespace
 
 TransferFunction::TransferFunction(const Params& p)
-    : Filter(kName, static_cast<int>(validated(p).denominator.size() - 1), 1, 1,
+    : Base(kName, static_cast<int>(validated(p).denominator.size() - 1), 1, 1,
              validated(p).numerator.size() == p.denominator.size() && p.numerator.front() != 0.0),
       p_(p) {
-  static const bool kernel = (register_block_kernel<TransferFunction>(), true);  // block_kernel.h
-  (void)kernel;
   if (p_.denominator.front() == 0.0)
     throw ParamError(kName, "denominator", to_string(p_.denominator), "must have a non-zero leading coefficient a0");
   if (p_.numerator.size() > p_.denominator.size())
@@ -63,21 +60,6 @@ double TransferFunction::dc_gain() const {
   if (kn > kd) return 0.0;
   if (kn == kd) return b / a;
   return std::copysign(std::numeric_limits<double>::infinity(), b / a);  // poles at the origin
-}
-
-void TransferFunction::do_derivatives(double, ConstSpan x, ConstSpan u, Span dx) const {
-  const std::size_t n = a_.size();
-  if (n == 0) return;
-  double last = u[0];
-  for (std::size_t i = 0; i < n; ++i) last -= a_[n - 1 - i] * x[i];
-  for (std::size_t i = 0; i + 1 < n; ++i) dx[i] = x[i + 1];
-  dx[n - 1] = last;
-}
-
-void TransferFunction::do_output(double, ConstSpan x, ConstSpan u, Span y) const {
-  double v = d_ * u[0];
-  for (std::size_t i = 0; i < c_.size(); ++i) v += c_[i] * x[i];
-  y[0] = v;
 }
 
 namespace builtin {

@@ -1,6 +1,5 @@
 #include "vsclab/plants/mass_spring_damper.h"
 
-#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -17,9 +16,7 @@ const ParamSchema<MassSpringDamperParams>& MassSpringDamperParams::schema() {
   return s;
 }
 
-MassSpringDamper::MassSpringDamper(const Params& p) : Plant(kName, 2, 1, 1, false), p_(p) {
-  static const bool kernel = (register_block_kernel<MassSpringDamper>(), true);  // block_kernel.h
-  (void)kernel;
+MassSpringDamper::MassSpringDamper(const Params& p) : Base(kName, 2, 1, 1, false), p_(p) {
   Params::schema().validate(p_);
 }
 

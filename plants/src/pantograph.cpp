@@ -6,7 +6,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -46,9 +45,7 @@ const ParamSchema<PantographParams>& PantographParams::schema() {
   return s;
 }
 
-Pantograph::Pantograph(const Params& p) : Plant(kName, 6, 1, 1, false), p_(p) {
-  static const bool kernel = (register_block_kernel<Pantograph>(), true);  // block_kernel.h
-  (void)kernel;
+Pantograph::Pantograph(const Params& p) : Base(kName, 6, 1, 1, false), p_(p) {
   Params::schema().validate(p_);
   // The equivalent parameters of eq. (1) must never vanish (the paper's assumption).
   auto check = [&](const char* key, double p0, double p1, double p2, bool strict, const char* what) {
@@ -80,7 +77,7 @@ double Pantograph::speed_m_s(double t) const {
 }
 
 namespace {
-// The bodies of position_m() and catenary(), inlined into do_derivatives(), which calls both at
+// The bodies of position_m() and catenary(), inlined into calc(), which calls both at
 // every stage of every step (as out-of-line calls they cost a quarter of the plant's time).
 [[gnu::always_inline]] inline double position_at(const PantographParams& p, double accel, double t) {
   if (t <= 0.0) return p.s0_m;
@@ -99,8 +96,14 @@ double Pantograph::position_m(double t) const { return position_at(p_, accel_, t
 
 CatenaryPoint Pantograph::catenary(double s) const { return catenary_at(p_, wave_, s); }
 
-// Inlined into block_kernel<Pantograph> (registered below), the per-stage call of the simulator.
-[[gnu::always_inline]] inline void Pantograph::do_derivatives(double t, ConstSpan z, ConstSpan u, Span dz) const {
+// Defined in this unit, which also emits the vtable (the key function aux_names() is here), so
+// FusedBlock's hooks, compiled here, inline it: the simulator's per-stage call.
+void Pantograph::calc(double t, ConstSpan z, ConstSpan u, Span y, Span dz) const {
+  if (!y.empty()) {
+    const double raw = contact_force_raw(z);  // eq. (4)
+    y[0] = unilateral_ && raw < 0.0 ? 0.0 : raw;
+  }
+  if (dz.empty()) return;
   const CatenaryPoint c = catenary_at(p_, wave_, position_at(p_, accel_, t));
   double lambda = contact_force_raw(z);  // eq. (4)
   if (unilateral_ && lambda < 0.0) lambda = 0.0;
@@ -113,11 +116,6 @@ CatenaryPoint Pantograph::catenary(double s) const { return catenary_at(p_, wave
   dz[4] = z[5];
   dz[5] = (p_.b2_N_s_per_m * rel_v + p_.k2_N_per_m * rel_x - p_.b3_N_s_per_m * z[5] - p_.k3_N_per_m * z[4] +
            p_.preload_N) / p_.m3_kg;  // eq. (3)
-}
-
-void Pantograph::do_output(double, ConstSpan z, ConstSpan, Span y) const {
-  const double raw = contact_force_raw(z);
-  y[0] = unilateral_ && raw < 0.0 ? 0.0 : raw;
 }
 
 std::vector<double> Pantograph::equilibrium(double s, double fc) const {

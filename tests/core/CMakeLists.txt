@@ -9,7 +9,7 @@ vsclab_test(test_core
   test_linearize.cpp
   test_csv_writer.cpp
   test_spectrum.cpp
-  test_block_kernel.cpp
+  test_fused_block.cpp
 )
 vsclab_test(test_simulator
   test_simulator.cpp

@@ -137,6 +137,27 @@ TEST(simulatorMsd, SignalNames) {
   EXPECT_EQ(with_states.num_states(), 3);
 }
 
+TEST(simulatorRecording, RecordStatesAlsoRecordsTheControllerMemory) {
+  // The PI's memory is its integral term: after the sample at t_k it holds
+  // ki · Σ_{j<=k} T err_j (no clamping with these limits), which the row of t_k records.
+  const PiParams pp{.kp = 2.0, .ki = 30.0};
+  RunSettings s = settings(0.5, 1e-3);
+  s.reference = 0.1;
+  s.record_states = true;
+  const MemorySink out = run_ok(Simulator(msd_loop({}, std::make_shared<Pi>(pp)), s));
+  ASSERT_EQ(out.columns.back(), "memory.integral");
+  const auto y_m = out.column("y_measured"), integral = out.column("memory.integral");
+  double expected = 0.0;
+  for (std::size_t k = 0; k < y_m.size(); ++k) {
+    expected += pp.ki * 1e-3 * (s.reference - y_m[k]);
+    EXPECT_NEAR(integral[k], expected, 1e-12 * std::max(1.0, std::fabs(expected))) << "row " << k;
+  }
+  EXPECT_GT(std::fabs(integral.back()), 1e-3);  // the integral did move
+  s.record_states = false;
+  const MemorySink without = run_ok(Simulator(msd_loop({}, std::make_shared<Pi>(pp)), s));
+  EXPECT_EQ(std::count(without.columns.begin(), without.columns.end(), "memory.integral"), 0);
+}
+
 TEST(simulatorMsd, FreeResponseMatchesClosedForm) {
   // m = 1, c = 2, k = 100: ω_n = 10 rad/s, ζ = 0.1.
   const MassSpringDamperParams p{.x0_m = 1.0};

@@ -8,7 +8,13 @@
 /// A block is immutable after construction and every evaluation is `const`: the state lives in
 /// the simulator's stacked state vector and is handed in as a span. Public methods are
 /// non-virtual; sizes are checked by the simulator once at setup and asserted here. Authors
-/// override the private `do_*` hooks.
+/// override the private `do_*` hooks, or write one fused `calc()` and derive from FusedBlock
+/// (fused_block.h), which implements the hooks through it.
+///
+/// The simulator evaluates every block at every stage of every step through `evaluate()`, one
+/// virtual call that gives the output and the derivatives together. Its default calls
+/// do_output() then do_derivatives(); a final class that overrides it (FusedBlock does) has its
+/// own code inlined there, so a stage costs one indirect call per block.
 
 #include <cassert>
 #include <string>
@@ -42,6 +48,13 @@ class ContinuousBlock {
     assert(static_cast<int>(u.size()) == num_inputs_);
     do_output(t, x, u, y);
   }
+  /// y = g(t, x, u) if `y` is not null, then ẋ = f(t, x, u) if `dx` is not null, in one call.
+  /// x, u, y and dx address num_states(), num_inputs(), num_outputs() and num_states() values
+  /// (the caller checks the sizes once, as the simulator does at setup). The same values as
+  /// output() and derivatives(), to the bit.
+  void evaluate(double t, const double* x, const double* u, double* y, double* dx) const {
+    do_evaluate(t, x, u, y, dx);
+  }
   /// The state at the start of a run; may depend on parameters (e.g. a static equilibrium).
   void initial_state(Span x0) const {
     assert(static_cast<int>(x0.size()) == num_states_);
@@ -60,6 +73,8 @@ class ContinuousBlock {
  private:
   virtual void do_derivatives(double t, ConstSpan x, ConstSpan u, Span dx) const = 0;
   virtual void do_output(double t, ConstSpan x, ConstSpan u, Span y) const = 0;
+  /// Default: do_output() if `y` is not null, then do_derivatives() if `dx` is not null.
+  virtual void do_evaluate(double t, const double* x, const double* u, double* y, double* dx) const;
   virtual void do_initial_state(Span x0) const;  ///< default: zeros
   virtual void do_aux(double, ConstSpan, ConstSpan, Span) const {}
 

@@ -30,7 +30,7 @@ struct RunSettings {
   double divergence_limit = 1e9;  ///< a state with |x| above this stops the run as exploding
   std::int64_t decimation = 1;    ///< record every n-th step (the last step is always recorded)
   double record_period_s = 0.0;   ///< if > 0: record every record_period_s instead (a multiple of step_s)
-  bool record_states = false;     ///< add every continuous state to the recorded signals
+  bool record_states = false;     ///< record every continuous state and the controller memory
   bool record_aux = true;         ///< add the plant's auxiliary signals
   static const ParamSchema<RunSettings>& schema();
 };

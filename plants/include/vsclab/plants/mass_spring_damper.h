@@ -7,8 +7,8 @@
 /// with a constant disturbance force d. Natural frequency ω_n = √(k/m), damping ratio
 /// ζ = c / (2√(k m)), static gain 1/k. The framework's second, simple plant.
 
+#include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
-#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/plant.h"
 
 namespace vsclab {
@@ -23,21 +23,22 @@ struct MassSpringDamperParams {
   static const ParamSchema<MassSpringDamperParams>& schema();
 };
 
-class MassSpringDamper final : public Plant {
+class MassSpringDamper final : public FusedBlock<MassSpringDamper, Plant> {
  public:
   using Params = MassSpringDamperParams;
   static constexpr const char* kName = "mass_spring_damper";
   explicit MassSpringDamper(const Params& p = {});
   const Params& params() const { return p_; }
   std::vector<std::string> state_names() const override { return {"x", "v"}; }
-
- private:
-  VSCLAB_BLOCK_KERNEL_FRIEND(MassSpringDamper);
-  void do_derivatives(double, ConstSpan x, ConstSpan u, Span dx) const override {
+  /// y = x, m ẍ = u + d − c ẋ − k x (fused_block.h: `y` or `dx` empty when not wanted).
+  void calc(double, ConstSpan x, ConstSpan u, Span y, Span dx) const {
+    if (!y.empty()) y[0] = x[0];
+    if (dx.empty()) return;
     dx[0] = x[1];
     dx[1] = (u[0] + p_.disturbance_N - p_.damping_N_s_per_m * x[1] - p_.stiffness_N_per_m * x[0]) / p_.mass_kg;
   }
-  void do_output(double, ConstSpan x, ConstSpan, Span y) const override { y[0] = x[0]; }
+
+ private:
   void do_initial_state(Span x0) const override {
     x0[0] = p_.x0_m;
     x0[1] = p_.v0_m_s;

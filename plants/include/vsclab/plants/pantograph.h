@@ -24,8 +24,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
-#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/plant.h"
 
 namespace vsclab {
@@ -70,7 +70,7 @@ struct PantographFrozenModel {
   Eigen::Matrix<double, 1, 6> C;
 };
 
-class Pantograph final : public Plant {
+class Pantograph final : public FusedBlock<Pantograph, Plant> {
  public:
   using Params = PantographParams;
   static constexpr const char* kName = "pantograph";
@@ -101,11 +101,10 @@ class Pantograph final : public Plant {
 
   std::vector<std::string> state_names() const override { return {"x_c", "xdot_c", "x2", "xdot2", "x3", "xdot3"}; }
   std::vector<std::string> aux_names() const override;
+  /// λ of (4) into `y` and ż of (2)–(3) into `dz` (fused_block.h: either may be empty).
+  void calc(double t, ConstSpan z, ConstSpan u, Span y, Span dz) const;
 
  private:
-  VSCLAB_BLOCK_KERNEL_FRIEND(Pantograph);
-  void do_derivatives(double t, ConstSpan z, ConstSpan u, Span dz) const override;
-  void do_output(double t, ConstSpan z, ConstSpan u, Span y) const override;
   void do_initial_state(Span z0) const override;
   void do_aux(double t, ConstSpan z, ConstSpan u, Span out) const override;
   bool do_contact_lost(double, ConstSpan z) const override { return contact_force_raw(z) <= 0.0; }

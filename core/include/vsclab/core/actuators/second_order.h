@@ -8,8 +8,8 @@
 /// ω_r = ω_n √(1 − 2ζ²) with |G| = K / (2ζ√(1 − ζ²)). The paper's wire actuator:
 /// ω_n = 508.0354 rad/s, ζ = 0.1772, K = 1 (peak ≈ 2.868, +9.15 dB, at 491.8 rad/s).
 
-#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/actuator.h"
+#include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
 
 namespace vsclab {
@@ -21,22 +21,23 @@ struct SecondOrderActuatorParams {
   static const ParamSchema<SecondOrderActuatorParams>& schema();
 };
 
-class SecondOrderActuator final : public Actuator {
+class SecondOrderActuator final : public FusedBlock<SecondOrderActuator, Actuator> {
  public:
   using Params = SecondOrderActuatorParams;
   static constexpr const char* kName = "second_order";
   explicit SecondOrderActuator(const Params& p = {});
   const Params& params() const { return p_; }
   std::vector<std::string> state_names() const override { return {"f", "f_dot"}; }
-
- private:
-  VSCLAB_BLOCK_KERNEL_FRIEND(SecondOrderActuator);
-  void do_derivatives(double, ConstSpan x, ConstSpan u, Span dx) const override {
+  /// y = f, f̈ = ω_n² (K u − f) − 2 ζ ω_n ḟ (fused_block.h: `y` or `dx` empty when not wanted).
+  void calc(double, ConstSpan x, ConstSpan u, Span y, Span dx) const {
+    if (!y.empty()) y[0] = x[0];
+    if (dx.empty()) return;
     const double w = p_.omega_n_rad_s;
     dx[0] = x[1];
     dx[1] = w * w * (p_.gain * u[0] - x[0]) - 2.0 * p_.zeta * w * x[1];
   }
-  void do_output(double, ConstSpan x, ConstSpan, Span y) const override { y[0] = x[0]; }
+
+ private:
   Params p_;
 };
 

@@ -4,8 +4,8 @@
 /// The chattering-avoidance integrator of a second-order sliding-mode scheme: the
 /// discontinuous law acts on the derivative of the actuator command (paper, Section II.A).
 
-#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/filter.h"
+#include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
 
 namespace vsclab {
@@ -16,17 +16,19 @@ struct IntegratorParams {
   static const ParamSchema<IntegratorParams>& schema();
 };
 
-class Integrator final : public Filter {
+class Integrator final : public FusedBlock<Integrator, Filter> {
  public:
   using Params = IntegratorParams;
   static constexpr const char* kName = "integrator";
   explicit Integrator(const Params& p = {});
   const Params& params() const { return p_; }
+  /// y = x, ẋ = K u (fused_block.h: `y` or `dx` is empty when not wanted).
+  void calc(double, ConstSpan x, ConstSpan u, Span y, Span dx) const {
+    if (!y.empty()) y[0] = x[0];
+    if (!dx.empty()) dx[0] = p_.gain * u[0];
+  }
 
  private:
-  VSCLAB_BLOCK_KERNEL_FRIEND(Integrator);
-  void do_derivatives(double, ConstSpan, ConstSpan u, Span dx) const override { dx[0] = p_.gain * u[0]; }
-  void do_output(double, ConstSpan x, ConstSpan, Span y) const override { y[0] = x[0]; }
   void do_initial_state(Span x0) const override { x0[0] = p_.initial_output; }
   Params p_;
 };

@@ -12,8 +12,8 @@
 
 #include <vector>
 
-#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/filter.h"
+#include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
 
 namespace vsclab {
@@ -24,7 +24,7 @@ struct TransferFunctionParams {
   static const ParamSchema<TransferFunctionParams>& schema();
 };
 
-class TransferFunction final : public Filter {
+class TransferFunction final : public FusedBlock<TransferFunction, Filter> {
  public:
   using Params = TransferFunctionParams;
   static constexpr const char* kName = "transfer_function";
@@ -33,11 +33,29 @@ class TransferFunction final : public Filter {
   /// G(0) as the limit s → 0: ±inf when poles at the origin remain after cancelling
   /// common factors s^k, 0 when zeros do.
   double dc_gain() const;
+  /// The controllable canonical realisation: y = c x + d u, ẋ_i = x_{i+1}, ẋ_{n−1} = u − Σ a x
+  /// (fused_block.h: `y` or `dx` is empty when not wanted).
+  void calc(double, ConstSpan x, ConstSpan u, Span y, Span dx) const {
+    if (!y.empty()) y[0] = output_of(x, u[0]);
+    if (!dx.empty()) derivatives_of(x, u[0], dx);
+  }
 
  private:
-  VSCLAB_BLOCK_KERNEL_FRIEND(TransferFunction);
-  void do_derivatives(double, ConstSpan x, ConstSpan u, Span dx) const override;
-  void do_output(double, ConstSpan x, ConstSpan u, Span y) const override;
+  // Inline: the simulator's per-stage call (FusedBlock::do_evaluate) may be compiled in any
+  // unit that emits the vtable, and should inline these wherever it is.
+  double output_of(ConstSpan x, double u) const {
+    double v = d_ * u;
+    for (std::size_t i = 0; i < c_.size(); ++i) v += c_[i] * x[i];
+    return v;
+  }
+  void derivatives_of(ConstSpan x, double u, Span dx) const {
+    const std::size_t n = a_.size();
+    if (n == 0) return;
+    double last = u;
+    for (std::size_t i = 0; i < n; ++i) last -= a_[n - 1 - i] * x[i];
+    for (std::size_t i = 0; i + 1 < n; ++i) dx[i] = x[i + 1];
+    dx[n - 1] = last;
+  }
   Params p_;
   std::vector<double> a_;  ///< normalised a1..an
   std::vector<double> c_;  ///< output row

@@ -1,0 +1,86 @@
+#include "metrics_accumulator.h"
+
+#include "vsclab/core/spectrum.h"
+
+namespace vsclab::detail {
+
+MetricsAccumulator::MetricsAccumulator(const RunSettings& s, double reach_band,
+                                     std::vector<std::string> aux_names)
+    : s_(s), reach_band_(reach_band) {
+  m_.aux_at_max.reserve(aux_names.size());
+  m_.aux_names = std::move(aux_names);
+  // The error over the window, for its spectrum; means over blocks of steps keep at most 2^16
+  // values (a 2^16-point FFT: resolution 1/window, Nyquist ≥ 2.5 kHz for 10 s at h = 1e-4).
+  const double window_steps = (s.t_end_s - s.t_eval_start_s) / s.step_s + 1.0;
+  block_ = static_cast<std::int64_t>(std::ceil(window_steps / static_cast<double>(1 << 16)));
+  errors_.reserve(static_cast<std::size_t>(window_steps / static_cast<double>(block_)) + 2);
+  if (s.profile_window_s > 0.0) {
+    // Every window's record, with room for its aux values, made here: opening a window in the
+    // loop then moves a ready vector in and allocates nothing.
+    const auto windows = static_cast<std::size_t>((s.t_end_s - s.t_eval_start_s) / s.profile_window_s) + 2;
+    m_.profile.reserve(windows);
+    window_aux_.resize(windows);
+    for (auto& v : window_aux_) v.reserve(m_.aux_names.size());
+  }
+}
+
+bool MetricsAccumulator::check_window(double t, double ae) {
+  const double w = s_.profile_window_s;
+  const double raw = std::floor((t - s_.t_eval_start_s) / w + 1e-9);
+  window_check_t_ = s_.t_eval_start_s + (raw + 1.0 - 1e-6) * w;
+  double idx = raw;
+  // The last sample (t = t_end) belongs to the last full window, not to a window of its own.
+  if (idx > 0 && s_.t_eval_start_s + idx * w >= s_.t_end_s - 1e-9 * w) idx -= 1;
+  const double start = s_.t_eval_start_s + w * idx;
+  if (!m_.profile.empty() && !(start > m_.profile.back().t_start_s + 0.5 * w)) return false;
+  close_window();
+  m_.profile.push_back({start, start + w, t, ae, 0.0, {}});
+  if (m_.profile.size() <= window_aux_.size()) m_.profile.back().aux_at_peak = std::move(window_aux_[m_.profile.size() - 1]);
+  m_.profile.back().t_end_s = std::min(start + w, s_.t_end_s);
+  pending_window_ = true;
+  return true;
+}
+
+void MetricsAccumulator::store_aux(const std::vector<double>& values) {
+  if (pending_max_) m_.aux_at_max.assign(values.begin(), values.end());
+  if (pending_exceed_) m_.exceedances.back().aux_at_peak.assign(values.begin(), values.end());
+  if (pending_window_) m_.profile.back().aux_at_peak.assign(values.begin(), values.end());
+  pending_max_ = pending_exceed_ = pending_window_ = false;
+}
+
+Metrics MetricsAccumulator::finish() {
+  close_window();
+  const double n = static_cast<double>(n_);
+  m_.eval_samples = n;
+  if (n_ == 0) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (const auto& info : metric_infos())
+      if (std::string_view(info.name) != "eval_samples") m_.*info.member = nan;
+    m_.eval_samples = 0;
+    return m_;
+  }
+  m_.rms_error = std::sqrt(sum_e2_ / n);
+  m_.mean_force = mean_;
+  m_.std_force = std::sqrt(m2_ / n);
+  m_.stat_min_force = mean_ - 3.0 * m_.std_force;
+  m_.stat_max_force = mean_ + 3.0 * m_.std_force;
+  m_.contact_loss_fraction = static_cast<double>(lost_) / n;
+  m_.saturation_fraction = static_cast<double>(saturated_) / n;
+  m_.exceed_fraction = static_cast<double>(exceed_) / n;
+  m_.command_rms = std::sqrt(sum_cmd2_ / n);
+  m_.effort_rms = std::sqrt(sum_in2_ / n);
+  m_.eval_duration_s = last_t_ - first_t_;
+  m_.command_tv_per_s = m_.eval_duration_s > 0 ? tv_ / m_.eval_duration_s : 0.0;
+  m_.chatter_frequency_hz = dominant_frequency_hz(errors_, s_.step_s * static_cast<double>(block_), s_.chatter_min_hz);
+  // Reaching time: the error must be inside the band from then to the end of the run.
+  if (!settled_) m_.reaching_time_s = std::numeric_limits<double>::quiet_NaN();
+  else m_.reaching_time_s = (ever_outside_ ? settle_t_ : s_.t0_s) - s_.t0_s;
+  return std::move(m_);  // called once, at the end: the records are handed over, not copied
+}
+
+void MetricsAccumulator::close_window() {
+  if (!m_.profile.empty() && window_n_ > 0) m_.profile.back().rms_error = std::sqrt(window_e2_ / window_n_);
+  window_e2_ = 0.0, window_n_ = 0;
+}
+
+}  // namespace vsclab::detail

@@ -1,0 +1,91 @@
+// The fused evaluation hook (block.h, fused_block.h): for every block of the built-in catalog,
+// with its defaults, evaluate() gives the same bits as output() and derivatives() called
+// separately, with both outputs requested or one at a time; a block that overrides only
+// do_output and do_derivatives (as a plug-in may) gets the default fused hook, which calls them.
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "vsclab/core/catalog.h"
+#include "vsclab/core/filter.h"
+#include "vsclab/studies/builtin.h"
+
+namespace vsclab {
+namespace {
+
+std::vector<double> pseudo_random(std::size_t n, std::uint64_t seed) {
+  std::vector<double> v(n);
+  for (auto& x : v) {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    x = static_cast<double>(seed >> 11) * 0x1.0p-53 - 0.5;
+  }
+  return v;
+}
+
+/// evaluate() of `b` against output() and derivatives(), at a few (t, x, u).
+void expect_same_as_separate_calls(const ContinuousBlock& b, const std::string& what) {
+  const auto ns = static_cast<std::size_t>(b.num_states());
+  const auto ni = static_cast<std::size_t>(b.num_inputs());
+  const auto no = static_cast<std::size_t>(b.num_outputs());
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const double t = 0.37 * static_cast<double>(seed);
+    std::vector<double> x = pseudo_random(ns, seed), u = pseudo_random(ni, seed + 100);
+    b.initial_state(x);  // a meaningful state (the pantograph's equilibrium), then disturbed
+    const std::vector<double> kick = pseudo_random(ns, seed + 7);
+    for (std::size_t i = 0; i < ns; ++i) x[i] += 1e-3 * kick[i];
+    std::vector<double> y1(no), y2(no, -7.0), dx1(ns), dx2(ns, -7.0);
+    b.output(t, x, u, y1);
+    b.derivatives(t, x, u, dx1);
+    b.evaluate(t, x.data(), u.data(), y2.data(), dx2.data());
+    EXPECT_EQ(y1, y2) << what;
+    EXPECT_EQ(dx1, dx2) << what;
+    std::vector<double> y3(no, -7.0), dx3(ns, -7.0);
+    b.evaluate(t, x.data(), u.data(), y3.data(), nullptr);  // output only
+    b.evaluate(t, x.data(), u.data(), nullptr, dx3.data());  // derivatives only
+    EXPECT_EQ(y1, y3) << what;
+    EXPECT_EQ(dx1, dx3) << what;
+  }
+}
+
+TEST(coreFusedBlock, BuiltinBlocksGiveTheSeparateCallsBits) {
+  const Catalog cat = make_builtin_catalog();
+  for (const auto& [name, e] : cat.plants.entries())
+    expect_same_as_separate_calls(*cat.plants.create(name), "plant " + name);
+  for (const auto& [name, e] : cat.actuators.entries())
+    expect_same_as_separate_calls(*cat.actuators.create(name), "actuator " + name);
+  for (const auto& [name, e] : cat.filters.entries())
+    expect_same_as_separate_calls(*cat.filters.create(name), "filter " + name);
+}
+
+TEST(coreFusedBlock, TwoHookBlockGetsTheDefaultFusedHook) {
+  struct TwoHooks final : Filter {
+    TwoHooks() : Filter("two_hooks", 1, 1, 1, false) {}
+    mutable int outputs = 0, derivatives = 0;  // call counts, for this test only
+    void do_derivatives(double, ConstSpan x, ConstSpan u, Span dx) const override {
+      ++derivatives;
+      dx[0] = u[0] - x[0];
+    }
+    void do_output(double, ConstSpan x, ConstSpan, Span y) const override {
+      ++outputs;
+      y[0] = 2.0 * x[0];
+    }
+  };
+  const TwoHooks b;
+  const double x = 0.25, u = 1.0;
+  double y = 0.0, dx = 0.0;
+  b.evaluate(0.0, &x, &u, &y, &dx);
+  EXPECT_EQ(y, 0.5);
+  EXPECT_EQ(dx, 0.75);
+  EXPECT_EQ(b.outputs, 1);
+  EXPECT_EQ(b.derivatives, 1);
+  b.evaluate(0.0, &x, &u, &y, nullptr);
+  EXPECT_EQ(b.outputs, 2);
+  EXPECT_EQ(b.derivatives, 1);  // not asked for
+  expect_same_as_separate_calls(b, "two-hook filter");
+}
+
+}  // namespace
+}  // namespace vsclab
