@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "vsclab/core/catalog.h"
+#include "vsclab/core/sign.h"
 
 namespace vsclab {
 
@@ -19,14 +20,13 @@ FirstOrderSmc::FirstOrderSmc(const Params& p) : Controller(kName, 1, 1, 0, 0), p
 
 void FirstOrderSmc::do_sample(const ControllerSample& s, Span, ConstSpan, Span u) const {
   const double sigma = s.measured[0] - s.reference[0];
-  const double sw = p_.phi > 0.0 ? std::clamp(sigma / p_.phi, -1.0, 1.0) : (sigma > 0.0) - (sigma < 0.0);
+  const double sw = p_.phi > 0.0 ? std::clamp(sigma / p_.phi, -1.0, 1.0) : sgn(sigma);
   u[0] = p_.u0 - p_.K * sw;
 }
 
 namespace builtin {
 void register_smc1(Catalog& c) {
-  add_component<FirstOrderSmc>(c.controllers, FirstOrderSmc::kName,
-                               "first-order SMC u = u0 - K sgn(e), optional boundary layer K sat(e/phi)");
+  add_component<FirstOrderSmc>(c.controllers, "first-order SMC u = u0 - K sgn(e), optional boundary layer K sat(e/phi)");
 }
 }  // namespace builtin
 }  // namespace vsclab

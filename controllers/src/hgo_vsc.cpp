@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "vsclab/core/catalog.h"
+#include "vsclab/core/sign.h"
 
 namespace vsclab {
 
@@ -80,7 +81,7 @@ void HgoVsc::do_sample(const ControllerSample&, Span, ConstSpan x, Span u) const
   auto clip = [&](std::size_t i) { return std::clamp(x[i], -bounds_[i], bounds_[i]); };
   double sigma = clip(rho - 1);
   for (std::size_t i = 0; i + 1 < rho; ++i) sigma += c_[i] * clip(i);
-  const double sw = p_.mu > 0.0 ? std::clamp(sigma / p_.mu, -1.0, 1.0) : (sigma > 0.0) - (sigma < 0.0);
+  const double sw = p_.mu > 0.0 ? std::clamp(sigma / p_.mu, -1.0, 1.0) : sgn(sigma);
   u[0] = p_.u0 - p_.K * sw;
 }
 
@@ -93,8 +94,7 @@ void HgoVsc::do_derivatives(double, ConstSpan x, ConstSpan measured, ConstSpan r
 
 namespace builtin {
 void register_hgo_vsc(Catalog& c) {
-  add_component<HgoVsc>(c.controllers, HgoVsc::kName,
-                        "output-feedback VSC on a high-gain observer of order rho (Oh & Khalil)");
+  add_component<HgoVsc>(c.controllers, "output-feedback VSC on a high-gain observer of order rho (Oh & Khalil)");
 }
 }  // namespace builtin
 }  // namespace vsclab

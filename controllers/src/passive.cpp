@@ -14,7 +14,7 @@ Passive::Passive(const Params& p) : Controller(kName, 1, 1, 0, 0), p_(p) { Param
 
 namespace builtin {
 void register_passive(Catalog& c) {
-  add_component<Passive>(c.controllers, Passive::kName, "constant command u = u0 (no control)");
+  add_component<Passive>(c.controllers, "constant command u = u0 (no control)");
 }
 }  // namespace builtin
 }  // namespace vsclab

@@ -39,7 +39,7 @@ void Pi::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
 
 namespace builtin {
 void register_pi(Catalog& c) {
-  add_component<Pi>(c.controllers, Pi::kName, "PI on the error r - y with clamping anti-windup");
+  add_component<Pi>(c.controllers, "PI on the error r - y with clamping anti-windup");
 }
 }  // namespace builtin
 }  // namespace vsclab

@@ -1,12 +1,9 @@
 #include "vsclab/controllers/suboptimal_2vsc.h"
 
 #include "vsclab/core/catalog.h"
+#include "vsclab/core/sign.h"
 
 namespace vsclab {
-namespace {
-double sgn(double v) { return (v > 0.0) - (v < 0.0); }
-}  // namespace
-
 const ParamSchema<Suboptimal2VscParams>& Suboptimal2VscParams::schema() {
   using P = Suboptimal2VscParams;
   static const auto s = ParamSchema<P>(Suboptimal2Vsc::kName)
@@ -37,8 +34,7 @@ void Suboptimal2Vsc::do_sample(const ControllerSample& s, Span m, ConstSpan, Spa
 
 namespace builtin {
 void register_vsc2(Catalog& c) {
-  add_component<Suboptimal2Vsc>(c.controllers, Suboptimal2Vsc::kName,
-                                "generalized sub-optimal 2-VSC v = -V sgn(e - beta e_M), eq. (16)");
+  add_component<Suboptimal2Vsc>(c.controllers, "generalized sub-optimal 2-VSC v = -V sgn(e - beta e_M), eq. (16)");
 }
 }  // namespace builtin
 }  // namespace vsclab

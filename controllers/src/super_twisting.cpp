@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "vsclab/core/catalog.h"
+#include "vsclab/core/sign.h"
 
 namespace vsclab {
 
@@ -24,15 +25,14 @@ SuperTwisting::SuperTwisting(const Params& p) : Controller(kName, 1, 1, 1, 0), p
 
 void SuperTwisting::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
   const double sigma = s.measured[0] - s.reference[0];
-  const double sg = (sigma > 0.0) - (sigma < 0.0);
+  const double sg = sgn(sigma);
   u[0] = p_.u0 - lambda_ * std::sqrt(std::fabs(sigma)) * sg + m[0];
   m[0] -= alpha_ * s.period_s * sg;
 }
 
 namespace builtin {
 void register_super_twisting(Catalog& c) {
-  add_component<SuperTwisting>(c.controllers, SuperTwisting::kName,
-                               "super-twisting u = u0 - lambda |e|^1/2 sgn e + w, w' = -alpha sgn e (Levant)");
+  add_component<SuperTwisting>(c.controllers, "super-twisting u = u0 - lambda |e|^1/2 sgn e + w, w' = -alpha sgn e (Levant)");
 }
 }  // namespace builtin
 }  // namespace vsclab

@@ -19,7 +19,7 @@ FirstOrderLag::FirstOrderLag(const Params& p) : Base(kName, 1, 1, 1, false), p_(
 
 namespace builtin {
 void register_first_order_lag(Catalog& c) {
-  add_component<FirstOrderLag>(c.filters, FirstOrderLag::kName, "first-order lag K/(tau s + 1) (pre-filter, eq. 19)");
+  add_component<FirstOrderLag>(c.filters, "first-order lag K/(tau s + 1) (pre-filter, eq. 19)");
 }
 }  // namespace builtin
 }  // namespace vsclab

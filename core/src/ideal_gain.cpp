@@ -16,7 +16,7 @@ IdealGain::IdealGain(const Params& p) : Base(kName, 0, 1, 1, true), p_(p) {
 
 namespace builtin {
 void register_ideal_gain(Catalog& c) {
-  add_component<IdealGain>(c.actuators, IdealGain::kName, "ideal actuator f = K u, no dynamics (paper Test 1)");
+  add_component<IdealGain>(c.actuators, "ideal actuator f = K u, no dynamics (paper Test 1)");
 }
 }  // namespace builtin
 }  // namespace vsclab

@@ -17,7 +17,7 @@ Integrator::Integrator(const Params& p) : Base(kName, 1, 1, 1, false), p_(p) {
 
 namespace builtin {
 void register_integrator(Catalog& c) {
-  add_component<Integrator>(c.filters, Integrator::kName, "integrator K/s (chattering avoidance)");
+  add_component<Integrator>(c.filters, "integrator K/s (chattering avoidance)");
 }
 }  // namespace builtin
 }  // namespace vsclab

@@ -19,4 +19,14 @@ void throw_duplicate_component(std::string_view kind, std::string_view name, std
                                 new_origin, existing_origin));
 }
 
+void check_component_name(std::string_view kind, std::string_view name, std::string_view reported,
+                          std::string_view schema_name) {
+  if (reported == name && schema_name == name) return;
+  throw ConfigError(fmt::format(
+      "{}: \"{}\" cannot be registered: the class reports the name \"{}\" (the type name given to its "
+      "base class) and its parameter schema the name \"{}\"; a component's name is written once, "
+      "as its kName, and used for the schema, the base class and the registration",
+      kind, name, reported, schema_name));
+}
+
 }  // namespace vsclab

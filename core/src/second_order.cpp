@@ -20,8 +20,7 @@ SecondOrderActuator::SecondOrderActuator(const Params& p) : Base(kName, 2, 1, 1,
 
 namespace builtin {
 void register_second_order(Catalog& c) {
-  add_component<SecondOrderActuator>(c.actuators, SecondOrderActuator::kName,
-                                     "second-order actuator f'' + 2 zeta w f' + w^2 f = w^2 K u (eq. 6)");
+  add_component<SecondOrderActuator>(c.actuators, "second-order actuator f'' + 2 zeta w f' + w^2 f = w^2 K u (eq. 6)");
 }
 }  // namespace builtin
 }  // namespace vsclab

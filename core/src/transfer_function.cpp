@@ -64,8 +64,7 @@ double TransferFunction::dc_gain() const {
 
 namespace builtin {
 void register_transfer_function(Catalog& c) {
-  add_component<TransferFunction>(c.filters, TransferFunction::kName,
-                                  "proper transfer function from numerator/denominator coefficients");
+  add_component<TransferFunction>(c.filters, "proper transfer function from numerator/denominator coefficients");
 }
 }  // namespace builtin
 }  // namespace vsclab

@@ -1,57 +1,59 @@
 // An out-of-tree controller: the twisting algorithm (Levant), a second-order sliding mode,
 //   v = −r1 sgn(σ) − r2 sgn(σ̇),   r1 > r2 > 0,   σ = y_measured − y_ref,
 // with σ̇ estimated by the first difference of the sampled σ. Like the 2-VSC it drives a
-// chattering-avoidance integrator. The whole component — parameters with units and ranges, the
-// law, and its registration — is this one file; VSCLAB_PLUGIN makes the same file a run-time
-// plug-in as well.
+// chattering-avoidance integrator. The whole component — parameters with units, ranges and the
+// rule between them, the law, and its registration — is this one file; VSCLAB_PLUGIN makes the
+// same file a run-time plug-in as well. Its name is written once, as kName.
 
 #include "vsclab/core/controller.h"
-#include "vsclab/core/error.h"
 #include "vsclab/core/params.h"
-#include "vsclab/core/plugin.h"
-#include "vsclab/core/registry.h"
+#include "vsclab/core/plugin.h"  // Catalog, add_component and the plug-in entry point
+#include "vsclab/core/sign.h"
 
 namespace example {
 
 struct TwistingParams {
   double r1 = 3000.0;  ///< [command unit] (N/s before an integrator)
   double r2 = 1500.0;  ///< [command unit], 0 < r2 < r1
-  static const vsclab::ParamSchema<TwistingParams>& schema() {
-    static const auto s = vsclab::ParamSchema<TwistingParams>("twisting")
-        .real("r1", &TwistingParams::r1, "command unit", vsclab::Range::positive(), "gain on sgn(sigma)")
-        .real("r2", &TwistingParams::r2, "command unit", vsclab::Range::positive(), "gain on sgn(dsigma/dt), < r1");
-    return s;
-  }
+  static const vsclab::ParamSchema<TwistingParams>& schema();
 };
 
 class Twisting final : public vsclab::Controller {
  public:
   using Params = TwistingParams;
-  explicit Twisting(const Params& p) : Controller("twisting", 1, 1, 1, 0), p_(p) {
-    Params::schema().validate(p_);  // ranges of every field
-    if (!(p_.r2 < p_.r1))          // and the rule that involves two of them
-      throw vsclab::ParamError("twisting", "r2", vsclab::to_string(p_.r2), "must be < r1 = " + vsclab::to_string(p_.r1));
+  static constexpr const char* kName = "twisting";
+  explicit Twisting(const Params& p) : Controller(kName, 1, 1, 1, 0), p_(p) {
+    Params::schema().validate(p_);  // every field's range and the rule r2 < r1
   }
   std::vector<std::string> memory_names() const override { return {"sigma_prev"}; }
 
  private:
-  static double sgn(double v) { return (v > 0.0) - (v < 0.0); }
   void do_reset(const vsclab::ControllerSample& first, vsclab::Span m, vsclab::Span) const override {
     m[0] = first.measured[0] - first.reference[0];
   }
-  void do_sample(const vsclab::ControllerSample& s, vsclab::Span m, vsclab::ConstSpan, vsclab::Span u) const override {
+  void do_sample(const vsclab::ControllerSample& s, vsclab::Span m, vsclab::ConstSpan,
+                 vsclab::Span u) const override {
     const double sigma = s.measured[0] - s.reference[0];
     const double dsigma = sigma - m[0];  // only its sign is used
     m[0] = sigma;
-    u[0] = -p_.r1 * sgn(sigma) - p_.r2 * sgn(dsigma);
+    u[0] = -p_.r1 * vsclab::sgn(sigma) - p_.r2 * vsclab::sgn(dsigma);
   }
   Params p_;
 };
 
+const vsclab::ParamSchema<TwistingParams>& TwistingParams::schema() {
+  using P = TwistingParams;
+  static const auto s = vsclab::ParamSchema<P>(Twisting::kName)
+      .real("r1", &P::r1, "command unit", vsclab::Range::positive(), "gain on sgn(sigma)")
+      .real("r2", &P::r2, "command unit", vsclab::Range::positive(), "gain on sgn(dsigma/dt)")
+      .rule("r2 < r1", {"r2", "r1"}, [](const P& p) { return p.r2 < p.r1; });
+  return s;
+}
+
 /// Adds the example's components to a catalog (called directly when linked, or by the plug-in
 /// entry point below when loaded with `vsclab --plugin`).
 void register_twisting(vsclab::Catalog& catalog) {
-  vsclab::add_component<Twisting>(catalog.controllers, "twisting",
+  vsclab::add_component<Twisting>(catalog.controllers,
                                   "twisting algorithm v = -r1 sgn(e) - r2 sgn(de/dt) (example plug-in)");
 }
 

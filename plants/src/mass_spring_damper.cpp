@@ -22,7 +22,7 @@ MassSpringDamper::MassSpringDamper(const Params& p) : Base(kName, 2, 1, 1, false
 
 namespace builtin {
 void register_mass_spring_damper(Catalog& c) {
-  add_component<MassSpringDamper>(c.plants, MassSpringDamper::kName, "mass-spring-damper m x'' + c x' + k x = u + d");
+  add_component<MassSpringDamper>(c.plants, "mass-spring-damper m x'' + c x' + k x = u + d");
 }
 }  // namespace builtin
 }  // namespace vsclab

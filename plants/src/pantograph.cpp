@@ -188,8 +188,7 @@ void Pantograph::do_aux(double t, ConstSpan z, ConstSpan, Span out) const {
 
 namespace builtin {
 void register_pantograph(Catalog& c) {
-  add_component<Pantograph>(c.plants, Pantograph::kName,
-                            "ATR90 pantograph on a space-varying lumped catenary, eqs. (1)-(5)");
+  add_component<Pantograph>(c.plants, "ATR90 pantograph on a space-varying lumped catenary, eqs. (1)-(5)");
 }
 }  // namespace builtin
 }  // namespace vsclab

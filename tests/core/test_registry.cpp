@@ -24,6 +24,18 @@ Registry<Filter> two_filters() {
   return r;
 }
 
+/// An entry that builds an Integrator under another name: Registry::add takes any name (the
+/// checked way, add_component, requires the class's own).
+Registry<Filter>::Entry integrator_as(const std::string& name) {
+  Registry<Filter>::Entry e;
+  e.name = name;
+  e.params = IntegratorParams::schema().specs();
+  e.factory = [](const ParamMap& m) -> std::unique_ptr<const Filter> {
+    return std::make_unique<Integrator>(IntegratorParams::schema().from_map(m));
+  };
+  return e;
+}
+
 bool contains(const std::string& haystack, const std::string& needle) {
   return haystack.find(needle) != std::string::npos;
 }
@@ -47,7 +59,7 @@ TEST(coreRegistry, UnknownNameListsTheKnownNames) {
 TEST(coreRegistry, DuplicateNameIsRefused) {
   auto r = two_filters();
   try {
-    add_component<Integrator>(r, "first_order_lag", "another one");
+    add_component<FirstOrderLag>(r, "another one");
     FAIL() << "duplicate name accepted";
   } catch (const ConfigError& e) {
     EXPECT_TRUE(contains(e.what(), "\"first_order_lag\"")) << e.what();
@@ -106,11 +118,41 @@ TEST(coreRegistry, EntryCarriesTheSchema) {
   EXPECT_EQ(r.kind(), "filters");
 }
 
+// A component's name is written once (kName); add_component refuses a class whose base class or
+// schema was given another name, and a name that is not the class's own.
+struct Misnamed final : Filter {
+  struct Params {
+    static const ParamSchema<Params>& schema() {
+      static const auto s = ParamSchema<Params>("misnamed");
+      return s;
+    }
+  };
+  static constexpr const char* kName = "misnamed";
+  explicit Misnamed(const Params&) : Filter("misnamd", 0, 1, 1, true) {}  // the typo
+  void do_derivatives(double, ConstSpan, ConstSpan, Span) const override {}
+  void do_output(double, ConstSpan, ConstSpan u, Span y) const override { y[0] = u[0]; }
+};
+
+TEST(coreRegistry, ANameThatIsNotTheClassesOwnIsRefusedAtRegistration) {
+  Registry<Filter> r("filters");
+  try {
+    add_component<Misnamed>(r, "a filter with a typo in its base-class name");
+    FAIL() << "a mismatched name was registered";
+  } catch (const ConfigError& e) {
+    EXPECT_TRUE(contains(e.what(), "\"misnamed\" cannot be registered")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "reports the name \"misnamd\"")) << e.what();
+  }
+  EXPECT_THROW(add_component<Integrator>(r, "my_integrator", "another name"), ConfigError);
+  EXPECT_TRUE(r.names().empty());
+  add_component<Integrator>(r, "integrator K/s");  // under its kName
+  EXPECT_EQ(r.names(), std::vector<std::string>{"integrator"});
+}
+
 TEST(coreRegistry, NamesAreSorted) {
   Registry<Filter> r("filters");
-  add_component<Integrator>(r, "zeta_filter", "");
-  add_component<Integrator>(r, "alpha_filter", "");
-  add_component<Integrator>(r, "mid_filter", "");
+  r.add(integrator_as("zeta_filter"));
+  r.add(integrator_as("alpha_filter"));
+  r.add(integrator_as("mid_filter"));
   EXPECT_EQ(r.names(), (std::vector<std::string>{"alpha_filter", "mid_filter", "zeta_filter"}));
 }
 
@@ -142,7 +184,7 @@ TEST(coreCatalog, MakeBuiltinCatalogIsFreshAndEqual) {
   EXPECT_EQ(fresh.filters.names(), shared.filters.names());
   EXPECT_EQ(fresh.actuators.names(), shared.actuators.names());
   // Adding to the fresh one leaves the shared one alone.
-  add_component<Integrator>(fresh.filters, "extra_integrator", "");
+  fresh.filters.add(integrator_as("extra_integrator"));
   EXPECT_TRUE(fresh.filters.contains("extra_integrator"));
   EXPECT_FALSE(shared.filters.contains("extra_integrator"));
 }

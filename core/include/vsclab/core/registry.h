@@ -73,11 +73,27 @@ class Registry {
   std::map<std::string, Entry, std::less<>> entries_;
 };
 
+/// Throws ConfigError unless `reported` (the type name a default-built component gives its base
+/// class) and `schema_name` (its parameter schema's component name) are both `name`: a
+/// component's name is written once (its kName) and checked here, where it is registered.
+void check_component_name(std::string_view kind, std::string_view name, std::string_view reported,
+                          std::string_view schema_name);
+
 /// Registers a component class `C` that has `using Params = ...;` with a static
-/// `Params::schema()` and a constructor `C(const Params&)`.
+/// `Params::schema()` and a constructor `C(const Params&)`, under `name`. A default-built `C`
+/// must report `name` as its type_name(), and its schema must carry the same name
+/// (check_component_name); a default that does not build is refused too.
 template <class C, class Interface>
 void add_component(Registry<Interface>& r, std::string name, std::string description) {
   using P = typename C::Params;
+  std::string reported;
+  try {
+    reported = C(P{}).type_name();
+  } catch (const std::exception& e) {
+    throw ConfigError(r.kind() + ": \"" + name + "\" cannot be registered: its default parameters do not build (" +
+                      e.what() + ")");
+  }
+  check_component_name(r.kind(), name, reported, P::schema().component());
   typename Registry<Interface>::Entry e;
   e.name = std::move(name);
   e.description = std::move(description);
@@ -87,6 +103,12 @@ void add_component(Registry<Interface>& r, std::string name, std::string descrip
     return std::make_unique<C>(P::schema().from_map(m));
   };
   r.add(std::move(e));
+}
+
+/// The same under the class's own name, `C::kName`: the usual way to register a component.
+template <class C, class Interface>
+void add_component(Registry<Interface>& r, std::string description) {
+  add_component<C>(r, std::string(C::kName), std::move(description));
 }
 
 }  // namespace vsclab
