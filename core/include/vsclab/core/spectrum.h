@@ -1,14 +1,12 @@
 #pragma once
 /// \file spectrum.h
-/// Spectral helpers for metrics: the dominant frequency of a uniformly sampled signal.
+/// Spectral helpers for metrics: the dominant frequency of a uniformly sampled signal. The
+/// transform is Eigen's FFT (unsupported/Eigen/FFT, its default kissfft back end: Eigen is
+/// already a dependency, and the back end is BSD-licensed), real input, half spectrum.
 
-#include <complex>
 #include <vector>
 
 namespace vsclab {
-
-/// In-place radix-2 FFT; `x.size()` must be a power of two.
-void fft(std::vector<std::complex<double>>& x);
 
 /// Frequency [Hz] of the largest peak of the amplitude spectrum of `x` sampled every `dt_s`:
 /// mean removed, Hann window, zero-padded to a power of two, bins below 2/(N dt) skipped
