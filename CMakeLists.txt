@@ -85,6 +85,7 @@ foreach(dir core plants controllers studies)
   install(DIRECTORY ${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(FILES cmake/VsclabComponents.cmake DESTINATION ${VSCLAB_INSTALL_CMAKEDIR})
+install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(EXPORT vsclabTargets NAMESPACE vsclab:: DESTINATION ${VSCLAB_INSTALL_CMAKEDIR})
 export(EXPORT vsclabTargets NAMESPACE vsclab:: FILE ${PROJECT_BINARY_DIR}/vsclabTargets.cmake)
 configure_package_config_file(cmake/vsclabConfig.cmake.in ${PROJECT_BINARY_DIR}/vsclabConfig.cmake
