@@ -1,6 +1,5 @@
 #include "vsclab/core/filters/integrator.h"
 
-#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -12,15 +11,13 @@ const ParamSchema<IntegratorParams>& IntegratorParams::schema() {
   return s;
 }
 
-Integrator::Integrator(const Params& p) : Filter(kName, 1, 1, 1, false), p_(p) {
-  static const bool kernel = (register_block_kernel<Integrator>(), true);  // block_kernel.h
-  (void)kernel;
+Integrator::Integrator(const Params& p) : Base(kName, 1, 1, 1, false), p_(p) {
   Params::schema().validate(p_);
 }
 
 namespace builtin {
 void register_integrator(Catalog& c) {
-  add_component<Integrator>(c.filters, Integrator::kName, "integrator K/s (chattering avoidance)");
+  add_component<Integrator>(c.filters, "integrator K/s (chattering avoidance)");
 }
 }  // namespace builtin
 }  // namespace vsclab

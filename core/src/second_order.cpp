@@ -1,6 +1,5 @@
 #include "vsclab/core/actuators/second_order.h"
 
-#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -15,16 +14,13 @@ const ParamSchema<SecondOrderActuatorParams>& SecondOrderActuatorParams::schema(
   return s;
 }
 
-SecondOrderActuator::SecondOrderActuator(const Params& p) : Actuator(kName, 2, 1, 1, false), p_(p) {
-  static const bool kernel = (register_block_kernel<SecondOrderActuator>(), true);  // block_kernel.h
-  (void)kernel;
+SecondOrderActuator::SecondOrderActuator(const Params& p) : Base(kName, 2, 1, 1, false), p_(p) {
   Params::schema().validate(p_);
 }
 
 namespace builtin {
 void register_second_order(Catalog& c) {
-  add_component<SecondOrderActuator>(c.actuators, SecondOrderActuator::kName,
-                                     "second-order actuator f'' + 2 zeta w f' + w^2 f = w^2 K u (eq. 6)");
+  add_component<SecondOrderActuator>(c.actuators, "second-order actuator f'' + 2 zeta w f' + w^2 f = w^2 K u (eq. 6)");
 }
 }  // namespace builtin
 }  // namespace vsclab

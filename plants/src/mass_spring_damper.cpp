@@ -1,6 +1,5 @@
 #include "vsclab/plants/mass_spring_damper.h"
 
-#include "vsclab/core/block_kernel.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -17,15 +16,13 @@ const ParamSchema<MassSpringDamperParams>& MassSpringDamperParams::schema() {
   return s;
 }
 
-MassSpringDamper::MassSpringDamper(const Params& p) : Plant(kName, 2, 1, 1, false), p_(p) {
-  static const bool kernel = (register_block_kernel<MassSpringDamper>(), true);  // block_kernel.h
-  (void)kernel;
+MassSpringDamper::MassSpringDamper(const Params& p) : Base(kName, 2, 1, 1, false), p_(p) {
   Params::schema().validate(p_);
 }
 
 namespace builtin {
 void register_mass_spring_damper(Catalog& c) {
-  add_component<MassSpringDamper>(c.plants, MassSpringDamper::kName, "mass-spring-damper m x'' + c x' + k x = u + d");
+  add_component<MassSpringDamper>(c.plants, "mass-spring-damper m x'' + c x' + k x = u + d");
 }
 }  // namespace builtin
 }  // namespace vsclab
