@@ -5,7 +5,15 @@ find_package(CLI11 REQUIRED)
 add_library(vsclab_studies
   src/builtin.cpp
   src/study.cpp
+  src/outcome.cpp
+  src/output_files.cpp
   src/runner.cpp
+  src/run_plan.cpp
+  src/resume.cpp
+  src/process_share.cpp
+  src/run_execution.cpp
+  src/summary_json.cpp
+  src/study_outputs.cpp
   src/figures.cpp
   src/report.cpp
   src/case_record.cpp
@@ -21,7 +29,7 @@ target_include_directories(vsclab_studies PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vsclab_studies
   PUBLIC vsclab::core vsclab::plants vsclab::controllers
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
+  PRIVATE Boost::headers tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(vsclab app/main.cpp)
 vsclab_warnings(vsclab)

@@ -13,7 +13,7 @@
 #include "vsclab/core/error.h"
 #include "vsclab/core/linearize.h"
 #include "vsclab/studies/report.h"
-#include "vsclab/studies/runner.h"
+#include "vsclab/studies/output_files.h"
 #include "vsclab/studies/sweep_table.h"
 
 namespace vsclab {

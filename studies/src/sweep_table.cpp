@@ -7,6 +7,8 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "vsclab/studies/output_files.h"
+
 namespace vsclab {
 namespace {
 

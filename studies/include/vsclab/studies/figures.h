@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "vsclab/studies/runner.h"
+#include "vsclab/studies/outcome.h"
 #include "vsclab/studies/study.h"
 
 namespace vsclab {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "vsclab/studies/runner.h"
+#include "vsclab/studies/outcome.h"
 
 namespace vsclab {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "vsclab/studies/runner.h"
+#include "vsclab/studies/outcome.h"
 
 namespace vsclab {
 

@@ -1,0 +1,16 @@
+#pragma once
+/// \file output_files.h
+/// Writing the files of a study's output folder so that a reader never sees half a file: each
+/// is written under a temporary name and renamed when complete (a rename within one folder is
+/// atomic), so an interrupted study leaves complete files or none.
+
+#include <filesystem>
+#include <string>
+
+namespace vsclab {
+
+/// Writes `content` to "<path>.part" and renames it to `path` when complete. Throws
+/// std::runtime_error naming the file if it cannot be written.
+void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+
+}  // namespace vsclab

@@ -1,0 +1,31 @@
+#pragma once
+/// \file run_options.h
+/// How run_study (runner.h) runs a study: threads, processes, output on the terminal,
+/// resumption and cancellation.
+
+#include <atomic>
+#include <cstddef>
+#include <functional>
+
+namespace vsclab {
+
+class CaseTransport;
+
+struct RunOptions {
+  bool plots = true;   ///< run gnuplot on the figure scripts
+  bool quiet = false;  ///< no per-run lines on stdout
+  /// A live progress line on stderr (the CLI: when stderr is a terminal and not --quiet).
+  bool progress = false;
+  int threads = 1;     ///< worker threads; 0: one per hardware thread
+  bool fresh = false;  ///< ignore a journal left by an interrupted run of the study in the folder
+  /// Processes to share the runs with (nullptr: this one only).
+  CaseTransport* transport = nullptr;
+  /// Called (from a worker thread, serialised) after each run this process completes, with the
+  /// number completed so far. For tests and front ends.
+  std::function<void(std::size_t)> on_run_done = nullptr;
+  /// When this becomes true (e.g. from a SIGINT handler) the current run stops, its partial
+  /// files are removed, no further run starts and no summary, report or figure is written.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+}  // namespace vsclab

@@ -1,0 +1,151 @@
+#include "summary_json.h"
+
+#include <cmath>
+
+#include "vsclab/core/version.h"
+
+namespace vsclab {
+namespace {
+
+/// Non-finite numbers as the strings "inf", "-inf", "nan" (JSON has no literal for them).
+Json number_or_text(double d) {
+  return std::isfinite(d) ? Json(d) : Json(d > 0 ? "inf" : d < 0 ? "-inf" : "nan");
+}
+
+Json to_json(const ParamValue& v) {
+  struct V {
+    Json operator()(double d) const { return number_or_text(d); }
+    Json operator()(std::int64_t i) const { return Json(i); }
+    Json operator()(bool b) const { return Json(b); }
+    Json operator()(const std::string& s) const { return Json(s); }
+    Json operator()(const std::vector<double>& xs) const {
+      Json a = Json::array();
+      for (double x : xs) a.push_back(number_or_text(x));
+      return a;
+    }
+  };
+  return std::visit(V{}, v);
+}
+
+Json params_json(const ParamMap& m) {
+  Json o = Json::object();
+  for (const auto& [k, v] : m) o[k] = to_json(v);
+  return o;
+}
+
+Json component_json(const ComponentConfig& c) {
+  return Json{{"type", c.type}, {"params", params_json(c.effective)}};
+}
+
+Json number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+/// The plant's auxiliary signals at an instant, by name.
+Json aux_json(const std::vector<std::string>& names, const std::vector<double>& values) {
+  Json o = Json::object();
+  for (std::size_t k = 0; k < values.size() && k < names.size(); ++k) o[names[k]] = values[k];
+  return o;
+}
+
+Json exceedances_json(const Metrics& m) {
+  Json ex = Json::array();
+  for (const auto& e : m.exceedances)
+    ex.push_back({{"t_start_s", e.t_start_s},
+                  {"t_end_s", e.t_end_s},
+                  {"t_peak_s", e.t_peak_s},
+                  {"peak_abs_error", e.peak_abs_error},
+                  {"at_peak", aux_json(m.aux_names, e.aux_at_peak)}});
+  return ex;
+}
+
+Json error_profile_json(const Metrics& m) {
+  Json profile = Json::array();
+  for (const auto& p : m.profile)
+    profile.push_back({{"t_start_s", p.t_start_s},
+                       {"t_end_s", p.t_end_s},
+                       {"t_peak_s", p.t_peak_s},
+                       {"max_abs_error", p.max_abs_error},
+                       {"rms_error", p.rms_error},
+                       {"at_peak", aux_json(m.aux_names, p.aux_at_peak)}});
+  return profile;
+}
+
+}  // namespace
+
+Json config_json(const RunConfig& rc, const Simulator& sim) {
+  Json filters = Json::array();
+  for (const auto& f : rc.filters) filters.push_back(component_json(f));
+  const double period_s = rc.controller_slot.sample_period_s > 0
+                              ? rc.controller_slot.sample_period_s
+                              : rc.settings.step_s;
+  return {{"settings", params_json(rc.settings_config.effective)},
+          {"reach_band_used", sim.reach_band()},
+          {"components",
+           {{"plant", component_json(rc.plant)},
+            {"filters", filters},
+            {"actuator", component_json(rc.actuator)},
+            {"controller", component_json(rc.controller)},
+            {"controller_sample_period_s", period_s},
+            {"saturation", params_json(rc.saturation_config.effective)},
+            {"sensor", params_json(rc.sensor_config.effective)}}}};
+}
+
+Json run_entry(const RunConfig& rc, const Simulator& sim, const RunResult& r) {
+  Json metrics = Json::object();
+  for (const auto& m : metric_infos()) metrics[m.name] = number_or_null(r.metrics.*m.member);
+  Json cfg = config_json(rc, sim);
+  return {{"name", rc.name},
+          {"status", r.ok ? "ok" : "failed"},
+          {"reason", r.ok ? Json(nullptr) : Json(r.reason)},
+          {"description", rc.description},
+          {"paper", rc.paper},
+          {"t_stop_s", r.t_stop_s},
+          {"steps", r.steps},
+          {"metrics", metrics},
+          {"at_max_abs_error", aux_json(r.metrics.aux_names, r.metrics.aux_at_max)},
+          {"exceedances", exceedances_json(r.metrics)},
+          {"error_profile", error_profile_json(r.metrics)},
+          {"settings", cfg["settings"]},
+          {"reach_band_used", cfg["reach_band_used"]},
+          {"components", cfg["components"]},
+          {"files", {{"signals", rc.name + ".csv"}, {"summary", rc.name + ".json"}}}};
+}
+
+Json sweep_entry(const Study& st, const SweepConfig& sc, const std::string& best,
+                 const std::vector<std::string>& tables) {
+  Json cases = Json::array();
+  if (sc.signals)
+    for (std::size_t c = 0; c < sc.runs.size(); ++c) {
+      Json values = Json::object();
+      for (std::size_t k = 0; k < sc.keys.size(); ++k) values[sc.keys[k]] = sc.values[c][k];
+      cases.push_back({{"run", st.runs[sc.runs[c]].name}, {"values", values}});
+    }
+  return {{"name", sc.name},
+          {"base", sc.base},
+          {"bases", sc.bases},
+          {"keys", sc.keys},
+          {"draws", sc.draws},
+          {"select", sc.select},
+          {"allow_failures", sc.allow_failures},
+          {"signals", sc.signals},
+          {"best", best.empty() ? Json(nullptr) : Json(best)},
+          {"tables", tables},
+          {"cases", cases}};
+}
+
+Json study_summary(const Study& st, Json runs, Json sweeps,
+                   const std::vector<std::string>& figure_files) {
+  Json units = Json::object();
+  for (const auto& m : metric_infos()) units[m.name] = m.unit;
+  return {{"study", st.name},
+          {"description", st.description},
+          {"source", st.source.generic_string()},
+          {"vsclab_version", kVersion},
+          {"seed", st.seed},
+          {"metric_units", units},
+          {"runs", std::move(runs)},
+          {"sweeps", std::move(sweeps)},
+          {"figures", figure_files},
+          {"report", st.report.file}};
+}
+
+}  // namespace vsclab
