@@ -20,7 +20,10 @@ add_library(vsclab_studies
   src/journal.cpp
   src/progress.cpp
   src/sweep_random.cpp
-  src/sweep_table.cpp)
+  src/sweep_table.cpp
+  src/cli.cpp
+  src/catalog_listing.cpp
+  src/run_command.cpp)
 add_library(vsclab::studies ALIAS vsclab_studies)
 vsclab_warnings(vsclab_studies)
 set_target_properties(vsclab_studies PROPERTIES EXPORT_NAME studies)
@@ -29,11 +32,11 @@ target_include_directories(vsclab_studies PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vsclab_studies
   PUBLIC vsclab::core vsclab::plants vsclab::controllers
-  PRIVATE Boost::headers tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
+  PRIVATE Boost::headers CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(vsclab app/main.cpp)
 vsclab_warnings(vsclab)
-target_link_libraries(vsclab PRIVATE vsclab::studies CLI11::CLI11 fmt::fmt)
+target_link_libraries(vsclab PRIVATE vsclab::studies)
 
 # MPI: `mpirun -np N vsclab sweep study.toml` spreads a study's runs over N processes. On by
 # default when an MPI implementation is found (Debian: libopenmpi-dev); the library does not

@@ -37,13 +37,16 @@ std::vector<std::string> MpiTransport::gather(const std::string& mine) {
       displs[r] = static_cast<int>(total);
       total += lens[r];
     }
-    if (total > std::numeric_limits<int>::max()) throw std::runtime_error("MPI: the gathered records exceed 2 GiB");
+    if (total > std::numeric_limits<int>::max())
+      throw std::runtime_error("MPI: the gathered records exceed 2 GiB");
     buffer.resize(static_cast<std::size_t>(total));
   }
-  MPI_Gatherv(mine.data(), len, MPI_CHAR, buffer.data(), lens.data(), displs.data(), MPI_CHAR, 0, MPI_COMM_WORLD);
+  MPI_Gatherv(mine.data(), len, MPI_CHAR, buffer.data(), lens.data(), displs.data(), MPI_CHAR, 0,
+              MPI_COMM_WORLD);
   std::vector<std::string> out;
   if (rank_ == 0)
-    for (int r = 0; r < size_; ++r) out.emplace_back(buffer.data() + displs[r], static_cast<std::size_t>(lens[r]));
+    for (int r = 0; r < size_; ++r)
+      out.emplace_back(buffer.data() + displs[r], static_cast<std::size_t>(lens[r]));
   return out;
 }
 
@@ -53,12 +56,12 @@ bool MpiTransport::any(bool v) {
   return y != 0;
 }
 
-void MpiTransport::abort(int code) {
+void MpiTransport::abort_job(int code) {
   MPI_Abort(MPI_COMM_WORLD, code);
   std::exit(code);
 }
 
-int MpiTransport::local_size() {
+int MpiTransport::local_size() const {
   if (const char* v = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE")) return std::max(1, std::atoi(v));
   return 1;
 }

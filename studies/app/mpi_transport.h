@@ -25,10 +25,10 @@ class MpiTransport final : public CaseTransport {
   void barrier() override;
   std::vector<std::string> gather(const std::string& mine) override;
   bool any(bool v) override;
-  /// Ends every process of the job (after an error on this one, which the others would wait for).
-  [[noreturn]] void abort(int code);
   /// Processes of the job on this node (OMPI_COMM_WORLD_LOCAL_SIZE), 1 if unknown.
-  static int local_size();
+  int local_size() const override;
+  /// MPI_Abort: ends every process of the job.
+  [[noreturn]] void abort_job(int code) override;
 
  private:
   int rank_ = 0, size_ = 1;

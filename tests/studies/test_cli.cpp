@@ -9,7 +9,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cli_support.h"
 
@@ -71,6 +74,63 @@ TEST_F(Cli, DescribePrintsParameters) {
   const Result bad = run("describe vsc3");
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.out.find("did you mean \"vsc2\""), std::string::npos) << bad.out;
+}
+
+/// The lines of `text` that start with `prefix`.
+std::vector<std::string> lines_starting(const std::string& text, const std::string& prefix) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(prefix, 0) == 0) lines.push_back(line);
+  return lines;
+}
+
+TEST_F(Cli, DescribeListsTheControllerSlotKeysAndTheRules) {
+  const Result vsc2 = run("describe vsc2");
+  ASSERT_EQ(vsc2.code, 0) << vsc2.out;
+  const std::size_t slot = vsc2.out.find("slot keys (any controller):");
+  ASSERT_NE(slot, std::string::npos) << vsc2.out;
+  EXPECT_NE(vsc2.out.find("  sample_period_s ", slot), std::string::npos) << vsc2.out;
+  EXPECT_NE(vsc2.out.find("must be >= 0 (s)", slot), std::string::npos) << vsc2.out;
+  const Result pi = run("describe pi");
+  EXPECT_NE(pi.out.find("\n  rules: u_min < u_max\n"), std::string::npos) << pi.out;
+  EXPECT_EQ(vsc2.out.find("rules:"), std::string::npos) << vsc2.out;  // vsc2 has none
+  EXPECT_EQ(run("describe pantograph").out.find("slot keys"), std::string::npos);
+}
+
+TEST_F(Cli, DescribeColumnsAreAsWideAsTheirContent) {
+  // pi's ki has the unit "command unit / (output unit s)": every row's default still starts
+  // under the header's "default", the slot block's too.
+  const Result r = run("describe pi");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto header = lines_starting(r.out, "  parameter ");
+  ASSERT_EQ(header.size(), 1u) << r.out;
+  const std::size_t col = header[0].find("default");
+  const std::pair<const char*, const char*> rows[] = {
+      {"  kp ", "1 "}, {"  ki ", "10 "}, {"  u_max ", "inf "}, {"  sample_period_s ", "0 "}};
+  for (const auto& [row, value] : rows) {
+    const auto lines = lines_starting(r.out, row);
+    ASSERT_EQ(lines.size(), 1u) << row << "\n" << r.out;
+    EXPECT_EQ(lines[0].substr(col, std::string(value).size()), value) << lines[0];
+    EXPECT_EQ(lines[0][col - 1], ' ') << lines[0];
+  }
+}
+
+TEST_F(Cli, RunLinesAlignOnTheLongestRunName) {
+  const std::string long_name = "a_run_with_a_name_of_36_characters_x";
+  const fs::path f = study(std::string(kController) + "[[run]]\nname = \"" + long_name +
+                           "\"\nt_end_s = 0.1\nplant = { type = \"mass_spring_damper\" }\n"
+                           "controller = { type = \"pi\" }\n");
+  const Result r =
+      run("run " + f.string() + " --out " + (dir_ / "out").string() + " --no-plots -j 1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto short_line = lines_starting(r.out, "r ");
+  const auto long_line = lines_starting(r.out, long_name + " ");
+  ASSERT_EQ(short_line.size(), 1u) << r.out;
+  ASSERT_EQ(long_line.size(), 1u) << r.out;
+  EXPECT_EQ(short_line[0].find(" ok "), long_name.size() + 4) << r.out;
+  EXPECT_EQ(long_line[0].find(" ok "), long_name.size() + 4) << r.out;
+  EXPECT_EQ(short_line[0].find(" steps "), long_line[0].find(" steps ")) << r.out;
 }
 
 TEST_F(Cli, HelpEverywhere) {

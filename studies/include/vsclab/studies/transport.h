@@ -23,6 +23,12 @@ class CaseTransport {
   virtual std::vector<std::string> gather(const std::string& mine) = 0;
   /// The logical or of `v` over all processes, on every process.
   virtual bool any(bool v) = 0;
+  /// Processes of the job on this node, which share its hardware threads (1 if unknown).
+  virtual int local_size() const { return 1; }
+  /// After an error on this process, which the others would wait for at their next barrier:
+  /// ends every process of the job with exit code `code`. One process (the default) has no
+  /// one waiting: it returns, and the caller reports the error as usual.
+  virtual void abort_job(int code) { (void)code; }
 };
 
 /// One process: rank 0 of 1.

@@ -1,0 +1,23 @@
+#pragma once
+/// \file catalog_listing.h
+/// What `vsclab list` and `vsclab describe` print (private to vsclab_studies): the components
+/// of a catalog, and one component's parameters (type, unit, default, rule, doc) in columns as
+/// wide as their content, with the cross-field rules under the table. A controller's listing
+/// also shows the keys of the controller slot (ControllerSlotParams: sample_period_s), which
+/// every controller table accepts.
+
+#include <string>
+
+#include "vsclab/core/catalog.h"
+
+namespace vsclab {
+
+/// Prints the components of one kind ("plants", "actuators", "filters", "controllers"), or of
+/// every kind for "".
+void list_components(const Catalog& catalog, const std::string& kind);
+
+/// Prints the parameters of the component `name`, or of "run", "sensor", "saturation". Throws
+/// ConfigError for an unknown name, with the nearest and every known one.
+void describe_component(const Catalog& catalog, const std::string& name);
+
+}  // namespace vsclab
