@@ -8,6 +8,7 @@ find_package(vsclab 0.1 CONFIG REQUIRED)
 add_library(twisting MODULE twisting.cpp)
 target_link_libraries(twisting PRIVATE vsclab::core)
 
-# The controller linked into a program that runs a study through the same machinery.
+# The controller linked into a program that is the whole vsclab command line (vsclab::cli_main):
+#   build/run_twisting run twisting.toml --out out
 add_executable(run_twisting main.cpp twisting.cpp)
 target_link_libraries(run_twisting PRIVATE vsclab::studies)

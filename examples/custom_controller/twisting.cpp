@@ -5,11 +5,11 @@
 // law, and its registration — is this one file; VSCLAB_PLUGIN makes the same file a run-time
 // plug-in as well.
 
+#include "vsclab/core/catalog.h"
 #include "vsclab/core/controller.h"
 #include "vsclab/core/error.h"
 #include "vsclab/core/params.h"
 #include "vsclab/core/plugin.h"
-#include "vsclab/core/registry.h"
 
 namespace example {
 

@@ -6,11 +6,19 @@ foreach(p good_plugin clash_plugin old_version_plugin no_entry_library)
   target_link_libraries(${p} PRIVATE vsclab::controllers)
 endforeach()
 
+# The example's linked program (examples/custom_controller: cli_main with the twisting
+# controller), built from its own sources: test_linked_cli.cpp runs it like a user would.
+set(example_dir ${PROJECT_SOURCE_DIR}/examples/custom_controller)
+add_executable(linked_twisting ${example_dir}/main.cpp ${example_dir}/twisting.cpp)
+vsclab_warnings(linked_twisting)
+target_link_libraries(linked_twisting PRIVATE vsclab::studies)
+
 vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugins.cpp test_reliability.cpp test_accuracy.cpp
-  test_sweeps.cpp)
+  test_sweeps.cpp test_linked_cli.cpp)
 target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json)
-add_dependencies(test_studies vsclab good_plugin clash_plugin old_version_plugin no_entry_library)
+add_dependencies(test_studies vsclab linked_twisting good_plugin clash_plugin old_version_plugin no_entry_library)
 target_compile_definitions(test_studies PRIVATE
+  LINKED_CLI="$<TARGET_FILE:linked_twisting>"
   GOOD_PLUGIN="$<TARGET_FILE:good_plugin>"
   CLASH_PLUGIN="$<TARGET_FILE:clash_plugin>"
   OLD_VERSION_PLUGIN="$<TARGET_FILE:old_version_plugin>"

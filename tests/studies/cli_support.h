@@ -23,15 +23,18 @@ inline std::string slurp(const std::filesystem::path& p) {
 
 /// An empty folder <tmp>/vsclab_<suite>_<what>_<pid>.
 inline std::filesystem::path scratch(const std::string& suite, const std::string& what) {
-  const auto d = std::filesystem::temp_directory_path() / ("vsclab_" + suite + "_" + what + "_" + std::to_string(::getpid()));
+  const auto d = std::filesystem::temp_directory_path() /
+                 ("vsclab_" + suite + "_" + what + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
   return d;
 }
 
-/// Runs `vsclab <args>` with stderr merged into stdout; returns the exit code (-1 if killed).
-inline int run_cli(const std::string& args, std::string* out = nullptr) {
-  FILE* p = popen((std::string(VSCLAB_CLI) + " " + args + " 2>&1").c_str(), "r");
+/// Runs `<program> <args>` with stderr merged into stdout; returns the exit code (-1 if
+/// killed).
+inline int run_program(const std::string& program, const std::string& args,
+                       std::string* out = nullptr) {
+  FILE* p = popen((program + " " + args + " 2>&1").c_str(), "r");
   std::string text;
   std::array<char, 4096> buf{};
   while (std::fgets(buf.data(), buf.size(), p)) text += buf.data();
@@ -40,16 +43,24 @@ inline int run_cli(const std::string& args, std::string* out = nullptr) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+/// Runs `vsclab <args>` (see run_program).
+inline int run_cli(const std::string& args, std::string* out = nullptr) {
+  return run_program(VSCLAB_CLI, args, out);
+}
+
 struct CliResult {
   int code;
   std::string out;
 };
 
-/// run_cli's exit code and output together.
-inline CliResult cli(const std::string& args) {
+/// run_program's exit code and output together.
+inline CliResult program_result(const std::string& program, const std::string& args) {
   CliResult r;
-  r.code = run_cli(args, &r.out);
+  r.code = run_program(program, args, &r.out);
   return r;
 }
+
+/// The same for `vsclab <args>`.
+inline CliResult cli(const std::string& args) { return program_result(VSCLAB_CLI, args); }
 
 }  // namespace vsclab_test

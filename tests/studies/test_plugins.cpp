@@ -111,6 +111,34 @@ TEST(Plugins, NameClashIsRefusedAndLeavesTheCatalogUntouched) {
   }
 }
 
+TEST(Plugins, CliLoadsAFileNamedTwiceOnceAndRefusesACopy) {
+  // The same file by --plugin twice, and by another spelling of its path: loaded once.
+  const fs::path good(GOOD_PLUGIN);
+  const std::string other_spelling = (good.parent_path() / "." / good.filename()).string();
+  Result r = cli("--plugin " + good.string() + " --plugin " + other_spelling + " list controllers");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("test_constant"), std::string::npos) << r.out;
+  // By --plugin and by the study's plugins key: loaded once, the study runs.
+  const fs::path dir = vsclab_test::scratch("plugins", "twice");
+  std::ofstream(dir / "s.toml") << "[study]\nname = \"s\"\nplugins = [\"" << good.string()
+                                << "\"]\n[[run]]\nname = \"r\"\nt_end_s = 0.1\n"
+                                   "plant = { type = \"mass_spring_damper\" }\n"
+                                   "controller = { type = \"test_constant\" }\n";
+  r = cli("--plugin " + good.string() + " run " + (dir / "s.toml").string() + " --out " +
+          (dir / "out").string() + " --no-plots --quiet");
+  EXPECT_EQ(r.code, 0) << r.out;
+  // A copy at another path is another library: its controller clashes with the first's.
+  const fs::path copy = dir / "copy_of_good_plugin.so";
+  fs::copy_file(good, copy);
+  r = cli("--plugin " + good.string() + " --plugin " + copy.string() + " list controllers");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("plug-in " + copy.string() + ": controller \"test_constant\" clashes with "
+                       "an existing component of that name (from " + good.string() + ")"),
+            std::string::npos)
+      << r.out;
+  fs::remove_all(dir);
+}
+
 TEST(Plugins, NotALibraryIsRefused) {
   const fs::path f = fs::temp_directory_path() / ("vsclab_not_a_lib_" + std::to_string(::getpid()) + ".so");
   std::ofstream(f) << "this is a text file\n";
