@@ -17,14 +17,25 @@ add_library(vsclab_studies
   src/sweep_cases.cpp
   src/sweep_config.cpp
   src/toml_reader.cpp
+  src/outcome.cpp
+  src/output_files.cpp
   src/runner.cpp
+  src/run_plan.cpp
+  src/resume.cpp
+  src/process_share.cpp
+  src/run_execution.cpp
+  src/summary_json.cpp
+  src/study_outputs.cpp
   src/figures.cpp
   src/report.cpp
   src/case_record.cpp
   src/journal.cpp
   src/progress.cpp
   src/sweep_random.cpp
-  src/sweep_table.cpp)
+  src/sweep_table.cpp
+  src/cli.cpp
+  src/catalog_listing.cpp
+  src/run_command.cpp)
 add_library(vsclab::studies ALIAS vsclab_studies)
 vsclab_warnings(vsclab_studies)
 set_target_properties(vsclab_studies PROPERTIES EXPORT_NAME studies)
@@ -33,11 +44,11 @@ target_include_directories(vsclab_studies PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vsclab_studies
   PUBLIC vsclab::core vsclab::plants vsclab::controllers
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
+  PRIVATE Boost::headers CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(vsclab app/main.cpp)
 vsclab_warnings(vsclab)
-target_link_libraries(vsclab PRIVATE vsclab::studies CLI11::CLI11 fmt::fmt)
+target_link_libraries(vsclab PRIVATE vsclab::studies)
 
 # MPI: `mpirun -np N vsclab sweep study.toml` spreads a study's runs over N processes. On by
 # default when an MPI implementation is found (Debian: libopenmpi-dev); the library does not

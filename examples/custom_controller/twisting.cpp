@@ -5,9 +5,10 @@
 // rule between them, the law, and its registration — is this one file; VSCLAB_PLUGIN makes the
 // same file a run-time plug-in as well. Its name is written once, as kName.
 
+#include "vsclab/core/catalog.h"
 #include "vsclab/core/controller.h"
 #include "vsclab/core/params.h"
-#include "vsclab/core/plugin.h"  // Catalog, add_component and the plug-in entry point
+#include "vsclab/core/plugin.h"  // add_component and the plug-in entry point
 #include "vsclab/core/sign.h"
 
 namespace example {
