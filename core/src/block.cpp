@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "numbered_names.h"
 #include "vsclab/core/error.h"
 
 namespace vsclab {
@@ -20,9 +21,7 @@ ContinuousBlock::ContinuousBlock(std::string type_name, int num_states, int num_
 ContinuousBlock::~ContinuousBlock() = default;
 
 std::vector<std::string> ContinuousBlock::state_names() const {
-  std::vector<std::string> out;
-  for (int i = 0; i < num_states_; ++i) out.push_back("x" + std::to_string(i));
-  return out;
+  return detail::numbered_names("x", num_states_);
 }
 
 void ContinuousBlock::do_initial_state(Span x0) const { std::fill(x0.begin(), x0.end(), 0.0); }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "numbered_names.h"
 #include "vsclab/core/error.h"
 
 namespace vsclab {
@@ -19,15 +20,11 @@ Controller::Controller(std::string type_name, int num_inputs, int num_outputs, i
 Controller::~Controller() = default;
 
 std::vector<std::string> Controller::memory_names() const {
-  std::vector<std::string> out;
-  for (int i = 0; i < memory_size_; ++i) out.push_back("m" + std::to_string(i));
-  return out;
+  return detail::numbered_names("m", memory_size_);
 }
 
 std::vector<std::string> Controller::state_names() const {
-  std::vector<std::string> out;
-  for (int i = 0; i < num_states_; ++i) out.push_back("x" + std::to_string(i));
-  return out;
+  return detail::numbered_names("x", num_states_);
 }
 
 void Controller::do_derivatives(double, ConstSpan, ConstSpan, ConstSpan, ConstSpan, Span dx) const {
