@@ -28,6 +28,8 @@ add_library(vsclab_studies
   src/study_outputs.cpp
   src/figures.cpp
   src/report.cpp
+  src/report_sweeps.cpp
+  src/report_text.cpp
   src/case_record.cpp
   src/journal.cpp
   src/progress.cpp
