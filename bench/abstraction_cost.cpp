@@ -59,7 +59,8 @@ void ratio(benchmark::State& state) {
     const RunResult r = sim.run(nullptr);
     benchmark::DoNotOptimize(r.metrics.max_abs_error);
     const auto e = Clock::now();
-    const double tf = std::chrono::duration<double>(b - a).count(), tw = std::chrono::duration<double>(e - b).count();
+    const double tf = std::chrono::duration<double>(b - a).count(),
+                 tw = std::chrono::duration<double>(e - b).count();
     t_fused += tf, t_framework += tw;
     steps += r.steps;
     state.SetIterationTime(tw);
@@ -75,7 +76,9 @@ void ratio(benchmark::State& state) {
 void register_abstraction_cases() {
   benchmark::RegisterBenchmark("fused/test2", fused)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("framework/test2", framework)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("ratio/test2", ratio)->UseManualTime()->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("ratio/test2", ratio)
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
 }
 
 }  // namespace vsclab::bench

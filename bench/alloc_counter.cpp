@@ -44,8 +44,12 @@ void* operator new(std::size_t size) { return allocate_or_throw(size); }
 void* operator new[](std::size_t size) { return allocate_or_throw(size); }
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return allocate(size); }
 void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return allocate(size); }
-void* operator new(std::size_t size, std::align_val_t align) { return allocate_aligned_or_throw(size, align); }
-void* operator new[](std::size_t size, std::align_val_t align) { return allocate_aligned_or_throw(size, align); }
+void* operator new(std::size_t size, std::align_val_t align) {
+  return allocate_aligned_or_throw(size, align);
+}
+void* operator new[](std::size_t size, std::align_val_t align) {
+  return allocate_aligned_or_throw(size, align);
+}
 void* operator new(std::size_t size, std::align_val_t align, const std::nothrow_t&) noexcept {
   return allocate_aligned(size, align);
 }

@@ -22,7 +22,8 @@ inline void set_step_counters(benchmark::State& state, double steps) {
 void register_loop_cases();
 /// fused/test2, framework/test2, ratio/test2: the abstraction cost (abstraction_cost.cpp).
 void register_abstraction_cases();
-/// piece/…, recorder/…, scaling/…, study/…: the pieces, the recorder, h-scaling, the paper study (pieces.cpp).
+/// piece/…, recorder/…, scaling/…, study/…: the pieces, the recorder, h-scaling, the paper study
+/// (pieces.cpp).
 void register_piece_cases();
 /// Removes the temporary CSV files of the recorder cases.
 void remove_temp_files();

@@ -54,11 +54,11 @@ struct Consts {
         upper(c.upper_N),
         V(c.controller.V),
         beta(c.controller.beta) {}
-  double k1, b1, m2, k2, b2, m3, k3, b3, F;         // pantograph, eqs. (2)-(4)
+  double k1, b1, m2, k2, b2, m3, k3, b3, F;            // pantograph, eqs. (2)-(4)
   double mc0, mc1, mc2, bc0, bc1, bc2, kc0, kc1, kc2;  // catenary, eq. (1)
-  double v_max, t_ramp, s0, accel, wave;            // speed profile and 2π/L
-  double k_int, k_lag, inv_tau, w, zeta, k_act;     // integrator, pre-filter, actuator (6)
-  double lower, upper, V, beta;                     // saturation, 2-VSC (16)
+  double v_max, t_ramp, s0, accel, wave;               // speed profile and 2π/L
+  double k_int, k_lag, inv_tau, w, zeta, k_act;        // integrator, pre-filter, actuator (6)
+  double lower, upper, V, beta;                        // saturation, 2-VSC (16)
 };
 
 double sgn(double v) { return (v > 0.0) - (v < 0.0); }
@@ -118,7 +118,8 @@ FusedFinal run(const FusedTest2Config& cfg, Record&& record) {
   FusedFinal out;
   for (std::int64_t k = 0;; ++k) {
     const double t = t0 + static_cast<double>(k) * h;
-    const double y = contact_force(c, x);  // output; the sensor is noise-free and samples every step
+    const double y =
+        contact_force(c, x);  // output; the sensor is noise-free and samples every step
     // 2-VSC sample, eq. (16), with the first-difference extremum detection.
     const double e = y - r;
     if (k == 0) e_prev = e, e_m = e, last_sign = 0.0;
@@ -162,7 +163,8 @@ FusedState fused_initial_state(const FusedTest2Config& cfg) {
   const double k1 = p.k1_N_per_m, k2 = p.k2_N_per_m, k3 = p.k3_N_per_m;
   Eigen::Matrix3d K;
   K << kc + k1, -k1, 0.0, -k1, k1 + k2, -k2, 0.0, -k2, k2 + k3;
-  const Eigen::Vector3d q = K.partialPivLu().solve(Eigen::Vector3d(0.0, p.initial_wire_force_N, p.preload_N));
+  const Eigen::Vector3d q =
+      K.partialPivLu().solve(Eigen::Vector3d(0.0, p.initial_wire_force_N, p.preload_N));
   FusedState x{};
   x[0] = q[0], x[2] = q[1], x[4] = q[2];  // velocities 0; actuator [f, f_dot] = 0
   x[8] = cfg.integrator.initial_output;
@@ -176,7 +178,8 @@ FusedFinal fused_test2_final(const FusedTest2Config& c) {
 
 FusedTrace fused_test2_trace(const FusedTest2Config& c, bool with_states) {
   FusedTrace tr;
-  const auto n = static_cast<std::size_t>(std::llround((c.run.t_end_s - c.run.t0_s) / c.run.step_s)) + 1;
+  const auto n =
+      static_cast<std::size_t>(std::llround((c.run.t_end_s - c.run.t0_s) / c.run.step_s)) + 1;
   tr.t_s.reserve(n);
   tr.force_N.reserve(n);
   if (with_states) tr.x.reserve(n);
@@ -209,13 +212,16 @@ FusedTest2Config fused_config(const Simulator& sim) {
   if (!integ || !lag) fail("the filters are not [integrator, first_order_lag]");
   const RunSettings& s = sim.settings();
   if (s.stepper != "rk4") fail("the stepper is " + s.stepper + ", not rk4");
-  if (loop.controller_slot.sample_period_s != 0.0 && loop.controller_slot.sample_period_s != s.step_s)
+  if (loop.controller_slot.sample_period_s != 0.0 &&
+      loop.controller_slot.sample_period_s != s.step_s)
     fail("the controller is not sampled every step");
   const SensorParams& sp = loop.sensor.params();
-  if (sp.noise != "none" || sp.quantization_step != 0.0 || (sp.sample_period_s != 0.0 && sp.sample_period_s != s.step_s))
+  if (sp.noise != "none" || sp.quantization_step != 0.0 ||
+      (sp.sample_period_s != 0.0 && sp.sample_period_s != s.step_s))
     fail("the sensor is not noise-free and sampled every step");
   if (plant->params().contact != "unilateral") fail("the contact is not unilateral");
-  if (plant->params().initial_state != "equilibrium") fail("the plant does not start at its equilibrium");
+  if (plant->params().initial_state != "equilibrium")
+    fail("the plant does not start at its equilibrium");
   FusedTest2Config c;
   c.plant = plant->params();
   c.integrator = integ->params();

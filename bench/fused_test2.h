@@ -34,14 +34,14 @@ using FusedState = std::array<double, kFusedStates>;
 /// Everything the fused loop needs. Take it from a framework simulator with fused_config(),
 /// so no value is typed twice.
 struct FusedTest2Config {
-  PantographParams plant;               ///< contact must be "unilateral", initial_state "equilibrium"
+  PantographParams plant;  ///< contact must be "unilateral", initial_state "equilibrium"
   IntegratorParams integrator;
   FirstOrderLagParams lag;
   SecondOrderActuatorParams actuator;
   Suboptimal2VscParams controller;
   double lower_N = -std::numeric_limits<double>::infinity();  ///< saturation bounds [N]
   double upper_N = std::numeric_limits<double>::infinity();
-  RunSettings run;                      ///< t0_s, t_end_s, step_s, reference (the rest is unused)
+  RunSettings run;  ///< t0_s, t_end_s, step_s, reference (the rest is unused)
 };
 
 /// The parameters of a framework simulator whose loop has Test 2's shape (pantograph,
@@ -66,9 +66,9 @@ struct FusedFinal {
 FusedFinal fused_test2_final(const FusedTest2Config& c);
 
 struct FusedTrace {
-  std::vector<double> t_s;       ///< t_k, k = 0 … steps
-  std::vector<double> force_N;   ///< λ(t_k), the framework's column "y"
-  std::vector<FusedState> x;     ///< the state at t_k (only if asked for)
+  std::vector<double> t_s;      ///< t_k, k = 0 … steps
+  std::vector<double> force_N;  ///< λ(t_k), the framework's column "y"
+  std::vector<FusedState> x;    ///< the state at t_k (only if asked for)
 };
 
 /// Runs the loop and records λ (and the state if `with_states`) at every step.

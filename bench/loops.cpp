@@ -32,8 +32,12 @@ std::size_t paper_index(const std::string& name) {
 }
 }  // namespace
 
-const Simulator& paper_simulator(const std::string& name) { return paper_study().simulators[paper_index(name)]; }
-const RunConfig& paper_run(const std::string& name) { return paper_study().study.runs[paper_index(name)]; }
+const Simulator& paper_simulator(const std::string& name) {
+  return paper_study().simulators[paper_index(name)];
+}
+const RunConfig& paper_run(const std::string& name) {
+  return paper_study().study.runs[paper_index(name)];
+}
 
 std::string combination_key(const RunConfig& run) {
   std::string filters;

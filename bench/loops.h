@@ -30,10 +30,10 @@ const RunConfig& paper_run(const std::string& name);
 std::string combination_key(const RunConfig& run);
 
 struct LoopCombination {
-  std::string key;    ///< combination_key()
-  std::string study;  ///< the study of the representative run
+  std::string key;                 ///< combination_key()
+  std::string study;               ///< the study of the representative run
   const RunConfig* run = nullptr;  ///< the representative run (the first with this key)
-  int runs = 0;       ///< how many runs of the studies share this combination
+  int runs = 0;                    ///< how many runs of the studies share this combination
 };
 
 /// The distinct combinations, in the order their first run appears (paper first).

@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
     const std::string_view a = argv[i];
     if (a.starts_with("--benchmark_format=")) format = a.substr(a.find('=') + 1);
     if (a.starts_with("--benchmark_color=")) color = a.substr(a.find('=') + 1);
-    if (a == "--benchmark_counters_tabular" || a == "--benchmark_counters_tabular=true") tabular = true;
+    if (a == "--benchmark_counters_tabular" || a == "--benchmark_counters_tabular=true")
+      tabular = true;
   }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
@@ -38,8 +39,10 @@ int main(int argc, char** argv) {
     std::cerr << "vsclab_bench: " << e.what() << "\n";
     return 1;
   }
-  const bool use_color = color == "true" || color == "yes" || (color == "auto" && ::isatty(STDOUT_FILENO));
-  vsclab::bench::SummaryReporter reporter(vsclab::bench::make_display_reporter(format, use_color, tabular), std::cerr);
+  const bool use_color =
+      color == "true" || color == "yes" || (color == "auto" && ::isatty(STDOUT_FILENO));
+  vsclab::bench::SummaryReporter reporter(
+      vsclab::bench::make_display_reporter(format, use_color, tabular), std::cerr);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
   vsclab::bench::remove_temp_files();

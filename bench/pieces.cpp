@@ -1,13 +1,16 @@
 // The cost of the pieces of a loop, of the recorder, of a shrinking step, and of the whole
 // paper study.
-//   piece/plant_derivative/<plant>        one derivatives() call of every registered plant (defaults)
-//   piece/controller_sample/<controller>  one sample() of every registered controller (defaults)
-//   piece/spectrum/test2                  the chatter spectrum at the end of a test2 run (per run)
-//   recorder/csv_row                      CsvWriter::row alone, test2's rows: time per row, bytes/s
-//   recorder/test2/decimation:<n>         test2 streaming to a CSV file every n-th step; row_overhead
-//                                         = (run with sink − run without, measured alternately) / rows
-//   scaling/test2/h:<h>                   test2 at step h: time_per_sim_s (∝ 1/h expected), time_per_step
-//   study/paper                           every run of studies/paper.toml in turn, no sink
+//   piece/plant_derivative/<plant>        one derivatives() call of every registered plant
+//   (defaults) piece/controller_sample/<controller>  one sample() of every registered controller
+//   (defaults) piece/spectrum/test2                  the chatter spectrum at the end of a test2 run
+//   (per run) recorder/csv_row                      CsvWriter::row alone, test2's rows: time per
+//   row, bytes/s recorder/test2/decimation:<n>         test2 streaming to a CSV file every n-th
+//   step; row_overhead
+//                                         = (run with sink − run without, measured alternately) /
+//                                         rows
+//   scaling/test2/h:<h>                   test2 at step h: time_per_sim_s (∝ 1/h expected),
+//   time_per_step study/paper                           every run of studies/paper.toml in turn, no
+//   sink
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -31,12 +34,15 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
+double seconds_since(Clock::time_point a) {
+  return std::chrono::duration<double>(Clock::now() - a).count();
+}
 
 /// Allocations per call over the whole case (0 expected for an evaluation method).
 void set_alloc_counter(benchmark::State& state, std::uint64_t allocs) {
   state.counters["allocs_per_call"] =
-      static_cast<double>(allocs) / static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
+      static_cast<double>(allocs) /
+      static_cast<double>(std::max<benchmark::IterationCount>(state.iterations(), 1));
 }
 
 void plant_derivative(benchmark::State& state, std::string name) {
@@ -60,7 +66,8 @@ void controller_sample(benchmark::State& state, std::string name) {
   // A measurement that rises and falls (extrema every few samples) around a reference of 100.
   std::vector<double> y(4096);
   for (std::size_t k = 0; k < y.size(); ++k)
-    y[k] = 100.0 + 2.0 * std::sin(0.01 * static_cast<double>(k)) + 0.1 * std::sin(1.3 * static_cast<double>(k));
+    y[k] = 100.0 + 2.0 * std::sin(0.01 * static_cast<double>(k)) +
+           0.1 * std::sin(1.3 * static_cast<double>(k));
   std::vector<double> memory(ctrl->memory_size()), x(ctrl->num_states()), u(ctrl->num_outputs());
   std::vector<double> meas(ctrl->num_inputs()), ref(ctrl->num_inputs(), 100.0);
   meas[0] = y[0];
@@ -84,16 +91,20 @@ void controller_sample(benchmark::State& state, std::string name) {
 void spectrum(benchmark::State& state) {
   const RunSettings& s = paper_run("test2").settings;
   const double window_steps = (s.t_end_s - s.t_eval_start_s) / s.step_s + 1.0;
-  const auto block = static_cast<std::int64_t>(std::ceil(window_steps / static_cast<double>(1 << 16)));
+  const auto block =
+      static_cast<std::int64_t>(std::ceil(window_steps / static_cast<double>(1 << 16)));
   std::vector<double> e(static_cast<std::size_t>(window_steps / static_cast<double>(block)));
   for (std::size_t k = 0; k < e.size(); ++k)  // a 480 Hz chatter on a slow wave, as in Test 2
-    e[k] = 0.3 * std::sin(2.0 * std::numbers::pi * 480.0 * s.step_s * static_cast<double>(block * static_cast<std::int64_t>(k))) +
+    e[k] = 0.3 * std::sin(2.0 * std::numbers::pi * 480.0 * s.step_s *
+                          static_cast<double>(block * static_cast<std::int64_t>(k))) +
            std::sin(0.7 * s.step_s * static_cast<double>(k));
-  for (auto _ : state) benchmark::DoNotOptimize(dominant_frequency_hz(e, s.step_s * static_cast<double>(block), s.chatter_min_hz));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        dominant_frequency_hz(e, s.step_s * static_cast<double>(block), s.chatter_min_hz));
   state.counters["samples"] = static_cast<double>(e.size());
-  state.counters["per_step_of_test2"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * (s.t_end_s - s.t0_s) / s.step_s,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["per_step_of_test2"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * (s.t_end_s - s.t0_s) / s.step_s,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 /// Keeps every row in memory.
@@ -145,7 +156,8 @@ void csv_row(benchmark::State& state) {
 }
 
 void recorder_run(benchmark::State& state, std::int64_t decimation) {
-  const Simulator sim = make_simulator(paper_run("test2"), [&](RunSettings& s) { s.decimation = decimation; });
+  const Simulator sim =
+      make_simulator(paper_run("test2"), [&](RunSettings& s) { s.decimation = decimation; });
   const auto path = temp_dir() / fmt::format("test2_d{}.csv", decimation);
   double with_sink = 0.0, without = 0.0;
   std::int64_t steps = 0, rows = 0;
@@ -167,7 +179,8 @@ void recorder_run(benchmark::State& state, std::int64_t decimation) {
   std::filesystem::remove(path);
   set_step_counters(state, static_cast<double>(steps));
   state.SetBytesProcessed(static_cast<std::int64_t>(bytes));
-  state.counters["rows_per_run"] = static_cast<double>(rows) / static_cast<double>(state.iterations());
+  state.counters["rows_per_run"] =
+      static_cast<double>(rows) / static_cast<double>(state.iterations());
   state.counters["row_overhead"] = (with_sink - without) / static_cast<double>(rows);
   state.counters["sink_share"] = (with_sink - without) / with_sink;
 }
@@ -207,17 +220,21 @@ void paper_study_run(benchmark::State& state) {
 
 void register_piece_cases() {
   for (const std::string& name : builtin_catalog().plants.names())
-    benchmark::RegisterBenchmark(("piece/plant_derivative/" + name).c_str(), plant_derivative, name);
+    benchmark::RegisterBenchmark(("piece/plant_derivative/" + name).c_str(), plant_derivative,
+                                 name);
   for (const std::string& name : builtin_catalog().controllers.names())
-    benchmark::RegisterBenchmark(("piece/controller_sample/" + name).c_str(), controller_sample, name);
+    benchmark::RegisterBenchmark(("piece/controller_sample/" + name).c_str(), controller_sample,
+                                 name);
   benchmark::RegisterBenchmark("piece/spectrum/test2", spectrum)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("recorder/csv_row", csv_row);
   for (std::int64_t d : {1, 100})
-    benchmark::RegisterBenchmark(fmt::format("recorder/test2/decimation:{}", d).c_str(), recorder_run, d)
+    benchmark::RegisterBenchmark(fmt::format("recorder/test2/decimation:{}", d).c_str(),
+                                 recorder_run, d)
         ->UseManualTime()
         ->Unit(benchmark::kMillisecond);
   for (double h : {4e-4, 2e-4, 1e-4, 5e-5, 2.5e-5})
-    benchmark::RegisterBenchmark(fmt::format("scaling/test2/h:{:g}", h).c_str(), scaling, h)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(fmt::format("scaling/test2/h:{:g}", h).c_str(), scaling, h)
+        ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("study/paper", paper_study_run)->Unit(benchmark::kMillisecond);
 }
 

@@ -72,12 +72,14 @@ void count_allocations(benchmark::State& state, const LoopCase* c) {
   }
   const double dn = static_cast<double>(n);
   state.counters["allocs_per_step"] = (static_cast<double>(a_2n) - static_cast<double>(a_n)) / dn;
-  state.counters["allocs_per_step_no_window_records"] = (static_cast<double>(b_2n) - static_cast<double>(b_n)) / dn;
+  state.counters["allocs_per_step_no_window_records"] =
+      (static_cast<double>(b_2n) - static_cast<double>(b_n)) / dn;
   state.counters["allocs_run_N"] = static_cast<double>(a_n);
   state.counters["allocs_run_2N"] = static_cast<double>(a_2n);
   state.counters["loop_allocs"] = static_cast<double>(probe.loop_allocations());
   state.counters["loop_allocs_per_step"] =
-      static_cast<double>(probe.loop_allocations()) / static_cast<double>(std::max<std::int64_t>(probe.rows() - 2, 1));
+      static_cast<double>(probe.loop_allocations()) /
+      static_cast<double>(std::max<std::int64_t>(probe.rows() - 2, 1));
   state.counters["N"] = dn;
   std::string label = c->loop->study + ":" + c->loop->run->name;
   if (!ok) label += " (a run stopped early: counts cover fewer steps)";
@@ -90,12 +92,15 @@ void register_loop_cases() {
   for (const LoopCombination& loop : distinct_loops())
     for (const std::string& stepper : stepper_names())
       loop_cases().push_back(std::make_unique<LoopCase>(
-          LoopCase{&loop, stepper, make_simulator(*loop.run, [&](RunSettings& s) { s.stepper = stepper; })}));
+          LoopCase{&loop, stepper,
+                   make_simulator(*loop.run, [&](RunSettings& s) { s.stepper = stepper; })}));
   for (const auto& c : loop_cases())
-    benchmark::RegisterBenchmark(("loop/" + c->loop->key + "/" + c->stepper).c_str(), run_loop, c.get())
+    benchmark::RegisterBenchmark(("loop/" + c->loop->key + "/" + c->stepper).c_str(), run_loop,
+                                 c.get())
         ->Unit(benchmark::kMillisecond);
   for (const auto& c : loop_cases())
-    benchmark::RegisterBenchmark(("allocs/" + c->loop->key + "/" + c->stepper).c_str(), count_allocations, c.get())
+    benchmark::RegisterBenchmark(("allocs/" + c->loop->key + "/" + c->stepper).c_str(),
+                                 count_allocations, c.get())
         ->Iterations(1)
         ->Repetitions(1)
         ->Unit(benchmark::kMillisecond);

@@ -18,7 +18,9 @@ double median_of(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+bool starts_with(const std::string& s, const std::string& prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
 
 /// 2.36e-07 s → "236 ns".
 std::string si_time(double s) {
@@ -31,10 +33,13 @@ std::string si_time(double s) {
 
 }  // namespace
 
-SummaryReporter::SummaryReporter(std::unique_ptr<benchmark::BenchmarkReporter> display, std::ostream& summary)
+SummaryReporter::SummaryReporter(std::unique_ptr<benchmark::BenchmarkReporter> display,
+                                 std::ostream& summary)
     : display_(std::move(display)), out_(summary) {}
 
-bool SummaryReporter::ReportContext(const Context& context) { return display_->ReportContext(context); }
+bool SummaryReporter::ReportContext(const Context& context) {
+  return display_->ReportContext(context);
+}
 
 void SummaryReporter::ReportRuns(const std::vector<Run>& runs) {
   for (const Run& r : runs) {
@@ -69,14 +74,18 @@ void SummaryReporter::Finalize() {
   if (cases_.empty()) return;
   auto& o = out_;
   o << "\n== vsclab benchmark summary (medians) ==\n";
-  const double fw = median("framework/test2", "time_per_step"), fu = median("fused/test2", "time_per_step");
+  const double fw = median("framework/test2", "time_per_step"),
+               fu = median("fused/test2", "time_per_step");
   if (std::isfinite(fw) || std::isfinite(fu))
-    o << fmt::format("abstraction cost, Test 2: framework {} / step, fused {} / step, ratio {:.3f} (target <= 1.3)\n",
-                     si_time(fw), si_time(fu), fw / fu);
+    o << fmt::format(
+        "abstraction cost, Test 2: framework {} / step, fused {} / step, ratio {:.3f} (target <= "
+        "1.3)\n",
+        si_time(fw), si_time(fu), fw / fu);
   if (const double r = median("ratio/test2", "ratio"); std::isfinite(r))
-    o << fmt::format("  interleaved (ratio/test2): ratio {:.3f}, framework {} / step, fused {} / step\n", r,
-                     si_time(median("ratio/test2", "framework_time_per_step")),
-                     si_time(median("ratio/test2", "fused_time_per_step")));
+    o << fmt::format(
+        "  interleaved (ratio/test2): ratio {:.3f}, framework {} / step, fused {} / step\n", r,
+        si_time(median("ratio/test2", "framework_time_per_step")),
+        si_time(median("ratio/test2", "fused_time_per_step")));
 
   int alloc_cases = 0;
   double worst = 0.0, worst_loop = 0.0, worst_off = 0.0;
@@ -86,41 +95,50 @@ void SummaryReporter::Finalize() {
     ++alloc_cases;
     const double a = median(name, "allocs_per_step"), l = median(name, "loop_allocs_per_step");
     const double off = median(name, "allocs_per_step_no_window_records");
-    worst = std::max(worst, a), worst_loop = std::max(worst_loop, l), worst_off = std::max(worst_off, off);
+    worst = std::max(worst, a), worst_loop = std::max(worst_loop, l),
+    worst_off = std::max(worst_off, off);
     if (a != 0.0 || l != 0.0)
-      nonzero.push_back(fmt::format("    {}: allocs_per_step {:.3g}, loop_allocs {:g}, without window records {:.3g}",
-                                    name, a, median(name, "loop_allocs"), off));
+      nonzero.push_back(fmt::format(
+          "    {}: allocs_per_step {:.3g}, loop_allocs {:g}, without window records {:.3g}", name,
+          a, median(name, "loop_allocs"), off));
   }
   if (alloc_cases > 0) {
-    o << fmt::format("allocations per step, {} loops x steppers: max allocs_per_step {:.3g}, max loop_allocs_per_step "
-                     "{:.3g}, max without window records {:.3g}\n",
-                     alloc_cases, worst, worst_loop, worst_off);
+    o << fmt::format(
+        "allocations per step, {} loops x steppers: max allocs_per_step {:.3g}, max "
+        "loop_allocs_per_step "
+        "{:.3g}, max without window records {:.3g}\n",
+        alloc_cases, worst, worst_loop, worst_off);
     for (const auto& line : nonzero) o << line << "\n";
   }
 
   for (const auto& name : order_)
     if (starts_with(name, "recorder/test2/"))
-      o << fmt::format("{}: {} / step, row overhead {} / row, {:.1f} MB/s of CSV, sink share {:.0f} %\n", name,
-                       si_time(median(name, "time_per_step")), si_time(median(name, "row_overhead")),
-                       median(name, "bytes_per_second") / 1e6, 100.0 * median(name, "sink_share"));
+      o << fmt::format(
+          "{}: {} / step, row overhead {} / row, {:.1f} MB/s of CSV, sink share {:.0f} %\n", name,
+          si_time(median(name, "time_per_step")), si_time(median(name, "row_overhead")),
+          median(name, "bytes_per_second") / 1e6, 100.0 * median(name, "sink_share"));
   if (cases_.count("recorder/csv_row"))
-    o << fmt::format("recorder/csv_row: {} / row, {:.1f} MB/s\n", si_time(median("recorder/csv_row", "real_time_s")),
+    o << fmt::format("recorder/csv_row: {} / row, {:.1f} MB/s\n",
+                     si_time(median("recorder/csv_row", "real_time_s")),
                      median("recorder/csv_row", "bytes_per_second") / 1e6);
 
   // Scaling: the cost per simulated second c(h) = a + b / h, fitted by least squares: b is the
   // marginal cost of a step, a · run_s the fixed cost of a run (setup and the end-of-run spectrum).
   std::vector<double> inv_h, cost;
   double run_s = kNaN;
-  std::vector<std::pair<double, std::string>> ladder;  // by decreasing h (the run order may be shuffled)
+  std::vector<std::pair<double, std::string>>
+      ladder;  // by decreasing h (the run order may be shuffled)
   for (const auto& name : order_)
     if (starts_with(name, "scaling/")) ladder.emplace_back(median(name, "h"), name);
   std::sort(ladder.rbegin(), ladder.rend());
   for (const auto& [h, name] : ladder) {
-    if (inv_h.empty()) o << "scaling (cost per simulated second; proportional to 1/h up to a fixed cost per run):\n";
+    if (inv_h.empty())
+      o << "scaling (cost per simulated second; proportional to 1/h up to a fixed cost per run):\n";
     const double c = median(name, "time_per_sim_s");
     run_s = median(name, "run_s");
     inv_h.push_back(1.0 / h), cost.push_back(c);
-    o << fmt::format("  h = {:<8g} {:>10} / simulated s, {} / step\n", h, si_time(c), si_time(median(name, "time_per_step")));
+    o << fmt::format("  h = {:<8g} {:>10} / simulated s, {} / step\n", h, si_time(c),
+                     si_time(median(name, "time_per_step")));
   }
   if (inv_h.size() >= 2) {
     const double n = static_cast<double>(inv_h.size());
@@ -129,9 +147,12 @@ void SummaryReporter::Finalize() {
       sx += inv_h[i], sy += cost[i], sxx += inv_h[i] * inv_h[i], sxy += inv_h[i] * cost[i];
     const double b = (n * sxy - sx * sy) / (n * sxx - sx * sx), a = (sy - b * sx) / n;
     double worst = 0.0;
-    for (std::size_t i = 0; i < inv_h.size(); ++i) worst = std::max(worst, std::fabs(a + b * inv_h[i] - cost[i]) / cost[i]);
-    o << fmt::format("  fit c = a + b/h: marginal cost b = {} / step, fixed cost a = {} per {:g} s run, worst residual {:.1f} %\n",
-                     si_time(b), si_time(a * run_s), run_s, 100.0 * worst);
+    for (std::size_t i = 0; i < inv_h.size(); ++i)
+      worst = std::max(worst, std::fabs(a + b * inv_h[i] - cost[i]) / cost[i]);
+    o << fmt::format(
+        "  fit c = a + b/h: marginal cost b = {} / step, fixed cost a = {} per {:g} s run, worst "
+        "residual {:.1f} %\n",
+        si_time(b), si_time(a * run_s), run_s, 100.0 * worst);
   }
   if (cases_.count("study/paper"))
     o << fmt::format("study/paper: {} for {:g} runs without sink ({} / step)\n",
@@ -140,8 +161,8 @@ void SummaryReporter::Finalize() {
   o.flush();
 }
 
-std::unique_ptr<benchmark::BenchmarkReporter> make_display_reporter(const std::string& format, bool color,
-                                                                    bool tabular) {
+std::unique_ptr<benchmark::BenchmarkReporter> make_display_reporter(const std::string& format,
+                                                                    bool color, bool tabular) {
   if (format == "json") return std::make_unique<benchmark::JSONReporter>();
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wdeprecated-declarations"
@@ -150,7 +171,8 @@ std::unique_ptr<benchmark::BenchmarkReporter> make_display_reporter(const std::s
   int opts = benchmark::ConsoleReporter::OO_None;
   if (color) opts |= benchmark::ConsoleReporter::OO_Color;
   if (tabular) opts |= benchmark::ConsoleReporter::OO_Tabular;
-  return std::make_unique<benchmark::ConsoleReporter>(static_cast<benchmark::ConsoleReporter::OutputOptions>(opts));
+  return std::make_unique<benchmark::ConsoleReporter>(
+      static_cast<benchmark::ConsoleReporter::OutputOptions>(opts));
 }
 
 }  // namespace vsclab::bench

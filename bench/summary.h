@@ -38,7 +38,7 @@ class SummaryReporter final : public benchmark::BenchmarkReporter {
 };
 
 /// The display reporter for --benchmark_format (console | json | csv), as the library makes it.
-std::unique_ptr<benchmark::BenchmarkReporter> make_display_reporter(const std::string& format, bool color,
-                                                                    bool tabular);
+std::unique_ptr<benchmark::BenchmarkReporter> make_display_reporter(const std::string& format,
+                                                                    bool color, bool tabular);
 
 }  // namespace vsclab::bench

@@ -10,13 +10,17 @@ namespace vsclab {
 const ParamSchema<FirstOrderSmcParams>& FirstOrderSmcParams::schema() {
   using P = FirstOrderSmcParams;
   static const auto s = ParamSchema<P>(FirstOrderSmc::kName)
-      .real("K", &P::K, "command unit", Range::positive(), "switching gain")
-      .real("phi", &P::phi, "output unit", Range::non_negative(), "boundary-layer width; 0: sgn")
-      .real("u0", &P::u0, "command unit", Range::any(), "constant command offset (static wire force)");
+                            .real("K", &P::K, "command unit", Range::positive(), "switching gain")
+                            .real("phi", &P::phi, "output unit", Range::non_negative(),
+                                  "boundary-layer width; 0: sgn")
+                            .real("u0", &P::u0, "command unit", Range::any(),
+                                  "constant command offset (static wire force)");
   return s;
 }
 
-FirstOrderSmc::FirstOrderSmc(const Params& p) : Controller(kName, 1, 1, 0, 0), p_(p) { Params::schema().validate(p_); }
+FirstOrderSmc::FirstOrderSmc(const Params& p) : Controller(kName, 1, 1, 0, 0), p_(p) {
+  Params::schema().validate(p_);
+}
 
 void FirstOrderSmc::do_sample(const ControllerSample& s, Span, ConstSpan, Span u) const {
   const double sigma = s.measured[0] - s.reference[0];
@@ -26,7 +30,8 @@ void FirstOrderSmc::do_sample(const ControllerSample& s, Span, ConstSpan, Span u
 
 namespace builtin {
 void register_smc1(Catalog& c) {
-  add_component<FirstOrderSmc>(c.controllers, "first-order SMC u = u0 - K sgn(e), optional boundary layer K sat(e/phi)");
+  add_component<FirstOrderSmc>(
+      c.controllers, "first-order SMC u = u0 - K sgn(e), optional boundary layer K sat(e/phi)");
 }
 }  // namespace builtin
 }  // namespace vsclab

@@ -14,18 +14,25 @@ namespace vsclab {
 const ParamSchema<HgoVscParams>& HgoVscParams::schema() {
   using P = HgoVscParams;
   constexpr auto kMax = std::numeric_limits<std::size_t>::max();
-  static const auto s = ParamSchema<P>(HgoVsc::kName)
-      .integer("order", &P::order, "-", Range::closed(1, 6), "observer order rho (relative degree)")
-      .real("epsilon_s", &P::epsilon_s, "s", Range::positive(), "high-gain observer parameter epsilon")
-      .reals("observer_alphas", &P::observer_alphas, "", Range::positive(), 0, 6,
-             "alpha_1..alpha_rho of a Hurwitz polynomial; empty: binomial (all poles at -1/epsilon)")
-      .reals("sliding_poles", &P::sliding_poles, "rad/s", {-std::numeric_limits<double>::infinity(), 0.0, false, true},
-             0, 5, "the rho-1 poles of the sliding surface, each < 0")
-      .real("K", &P::K, "command unit", Range::positive(), "switching gain")
-      .real("mu", &P::mu, "output unit/s^(rho-1)", Range::non_negative(), "boundary layer of sigma; 0: sgn")
-      .real("u0", &P::u0, "command unit", Range::any(), "constant command offset")
-      .reals("estimate_bounds", &P::estimate_bounds, "output unit/s^(i-1)", Range::positive().with_infinite(), 0,
-             kMax, "clip estimate i to +-bound in sigma (peaking protection); empty: none");
+  static const auto s =
+      ParamSchema<P>(HgoVsc::kName)
+          .integer("order", &P::order, "-", Range::closed(1, 6),
+                   "observer order rho (relative degree)")
+          .real("epsilon_s", &P::epsilon_s, "s", Range::positive(),
+                "high-gain observer parameter epsilon")
+          .reals("observer_alphas", &P::observer_alphas, "", Range::positive(), 0, 6,
+                 "alpha_1..alpha_rho of a Hurwitz polynomial; empty: binomial (all poles at "
+                 "-1/epsilon)")
+          .reals("sliding_poles", &P::sliding_poles, "rad/s",
+                 {-std::numeric_limits<double>::infinity(), 0.0, false, true}, 0, 5,
+                 "the rho-1 poles of the sliding surface, each < 0")
+          .real("K", &P::K, "command unit", Range::positive(), "switching gain")
+          .real("mu", &P::mu, "output unit/s^(rho-1)", Range::non_negative(),
+                "boundary layer of sigma; 0: sgn")
+          .real("u0", &P::u0, "command unit", Range::any(), "constant command offset")
+          .reals("estimate_bounds", &P::estimate_bounds, "output unit/s^(i-1)",
+                 Range::positive().with_infinite(), 0, kMax,
+                 "clip estimate i to +-bound in sigma (peaking protection); empty: none");
   return s;
 }
 
@@ -36,12 +43,15 @@ const HgoVscParams& validated(const HgoVscParams& p) {  // before the base class
 }
 }  // namespace
 
-HgoVsc::HgoVsc(const Params& p) : Controller(kName, 1, 1, 0, static_cast<int>(validated(p).order)), p_(p) {
+HgoVsc::HgoVsc(const Params& p)
+    : Controller(kName, 1, 1, 0, static_cast<int>(validated(p).order)), p_(p) {
   const auto rho = static_cast<std::size_t>(p_.order);
-  auto size_rule = [&](const char* key, const std::vector<double>& v, std::size_t n, bool empty_ok) {
+  auto size_rule = [&](const char* key, const std::vector<double>& v, std::size_t n,
+                       bool empty_ok) {
     if (v.size() != n && !(empty_ok && v.empty()))
       throw ParamError(kName, key, to_string(v),
-                       fmt::format("must have {} entries for order = {}{}", n, rho, empty_ok ? " (or be empty)" : ""));
+                       fmt::format("must have {} entries for order = {}{}", n, rho,
+                                   empty_ok ? " (or be empty)" : ""));
   };
   size_rule("observer_alphas", p_.observer_alphas, rho, true);
   size_rule("sliding_poles", p_.sliding_poles, rho - 1, false);
@@ -50,9 +60,11 @@ HgoVsc::HgoVsc(const Params& p) : Controller(kName, 1, 1, 0, static_cast<int>(va
   std::vector<double> alpha = p_.observer_alphas;
   if (alpha.empty()) {  // binomial: (s + 1)^ρ
     double b = 1.0;
-    for (std::size_t i = 1; i <= rho; ++i) alpha.push_back(b = b * static_cast<double>(rho - i + 1) / static_cast<double>(i));
+    for (std::size_t i = 1; i <= rho; ++i)
+      alpha.push_back(b = b * static_cast<double>(rho - i + 1) / static_cast<double>(i));
   }
-  for (std::size_t i = 0; i < rho; ++i) l_.push_back(alpha[i] / std::pow(p_.epsilon_s, static_cast<double>(i + 1)));
+  for (std::size_t i = 0; i < rho; ++i)
+    l_.push_back(alpha[i] / std::pow(p_.epsilon_s, static_cast<double>(i + 1)));
   // Π (s − p_j) = s^(ρ−1) + c_{ρ−1} s^(ρ−2) + … + c_1: poly[k] is the coefficient of s^k.
   std::vector<double> poly{1.0};
   for (double pole : p_.sliding_poles) {
@@ -61,8 +73,9 @@ HgoVsc::HgoVsc(const Params& p) : Controller(kName, 1, 1, 0, static_cast<int>(va
     poly = next;
   }
   c_.assign(poly.begin(), poly.end() - 1);  // c_1..c_{ρ−1} = coefficients of s^0..s^(ρ−2)
-  bounds_ = p_.estimate_bounds.empty() ? std::vector<double>(rho, std::numeric_limits<double>::infinity())
-                                       : p_.estimate_bounds;
+  bounds_ = p_.estimate_bounds.empty()
+                ? std::vector<double>(rho, std::numeric_limits<double>::infinity())
+                : p_.estimate_bounds;
 }
 
 std::vector<std::string> HgoVsc::state_names() const {
@@ -85,7 +98,8 @@ void HgoVsc::do_sample(const ControllerSample&, Span, ConstSpan x, Span u) const
   u[0] = p_.u0 - p_.K * sw;
 }
 
-void HgoVsc::do_derivatives(double, ConstSpan x, ConstSpan measured, ConstSpan reference, ConstSpan, Span dx) const {
+void HgoVsc::do_derivatives(double, ConstSpan x, ConstSpan measured, ConstSpan reference, ConstSpan,
+                            Span dx) const {
   const std::size_t rho = x.size();
   const double innovation = measured[0] - reference[0] - x[0];
   for (std::size_t i = 0; i + 1 < rho; ++i) dx[i] = x[i + 1] + l_[i] * innovation;
@@ -94,7 +108,8 @@ void HgoVsc::do_derivatives(double, ConstSpan x, ConstSpan measured, ConstSpan r
 
 namespace builtin {
 void register_hgo_vsc(Catalog& c) {
-  add_component<HgoVsc>(c.controllers, "output-feedback VSC on a high-gain observer of order rho (Oh & Khalil)");
+  add_component<HgoVsc>(c.controllers,
+                        "output-feedback VSC on a high-gain observer of order rho (Oh & Khalil)");
 }
 }  // namespace builtin
 }  // namespace vsclab

@@ -5,12 +5,15 @@
 namespace vsclab {
 
 const ParamSchema<PassiveParams>& PassiveParams::schema() {
-  static const auto s = ParamSchema<PassiveParams>(Passive::kName)
-      .real("u0", &PassiveParams::u0, "command unit", Range::any(), "constant command");
+  static const auto s =
+      ParamSchema<PassiveParams>(Passive::kName)
+          .real("u0", &PassiveParams::u0, "command unit", Range::any(), "constant command");
   return s;
 }
 
-Passive::Passive(const Params& p) : Controller(kName, 1, 1, 0, 0), p_(p) { Params::schema().validate(p_); }
+Passive::Passive(const Params& p) : Controller(kName, 1, 1, 0, 0), p_(p) {
+  Params::schema().validate(p_);
+}
 
 namespace builtin {
 void register_passive(Catalog& c) {

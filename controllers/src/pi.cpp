@@ -10,14 +10,18 @@ namespace vsclab {
 
 const ParamSchema<PiParams>& PiParams::schema() {
   using P = PiParams;
-  static const auto s = ParamSchema<P>(Pi::kName)
-      .real("kp", &P::kp, "command unit / output unit", Range::any(), "proportional gain")
-      .real("ki", &P::ki, "command unit / (output unit s)", Range::any(), "integral gain")
-      .real("u0", &P::u0, "command unit", Range::any(), "constant command offset")
-      .real("u_min", &P::u_min, "command unit", Range::any().with_infinite(), "lower command limit (-inf: none)")
-      .real("u_max", &P::u_max, "command unit", Range::any().with_infinite(), "upper command limit (inf: none)")
-      .choice("anti_windup", &P::anti_windup, {"clamping", "none"}, "conditional integration while saturated")
-      .rule("u_min < u_max", {"u_min", "u_max"}, [](const P& p) { return p.u_min < p.u_max; });
+  static const auto s =
+      ParamSchema<P>(Pi::kName)
+          .real("kp", &P::kp, "command unit / output unit", Range::any(), "proportional gain")
+          .real("ki", &P::ki, "command unit / (output unit s)", Range::any(), "integral gain")
+          .real("u0", &P::u0, "command unit", Range::any(), "constant command offset")
+          .real("u_min", &P::u_min, "command unit", Range::any().with_infinite(),
+                "lower command limit (-inf: none)")
+          .real("u_max", &P::u_max, "command unit", Range::any().with_infinite(),
+                "upper command limit (inf: none)")
+          .choice("anti_windup", &P::anti_windup, {"clamping", "none"},
+                  "conditional integration while saturated")
+          .rule("u_min < u_max", {"u_min", "u_max"}, [](const P& p) { return p.u_min < p.u_max; });
   return s;
 }
 
@@ -32,7 +36,8 @@ void Pi::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
   const double err = s.reference[0] - s.measured[0];
   const double raw = p_.u0 + p_.kp * err + m[0];
   const double out = std::clamp(raw, p_.u_min, p_.u_max);
-  const bool pushing_further = (raw > p_.u_max && p_.ki * err > 0.0) || (raw < p_.u_min && p_.ki * err < 0.0);
+  const bool pushing_further =
+      (raw > p_.u_max && p_.ki * err > 0.0) || (raw < p_.u_min && p_.ki * err < 0.0);
   if (!(clamping_ && pushing_further)) m[0] += p_.ki * s.period_s * err;
   u[0] = out;
 }

@@ -6,13 +6,17 @@
 namespace vsclab {
 const ParamSchema<Suboptimal2VscParams>& Suboptimal2VscParams::schema() {
   using P = Suboptimal2VscParams;
-  static const auto s = ParamSchema<P>(Suboptimal2Vsc::kName)
-      .real("V", &P::V, "command unit", Range::positive(), "control magnitude V of eq. (16)")
-      .real("beta", &P::beta, "", Range::open(0.5, 1.0), "anticipation factor beta of eq. (16)");
+  static const auto s =
+      ParamSchema<P>(Suboptimal2Vsc::kName)
+          .real("V", &P::V, "command unit", Range::positive(), "control magnitude V of eq. (16)")
+          .real("beta", &P::beta, "", Range::open(0.5, 1.0),
+                "anticipation factor beta of eq. (16)");
   return s;
 }
 
-Suboptimal2Vsc::Suboptimal2Vsc(const Params& p) : Controller(kName, 1, 1, 3, 0), p_(p) { Params::schema().validate(p_); }
+Suboptimal2Vsc::Suboptimal2Vsc(const Params& p) : Controller(kName, 1, 1, 3, 0), p_(p) {
+  Params::schema().validate(p_);
+}
 
 void Suboptimal2Vsc::do_reset(const ControllerSample& first, Span m, Span) const {
   const double e0 = first.measured[0] - first.reference[0];
@@ -34,7 +38,8 @@ void Suboptimal2Vsc::do_sample(const ControllerSample& s, Span m, ConstSpan, Spa
 
 namespace builtin {
 void register_vsc2(Catalog& c) {
-  add_component<Suboptimal2Vsc>(c.controllers, "generalized sub-optimal 2-VSC v = -V sgn(e - beta e_M), eq. (16)");
+  add_component<Suboptimal2Vsc>(c.controllers,
+                                "generalized sub-optimal 2-VSC v = -V sgn(e - beta e_M), eq. (16)");
 }
 }  // namespace builtin
 }  // namespace vsclab

@@ -9,11 +9,15 @@ namespace vsclab {
 
 const ParamSchema<SuperTwistingParams>& SuperTwistingParams::schema() {
   using P = SuperTwistingParams;
-  static const auto s = ParamSchema<P>(SuperTwisting::kName)
-      .real("C", &P::C, "command unit/s", Range::positive(), "bound of the perturbation's derivative")
-      .real("lambda", &P::lambda, "command unit/output unit^0.5", Range::non_negative(), "gain of |e|^1/2; 0: 1.5 sqrt(C)")
-      .real("alpha", &P::alpha, "command unit/s", Range::non_negative(), "integral gain; 0: 1.1 C")
-      .real("u0", &P::u0, "command unit", Range::any(), "constant command offset");
+  static const auto s =
+      ParamSchema<P>(SuperTwisting::kName)
+          .real("C", &P::C, "command unit/s", Range::positive(),
+                "bound of the perturbation's derivative")
+          .real("lambda", &P::lambda, "command unit/output unit^0.5", Range::non_negative(),
+                "gain of |e|^1/2; 0: 1.5 sqrt(C)")
+          .real("alpha", &P::alpha, "command unit/s", Range::non_negative(),
+                "integral gain; 0: 1.1 C")
+          .real("u0", &P::u0, "command unit", Range::any(), "constant command offset");
   return s;
 }
 
@@ -32,7 +36,9 @@ void SuperTwisting::do_sample(const ControllerSample& s, Span m, ConstSpan, Span
 
 namespace builtin {
 void register_super_twisting(Catalog& c) {
-  add_component<SuperTwisting>(c.controllers, "super-twisting u = u0 - lambda |e|^1/2 sgn e + w, w' = -alpha sgn e (Levant)");
+  add_component<SuperTwisting>(
+      c.controllers,
+      "super-twisting u = u0 - lambda |e|^1/2 sgn e + w, w' = -alpha sgn e (Levant)");
 }
 }  // namespace builtin
 }  // namespace vsclab

@@ -66,7 +66,8 @@ class Chain {
   /// each filter's output and derivative from the same input (the output of the block before
   /// it), the actuator's likewise, the saturation, then the plant: one evaluate() call per
   /// block, so the forward chain is not walked twice.
-  [[gnu::always_inline]] void derivatives(double t, const double* x, double* dx, Workspace& w) const {
+  [[gnu::always_inline]] void derivatives(double t, const double* x, double* dx,
+                                          Workspace& w) const {
     for (const Link& l : w.links) l.filter->evaluate(t, x + l.x_off, l.in, l.out, dx + l.x_off);
     actuator_->evaluate(t, x + off_a_, w.act_in, w.act_out.data(), dx + off_a_);
     saturate(w.act_out.data(), w.plant_in.data());
@@ -88,7 +89,8 @@ class Chain {
   /// The saturation (saturation.h) of the actuator output into the plant input, one clamp per
   /// channel, without the aliasing checks of a general loop.
   void saturate(const double* __restrict in, double* __restrict out) const {
-    if (nu_ == 1) out[0] = std::clamp(in[0], sat_lo_, sat_hi_);
+    if (nu_ == 1)
+      out[0] = std::clamp(in[0], sat_lo_, sat_hi_);
     else
       for (int i = 0; i < nu_; ++i) out[i] = std::clamp(in[i], sat_lo_, sat_hi_);
   }

@@ -25,7 +25,8 @@ CsvWriter::~CsvWriter() {
 void CsvWriter::begin(const std::vector<std::string>& columns) {
   file_ = std::fopen(part_.c_str(), "wb");
   if (!file_)
-    throw std::runtime_error(fmt::format("cannot write {}: {}", part_.string(), std::strerror(errno)));
+    throw std::runtime_error(
+        fmt::format("cannot write {}: {}", part_.string(), std::strerror(errno)));
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (i) buffer_ += ',';
     buffer_ += columns[i];
@@ -46,7 +47,8 @@ void CsvWriter::row(ConstSpan values) {
 
 void CsvWriter::flush_buffer() {
   if (!buffer_.empty() && std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size())
-    throw std::runtime_error(fmt::format("cannot write {}: {}", part_.string(), std::strerror(errno)));
+    throw std::runtime_error(
+        fmt::format("cannot write {}: {}", part_.string(), std::strerror(errno)));
   buffer_.clear();
 }
 

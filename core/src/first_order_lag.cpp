@@ -5,10 +5,12 @@
 namespace vsclab {
 
 const ParamSchema<FirstOrderLagParams>& FirstOrderLagParams::schema() {
-  static const auto s = ParamSchema<FirstOrderLagParams>(FirstOrderLag::kName)
-      .real("tau_s", &FirstOrderLagParams::tau_s, "s", Range::positive(), "time constant tau")
-      .real("gain", &FirstOrderLagParams::gain, "", Range::any(), "DC gain K")
-      .real("initial_output", &FirstOrderLagParams::initial_output, "output unit", Range::any(), "output at t0");
+  static const auto s =
+      ParamSchema<FirstOrderLagParams>(FirstOrderLag::kName)
+          .real("tau_s", &FirstOrderLagParams::tau_s, "s", Range::positive(), "time constant tau")
+          .real("gain", &FirstOrderLagParams::gain, "", Range::any(), "DC gain K")
+          .real("initial_output", &FirstOrderLagParams::initial_output, "output unit", Range::any(),
+                "output at t0");
   return s;
 }
 

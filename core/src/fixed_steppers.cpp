@@ -1,9 +1,9 @@
 #include "fixed_steppers.h"
 
+#include <array>
 #include <boost/numeric/odeint/stepper/euler.hpp>
 #include <boost/numeric/odeint/stepper/explicit_generic_rk.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
-#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -78,12 +78,13 @@ class OdeintStepper final : public StateStepper {
 };
 
 template <template <class> class StepperT, std::size_t... I>
-std::unique_ptr<StateStepper> make_sized(std::index_sequence<I...>, const Chain& chain, Workspace& w,
-                                         double limit) {
+std::unique_ptr<StateStepper> make_sized(std::index_sequence<I...>, const Chain& chain,
+                                         Workspace& w, double limit) {
   using Make = std::unique_ptr<StateStepper> (*)(const Chain&, Workspace&, double);
-  static constexpr Make fixed[] = {[](const Chain& c, Workspace& ws, double l) -> std::unique_ptr<StateStepper> {
-    return std::make_unique<OdeintStepper<StepperT, std::array<double, I + 1>>>(c, ws, l);
-  }...};
+  static constexpr Make fixed[] = {
+      [](const Chain& c, Workspace& ws, double l) -> std::unique_ptr<StateStepper> {
+        return std::make_unique<OdeintStepper<StepperT, std::array<double, I + 1>>>(c, ws, l);
+      }...};
   const int n = chain.num_states();
   if (n >= 1 && static_cast<std::size_t>(n) <= sizeof...(I)) return fixed[n - 1](chain, w, limit);
   return std::make_unique<OdeintStepper<StepperT, std::vector<double>>>(chain, w, limit);
@@ -101,10 +102,13 @@ std::unique_ptr<StateStepper> make_state_stepper(StepperKind kind, const Chain& 
                                                  double divergence_limit) {
   using Sizes = std::make_index_sequence<kMaxFixedStates>;
   switch (kind) {
-    case StepperKind::Euler: return make_sized<Euler>(Sizes{}, chain, w, divergence_limit);
-    case StepperKind::Midpoint: return make_sized<Midpoint>(Sizes{}, chain, w, divergence_limit);
+    case StepperKind::Euler:
+      return make_sized<Euler>(Sizes{}, chain, w, divergence_limit);
+    case StepperKind::Midpoint:
+      return make_sized<Midpoint>(Sizes{}, chain, w, divergence_limit);
     case StepperKind::Rk4:
-    default: return make_sized<Rk4>(Sizes{}, chain, w, divergence_limit);
+    default:
+      return make_sized<Rk4>(Sizes{}, chain, w, divergence_limit);
   }
 }
 

@@ -5,9 +5,11 @@
 namespace vsclab {
 
 const ParamSchema<IntegratorParams>& IntegratorParams::schema() {
-  static const auto s = ParamSchema<IntegratorParams>(Integrator::kName)
-      .real("gain", &IntegratorParams::gain, "1/s", Range::any(), "integrator gain K in K/s")
-      .real("initial_output", &IntegratorParams::initial_output, "output unit", Range::any(), "output at t0");
+  static const auto s =
+      ParamSchema<IntegratorParams>(Integrator::kName)
+          .real("gain", &IntegratorParams::gain, "1/s", Range::any(), "integrator gain K in K/s")
+          .real("initial_output", &IntegratorParams::initial_output, "output unit", Range::any(),
+                "output at t0");
   return s;
 }
 

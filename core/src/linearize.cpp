@@ -8,17 +8,18 @@
 
 namespace vsclab {
 
-StateSpace linearize(const ContinuousBlock& block, double t, std::vector<double> x, std::vector<double> u,
-                     double rel_step) {
+StateSpace linearize(const ContinuousBlock& block, double t, std::vector<double> x,
+                     std::vector<double> u, double rel_step) {
   const int nx = block.num_states(), nu = block.num_inputs(), ny = block.num_outputs();
   if (x.empty()) x.assign(nx, 0.0);
   if (u.empty()) u.assign(nu, 0.0);
   if (static_cast<int>(x.size()) != nx || static_cast<int>(u.size()) != nu)
     throw ConfigError(block.type_name() + ": linearize() got a state or input of the wrong size");
-  StateSpace ss{Eigen::MatrixXd::Zero(nx, nx), Eigen::MatrixXd::Zero(nx, nu), Eigen::MatrixXd::Zero(ny, nx),
-                Eigen::MatrixXd::Zero(ny, nu)};
+  StateSpace ss{Eigen::MatrixXd::Zero(nx, nx), Eigen::MatrixXd::Zero(nx, nu),
+                Eigen::MatrixXd::Zero(ny, nx), Eigen::MatrixXd::Zero(ny, nu)};
   std::vector<double> dp(nx), dm(nx), yp(ny), ym(ny);
-  auto column = [&](std::vector<double>& v, int j, int col, Eigen::MatrixXd& F, Eigen::MatrixXd& G) {
+  auto column = [&](std::vector<double>& v, int j, int col, Eigen::MatrixXd& F,
+                    Eigen::MatrixXd& G) {
     const double v0 = v[j];
     const double d = rel_step * std::max(1.0, std::fabs(v0));
     v[j] = v0 + d;
@@ -37,7 +38,8 @@ StateSpace linearize(const ContinuousBlock& block, double t, std::vector<double>
 }
 
 StateSpace series(const StateSpace& a, const StateSpace& b) {
-  if (b.B.cols() != a.C.rows()) throw ConfigError("series(): output size of the first block != input size of the second");
+  if (b.B.cols() != a.C.rows())
+    throw ConfigError("series(): output size of the first block != input size of the second");
   const Eigen::Index n1 = a.A.rows(), n2 = b.A.rows();
   StateSpace s;
   s.A = Eigen::MatrixXd::Zero(n1 + n2, n1 + n2);
@@ -58,7 +60,8 @@ std::complex<double> frequency_response(const StateSpace& ss, double omega, int 
   const Eigen::Index n = ss.A.rows();
   const std::complex<double> d = ss.D(out, in);
   if (n == 0) return d;
-  Eigen::MatrixXcd M = std::complex<double>(0.0, omega) * Eigen::MatrixXcd::Identity(n, n) - ss.A.cast<std::complex<double>>();
+  Eigen::MatrixXcd M = std::complex<double>(0.0, omega) * Eigen::MatrixXcd::Identity(n, n) -
+                       ss.A.cast<std::complex<double>>();
   Eigen::VectorXcd b = ss.B.col(in).cast<std::complex<double>>();
   Eigen::VectorXcd xs = M.partialPivLu().solve(b);
   return (ss.C.row(out).cast<std::complex<double>>() * xs)(0) + d;

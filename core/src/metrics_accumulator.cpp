@@ -5,7 +5,7 @@
 namespace vsclab::detail {
 
 MetricsAccumulator::MetricsAccumulator(const RunSettings& s, double reach_band,
-                                     std::vector<std::string> aux_names)
+                                       std::vector<std::string> aux_names)
     : s_(s), reach_band_(reach_band) {
   m_.aux_at_max.reserve(aux_names.size());
   m_.aux_names = std::move(aux_names);
@@ -17,7 +17,8 @@ MetricsAccumulator::MetricsAccumulator(const RunSettings& s, double reach_band,
   if (s.profile_window_s > 0.0) {
     // Every window's record, with room for its aux values, made here: opening a window in the
     // loop then moves a ready vector in and allocates nothing.
-    const auto windows = static_cast<std::size_t>((s.t_end_s - s.t_eval_start_s) / s.profile_window_s) + 2;
+    const auto windows =
+        static_cast<std::size_t>((s.t_end_s - s.t_eval_start_s) / s.profile_window_s) + 2;
     m_.profile.reserve(windows);
     window_aux_.resize(windows);
     for (auto& v : window_aux_) v.reserve(m_.aux_names.size());
@@ -35,7 +36,8 @@ bool MetricsAccumulator::check_window(double t, double ae) {
   if (!m_.profile.empty() && !(start > m_.profile.back().t_start_s + 0.5 * w)) return false;
   close_window();
   m_.profile.push_back({start, start + w, t, ae, 0.0, {}});
-  if (m_.profile.size() <= window_aux_.size()) m_.profile.back().aux_at_peak = std::move(window_aux_[m_.profile.size() - 1]);
+  if (m_.profile.size() <= window_aux_.size())
+    m_.profile.back().aux_at_peak = std::move(window_aux_[m_.profile.size() - 1]);
   m_.profile.back().t_end_s = std::min(start + w, s_.t_end_s);
   pending_window_ = true;
   return true;
@@ -71,15 +73,19 @@ Metrics MetricsAccumulator::finish() {
   m_.effort_rms = std::sqrt(sum_in2_ / n);
   m_.eval_duration_s = last_t_ - first_t_;
   m_.command_tv_per_s = m_.eval_duration_s > 0 ? tv_ / m_.eval_duration_s : 0.0;
-  m_.chatter_frequency_hz = dominant_frequency_hz(errors_, s_.step_s * static_cast<double>(block_), s_.chatter_min_hz);
+  m_.chatter_frequency_hz =
+      dominant_frequency_hz(errors_, s_.step_s * static_cast<double>(block_), s_.chatter_min_hz);
   // Reaching time: the error must be inside the band from then to the end of the run.
-  if (!settled_) m_.reaching_time_s = std::numeric_limits<double>::quiet_NaN();
-  else m_.reaching_time_s = (ever_outside_ ? settle_t_ : s_.t0_s) - s_.t0_s;
+  if (!settled_)
+    m_.reaching_time_s = std::numeric_limits<double>::quiet_NaN();
+  else
+    m_.reaching_time_s = (ever_outside_ ? settle_t_ : s_.t0_s) - s_.t0_s;
   return std::move(m_);  // called once, at the end: the records are handed over, not copied
 }
 
 void MetricsAccumulator::close_window() {
-  if (!m_.profile.empty() && window_n_ > 0) m_.profile.back().rms_error = std::sqrt(window_e2_ / window_n_);
+  if (!m_.profile.empty() && window_n_ > 0)
+    m_.profile.back().rms_error = std::sqrt(window_e2_ / window_n_);
   window_e2_ = 0.0, window_n_ = 0;
 }
 

@@ -27,8 +27,10 @@ class MetricsAccumulator {
   bool add(double t, double r, double y, double cmd, double plant_in, bool lost, bool saturated) {
     const double e = y - r;
     const double ae = std::fabs(e);
-    if (ae > reach_band_) ever_outside_ = true, settled_ = false;
-    else if (!settled_) settled_ = true, settle_t_ = t;
+    if (ae > reach_band_)
+      ever_outside_ = true, settled_ = false;
+    else if (!settled_)
+      settled_ = true, settle_t_ = t;
     last_t_ = t;
     if (t < s_.t_eval_start_s - 1e-12 * std::max(1.0, std::fabs(t))) return false;
     if (n_ == 0) first_t_ = t;
@@ -40,7 +42,8 @@ class MetricsAccumulator {
     }
     sum_e2_ += e * e;
     block_sum_ += e;
-    if (++block_n_ == block_) errors_.push_back(block_sum_ / static_cast<double>(block_)), block_sum_ = 0.0, block_n_ = 0;
+    if (++block_n_ == block_)
+      errors_.push_back(block_sum_ / static_cast<double>(block_)), block_sum_ = 0.0, block_n_ = 0;
     const double d = y - mean_;  // Welford
     mean_ += d / static_cast<double>(n_);
     m2_ += d * (y - mean_);
@@ -111,11 +114,13 @@ class MetricsAccumulator {
   double reach_band_;
   double window_e2_ = 0.0;
   std::vector<double> errors_;
-  std::vector<std::vector<double>> window_aux_;  ///< the profile windows' aux storage, sized up front
+  std::vector<std::vector<double>>
+      window_aux_;  ///< the profile windows' aux storage, sized up front
   std::int64_t block_ = 1, block_n_ = 0;
   double block_sum_ = 0.0;
   std::int64_t window_n_ = 0;
-  double window_check_t_ = -std::numeric_limits<double>::infinity();  ///< re-evaluate the window index from here
+  double window_check_t_ =
+      -std::numeric_limits<double>::infinity();  ///< re-evaluate the window index from here
   bool pending_max_ = false, pending_exceed_ = false, pending_window_ = false;
   Metrics m_;
   std::int64_t n_ = 0, lost_ = 0, saturated_ = 0, exceed_ = 0;

@@ -18,30 +18,34 @@ void load_plugin(const std::filesystem::path& path, Catalog& catalog) {
     char magic[4] = {};
     std::ifstream in(path, std::ios::binary);
     in.read(magic, 4);
-    if (in.gcount() != 4 || magic[0] != 0x7f || magic[1] != 'E' || magic[2] != 'L' || magic[3] != 'F')
+    if (in.gcount() != 4 || magic[0] != 0x7f || magic[1] != 'E' || magic[2] != 'L' ||
+        magic[3] != 'F')
       throw ConfigError(fmt::format("plug-in {}: not a shared library (no ELF header)", file));
   }
   // A relative path without a slash would make dlopen search the library path instead.
   const std::string open_path = path.has_parent_path() ? file : "./" + file;
   void* handle = ::dlopen(open_path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) throw ConfigError(fmt::format("plug-in {}: cannot be loaded: {}", file, ::dlerror()));
+  if (!handle)
+    throw ConfigError(fmt::format("plug-in {}: cannot be loaded: {}", file, ::dlerror()));
   using VersionFn = int (*)();
   using RegisterFn = void (*)(Catalog*);
   auto version = reinterpret_cast<VersionFn>(::dlsym(handle, "vsclab_plugin_api_version"));
   auto reg = reinterpret_cast<RegisterFn>(::dlsym(handle, "vsclab_plugin_register"));
   if (!version || !reg) {
     ::dlclose(handle);
-    throw ConfigError(fmt::format(
-        "plug-in {}: not a vsclab plug-in: the entry point {} is missing (declare the registration with "
-        "VSCLAB_PLUGIN(...) from vsclab/core/plugin.h)",
-        file, version ? "vsclab_plugin_register" : "vsclab_plugin_api_version"));
+    throw ConfigError(
+        fmt::format("plug-in {}: not a vsclab plug-in: the entry point {} is missing (declare the "
+                    "registration with "
+                    "VSCLAB_PLUGIN(...) from vsclab/core/plugin.h)",
+                    file, version ? "vsclab_plugin_register" : "vsclab_plugin_api_version"));
   }
   const int v = version();
   if (v != VSCLAB_PLUGIN_API_VERSION) {
     ::dlclose(handle);
-    throw ConfigError(fmt::format("plug-in {}: built for plug-in API version {}, this vsclab has version {}; rebuild it "
-                                  "against this vsclab",
-                                  file, v, VSCLAB_PLUGIN_API_VERSION));
+    throw ConfigError(fmt::format(
+        "plug-in {}: built for plug-in API version {}, this vsclab has version {}; rebuild it "
+        "against this vsclab",
+        file, v, VSCLAB_PLUGIN_API_VERSION));
   }
   // Register into a scratch catalog first, so a clash leaves `catalog` untouched.
   Catalog added;
@@ -54,8 +58,9 @@ void load_plugin(const std::filesystem::path& path, Catalog& catalog) {
   auto check = [&](const auto& from, const auto& into) {
     for (const auto& [name, e] : from.entries())
       if (into.contains(name))
-        throw ConfigError(fmt::format("plug-in {}: {} \"{}\" clashes with an existing component of that name (from {})",
-                                      file, from.kind().substr(0, from.kind().size() - 1), name, into.at(name).origin));
+        throw ConfigError(fmt::format(
+            "plug-in {}: {} \"{}\" clashes with an existing component of that name (from {})", file,
+            from.kind().substr(0, from.kind().size() - 1), name, into.at(name).origin));
   };
   check(added.plants, catalog.plants);
   check(added.actuators, catalog.actuators);

@@ -39,7 +39,8 @@ Recorder::Recorder(const ClosedLoop& loop, const RunSettings& s)
     for (std::size_t i = 0; i < loop.filters.size(); ++i)
       add_prefixed(columns_, fmt::format("filter{}", i + 1), loop.filters[i]->state_names());
     add_prefixed(columns_, "controller", loop.controller->state_names());
-    n_total_ = loop.plant->num_states() + loop.actuator->num_states() + loop.controller->num_states();
+    n_total_ =
+        loop.plant->num_states() + loop.actuator->num_states() + loop.controller->num_states();
     for (const auto& f : loop.filters) n_total_ += f->num_states();
     // The controller memory is its discrete state (controller.h).
     add_prefixed(columns_, "memory", loop.controller->memory_names());

@@ -5,12 +5,14 @@
 namespace vsclab {
 
 const ParamSchema<SecondOrderActuatorParams>& SecondOrderActuatorParams::schema() {
-  static const auto s = ParamSchema<SecondOrderActuatorParams>(SecondOrderActuator::kName)
-      .real("omega_n_rad_s", &SecondOrderActuatorParams::omega_n_rad_s, "rad/s", Range::positive(),
-            "natural frequency omega_n, eq. (6)")
-      .real("zeta", &SecondOrderActuatorParams::zeta, "", Range::non_negative(), "damping ratio zeta, eq. (6)")
-      .real("gain", &SecondOrderActuatorParams::gain, "force unit / command unit", Range::any(),
-            "static gain K_a, eq. (6)");
+  static const auto s =
+      ParamSchema<SecondOrderActuatorParams>(SecondOrderActuator::kName)
+          .real("omega_n_rad_s", &SecondOrderActuatorParams::omega_n_rad_s, "rad/s",
+                Range::positive(), "natural frequency omega_n, eq. (6)")
+          .real("zeta", &SecondOrderActuatorParams::zeta, "", Range::non_negative(),
+                "damping ratio zeta, eq. (6)")
+          .real("gain", &SecondOrderActuatorParams::gain, "force unit / command unit", Range::any(),
+                "static gain K_a, eq. (6)");
   return s;
 }
 
@@ -20,7 +22,8 @@ SecondOrderActuator::SecondOrderActuator(const Params& p) : Base(kName, 2, 1, 1,
 
 namespace builtin {
 void register_second_order(Catalog& c) {
-  add_component<SecondOrderActuator>(c.actuators, "second-order actuator f'' + 2 zeta w f' + w^2 f = w^2 K u (eq. 6)");
+  add_component<SecondOrderActuator>(
+      c.actuators, "second-order actuator f'' + 2 zeta w f' + w^2 f = w^2 K u (eq. 6)");
 }
 }  // namespace builtin
 }  // namespace vsclab

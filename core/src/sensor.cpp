@@ -21,25 +21,30 @@ double counter_uniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t i
 }
 
 const ParamSchema<SensorParams>& SensorParams::schema() {
-  static const auto s = ParamSchema<SensorParams>("sensor")
-      .choice("noise", &SensorParams::noise, {"none", "uniform", "gaussian"}, "measurement noise distribution")
-      .real("amplitude", &SensorParams::amplitude, "output unit", Range::non_negative(),
-            "half-width of uniform noise: n in [-amplitude, amplitude]")
-      .real("std_dev", &SensorParams::std_dev, "output unit", Range::non_negative(),
-            "standard deviation of Gaussian noise")
-      .real("sample_period_s", &SensorParams::sample_period_s, "s", Range::non_negative(),
-            "measurement sample period, the measurement is held in between; 0: every integration step")
-      .real("noise_period_s", &SensorParams::noise_period_s, "s", Range::non_negative(),
-            "the noise value is held for this long; 0: a new value at every measurement")
-      .real("quantization_step", &SensorParams::quantization_step, "output unit", Range::non_negative(),
-            "quantization step of the measurement; 0: none")
-      .integer("seed", &SensorParams::seed, "-", Range::non_negative(), "noise seed");
+  static const auto s =
+      ParamSchema<SensorParams>("sensor")
+          .choice("noise", &SensorParams::noise, {"none", "uniform", "gaussian"},
+                  "measurement noise distribution")
+          .real("amplitude", &SensorParams::amplitude, "output unit", Range::non_negative(),
+                "half-width of uniform noise: n in [-amplitude, amplitude]")
+          .real("std_dev", &SensorParams::std_dev, "output unit", Range::non_negative(),
+                "standard deviation of Gaussian noise")
+          .real("sample_period_s", &SensorParams::sample_period_s, "s", Range::non_negative(),
+                "measurement sample period, the measurement is held in between; 0: every "
+                "integration step")
+          .real("noise_period_s", &SensorParams::noise_period_s, "s", Range::non_negative(),
+                "the noise value is held for this long; 0: a new value at every measurement")
+          .real("quantization_step", &SensorParams::quantization_step, "output unit",
+                Range::non_negative(), "quantization step of the measurement; 0: none")
+          .integer("seed", &SensorParams::seed, "-", Range::non_negative(), "noise seed");
   return s;
 }
 
 Sensor::Sensor(const Params& p) : p_(p) {
   Params::schema().validate(p_);
-  noise_ = p_.noise == "uniform" ? Noise::Uniform : p_.noise == "gaussian" ? Noise::Gaussian : Noise::None;
+  noise_ = p_.noise == "uniform"    ? Noise::Uniform
+           : p_.noise == "gaussian" ? Noise::Gaussian
+                                    : Noise::None;
   exact_ = noise_ == Noise::None && p_.quantization_step == 0.0;
 }
 

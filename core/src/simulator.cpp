@@ -75,8 +75,9 @@ Schedule schedule_of(const ClosedLoop& loop, const RunSettings& s) {
   g.ctrl_every = tc > 0.0 ? multiple_of_step(tc, h, "controller", "sample_period_s") : 1;
   g.sensor_every = ts > 0.0 ? multiple_of_step(ts, h, "sensor", "sample_period_s") : 1;
   g.noise_every = tn > 0.0 ? multiple_of_step(tn, h, "sensor", "noise_period_s") : 0;
-  g.decimation = s.record_period_s > 0.0 ? multiple_of_step(s.record_period_s, h, "run", "record_period_s")
-                                         : s.decimation;
+  g.decimation = s.record_period_s > 0.0
+                     ? multiple_of_step(s.record_period_s, h, "run", "record_period_s")
+                     : s.decimation;
   return g;
 }
 
@@ -105,7 +106,8 @@ RunResult Simulator::Impl::run(SignalSink* sink, const std::atomic<bool>* cancel
   chain->initial_state(x);
   const Plant& plant = *loop.plant;
   const Controller& controller = *loop.controller;
-  const int np = plant.num_states(), nc = controller.num_states(), off_c = chain->controller_offset();
+  const int np = plant.num_states(), nc = controller.num_states(),
+            off_c = chain->controller_offset();
 
   const std::vector<std::string> plant_aux = plant.aux_names();
   std::vector<double> aux_values(plant_aux.size());
@@ -161,19 +163,22 @@ RunResult Simulator::Impl::run(SignalSink* sink, const std::atomic<bool>* cancel
     if (!res.ok) break;
   }
   if (sink) {
-    if (res.interrupted) sink->abort();
-    else sink->end();
+    if (res.interrupted)
+      sink->abort();
+    else
+      sink->end();
   }
   res.metrics = acc.finish();
   return res;
 }
 
-void Simulator::Impl::fail_diverged(const double* x, double t, std::int64_t k, RunResult& res) const {
+void Simulator::Impl::fail_diverged(const double* x, double t, std::int64_t k,
+                                    RunResult& res) const {
   for (int i = 0; i < chain->num_states(); ++i) {
     if (std::isfinite(x[i]) && std::fabs(x[i]) <= s.divergence_limit) continue;
-    const std::string value = std::isfinite(x[i])
-                                  ? fmt::format("{} (beyond divergence_limit = {})", x[i], s.divergence_limit)
-                                  : fmt::format("{}", x[i]);
+    const std::string value = std::isfinite(x[i]) ? fmt::format("{} (beyond divergence_limit = {})",
+                                                                x[i], s.divergence_limit)
+                                                  : fmt::format("{}", x[i]);
     res.ok = false;
     res.reason = fmt::format("{} became {} in the step from t = {} s to t = {} s (state index {})",
                              chain->describe_state(i), value, t, t + s.step_s, i);
@@ -189,7 +194,8 @@ Simulator::Simulator(ClosedLoop loop, RunSettings settings) : impl_(std::make_un
   check_sizes(loop);
   m.grid = schedule_of(loop, settings);
   const auto& s = settings;
-  m.reach_band = s.reach_band > 0.0 ? s.reach_band : (s.reference != 0.0 ? 0.02 * std::fabs(s.reference) : 1e-3);
+  m.reach_band = s.reach_band > 0.0 ? s.reach_band
+                                    : (s.reference != 0.0 ? 0.02 * std::fabs(s.reference) : 1e-3);
   m.stepper = detail::stepper_kind(s.stepper);
   m.loop = std::move(loop);
   m.s = settings;

@@ -22,7 +22,8 @@ struct SpectrumWorkspace {
     if (hann.size() != n) {  // 0.5 − 0.5 cos(2πi/(n − 1))
       hann.resize(n);
       const double step = 2.0 * std::numbers::pi / static_cast<double>(n - 1);
-      for (std::size_t i = 0; i < n; ++i) hann[i] = 0.5 - 0.5 * std::cos(step * static_cast<double>(i));
+      for (std::size_t i = 0; i < n; ++i)
+        hann[i] = 0.5 - 0.5 * std::cos(step * static_cast<double>(i));
     }
     return hann;
   }
@@ -58,7 +59,9 @@ double dominant_frequency_hz(const std::vector<double>& x, double dt, double min
   // depend on the signal's scale), only between considered bins.
   double shift = 0.0;
   if (best + 1 < m / 2 && best > k_min) {
-    auto log_ratio = [&](std::size_t k) { return std::log(std::max(std::abs(ws.bins[k]) / best_mag, 1e-300)); };
+    auto log_ratio = [&](std::size_t k) {
+      return std::log(std::max(std::abs(ws.bins[k]) / best_mag, 1e-300));
+    };
     const double l = log_ratio(best - 1), r = log_ratio(best + 1);
     const double den = l + r;  // l − 2c + r with c = log(1) = 0
     if (den < 0.0) shift = std::clamp(0.5 * (l - r) / den, -0.5, 0.5);

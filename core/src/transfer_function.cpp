@@ -9,11 +9,12 @@ namespace vsclab {
 
 const ParamSchema<TransferFunctionParams>& TransferFunctionParams::schema() {
   constexpr auto kMax = std::numeric_limits<std::size_t>::max();
-  static const auto s = ParamSchema<TransferFunctionParams>(TransferFunction::kName)
-      .reals("numerator", &TransferFunctionParams::numerator, "", Range::any(), 1, kMax,
-             "numerator coefficients b0..bm, descending powers of s")
-      .reals("denominator", &TransferFunctionParams::denominator, "", Range::any(), 1, kMax,
-             "denominator coefficients a0..an, descending powers of s, a0 != 0, m <= n");
+  static const auto s =
+      ParamSchema<TransferFunctionParams>(TransferFunction::kName)
+          .reals("numerator", &TransferFunctionParams::numerator, "", Range::any(), 1, kMax,
+                 "numerator coefficients b0..bm, descending powers of s")
+          .reals("denominator", &TransferFunctionParams::denominator, "", Range::any(), 1, kMax,
+                 "denominator coefficients a0..an, descending powers of s, a0 != 0, m <= n");
   return s;
 }
 
@@ -28,22 +29,26 @@ const TransferFunctionParams& validated(const TransferFunctionParams& p) {
 
 TransferFunction::TransferFunction(const Params& p)
     : Base(kName, static_cast<int>(validated(p).denominator.size() - 1), 1, 1,
-             validated(p).numerator.size() == p.denominator.size() && p.numerator.front() != 0.0),
+           validated(p).numerator.size() == p.denominator.size() && p.numerator.front() != 0.0),
       p_(p) {
   if (p_.denominator.front() == 0.0)
-    throw ParamError(kName, "denominator", to_string(p_.denominator), "must have a non-zero leading coefficient a0");
+    throw ParamError(kName, "denominator", to_string(p_.denominator),
+                     "must have a non-zero leading coefficient a0");
   if (p_.numerator.size() > p_.denominator.size())
     throw ParamError(kName, "numerator", to_string(p_.numerator),
-                     "must not have more coefficients than the denominator (the transfer function must be proper)");
+                     "must not have more coefficients than the denominator (the transfer function "
+                     "must be proper)");
   const std::size_t n = p_.denominator.size() - 1;
   const double a0 = p_.denominator.front();
   std::vector<double> b(n + 1, 0.0);  // padded numerator, normalised by a0
-  for (std::size_t i = 0; i < p_.numerator.size(); ++i) b[n + 1 - p_.numerator.size() + i] = p_.numerator[i] / a0;
+  for (std::size_t i = 0; i < p_.numerator.size(); ++i)
+    b[n + 1 - p_.numerator.size() + i] = p_.numerator[i] / a0;
   a_.resize(n);
   for (std::size_t i = 0; i < n; ++i) a_[i] = p_.denominator[i + 1] / a0;  // a1..an
   d_ = b[0];
   c_.resize(n);
-  // State x_i (i = 0..n-1) carries s^i of the canonical realisation; y = Σ (b_{n-i} − a_{n-i} b0) x_i + b0 u.
+  // State x_i (i = 0..n-1) carries s^i of the canonical realisation; y = Σ (b_{n-i} − a_{n-i} b0)
+  // x_i + b0 u.
   for (std::size_t i = 0; i < n; ++i) c_[i] = b[n - i] - a_[n - 1 - i] * d_;
 }
 
@@ -64,7 +69,8 @@ double TransferFunction::dc_gain() const {
 
 namespace builtin {
 void register_transfer_function(Catalog& c) {
-  add_component<TransferFunction>(c.filters, "proper transfer function from numerator/denominator coefficients");
+  add_component<TransferFunction>(
+      c.filters, "proper transfer function from numerator/denominator coefficients");
 }
 }  // namespace builtin
 }  // namespace vsclab

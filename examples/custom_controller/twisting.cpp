@@ -29,7 +29,8 @@ class Twisting final : public vsclab::Controller {
   std::vector<std::string> memory_names() const override { return {"sigma_prev"}; }
 
  private:
-  void do_reset(const vsclab::ControllerSample& first, vsclab::Span m, vsclab::Span) const override {
+  void do_reset(const vsclab::ControllerSample& first, vsclab::Span m,
+                vsclab::Span) const override {
     m[0] = first.measured[0] - first.reference[0];
   }
   void do_sample(const vsclab::ControllerSample& s, vsclab::Span m, vsclab::ConstSpan,
@@ -44,18 +45,19 @@ class Twisting final : public vsclab::Controller {
 
 const vsclab::ParamSchema<TwistingParams>& TwistingParams::schema() {
   using P = TwistingParams;
-  static const auto s = vsclab::ParamSchema<P>(Twisting::kName)
-      .real("r1", &P::r1, "command unit", vsclab::Range::positive(), "gain on sgn(sigma)")
-      .real("r2", &P::r2, "command unit", vsclab::Range::positive(), "gain on sgn(dsigma/dt)")
-      .rule("r2 < r1", {"r2", "r1"}, [](const P& p) { return p.r2 < p.r1; });
+  static const auto s =
+      vsclab::ParamSchema<P>(Twisting::kName)
+          .real("r1", &P::r1, "command unit", vsclab::Range::positive(), "gain on sgn(sigma)")
+          .real("r2", &P::r2, "command unit", vsclab::Range::positive(), "gain on sgn(dsigma/dt)")
+          .rule("r2 < r1", {"r2", "r1"}, [](const P& p) { return p.r2 < p.r1; });
   return s;
 }
 
 /// Adds the example's components to a catalog (called directly when linked, or by the plug-in
 /// entry point below when loaded with `vsclab --plugin`).
 void register_twisting(vsclab::Catalog& catalog) {
-  vsclab::add_component<Twisting>(catalog.controllers,
-                                  "twisting algorithm v = -r1 sgn(e) - r2 sgn(de/dt) (example plug-in)");
+  vsclab::add_component<Twisting>(
+      catalog.controllers, "twisting algorithm v = -r1 sgn(e) - r2 sgn(de/dt) (example plug-in)");
 }
 
 }  // namespace example

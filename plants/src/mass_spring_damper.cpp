@@ -7,12 +7,15 @@ namespace vsclab {
 const ParamSchema<MassSpringDamperParams>& MassSpringDamperParams::schema() {
   using P = MassSpringDamperParams;
   static const auto s = ParamSchema<P>(MassSpringDamper::kName)
-      .real("mass_kg", &P::mass_kg, "kg", Range::positive(), "moving mass m")
-      .real("damping_N_s_per_m", &P::damping_N_s_per_m, "N s/m", Range::non_negative(), "viscous damping c")
-      .real("stiffness_N_per_m", &P::stiffness_N_per_m, "N/m", Range::non_negative(), "spring stiffness k")
-      .real("disturbance_N", &P::disturbance_N, "N", Range::any(), "constant disturbance force d")
-      .real("x0_m", &P::x0_m, "m", Range::any(), "initial position")
-      .real("v0_m_s", &P::v0_m_s, "m/s", Range::any(), "initial velocity");
+                            .real("mass_kg", &P::mass_kg, "kg", Range::positive(), "moving mass m")
+                            .real("damping_N_s_per_m", &P::damping_N_s_per_m, "N s/m",
+                                  Range::non_negative(), "viscous damping c")
+                            .real("stiffness_N_per_m", &P::stiffness_N_per_m, "N/m",
+                                  Range::non_negative(), "spring stiffness k")
+                            .real("disturbance_N", &P::disturbance_N, "N", Range::any(),
+                                  "constant disturbance force d")
+                            .real("x0_m", &P::x0_m, "m", Range::any(), "initial position")
+                            .real("v0_m_s", &P::v0_m_s, "m/s", Range::any(), "initial velocity");
   return s;
 }
 

@@ -13,51 +13,65 @@ namespace vsclab {
 const ParamSchema<PantographParams>& PantographParams::schema() {
   using P = PantographParams;
   const Range pos = Range::positive(), nn = Range::non_negative(), any = Range::any();
-  static const auto s = ParamSchema<P>(Pantograph::kName)
-      .real("k1_N_per_m", &P::k1_N_per_m, "N/m", pos, "contact stiffness k1, eq. (4)")
-      .real("b1_N_s_per_m", &P::b1_N_s_per_m, "N s/m", nn, "contact damping b1, eq. (4)")
-      .real("m2_kg", &P::m2_kg, "kg", pos, "head mass m2, eq. (3)")
-      .real("k2_N_per_m", &P::k2_N_per_m, "N/m", nn, "head suspension stiffness k2, eq. (3)")
-      .real("b2_N_s_per_m", &P::b2_N_s_per_m, "N s/m", nn, "head suspension damping b2, eq. (3)")
-      .real("m3_kg", &P::m3_kg, "kg", pos, "frame mass m3, eq. (3)")
-      .real("k3_N_per_m", &P::k3_N_per_m, "N/m", nn, "frame stiffness k3, eq. (3)")
-      .real("b3_N_s_per_m", &P::b3_N_s_per_m, "N s/m", nn, "frame damping b3, eq. (3)")
-      .real("preload_N", &P::preload_N, "N", any, "pneumatic preload F on the frame")
-      .real("mc0_kg", &P::mc0_kg, "kg", pos, "catenary mass, mean term m_c0 of eq. (1)")
-      .real("mc1_kg", &P::mc1_kg, "kg", any, "catenary mass, first harmonic m_c1 of eq. (1)")
-      .real("mc2_kg", &P::mc2_kg, "kg", any, "catenary mass, second harmonic m_c2 of eq. (1)")
-      .real("bc0_N_s_per_m", &P::bc0_N_s_per_m, "N s/m", nn, "catenary damping, mean term b_c0 of eq. (1)")
-      .real("bc1_N_s_per_m", &P::bc1_N_s_per_m, "N s/m", any, "catenary damping, first harmonic b_c1")
-      .real("bc2_N_s_per_m", &P::bc2_N_s_per_m, "N s/m", any, "catenary damping, second harmonic b_c2")
-      .real("kc0_N_per_m", &P::kc0_N_per_m, "N/m", pos, "catenary stiffness, mean term k_c0 of eq. (1)")
-      .real("kc1_N_per_m", &P::kc1_N_per_m, "N/m", any, "catenary stiffness, first harmonic k_c1")
-      .real("kc2_N_per_m", &P::kc2_N_per_m, "N/m", any, "catenary stiffness, second harmonic k_c2")
-      .real("span_m", &P::span_m, "m", pos, "span length L, eq. (1)")
-      .real("v_max_m_s", &P::v_max_m_s, "m/s", nn, "top train speed (default 350 km/h)")
-      .real("t_ramp_s", &P::t_ramp_s, "s", nn, "time of constant acceleration from 0 to v_max; 0: v_max from t = 0")
-      .real("s0_m", &P::s0_m, "m", any, "train position along the span at t = 0")
-      .choice("contact", &P::contact, {"unilateral", "bilateral"},
-              "unilateral: lambda = max{...,0} (eq. 4); bilateral: the linear model (5)")
-      .choice("initial_state", &P::initial_state, {"equilibrium", "rest", "custom"},
-              "static equilibrium under the preload, all zero, or z0")
-      .real("initial_wire_force_N", &P::initial_wire_force_N, "N", any, "wire force of the initial equilibrium")
-      .reals("z0", &P::z0, "m, m/s", any, 6, 6, "initial state [x_c, xdot_c, x2, xdot2, x3, xdot3] if custom");
+  static const auto s =
+      ParamSchema<P>(Pantograph::kName)
+          .real("k1_N_per_m", &P::k1_N_per_m, "N/m", pos, "contact stiffness k1, eq. (4)")
+          .real("b1_N_s_per_m", &P::b1_N_s_per_m, "N s/m", nn, "contact damping b1, eq. (4)")
+          .real("m2_kg", &P::m2_kg, "kg", pos, "head mass m2, eq. (3)")
+          .real("k2_N_per_m", &P::k2_N_per_m, "N/m", nn, "head suspension stiffness k2, eq. (3)")
+          .real("b2_N_s_per_m", &P::b2_N_s_per_m, "N s/m", nn,
+                "head suspension damping b2, eq. (3)")
+          .real("m3_kg", &P::m3_kg, "kg", pos, "frame mass m3, eq. (3)")
+          .real("k3_N_per_m", &P::k3_N_per_m, "N/m", nn, "frame stiffness k3, eq. (3)")
+          .real("b3_N_s_per_m", &P::b3_N_s_per_m, "N s/m", nn, "frame damping b3, eq. (3)")
+          .real("preload_N", &P::preload_N, "N", any, "pneumatic preload F on the frame")
+          .real("mc0_kg", &P::mc0_kg, "kg", pos, "catenary mass, mean term m_c0 of eq. (1)")
+          .real("mc1_kg", &P::mc1_kg, "kg", any, "catenary mass, first harmonic m_c1 of eq. (1)")
+          .real("mc2_kg", &P::mc2_kg, "kg", any, "catenary mass, second harmonic m_c2 of eq. (1)")
+          .real("bc0_N_s_per_m", &P::bc0_N_s_per_m, "N s/m", nn,
+                "catenary damping, mean term b_c0 of eq. (1)")
+          .real("bc1_N_s_per_m", &P::bc1_N_s_per_m, "N s/m", any,
+                "catenary damping, first harmonic b_c1")
+          .real("bc2_N_s_per_m", &P::bc2_N_s_per_m, "N s/m", any,
+                "catenary damping, second harmonic b_c2")
+          .real("kc0_N_per_m", &P::kc0_N_per_m, "N/m", pos,
+                "catenary stiffness, mean term k_c0 of eq. (1)")
+          .real("kc1_N_per_m", &P::kc1_N_per_m, "N/m", any,
+                "catenary stiffness, first harmonic k_c1")
+          .real("kc2_N_per_m", &P::kc2_N_per_m, "N/m", any,
+                "catenary stiffness, second harmonic k_c2")
+          .real("span_m", &P::span_m, "m", pos, "span length L, eq. (1)")
+          .real("v_max_m_s", &P::v_max_m_s, "m/s", nn, "top train speed (default 350 km/h)")
+          .real("t_ramp_s", &P::t_ramp_s, "s", nn,
+                "time of constant acceleration from 0 to v_max; 0: v_max from t = 0")
+          .real("s0_m", &P::s0_m, "m", any, "train position along the span at t = 0")
+          .choice("contact", &P::contact, {"unilateral", "bilateral"},
+                  "unilateral: lambda = max{...,0} (eq. 4); bilateral: the linear model (5)")
+          .choice("initial_state", &P::initial_state, {"equilibrium", "rest", "custom"},
+                  "static equilibrium under the preload, all zero, or z0")
+          .real("initial_wire_force_N", &P::initial_wire_force_N, "N", any,
+                "wire force of the initial equilibrium")
+          .reals("z0", &P::z0, "m, m/s", any, 6, 6,
+                 "initial state [x_c, xdot_c, x2, xdot2, x3, xdot3] if custom");
   return s;
 }
 
 Pantograph::Pantograph(const Params& p) : Base(kName, 6, 1, 1, false), p_(p) {
   Params::schema().validate(p_);
   // The equivalent parameters of eq. (1) must never vanish (the paper's assumption).
-  auto check = [&](const char* key, double p0, double p1, double p2, bool strict, const char* what) {
+  auto check = [&](const char* key, double p0, double p1, double p2, bool strict,
+                   const char* what) {
     const double worst = p0 - std::fabs(p1) - std::fabs(p2);
     if (strict ? !(worst > 0.0) : !(worst >= 0.0))
-      throw ParamError(kName, key, fmt::format("{}", p0),
-                       fmt::format("must satisfy {} - |{}1| - |{}2| {} 0 so that {} along the span (here {})", key,
-                                   std::string(key).substr(0, 2), std::string(key).substr(0, 2), strict ? ">" : ">=",
-                                   what, worst));
+      throw ParamError(
+          kName, key, fmt::format("{}", p0),
+          fmt::format("must satisfy {} - |{}1| - |{}2| {} 0 so that {} along the span (here {})",
+                      key, std::string(key).substr(0, 2), std::string(key).substr(0, 2),
+                      strict ? ">" : ">=", what, worst));
   };
   check("mc0_kg", p_.mc0_kg, p_.mc1_kg, p_.mc2_kg, true, "m_c(s) > 0");
-  check("bc0_N_s_per_m", p_.bc0_N_s_per_m, p_.bc1_N_s_per_m, p_.bc2_N_s_per_m, false, "b_c(s) >= 0");
+  check("bc0_N_s_per_m", p_.bc0_N_s_per_m, p_.bc1_N_s_per_m, p_.bc2_N_s_per_m, false,
+        "b_c(s) >= 0");
   check("kc0_N_per_m", p_.kc0_N_per_m, p_.kc1_N_per_m, p_.kc2_N_per_m, true, "k_c(s) > 0");
   unilateral_ = p_.contact == "unilateral";
   accel_ = p_.t_ramp_s > 0.0 ? p_.v_max_m_s / p_.t_ramp_s : 0.0;
@@ -65,9 +79,11 @@ Pantograph::Pantograph(const Params& p) : Base(kName, 6, 1, 1, false), p_(p) {
   if (p_.initial_state == "equilibrium") {
     const auto z = equilibrium(p_.s0_m, p_.initial_wire_force_N);
     if (unilateral_ && !(contact_force_raw(z) > 0.0))
-      throw ParamError(kName, "initial_wire_force_N", fmt::format("{}", p_.initial_wire_force_N),
-                       fmt::format("gives no static equilibrium in contact (lambda = {} N); it must be > -preload_N",
-                                   contact_force_raw(z)));
+      throw ParamError(
+          kName, "initial_wire_force_N", fmt::format("{}", p_.initial_wire_force_N),
+          fmt::format(
+              "gives no static equilibrium in contact (lambda = {} N); it must be > -preload_N",
+              contact_force_raw(z)));
   }
 }
 
@@ -79,15 +95,18 @@ double Pantograph::speed_m_s(double t) const {
 namespace {
 // The bodies of position_m() and catenary(), inlined into calc(), which calls both at
 // every stage of every step (as out-of-line calls they cost a quarter of the plant's time).
-[[gnu::always_inline]] inline double position_at(const PantographParams& p, double accel, double t) {
+[[gnu::always_inline]] inline double position_at(const PantographParams& p, double accel,
+                                                 double t) {
   if (t <= 0.0) return p.s0_m;
   if (t < p.t_ramp_s) return p.s0_m + 0.5 * accel * t * t;
   return p.s0_m + 0.5 * p.v_max_m_s * p.t_ramp_s + p.v_max_m_s * (t - p.t_ramp_s);
 }
 
-[[gnu::always_inline]] inline CatenaryPoint catenary_at(const PantographParams& p, double wave, double s) {
+[[gnu::always_inline]] inline CatenaryPoint catenary_at(const PantographParams& p, double wave,
+                                                        double s) {
   const double c1 = std::cos(wave * s), c2 = 2.0 * c1 * c1 - 1.0;  // eq. (1); cos 2θ = 2 cos²θ − 1
-  return {p.mc0_kg + p.mc1_kg * c1 + p.mc2_kg * c2, p.bc0_N_s_per_m + p.bc1_N_s_per_m * c1 + p.bc2_N_s_per_m * c2,
+  return {p.mc0_kg + p.mc1_kg * c1 + p.mc2_kg * c2,
+          p.bc0_N_s_per_m + p.bc1_N_s_per_m * c1 + p.bc2_N_s_per_m * c2,
           p.kc0_N_per_m + p.kc1_N_per_m * c1 + p.kc2_N_per_m * c2};
 }
 }  // namespace
@@ -114,8 +133,9 @@ void Pantograph::calc(double t, ConstSpan z, ConstSpan u, Span y, Span dz) const
   dz[2] = z[3];
   dz[3] = (-p_.b2_N_s_per_m * rel_v - p_.k2_N_per_m * rel_x + fc - lambda) / p_.m2_kg;  // eq. (3)
   dz[4] = z[5];
-  dz[5] = (p_.b2_N_s_per_m * rel_v + p_.k2_N_per_m * rel_x - p_.b3_N_s_per_m * z[5] - p_.k3_N_per_m * z[4] +
-           p_.preload_N) / p_.m3_kg;  // eq. (3)
+  dz[5] = (p_.b2_N_s_per_m * rel_v + p_.k2_N_per_m * rel_x - p_.b3_N_s_per_m * z[5] -
+           p_.k3_N_per_m * z[4] + p_.preload_N) /
+          p_.m3_kg;  // eq. (3)
 }
 
 std::vector<double> Pantograph::equilibrium(double s, double fc) const {
@@ -130,21 +150,25 @@ std::vector<double> Pantograph::equilibrium(double s, double fc) const {
 
 void Pantograph::do_initial_state(Span z0) const {
   std::vector<double> z(6, 0.0);
-  if (p_.initial_state == "equilibrium") z = equilibrium(p_.s0_m, p_.initial_wire_force_N);
-  else if (p_.initial_state == "custom") z = p_.z0;
+  if (p_.initial_state == "equilibrium")
+    z = equilibrium(p_.s0_m, p_.initial_wire_force_N);
+  else if (p_.initial_state == "custom")
+    z = p_.z0;
   std::copy(z.begin(), z.end(), z0.begin());
 }
 
 PantographFrozenModel Pantograph::frozen_model(double s) const {
   const CatenaryPoint c = catenary(s);
-  const double k1 = p_.k1_N_per_m, b1 = p_.b1_N_s_per_m, m2 = p_.m2_kg, k2 = p_.k2_N_per_m, b2 = p_.b2_N_s_per_m;
-  const double m3 = p_.m3_kg, k3 = p_.k3_N_per_m, b3 = p_.b3_N_s_per_m, mc = c.m_c, bc = c.b_c, kc = c.k_c;
+  const double k1 = p_.k1_N_per_m, b1 = p_.b1_N_s_per_m, m2 = p_.m2_kg, k2 = p_.k2_N_per_m,
+               b2 = p_.b2_N_s_per_m;
+  const double m3 = p_.m3_kg, k3 = p_.k3_N_per_m, b3 = p_.b3_N_s_per_m, mc = c.m_c, bc = c.b_c,
+               kc = c.k_c;
   PantographFrozenModel f;
-  f.A << 0, 1, 0, 0, 0, 0,                                                            //
-      -(kc + k1) / mc, -(bc + b1) / mc, k1 / mc, b1 / mc, 0, 0,                       //
-      0, 0, 0, 1, 0, 0,                                                               //
-      k1 / m2, b1 / m2, -(k1 + k2) / m2, -(b1 + b2) / m2, k2 / m2, b2 / m2,           //
-      0, 0, 0, 0, 0, 1,                                                               //
+  f.A << 0, 1, 0, 0, 0, 0,                                                   //
+      -(kc + k1) / mc, -(bc + b1) / mc, k1 / mc, b1 / mc, 0, 0,              //
+      0, 0, 0, 1, 0, 0,                                                      //
+      k1 / m2, b1 / m2, -(k1 + k2) / m2, -(b1 + b2) / m2, k2 / m2, b2 / m2,  //
+      0, 0, 0, 0, 0, 1,                                                      //
       0, 0, k2 / m3, b2 / m3, -(k2 + k3) / m3, -(b2 + b3) / m3;
   f.B.setZero();
   f.B(3, 0) = 1.0 / m2;
@@ -174,8 +198,9 @@ int Pantograph::relative_degree(double s, double tol) const {
 }
 
 std::vector<std::string> Pantograph::aux_names() const {
-  return {"speed_m_s", "speed_kmh", "position_m", "span_position_m", "mc_kg", "bc_N_s_per_m", "kc_N_per_m",
-          "x_c_m", "x2_m", "x3_m"};
+  return {"speed_m_s", "speed_kmh",    "position_m", "span_position_m",
+          "mc_kg",     "bc_N_s_per_m", "kc_N_per_m", "x_c_m",
+          "x2_m",      "x3_m"};
 }
 
 void Pantograph::do_aux(double t, ConstSpan z, ConstSpan, Span out) const {
@@ -188,7 +213,8 @@ void Pantograph::do_aux(double t, ConstSpan z, ConstSpan, Span out) const {
 
 namespace builtin {
 void register_pantograph(Catalog& c) {
-  add_component<Pantograph>(c.plants, "ATR90 pantograph on a space-varying lumped catenary, eqs. (1)-(5)");
+  add_component<Pantograph>(c.plants,
+                            "ATR90 pantograph on a space-varying lumped catenary, eqs. (1)-(5)");
 }
 }  // namespace builtin
 }  // namespace vsclab

@@ -48,11 +48,12 @@ std::string format_case_record(const CaseRecord& r) {
   for (const auto& info : metric_infos()) metrics[info.name] = num(m.*info.member);
   json ex = json::array();
   for (const auto& e : m.exceedances)
-    ex.push_back(json::array({num(e.t_start_s), num(e.t_end_s), num(e.t_peak_s), num(e.peak_abs_error), nums(e.aux_at_peak)}));
+    ex.push_back(json::array({num(e.t_start_s), num(e.t_end_s), num(e.t_peak_s),
+                              num(e.peak_abs_error), nums(e.aux_at_peak)}));
   json profile = json::array();
   for (const auto& p : m.profile)
-    profile.push_back(json::array({num(p.t_start_s), num(p.t_end_s), num(p.t_peak_s), num(p.max_abs_error), num(p.rms_error),
-                                   nums(p.aux_at_peak)}));
+    profile.push_back(json::array({num(p.t_start_s), num(p.t_end_s), num(p.t_peak_s),
+                                   num(p.max_abs_error), num(p.rms_error), nums(p.aux_at_peak)}));
   json series = json::object();
   for (const auto& [name, pts] : r.series) {
     json a = json::array();
@@ -95,10 +96,11 @@ std::optional<CaseRecord> parse_case_record(const std::string& line) {
     m.aux_names = j.at("aux_names").get<std::vector<std::string>>();
     m.aux_at_max = get_nums(j.at("aux_at_max"));
     for (const auto& e : j.at("exceedances"))
-      m.exceedances.push_back({get_num(e.at(0)), get_num(e.at(1)), get_num(e.at(2)), get_num(e.at(3)), get_nums(e.at(4))});
+      m.exceedances.push_back({get_num(e.at(0)), get_num(e.at(1)), get_num(e.at(2)),
+                               get_num(e.at(3)), get_nums(e.at(4))});
     for (const auto& p : j.at("profile"))
-      m.profile.push_back(
-          {get_num(p.at(0)), get_num(p.at(1)), get_num(p.at(2)), get_num(p.at(3)), get_num(p.at(4)), get_nums(p.at(5))});
+      m.profile.push_back({get_num(p.at(0)), get_num(p.at(1)), get_num(p.at(2)), get_num(p.at(3)),
+                           get_num(p.at(4)), get_nums(p.at(5))});
     for (const auto& [name, pts] : j.at("series").items()) {
       auto& s = r.series[name];
       s.reserve(pts.size());
@@ -110,6 +112,8 @@ std::optional<CaseRecord> parse_case_record(const std::string& line) {
   }
 }
 
-std::string fingerprint_of(const std::string& text) { return fmt::format("{:016x}", stable_hash(text)); }
+std::string fingerprint_of(const std::string& text) {
+  return fmt::format("{:016x}", stable_hash(text));
+}
 
 }  // namespace vsclab

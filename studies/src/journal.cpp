@@ -8,7 +8,8 @@
 
 namespace vsclab {
 
-Journal::Journal(const std::filesystem::path& dir, int rank) : path_(dir / fmt::format("runs-{}.jsonl", rank)) {
+Journal::Journal(const std::filesystem::path& dir, int rank)
+    : path_(dir / fmt::format("runs-{}.jsonl", rank)) {
   std::filesystem::create_directories(dir);
   // A line cut short by a kill must stay a line of its own (read() skips it), not swallow the
   // first record appended now.
@@ -21,7 +22,9 @@ Journal::Journal(const std::filesystem::path& dir, int rank) : path_(dir / fmt::
     }
   }
   os_.open(path_, std::ios::binary | std::ios::app);
-  if (!os_) throw std::runtime_error(fmt::format("cannot open the journal {} for appending", path_.string()));
+  if (!os_)
+    throw std::runtime_error(
+        fmt::format("cannot open the journal {} for appending", path_.string()));
   if (cut) os_ << '\n' << std::flush;
 }
 
@@ -29,10 +32,12 @@ void Journal::append(const std::string& line) {
   std::lock_guard<std::mutex> lock(mutex_);
   os_ << line;
   os_.flush();
-  if (!os_) throw std::runtime_error(fmt::format("cannot append to the journal {}", path_.string()));
+  if (!os_)
+    throw std::runtime_error(fmt::format("cannot append to the journal {}", path_.string()));
 }
 
-std::map<std::size_t, CaseRecord> Journal::read(const std::filesystem::path& dir, std::size_t* skipped) {
+std::map<std::size_t, CaseRecord> Journal::read(const std::filesystem::path& dir,
+                                                std::size_t* skipped) {
   std::map<std::size_t, CaseRecord> out;
   std::size_t bad = 0;
   std::error_code ec;

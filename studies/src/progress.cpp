@@ -7,9 +7,16 @@
 
 namespace vsclab {
 
-Progress::Progress(bool enabled, std::string label, std::size_t total, std::size_t done, std::FILE* out)
-    : enabled_(enabled), label_(std::move(label)), total_(total), done_(done), resumed_(done), out_(out),
-      start_(std::chrono::steady_clock::now()), last_(start_) {}
+Progress::Progress(bool enabled, std::string label, std::size_t total, std::size_t done,
+                   std::FILE* out)
+    : enabled_(enabled),
+      label_(std::move(label)),
+      total_(total),
+      done_(done),
+      resumed_(done),
+      out_(out),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
 
 void Progress::step(bool failed) {
   if (!enabled_) return;
@@ -45,13 +52,16 @@ void Progress::draw(bool force) {
   std::string eta = "ETA --";
   if (rate > 0 && done_ < total_) {
     const double s = static_cast<double>(total_ - done_) / rate;
-    eta = s < 100 ? fmt::format("ETA {:.0f} s", s) : fmt::format("ETA {:.0f} min {:02.0f} s", std::floor(s / 60), std::fmod(s, 60));
+    eta = s < 100 ? fmt::format("ETA {:.0f} s", s)
+                  : fmt::format("ETA {:.0f} min {:02.0f} s", std::floor(s / 60), std::fmod(s, 60));
   } else if (done_ == total_) {
     eta = fmt::format("done in {:.1f} s", elapsed);
   }
-  fmt::print(out_, "\r\033[K{}: {}/{} runs ({:.0f} %)  {:.1f} runs/s  {}{}{}", label_, done_, total_,
-             total_ ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0, rate, eta,
-             failed_ ? fmt::format("  {} failed", failed_) : "", resumed_ ? fmt::format("  ({} resumed)", resumed_) : "");
+  fmt::print(out_, "\r\033[K{}: {}/{} runs ({:.0f} %)  {:.1f} runs/s  {}{}{}", label_, done_,
+             total_,
+             total_ ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0,
+             rate, eta, failed_ ? fmt::format("  {} failed", failed_) : "",
+             resumed_ ? fmt::format("  ({} resumed)", resumed_) : "");
   std::fflush(out_);
   shown_ = true;
 }

@@ -13,11 +13,13 @@ std::uint64_t stable_hash(const std::string& text) {
 }
 
 const std::vector<std::string>& random_distribution_names() {
-  static const std::vector<std::string> names = {"uniform", "uniform_rel", "normal", "normal_rel", "integers"};
+  static const std::vector<std::string> names = {"uniform", "uniform_rel", "normal", "normal_rel",
+                                                 "integers"};
   return names;
 }
 
-double draw_random(const RandomParam& p, std::uint64_t seed, const std::string& sweep, std::uint64_t index) {
+double draw_random(const RandomParam& p, std::uint64_t seed, const std::string& sweep,
+                   std::uint64_t index) {
   const std::uint64_t stream = stable_hash(sweep + "/" + (p.group.empty() ? p.key : p.group));
   const double u = counter_uniform(seed, stream, 2 * index);
   auto gauss = [&] {

@@ -46,8 +46,8 @@ std::vector<std::string> sweep_stat_metrics(const Study& st, const SweepConfig& 
   return m;
 }
 
-std::vector<BaseStats> sweep_stats(const PreparedStudy& ps, const StudyOutcome& outcome, const SweepConfig& sc,
-                                   const std::vector<std::string>& metrics) {
+std::vector<BaseStats> sweep_stats(const PreparedStudy& ps, const StudyOutcome& outcome,
+                                   const SweepConfig& sc, const std::vector<std::string>& metrics) {
   std::vector<BaseStats> out;
   for (std::size_t b = 0; b < sc.bases.size(); ++b) {
     BaseStats bs;
@@ -66,14 +66,16 @@ std::vector<BaseStats> sweep_stats(const PreparedStudy& ps, const StudyOutcome& 
         if (!std::isfinite(x)) continue;
         v.push_back(x);
         sum += x;
-        if (x > worst) worst = x, s.worst_case = ps.study.runs[sc.runs[c]].name;  // ties: the first case
+        if (x > worst)
+          worst = x, s.worst_case = ps.study.runs[sc.runs[c]].name;  // ties: the first case
       }
       std::sort(v.begin(), v.end());
       s.n = v.size();
       const double nan = std::numeric_limits<double>::quiet_NaN();
       s.mean = v.empty() ? nan : sum / static_cast<double>(v.size());
       s.median = quantile(v, 0.5);
-      s.p5 = quantile(v, 0.05), s.p25 = quantile(v, 0.25), s.p75 = quantile(v, 0.75), s.p95 = quantile(v, 0.95);
+      s.p5 = quantile(v, 0.05), s.p25 = quantile(v, 0.25), s.p75 = quantile(v, 0.75),
+      s.p95 = quantile(v, 0.95);
       s.worst = v.empty() ? nan : worst;
       bs.metrics.push_back(s);
     }
@@ -87,10 +89,12 @@ std::vector<BaseStats> sweep_stats(const PreparedStudy& ps, const StudyOutcome& 
   return out;
 }
 
-std::vector<std::string> write_sweep_tables(const PreparedStudy& ps, const StudyOutcome& outcome, const SweepConfig& sc,
+std::vector<std::string> write_sweep_tables(const PreparedStudy& ps, const StudyOutcome& outcome,
+                                            const SweepConfig& sc,
                                             const std::filesystem::path& out) {
   const Study& st = ps.study;
-  const std::string csv_name = "sweep_" + sc.name + ".csv", json_name = "sweep_" + sc.name + ".json";
+  const std::string csv_name = "sweep_" + sc.name + ".csv",
+                    json_name = "sweep_" + sc.name + ".json";
   std::string csv = "case,base,draw";
   for (const auto& k : sc.keys) csv += "," + csv_field(k);
   csv += ",status";
@@ -113,32 +117,42 @@ std::vector<std::string> write_sweep_tables(const PreparedStudy& ps, const Study
       metrics[m.name] = json_num(r.metrics.*m.member);
     }
     csv += "," + csv_field(r.reason) + "\n";
-    cases.push_back({{"case", st.runs[i].name}, {"base", sc.bases[sc.case_base[c]]}, {"draw", sc.case_draw[c]},
-                     {"values", values}, {"status", r.ok ? "ok" : "failed"},
-                     {"reason", r.ok ? json(nullptr) : json(r.reason)}, {"metrics", metrics}});
+    cases.push_back({{"case", st.runs[i].name},
+                     {"base", sc.bases[sc.case_base[c]]},
+                     {"draw", sc.case_draw[c]},
+                     {"values", values},
+                     {"status", r.ok ? "ok" : "failed"},
+                     {"reason", r.ok ? json(nullptr) : json(r.reason)},
+                     {"metrics", metrics}});
   }
   json stats = json::array();
   for (const auto& bs : sweep_stats(ps, outcome, sc, sweep_stat_metrics(st, sc))) {
     json m = json::object();
     for (const auto& s : bs.metrics)
-      m[s.metric] = {{"n", s.n}, {"mean", json_num(s.mean)}, {"median", json_num(s.median)}, {"p5", json_num(s.p5)},
-                     {"p25", json_num(s.p25)}, {"p75", json_num(s.p75)}, {"p95", json_num(s.p95)},
-                     {"worst", json_num(s.worst)}, {"worst_case", s.worst_case.empty() ? json(nullptr) : json(s.worst_case)}};
-    stats.push_back({{"base", bs.base}, {"cases", bs.cases}, {"failures", bs.failures}, {"metrics", m}});
+      m[s.metric] = {{"n", s.n},
+                     {"mean", json_num(s.mean)},
+                     {"median", json_num(s.median)},
+                     {"p5", json_num(s.p5)},
+                     {"p25", json_num(s.p25)},
+                     {"p75", json_num(s.p75)},
+                     {"p95", json_num(s.p95)},
+                     {"worst", json_num(s.worst)},
+                     {"worst_case", s.worst_case.empty() ? json(nullptr) : json(s.worst_case)}};
+    stats.push_back(
+        {{"base", bs.base}, {"cases", bs.cases}, {"failures", bs.failures}, {"metrics", m}});
   }
   json random = json::array();
   for (const auto& p : sc.random)
-    random.push_back({{"key", p.key}, {"distribution", p.dist}, {"group", p.group.empty() ? p.key : p.group}, {"a", p.a}, {"b", p.b}});
-  const json j = {{"sweep", sc.name},
-                  {"study", st.name},
-                  {"seed", st.seed},
-                  {"bases", sc.bases},
-                  {"keys", sc.keys},
-                  {"grid_keys", sc.grid_keys},
-                  {"draws", sc.draws},
-                  {"common_random_numbers", sc.common_random_numbers},
-                  {"random", random},
-                  {"statistics", stats},
+    random.push_back({{"key", p.key},
+                      {"distribution", p.dist},
+                      {"group", p.group.empty() ? p.key : p.group},
+                      {"a", p.a},
+                      {"b", p.b}});
+  const json j = {{"sweep", sc.name},  {"study", st.name},
+                  {"seed", st.seed},   {"bases", sc.bases},
+                  {"keys", sc.keys},   {"grid_keys", sc.grid_keys},
+                  {"draws", sc.draws}, {"common_random_numbers", sc.common_random_numbers},
+                  {"random", random},  {"statistics", stats},
                   {"cases", cases}};
   write_file_atomic(out / csv_name, csv);
   write_file_atomic(out / json_name, j.dump(1) + "\n");

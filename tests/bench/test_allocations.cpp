@@ -42,7 +42,8 @@ std::vector<Loop> distinct_loops() {
   return out;
 }
 
-Simulator simulator(const RunConfig& rc, const std::string& stepper, std::int64_t steps, bool window_records) {
+Simulator simulator(const RunConfig& rc, const std::string& stepper, std::int64_t steps,
+                    bool window_records) {
   RunSettings s = rc.settings;
   s.stepper = stepper;
   s.t_end_s = s.t0_s + static_cast<double>(steps) * s.step_s;
@@ -58,23 +59,26 @@ TEST(Allocations, NonePerStepInEveryLoopOfTheStudies) {
   ASSERT_GE(loops.size(), 10u);
   for (const Loop& loop : loops)
     for (const std::string& stepper : stepper_names()) {
-      const Simulator half = simulator(loop.run, stepper, n, false), full = simulator(loop.run, stepper, 2 * n, false);
+      const Simulator half = simulator(loop.run, stepper, n, false),
+                      full = simulator(loop.run, stepper, 2 * n, false);
       RunResult r1, r2;
       const std::uint64_t a_n = allocations_during([&] { r1 = half.run(nullptr); });
       const std::uint64_t a_2n = allocations_during([&] { r2 = full.run(nullptr); });
       EXPECT_EQ(a_2n, a_n) << loop.key << " " << stepper << " (run " << loop.run.name << ")";
       AllocationProbe probe;
       full.run(&probe);
-      EXPECT_EQ(probe.loop_allocations(), 0u) << loop.key << " " << stepper << " (run " << loop.run.name << ")";
+      EXPECT_EQ(probe.loop_allocations(), 0u)
+          << loop.key << " " << stepper << " (run " << loop.run.name << ")";
     }
 }
 
 TEST(Allocations, WindowRecordsAllocateAtMostOncePerRecordInTheLoop) {
   // paper.toml's test3 keeps a profile window every 0.5 s and its exceedances of 2 N.
   const PreparedStudy ps =
-      load_study(std::filesystem::path(VSCLAB_SOURCE_DIR) / "studies" / "paper.toml", builtin_catalog(),
-                 {"test3.decimation=1"});
-  const auto it = std::find_if(ps.study.runs.begin(), ps.study.runs.end(), [](const RunConfig& r) { return r.name == "test3"; });
+      load_study(std::filesystem::path(VSCLAB_SOURCE_DIR) / "studies" / "paper.toml",
+                 builtin_catalog(), {"test3.decimation=1"});
+  const auto it = std::find_if(ps.study.runs.begin(), ps.study.runs.end(),
+                               [](const RunConfig& r) { return r.name == "test3"; });
   ASSERT_NE(it, ps.study.runs.end());
   const Simulator& sim = ps.simulators[static_cast<std::size_t>(it - ps.study.runs.begin())];
   AllocationProbe probe;
@@ -83,7 +87,8 @@ TEST(Allocations, WindowRecordsAllocateAtMostOncePerRecordInTheLoop) {
   const std::size_t records = r.metrics.profile.size() + r.metrics.exceedances.size();
   EXPECT_GT(records, 0u);
   std::cout << "test3: " << probe.loop_allocations() << " allocations in the stepping loop for "
-            << r.metrics.profile.size() << " profile windows and " << r.metrics.exceedances.size() << " exceedances\n";
+            << r.metrics.profile.size() << " profile windows and " << r.metrics.exceedances.size()
+            << " exceedances\n";
   // One aux vector per record, plus the amortised growth of the exceedance list.
   EXPECT_LE(probe.loop_allocations(), 2 * records + 64) << records << " records";
 }

@@ -19,7 +19,8 @@ namespace {
 /// Keeps the columns it is asked for, every row.
 class ColumnSink final : public SignalSink {
  public:
-  explicit ColumnSink(std::vector<std::string> wanted) : wanted_(std::move(wanted)), values_(wanted_.size()) {}
+  explicit ColumnSink(std::vector<std::string> wanted)
+      : wanted_(std::move(wanted)), values_(wanted_.size()) {}
   void begin(const std::vector<std::string>& columns) override {
     for (const auto& w : wanted_) {
       const auto it = std::find(columns.begin(), columns.end(), w);
@@ -39,7 +40,8 @@ class ColumnSink final : public SignalSink {
   std::vector<std::vector<double>> values_;
 };
 
-const std::filesystem::path kPaper = std::filesystem::path(VSCLAB_SOURCE_DIR) / "studies" / "paper.toml";
+const std::filesystem::path kPaper =
+    std::filesystem::path(VSCLAB_SOURCE_DIR) / "studies" / "paper.toml";
 
 const Simulator& find_run(const PreparedStudy& ps, const std::string& name) {
   for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
@@ -50,10 +52,12 @@ const Simulator& find_run(const PreparedStudy& ps, const std::string& name) {
 bool close(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }
 
 TEST(FusedTest2, SameContactForceAndStateAsTheFrameworkAtEveryStep) {
-  const PreparedStudy ps = load_study(kPaper, builtin_catalog(), {"test2.decimation=1", "test2.record_states=true"});
+  const PreparedStudy ps =
+      load_study(kPaper, builtin_catalog(), {"test2.decimation=1", "test2.record_states=true"});
   const Simulator& sim = find_run(ps, "test2");
-  const std::vector<std::string> states = {"plant.x_c", "plant.xdot_c", "plant.x2", "plant.xdot2", "plant.x3",
-                                           "plant.xdot3", "actuator.f", "actuator.f_dot", "filter1.x0", "filter2.x0"};
+  const std::vector<std::string> states = {
+      "plant.x_c",   "plant.xdot_c", "plant.x2",       "plant.xdot2", "plant.x3",
+      "plant.xdot3", "actuator.f",   "actuator.f_dot", "filter1.x0",  "filter2.x0"};
   std::vector<std::string> columns = {"t", "y"};
   columns.insert(columns.end(), states.begin(), states.end());
   ColumnSink sink(columns);
@@ -74,19 +78,19 @@ TEST(FusedTest2, SameContactForceAndStateAsTheFrameworkAtEveryStep) {
     worst = std::max(worst, std::fabs(fused.force_N[k] - y[k]) / std::max(1.0, std::fabs(y[k])));
     if (fused.force_N[k] != y[k]) ++bitwise_differences;
     if (!close(fused.force_N[k], y[k]) && force_mismatches++ < 5)
-      ADD_FAILURE() << "contact force at step " << k << " (t = " << t[k] << " s): fused " << fused.force_N[k]
-                    << ", framework " << y[k];
+      ADD_FAILURE() << "contact force at step " << k << " (t = " << t[k] << " s): fused "
+                    << fused.force_N[k] << ", framework " << y[k];
     for (std::size_t i = 0; i < states.size(); ++i)
       if (!close(fused.x[k][i], sink.column(2 + i)[k]) && state_mismatches++ < 5)
-        ADD_FAILURE() << states[i] << " at step " << k << ": fused " << fused.x[k][i] << ", framework "
-                      << sink.column(2 + i)[k];
+        ADD_FAILURE() << states[i] << " at step " << k << ": fused " << fused.x[k][i]
+                      << ", framework " << sink.column(2 + i)[k];
   }
   EXPECT_EQ(force_mismatches, 0u);
   EXPECT_EQ(state_mismatches, 0u);
   RecordProperty("max_relative_difference", std::to_string(worst));
   RecordProperty("bitwise_different_steps", std::to_string(bitwise_differences));
-  std::cout << "max relative difference of the contact force: " << worst << "; steps not bitwise equal: "
-            << bitwise_differences << " of " << y.size() << "\n";
+  std::cout << "max relative difference of the contact force: " << worst
+            << "; steps not bitwise equal: " << bitwise_differences << " of " << y.size() << "\n";
   // The run is a real regulation run, not a trivial one: the force reaches the reference.
   EXPECT_NEAR(fused.force_N.back(), 100.0, 2.0);
 }
@@ -107,7 +111,8 @@ TEST(FusedTest2, StartsAtThePantographEquilibrium) {
   std::vector<double> z(6);
   sim.loop().plant->initial_state(z);
   const FusedState x = fused_initial_state(fused_config(sim));
-  for (int i = 0; i < 6; ++i) EXPECT_NEAR(x[i], z[i], 1e-15 * std::max(1.0, std::fabs(z[i]))) << "state " << i;
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(x[i], z[i], 1e-15 * std::max(1.0, std::fabs(z[i]))) << "state " << i;
   // λ(0) = F at the equilibrium with no wire force (k3 = 0).
   const double lambda0 = PantographParams{}.k1_N_per_m * (x[2] - x[0]);
   EXPECT_NEAR(lambda0, PantographParams{}.preload_N, 1e-9);
@@ -115,10 +120,11 @@ TEST(FusedTest2, StartsAtThePantographEquilibrium) {
 
 TEST(FusedTest2, RejectsOtherLoops) {
   const PreparedStudy ps = load_study(kPaper, builtin_catalog(), {"test2.stepper=euler"});
-  EXPECT_THROW(fused_config(find_run(ps, "test1")), std::invalid_argument);     // ideal actuator, one filter
-  EXPECT_THROW(fused_config(find_run(ps, "test3")), std::invalid_argument);     // noisy sensor
+  EXPECT_THROW(fused_config(find_run(ps, "test1")),
+               std::invalid_argument);  // ideal actuator, one filter
+  EXPECT_THROW(fused_config(find_run(ps, "test3")), std::invalid_argument);      // noisy sensor
   EXPECT_THROW(fused_config(find_run(ps, "literal19")), std::invalid_argument);  // no integrator
-  EXPECT_THROW(fused_config(find_run(ps, "test2")), std::invalid_argument);     // euler
+  EXPECT_THROW(fused_config(find_run(ps, "test2")), std::invalid_argument);      // euler
 }
 
 }  // namespace

@@ -15,10 +15,13 @@ namespace {
 
 class PerturbedIntegrator final : public Plant {
  public:
-  PerturbedIntegrator(double d, double x0) : Plant("integrator_plant", 1, 1, 1, false), d_(d), x0_(x0) {}
+  PerturbedIntegrator(double d, double x0)
+      : Plant("integrator_plant", 1, 1, 1, false), d_(d), x0_(x0) {}
 
  private:
-  void do_derivatives(double t, ConstSpan, ConstSpan u, Span dx) const override { dx[0] = d_ * std::sin(5.0 * t) + u[0]; }
+  void do_derivatives(double t, ConstSpan, ConstSpan u, Span dx) const override {
+    dx[0] = d_ * std::sin(5.0 * t) + u[0];
+  }
   void do_output(double, ConstSpan x, ConstSpan, Span y) const override { y[0] = x[0]; }
   void do_initial_state(Span x0) const override { x0[0] = x0_; }
   double d_, x0_;
@@ -62,7 +65,7 @@ TEST(FirstOrderSmc, ReachesWithinTheAnalyticBoundThenChattersWithAmplitudePropor
   EXPECT_GT(t1, 0.0);
   EXPECT_LE(t1, bound + 1e-3);
   EXPECT_GE(t1, x0 / (K + D) - 1e-3);  // and not faster than the largest possible slope
-  EXPECT_LE(b1, (K + D) * 1e-3);        // one sample of the largest slope
+  EXPECT_LE(b1, (K + D) * 1e-3);       // one sample of the largest slope
   EXPECT_LE(b2, (K + D) * 5e-4);
   EXPECT_GT(b1, 0.2 * (K - D) * 1e-3);  // it does chatter: the band is O(h), not smaller
   EXPECT_NEAR(b1 / b2, 2.0, 0.5);       // first-order sliding accuracy

@@ -19,7 +19,9 @@ class Oscillator final : public Plant {
   explicit Oscillator(double w) : Plant("oscillator", 2, 1, 1, false), w_(w) {}
 
  private:
-  void do_derivatives(double, ConstSpan x, ConstSpan, Span dx) const override { dx[0] = w_ * x[1], dx[1] = -w_ * x[0]; }
+  void do_derivatives(double, ConstSpan x, ConstSpan, Span dx) const override {
+    dx[0] = w_ * x[1], dx[1] = -w_ * x[0];
+  }
   void do_output(double, ConstSpan x, ConstSpan, Span y) const override { y[0] = x[0]; }
   void do_initial_state(Span x0) const override { x0[0] = 0.0, x0[1] = 1.0; }
   double w_;
@@ -70,7 +72,8 @@ TEST(HgoVsc, GainsAndSlidingCoefficients) {
   EXPECT_NEAR(c.observer_gains()[1], 3.0 / 0.01, 1e-9);
   EXPECT_NEAR(c.observer_gains()[2], 1.0 / 0.001, 1e-6);
   ASSERT_EQ(c.sliding_coefficients().size(), 2u);
-  EXPECT_NEAR(c.sliding_coefficients()[0], 6.0, 1e-12);  // (s + 2)(s + 3) = s² + 5 s + 6: c1 = 6, c2 = 5
+  EXPECT_NEAR(c.sliding_coefficients()[0], 6.0,
+              1e-12);  // (s + 2)(s + 3) = s² + 5 s + 6: c1 = 6, c2 = 5
   EXPECT_NEAR(c.sliding_coefficients()[1], 5.0, 1e-12);
   p.sliding_poles = {-1.0};
   EXPECT_THROW(HgoVsc{p}, ParamError);  // ρ − 1 = 2 poles needed
@@ -79,7 +82,8 @@ TEST(HgoVsc, GainsAndSlidingCoefficients) {
 }
 
 TEST(HgoVsc, DerivativeEstimatesConvergeAsEpsilonShrinks) {
-  // Measured every h = 1e-6 s (held in between): ε well above h, the observer's own error O(ε) dominates.
+  // Measured every h = 1e-6 s (held in between): ε well above h, the observer's own error O(ε)
+  // dominates.
   const auto e1 = estimate_errors(1e-1), e2 = estimate_errors(1e-2), e3 = estimate_errors(1e-3);
   for (int i = 0; i < 3; ++i) {
     SCOPED_TRACE("estimate of derivative " + std::to_string(i));

@@ -16,7 +16,8 @@ namespace {
 /// ë = f(t) + γ v with |f| ≤ Φ: the second-order sliding dynamics the 2-VSC is designed for.
 class PerturbedDoubleIntegrator final : public Plant {
  public:
-  PerturbedDoubleIntegrator(double phi, double e0) : Plant("double_integrator", 2, 1, 1, false), phi_(phi), e0_(e0) {}
+  PerturbedDoubleIntegrator(double phi, double e0)
+      : Plant("double_integrator", 2, 1, 1, false), phi_(phi), e0_(e0) {}
 
  private:
   void do_derivatives(double t, ConstSpan x, ConstSpan u, Span dx) const override {
@@ -31,7 +32,9 @@ class PerturbedDoubleIntegrator final : public Plant {
 struct Trace : SignalSink {
   std::vector<double> t, y;
   void begin(const std::vector<std::string>&) override {}
-  void row(ConstSpan v) override { t.push_back(v[0]), y.push_back(v[3]); }  // columns t, reference, y_measured, y
+  void row(ConstSpan v) override {
+    t.push_back(v[0]), y.push_back(v[3]);
+  }  // columns t, reference, y_measured, y
   void end() override {}
 };
 
@@ -58,8 +61,10 @@ std::vector<std::pair<double, double>> extrema(const Trace& tr, std::size_t merg
   std::size_t last = 0;
   for (std::size_t k = 1; k + 1 < tr.y.size(); ++k) {
     if (!((tr.y[k] - tr.y[k - 1]) * (tr.y[k + 1] - tr.y[k]) < 0)) continue;
-    if (!out.empty() && k - last < merge) out.back().second = std::max(out.back().second, std::fabs(tr.y[k]));
-    else out.emplace_back(tr.t[k], std::fabs(tr.y[k]));
+    if (!out.empty() && k - last < merge)
+      out.back().second = std::max(out.back().second, std::fabs(tr.y[k]));
+    else
+      out.emplace_back(tr.t[k], std::fabs(tr.y[k]));
     last = k;
   }
   return out;
@@ -101,7 +106,7 @@ TEST(Vsc2, ExtremumSurvivesAnExactlyZeroDifference) {
   EXPECT_EQ(mem[1], 0.0);
   const double u = sample(1.5);  // falling now: the maximum 2 is the new e_M
   EXPECT_EQ(mem[1], 2.0);
-  EXPECT_EQ(u, 10.0);  // v = −V sgn(e − β e_M) = −10 sgn(1.5 − 1.8) = +10
+  EXPECT_EQ(u, 10.0);             // v = −V sgn(e − β e_M) = −10 sgn(1.5 − 1.8) = +10
   EXPECT_EQ(sample(1.9), -10.0);  // rising again: 1.5 was a minimum, e − β e_M = 1.9 − 1.35 > 0
 }
 

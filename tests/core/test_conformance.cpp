@@ -10,11 +10,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <ostream>
@@ -42,7 +42,8 @@ const Catalog& catalog() {
       std::size_t start = 0;
       while (start <= list.size()) {
         const std::size_t end = list.find(':', start);
-        const std::string path = list.substr(start, end == std::string::npos ? std::string::npos : end - start);
+        const std::string path =
+            list.substr(start, end == std::string::npos ? std::string::npos : end - start);
         if (!path.empty()) {
           try {
             load_plugin(path, cat);
@@ -71,7 +72,9 @@ struct Component {
   std::string name;
 };
 
-std::ostream& operator<<(std::ostream& os, const Component& c) { return os << c.kind << "/" << c.name; }
+std::ostream& operator<<(std::ostream& os, const Component& c) {
+  return os << c.kind << "/" << c.name;
+}
 
 template <class I>
 void collect(const Registry<I>& r, std::vector<Component>& out) {
@@ -128,8 +131,10 @@ std::unique_ptr<const ContinuousBlock> make_block(const Component& c, const Para
 
 /// Builds any component (the result is discarded).
 void make_any(const Component& c, const ParamMap& m) {
-  if (c.kind == "controllers") catalog().controllers.create(c.name, m);
-  else make_block(c, m);
+  if (c.kind == "controllers")
+    catalog().controllers.create(c.name, m);
+  else
+    make_block(c, m);
 }
 
 bool all_finite(const std::vector<double>& v) {
@@ -160,7 +165,8 @@ TEST_P(EntryConformance, DescriptionAndSchemaAreConsistent) {
     SCOPED_TRACE(s.name);
     EXPECT_FALSE(s.doc.empty()) << c << ": parameter " << s.name << " has no doc";
     // The default itself obeys the rule.
-    EXPECT_NO_THROW(s.coerce(s.default_value, c.name)) << c << ": default of " << s.name << " breaks " << s.rule();
+    EXPECT_NO_THROW(s.coerce(s.default_value, c.name))
+        << c << ": default of " << s.name << " breaks " << s.rule();
     if (s.type == ::vsclab::ParamType::Choice) {
       EXPECT_FALSE(s.choices.empty()) << c << "." << s.name;
     }
@@ -186,7 +192,8 @@ TEST_P(EntryConformance, UnknownParameterIsRefused) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Conformance, EntryConformance, ::testing::ValuesIn(all_components()), component_test_name);
+INSTANTIATE_TEST_SUITE_P(Conformance, EntryConformance, ::testing::ValuesIn(all_components()),
+                         component_test_name);
 
 TEST(ConformanceCatalog, EveryRegistryHasComponentsWithDescriptions) {
   const Catalog& c = catalog();
@@ -296,7 +303,8 @@ TEST_P(BlockConformance, LinearisationAtTheInitialStateIsFinite) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Conformance, BlockConformance, ::testing::ValuesIn(block_components()), component_test_name);
+INSTANTIATE_TEST_SUITE_P(Conformance, BlockConformance, ::testing::ValuesIn(block_components()),
+                         component_test_name);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(BlockConformance);
 
 // ---------------------------------------------------------------------------------------------
@@ -329,8 +337,8 @@ struct Trace {
   std::vector<std::vector<double>> u, memory, dx;
 };
 
-Trace run_samples(const Controller& k, const std::vector<double>& memory_after_reset, const std::vector<double>& x,
-                  int n) {
+Trace run_samples(const Controller& k, const std::vector<double>& memory_after_reset,
+                  const std::vector<double>& x, int n) {
   Trace tr;
   std::vector<double> memory = memory_after_reset;
   const std::vector<double> ref(k.num_inputs(), 1.0);
@@ -377,8 +385,8 @@ TEST_P(ControllerConformance, ResetAndSampleAreFiniteAndRepeatable) {
   EXPECT_EQ(a.u, d.u) << c;
 }
 
-INSTANTIATE_TEST_SUITE_P(Conformance, ControllerConformance, ::testing::ValuesIn(controller_components()),
-                         component_test_name);
+INSTANTIATE_TEST_SUITE_P(Conformance, ControllerConformance,
+                         ::testing::ValuesIn(controller_components()), component_test_name);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ControllerConformance);
 
 // ---------------------------------------------------------------------------------------------
@@ -406,7 +414,8 @@ std::vector<std::pair<std::string, ParamValue>> bad_values(const ParamSpec& s) {
   switch (s.type) {
     case ::vsclab::ParamType::Real:
       out.emplace_back("nan", kNaN);
-      if (!r.allow_infinite) out.emplace_back("plus_inf", kInf), out.emplace_back("minus_inf", -kInf);
+      if (!r.allow_infinite)
+        out.emplace_back("plus_inf", kInf), out.emplace_back("minus_inf", -kInf);
       if (!std::isinf(r.lo)) out.emplace_back("below_lo", just_below(r));
       if (!std::isinf(r.hi)) out.emplace_back("above_hi", just_above(r));
       out.emplace_back("wrong_type", std::string("1"));
@@ -437,7 +446,9 @@ std::vector<std::pair<std::string, ParamValue>> bad_values(const ParamSpec& s) {
     case ::vsclab::ParamType::RealList: {
       const auto& def = std::get<std::vector<double>>(s.default_value);
       const double fill = def.empty() ? 0.0 : def.front();
-      if (s.min_size > 0) out.emplace_back("too_short", std::vector<double>(def.begin(), def.begin() + (s.min_size - 1)));
+      if (s.min_size > 0)
+        out.emplace_back("too_short",
+                         std::vector<double>(def.begin(), def.begin() + (s.min_size - 1)));
       if (s.max_size != std::numeric_limits<std::size_t>::max() && r.contains(fill)) {
         std::vector<double> v = def;
         v.resize(s.max_size + 1, fill);
@@ -475,18 +486,20 @@ TEST_P(ParamConformance, BadValueIsRefusedNamingTheParameter) {
   SCOPED_TRACE(::testing::PrintToString(p));
   // The generator's premise: the schema itself refuses the value.
   const auto& specs = specs_of(p.component);
-  const auto spec = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == p.param; });
+  const auto spec = std::find_if(specs.begin(), specs.end(),
+                                 [&](const ParamSpec& s) { return s.name == p.param; });
   ASSERT_NE(spec, specs.end());
   EXPECT_THROW(spec->coerce(p.bad, p.component.name), ConfigError) << "rule " << spec->rule();
   // The factory refuses it too, with a message that names the component and the parameter.
   try {
     make_any(p.component, {{p.param, p.bad}});
-    ADD_FAILURE() << p.component << " accepted " << p.param << " = " << to_string(p.bad) << " (" << p.label
-                  << "; rule: " << spec->rule() << ")";
+    ADD_FAILURE() << p.component << " accepted " << p.param << " = " << to_string(p.bad) << " ("
+                  << p.label << "; rule: " << spec->rule() << ")";
   } catch (const ConfigError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find(p.param), std::string::npos) << "message does not name the parameter: " << m;
-    EXPECT_NE(m.find(p.component.name), std::string::npos) << "message does not name the component: " << m;
+    EXPECT_NE(m.find(p.component.name), std::string::npos)
+        << "message does not name the component: " << m;
     if (p.label == "typo") {
       EXPECT_NE(m.find("did you mean"), std::string::npos) << m;
     }
@@ -498,8 +511,8 @@ TEST_P(ParamConformance, BadValueIsRefusedNamingTheParameter) {
 INSTANTIATE_TEST_SUITE_P(Conformance, ParamConformance, ::testing::ValuesIn(param_cases()),
                          [](const ::testing::TestParamInfo<ParamCase>& info) {
                            const auto& p = info.param;
-                           return sanitize(p.component.kind + "_" + p.component.name + "__" + p.param + "__" +
-                                           p.label);
+                           return sanitize(p.component.kind + "_" + p.component.name + "__" +
+                                           p.param + "__" + p.label);
                          });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ParamConformance);
 

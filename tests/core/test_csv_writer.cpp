@@ -26,7 +26,8 @@ class coreCsvWriter : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("vsclab_csv_" + std::to_string(::getpid()) + "_" + info->name());
+    dir_ = fs::temp_directory_path() /
+           ("vsclab_csv_" + std::to_string(::getpid()) + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -82,7 +83,8 @@ TEST_F(coreCsvWriter, DestroyingWithoutEndRemovesThePartialFile) {
   {
     CsvWriter w(p);
     w.begin({"a"});
-    for (int i = 0; i < 20000; ++i) w.row(std::vector<double>{static_cast<double>(i)});  // past one buffer flush
+    for (int i = 0; i < 20000; ++i)
+      w.row(std::vector<double>{static_cast<double>(i)});  // past one buffer flush
     ASSERT_TRUE(fs::exists(dir_ / "aborted.csv.part"));
   }
   EXPECT_FALSE(fs::exists(p));

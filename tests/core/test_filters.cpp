@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <complex>
+#include <cstdlib>
 #include <numbers>
 #include <vector>
 
@@ -21,7 +21,8 @@ using cd = std::complex<double>;
 constexpr double kPi = std::numbers::pi;
 
 /// Classical RK4 on block.derivatives() with constant input u, n steps of h from x.
-std::vector<double> rk4(const ContinuousBlock& b, std::vector<double> x, double u, double h, int n) {
+std::vector<double> rk4(const ContinuousBlock& b, std::vector<double> x, double u, double h,
+                        int n) {
   const std::size_t m = x.size();
   std::vector<double> k1(m), k2(m), k3(m), k4(m), tmp(m);
   const std::vector<double> uu{u};
@@ -81,7 +82,8 @@ TEST(coreFirstOrderLag, MagnitudeFollowsKOverSqrtOnePlusOmegaTauSquared) {
     EXPECT_NEAR(std::arg(g), -std::atan(w * tau), 1e-9);
   }
   // -20 dB/decade well above the corner.
-  const double a1 = std::abs(frequency_response(ss, 1e3 / tau)), a2 = std::abs(frequency_response(ss, 1e4 / tau));
+  const double a1 = std::abs(frequency_response(ss, 1e3 / tau)),
+               a2 = std::abs(frequency_response(ss, 1e4 / tau));
   EXPECT_NEAR(20.0 * std::log10(a1 / a2), 20.0, 1e-4);
 }
 
@@ -214,7 +216,8 @@ TEST(coreTransferFunction, TimeDomainStepOfSecondOrder) {
   const auto x = rk4(tf, {0.0, 0.0}, 1.0, 1e-3, 2000);
   const double t = 2.0;
   // RK4 at h = 1e-3 on |λ| ≈ 2.2: global error ~ 1e-13.
-  EXPECT_NEAR(output_of(tf, x, 1.0), 0.2 * (1.0 - std::exp(-t) * (std::cos(2 * t) + 0.5 * std::sin(2 * t))), 1e-11);
+  EXPECT_NEAR(output_of(tf, x, 1.0),
+              0.2 * (1.0 - std::exp(-t) * (std::cos(2 * t) + 0.5 * std::sin(2 * t))), 1e-11);
 }
 
 TEST(coreTransferFunction, ImproperNumeratorIsRefused) {
@@ -264,7 +267,8 @@ TEST(coreTransferFunction, BothListsEmptyAreRefused) {
 }
 
 TEST(coreTransferFunction, NonFiniteCoefficientsAreRefused) {
-  EXPECT_THROW(TransferFunction({.numerator = {std::nan("")}, .denominator = {1.0, 1.0}}), ParamError);
+  EXPECT_THROW(TransferFunction({.numerator = {std::nan("")}, .denominator = {1.0, 1.0}}),
+               ParamError);
   EXPECT_THROW(TransferFunction({.numerator = {1.0}, .denominator = {1.0, HUGE_VAL}}), ParamError);
 }
 

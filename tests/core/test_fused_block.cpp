@@ -43,7 +43,7 @@ void expect_same_as_separate_calls(const ContinuousBlock& b, const std::string& 
     EXPECT_EQ(y1, y2) << what;
     EXPECT_EQ(dx1, dx2) << what;
     std::vector<double> y3(no, -7.0), dx3(ns, -7.0);
-    b.evaluate(t, x.data(), u.data(), y3.data(), nullptr);  // output only
+    b.evaluate(t, x.data(), u.data(), y3.data(), nullptr);   // output only
     b.evaluate(t, x.data(), u.data(), nullptr, dx3.data());  // derivatives only
     EXPECT_EQ(y1, y3) << what;
     EXPECT_EQ(dx1, dx3) << what;

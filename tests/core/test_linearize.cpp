@@ -28,7 +28,9 @@ class Pendulum final : public Plant {
     dx[0] = x[1];
     dx[1] = -9.81 * std::sin(x[0]) - 0.3 * x[1] + u[0];
   }
-  void do_output(double, ConstSpan x, ConstSpan u, Span y) const override { y[0] = std::sin(x[0]) + u[0] * u[0]; }
+  void do_output(double, ConstSpan x, ConstSpan u, Span y) const override {
+    y[0] = std::sin(x[0]) + u[0] * u[0];
+  }
 };
 
 /// One input, two outputs [x, 2x] — to test size checks.
@@ -37,8 +39,12 @@ class TwoOut final : public Filter {
   TwoOut() : Filter("two_out", 1, 1, 2, false) {}
 
  private:
-  void do_derivatives(double, ConstSpan x, ConstSpan u, Span dx) const override { dx[0] = u[0] - x[0]; }
-  void do_output(double, ConstSpan x, ConstSpan, Span y) const override { y[0] = x[0], y[1] = 2 * x[0]; }
+  void do_derivatives(double, ConstSpan x, ConstSpan u, Span dx) const override {
+    dx[0] = u[0] - x[0];
+  }
+  void do_output(double, ConstSpan x, ConstSpan, Span y) const override {
+    y[0] = x[0], y[1] = 2 * x[0];
+  }
 };
 
 TEST(coreLinearize, MassSpringDamperMatrices) {

@@ -43,13 +43,15 @@ struct DemoParams {
   std::vector<double> poles{1.0, 2.0};
   std::vector<double> six{0, 0, 0, 0, 0, 0};
   static const ParamSchema<DemoParams>& schema() {
-    static const auto s = ParamSchema<DemoParams>("demo")
-        .real("tau_s", &DemoParams::tau_s, "s", Range::positive(), "a time constant")
-        .integer("count", &DemoParams::count, "-", Range::at_least(1), "a count")
-        .flag("enabled", &DemoParams::enabled, "a flag")
-        .choice("method", &DemoParams::method, {"euler", "midpoint", "rk4"}, "a method")
-        .reals("poles", &DemoParams::poles, "rad/s", Range::non_negative(), 2, 3, "two or three poles")
-        .reals("six", &DemoParams::six, "m", Range::any(), 6, 6, "exactly six values");
+    static const auto s =
+        ParamSchema<DemoParams>("demo")
+            .real("tau_s", &DemoParams::tau_s, "s", Range::positive(), "a time constant")
+            .integer("count", &DemoParams::count, "-", Range::at_least(1), "a count")
+            .flag("enabled", &DemoParams::enabled, "a flag")
+            .choice("method", &DemoParams::method, {"euler", "midpoint", "rk4"}, "a method")
+            .reals("poles", &DemoParams::poles, "rad/s", Range::non_negative(), 2, 3,
+                   "two or three poles")
+            .reals("six", &DemoParams::six, "m", Range::any(), 6, 6, "exactly six values");
     return s;
   }
 };
@@ -104,8 +106,8 @@ TEST(coreRange, ClosedAndOpenIntervals) {
 }
 
 TEST(coreRange, NaNIsAlwaysRefused) {
-  for (const Range& r : {Range::any(), Range::any().with_infinite(), Range::positive(), Range::closed(-1, 1),
-                         Range::open(0, 1).with_infinite()}) {
+  for (const Range& r : {Range::any(), Range::any().with_infinite(), Range::positive(),
+                         Range::closed(-1, 1), Range::open(0, 1).with_infinite()}) {
     SCOPED_TRACE(r.describe());
     EXPECT_FALSE(r.contains(kNaN));
   }
@@ -141,7 +143,8 @@ TEST(coreParamSpec, IntegerIsAcceptedForReal) {
 }
 
 TEST(coreParamSpec, WrongTypeIsRefused) {
-  const std::string m1 = config_error_message([] { spec("tau_s").coerce(std::string("0.1"), "demo"); });
+  const std::string m1 =
+      config_error_message([] { spec("tau_s").coerce(std::string("0.1"), "demo"); });
   EXPECT_NE(m1.find("wrong type"), std::string::npos) << m1;
   EXPECT_NE(m1.find("tau_s"), std::string::npos) << m1;
   EXPECT_THROW(spec("tau_s").coerce(true, "demo"), ParamError);
@@ -168,12 +171,15 @@ TEST(coreParamSpec, IntegerAcceptsIntegralRealsOnly) {
 }
 
 TEST(coreParamSpec, ChoiceTypoSuggestsTheNearestOption) {
-  EXPECT_EQ(std::get<std::string>(spec("method").coerce(std::string("midpoint"), "demo")), "midpoint");
-  const std::string m = config_error_message([] { spec("method").coerce(std::string("rk5"), "demo"); });
+  EXPECT_EQ(std::get<std::string>(spec("method").coerce(std::string("midpoint"), "demo")),
+            "midpoint");
+  const std::string m =
+      config_error_message([] { spec("method").coerce(std::string("rk5"), "demo"); });
   EXPECT_NE(m.find("did you mean \"rk4\""), std::string::npos) << m;
   EXPECT_NE(m.find("must be one of: euler, midpoint, rk4"), std::string::npos) << m;
   // Nothing close: the options are listed, nothing is suggested.
-  const std::string far = config_error_message([] { spec("method").coerce(std::string("xyzzy_plugh"), "demo"); });
+  const std::string far =
+      config_error_message([] { spec("method").coerce(std::string("xyzzy_plugh"), "demo"); });
   EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
   EXPECT_NE(far.find("euler, midpoint, rk4"), std::string::npos) << far;
 }
@@ -210,14 +216,16 @@ TEST(coreParamSpec, RuleWording) {
   EXPECT_EQ(spec("tau_s").rule(), "must be > 0 (s)");
   EXPECT_EQ(spec("count").rule(), "must be an integer >= 1");
   EXPECT_EQ(spec("enabled").rule(), "must be true or false");
-  EXPECT_EQ(spec("six").rule().rfind("must be a list of exactly 6 numbers", 0), 0u) << spec("six").rule();
+  EXPECT_EQ(spec("six").rule().rfind("must be a list of exactly 6 numbers", 0), 0u)
+      << spec("six").rule();
 }
 
 // ---------------------------------------------------------------------------------------------
 // ParamSchema
 
 TEST(coreParamSchema, FromMapOverridesOnlyTheGivenKeys) {
-  const DemoParams p = DemoParams::schema().from_map({{"tau_s", std::int64_t{2}}, {"method", std::string("euler")}});
+  const DemoParams p =
+      DemoParams::schema().from_map({{"tau_s", std::int64_t{2}}, {"method", std::string("euler")}});
   EXPECT_EQ(p.tau_s, 2.0);
   EXPECT_EQ(p.method, "euler");
   EXPECT_EQ(p.count, 3);  // default
@@ -239,7 +247,9 @@ TEST(coreParamSchema, SpecsCarryTheDefaults) {
 }
 
 TEST(coreParamSchema, UnknownKeyNamesTheNearestKey) {
-  const std::string m = config_error_message([] { FirstOrderLagParams::schema().from_map({{"tua_s", 0.1}}); });
+  const std::string m = config_error_message([] {
+    FirstOrderLagParams::schema().from_map({{"tua_s", 0.1}});
+  });
   EXPECT_NE(m.find("first_order_lag"), std::string::npos) << m;
   EXPECT_NE(m.find("\"tua_s\""), std::string::npos) << m;
   EXPECT_NE(m.find("did you mean \"tau_s\""), std::string::npos) << m;
@@ -248,8 +258,9 @@ TEST(coreParamSchema, UnknownKeyNamesTheNearestKey) {
 }
 
 TEST(coreParamSchema, UnknownKeyWithoutNearMatchListsTheKnownKeys) {
-  const std::string m =
-      config_error_message([] { FirstOrderLagParams::schema().from_map({{"nonsense_key_xyz", 1.0}}); });
+  const std::string m = config_error_message([] {
+    FirstOrderLagParams::schema().from_map({{"nonsense_key_xyz", 1.0}});
+  });
   EXPECT_EQ(m.find("did you mean"), std::string::npos) << m;
   EXPECT_NE(m.find("tau_s, gain, initial_output"), std::string::npos) << m;
 }

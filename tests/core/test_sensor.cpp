@@ -108,11 +108,13 @@ TEST(coreSensor, GaussianNoiseStatistics) {
   const double sd = 0.25;
   const Sensor s({.noise = "gaussian", .std_dev = sd, .seed = 5});
   const Moments m = noise_moments(s);
-  // std of the mean: σ/√N ≈ 3.2e-3 σ → bound 2e-2 σ; relative std of the sample std: 1/√(2N) ≈ 2.2e-3 → 2 %.
+  // std of the mean: σ/√N ≈ 3.2e-3 σ → bound 2e-2 σ; relative std of the sample std: 1/√(2N)
+  // ≈ 2.2e-3 → 2 %.
   EXPECT_LT(std::fabs(m.mean), 2e-2 * sd);
   EXPECT_NEAR(std::sqrt(m.var) / sd, 1.0, 0.02);
-  // Shape: P(|n| < σ) = 0.6827 (std of the fraction ≈ 1.5e-3), and tails beyond 3σ exist but are rare
-  // (expected 0.27 %, i.e. ~270 samples). A uniform of the same σ would give 0.577 and no tail.
+  // Shape: P(|n| < σ) = 0.6827 (std of the fraction ≈ 1.5e-3), and tails beyond 3σ exist but are
+  // rare (expected 0.27 %, i.e. ~270 samples). A uniform of the same σ would give 0.577 and no
+  // tail.
   int inside = 0, tail = 0;
   for (int j = 0; j < kSamples; ++j) {
     const double n = measure1(s, static_cast<std::uint64_t>(j), 0.0);
@@ -147,7 +149,8 @@ TEST(coreSensor, ParametersAreChecked) {
     FAIL() << "typo accepted";
   } catch (const ParamError& e) {
     EXPECT_EQ(e.key(), "noise");
-    EXPECT_NE(std::string(e.what()).find("did you mean \"gaussian\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("did you mean \"gaussian\""), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(Sensor({.noise = "uniform", .amplitude = -1.0}), ParamError);
   EXPECT_THROW(Sensor({.std_dev = -0.1}), ParamError);

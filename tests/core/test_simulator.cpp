@@ -82,7 +82,9 @@ ClosedLoop msd_loop(const MassSpringDamperParams& p, std::shared_ptr<const Contr
   return loop;
 }
 
-std::shared_ptr<const Controller> passive(double u0) { return std::make_shared<Passive>(PassiveParams{.u0 = u0}); }
+std::shared_ptr<const Controller> passive(double u0) {
+  return std::make_shared<Passive>(PassiveParams{.u0 = u0});
+}
 
 RunSettings settings(double t_end, double h, const std::string& stepper = "rk4") {
   RunSettings s;
@@ -114,15 +116,17 @@ std::string config_error_message(F&& f) {
   return {};
 }
 
-bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+bool has(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Accuracy against closed-form solutions
 
 TEST(simulatorMsd, SignalNames) {
   Simulator sim(msd_loop({}, passive(0.0)), settings(1.0, 1e-3));
-  EXPECT_EQ(sim.signal_names(),
-            (std::vector<std::string>{"t", "reference", "y_measured", "y", "command", "actuator", "plant_input"}));
+  EXPECT_EQ(sim.signal_names(), (std::vector<std::string>{"t", "reference", "y_measured", "y",
+                                                          "command", "actuator", "plant_input"}));
   EXPECT_EQ(sim.num_states(), 2);
   EXPECT_EQ(sim.num_steps(), 1000);
 
@@ -131,9 +135,10 @@ TEST(simulatorMsd, SignalNames) {
   RunSettings s = settings(1.0, 1e-3);
   s.record_states = true;
   Simulator with_states(std::move(loop), s);
-  EXPECT_EQ(with_states.signal_names(),
-            (std::vector<std::string>{"t", "reference", "y_measured", "y", "command", "filter1", "actuator",
-                                      "plant_input", "plant.x", "plant.v", "filter1.x0"}));
+  EXPECT_EQ(
+      with_states.signal_names(),
+      (std::vector<std::string>{"t", "reference", "y_measured", "y", "command", "filter1",
+                                "actuator", "plant_input", "plant.x", "plant.v", "filter1.x0"}));
   EXPECT_EQ(with_states.num_states(), 3);
 }
 
@@ -198,11 +203,13 @@ TEST(simulatorMsd, ForcedResponseMatchesClosedForm) {
 
 TEST(simulatorMsd, DisturbanceAddsToTheInput) {
   // u + d = 3 + 2 gives the same motion as u = 5.
-  const MemorySink a = run_ok(Simulator(msd_loop({.disturbance_N = 2.0}, passive(3.0)), settings(1.0, 1e-3)));
+  const MemorySink a =
+      run_ok(Simulator(msd_loop({.disturbance_N = 2.0}, passive(3.0)), settings(1.0, 1e-3)));
   const MsdExact ex{1.0, 2.0, 100.0, 5.0, 0.0, 0.0};
   const auto t = a.column("t"), y = a.column("y");
   for (std::size_t k = 0; k < t.size(); ++k) ASSERT_NEAR(y[k], ex.x(t[k]), 5e-10) << t[k];
-  EXPECT_EQ(a.column("plant_input").back(), 3.0);  // the disturbance is not part of the applied input
+  EXPECT_EQ(a.column("plant_input").back(),
+            3.0);  // the disturbance is not part of the applied input
 }
 
 TEST(simulatorMsd, NonZeroStartTime) {
@@ -258,12 +265,15 @@ double observed_order(const std::string& stepper, double h) {
 // term cannot vanish at t_end. ω_n h ≤ 0.2 keeps the next term of the error expansion within a
 // few per cent, and the errors (≥ 1e-6) are far above round-off.
 TEST(simulatorOrder, Rk4IsFourthOrder) { EXPECT_NEAR(observed_order("rk4", 0.02), 4.0, 0.3); }
-TEST(simulatorOrder, MidpointIsSecondOrder) { EXPECT_NEAR(observed_order("midpoint", 2e-3), 2.0, 0.2); }
+TEST(simulatorOrder, MidpointIsSecondOrder) {
+  EXPECT_NEAR(observed_order("midpoint", 2e-3), 2.0, 0.2);
+}
 TEST(simulatorOrder, EulerIsFirstOrder) { EXPECT_NEAR(observed_order("euler", 1e-3), 1.0, 0.15); }
 
 TEST(simulatorOrder, HigherOrderIsMoreAccurateAtTheSameStep) {
   const double h = 5e-3;
-  const double e_euler = end_error("euler", h), e_mid = end_error("midpoint", h), e_rk4 = end_error("rk4", h);
+  const double e_euler = end_error("euler", h), e_mid = end_error("midpoint", h),
+               e_rk4 = end_error("rk4", h);
   EXPECT_LT(e_mid, e_euler / 10);
   EXPECT_LT(e_rk4, e_mid / 10);
   EXPECT_GT(e_rk4, 1e-13);  // above round-off: the comparison means something
@@ -274,7 +284,8 @@ TEST(simulatorOrder, HigherOrderIsMoreAccurateAtTheSameStep) {
 
 // A stiff, well-damped MSD under PI: m = 1, c = 20, k = 100; kp = 100, ki = 1000 gives the
 // continuous characteristic polynomial s³ + 20 s² + 200 s + 1000 = (s + 10)(s² + 10 s + 100).
-const MassSpringDamperParams kStiff{.mass_kg = 1.0, .damping_N_s_per_m = 20.0, .stiffness_N_per_m = 100.0};
+const MassSpringDamperParams kStiff{
+    .mass_kg = 1.0, .damping_N_s_per_m = 20.0, .stiffness_N_per_m = 100.0};
 
 TEST(simulatorZoh, CommandIsHeldBetweenControllerSamples) {
   const double h = 1e-3;
@@ -305,8 +316,8 @@ TEST(simulatorZoh, CommandIsHeldBetweenControllerSamples) {
 }
 
 TEST(simulatorZoh, ControllerEveryStepByDefault) {
-  const MemorySink out = run_ok(Simulator(
-      msd_loop(kStiff, std::make_shared<Pi>(PiParams{.kp = 100.0, .ki = 1000.0})), [] {
+  const MemorySink out = run_ok(
+      Simulator(msd_loop(kStiff, std::make_shared<Pi>(PiParams{.kp = 100.0, .ki = 1000.0})), [] {
         RunSettings s = settings(0.2, 1e-3);
         s.reference = 0.01;
         return s;
@@ -340,7 +351,8 @@ TEST(simulatorSensor, NoisePeriodHoldsTheNoise) {
   const auto ym = out.column("y_measured"), y = out.column("y");
   for (std::size_t k = 0; k < y.size(); ++k) {
     double expected = 0.0;
-    sensor.measure(k / 20, ConstSpan(&y[k], 1), Span(&expected, 1));  // noise sample j = floor(k h / (20 h))
+    sensor.measure(k / 20, ConstSpan(&y[k], 1),
+                   Span(&expected, 1));  // noise sample j = floor(k h / (20 h))
     ASSERT_EQ(ym[k], expected) << "step " << k;
     // Measured every step (y moves) but with the noise held for 20 steps.
     if (k % 20 != 0) {
@@ -380,18 +392,20 @@ TEST(simulatorPi, IntegralActionRemovesAConstantDisturbance) {
   p.disturbance_N = 5.0;
   const double r = 0.02;
   RunResult res;
-  const MemorySink pi = run_ok(Simulator(msd_loop(p, std::make_shared<Pi>(PiParams{.kp = 100.0, .ki = 1000.0})),
-                                         pi_settings(4.0, r)),
-                               &res);
+  const MemorySink pi =
+      run_ok(Simulator(msd_loop(p, std::make_shared<Pi>(PiParams{.kp = 100.0, .ki = 1000.0})),
+                       pi_settings(4.0, r)),
+             &res);
   // Slowest closed-loop mode e^{−5t}: after 4 s the transient is ~ e^{−20} of the initial error.
   EXPECT_LT(std::fabs(pi.column("y").back() - r), 1e-3 * r);
   // The command settles at the force that balances spring and disturbance: k r − d.
   EXPECT_NEAR(pi.column("command").back(), 100.0 * r - 5.0, 1e-3);
 
   // Without integral action the steady-state error is (k r − d) / (k + kp) ≠ 0.
-  const MemorySink p_only = run_ok(
-      Simulator(msd_loop(p, std::make_shared<Pi>(PiParams{.kp = 100.0, .ki = 0.0})), pi_settings(4.0, r)));
-  EXPECT_NEAR(p_only.column("y").back() - r, (5.0 - 100.0 * r) / (100.0 + 100.0), 1e-6) << "P-only steady state";
+  const MemorySink p_only = run_ok(Simulator(
+      msd_loop(p, std::make_shared<Pi>(PiParams{.kp = 100.0, .ki = 0.0})), pi_settings(4.0, r)));
+  EXPECT_NEAR(p_only.column("y").back() - r, (5.0 - 100.0 * r) / (100.0 + 100.0), 1e-6)
+      << "P-only steady state";
   EXPECT_GT(std::fabs(p_only.column("y").back() - r), 100 * std::fabs(pi.column("y").back() - r));
 }
 
@@ -400,7 +414,8 @@ TEST(simulatorPi, ClampingAntiWindupLimitsOvershoot) {
   // transient wants far more (kp r alone is 1.5): the command saturates for a long while.
   const double r = 0.015, limit = 1.6;
   auto run = [&](const std::string& aw) {
-    const PiParams pp{.kp = 100.0, .ki = 1000.0, .u0 = 0.0, .u_min = -limit, .u_max = limit, .anti_windup = aw};
+    const PiParams pp{
+        .kp = 100.0, .ki = 1000.0, .u0 = 0.0, .u_min = -limit, .u_max = limit, .anti_windup = aw};
     return run_ok(Simulator(msd_loop(kStiff, std::make_shared<Pi>(pp)), pi_settings(6.0, r)));
   };
   const MemorySink clamp = run("clamping"), none = run("none");
@@ -444,7 +459,9 @@ class TwoOut final : public Filter {
   TwoOut() : Filter("two_out", 1, 1, 2, false) {}
 
  private:
-  void do_derivatives(double, ConstSpan x, ConstSpan u, Span dx) const override { dx[0] = u[0] - x[0]; }
+  void do_derivatives(double, ConstSpan x, ConstSpan u, Span dx) const override {
+    dx[0] = u[0] - x[0];
+  }
   void do_output(double, ConstSpan x, ConstSpan, Span y) const override { y[0] = y[1] = x[0]; }
 };
 
@@ -462,7 +479,8 @@ TEST(simulatorConfig, SizeMismatchNamesTheBlocks) {
   {
     ClosedLoop loop = msd_loop({}, passive(0.0));
     loop.filters.push_back(std::make_shared<TwoOut>());
-    const std::string m = config_error_message([&] { Simulator(std::move(loop), settings(1.0, 1e-3)); });
+    const std::string m =
+        config_error_message([&] { Simulator(std::move(loop), settings(1.0, 1e-3)); });
     EXPECT_TRUE(has(m, "ideal_gain")) << m;
     EXPECT_TRUE(has(m, "filter 1 (two_out)")) << m;
     EXPECT_TRUE(has(m, "2 output")) << m;
@@ -471,7 +489,8 @@ TEST(simulatorConfig, SizeMismatchNamesTheBlocks) {
     ClosedLoop loop = msd_loop({}, passive(0.0));
     loop.filters.push_back(std::make_shared<FirstOrderLag>());
     loop.filters.push_back(std::make_shared<TwoIn>());
-    const std::string m = config_error_message([&] { Simulator(std::move(loop), settings(1.0, 1e-3)); });
+    const std::string m =
+        config_error_message([&] { Simulator(std::move(loop), settings(1.0, 1e-3)); });
     EXPECT_TRUE(has(m, "filter 2 (two_in) has 2 input(s)")) << m;
     EXPECT_TRUE(has(m, "filter 1 (first_order_lag)")) << m;
   }
@@ -515,21 +534,26 @@ TEST(simulatorConfig, ControllerPeriodMustBeAMultipleOfTheStep) {
   EXPECT_THROW(Simulator(loop, settings(1.0, 1e-3)), ParamError);
   loop.controller_slot.sample_period_s = -1e-3;
   EXPECT_THROW(Simulator(loop, settings(1.0, 1e-3)), ParamError);
-  loop.controller_slot.sample_period_s = 3e-3;  // an exact multiple, even though 3e-3 / 1e-3 is not exactly 3
+  loop.controller_slot.sample_period_s =
+      3e-3;  // an exact multiple, even though 3e-3 / 1e-3 is not exactly 3
   EXPECT_NO_THROW(Simulator(loop, settings(1.0, 1e-3)));
 }
 
 TEST(simulatorConfig, SensorPeriodsMustBeMultiplesOfTheStep) {
   ClosedLoop loop = msd_loop({}, passive(0.0));
   loop.sensor = Sensor({.sample_period_s = 2.5e-3});
-  EXPECT_TRUE(has(config_error_message([&] { Simulator(loop, settings(1.0, 1e-3)); }), "sensor: sample_period_s"));
+  EXPECT_TRUE(has(config_error_message([&] { Simulator(loop, settings(1.0, 1e-3)); }),
+                  "sensor: sample_period_s"));
   loop.sensor = Sensor({.noise_period_s = 1.2e-3});
-  EXPECT_TRUE(has(config_error_message([&] { Simulator(loop, settings(1.0, 1e-3)); }), "sensor: noise_period_s"));
+  EXPECT_TRUE(has(config_error_message([&] { Simulator(loop, settings(1.0, 1e-3)); }),
+                  "sensor: noise_period_s"));
 }
 
 TEST(simulatorConfig, TimeGridIsChecked) {
   const ClosedLoop loop = msd_loop({}, passive(0.0));
-  auto message = [&](const RunSettings& s) { return config_error_message([&] { Simulator(loop, s); }); };
+  auto message = [&](const RunSettings& s) {
+    return config_error_message([&] { Simulator(loop, s); });
+  };
   RunSettings s = settings(1.0, 1e-3);
   s.t_eval_start_s = 1.0;  // must be < t_end
   EXPECT_TRUE(has(message(s), "t_eval_start_s")) << message(s);
@@ -557,10 +581,12 @@ TEST(simulatorRecord, DecimationKeepsEveryNthAndTheLastRow) {
   s.decimation = 7;
   const MemorySink out = run_ok(Simulator(msd_loop({.x0_m = 1.0}, passive(0.0)), s));
   ASSERT_EQ(out.rows.size(), 16u);  // k = 0, 7, …, 98, and k = 100
-  for (std::size_t i = 0; i + 1 < out.rows.size(); ++i) EXPECT_EQ(out.rows[i][0], static_cast<double>(7 * i) * 1e-3);
+  for (std::size_t i = 0; i + 1 < out.rows.size(); ++i)
+    EXPECT_EQ(out.rows[i][0], static_cast<double>(7 * i) * 1e-3);
   EXPECT_EQ(out.rows.back()[0], 100 * 1e-3);
   // The decimated rows are the same numbers as the full recording.
-  const MemorySink full = run_ok(Simulator(msd_loop({.x0_m = 1.0}, passive(0.0)), settings(0.1, 1e-3)));
+  const MemorySink full =
+      run_ok(Simulator(msd_loop({.x0_m = 1.0}, passive(0.0)), settings(0.1, 1e-3)));
   EXPECT_EQ(out.rows[3], full.rows[21]);
   EXPECT_EQ(out.rows.back(), full.rows.back());
 }
@@ -624,10 +650,12 @@ TEST(simulatorFailure, ExplodingStateStopsTheRun) {
   MemorySink sink;
   const RunResult r = sim.run(&sink);
   ASSERT_FALSE(r.ok);
-  EXPECT_TRUE(has(r.reason, "plant (anti_damped) state v")) << r.reason;  // v ≈ ω_n x grows past the limit first
+  EXPECT_TRUE(has(r.reason, "plant (anti_damped) state v"))
+      << r.reason;  // v ≈ ω_n x grows past the limit first
   EXPECT_TRUE(has(r.reason, "divergence_limit")) << r.reason;
   EXPECT_TRUE(has(r.reason, fmt::format("t = {} s", r.t_stop_s))) << r.reason;
-  // |v| ≈ 10 e^{t}: the limit 100 is crossed near t = ln 10 ≈ 2.3 s (within one oscillation period).
+  // |v| ≈ 10 e^{t}: the limit 100 is crossed near t = ln 10 ≈ 2.3 s (within one oscillation
+  // period).
   EXPECT_GT(r.t_stop_s, 1.5);
   EXPECT_LT(r.t_stop_s, 3.5);
   EXPECT_LT(r.steps, sim.num_steps());
@@ -772,7 +800,8 @@ TEST(simulatorMetrics, ReachingTimeIsTheLastEntryIntoTheBand) {
     if (std::fabs(y[k] - r) > band) last_outside = k;
     if (k > 0 && std::fabs(y[k] - r) <= band && std::fabs(y[k - 1] - r) > band) ++entries;
   }
-  ASSERT_GE(entries, 3) << "the response must enter the band repeatedly for this test to mean something";
+  ASSERT_GE(entries, 3)
+      << "the response must enter the band repeatedly for this test to mean something";
   ASSERT_LT(last_outside + 1, y.size());
   EXPECT_EQ(res.metrics.reaching_time_s, t[last_outside + 1]);
   // Against the closed form on the same grid (the numerical error, ~1e-11, can move it by one
@@ -795,7 +824,8 @@ TEST(simulatorMetrics, WindowedMetricsMatchTheRecordedSignals) {
   loop.controller_slot.sample_period_s = 5e-3;
   RunResult res;
   const MemorySink out = run_ok(Simulator(std::move(loop), s), &res);
-  const auto t = out.column("t"), y = out.column("y"), u = out.column("command"), pin = out.column("plant_input");
+  const auto t = out.column("t"), y = out.column("y"), u = out.column("command"),
+             pin = out.column("plant_input");
   double max_e = 0, t_max = 0, sum_e2 = 0, sum_u2 = 0, tv = 0, sum_y = 0, peak_u = 0;
   std::size_t n = 0;
   for (std::size_t k = 300; k < t.size(); ++k) {  // t_k = k h ≥ 0.3 s
@@ -818,7 +848,8 @@ TEST(simulatorMetrics, WindowedMetricsMatchTheRecordedSignals) {
   EXPECT_GT(tv, 0.0);
   EXPECT_NEAR(m.command_tv_per_s, tv / 0.7, 1e-9 * tv);
   EXPECT_DOUBLE_EQ(m.effort_peak, *std::max_element(pin.begin() + 300, pin.end()));
-  // The window excludes the start: the error at t = 0 (|0 − r|) is larger than anything after 0.3 s.
+  // The window excludes the start: the error at t = 0 (|0 − r|) is larger than anything after 0.3
+  // s.
   EXPECT_LT(m.max_abs_error, r);
 }
 

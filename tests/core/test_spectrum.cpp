@@ -74,8 +74,8 @@ TEST(coreSpectrum, FindsTheFrequencyOfASinusoidWithinATenthOfABin) {
   };
   // Test 2's size (40 001 block means of h = 1e-4: a 65 536-point transform), a power of two,
   // a power of two plus one, small records; frequencies off the bins.
-  for (const Case& c : {Case{40001, 480.3, 2e-4}, Case{65536, 123.4, 1e-4}, Case{65537, 250.7, 1e-4},
-                        Case{1000, 37.2, 1e-3}, Case{4097, 11.1, 1e-2}}) {
+  for (const Case& c : {Case{40001, 480.3, 2e-4}, Case{65536, 123.4, 1e-4},
+                        Case{65537, 250.7, 1e-4}, Case{1000, 37.2, 1e-3}, Case{4097, 11.1, 1e-2}}) {
     std::size_t m = 1;
     while (m < c.n) m <<= 1;
     const double df = 1.0 / (static_cast<double>(m) * c.dt);
@@ -90,7 +90,8 @@ TEST(coreSpectrum, EqualsTheDirectDft) {
   for (std::size_t n : {8u, 9u, 300u, 1000u, 1024u, 1500u})
     for (double min_hz : {0.0, 5.0, 60.0}) {
       const auto x = noisy_signal(n, 37.2, 1e-3, n);
-      const double fast = dominant_frequency_hz(x, 1e-3, min_hz), direct = dft_dominant(x, 1e-3, min_hz);
+      const double fast = dominant_frequency_hz(x, 1e-3, min_hz),
+                   direct = dft_dominant(x, 1e-3, min_hz);
       EXPECT_NEAR(fast, direct, 1e-9 * direct) << "n = " << n << ", min_hz = " << min_hz;
     }
 }

@@ -4,9 +4,9 @@
 // evaluate at its initial state without crashing.
 
 #include <cmath>
-#include <cstring>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
@@ -22,11 +22,16 @@ struct Bytes {
   std::uint8_t byte() { return n ? (--n, *p++) : 0; }
   double real() {
     switch (byte() % 8) {
-      case 0: return std::numeric_limits<double>::quiet_NaN();
-      case 1: return std::numeric_limits<double>::infinity();
-      case 2: return -std::numeric_limits<double>::infinity();
-      case 3: return 0.0;
-      case 4: return -1.0;
+      case 0:
+        return std::numeric_limits<double>::quiet_NaN();
+      case 1:
+        return std::numeric_limits<double>::infinity();
+      case 2:
+        return -std::numeric_limits<double>::infinity();
+      case 3:
+        return 0.0;
+      case 4:
+        return -1.0;
       default: {
         std::uint64_t bits = 0;
         for (int i = 0; i < 8; ++i) bits = bits << 8 | byte();
@@ -40,9 +45,12 @@ struct Bytes {
 
 vsclab::ParamValue value(Bytes& b) {
   switch (b.byte() % 5) {
-    case 0: return b.real();
-    case 1: return static_cast<std::int64_t>(static_cast<std::int8_t>(b.byte()));
-    case 2: return static_cast<bool>(b.byte() & 1);
+    case 0:
+      return b.real();
+    case 1:
+      return static_cast<std::int64_t>(static_cast<std::int8_t>(b.byte()));
+    case 2:
+      return static_cast<bool>(b.byte() & 1);
     case 3: {
       std::string s;
       for (int i = b.byte() % 12; i > 0; --i) s += static_cast<char>('a' + b.byte() % 26);
@@ -64,7 +72,8 @@ void exercise_block(const R& reg, const std::string& name, const vsclab::ParamMa
   } catch (const vsclab::ConfigError&) {
     return;
   }
-  std::vector<double> x(c->num_states()), dx(c->num_states()), u(c->num_inputs(), 0.0), y(c->num_outputs());
+  std::vector<double> x(c->num_states()), dx(c->num_states()), u(c->num_inputs(), 0.0),
+      y(c->num_outputs());
   c->initial_state(x);
   c->derivatives(0.0, x, u, dx);
   c->output(0.0, x, u, y);
@@ -78,7 +87,8 @@ void exercise_controller(const vsclab::Registry<vsclab::Controller>& reg, const 
   } catch (const vsclab::ConfigError&) {
     return;
   }
-  std::vector<double> mem(c->memory_size()), x(c->num_states()), dx(c->num_states()), u(c->num_outputs());
+  std::vector<double> mem(c->memory_size()), x(c->num_states()), dx(c->num_states()),
+      u(c->num_outputs());
   std::vector<double> y(c->num_inputs(), 1.0), r(c->num_inputs(), 0.0);
   const vsclab::ControllerSample s{0.0, 1e-4, y, r};
   c->reset(s, mem, x);
@@ -99,7 +109,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     vsclab::ParamMap m;
     for (int i = b.byte() % 6; i > 0 && !specs.empty(); --i) {
       // Mostly known keys, sometimes an unknown one.
-      const std::string key = (b.byte() % 16 == 0) ? std::string("no_such_key") : specs[b.byte() % specs.size()].name;
+      const std::string key =
+          (b.byte() % 16 == 0) ? std::string("no_such_key") : specs[b.byte() % specs.size()].name;
       m[key] = value(b);
     }
     return std::make_pair(name, m);

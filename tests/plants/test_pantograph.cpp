@@ -66,7 +66,8 @@ TEST(Pantograph, SpeedProfileAndPosition) {
   EXPECT_NEAR(p.position_m(12.0), 0.5 * vmax * 10 + vmax * 2, 1e-9);
   // Position is the integral of the speed (trapezoid on a fine grid).
   double s = 0;
-  for (int k = 0; k < 12000; ++k) s += 0.5 * (p.speed_m_s(k * 1e-3) + p.speed_m_s((k + 1) * 1e-3)) * 1e-3;
+  for (int k = 0; k < 12000; ++k)
+    s += 0.5 * (p.speed_m_s(k * 1e-3) + p.speed_m_s((k + 1) * 1e-3)) * 1e-3;
   EXPECT_NEAR(s, p.position_m(12.0), 1e-6);
 }
 
@@ -125,7 +126,8 @@ TEST(Pantograph, SectionIQuantities) {
     EXPECT_NEAR(cb2, 0.0, 1e-12);  // C B2 = 0
     EXPECT_NEAR(p.cab1(s), cab1, 1e-6 * std::fabs(cab1));
     const double mc = p.catenary(s).m_c;  // the printed formula, evaluated independently
-    EXPECT_NEAR(cab1, 1e5 / 7.6 - 5000.0 * (5000.0 / mc + 5020.0 / 7.6) / 7.6, 1e-6 * std::fabs(cab1));
+    EXPECT_NEAR(cab1, 1e5 / 7.6 - 5000.0 * (5000.0 / mc + 5020.0 / 7.6) / 7.6,
+                1e-6 * std::fabs(cab1));
     EXPECT_NEAR(cab2, 5000.0 * 20.0 / (9.25 * 7.6), 1e-9);  // C A B2 = b1 b2/(m3 m2)
     EXPECT_NEAR(p.cab2(), cab2, 1e-9);
     EXPECT_EQ(p.relative_degree(s), 1);
@@ -170,7 +172,8 @@ TEST(Pantograph, FreeResponseMatchesMatrixExponential) {
     const Eigen::Matrix<double, 6, 6> Phi = (f.A * row[0]).exp();
     const Eigen::Matrix<double, 6, 1> z = Phi * z0;
     for (int i = 0; i < 6; ++i)
-      EXPECT_NEAR(row[x_col + i], z[i], 1e-9 + 1e-6 * z.cwiseAbs().maxCoeff()) << "t = " << row[0] << ", state " << i;
+      EXPECT_NEAR(row[x_col + i], z[i], 1e-9 + 1e-6 * z.cwiseAbs().maxCoeff())
+          << "t = " << row[0] << ", state " << i;
   }
 }
 
@@ -216,7 +219,8 @@ TEST(Pantograph, ParametersAreValidated) {
     Pantograph p(c);
     FAIL();
   } catch (const ParamError& e) {
-    EXPECT_NE(std::string(e.what()).find("did you mean \"bilateral\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("did you mean \"bilateral\""), std::string::npos)
+        << e.what();
   }
 }
 

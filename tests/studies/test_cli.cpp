@@ -28,7 +28,8 @@ class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("vsclab_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("vsclab_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -37,14 +38,16 @@ class Cli : public ::testing::Test {
   fs::path study(const std::string& run_extra, const std::string& head = "") {
     const fs::path f = dir_ / "s.toml";
     std::ofstream(f) << head
-                     << "[study]\nname = \"s\"\n\n[[run]]\nname = \"r\"\nt_end_s = 0.2\nstep_s = 1e-4\nreference = 100.0\n"
+                     << "[study]\nname = \"s\"\n\n[[run]]\nname = \"r\"\nt_end_s = 0.2\nstep_s = "
+                        "1e-4\nreference = 100.0\n"
                         "plant = { type = \"pantograph\" }\nfilters = [{ type = \"integrator\" }]\n"
                         "saturation = { upper = 0.0 }\n"
                      << run_extra;
     return f;
   }
   Result run_study(const fs::path& f, const std::string& more = "") {
-    return run("run " + f.string() + " --out " + (dir_ / "out").string() + " --no-plots --quiet " + more);
+    return run("run " + f.string() + " --out " + (dir_ / "out").string() + " --no-plots --quiet " +
+               more);
   }
   bool output_left() const { return fs::exists(dir_ / "out"); }
   fs::path dir_;
@@ -55,8 +58,9 @@ constexpr const char* kController = "controller = { type = \"vsc2\", V = 3000.0,
 TEST_F(Cli, ListShowsEveryBuiltIn) {
   const Result r = run("list");
   EXPECT_EQ(r.code, 0);
-  for (const char* n : {"pantograph", "mass_spring_damper", "ideal_gain", "second_order", "integrator",
-                        "first_order_lag", "transfer_function", "vsc2", "pi", "passive"})
+  for (const char* n :
+       {"pantograph", "mass_spring_damper", "ideal_gain", "second_order", "integrator",
+        "first_order_lag", "transfer_function", "vsc2", "pi", "passive"})
     EXPECT_NE(r.out.find(n), std::string::npos) << n;
   const Result c = run("list controllers");
   EXPECT_EQ(c.code, 0);
@@ -146,7 +150,8 @@ TEST_F(Cli, ValidStudyWritesCompleteResults) {
   ASSERT_TRUE(fs::exists(out / "summary.json"));
   EXPECT_TRUE(fs::exists(out / "r.csv"));
   EXPECT_TRUE(fs::exists(out / "report.md"));
-  for (const auto& e : fs::directory_iterator(out)) EXPECT_NE(e.path().extension(), ".part") << e.path();
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_NE(e.path().extension(), ".part") << e.path();
   const auto j = nlohmann::json::parse(std::ifstream(out / "summary.json"));
   EXPECT_EQ(j["study"], "s");
   ASSERT_EQ(j["runs"].size(), 1u);
@@ -198,7 +203,9 @@ TEST_F(Cli, UnknownControllerListsTheKnownOnes) {
   const Result r = run_study(study("controller = { type = \"vsc3\" }\n"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("unknown controller \"vsc3\""), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("known controllers: hgo_vsc, passive, pi, smc1, super_twisting, vsc2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("known controllers: hgo_vsc, passive, pi, smc1, super_twisting, vsc2"),
+            std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("s.toml:12"), std::string::npos) << r.out;
   // The name may come from a plug-in: the message says how to load one.
   EXPECT_NE(r.out.find("plug-ins add components: [study] plugins = [\"libmine.so\"] or vsclab "
@@ -264,7 +271,8 @@ TEST_F(Cli, SetOverridesAreValidatedLikeTheFile) {
 TEST_F(Cli, DivergingRunFailsWithExit1AndAFailedStatus) {
   // A PI with a huge negative gain makes the loop unstable; the state explodes.
   const fs::path f = dir_ / "s.toml";
-  std::ofstream(f) << "[study]\nname = \"s\"\n[[run]]\nname = \"bad\"\nt_end_s = 5.0\nstep_s = 1e-3\nreference = 1.0\n"
+  std::ofstream(f) << "[study]\nname = \"s\"\n[[run]]\nname = \"bad\"\nt_end_s = 5.0\nstep_s = "
+                      "1e-3\nreference = 1.0\n"
                       "divergence_limit = 1e6\nplant = { type = \"mass_spring_damper\" }\n"
                       "controller = { type = \"pi\", kp = -1000.0, ki = 0.0 }\n"
                       "[[run]]\nname = \"good\"\nt_end_s = 1.0\nstep_s = 1e-3\nreference = 0.01\n"
@@ -274,8 +282,9 @@ TEST_F(Cli, DivergingRunFailsWithExit1AndAFailedStatus) {
   EXPECT_NE(r.out.find("plant (mass_spring_damper) state"), std::string::npos) << r.out;
   const auto j = nlohmann::json::parse(std::ifstream(dir_ / "out" / "summary.json"));
   EXPECT_EQ(j["runs"][0]["status"], "failed");
-  EXPECT_NE(j["runs"][0]["reason"].get<std::string>().find("beyond divergence_limit"), std::string::npos);
-  EXPECT_EQ(j["runs"][1]["status"], "ok");  // the other runs go on
+  EXPECT_NE(j["runs"][0]["reason"].get<std::string>().find("beyond divergence_limit"),
+            std::string::npos);
+  EXPECT_EQ(j["runs"][1]["status"], "ok");            // the other runs go on
   EXPECT_TRUE(fs::exists(dir_ / "out" / "bad.csv"));  // partial signals are kept
 }
 

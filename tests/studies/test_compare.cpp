@@ -1,6 +1,7 @@
 // The comparison study: its gains are the ones its tuning sweeps select, and its findings hold —
 // the 2-VSC within its Test 2 band on the wire actuator, the first-order SMC's band first order
-// in h with an ideal actuator and destroyed by the wire actuator, the HGO-VSC needing small ε and h.
+// in h with an ideal actuator and destroyed by the wire actuator, the HGO-VSC needing small ε and
+// h.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -34,7 +35,8 @@ struct Ran {
 };
 
 Ran run_file(const std::string& file) {
-  const fs::path out = fs::temp_directory_path() / ("vsclab_test_" + file + "_" + std::to_string(::getpid()));
+  const fs::path out =
+      fs::temp_directory_path() / ("vsclab_test_" + file + "_" + std::to_string(::getpid()));
   Ran r{load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / file, builtin_catalog()), {}};
   r.outcome = run_study(r.study, out, {.plots = false, .quiet = true});
   fs::remove_all(out);
@@ -43,7 +45,8 @@ Ran run_file(const std::string& file) {
 
 TEST(CompareStudy, GainsAreTheOnesTheTuningSweepsSelect) {
   const Ran tuning = run_file("compare_tuning.toml");
-  const PreparedStudy compare = load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / "compare.toml", builtin_catalog());
+  const PreparedStudy compare =
+      load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / "compare.toml", builtin_catalog());
   ASSERT_EQ(tuning.study.study.sweeps.size(), 10u);
   for (const auto& sc : tuning.study.study.sweeps) {
     SCOPED_TRACE(sc.name);
@@ -74,7 +77,8 @@ TEST(CompareStudy, Findings) {
     }
   }
 
-  // The 2-VSC on the wire actuator stays within its Test 2 band (1 N), with its tuned gains and the paper's.
+  // The 2-VSC on the wire actuator stays within its Test 2 band (1 N), with its tuned gains and the
+  // paper's.
   EXPECT_LE(r.m("vsc2_t2").max_abs_error, 1.0);
   EXPECT_LE(r.m("vsc2_paper_t2").max_abs_error, 1.0);
   // ... and is the best controller on that chain.
@@ -91,8 +95,10 @@ TEST(CompareStudy, Findings) {
     EXPECT_LT(ratio, 2.3) << i;
   }
   // ... and with the wire actuator: a limit cycle that a smaller step does not remove.
-  for (int i = 0; i < 5; ++i) EXPECT_GT(r.m("smc1_h_t2_00" + std::to_string(i)).max_abs_error, 50.0) << i;
-  EXPECT_GT(r.m("smc1_h_t2_004").max_abs_error, 0.7 * r.m("smc1_h_t2_000").max_abs_error);  // 16x smaller h
+  for (int i = 0; i < 5; ++i)
+    EXPECT_GT(r.m("smc1_h_t2_00" + std::to_string(i)).max_abs_error, 50.0) << i;
+  EXPECT_GT(r.m("smc1_h_t2_004").max_abs_error,
+            0.7 * r.m("smc1_h_t2_000").max_abs_error);  // 16x smaller h
   EXPECT_GT(r.m("smc1_h_t2_004").max_abs_error, 20.0 * r.m("smc1_h_t1_004").max_abs_error);
 
   // HGO-VSC: with h = 1e-4 an observer fast enough to help is numerically unstable; small ε
@@ -100,7 +106,8 @@ TEST(CompareStudy, Findings) {
   EXPECT_FALSE(r.result("hgo_eps_h_009").ok);  // ε = 3e-5, h = 1e-4
   EXPECT_FALSE(r.result("hgo_eps_h_012").ok);  // ε = 1e-5, h = 1e-4
   EXPECT_TRUE(r.result("hgo_eps_h_014").ok);   // ε = 1e-5, h = 1e-6
-  EXPECT_LT(r.m("hgo_eps_h_014").max_abs_error, 0.7 * r.m("hgo_eps_h_000").max_abs_error);  // vs ε = 1e-3, h = 1e-4
+  EXPECT_LT(r.m("hgo_eps_h_014").max_abs_error,
+            0.7 * r.m("hgo_eps_h_000").max_abs_error);  // vs ε = 1e-3, h = 1e-4
   // On the full run at h = 1e-4 it does not beat the passive pantograph by much.
   EXPECT_GT(r.m("hgo_vsc_t2").max_abs_error, 0.5 * r.m("passive_t2").max_abs_error);
 }

@@ -3,12 +3,12 @@
 // noise level except near the main resonance, no loss of contact, the passive pantograph worse.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <fstream>
-#include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include "vsclab/studies/builtin.h"
 #include "vsclab/studies/runner.h"
@@ -22,11 +22,13 @@ namespace fs = std::filesystem;
 class PaperStudy : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    // ctest runs every test of this suite as its own process, possibly in parallel: one folder each.
+    // ctest runs every test of this suite as its own process, possibly in parallel: one folder
+    // each.
     out_ = fs::temp_directory_path() / ("vsclab_test_paper_" + std::to_string(::getpid()));
     fs::remove_all(out_);
     try {
-      study_ = new PreparedStudy(load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / "paper.toml", builtin_catalog()));
+      study_ = new PreparedStudy(
+          load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / "paper.toml", builtin_catalog()));
       outcome_ = new StudyOutcome(run_study(*study_, out_, {.plots = false, .quiet = true}));
     } catch (const std::exception& e) {
       setup_error_ = e.what();  // reported as a failure by every test, not as a skip
@@ -62,12 +64,12 @@ TEST_F(PaperStudy, HasTheRunsTheSummaryPromises) {
   for (const auto& r : j["runs"]) {
     names.push_back(r["name"]);
     EXPECT_EQ(r["status"], "ok") << r["name"];
-    for (const char* k : {"max_abs_error", "rms_error", "mean_force", "std_force", "min_force", "max_force",
-                          "contact_loss_fraction"})
+    for (const char* k : {"max_abs_error", "rms_error", "mean_force", "std_force", "min_force",
+                          "max_force", "contact_loss_fraction"})
       EXPECT_TRUE(r["metrics"][k].is_number()) << r["name"] << " " << k;
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"test1", "test2", "test3", "literal19", "test1_h50us", "test1_h25us",
-                                             "passive"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"test1", "test2", "test3", "literal19", "test1_h50us",
+                                             "test1_h25us", "passive"}));
   EXPECT_TRUE(fs::exists(out_ / "report.md"));
 }
 

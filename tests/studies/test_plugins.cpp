@@ -11,11 +11,10 @@
 #include <fstream>
 #include <string>
 
+#include "cli_support.h"
 #include "vsclab/core/error.h"
 #include "vsclab/core/plugin.h"
 #include "vsclab/studies/builtin.h"
-
-#include "cli_support.h"
 
 namespace {
 
@@ -45,7 +44,8 @@ TEST(Plugins, ValidPluginIsFirstClass) {
   const Result list = cli(std::string("--plugin ") + GOOD_PLUGIN + " list controllers");
   EXPECT_EQ(list.code, 0);
   EXPECT_NE(list.out.find("test_constant"), std::string::npos) << list.out;
-  EXPECT_NE(list.out.find(std::string("[plug-in ") + GOOD_PLUGIN + "]"), std::string::npos) << list.out;
+  EXPECT_NE(list.out.find(std::string("[plug-in ") + GOOD_PLUGIN + "]"), std::string::npos)
+      << list.out;
   const Result desc = cli(std::string("describe test_constant --plugin ") + GOOD_PLUGIN);
   EXPECT_EQ(desc.code, 0);
   EXPECT_NE(desc.out.find("u0"), std::string::npos) << desc.out;
@@ -57,14 +57,17 @@ TEST(Plugins, ValidPluginIsFirstClass) {
       "[[run]]\nname = \"r\"\nt_end_s = 0.1\nplant = { type = \"mass_spring_damper\" }\n"
       "controller = { type = \"test_constant\", u0 = 2.0 }\n";
   std::ofstream(dir / "a.toml") << "[study]\nname = \"a\"\n" << body;
-  std::ofstream(dir / "b.toml") << "[study]\nname = \"b\"\nplugins = [\"" << GOOD_PLUGIN << "\"]\n" << body;
-  Result r = cli("run " + (dir / "a.toml").string() + " --out " + (dir / "oa").string() + " --no-plots --quiet");
+  std::ofstream(dir / "b.toml") << "[study]\nname = \"b\"\nplugins = [\"" << GOOD_PLUGIN << "\"]\n"
+                                << body;
+  Result r = cli("run " + (dir / "a.toml").string() + " --out " + (dir / "oa").string() +
+                 " --no-plots --quiet");
   EXPECT_EQ(r.code, 2);  // without the plug-in the controller is unknown
   EXPECT_NE(r.out.find("unknown controller \"test_constant\""), std::string::npos) << r.out;
   r = cli("run --plugin " + std::string(GOOD_PLUGIN) + " " + (dir / "a.toml").string() + " --out " +
           (dir / "oa").string() + " --no-plots --quiet");
   EXPECT_EQ(r.code, 0) << r.out;
-  r = cli("run " + (dir / "b.toml").string() + " --out " + (dir / "ob").string() + " --no-plots --quiet");
+  r = cli("run " + (dir / "b.toml").string() + " --out " + (dir / "ob").string() +
+          " --no-plots --quiet");
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(fs::exists(dir / "ob" / "summary.json"));
   fs::remove_all(dir);
@@ -73,7 +76,8 @@ TEST(Plugins, ValidPluginIsFirstClass) {
 TEST(Plugins, OtherApiVersionIsRefused) {
   const std::string msg = expect_refused(OLD_VERSION_PLUGIN);
   EXPECT_NE(msg.find(OLD_VERSION_PLUGIN), std::string::npos) << msg;
-  EXPECT_NE(msg.find("plug-in API version 999, this vsclab has version " + std::to_string(VSCLAB_PLUGIN_API_VERSION)),
+  EXPECT_NE(msg.find("plug-in API version 999, this vsclab has version " +
+                     std::to_string(VSCLAB_PLUGIN_API_VERSION)),
             std::string::npos)
       << msg;
   const Result r = cli(std::string("--plugin ") + OLD_VERSION_PLUGIN + " list");
@@ -84,7 +88,8 @@ TEST(Plugins, OtherApiVersionIsRefused) {
 TEST(Plugins, LibraryWithoutEntryPointIsRefused) {
   const std::string msg = expect_refused(NO_ENTRY_LIBRARY);
   EXPECT_NE(msg.find(NO_ENTRY_LIBRARY), std::string::npos) << msg;
-  EXPECT_NE(msg.find("not a vsclab plug-in: the entry point vsclab_plugin_api_version is missing"), std::string::npos)
+  EXPECT_NE(msg.find("not a vsclab plug-in: the entry point vsclab_plugin_api_version is missing"),
+            std::string::npos)
       << msg;
 }
 
@@ -96,8 +101,10 @@ TEST(Plugins, NameClashIsRefusedAndLeavesTheCatalogUntouched) {
   } catch (const vsclab::ConfigError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find(CLASH_PLUGIN), std::string::npos) << msg;
-    EXPECT_NE(msg.find("controller \"vsc2\" clashes with an existing component of that name (from built-in)"),
-              std::string::npos)
+    EXPECT_NE(
+        msg.find(
+            "controller \"vsc2\" clashes with an existing component of that name (from built-in)"),
+        std::string::npos)
         << msg;
   }
   EXPECT_EQ(c.controllers.at("vsc2").origin, "built-in");
@@ -107,7 +114,9 @@ TEST(Plugins, NameClashIsRefusedAndLeavesTheCatalogUntouched) {
     vsclab::load_plugin(GOOD_PLUGIN, c);
     FAIL() << "second load accepted";
   } catch (const vsclab::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find(std::string("(from ") + GOOD_PLUGIN + ")"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(std::string("(from ") + GOOD_PLUGIN + ")"),
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -132,15 +141,18 @@ TEST(Plugins, CliLoadsAFileNamedTwiceOnceAndRefusesACopy) {
   fs::copy_file(good, copy);
   r = cli("--plugin " + good.string() + " --plugin " + copy.string() + " list controllers");
   EXPECT_EQ(r.code, 2) << r.out;
-  EXPECT_NE(r.out.find("plug-in " + copy.string() + ": controller \"test_constant\" clashes with "
-                       "an existing component of that name (from " + good.string() + ")"),
+  EXPECT_NE(r.out.find("plug-in " + copy.string() +
+                       ": controller \"test_constant\" clashes with "
+                       "an existing component of that name (from " +
+                       good.string() + ")"),
             std::string::npos)
       << r.out;
   fs::remove_all(dir);
 }
 
 TEST(Plugins, NotALibraryIsRefused) {
-  const fs::path f = fs::temp_directory_path() / ("vsclab_not_a_lib_" + std::to_string(::getpid()) + ".so");
+  const fs::path f =
+      fs::temp_directory_path() / ("vsclab_not_a_lib_" + std::to_string(::getpid()) + ".so");
   std::ofstream(f) << "this is a text file\n";
   const std::string msg = expect_refused(f.string());
   EXPECT_NE(msg.find(f.string()), std::string::npos) << msg;

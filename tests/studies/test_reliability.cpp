@@ -36,7 +36,8 @@ TEST(Reliability, SameStudyAndSeedGiveByteIdenticalFiles) {
     if (!e.is_regular_file()) continue;
     const fs::path other = d / "b" / e.path().filename();
     ASSERT_TRUE(fs::exists(other)) << other;
-    EXPECT_TRUE(slurp(e.path()) == slurp(other)) << e.path().filename() << " differs between two identical runs";
+    EXPECT_TRUE(slurp(e.path()) == slurp(other))
+        << e.path().filename() << " differs between two identical runs";
     ++compared;
   }
   EXPECT_GE(compared, 2u * 7u + 2u);  // a .csv and a .json per run, summary.json, report.md
@@ -52,8 +53,8 @@ TEST(Reliability, SigintLeavesCompleteFilesOrNone) {
   if (pid == 0) {
     std::freopen(err.c_str(), "w", stderr);
     std::freopen("/dev/null", "w", stdout);
-    execl(VSCLAB_CLI, VSCLAB_CLI, "run", study.c_str(), "--out", out.c_str(), "--no-plots", "--set", "all.t_end_s=200",
-          static_cast<char*>(nullptr));
+    execl(VSCLAB_CLI, VSCLAB_CLI, "run", study.c_str(), "--out", out.c_str(), "--no-plots", "--set",
+          "all.t_end_s=200", static_cast<char*>(nullptr));
     _exit(127);
   }
   // Interrupt during the second run: the first is complete, the second is not.
@@ -88,12 +89,13 @@ TEST(Reliability, SigintLeavesCompleteFilesOrNone) {
 struct BadStudy {
   const char* name;
   const char* text;
-  const char* expect;  ///< a piece of the message
+  const char* expect;    ///< a piece of the message
   bool add_run = false;  ///< append a valid [[run]] named "r" (so the error is the only one)
 };
 
 constexpr const char* kRun =
-    "[[run]]\nname = \"r\"\nt_end_s = 0.1\nplant = { type = \"mass_spring_damper\" }\ncontroller = { type = \"pi\" }\n";
+    "[[run]]\nname = \"r\"\nt_end_s = 0.1\nplant = { type = \"mass_spring_damper\" }\ncontroller = "
+    "{ type = \"pi\" }\n";
 
 class BadStudies : public ::testing::TestWithParam<BadStudy> {};
 
@@ -102,7 +104,10 @@ TEST_P(BadStudies, RefusedWithExit2AndNoOutput) {
   const fs::path d = scratch(std::string("bad_") + b.name);
   std::ofstream(d / "s.toml") << b.text << (b.add_run ? kRun : "");
   std::string out;
-  EXPECT_EQ(run_cli("run " + (d / "s.toml").string() + " --out " + (d / "out").string() + " --no-plots --quiet", &out), 2);
+  EXPECT_EQ(run_cli("run " + (d / "s.toml").string() + " --out " + (d / "out").string() +
+                        " --no-plots --quiet",
+                    &out),
+            2);
   EXPECT_NE(out.find(b.expect), std::string::npos) << out;
   EXPECT_NE(out.find("s.toml"), std::string::npos) << out;  // names the file
   EXPECT_FALSE(fs::exists(d / "out"));
@@ -114,28 +119,47 @@ const BadStudy kBad[] = {
     {"no_study_name", "[study]\ndescription = \"x\"\n", "missing required key \"name\""},
     {"no_runs", "[study]\nname = \"s\"\n", "at least one [[run]]"},
     {"unknown_section", "[study]\nname = \"s\"\n[[runs]]\nname = \"r\"\n", "did you mean \"run\""},
-    {"no_plant_type", "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\ncontroller = { type = \"pi\" }\n", "missing [plant] table"},
-    {"no_controller", "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"pantograph\" }\n", "missing [controller]"},
-    {"unknown_plant", "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"pantografh\" }\ncontroller = { type = \"pi\" }\n",
+    {"no_plant_type",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\ncontroller = { type = \"pi\" }\n",
+     "missing [plant] table"},
+    {"no_controller",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"pantograph\" }\n",
+     "missing [controller]"},
+    {"unknown_plant",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"pantografh\" }\ncontroller "
+     "= { type = \"pi\" }\n",
      "did you mean \"pantograph\""},
-    {"duplicate_run", "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\n[[run]]\nname = \"r\"\n", "already defined"},
+    {"duplicate_run", "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\n[[run]]\nname = \"r\"\n",
+     "already defined"},
     {"extends_cycle",
-     "[study]\nname = \"s\"\n[[run]]\nname = \"a\"\nextends = \"b\"\n[[run]]\nname = \"b\"\nextends = \"a\"\n", "cycle"},
-    {"eval_window_after_end", "[study]\nname = \"s\"\n[defaults]\nt_eval_start_s = 1.0\n", "t_eval_start_s = 1", true},
-    {"period_not_multiple", "[study]\nname = \"s\"\n[defaults]\nstep_s = 1e-3\nsensor = { sample_period_s = 1.5e-3 }\n",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"a\"\nextends = \"b\"\n[[run]]\nname = "
+     "\"b\"\nextends = \"a\"\n",
+     "cycle"},
+    {"eval_window_after_end", "[study]\nname = \"s\"\n[defaults]\nt_eval_start_s = 1.0\n",
+     "t_eval_start_s = 1", true},
+    {"period_not_multiple",
+     "[study]\nname = \"s\"\n[defaults]\nstep_s = 1e-3\nsensor = { sample_period_s = 1.5e-3 }\n",
      "sample_period_s = 0.0015 must be a positive integer multiple", true},
-    {"wrong_type", "[study]\nname = \"s\"\n[defaults]\nstep_s = \"fast\"\n", "step_s = \"fast\" has the wrong type", true},
-    {"nan_value", "[study]\nname = \"s\"\n[defaults]\nreference = nan\n", "reference = nan must be a finite number", true},
-    {"negative_step", "[study]\nname = \"s\"\n[defaults]\nstep_s = -1e-4\n", "step_s = -0.0001 must be > 0", true},
-    {"bad_figure_signal", "[study]\nname = \"s\"\n[[figure]]\nname = \"f\"\nruns = [\"r\"]\nsignals = [\"yy\"]\n",
+    {"wrong_type", "[study]\nname = \"s\"\n[defaults]\nstep_s = \"fast\"\n",
+     "step_s = \"fast\" has the wrong type", true},
+    {"nan_value", "[study]\nname = \"s\"\n[defaults]\nreference = nan\n",
+     "reference = nan must be a finite number", true},
+    {"negative_step", "[study]\nname = \"s\"\n[defaults]\nstep_s = -1e-4\n",
+     "step_s = -0.0001 must be > 0", true},
+    {"bad_figure_signal",
+     "[study]\nname = \"s\"\n[[figure]]\nname = \"f\"\nruns = [\"r\"]\nsignals = [\"yy\"]\n",
      "did you mean \"y\"", true},
-    {"bad_sweep_key", "[study]\nname = \"s\"\n[[sweep]]\nname = \"w\"\nbase = \"r\"\ngrid = { \"controller.kpp\" = [1.0] }\n",
+    {"bad_sweep_key",
+     "[study]\nname = \"s\"\n[[sweep]]\nname = \"w\"\nbase = \"r\"\ngrid = { \"controller.kpp\" = "
+     "[1.0] }\n",
      "did you mean \"kp\"", true},
     {"study_name_path", "[study]\nname = \"../x\"\n", "must be a plain folder name"},
     {"malformed", "[study\nname = \"s\"\n", "malformed TOML"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Study, BadStudies, ::testing::ValuesIn(kBad),
-                         [](const ::testing::TestParamInfo<BadStudy>& i) { return std::string(i.param.name); });
+                         [](const ::testing::TestParamInfo<BadStudy>& i) {
+                           return std::string(i.param.name);
+                         });
 
 }  // namespace

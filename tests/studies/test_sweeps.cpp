@@ -23,6 +23,7 @@
 #include <string>
 #include <thread>
 
+#include "cli_support.h"
 #include "vsclab/core/error.h"
 #include "vsclab/studies/builtin.h"
 #include "vsclab/studies/case_record.h"
@@ -32,8 +33,6 @@
 #include "vsclab/studies/study.h"
 #include "vsclab/studies/sweep_random.h"
 #include "vsclab/studies/sweep_table.h"
-
-#include "cli_support.h"
 
 namespace {
 
@@ -49,13 +48,18 @@ fs::path scratch(const std::string& what) { return vsclab_test::scratch("sweep",
 /// a random seed: 30 cases of 0.3 s, plus the two base runs (which write signals).
 std::string sweep_study(double t_end_s = 0.3, const std::string& extra_sweep_keys = "") {
   return "[study]\nname = \"mc\"\nseed = 11\n"
-         "[defaults]\nt_end_s = " + std::to_string(t_end_s) + "\nstep_s = 1e-4\nreference = 100.0\nt_eval_start_s = 0.1\n"
+         "[defaults]\nt_end_s = " +
+         std::to_string(t_end_s) +
+         "\nstep_s = 1e-4\nreference = 100.0\nt_eval_start_s = 0.1\n"
          "decimation = 50\n"
          "plant = { type = \"pantograph\", t_ramp_s = 0.0 }\nsaturation = { upper = 0.0 }\n"
          "sensor = { noise = \"uniform\", amplitude = 2.0, noise_period_s = 1e-3, seed = 1 }\n"
-         "[[run]]\nname = \"vsc2\"\nfilters = [{ type = \"integrator\" }]\ncontroller = { type = \"vsc2\", V = 500.0, beta = 0.52 }\n"
-         "[[run]]\nname = \"smc1\"\ncontroller = { type = \"smc1\", K = 50.0, phi = 3.0, u0 = -40.0 }\n"
-         "[[sweep]]\nname = \"robust\"\nbases = [\"vsc2\", \"smc1\"]\ndraws = 5\nsignals = false\nallow_failures = true\n" +
+         "[[run]]\nname = \"vsc2\"\nfilters = [{ type = \"integrator\" }]\ncontroller = { type = "
+         "\"vsc2\", V = 500.0, beta = 0.52 }\n"
+         "[[run]]\nname = \"smc1\"\ncontroller = { type = \"smc1\", K = 50.0, phi = 3.0, u0 = "
+         "-40.0 }\n"
+         "[[sweep]]\nname = \"robust\"\nbases = [\"vsc2\", \"smc1\"]\ndraws = 5\nsignals = "
+         "false\nallow_failures = true\n" +
          extra_sweep_keys +
          "[sweep.grid]\n\"plant.v_max_m_s\" = [30.0, 60.0, 90.0]\n"
          "[sweep.random]\n"
@@ -63,7 +67,8 @@ std::string sweep_study(double t_end_s = 0.3, const std::string& extra_sweep_key
          "\"plant.kc1_N_per_m\" = { uniform_rel = 0.2, group = \"stiffness\" }\n"
          "\"plant.mc0_kg\" = { uniform_rel = 0.2 }\n"
          "\"sensor.seed\" = { integers = [1, 1000000] }\n"
-         "[[figure]]\nname = \"map\"\nkind = \"sweep_map\"\nsweep = \"robust\"\nx = \"plant.v_max_m_s\"\nx_scale = 3.6\n"
+         "[[figure]]\nname = \"map\"\nkind = \"sweep_map\"\nsweep = \"robust\"\nx = "
+         "\"plant.v_max_m_s\"\nx_scale = 3.6\n"
          "y = \"max_abs_error\"\n"
          "[[figure]]\nname = \"box\"\nkind = \"sweep_box\"\nsweep = \"robust\"\ny = \"rms_error\"\n"
          "[report]\nmetrics = [\"max_abs_error\", \"rms_error\"]\n";
@@ -89,9 +94,9 @@ RunOptions options(int threads) {
 }
 
 /// The result files of a study folder that must not depend on how it was computed.
-const std::vector<std::string> kResultFiles = {"sweep_robust.csv", "sweep_robust.json", "summary.json", "report.md",
-                                               "vsc2.csv",         "vsc2.json",         "smc1.csv",     "smc1.json",
-                                               "figures/map.dat",  "figures/box.dat"};
+const std::vector<std::string> kResultFiles = {
+    "sweep_robust.csv", "sweep_robust.json", "summary.json", "report.md",       "vsc2.csv",
+    "vsc2.json",        "smc1.csv",          "smc1.json",    "figures/map.dat", "figures/box.dat"};
 
 void expect_same_results(const fs::path& a, const fs::path& b) {
   for (const auto& f : kResultFiles) {
@@ -102,7 +107,8 @@ void expect_same_results(const fs::path& a, const fs::path& b) {
 }
 
 /// Runs the study and stops it (as a SIGINT would) once `after` runs have completed.
-StudyOutcome run_interrupted(const PreparedStudy& ps, const fs::path& out, std::size_t after, int threads) {
+StudyOutcome run_interrupted(const PreparedStudy& ps, const fs::path& out, std::size_t after,
+                             int threads) {
   std::atomic<bool> cancel{false};
   RunOptions o = options(threads);
   o.cancel = &cancel;
@@ -130,7 +136,8 @@ TEST(SweepRandom, DrawsAreReproducibleAndFollowTheirDistribution) {
   const int n = 20000;
   for (int d = 0; d < n; ++d) {
     const double v = draw_random(k, 3, "s", static_cast<std::uint64_t>(d));
-    EXPECT_EQ(v, draw_random(k, 3, "s", static_cast<std::uint64_t>(d)));  // a pure function of its inputs
+    EXPECT_EQ(
+        v, draw_random(k, 3, "s", static_cast<std::uint64_t>(d)));  // a pure function of its inputs
     sum += v, lo = std::min(lo, v), hi = std::max(hi, v);
   }
   EXPECT_GE(lo, 5600.0);
@@ -178,8 +185,9 @@ TEST(SweepLoad, CasesAreBasesTimesGridTimesDrawsWithCommonRandomNumbers) {
   const SweepConfig& sc = ps.study.sweeps[0];
   ASSERT_EQ(sc.runs.size(), 2u * 3u * 5u);
   ASSERT_EQ(ps.study.runs.size(), 2u + 30u);
-  ASSERT_EQ(sc.keys, (std::vector<std::string>{"plant.v_max_m_s", "plant.kc0_N_per_m", "plant.kc1_N_per_m", "plant.mc0_kg",
-                                                "sensor.seed"}));
+  ASSERT_EQ(sc.keys,
+            (std::vector<std::string>{"plant.v_max_m_s", "plant.kc0_N_per_m", "plant.kc1_N_per_m",
+                                      "plant.mc0_kg", "sensor.seed"}));
   EXPECT_EQ(sc.grid_keys, 1u);
   for (std::size_t c = 0; c < sc.runs.size(); ++c) {
     const RunConfig& rc = ps.study.runs[sc.runs[c]];
@@ -187,17 +195,19 @@ TEST(SweepLoad, CasesAreBasesTimesGridTimesDrawsWithCommonRandomNumbers) {
     std::snprintf(name, sizeof name, "robust_%03zu", c);
     EXPECT_EQ(rc.name, name);
     EXPECT_FALSE(rc.write_signals);
-    EXPECT_EQ(sc.case_base[c], c / 15);                             // c = (b·G + g)·D + d
+    EXPECT_EQ(sc.case_base[c], c / 15);  // c = (b·G + g)·D + d
     EXPECT_EQ(sc.case_draw[c], static_cast<std::int64_t>(c % 5));
     EXPECT_EQ(rc.controller.type, c < 15 ? "vsc2" : "smc1");
-    EXPECT_EQ(std::get<double>(rc.plant.effective.at("v_max_m_s")), (std::vector<double>{30.0, 60.0, 90.0})[(c / 5) % 3]);
+    EXPECT_EQ(std::get<double>(rc.plant.effective.at("v_max_m_s")),
+              (std::vector<double>{30.0, 60.0, 90.0})[(c / 5) % 3]);
     // The case's plant has the drawn values, mean and harmonic scaled by one factor.
     const double kc0 = std::get<double>(rc.plant.effective.at("kc0_N_per_m"));
     const double kc1 = std::get<double>(rc.plant.effective.at("kc1_N_per_m"));
     EXPECT_DOUBLE_EQ(kc0 / 7000.0, kc1 / 3360.0);
     EXPECT_GE(kc0, 5600.0);
     EXPECT_LE(kc0, 8400.0);
-    EXPECT_EQ(std::to_string(std::get<std::int64_t>(rc.sensor_config.effective.at("seed"))), sc.values[c][4]);
+    EXPECT_EQ(std::to_string(std::get<std::int64_t>(rc.sensor_config.effective.at("seed"))),
+              sc.values[c][4]);
     // Common random numbers: draw d is the same catenary for every base and speed.
     const std::size_t same_draw_other_base = (c + 15) % 30, same_draw_other_speed = (c + 5) % 30;
     for (std::size_t k = 1; k < sc.keys.size(); ++k) {
@@ -224,7 +234,8 @@ TEST(SweepLoad, FilterKeysSetAParameterOfTheNthFilter) {
   std::string text = sweep_study();
   auto sub = [&](const std::string& from, const std::string& to) { replace_once(text, from, to); };
   sub("[sweep.grid]\n", "[sweep.grid]\n\"filter1.gain\" = [0.5, 2.0]\n");
-  sub("\"plant.mc0_kg\" = { uniform_rel = 0.2 }", "\"filter1.initial_output\" = { uniform = [-1, 1] }");
+  sub("\"plant.mc0_kg\" = { uniform_rel = 0.2 }",
+      "\"filter1.initial_output\" = { uniform = [-1, 1] }");
   sub("bases = [\"vsc2\", \"smc1\"]", "base = \"vsc2\"");
   const PreparedStudy ps = load(text);
   const SweepConfig& sc = ps.study.sweeps[0];
@@ -245,7 +256,9 @@ TEST(SweepLoad, FilterKeysSetAParameterOfTheNthFilter) {
     load(text);
     FAIL() << "accepted";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("key \"filter2.gain\": base run \"vsc2\" has 1 filter(s)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("key \"filter2.gain\": base run \"vsc2\" has 1 filter(s)"),
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -289,7 +302,8 @@ TEST(SweepRun, SameBytesWhateverTheThreadCount) {
   // The table has a row per case with its values and metrics.
   const std::string table = slurp(d / "one" / "sweep_robust.csv");
   EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 31);
-  EXPECT_EQ(table.rfind("case,base,draw,plant.v_max_m_s,plant.kc0_N_per_m,", 0), 0u) << table.substr(0, 200);
+  EXPECT_EQ(table.rfind("case,base,draw,plant.v_max_m_s,plant.kc0_N_per_m,", 0), 0u)
+      << table.substr(0, 200);
   // Signal-less cases write no per-run files and are not under "runs" in summary.json.
   EXPECT_FALSE(fs::exists(d / "one" / "robust_000.csv"));
   EXPECT_FALSE(fs::exists(d / "one" / "robust_000.json"));
@@ -380,7 +394,8 @@ TEST(SweepJournal, ARecordAppendedAfterACutLineIsKept) {
 }
 
 TEST(SweepLoad, SetOnABaseRunReachesItsCases) {
-  const PreparedStudy ps = load(sweep_study(), {"vsc2.controller.V=700", "smc1.plant.kc0_N_per_m=8000"});
+  const PreparedStudy ps =
+      load(sweep_study(), {"vsc2.controller.V=700", "smc1.plant.kc0_N_per_m=8000"});
   const SweepConfig& sc = ps.study.sweeps[0];
   for (std::size_t c = 0; c < sc.runs.size(); ++c) {
     const RunConfig& rc = ps.study.runs[sc.runs[c]];
@@ -389,9 +404,13 @@ TEST(SweepLoad, SetOnABaseRunReachesItsCases) {
       const double kc0 = std::get<double>(rc.plant.effective.at("kc0_N_per_m"));
       EXPECT_TRUE(kc0 >= 5600.0 && kc0 <= 8400.0) << kc0;
     } else {
-      const double kc0 = std::get<double>(rc.plant.effective.at("kc0_N_per_m"));  // drawn around the base's 8000
+      const double kc0 =
+          std::get<double>(rc.plant.effective.at("kc0_N_per_m"));  // drawn around the base's 8000
       EXPECT_TRUE(kc0 >= 6400.0 && kc0 <= 9600.0) << kc0;
-      EXPECT_DOUBLE_EQ(kc0 / 8000.0, std::get<double>(ps.study.runs[sc.runs[c - 15]].plant.effective.at("kc0_N_per_m")) / 7000.0);
+      EXPECT_DOUBLE_EQ(
+          kc0 / 8000.0,
+          std::get<double>(ps.study.runs[sc.runs[c - 15]].plant.effective.at("kc0_N_per_m")) /
+              7000.0);
     }
   }
 }
@@ -471,7 +490,8 @@ TEST(SweepStats, PerBaseStatisticsMatchTheTable) {
   for (std::size_t b = 0; b < 2; ++b) {
     std::vector<double> v;
     for (std::size_t c = 0; c < sc.runs.size(); ++c)
-      if (sc.case_base[c] == b && o.runs[sc.runs[c]].result.ok) v.push_back(o.runs[sc.runs[c]].result.metrics.max_abs_error);
+      if (sc.case_base[c] == b && o.runs[sc.runs[c]].result.ok)
+        v.push_back(o.runs[sc.runs[c]].result.metrics.max_abs_error);
     std::sort(v.begin(), v.end());
     const MetricStats& s = stats[b].metrics[0];
     EXPECT_EQ(stats[b].cases, 15u);
@@ -519,32 +539,45 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadSweep{"unknown_base", "bases = [\"vsc2\", \"smc1\"]", "bases = [\"vsc2\", \"smc\"]",
                  "bases = \"smc\" is not a [[run]] of this study (did you mean \"smc1\"?)"},
-        BadSweep{"base_twice", "bases = [\"vsc2\", \"smc1\"]", "bases = [\"vsc2\", \"vsc2\"]", "bases lists \"vsc2\" twice"},
+        BadSweep{"base_twice", "bases = [\"vsc2\", \"smc1\"]", "bases = [\"vsc2\", \"vsc2\"]",
+                 "bases lists \"vsc2\" twice"},
         BadSweep{"unknown_distribution", "{ uniform_rel = 0.2 }", "{ uniform_relative = 0.2 }",
                  "unknown key \"uniform_relative\" (did you mean \"uniform_rel\"?)"},
         BadSweep{"spread_too_large", "{ uniform_rel = 0.2 }", "{ uniform_rel = 1.5 }",
                  "random.\"plant.mc0_kg\": uniform_rel = 1.5 must be in [0, 1)"},
-        BadSweep{"two_distributions", "{ uniform_rel = 0.2 }", "{ uniform_rel = 0.2, normal = [1, 2] }", "two distributions"},
-        BadSweep{"no_draws", "draws = 5\n", "", "draws = (missing) must be an integer in [1, 100000]"},
-        BadSweep{"zero_draws", "draws = 5\n", "draws = 0\n", "draws = 0 must be an integer in [1, 100000]"},
-        BadSweep{"integers_not_integers", "integers = [1, 1000000]", "integers = [1.5, 10]", "must be two integers"},
-        BadSweep{"low_above_high", "integers = [1, 1000000]", "integers = [10, 1]", "low must be <= high"},
-        BadSweep{"grid_and_random", "\"plant.mc0_kg\" = { uniform_rel = 0.2 }", "\"plant.v_max_m_s\" = { uniform_rel = 0.2 }",
+        BadSweep{"two_distributions", "{ uniform_rel = 0.2 }",
+                 "{ uniform_rel = 0.2, normal = [1, 2] }", "two distributions"},
+        BadSweep{"no_draws", "draws = 5\n", "",
+                 "draws = (missing) must be an integer in [1, 100000]"},
+        BadSweep{"zero_draws", "draws = 5\n", "draws = 0\n",
+                 "draws = 0 must be an integer in [1, 100000]"},
+        BadSweep{"integers_not_integers", "integers = [1, 1000000]", "integers = [1.5, 10]",
+                 "must be two integers"},
+        BadSweep{"low_above_high", "integers = [1, 1000000]", "integers = [10, 1]",
+                 "low must be <= high"},
+        BadSweep{"grid_and_random", "\"plant.mc0_kg\" = { uniform_rel = 0.2 }",
+                 "\"plant.v_max_m_s\" = { uniform_rel = 0.2 }",
                  "\"plant.v_max_m_s\" is both a grid key and a random key"},
-        BadSweep{"relative_on_a_choice", "\"plant.mc0_kg\" = { uniform_rel = 0.2 }", "\"plant.contact\" = { uniform_rel = 0.2 }",
+        BadSweep{"relative_on_a_choice", "\"plant.mc0_kg\" = { uniform_rel = 0.2 }",
+                 "\"plant.contact\" = { uniform_rel = 0.2 }",
                  "needs a real parameter of the base run \"vsc2\"; this one is not a real number"},
-        BadSweep{"relative_on_no_key", "\"plant.mc0_kg\" = { uniform_rel = 0.2 }", "\"plant.mc9_kg\" = { uniform_rel = 0.2 }",
-                 "the run has no such key"},
-        BadSweep{"random_key_typo", "\"sensor.seed\" = { integers", "\"sensor.sed\" = { integers", "unknown key \"sed\""},
+        BadSweep{"relative_on_no_key", "\"plant.mc0_kg\" = { uniform_rel = 0.2 }",
+                 "\"plant.mc9_kg\" = { uniform_rel = 0.2 }", "the run has no such key"},
+        BadSweep{"random_key_typo", "\"sensor.seed\" = { integers", "\"sensor.sed\" = { integers",
+                 "unknown key \"sed\""},
         BadSweep{"negative_seed", "seed = 11", "seed = -1", "seed = -1 must be an integer >= 0"},
         BadSweep{"map_x_not_a_key", "x = \"plant.v_max_m_s\"", "x = \"plant.span_m\"",
                  "x = \"plant.span_m\" is not a key of sweep \"robust\""},
-        BadSweep{"map_unknown_sweep", "sweep = \"robust\"\nx", "sweep = \"robst\"\nx", "sweep = \"robst\" is not a sweep of this study"},
-        BadSweep{"map_unknown_metric", "y = \"max_abs_error\"", "y = \"max_abs_eror\"", "(did you mean \"max_abs_error\"?)"},
+        BadSweep{"map_unknown_sweep", "sweep = \"robust\"\nx", "sweep = \"robst\"\nx",
+                 "sweep = \"robst\" is not a sweep of this study"},
+        BadSweep{"map_unknown_metric", "y = \"max_abs_error\"", "y = \"max_abs_eror\"",
+                 "(did you mean \"max_abs_error\"?)"},
         BadSweep{"time_figure_of_a_signal_less_case", "[[figure]]\nname = \"map\"",
-                 "[[figure]]\nname = \"t\"\nruns = [\"robust_003\"]\nsignals = [\"y\"]\n[[figure]]\nname = \"map\"",
+                 "[[figure]]\nname = \"t\"\nruns = [\"robust_003\"]\nsignals = "
+                 "[\"y\"]\n[[figure]]\nname = \"map\"",
                  "run \"robust_003\" is a case of sweep \"robust\", which writes no signals"},
-        BadSweep{"bad_flag", "signals = false", "signals = \"no\"", "signals = \"no\" must be true or false"}),
+        BadSweep{"bad_flag", "signals = false", "signals = \"no\"",
+                 "signals = \"no\" must be true or false"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(SweepProgress, ALineWithCountRateAndEtaOnlyWhenEnabled) {
@@ -565,7 +598,8 @@ TEST(SweepProgress, ALineWithCountRateAndEtaOnlyWhenEnabled) {
   }
   const std::string on = slurp(d / "on.txt");
   EXPECT_NE(on.find("robust: 3/10 runs"), std::string::npos) << on;  // the first step draws at once
-  EXPECT_NE(on.find("robust: 5/10 runs (50 %)"), std::string::npos) << on;  // finish() draws the final state
+  EXPECT_NE(on.find("robust: 5/10 runs (50 %)"), std::string::npos)
+      << on;  // finish() draws the final state
   EXPECT_NE(on.find("runs/s"), std::string::npos) << on;
   EXPECT_NE(on.find("ETA"), std::string::npos) << on;
   EXPECT_NE(on.find("1 failed"), std::string::npos) << on;
@@ -579,13 +613,16 @@ TEST(SweepProgress, ALineWithCountRateAndEtaOnlyWhenEnabled) {
 TEST(SweepCli, HelpNamesTheSweepOptions) {
   std::string out;
   EXPECT_EQ(run_cli("sweep --help", &out), 0);
-  for (const char* o : {"--threads", "--fresh", "--quiet", "--set", "--out"}) EXPECT_NE(out.find(o), std::string::npos) << o << "\n" << out;
+  for (const char* o : {"--threads", "--fresh", "--quiet", "--set", "--out"})
+    EXPECT_NE(out.find(o), std::string::npos) << o << "\n" << out;
 }
 
 TEST(SweepCli, SigintThenRerunGivesTheTableOfAnUninterruptedRun) {
   const fs::path d = scratch("cli_sigint");
   std::ofstream(d / "mc.toml") << sweep_study(2.0);
-  ASSERT_EQ(run_cli("sweep " + (d / "mc.toml").string() + " --out " + (d / "reference").string() + " --no-plots --quiet -j 2"), 0);
+  ASSERT_EQ(run_cli("sweep " + (d / "mc.toml").string() + " --out " + (d / "reference").string() +
+                    " --no-plots --quiet -j 2"),
+            0);
 
   const fs::path out = d / "out";
   const pid_t pid = fork();
@@ -593,8 +630,8 @@ TEST(SweepCli, SigintThenRerunGivesTheTableOfAnUninterruptedRun) {
   if (pid == 0) {
     std::freopen((d / "stderr.txt").c_str(), "w", stderr);
     std::freopen("/dev/null", "w", stdout);
-    execl(VSCLAB_CLI, VSCLAB_CLI, "sweep", (d / "mc.toml").c_str(), "--out", out.c_str(), "--no-plots", "--quiet", "-j", "2",
-          static_cast<char*>(nullptr));
+    execl(VSCLAB_CLI, VSCLAB_CLI, "sweep", (d / "mc.toml").c_str(), "--out", out.c_str(),
+          "--no-plots", "--quiet", "-j", "2", static_cast<char*>(nullptr));
     _exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -613,9 +650,15 @@ TEST(SweepCli, SigintThenRerunGivesTheTableOfAnUninterruptedRun) {
   EXPECT_LT(recorded, 32u);
 
   std::string text;
-  ASSERT_EQ(run_cli("sweep " + (d / "mc.toml").string() + " --out " + out.string() + " --no-plots -j 2", &text), 0) << text;
-  EXPECT_NE(text.find("resumed " + std::to_string(recorded) + " run(s)"), std::string::npos) << text;
-  for (const char* f : {"sweep_robust.csv", "sweep_robust.json", "report.md", "vsc2.csv", "smc1.json"})
+  ASSERT_EQ(
+      run_cli("sweep " + (d / "mc.toml").string() + " --out " + out.string() + " --no-plots -j 2",
+              &text),
+      0)
+      << text;
+  EXPECT_NE(text.find("resumed " + std::to_string(recorded) + " run(s)"), std::string::npos)
+      << text;
+  for (const char* f :
+       {"sweep_robust.csv", "sweep_robust.json", "report.md", "vsc2.csv", "smc1.json"})
     EXPECT_TRUE(slurp(d / "reference" / f) == slurp(out / f)) << f;
   // summary.json names the study file the same way in both: compare it too.
   EXPECT_TRUE(slurp(d / "reference" / "summary.json") == slurp(out / "summary.json"));

@@ -24,14 +24,14 @@
 namespace vsclab {
 
 struct HgoVscParams {
-  std::int64_t order = 3;                       ///< ρ
-  double epsilon_s = 1e-3;                      ///< ε [s]
-  std::vector<double> observer_alphas{};        ///< α_1..α_ρ; empty: binomial
+  std::int64_t order = 3;                           ///< ρ
+  double epsilon_s = 1e-3;                          ///< ε [s]
+  std::vector<double> observer_alphas{};            ///< α_1..α_ρ; empty: binomial
   std::vector<double> sliding_poles{-60.0, -60.0};  ///< ρ−1 poles [rad/s]
-  double K = 200.0;                             ///< [command unit]
-  double mu = 0.0;                              ///< boundary layer of σ̂ [output unit / s^(ρ−1)]; 0: sgn
-  double u0 = -40.0;                            ///< [command unit]
-  std::vector<double> estimate_bounds{};        ///< ρ bounds (inf allowed); empty: no clipping
+  double K = 200.0;                                 ///< [command unit]
+  double mu = 0.0;    ///< boundary layer of σ̂ [output unit / s^(ρ−1)]; 0: sgn
+  double u0 = -40.0;  ///< [command unit]
+  std::vector<double> estimate_bounds{};  ///< ρ bounds (inf allowed); empty: no clipping
   static const ParamSchema<HgoVscParams>& schema();
 };
 

@@ -20,10 +20,10 @@ namespace vsclab {
 
 /// What a controller sees at a sample instant.
 struct ControllerSample {
-  double t = 0.0;          ///< sample time [s]
-  double period_s = 0.0;   ///< sample period [s]
-  ConstSpan measured;      ///< measured output (sensor output), size num_inputs()
-  ConstSpan reference;     ///< reference, size num_inputs()
+  double t = 0.0;         ///< sample time [s]
+  double period_s = 0.0;  ///< sample period [s]
+  ConstSpan measured;     ///< measured output (sensor output), size num_inputs()
+  ConstSpan reference;    ///< reference, size num_inputs()
 };
 
 class Controller {
@@ -40,13 +40,16 @@ class Controller {
 
   /// Initialises memory and continuous states from the first sample (e.g. e_M = e(0)).
   void reset(const ControllerSample& first, Span memory, Span x) const {
-    assert(static_cast<int>(memory.size()) == memory_size_ && static_cast<int>(x.size()) == num_states_);
+    assert(static_cast<int>(memory.size()) == memory_size_ &&
+           static_cast<int>(x.size()) == num_states_);
     do_reset(first, memory, x);
   }
   /// Computes the command `u` (size num_outputs()) and updates `memory` in place.
   void sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const {
-    assert(static_cast<int>(memory.size()) == memory_size_ && static_cast<int>(x.size()) == num_states_);
-    assert(static_cast<int>(u.size()) == num_outputs_ && static_cast<int>(s.measured.size()) == num_inputs_);
+    assert(static_cast<int>(memory.size()) == memory_size_ &&
+           static_cast<int>(x.size()) == num_states_);
+    assert(static_cast<int>(u.size()) == num_outputs_ &&
+           static_cast<int>(s.measured.size()) == num_inputs_);
     do_sample(s, memory, x, u);
   }
   /// Time derivative of the continuous states, with the held measurement and command.
@@ -59,7 +62,8 @@ class Controller {
   virtual std::vector<std::string> state_names() const;
 
  protected:
-  Controller(std::string type_name, int num_inputs, int num_outputs, int memory_size, int num_states);
+  Controller(std::string type_name, int num_inputs, int num_outputs, int memory_size,
+             int num_states);
 
  private:
   virtual void do_reset(const ControllerSample& first, Span memory, Span x) const = 0;

@@ -41,11 +41,16 @@ class FusedBlock : public Interface {
     // Every block has an output (the base class checks it): calc's `y.empty()` tests fold away.
     if (this->num_outputs() < 1) __builtin_unreachable();
     const ConstSpan xs(x, n(this->num_states())), us(u, n(this->num_inputs()));
-    if (y && dx) self().calc(t, xs, us, Span(y, n(this->num_outputs())), Span(dx, n(this->num_states())));
-    else if (y) self().calc(t, xs, us, Span(y, n(this->num_outputs())), Span());
-    else if (dx) self().calc(t, xs, us, Span(), Span(dx, n(this->num_states())));
+    if (y && dx)
+      self().calc(t, xs, us, Span(y, n(this->num_outputs())), Span(dx, n(this->num_states())));
+    else if (y)
+      self().calc(t, xs, us, Span(y, n(this->num_outputs())), Span());
+    else if (dx)
+      self().calc(t, xs, us, Span(), Span(dx, n(this->num_states())));
   }
-  void do_output(double t, ConstSpan x, ConstSpan u, Span y) const final { self().calc(t, x, u, y, Span()); }
+  void do_output(double t, ConstSpan x, ConstSpan u, Span y) const final {
+    self().calc(t, x, u, y, Span());
+  }
   void do_derivatives(double t, ConstSpan x, ConstSpan u, Span dx) const final {
     self().calc(t, x, u, Span(), dx);
   }

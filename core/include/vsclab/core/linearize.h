@@ -7,10 +7,9 @@
 /// by central differences of derivatives() and output() (exact up to rounding for linear
 /// blocks), and the SISO frequency response G(jω) = C (jωI − A)⁻¹ B + D.
 
+#include <Eigen/Core>
 #include <complex>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "vsclab/core/block.h"
 
@@ -29,6 +28,7 @@ StateSpace linearize(const ContinuousBlock& block, double t = 0.0, std::vector<d
 StateSpace series(const StateSpace& first, const StateSpace& second);
 
 /// G(jω) of input `in` to output `out`.
-std::complex<double> frequency_response(const StateSpace& ss, double omega_rad_s, int out = 0, int in = 0);
+std::complex<double> frequency_response(const StateSpace& ss, double omega_rad_s, int out = 0,
+                                        int in = 0);
 
 }  // namespace vsclab

@@ -4,8 +4,8 @@
 /// evaluation window t ≥ t_eval_start_s unless stated. `e = y − r` is the error of the TRUE
 /// plant output y (not the measurement). "[y]" is the unit of the controlled output (N for the
 /// pantograph's contact force), "[u]" the unit of the controller command. Only the error is kept
-/// (block-averaged to at most 2^16 values) for its spectrum; nothing else is stored. Every metric, its
-/// unit and its definition is listed by metric_infos() and in docs/metrics.md.
+/// (block-averaged to at most 2^16 values) for its spectrum; nothing else is stored. Every metric,
+/// its unit and its definition is listed by metric_infos() and in docs/metrics.md.
 
 #include <cstdint>
 #include <string>
@@ -46,7 +46,8 @@ struct Metrics {
   double stat_max_force = 0.0;       ///< F_m + 3σ                               [y]
   double contact_loss_fraction = 0;  ///< fraction of window samples with contact lost  [1]
   double contact_loss_events = 0;    ///< number of contact-loss onsets in the window   [1]
-  double reaching_time_s = 0.0;      ///< time from t0 until |e| ≤ reach_band for the rest of the run (NaN: never) [s]
+  double reaching_time_s =
+      0.0;  ///< time from t0 until |e| ≤ reach_band for the rest of the run (NaN: never) [s]
   double command_rms = 0.0;          ///< RMS of the controller command          [u]
   double command_peak = 0.0;         ///< max |command|                          [u]
   double command_tv_per_s = 0.0;     ///< Σ|Δcommand| / window length            [u/s]

@@ -48,10 +48,14 @@ struct Range {
 
   static Range any() { return {}; }
   static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
-  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
+  static Range non_negative() {
+    return {0.0, std::numeric_limits<double>::infinity(), false, false};
+  }
   static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
   static Range open(double lo, double hi) { return {lo, hi, true, true}; }
-  static Range at_least(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, false}; }
+  static Range at_least(double lo) {
+    return {lo, std::numeric_limits<double>::infinity(), false, false};
+  }
   Range with_infinite() const {
     Range r = *this;
     r.allow_infinite = true;
@@ -113,34 +117,42 @@ class ParamSchema {
   explicit ParamSchema(std::string component) : component_(std::move(component)) {}
 
   ParamSchema& real(const char* name, double P::*m, const char* unit, Range r, const char* doc) {
-    return add({name, unit, doc, ParamType::Real, P{}.*m, r, {}, 0, 0},
-               [m](P& p, const ParamValue& v) { p.*m = std::get<double>(v); },
-               [m](const P& p) { return ParamValue(p.*m); });
+    return add(
+        {name, unit, doc, ParamType::Real, P{}.*m, r, {}, 0, 0},
+        [m](P& p, const ParamValue& v) { p.*m = std::get<double>(v); },
+        [m](const P& p) { return ParamValue(p.*m); });
   }
-  ParamSchema& integer(const char* name, std::int64_t P::*m, const char* unit, Range r, const char* doc) {
-    return add({name, unit, doc, ParamType::Integer, P{}.*m, r, {}, 0, 0},
-               [m](P& p, const ParamValue& v) { p.*m = std::get<std::int64_t>(v); },
-               [m](const P& p) { return ParamValue(p.*m); });
+  ParamSchema& integer(const char* name, std::int64_t P::*m, const char* unit, Range r,
+                       const char* doc) {
+    return add(
+        {name, unit, doc, ParamType::Integer, P{}.*m, r, {}, 0, 0},
+        [m](P& p, const ParamValue& v) { p.*m = std::get<std::int64_t>(v); },
+        [m](const P& p) { return ParamValue(p.*m); });
   }
   ParamSchema& flag(const char* name, bool P::*m, const char* doc) {
-    return add({name, "-", doc, ParamType::Bool, P{}.*m, {}, {}, 0, 0},
-               [m](P& p, const ParamValue& v) { p.*m = std::get<bool>(v); },
-               [m](const P& p) { return ParamValue(p.*m); });
+    return add(
+        {name, "-", doc, ParamType::Bool, P{}.*m, {}, {}, 0, 0},
+        [m](P& p, const ParamValue& v) { p.*m = std::get<bool>(v); },
+        [m](const P& p) { return ParamValue(p.*m); });
   }
-  ParamSchema& choice(const char* name, std::string P::*m, std::vector<std::string> options, const char* doc) {
-    return add({name, "-", doc, ParamType::Choice, P{}.*m, {}, std::move(options), 0, 0},
-               [m](P& p, const ParamValue& v) { p.*m = std::get<std::string>(v); },
-               [m](const P& p) { return ParamValue(p.*m); });
+  ParamSchema& choice(const char* name, std::string P::*m, std::vector<std::string> options,
+                      const char* doc) {
+    return add(
+        {name, "-", doc, ParamType::Choice, P{}.*m, {}, std::move(options), 0, 0},
+        [m](P& p, const ParamValue& v) { p.*m = std::get<std::string>(v); },
+        [m](const P& p) { return ParamValue(p.*m); });
   }
   ParamSchema& reals(const char* name, std::vector<double> P::*m, const char* unit, Range element,
                      std::size_t min_size, std::size_t max_size, const char* doc) {
-    return add({name, unit, doc, ParamType::RealList, P{}.*m, element, {}, min_size, max_size},
-               [m](P& p, const ParamValue& v) { p.*m = std::get<std::vector<double>>(v); },
-               [m](const P& p) { return ParamValue(p.*m); });
+    return add(
+        {name, unit, doc, ParamType::RealList, P{}.*m, element, {}, min_size, max_size},
+        [m](P& p, const ParamValue& v) { p.*m = std::get<std::vector<double>>(v); },
+        [m](const P& p) { return ParamValue(p.*m); });
   }
 
   /// A cross-field rule: `holds(p)` must be true for every accepted struct (see ParamRule).
-  ParamSchema& rule(const char* text, std::vector<std::string> keys, std::function<bool(const P&)> holds) {
+  ParamSchema& rule(const char* text, std::vector<std::string> keys,
+                    std::function<bool(const P&)> holds) {
     rules_.push_back({text, std::move(keys)});
     holds_.push_back(std::move(holds));
     return *this;
@@ -162,7 +174,8 @@ class ParamSchema {
   }
   /// Checks every field of a struct built in C++ (components call this in their constructor).
   void validate(const P& p) const {
-    for (std::size_t i = 0; i < fields_.size(); ++i) specs_[i].coerce(fields_[i].get(p), component_);
+    for (std::size_t i = 0; i < fields_.size(); ++i)
+      specs_[i].coerce(fields_[i].get(p), component_);
     check_rules(p);
   }
   /// Every field's current value (effective parameters, e.g. echoed into summary.json).

@@ -29,12 +29,13 @@
 
 #define VSCLAB_PLUGIN_API_VERSION 2
 
-#define VSCLAB_PLUGIN(register_function)                                                          \
-  extern "C" __attribute__((visibility("default"))) int vsclab_plugin_api_version(void) {        \
-    return VSCLAB_PLUGIN_API_VERSION;                                                             \
-  }                                                                                               \
-  extern "C" __attribute__((visibility("default"))) void vsclab_plugin_register(vsclab::Catalog* c) { \
-    register_function(*c);                                                                        \
+#define VSCLAB_PLUGIN(register_function)                                                  \
+  extern "C" __attribute__((visibility("default"))) int vsclab_plugin_api_version(void) { \
+    return VSCLAB_PLUGIN_API_VERSION;                                                     \
+  }                                                                                       \
+  extern "C" __attribute__((visibility("default"))) void vsclab_plugin_register(          \
+      vsclab::Catalog* c) {                                                               \
+    register_function(*c);                                                                \
   }
 
 namespace vsclab {

@@ -19,7 +19,8 @@ namespace vsclab {
 [[noreturn]] void throw_unknown_component(std::string_view kind, std::string_view name,
                                           const std::vector<std::string>& known);
 [[noreturn]] void throw_duplicate_component(std::string_view kind, std::string_view name,
-                                            std::string_view existing_origin, std::string_view new_origin);
+                                            std::string_view existing_origin,
+                                            std::string_view new_origin);
 
 template <class Interface>
 class Registry {
@@ -56,7 +57,8 @@ class Registry {
     if (it == entries_.end()) throw_unknown_component(kind_, name, names());
     return it->second;
   }
-  std::unique_ptr<const Interface> create(std::string_view name, const ParamMap& params = {}) const {
+  std::unique_ptr<const Interface> create(std::string_view name,
+                                          const ParamMap& params = {}) const {
     return at(name).factory(params);
   }
   std::vector<std::string> names() const {
@@ -90,8 +92,9 @@ void add_component(Registry<Interface>& r, std::string name, std::string descrip
   try {
     reported = C(P{}).type_name();
   } catch (const std::exception& e) {
-    throw ConfigError(r.kind() + ": \"" + name + "\" cannot be registered: its default parameters do not build (" +
-                      e.what() + ")");
+    throw ConfigError(r.kind() + ": \"" + name +
+                      "\" cannot be registered: its default parameters do not build (" + e.what() +
+                      ")");
   }
   check_component_name(r.kind(), name, reported, P::schema().component());
   typename Registry<Interface>::Entry e;

@@ -21,12 +21,12 @@
 namespace vsclab {
 
 struct SensorParams {
-  std::string noise = "none";       ///< none | uniform | gaussian
-  double amplitude = 0.0;           ///< uniform half-width [output unit]
-  double std_dev = 0.0;             ///< Gaussian standard deviation [output unit]
-  double sample_period_s = 0.0;     ///< measurement sample-and-hold period [s], 0: every step
-  double noise_period_s = 0.0;      ///< the noise is held this long [s], 0: new at each measurement
-  double quantization_step = 0.0;   ///< [output unit], 0: none
+  std::string noise = "none";      ///< none | uniform | gaussian
+  double amplitude = 0.0;          ///< uniform half-width [output unit]
+  double std_dev = 0.0;            ///< Gaussian standard deviation [output unit]
+  double sample_period_s = 0.0;    ///< measurement sample-and-hold period [s], 0: every step
+  double noise_period_s = 0.0;     ///< the noise is held this long [s], 0: new at each measurement
+  double quantization_step = 0.0;  ///< [output unit], 0: none
   std::int64_t seed = 1;
   static const ParamSchema<SensorParams>& schema();
 };

@@ -2,7 +2,8 @@
 /// \file simulator.h
 /// The closed loop and its simulator.
 ///
-///   reference r ──► controller ──► filter 1 ─► … ─► filter n ─► actuator ─► saturation ─► plant ─► y
+///   reference r ──► controller ──► filter 1 ─► … ─► filter n ─► actuator ─► saturation ─► plant ─►
+///   y
 ///        (sampled, ZOH)   ▲                                                                    │
 ///                         └────────────────────────── sensor (sampled, noise, ZOH) ◄───────────┘
 ///

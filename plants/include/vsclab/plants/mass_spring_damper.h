@@ -35,7 +35,8 @@ class MassSpringDamper final : public FusedBlock<MassSpringDamper, Plant> {
     if (!y.empty()) y[0] = x[0];
     if (dx.empty()) return;
     dx[0] = x[1];
-    dx[1] = (u[0] + p_.disturbance_N - p_.damping_N_s_per_m * x[1] - p_.stiffness_N_per_m * x[0]) / p_.mass_kg;
+    dx[1] = (u[0] + p_.disturbance_N - p_.damping_N_s_per_m * x[1] - p_.stiffness_N_per_m * x[0]) /
+            p_.mass_kg;
   }
 
  private:

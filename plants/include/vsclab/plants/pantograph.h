@@ -51,9 +51,9 @@ struct PantographParams {
   double t_ramp_s = 10.0;          ///< time to reach v_max from rest; 0: v_max from t = 0
   double s0_m = 0.0;               ///< position in the span at t = 0 (distance from a tower)
   // Model options.
-  std::string contact = "unilateral";     ///< unilateral (eq. 4) | bilateral (eq. 5)
+  std::string contact = "unilateral";         ///< unilateral (eq. 4) | bilateral (eq. 5)
   std::string initial_state = "equilibrium";  ///< equilibrium | rest | custom
-  double initial_wire_force_N = 0.0;      ///< f_c used for the initial equilibrium
+  double initial_wire_force_N = 0.0;          ///< f_c used for the initial equilibrium
   std::vector<double> z0{0, 0, 0, 0, 0, 0};   ///< initial state for initial_state = "custom"
   static const ParamSchema<PantographParams>& schema();
 };
@@ -99,7 +99,9 @@ class Pantograph final : public FusedBlock<Pantograph, Plant> {
   /// |C A^(r−1) B1| > tol·‖C‖‖A‖^(r−1)‖B1‖ (1 when b1 ≠ 0, 2 when b1 = 0).
   int relative_degree(double s_m, double tol = 1e-12) const;
 
-  std::vector<std::string> state_names() const override { return {"x_c", "xdot_c", "x2", "xdot2", "x3", "xdot3"}; }
+  std::vector<std::string> state_names() const override {
+    return {"x_c", "xdot_c", "x2", "xdot2", "x3", "xdot3"};
+  }
   std::vector<std::string> aux_names() const override;
   /// λ of (4) into `y` and ż of (2)–(3) into `dz` (fused_block.h: either may be empty).
   void calc(double t, ConstSpan z, ConstSpan u, Span y, Span dz) const;

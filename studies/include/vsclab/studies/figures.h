@@ -17,10 +17,12 @@
 namespace vsclab {
 
 /// Returns the PNG files produced, relative to `out`.
-std::vector<std::string> write_figures(const PreparedStudy& study, const std::filesystem::path& out, bool plot);
+std::vector<std::string> write_figures(const PreparedStudy& study, const std::filesystem::path& out,
+                                       bool plot);
 
 /// Log-log figures of the convergence tables that name a `figure`; returns the PNGs made.
-std::vector<std::string> write_convergence_figures(const PreparedStudy& study, const StudyOutcome& outcome,
+std::vector<std::string> write_convergence_figures(const PreparedStudy& study,
+                                                   const StudyOutcome& outcome,
                                                    const std::filesystem::path& out, bool plot);
 
 /// Figures of sweep results (kinds sweep_map and sweep_box); returns the PNGs made.
@@ -28,11 +30,13 @@ std::vector<std::string> write_convergence_figures(const PreparedStudy& study, c
 ///    x_scale), with the 5–95 % band of the cases at each x value: e.g. the regulation band
 ///    against train speed per controller, a resonance map.
 ///  - sweep_box: one box per base run: 25–75 % box, 5–95 % whiskers, the median.
-std::vector<std::string> write_sweep_figures(const PreparedStudy& study, const StudyOutcome& outcome,
+std::vector<std::string> write_sweep_figures(const PreparedStudy& study,
+                                             const StudyOutcome& outcome,
                                              const std::filesystem::path& out, bool plot);
 
 /// Bode data of blocks of a loop in series: rows of [ω, |G| dB, ∠G deg (unwrapped)].
-std::vector<std::array<double, 3>> bode_data(const ClosedLoop& loop, const std::vector<std::string>& blocks,
+std::vector<std::array<double, 3>> bode_data(const ClosedLoop& loop,
+                                             const std::vector<std::string>& blocks,
                                              double omega_min, double omega_max, int points);
 
 }  // namespace vsclab

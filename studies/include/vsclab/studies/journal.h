@@ -25,7 +25,8 @@ class Journal {
 
   /// Every complete record in the journal files of `dir`, by run index (a later line for the
   /// same index wins). Incomplete or malformed lines are skipped and counted in `skipped`.
-  static std::map<std::size_t, CaseRecord> read(const std::filesystem::path& dir, std::size_t* skipped = nullptr);
+  static std::map<std::size_t, CaseRecord> read(const std::filesystem::path& dir,
+                                                std::size_t* skipped = nullptr);
 
  private:
   std::filesystem::path path_;

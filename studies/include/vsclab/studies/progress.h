@@ -16,7 +16,8 @@ class Progress {
  public:
   /// `enabled`: typically "stderr is a terminal and not --quiet" (see stderr_is_terminal()).
   /// `done` runs of `total` are already complete (resumed) and do not count in the rate.
-  Progress(bool enabled, std::string label, std::size_t total, std::size_t done, std::FILE* out = stderr);
+  Progress(bool enabled, std::string label, std::size_t total, std::size_t done,
+           std::FILE* out = stderr);
   /// One more run finished (failed: it did not finish ok). Thread-safe.
   void step(bool failed);
   /// Clears the line so that other output can be printed; the next step() redraws it.

@@ -15,12 +15,14 @@ struct ConvergenceRow {
   std::string run, stepper;
   double step_s = 0.0;
   bool ok = true;
-  double metric = 0.0;    ///< the table's metric
-  double max_diff = 0.0;  ///< max |signal − reference| at the common recorded times (NaN without reference)
+  double metric = 0.0;  ///< the table's metric
+  double max_diff =
+      0.0;  ///< max |signal − reference| at the common recorded times (NaN without reference)
   double rms_diff = 0.0;
   std::size_t compared = 0;  ///< number of common times
 };
-std::vector<ConvergenceRow> convergence_rows(const PreparedStudy& study, const StudyOutcome& outcome,
+std::vector<ConvergenceRow> convergence_rows(const PreparedStudy& study,
+                                             const StudyOutcome& outcome,
                                              const ConvergenceConfig& c);
 
 std::string make_report(const PreparedStudy& study, const StudyOutcome& outcome,

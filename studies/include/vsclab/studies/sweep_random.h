@@ -26,6 +26,7 @@ const std::vector<std::string>& random_distribution_names();
 ///   integers     a + ⌊(b − a + 1)·u⌋           a, a+1, …, b
 /// u and z come from counter_uniform(seed, stream(sweep, group), index), so keys of one group
 /// share them.
-double draw_random(const RandomParam& p, std::uint64_t seed, const std::string& sweep, std::uint64_t index);
+double draw_random(const RandomParam& p, std::uint64_t seed, const std::string& sweep,
+                   std::uint64_t index);
 
 }  // namespace vsclab

@@ -36,11 +36,13 @@ double quantile(const std::vector<double>& sorted, double p);
 std::vector<std::string> sweep_stat_metrics(const Study& study, const SweepConfig& sweep);
 
 /// Statistics of `metrics` per base run, over the cases of the sweep.
-std::vector<BaseStats> sweep_stats(const PreparedStudy& study, const StudyOutcome& outcome, const SweepConfig& sweep,
+std::vector<BaseStats> sweep_stats(const PreparedStudy& study, const StudyOutcome& outcome,
+                                   const SweepConfig& sweep,
                                    const std::vector<std::string>& metrics);
 
 /// Writes sweep_<name>.csv and sweep_<name>.json (atomically); returns their names.
 std::vector<std::string> write_sweep_tables(const PreparedStudy& study, const StudyOutcome& outcome,
-                                            const SweepConfig& sweep, const std::filesystem::path& out);
+                                            const SweepConfig& sweep,
+                                            const std::filesystem::path& out);
 
 }  // namespace vsclab
