@@ -2,6 +2,8 @@ add_library(vsclab_core
   src/error.cpp
   src/params.cpp
   src/block.cpp
+  src/source.cpp
+  src/surface.cpp
   src/controller.cpp
   src/signal_sink.cpp
   src/registry.cpp
@@ -12,6 +14,7 @@ add_library(vsclab_core
   src/csv_writer.cpp
   src/run_settings.cpp
   src/closed_loop.cpp
+  src/loop_checks.cpp
   src/chain.cpp
   src/recorder.cpp
   src/fixed_steppers.cpp
@@ -41,4 +44,7 @@ vsclab_component(vsclab_core first_order_lag src/first_order_lag.cpp)
 vsclab_component(vsclab_core transfer_function src/transfer_function.cpp)
 vsclab_component(vsclab_core ideal_gain src/ideal_gain.cpp)
 vsclab_component(vsclab_core second_order src/second_order.cpp)
+vsclab_component(vsclab_core error_surface src/error_surface.cpp)
+vsclab_component(vsclab_core linear_surface src/linear_surface.cpp)
+vsclab_component(vsclab_core constant_source src/constant_source.cpp)
 vsclab_generate_registration(vsclab_core register_core)

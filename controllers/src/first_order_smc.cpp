@@ -18,12 +18,12 @@ const ParamSchema<FirstOrderSmcParams>& FirstOrderSmcParams::schema() {
   return s;
 }
 
-FirstOrderSmc::FirstOrderSmc(const Params& p) : Controller(kName, 1, 1, 0, 0), p_(p) {
+FirstOrderSmc::FirstOrderSmc(const Params& p) : Controller(kName, 1, 1, 0, 0, ControllerInput::SlidingVariable), p_(p) {
   Params::schema().validate(p_);
 }
 
 void FirstOrderSmc::do_sample(const ControllerSample& s, Span, ConstSpan, Span u) const {
-  const double sigma = s.measured[0] - s.reference[0];
+  const double sigma = s.sigma[0];
   const double sw = p_.phi > 0.0 ? std::clamp(sigma / p_.phi, -1.0, 1.0) : sgn(sigma);
   u[0] = p_.u0 - p_.K * sw;
 }

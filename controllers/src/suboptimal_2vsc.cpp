@@ -14,19 +14,19 @@ const ParamSchema<Suboptimal2VscParams>& Suboptimal2VscParams::schema() {
   return s;
 }
 
-Suboptimal2Vsc::Suboptimal2Vsc(const Params& p) : Controller(kName, 1, 1, 3, 0), p_(p) {
+Suboptimal2Vsc::Suboptimal2Vsc(const Params& p) : Controller(kName, 1, 1, 3, 0, ControllerInput::SlidingVariable), p_(p) {
   Params::schema().validate(p_);
 }
 
 void Suboptimal2Vsc::do_reset(const ControllerSample& first, Span m, Span) const {
-  const double e0 = first.measured[0] - first.reference[0];
+  const double e0 = first.sigma[0];
   m[0] = e0;   // e_prev
   m[1] = e0;   // e_M starts at e(0)
   m[2] = 0.0;  // no difference seen yet
 }
 
 void Suboptimal2Vsc::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
-  const double e = s.measured[0] - s.reference[0];
+  const double e = s.sigma[0];
   const double d = sgn(e - m[0]);
   if (d != 0.0) {
     if (m[2] != 0.0 && d != m[2]) m[1] = m[0];  // e_{k-1} was an extremum

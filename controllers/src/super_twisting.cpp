@@ -21,14 +21,14 @@ const ParamSchema<SuperTwistingParams>& SuperTwistingParams::schema() {
   return s;
 }
 
-SuperTwisting::SuperTwisting(const Params& p) : Controller(kName, 1, 1, 1, 0), p_(p) {
+SuperTwisting::SuperTwisting(const Params& p) : Controller(kName, 1, 1, 1, 0, ControllerInput::SlidingVariable), p_(p) {
   Params::schema().validate(p_);
   lambda_ = p_.lambda > 0.0 ? p_.lambda : 1.5 * std::sqrt(p_.C);
   alpha_ = p_.alpha > 0.0 ? p_.alpha : 1.1 * p_.C;
 }
 
 void SuperTwisting::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
-  const double sigma = s.measured[0] - s.reference[0];
+  const double sigma = s.sigma[0];
   const double sg = sgn(sigma);
   u[0] = p_.u0 - lambda_ * std::sqrt(std::fabs(sigma)) * sg + m[0];
   m[0] -= alpha_ * s.period_s * sg;

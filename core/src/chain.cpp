@@ -26,20 +26,32 @@ Chain::Chain(const ClosedLoop& loop)
   }
   off_c_ = off;
   n_total_ = off + nc_;
+  for (const auto& d : loop.input_disturbance) d_in_.push_back(d.get());
 }
 
 void Chain::init_workspace(Workspace& w, double reference, std::size_t row_size,
-                           std::size_t aux_size) const {
+                           std::size_t aux_size, std::size_t sigma_size,
+                           std::size_t plant_signals) const {
+  const auto ny = static_cast<std::size_t>(plant_->num_outputs());
   w.cmd.assign(controller_->num_outputs(), 0.0);
-  w.ref.assign(controller_->num_inputs(), reference);
-  w.y_meas.assign(plant_->num_outputs(), 0.0);
-  w.y_true.assign(plant_->num_outputs(), 0.0);
+  w.ref.assign(ny, 0.0);
+  w.ref[0] = reference;
+  w.y_meas.assign(ny, 0.0);
+  w.y_true.assign(ny, 0.0);
+  w.y_sensed.assign(ny, 0.0);
+  w.d_out.assign(ny, 0.0);
   w.fout.assign(fout_total_, 0.0);
   w.act_out.assign(actuator_->num_outputs(), 0.0);
   w.plant_in.assign(plant_->num_inputs(), 0.0);
+  w.plant_drive.assign(plant_->num_inputs(), 0.0);
+  w.d_in.assign(plant_->num_inputs(), 0.0);
+  w.plant_u = d_in_.empty() ? w.plant_in.data() : w.plant_drive.data();
   w.memory.assign(controller_->memory_size(), 0.0);
   w.row.assign(row_size, 0.0);
   w.aux.assign(aux_size, 0.0);
+  w.sigma.assign(sigma_size, 0.0);
+  w.sigma_true.assign(sigma_size, 0.0);
+  w.plant_signals.assign(plant_signals, 0.0);
   // Each filter reads the command or the previous filter's output; the buffers are not resized
   // after this, so the pointers hold for the run.
   w.links.clear();

@@ -2,11 +2,12 @@
 /// \file chain.h
 /// (internal) The continuous part of a closed loop as the simulator evaluates it:
 ///
-///   held command ─► filter 1 ─► … ─► filter n ─► actuator ─► saturation ─► plant
+///   held command ─► filter 1 ─► … ─► filter n ─► actuator ─► saturation ─(+ d_in(t))─► plant
 ///
 /// with the stacked state layout [plant | actuator | filter 1 … n | controller states], the
 /// per-run signal buffers (Workspace), the forward chain and the right-hand side of the stacked
-/// ODE. A Chain is built once per Simulator and is immutable; a Workspace is local to one run.
+/// ODE. The input disturbance is evaluated at the time of each stage. A Chain is built once per
+/// Simulator and is immutable; a Workspace is local to one run.
 
 #include <algorithm>
 #include <string>
@@ -25,12 +26,15 @@ struct Link {
 };
 
 /// The signals of one run: the held command and measurement, the reference, the blocks'
-/// outputs, the controller memory, a recording row and the plant's aux values. Sized once by
-/// Chain::make_workspace(); `links` and `act_in` point into its own buffers.
+/// outputs, the applied plant input and the disturbances, the sliding variable, the controller
+/// memory, a recording row and the plant's aux and metric signals. Sized once by
+/// Chain::init_workspace(); `links`, `act_in` and `plant_u` point into its own buffers.
 struct Workspace {
-  std::vector<double> cmd, ref, y_meas, y_true, fout, act_out, plant_in, memory, row, aux;
+  std::vector<double> cmd, ref, y_meas, y_true, y_sensed, fout, act_out, plant_in, memory, row, aux;
+  std::vector<double> d_in, d_out, plant_drive, sigma, sigma_true, plant_signals;
   std::vector<Link> links;
-  const double* act_in = nullptr;  ///< the actuator's input (cmd or the last filter's output)
+  const double* act_in = nullptr;   ///< the actuator's input (cmd or the last filter's output)
+  const double* plant_u = nullptr;  ///< what the plant reads: plant_in, or plant_drive (+ d_in)
 
   Workspace() = default;
   Workspace(const Workspace&) = delete;  // links point into this object's buffers
@@ -47,19 +51,23 @@ class Chain {
   int filter_offset(std::size_t i) const { return off_f_[i]; }
   int controller_offset() const { return off_c_; }
 
-  /// Buffers for one run, the reference `reference` on every channel, `row_size` recorded
-  /// values and `aux_size` aux values; links resolved.
-  void init_workspace(Workspace& w, double reference, std::size_t row_size,
-                      std::size_t aux_size) const;
+  /// Buffers for one run: the constant `reference` on channel 0 (0 on the others, its
+  /// derivatives), `row_size` recorded values, `aux_size` aux values, `sigma_size` values of σ
+  /// and `plant_signals` metric signals; links resolved.
+  void init_workspace(Workspace& w, double reference, std::size_t row_size, std::size_t aux_size,
+                      std::size_t sigma_size, std::size_t plant_signals) const;
+  bool has_input_disturbance() const { return !d_in_.empty(); }
   /// Every block's initial state into the stacked state x (the controller's is set at its
   /// first sample).
   void initial_state(double* x) const;
 
-  /// The forward chain with the held command: filter outputs, actuator output, saturation.
+  /// The forward chain with the held command: filter outputs, actuator output, saturation,
+  /// input disturbance.
   void forward(double t, const double* x, Workspace& w) const {
     for (const Link& l : w.links) l.filter->evaluate(t, x + l.x_off, l.in, l.out, nullptr);
     actuator_->evaluate(t, x + off_a_, w.act_in, w.act_out.data(), nullptr);
     saturate(w.act_out.data(), w.plant_in.data());
+    if (!d_in_.empty()) disturb_input(t, w);
   }
 
   /// ẋ of the stacked state with the held command and measurement. One pass along the chain:
@@ -71,7 +79,8 @@ class Chain {
     for (const Link& l : w.links) l.filter->evaluate(t, x + l.x_off, l.in, l.out, dx + l.x_off);
     actuator_->evaluate(t, x + off_a_, w.act_in, w.act_out.data(), dx + off_a_);
     saturate(w.act_out.data(), w.plant_in.data());
-    plant_->evaluate(t, x, w.plant_in.data(), nullptr, dx);
+    if (!d_in_.empty()) disturb_input(t, w);
+    plant_->evaluate(t, x, w.plant_u, nullptr, dx);
     if (nc_ > 0)
       controller_->derivatives(t, ConstSpan(x + off_c_, nc_), w.y_meas, w.ref, w.cmd,
                                Span(dx + off_c_, nc_));
@@ -79,10 +88,10 @@ class Chain {
 
   /// The plant's output y(t, x) with the plant input of `w`.
   void plant_output(double t, const double* x, Workspace& w) const {
-    plant_->evaluate(t, x, w.plant_in.data(), w.y_true.data(), nullptr);
+    plant_->evaluate(t, x, w.plant_u, w.y_true.data(), nullptr);
   }
 
-  /// "plant (pantograph) state x2" for a stacked-state index.
+  /// "plant (mass_spring_damper) state v" for a stacked-state index.
   std::string describe_state(int i) const;
 
  private:
@@ -93,6 +102,15 @@ class Chain {
       out[0] = std::clamp(in[0], sat_lo_, sat_hi_);
     else
       for (int i = 0; i < nu_; ++i) out[i] = std::clamp(in[i], sat_lo_, sat_hi_);
+  }
+
+  /// plant_drive = plant_in + d_in(t), one source per channel or one for all (closed_loop.h).
+  void disturb_input(double t, Workspace& w) const {
+    for (int i = 0; i < nu_; ++i) {
+      const double d = d_in_[d_in_.size() == 1 ? 0 : static_cast<std::size_t>(i)]->evaluate(t).value;
+      w.d_in[static_cast<std::size_t>(i)] = d;
+      w.plant_drive[static_cast<std::size_t>(i)] = w.plant_in[static_cast<std::size_t>(i)] + d;
+    }
   }
 
   // Raw views of the loop's blocks and their sizes: the per-stage path reads no shared_ptr, no
@@ -106,6 +124,7 @@ class Chain {
   std::vector<int> off_f_;     ///< filter state offsets
   std::vector<int> fout_off_;  ///< filter output offsets in Workspace::fout
   double sat_lo_ = 0.0, sat_hi_ = 0.0;
+  std::vector<const Source*> d_in_;  ///< empty, one for every input, or one per input
 };
 
 }  // namespace vsclab::detail

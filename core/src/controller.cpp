@@ -8,12 +8,13 @@
 namespace vsclab {
 
 Controller::Controller(std::string type_name, int num_inputs, int num_outputs, int memory_size,
-                       int num_states)
+                       int num_states, ControllerInput input)
     : type_name_(std::move(type_name)),
       num_inputs_(num_inputs),
       num_outputs_(num_outputs),
       memory_size_(memory_size),
-      num_states_(num_states) {
+      num_states_(num_states),
+      input_(input) {
   if (num_inputs < 1 || num_outputs < 1 || memory_size < 0 || num_states < 0)
     throw ConfigError(type_name_ +
                       ": a controller needs >= 1 input, >= 1 output, >= 0 memory and states");

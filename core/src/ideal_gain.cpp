@@ -6,7 +6,7 @@ namespace vsclab {
 
 const ParamSchema<IdealGainParams>& IdealGainParams::schema() {
   static const auto s = ParamSchema<IdealGainParams>(IdealGain::kName)
-                            .real("gain", &IdealGainParams::gain, "force unit / command unit",
+                            .real("gain", &IdealGainParams::gain, "output unit / command unit",
                                   Range::any(), "gain K: f = K u");
   return s;
 }

@@ -4,9 +4,32 @@
 
 namespace vsclab::detail {
 
+double SignalStats::value(Statistic s) const {
+  switch (s) {
+    case Statistic::Mean: return mean;
+    case Statistic::StdDev: return std_dev();
+    case Statistic::Min: return min;
+    case Statistic::Max: return max;
+    case Statistic::MeanMinus3Std: return mean - 3.0 * std_dev();
+    case Statistic::MeanPlus3Std: return mean + 3.0 * std_dev();
+    case Statistic::Rms: return std::sqrt(sum2 / static_cast<double>(n));
+    case Statistic::MaxAbs: return max_abs;
+    case Statistic::Fraction: return static_cast<double>(set) / static_cast<double>(n);
+    case Statistic::Onsets: return static_cast<double>(onsets);
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 MetricsAccumulator::MetricsAccumulator(const RunSettings& s, double reach_band,
-                                       std::vector<std::string> aux_names)
-    : s_(s), reach_band_(reach_band) {
+                                       std::vector<std::string> aux_names,
+                                       std::vector<PlantMetric> plant_metrics,
+                                       std::size_t plant_signals)
+    : s_(s),
+      reach_band_(reach_band),
+      reach_start_(std::max(s.t0_s, s.reach_from_s)),
+      plant_(plant_signals),
+      plant_metrics_(std::move(plant_metrics)) {
+  for (const auto& pm : plant_metrics_) m_.plant_names.push_back(pm.name);
   m_.aux_at_max.reserve(aux_names.size());
   m_.aux_names = std::move(aux_names);
   // The error over the window, for its spectrum; means over blocks of steps keep at most 2^16
@@ -53,20 +76,24 @@ void MetricsAccumulator::store_aux(const std::vector<double>& values) {
 Metrics MetricsAccumulator::finish() {
   close_window();
   const double n = static_cast<double>(n_);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   m_.eval_samples = n;
   if (n_ == 0) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
     for (const auto& info : metric_infos())
       if (std::string_view(info.name) != "eval_samples") m_.*info.member = nan;
     m_.eval_samples = 0;
+    m_.plant_values.assign(plant_metrics_.size(), nan);
     return m_;
   }
   m_.rms_error = std::sqrt(sum_e2_ / n);
-  m_.mean_force = mean_;
-  m_.std_force = std::sqrt(m2_ / n);
-  m_.stat_min_force = mean_ - 3.0 * m_.std_force;
-  m_.stat_max_force = mean_ + 3.0 * m_.std_force;
-  m_.contact_loss_fraction = static_cast<double>(lost_) / n;
+  m_.mean_output = output_.mean;
+  m_.std_output = output_.std_dev();
+  m_.min_output = output_.min;
+  m_.max_output = output_.max;
+  m_.rms_sigma = std::sqrt(sum_sigma2_ / n);
+  m_.max_abs_sigma_dot /= s_.step_s;
+  for (const auto& pm : plant_metrics_)
+    m_.plant_values.push_back(plant_[static_cast<std::size_t>(pm.signal)].value(pm.statistic));
   m_.saturation_fraction = static_cast<double>(saturated_) / n;
   m_.exceed_fraction = static_cast<double>(exceed_) / n;
   m_.command_rms = std::sqrt(sum_cmd2_ / n);
@@ -77,9 +104,9 @@ Metrics MetricsAccumulator::finish() {
       dominant_frequency_hz(errors_, s_.step_s * static_cast<double>(block_), s_.chatter_min_hz);
   // Reaching time: the error must be inside the band from then to the end of the run.
   if (!settled_)
-    m_.reaching_time_s = std::numeric_limits<double>::quiet_NaN();
+    m_.reaching_time_s = nan;
   else
-    m_.reaching_time_s = (ever_outside_ ? settle_t_ : s_.t0_s) - s_.t0_s;
+    m_.reaching_time_s = (ever_outside_ ? settle_t_ : reach_start_) - reach_start_;
   return std::move(m_);  // called once, at the end: the records are handed over, not copied
 }
 

@@ -100,6 +100,8 @@ std::string to_string(ParamType t) {
       return "string";
     case ParamType::RealList:
       return "list of reals";
+    case ParamType::Path:
+      return "file path";
   }
   return "?";
 }
@@ -118,6 +120,8 @@ std::string ParamSpec::rule() const {
     }
     case ParamType::Bool:
       return "must be true or false";
+    case ParamType::Path:
+      return "must be a file path (relative to the study file's folder)";
     case ParamType::Choice: {
       std::string list;
       for (std::size_t i = 0; i < choices.size(); ++i) list += (i ? ", " : "") + choices[i];
@@ -171,6 +175,9 @@ ParamValue ParamSpec::coerce(const ParamValue& v, std::string_view component) co
     }
     case ParamType::Bool:
       if (!std::holds_alternative<bool>(v)) throw wrong_type();
+      return v;
+    case ParamType::Path:
+      if (!std::holds_alternative<std::string>(v)) throw wrong_type();
       return v;
     case ParamType::Choice: {
       auto* s = std::get_if<std::string>(&v);

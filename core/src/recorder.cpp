@@ -20,12 +20,16 @@ void add_prefixed(std::vector<std::string>& out, const std::string& prefix,
 }  // namespace
 
 Recorder::Recorder(const ClosedLoop& loop, const RunSettings& s)
-    : loop_(&loop), states_(s.record_states) {
+    : loop_(&loop),
+      states_(s.record_states),
+      d_in_(!loop.input_disturbance.empty()),
+      d_out_(!loop.output_disturbance.empty()),
+      sigma_(loop.surface != nullptr) {
   auto add = [&](const std::vector<std::string>& names) {
     columns_.insert(columns_.end(), names.begin(), names.end());
   };
   columns_.push_back("t");
-  add(channel_names("reference", loop.controller->num_inputs()));
+  add(channel_names("reference", loop.plant->num_outputs()));
   add(channel_names("y_measured", loop.plant->num_outputs()));
   add(channel_names("y", loop.plant->num_outputs()));
   add(channel_names("command", loop.controller->num_outputs()));
@@ -33,6 +37,9 @@ Recorder::Recorder(const ClosedLoop& loop, const RunSettings& s)
     add(channel_names(fmt::format("filter{}", i + 1), loop.filters[i]->num_outputs()));
   add(channel_names("actuator", loop.actuator->num_outputs()));
   add(channel_names("plant_input", loop.plant->num_inputs()));
+  if (d_in_) add(channel_names("d_input", loop.plant->num_inputs()));
+  if (d_out_) add(channel_names("d_output", loop.plant->num_outputs()));
+  if (sigma_) add(channel_names("sigma", loop.surface->num_outputs()));
   if (states_) {
     add_prefixed(columns_, "plant", loop.plant->state_names());
     add_prefixed(columns_, "actuator", loop.actuator->state_names());
@@ -65,13 +72,16 @@ void Recorder::fill_row(double t, const double* x, Workspace& w) const {
   put(w.fout);
   put(w.act_out);
   put(w.plant_in);
+  if (d_in_) put(w.d_in);
+  if (d_out_) put(w.d_out);
+  if (sigma_) put(w.sigma);
   if (states_) {
     put(ConstSpan(x, static_cast<std::size_t>(n_total_)));
     put(w.memory);
   }
   if (num_aux_ > 0) {
     loop_->plant->aux(t, ConstSpan(x, static_cast<std::size_t>(loop_->plant->num_states())),
-                      w.plant_in, w.aux);
+                      ConstSpan(w.plant_u, w.plant_in.size()), w.aux);
     put(w.aux);
   }
 }

@@ -1,7 +1,8 @@
 #pragma once
 /// \file recorder.h
 /// (internal) What a run records into a SignalSink: the column names, and one row of values at a
-/// recorded step (simulator.h lists the columns).
+/// recorded step (simulator.h lists the columns). Columns for the disturbances and σ appear only
+/// when the loop has them, so a loop without them records what it always did.
 
 #include <string>
 #include <vector>
@@ -23,6 +24,8 @@ class Recorder {
  private:
   const ClosedLoop* loop_;
   bool states_;  ///< continuous states and the controller memory
+  bool d_in_, d_out_;  ///< the disturbances, when the loop has them
+  bool sigma_;         ///< the sliding variable, when the slot has an explicit surface
   std::size_t num_aux_ = 0;
   int n_total_ = 0;
   std::vector<std::string> columns_;

@@ -20,7 +20,11 @@ const ParamSchema<RunSettings>& RunSettings::schema() {
           .real("t_eval_start_s", &RunSettings::t_eval_start_s, "s", Range::any(),
                 "start of the evaluation window for the metrics, in [t0_s, t_end_s)")
           .real("reach_band", &RunSettings::reach_band, "output unit", Range::non_negative(),
-                "|y - r| band that defines the reaching time; 0: 2 % of |reference|")
+                "|y - r| band that defines the reaching time; 0: 2 % of |r(t0)| of the tracked "
+                "channel (1e-3 if it is 0)")
+          .real("reach_from_s", &RunSettings::reach_from_s, "s", Range::any().with_infinite(),
+                "reaching_time_s is the time from here until |y - r| stays within reach_band; "
+                "-inf (the default): from the first sample, t0_s")
           .real("exceed_band", &RunSettings::exceed_band, "output unit", Range::non_negative(),
                 "|y - r| band whose exceedances are listed in the summary; 0: none")
           .real("profile_window_s", &RunSettings::profile_window_s, "s", Range::non_negative(),
@@ -29,7 +33,7 @@ const ParamSchema<RunSettings>& RunSettings::schema() {
           .real("chatter_min_hz", &RunSettings::chatter_min_hz, "Hz", Range::non_negative(),
                 "chatter_frequency_hz looks for the largest spectral peak of y - r at or above "
                 "this frequency "
-                "(default 5 Hz: above the catenary's 0-10 rad/s disturbance band)")
+                "(default 5 Hz: above a slow disturbance band; set it above the plant's own motion)")
           .real("divergence_limit", &RunSettings::divergence_limit, "state unit", Range::positive(),
                 "a state whose magnitude exceeds this stops the run as diverged")
           .integer("decimation", &RunSettings::decimation, "-", Range::at_least(1),

@@ -12,8 +12,8 @@ const ParamSchema<SaturationParams>& SaturationParams::schema() {
           .real("lower", &SaturationParams::lower, "input unit", Range::any().with_infinite(),
                 "lower bound of the applied input (-inf: none)")
           .real("upper", &SaturationParams::upper, "input unit", Range::any().with_infinite(),
-                "upper bound of the applied input (inf: none); the pantograph's wire can only "
-                "pull: 0");
+                "upper bound of the applied input (inf: none); 0 for an actuator that can only "
+                "pull");
   return s;
 }
 

@@ -1,6 +1,9 @@
 #include "vsclab/core/sensor.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace vsclab {
@@ -21,22 +24,26 @@ double counter_uniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t i
 }
 
 const ParamSchema<SensorParams>& SensorParams::schema() {
+  using P = SensorParams;
+  constexpr auto kAny = std::numeric_limits<std::size_t>::max();
+  const Range nn = Range::non_negative();
   static const auto s =
-      ParamSchema<SensorParams>("sensor")
-          .choice("noise", &SensorParams::noise, {"none", "uniform", "gaussian"},
+      ParamSchema<P>("sensor")
+          .choice("noise", &P::noise, {"none", "uniform", "gaussian"},
                   "measurement noise distribution")
-          .real("amplitude", &SensorParams::amplitude, "output unit", Range::non_negative(),
-                "half-width of uniform noise: n in [-amplitude, amplitude]")
-          .real("std_dev", &SensorParams::std_dev, "output unit", Range::non_negative(),
-                "standard deviation of Gaussian noise")
-          .real("sample_period_s", &SensorParams::sample_period_s, "s", Range::non_negative(),
-                "measurement sample period, the measurement is held in between; 0: every "
-                "integration step")
-          .real("noise_period_s", &SensorParams::noise_period_s, "s", Range::non_negative(),
-                "the noise value is held for this long; 0: a new value at every measurement")
-          .real("quantization_step", &SensorParams::quantization_step, "output unit",
-                Range::non_negative(), "quantization step of the measurement; 0: none")
-          .integer("seed", &SensorParams::seed, "-", Range::non_negative(), "noise seed");
+          .reals("amplitude", &P::amplitude, "output unit", nn, 1, kAny,
+                 "half-width of uniform noise: n in [-amplitude, amplitude]; one value for every "
+                 "channel or one per channel (as for every list below)")
+          .reals("std_dev", &P::std_dev, "output unit", nn, 1, kAny,
+                 "standard deviation of Gaussian noise")
+          .reals("sample_period_s", &P::sample_period_s, "s", nn, 1, kAny,
+                 "measurement sample period, the measurement is held in between; 0: every "
+                 "integration step")
+          .reals("noise_period_s", &P::noise_period_s, "s", nn, 1, kAny,
+                 "the noise value is held for this long; 0: a new value at every measurement")
+          .reals("quantization_step", &P::quantization_step, "output unit", nn, 1, kAny,
+                 "quantization step of the measurement; 0: none")
+          .integer("seed", &P::seed, "-", Range::non_negative(), "noise seed");
   return s;
 }
 
@@ -45,25 +52,44 @@ Sensor::Sensor(const Params& p) : p_(p) {
   noise_ = p_.noise == "uniform"    ? Noise::Uniform
            : p_.noise == "gaussian" ? Noise::Gaussian
                                     : Noise::None;
-  exact_ = noise_ == Noise::None && p_.quantization_step == 0.0;
+  bool quantized = false;
+  for (double q : p_.quantization_step) quantized |= q > 0.0;
+  exact_ = noise_ == Noise::None && !quantized;
 }
 
-void Sensor::measure_noisy(std::uint64_t j, ConstSpan y, Span y_meas) const {
+void Sensor::check_channels(int channels) const {
+  const auto n = static_cast<std::size_t>(channels);
+  auto check = [&](const char* key, const std::vector<double>& v) {
+    if (v.size() != 1 && v.size() != n)
+      throw ParamError("sensor", key, to_string(ParamValue(v)),
+                       fmt::format("must have 1 value (every channel) or {} (one per plant "
+                                   "output); it has {}",
+                                   channels, v.size()));
+  };
+  check("amplitude", p_.amplitude);
+  check("std_dev", p_.std_dev);
+  check("sample_period_s", p_.sample_period_s);
+  check("noise_period_s", p_.noise_period_s);
+  check("quantization_step", p_.quantization_step);
+}
+
+double Sensor::measure_noisy(int channel, std::uint64_t j, double y) const {
   const auto seed = static_cast<std::uint64_t>(p_.seed);
-  for (std::size_t c = 0; c < y.size(); ++c) {
-    double n = 0.0;
-    if (noise_ == Noise::Uniform) {
-      n = p_.amplitude * (2.0 * counter_uniform(seed, 2 * c, j) - 1.0);
-    } else if (noise_ == Noise::Gaussian) {
-      // Box–Muller on two independent counter streams.
-      const double u1 = 1.0 - counter_uniform(seed, 2 * c, j);  // (0, 1]
-      const double u2 = counter_uniform(seed, 2 * c + 1, j);
-      n = p_.std_dev * std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-    }
-    double v = y[c] + n;
-    if (p_.quantization_step > 0.0) v = p_.quantization_step * std::round(v / p_.quantization_step);
-    y_meas[c] = v;
+  const auto c = static_cast<std::uint64_t>(channel);
+  double n = 0.0;
+  if (noise_ == Noise::Uniform) {
+    n = at(p_.amplitude, channel) * (2.0 * counter_uniform(seed, 2 * c, j) - 1.0);
+  } else if (noise_ == Noise::Gaussian) {
+    // Box–Muller on two independent counter streams.
+    const double u1 = 1.0 - counter_uniform(seed, 2 * c, j);  // (0, 1]
+    const double u2 = counter_uniform(seed, 2 * c + 1, j);
+    n = at(p_.std_dev, channel) * std::sqrt(-2.0 * std::log(u1)) *
+        std::cos(2.0 * std::numbers::pi * u2);
   }
+  double v = y + n;
+  const double q = at(p_.quantization_step, channel);
+  if (q > 0.0) v = q * std::round(v / q);
+  return v;
 }
 
 }  // namespace vsclab

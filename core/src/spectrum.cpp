@@ -3,11 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <numbers>
 #include <unsupported/Eigen/FFT>
 
 namespace vsclab {
 namespace {
+
+/// A peak is clear when it is this many times its local floor (20 dB).
+constexpr double kPeakFactor = 10.0;
+constexpr double kNoPeak = std::numeric_limits<double>::quiet_NaN();
 
 /// One thread's transform and buffers, reused from call to call: Eigen's FFT keeps its plan
 /// (twiddles, factorisation) per size, and a study computes many spectra of one size. The Hann
@@ -15,6 +20,7 @@ namespace {
 struct SpectrumWorkspace {
   Eigen::FFT<double> fft;
   std::vector<double> hann, windowed;
+  std::vector<double> scratch;  ///< the magnitudes around a peak (clear_peak)
   std::vector<std::complex<double>> bins;
 
   SpectrumWorkspace() { fft.SetFlag(Eigen::FFT<double>::HalfSpectrum); }
@@ -29,11 +35,26 @@ struct SpectrumWorkspace {
   }
 };
 
+/// Whether bin `best` of the magnitudes in [k0, k_end) is a peak that stands clearly above the
+/// spectrum: not on an edge of the considered band (a spectrum that only falls or rises with
+/// frequency, a transient, has its maximum there), and at least kPeakFactor times the median
+/// magnitude of the bins from half to twice its frequency (the local floor).
+bool clear_peak(SpectrumWorkspace& ws, std::size_t k0, std::size_t k_end, std::size_t best,
+                double best_mag) {
+  if (best == k0 || best + 1 >= k_end) return false;
+  const std::size_t lo = std::max(k0, best / 2), hi = std::min(k_end, 2 * best + 1);
+  std::vector<double>& around = ws.scratch;
+  around.clear();
+  for (std::size_t k = lo; k < hi; ++k) around.push_back(std::abs(ws.bins[k]));
+  std::nth_element(around.begin(), around.begin() + around.size() / 2, around.end());
+  return best_mag >= kPeakFactor * around[around.size() / 2];
+}
+
 }  // namespace
 
 double dominant_frequency_hz(const std::vector<double>& x, double dt, double min_hz) {
   const std::size_t n = x.size();
-  if (n < 8) return 0.0;
+  if (n < 8) return kNoPeak;
   double mean = 0.0;
   for (double v : x) mean += v;
   mean /= static_cast<double>(n);
@@ -48,13 +69,15 @@ double dominant_frequency_hz(const std::vector<double>& x, double dt, double min
   const auto k_min = static_cast<std::size_t>(
       std::ceil(std::max(2.0 / (static_cast<double>(n) * dt), min_hz) / df));
   // The first bin of largest |a_k| below Nyquist, from k_min (at least two periods in the record).
+  const std::size_t k0 = std::max<std::size_t>(k_min, 1);
   std::size_t best = 0;
   double best_mag = 0.0;
-  for (std::size_t k = std::max<std::size_t>(k_min, 1); k < m / 2; ++k) {
+  for (std::size_t k = k0; k < m / 2; ++k) {
     const double a = std::abs(ws.bins[k]);
     if (a > best_mag) best_mag = a, best = k;
   }
-  if (best == 0 || !(best_mag > 0.0) || !std::isfinite(best_mag)) return 0.0;
+  if (best == 0 || !(best_mag > 0.0) || !std::isfinite(best_mag)) return kNoPeak;
+  if (!clear_peak(ws, k0, m / 2, best, best_mag)) return kNoPeak;
   // Parabolic interpolation of the log-magnitude (relative to the peak, so the result does not
   // depend on the signal's scale), only between considered bins.
   double shift = 0.0;

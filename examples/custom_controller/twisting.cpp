@@ -23,7 +23,7 @@ class Twisting final : public vsclab::Controller {
  public:
   using Params = TwistingParams;
   static constexpr const char* kName = "twisting";
-  explicit Twisting(const Params& p) : Controller(kName, 1, 1, 1, 0), p_(p) {
+  explicit Twisting(const Params& p) : Controller(kName, 1, 1, 1, 0, vsclab::ControllerInput::SlidingVariable), p_(p) {
     Params::schema().validate(p_);  // every field's range and the rule r2 < r1
   }
   std::vector<std::string> memory_names() const override { return {"sigma_prev"}; }
@@ -31,11 +31,11 @@ class Twisting final : public vsclab::Controller {
  private:
   void do_reset(const vsclab::ControllerSample& first, vsclab::Span m,
                 vsclab::Span) const override {
-    m[0] = first.measured[0] - first.reference[0];
+    m[0] = first.sigma[0];
   }
   void do_sample(const vsclab::ControllerSample& s, vsclab::Span m, vsclab::ConstSpan,
                  vsclab::Span u) const override {
-    const double sigma = s.measured[0] - s.reference[0];
+    const double sigma = s.sigma[0];
     const double dsigma = sigma - m[0];  // only its sign is used
     m[0] = sigma;
     u[0] = -p_.r1 * vsclab::sgn(sigma) - p_.r2 * vsclab::sgn(dsigma);

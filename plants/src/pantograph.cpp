@@ -197,6 +197,25 @@ int Pantograph::relative_degree(double s, double tol) const {
   return 7;  // not reachable for this plant: λ does not depend on f_c
 }
 
+std::vector<PlantMetric> Pantograph::metrics() const {
+  using B = Better;
+  using S = Statistic;
+  return {
+      {"mean_force", "N", "mean contact force F_m over the window", B::Neither, 0, S::Mean},
+      {"std_force", "N", "standard deviation sigma of the contact force", B::Lower, 0, S::StdDev},
+      {"min_force", "N", "minimum contact force", B::Higher, 0, S::Min},
+      {"max_force", "N", "maximum contact force", B::Lower, 0, S::Max},
+      {"stat_min_force", "N", "statistical minimum F_m - 3 sigma (EN 50367 style)", B::Higher, 0,
+       S::MeanMinus3Std},
+      {"stat_max_force", "N", "statistical maximum F_m + 3 sigma (EN 50367 style)", B::Lower, 0,
+       S::MeanPlus3Std},
+      {"contact_loss_fraction", "1", "fraction of window samples with the contact lost", B::Lower,
+       1, S::Fraction},
+      {"contact_loss_events", "1", "number of contact losses starting in the window", B::Lower, 1,
+       S::Onsets},
+  };
+}
+
 std::vector<std::string> Pantograph::aux_names() const {
   return {"speed_m_s", "speed_kmh",    "position_m", "span_position_m",
           "mc_kg",     "bc_N_s_per_m", "kc_N_per_m", "x_c_m",

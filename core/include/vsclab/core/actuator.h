@@ -1,6 +1,6 @@
 #pragma once
 /// \file actuator.h
-/// An actuator: turns the (filtered) command into the force applied to the plant. Continuous
+/// An actuator: turns the (filtered) command into the input applied to the plant. Continuous
 /// block; the saturation that follows it is a separate, stateless element (saturation.h).
 
 #include "vsclab/core/block.h"

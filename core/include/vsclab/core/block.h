@@ -30,7 +30,7 @@ class ContinuousBlock {
   ContinuousBlock& operator=(const ContinuousBlock&) = delete;
   virtual ~ContinuousBlock();
 
-  /// The registered type name ("pantograph", "first_order_lag", ...), used in messages.
+  /// The registered type name ("mass_spring_damper", "first_order_lag", ...), used in messages.
   const std::string& type_name() const { return type_name_; }
   int num_states() const { return num_states_; }
   int num_inputs() const { return num_inputs_; }

@@ -11,6 +11,8 @@
 #include "vsclab/core/filter.h"
 #include "vsclab/core/plant.h"
 #include "vsclab/core/registry.h"
+#include "vsclab/core/source.h"
+#include "vsclab/core/surface.h"
 
 namespace vsclab {
 
@@ -19,6 +21,8 @@ struct Catalog {
   Registry<Actuator> actuators{"actuators"};
   Registry<Filter> filters{"filters"};
   Registry<Controller> controllers{"controllers"};
+  Registry<Source> sources{"sources"};
+  Registry<Surface> surfaces{"surfaces"};
 
   /// The origin recorded for components added from now on (see Registry::set_origin).
   void set_origin(const std::string& origin) {
@@ -26,10 +30,12 @@ struct Catalog {
     actuators.set_origin(origin);
     filters.set_origin(origin);
     controllers.set_origin(origin);
+    sources.set_origin(origin);
+    surfaces.set_origin(origin);
   }
 };
 
-/// Adds the generic blocks of vsclab_core (filters and actuators).
+/// Adds the generic components of vsclab_core (filters, actuators, sources, surfaces).
 void register_core(Catalog& catalog);
 
 }  // namespace vsclab

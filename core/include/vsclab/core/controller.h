@@ -22,9 +22,14 @@ namespace vsclab {
 struct ControllerSample {
   double t = 0.0;         ///< sample time [s]
   double period_s = 0.0;  ///< sample period [s]
-  ConstSpan measured;     ///< measured output (sensor output), size num_inputs()
-  ConstSpan reference;    ///< reference, size num_inputs()
+  ConstSpan measured;     ///< measured outputs (the sensor's), one per plant output
+  ConstSpan reference;    ///< the reference, one entry per measured channel
+  ConstSpan sigma;        ///< the slot's sliding variable σ = S(measured, reference) (surface.h)
 };
+
+/// What a law reads: the measurement (its first num_inputs() channels, and the reference of
+/// those channels), or the sliding variable of its slot (σ, of size num_inputs()).
+enum class ControllerInput { Measurement, SlidingVariable };
 
 class Controller {
  public:
@@ -37,6 +42,8 @@ class Controller {
   int num_outputs() const { return num_outputs_; }
   int memory_size() const { return memory_size_; }
   int num_states() const { return num_states_; }
+  /// Whether the law acts on the measurement or on σ (a slot's `surface` needs the latter).
+  ControllerInput input() const { return input_; }
 
   /// Initialises memory and continuous states from the first sample (e.g. e_M = e(0)).
   void reset(const ControllerSample& first, Span memory, Span x) const {
@@ -48,8 +55,9 @@ class Controller {
   void sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const {
     assert(static_cast<int>(memory.size()) == memory_size_ &&
            static_cast<int>(x.size()) == num_states_);
-    assert(static_cast<int>(u.size()) == num_outputs_ &&
-           static_cast<int>(s.measured.size()) == num_inputs_);
+    assert(static_cast<int>(u.size()) == num_outputs_);
+    assert(static_cast<int>((input_ == ControllerInput::Measurement ? s.measured : s.sigma).size()) ==
+           num_inputs_);
     do_sample(s, memory, x, u);
   }
   /// Time derivative of the continuous states, with the held measurement and command.
@@ -62,8 +70,9 @@ class Controller {
   virtual std::vector<std::string> state_names() const;
 
  protected:
+  /// `num_inputs`: the measured channels it reads (Measurement) or the size of σ (SlidingVariable).
   Controller(std::string type_name, int num_inputs, int num_outputs, int memory_size,
-             int num_states);
+             int num_states, ControllerInput input = ControllerInput::Measurement);
 
  private:
   virtual void do_reset(const ControllerSample& first, Span memory, Span x) const = 0;
@@ -72,6 +81,7 @@ class Controller {
 
   std::string type_name_;
   int num_inputs_, num_outputs_, memory_size_, num_states_;
+  ControllerInput input_;
 };
 
 }  // namespace vsclab

@@ -18,7 +18,7 @@ class ConfigError : public std::invalid_argument {
 };
 
 /// A parameter that violates its rule. Carries the pieces so callers (the study loader)
-/// can prefix the file and line: "pantograph: m2_kg = -7.6 must be > 0 (kg)".
+/// can prefix the file and line: "mass_spring_damper: mass_kg = -1 must be > 0 (kg)".
 class ParamError : public ConfigError {
  public:
   ParamError(std::string component, std::string key, std::string value, std::string rule);

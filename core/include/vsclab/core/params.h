@@ -29,7 +29,9 @@
 
 namespace vsclab {
 
-enum class ParamType { Real, Integer, Bool, Choice, RealList };
+/// Path: a file name, relative to the study file's folder when it comes from a study file (the
+/// loader resolves it before the component sees it).
+enum class ParamType { Real, Integer, Bool, Choice, RealList, Path };
 
 /// A parameter value as it arrives from a config file or the command line.
 using ParamValue = std::variant<double, std::int64_t, bool, std::string, std::vector<double>>;
@@ -141,6 +143,11 @@ class ParamSchema {
         {name, "-", doc, ParamType::Choice, P{}.*m, {}, std::move(options), 0, 0},
         [m](P& p, const ParamValue& v) { p.*m = std::get<std::string>(v); },
         [m](const P& p) { return ParamValue(p.*m); });
+  }
+  ParamSchema& path(const char* name, std::string P::*m, const char* doc) {
+    return add({name, "-", doc, ParamType::Path, P{}.*m, {}, {}, 0, 0},
+               [m](P& p, const ParamValue& v) { p.*m = std::get<std::string>(v); },
+               [m](const P& p) { return ParamValue(p.*m); });
   }
   ParamSchema& reals(const char* name, std::vector<double> P::*m, const char* unit, Range element,
                      std::size_t min_size, std::size_t max_size, const char* doc) {

@@ -1,21 +1,36 @@
 #pragma once
 /// \file plant.h
 /// The controlled plant: a continuous block whose input is the applied (saturated) actuator
-/// force and whose output is the controlled quantity (the contact force for the pantograph).
+/// output, plus the input disturbance, and whose outputs are what the sensor measures (the
+/// first one is the tracked channel of the generic metrics, metrics.h).
+///
+/// A plant may declare metrics of its own (metrics()): each is a statistic (metrics.h) of one
+/// of its metric signals, which the simulator evaluates at every step of the evaluation window
+/// (do_metric_signals). A plant declares the statistics of its own quantities this way; core
+/// names none of them.
+
+#include <string>
+#include <vector>
 
 #include "vsclab/core/block.h"
+#include "vsclab/core/metrics.h"
 
 namespace vsclab {
 
 class Plant : public ContinuousBlock {
  public:
   using ContinuousBlock::ContinuousBlock;
-  /// True while a unilateral contact is open (the pantograph has left the wire). Plants without
-  /// a contact never lose it. Counted by the `contact_loss_fraction` metric.
-  bool contact_lost(double t, ConstSpan x) const { return do_contact_lost(t, x); }
+  /// The signals the plant's metrics are computed from (default: none).
+  virtual std::vector<std::string> metric_signal_names() const { return {}; }
+  /// The plant's own metrics, in output order after the generic ones (default: none).
+  virtual std::vector<PlantMetric> metrics() const { return {}; }
+  /// The metric signals at (t, x) with the plant's output y (size metric_signal_names()).
+  void metric_signals(double t, ConstSpan x, ConstSpan y, Span out) const {
+    do_metric_signals(t, x, y, out);
+  }
 
  private:
-  virtual bool do_contact_lost(double, ConstSpan) const { return false; }
+  virtual void do_metric_signals(double, ConstSpan, ConstSpan, Span) const {}
 };
 
 }  // namespace vsclab

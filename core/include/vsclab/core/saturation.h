@@ -1,8 +1,7 @@
 #pragma once
 /// \file saturation.h
 /// Saturation between the actuator and the plant: u_applied = min(max(u, lower), upper),
-/// the same bounds on every channel. Stateless. For the pantograph, upper = 0: the wire can
-/// only pull (Section III of the paper).
+/// the same bounds on every channel. Stateless. An actuator that can only pull has upper = 0.
 
 #include <algorithm>
 #include <limits>

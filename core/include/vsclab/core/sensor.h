@@ -1,19 +1,22 @@
 #pragma once
 /// \file sensor.h
-/// The sensor between the plant output and the controller:
-///   y_meas(t_k) = Q( y(t_k) + n_j ),   j = floor((t_k − t0) / noise_period_s),
-/// sampled every sample_period_s and held in between (0: every integration step). The noise
-/// n_j is uniform in [-amplitude, amplitude], or Gaussian with standard deviation std_dev, or
-/// zero, and is itself held for noise_period_s (0: a new value at every measurement) — the
-/// "band-limited" noise of a Simulink random source with a sample time. Q rounds to a multiple
-/// of quantization_step (0: none).
+/// The sensor between the plant output (plus the output disturbance) and the controller, one
+/// channel per plant output:
+///   y_meas,c(t_k) = Q_c( y_c(t_k) + n_c,j ),   j = floor((t_k − t0) / noise_period_s,c),
+/// channel c sampled every sample_period_s,c and held in between (0: every integration step).
+/// The noise n_c,j is uniform in [-amplitude_c, amplitude_c], or Gaussian with standard
+/// deviation std_dev_c, or zero, and is itself held for noise_period_s,c (0: a new value at
+/// every measurement) — the "band-limited" noise of a Simulink random source with a sample
+/// time. Q_c rounds to a multiple of quantization_step_c (0: none). Each per-channel parameter
+/// is a list with one value for every channel, or one value per channel.
 ///
-/// The noise is counter-based: n_j is a pure function of (seed, j, channel), so the sensor has
-/// no hidden state, runs are reproducible, and a case in a parallel sweep gets the same noise
-/// whichever thread runs it.
+/// The noise is counter-based: n_c,j is a pure function of (seed, channel, j), so the sensor
+/// has no hidden state, runs are reproducible, and a case in a parallel sweep gets the same
+/// noise whichever thread runs it.
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "vsclab/core/params.h"
 #include "vsclab/core/span.h"
@@ -21,12 +24,12 @@
 namespace vsclab {
 
 struct SensorParams {
-  std::string noise = "none";      ///< none | uniform | gaussian
-  double amplitude = 0.0;          ///< uniform half-width [output unit]
-  double std_dev = 0.0;            ///< Gaussian standard deviation [output unit]
-  double sample_period_s = 0.0;    ///< measurement sample-and-hold period [s], 0: every step
-  double noise_period_s = 0.0;     ///< the noise is held this long [s], 0: new at each measurement
-  double quantization_step = 0.0;  ///< [output unit], 0: none
+  std::string noise = "none";                 ///< none | uniform | gaussian
+  std::vector<double> amplitude{0.0};          ///< uniform half-width, per channel [output unit]
+  std::vector<double> std_dev{0.0};            ///< Gaussian standard deviation [output unit]
+  std::vector<double> sample_period_s{0.0};    ///< sample-and-hold period [s], 0: every step
+  std::vector<double> noise_period_s{0.0};     ///< noise hold [s], 0: new at each measurement
+  std::vector<double> quantization_step{0.0};  ///< [output unit], 0: none
   std::int64_t seed = 1;
   static const ParamSchema<SensorParams>& schema();
 };
@@ -36,17 +39,23 @@ class Sensor {
   using Params = SensorParams;
   explicit Sensor(const Params& p = {});
   const Params& params() const { return p_; }
-  double sample_period_s() const { return p_.sample_period_s; }
-  double noise_period_s() const { return p_.noise_period_s; }
-  /// The measurement of the true output `y` with noise sample number `j`. Without noise and
-  /// quantization it is y + 0, done inline (it is called at every sensor sample of a run).
-  void measure(std::uint64_t j, ConstSpan y, Span y_meas) const {
-    if (!exact_) return measure_noisy(j, y, y_meas);
-    for (std::size_t c = 0; c < y.size(); ++c) y_meas[c] = y[c] + 0.0;
+  /// Throws ParamError unless every per-channel list has one entry or `channels` entries.
+  void check_channels(int channels) const;
+  double sample_period_s(int channel) const { return at(p_.sample_period_s, channel); }
+  double noise_period_s(int channel) const { return at(p_.noise_period_s, channel); }
+  /// The measurement of channel `c` of the true output `y` with noise sample number `j`.
+  /// Without noise and quantization it is y + 0, done inline (it is called at every sensor
+  /// sample of a run).
+  double measure(int c, std::uint64_t j, double y) const {
+    if (!exact_) return measure_noisy(c, j, y);
+    return y + 0.0;
   }
 
  private:
-  void measure_noisy(std::uint64_t j, ConstSpan y, Span y_meas) const;
+  static double at(const std::vector<double>& v, int c) {
+    return v.size() == 1 ? v[0] : v[static_cast<std::size_t>(c)];
+  }
+  double measure_noisy(int c, std::uint64_t j, double y) const;
   enum class Noise { None, Uniform, Gaussian };
   Params p_;
   Noise noise_;

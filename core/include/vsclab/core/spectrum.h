@@ -11,8 +11,10 @@ namespace vsclab {
 /// Frequency [Hz] of the largest peak of the amplitude spectrum of `x` sampled every `dt_s`:
 /// mean removed, Hann window, zero-padded to a power of two, bins below 2/(N dt) skipped
 /// (less than two periods in the record), peak refined by parabolic interpolation of the
-/// log-magnitude. 0 for a constant signal or fewer than 8 samples.
-/// Only frequencies >= `min_hz` are considered.
+/// log-magnitude. Only frequencies >= `min_hz` are considered. NaN ("no chattering") unless that
+/// peak stands clearly above the spectrum: not on an edge of the considered band, and at least
+/// 10 times (20 dB) the median magnitude of the bins from half to twice its frequency; NaN also
+/// for a constant signal and fewer than 8 samples.
 double dominant_frequency_hz(const std::vector<double>& x, double dt_s, double min_hz = 0.0);
 
 }  // namespace vsclab

@@ -103,13 +103,21 @@ class Pantograph final : public FusedBlock<Pantograph, Plant> {
     return {"x_c", "xdot_c", "x2", "xdot2", "x3", "xdot3"};
   }
   std::vector<std::string> aux_names() const override;
+  std::vector<std::string> metric_signal_names() const override { return {"lambda", "contact_lost"}; }
+  /// The contact-force statistics over the window (F_m, σ, F_m ± 3σ as in EN 50367, min, max)
+  /// and the contact losses (fraction of samples, onsets).
+  std::vector<PlantMetric> metrics() const override;
   /// λ of (4) into `y` and ż of (2)–(3) into `dz` (fused_block.h: either may be empty).
   void calc(double t, ConstSpan z, ConstSpan u, Span y, Span dz) const;
 
  private:
   void do_initial_state(Span z0) const override;
   void do_aux(double t, ConstSpan z, ConstSpan u, Span out) const override;
-  bool do_contact_lost(double, ConstSpan z) const override { return contact_force_raw(z) <= 0.0; }
+  /// [λ, contact lost (1) or not (0)]: the signals of the plant's metrics (metrics()).
+  void do_metric_signals(double, ConstSpan z, ConstSpan y, Span out) const override {
+    out[0] = y[0];
+    out[1] = contact_force_raw(z) <= 0.0 ? 1.0 : 0.0;
+  }
 
   Params p_;
   bool unilateral_;

@@ -9,7 +9,7 @@
 namespace vsclab {
 
 struct IdealGainParams {
-  double gain = 1.0;  ///< K [force unit per command unit]
+  double gain = 1.0;  ///< K [output unit per command unit]
   static const ParamSchema<IdealGainParams>& schema();
 };
 

@@ -1,0 +1,23 @@
+#include "vsclab/core/sources/constant_source.h"
+
+#include "vsclab/core/catalog.h"
+
+namespace vsclab {
+
+const ParamSchema<ConstantSourceParams>& ConstantSourceParams::schema() {
+  using P = ConstantSourceParams;
+  static const auto s = ParamSchema<P>(ConstantSource::kName)
+                            .real("value", &P::value, "signal unit", Range::any(), "r = value");
+  return s;
+}
+
+ConstantSource::ConstantSource(const Params& p) : Source(kName, 2), p_(p) {
+  Params::schema().validate(p_);
+}
+
+namespace builtin {
+void register_constant_source(Catalog& c) {
+  add_component<ConstantSource>(c.sources, "constant r = value");
+}
+}  // namespace builtin
+}  // namespace vsclab

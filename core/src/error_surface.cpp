@@ -1,0 +1,33 @@
+#include "vsclab/core/surfaces/error_surface.h"
+
+#include <fmt/format.h>
+
+#include "vsclab/core/catalog.h"
+
+namespace vsclab {
+
+const ParamSchema<ErrorSurfaceParams>& ErrorSurfaceParams::schema() {
+  using P = ErrorSurfaceParams;
+  static const auto s = ParamSchema<P>(ErrorSurface::kName)
+                            .integer("channel", &P::channel, "-", Range::non_negative(),
+                                     "the measured channel c of sigma = y_m,c - r_c");
+  return s;
+}
+
+ErrorSurface::ErrorSurface(const Params& p)
+    : Surface(kName, 1), p_(p), c_(static_cast<std::size_t>(p.channel)) {
+  Params::schema().validate(p_);
+}
+
+void ErrorSurface::do_check_channels(int num_measured) const {
+  if (p_.channel >= num_measured)
+    throw ParamError(kName, "channel", fmt::format("{}", p_.channel),
+                     fmt::format("must be < {}, the number of measured channels", num_measured));
+}
+
+namespace builtin {
+void register_error_surface(Catalog& c) {
+  add_component<ErrorSurface>(c.surfaces, "sigma = y_m,c - r_c: the error of one channel");
+}
+}  // namespace builtin
+}  // namespace vsclab

@@ -1,0 +1,46 @@
+#pragma once
+/// \file double_integrator.h
+/// The double integrator of sliding-mode textbooks (Utkin; Shtessel, Edwards, Fridman and
+/// Levant, "Sliding Mode Control and Observation", ch. 1):
+///
+///   ẋ1 = x2,   ẋ2 = b u,    y = (x1, x2),
+///
+/// with u the plant input (after the saturation, plus the input disturbance d(t): the matched
+/// disturbance, ẋ2 = b u + d for b = 1). Both states are measured, so a linear surface
+/// σ = c1 (x1 − r) + (x2 − ṙ) can be formed from the measurement (linear_surface.h).
+
+#include <vector>
+
+#include "vsclab/core/fused_block.h"
+#include "vsclab/core/params.h"
+#include "vsclab/core/plant.h"
+
+namespace vsclab {
+
+struct DoubleIntegratorParams {
+  double gain = 1.0;              ///< input gain b [x2 unit/s per input unit]
+  std::vector<double> x0{0, 0};  ///< initial state (x1, x2)
+  static const ParamSchema<DoubleIntegratorParams>& schema();
+};
+
+class DoubleIntegrator final : public FusedBlock<DoubleIntegrator, Plant> {
+ public:
+  using Params = DoubleIntegratorParams;
+  static constexpr const char* kName = "double_integrator";
+  explicit DoubleIntegrator(const Params& p = {});
+  const Params& params() const { return p_; }
+  std::vector<std::string> state_names() const override { return {"x1", "x2"}; }
+  /// y = (x1, x2), ẋ = (x2, b u) (fused_block.h: `y` or `dx` empty when not wanted).
+  void calc(double, ConstSpan x, ConstSpan u, Span y, Span dx) const {
+    if (!y.empty()) y[0] = x[0], y[1] = x[1];
+    if (dx.empty()) return;
+    dx[0] = x[1];
+    dx[1] = p_.gain * u[0];
+  }
+
+ private:
+  void do_initial_state(Span x0) const override { x0[0] = p_.x0[0], x0[1] = p_.x0[1]; }
+  Params p_;
+};
+
+}  // namespace vsclab
