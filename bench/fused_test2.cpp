@@ -216,10 +216,14 @@ FusedTest2Config fused_config(const Simulator& sim) {
       loop.controller_slot.sample_period_s != s.step_s)
     fail("the controller is not sampled every step");
   const SensorParams& sp = loop.sensor.params();
-  if (sp.noise != "none" || sp.quantization_step != 0.0 ||
-      (sp.sample_period_s != 0.0 && sp.sample_period_s != s.step_s))
+  if (sp.noise != "none" || sp.quantization_step != std::vector<double>{0.0} ||
+      (sp.sample_period_s != std::vector<double>{0.0} &&
+       sp.sample_period_s != std::vector<double>{s.step_s}))
     fail("the sensor is not noise-free and sampled every step");
   if (plant->params().contact != "unilateral") fail("the contact is not unilateral");
+  if (loop.surface || !loop.reference.empty() || !loop.input_disturbance.empty() ||
+      !loop.output_disturbance.empty())
+    fail("the loop has a surface, reference sources or disturbances");
   if (plant->params().initial_state != "equilibrium")
     fail("the plant does not start at its equilibrium");
   FusedTest2Config c;

@@ -72,12 +72,15 @@ void controller_sample(benchmark::State& state, std::string name) {
   std::vector<double> meas(ctrl->num_inputs()), ref(ctrl->num_inputs(), 100.0);
   meas[0] = y[0];
   const double h = 1e-4;
-  ctrl->reset(ControllerSample{0.0, h, meas, ref}, memory, x);
+  std::vector<double> sigma(ctrl->num_inputs());  // the default surface, sigma = y - r
+  sigma[0] = meas[0] - ref[0];
+  ctrl->reset(ControllerSample{0.0, h, meas, ref, sigma}, memory, x);
   std::size_t k = 0;
   const std::uint64_t a = allocation_count();
   for (auto _ : state) {
     meas[0] = y[k & 4095];
-    ctrl->sample(ControllerSample{static_cast<double>(k) * h, h, meas, ref}, memory, x, u);
+    sigma[0] = meas[0] - ref[0];
+    ctrl->sample(ControllerSample{static_cast<double>(k) * h, h, meas, ref, sigma}, memory, x, u);
     benchmark::DoNotOptimize(u.data());
     benchmark::ClobberMemory();
     ++k;

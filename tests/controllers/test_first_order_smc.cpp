@@ -75,9 +75,9 @@ TEST(FirstOrderSmc, BoundaryLayerGivesAContinuousLaw) {
   const FirstOrderSmc c({10.0, 2.0, -5.0});
   const double ref[] = {100.0};
   auto u_of = [&](double y_meas) {
-    const double y[] = {y_meas};
+    const double y[] = {y_meas}, sigma[] = {y_meas - ref[0]};  // the default surface
     double u[1];
-    c.sample({0.0, 1e-4, y, ref}, Span(), ConstSpan(), u);
+    c.sample({0.0, 1e-4, y, ref, sigma}, Span(), ConstSpan(), u);
     return u[0];
   };
   EXPECT_DOUBLE_EQ(u_of(101.0), -5.0 - 10.0 * 0.5);

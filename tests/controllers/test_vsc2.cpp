@@ -91,13 +91,13 @@ TEST(Vsc2, ExtremumSurvivesAnExactlyZeroDifference) {
   double x[1];
   const double ref[] = {0.0};
   auto sample = [&](double e) {
-    const double y[] = {e};
+    const double y[] = {e};  // sigma = y - r = e (the default surface)
     double u[1];
-    c.sample({0.0, 1e-3, y, ref}, mem, ConstSpan(x, 0), u);
+    c.sample({0.0, 1e-3, y, ref, y}, mem, ConstSpan(x, 0), u);
     return u[0];
   };
   const double y0[] = {0.0};
-  c.reset({0.0, 1e-3, y0, ref}, mem, Span(x, 0));
+  c.reset({0.0, 1e-3, y0, ref, y0}, mem, Span(x, 0));
   EXPECT_EQ(mem[1], 0.0);  // e_M starts at e(0)
   sample(0.0);
   sample(1.0);

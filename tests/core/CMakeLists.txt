@@ -14,6 +14,9 @@ vsclab_test(test_core
 vsclab_test(test_simulator
   test_simulator.cpp
 )
+vsclab_test(test_loop
+  test_loop.cpp
+)
 vsclab_test(test_conformance
   test_conformance.cpp
 )

@@ -96,10 +96,29 @@ std::vector<Component> controller_components() {
   return out;
 }
 
+/// Sources and surfaces built from their parameters (not a composite such as `sum`).
+template <class I>
+void collect_parametric(const Registry<I>& r, std::vector<Component>& out) {
+  for (const auto& kv : r.entries())
+    if (!kv.second.composite) out.push_back({r.kind(), kv.first});
+}
+
+std::vector<Component> source_components() {
+  std::vector<Component> out;
+  collect_parametric(catalog().sources, out);
+  return out;
+}
+
+std::vector<Component> surface_components() {
+  std::vector<Component> out;
+  collect_parametric(catalog().surfaces, out);
+  return out;
+}
+
 std::vector<Component> all_components() {
   auto out = block_components();
-  const auto ctrl = controller_components();
-  out.insert(out.end(), ctrl.begin(), ctrl.end());
+  for (const auto& more : {controller_components(), source_components(), surface_components()})
+    out.insert(out.end(), more.begin(), more.end());
   return out;
 }
 
@@ -118,6 +137,8 @@ const std::vector<ParamSpec>& specs_of(const Component& c) {
   if (c.kind == "plants") return cat.plants.at(c.name).params;
   if (c.kind == "actuators") return cat.actuators.at(c.name).params;
   if (c.kind == "filters") return cat.filters.at(c.name).params;
+  if (c.kind == "sources") return cat.sources.at(c.name).params;
+  if (c.kind == "surfaces") return cat.surfaces.at(c.name).params;
   return cat.controllers.at(c.name).params;
 }
 
@@ -133,6 +154,10 @@ std::unique_ptr<const ContinuousBlock> make_block(const Component& c, const Para
 void make_any(const Component& c, const ParamMap& m) {
   if (c.kind == "controllers")
     catalog().controllers.create(c.name, m);
+  else if (c.kind == "sources")
+    catalog().sources.create(c.name, m);
+  else if (c.kind == "surfaces")
+    catalog().surfaces.create(c.name, m);
   else
     make_block(c, m);
 }
@@ -344,7 +369,8 @@ Trace run_samples(const Controller& k, const std::vector<double>& memory_after_r
   const std::vector<double> ref(k.num_inputs(), 1.0);
   for (int i = 0; i < n; ++i) {
     const std::vector<double> meas(k.num_inputs(), 0.3 + 0.2 * std::sin(0.7 * i));
-    const ControllerSample s{1e-3 * i, 1e-3, meas, ref};
+    const std::vector<double> sigma(k.num_inputs(), meas[0] - ref[0]);  // the default surface
+    const ControllerSample s{1e-3 * i, 1e-3, meas, ref, sigma};
     std::vector<double> u(k.num_outputs(), kNaN);
     k.sample(s, memory, x, u);
     std::vector<double> dx(k.num_states(), kNaN);
@@ -360,7 +386,8 @@ TEST_P(ControllerConformance, ResetAndSampleAreFiniteAndRepeatable) {
   const Component& c = GetParam();
   const auto k = make();
   const std::vector<double> meas(k->num_inputs(), 0.3), ref(k->num_inputs(), 1.0);
-  const ControllerSample first{0.0, 1e-3, meas, ref};
+  const std::vector<double> sigma(k->num_inputs(), 0.3 - 1.0);
+  const ControllerSample first{0.0, 1e-3, meas, ref, sigma};
   // Pre-filled with NaN: reset must initialise all of its memory and states.
   std::vector<double> memory(k->memory_size(), kNaN), x(k->num_states(), kNaN);
   k->reset(first, memory, x);
@@ -388,6 +415,51 @@ TEST_P(ControllerConformance, ResetAndSampleAreFiniteAndRepeatable) {
 INSTANTIATE_TEST_SUITE_P(Conformance, ControllerConformance,
                          ::testing::ValuesIn(controller_components()), component_test_name);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(ControllerConformance);
+
+// ---------------------------------------------------------------------------------------------
+// Sources and surfaces
+
+class SourceConformance : public ::testing::TestWithParam<Component> {};
+
+TEST_P(SourceConformance, DefaultsGiveAFiniteDeterministicSignal) {
+  const auto src = catalog().sources.create(GetParam().name);
+  EXPECT_EQ(src->type_name(), GetParam().name);
+  EXPECT_GE(src->derivative_order(), 0);
+  EXPECT_LE(src->derivative_order(), 2);
+  for (double t : {-1.0, 0.0, 1e-3, 0.37, 2.5, 100.0}) {
+    const SourceValue a = src->evaluate(t), b = src->evaluate(t);
+    EXPECT_TRUE(std::isfinite(a.value) && std::isfinite(a.d1) && std::isfinite(a.d2)) << "t = " << t;
+    EXPECT_EQ(a.value, b.value) << "t = " << t;
+    EXPECT_EQ(a.d1, b.d1) << "t = " << t;
+    EXPECT_EQ(a.d2, b.d2) << "t = " << t;
+    if (src->derivative_order() < 1) EXPECT_EQ(a.d1, 0.0) << "t = " << t;
+    if (src->derivative_order() < 2) EXPECT_EQ(a.d2, 0.0) << "t = " << t;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Conformance, SourceConformance, ::testing::ValuesIn(source_components()),
+                         component_test_name);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(SourceConformance);
+
+class SurfaceConformance : public ::testing::TestWithParam<Component> {};
+
+TEST_P(SurfaceConformance, DefaultsActOnOneChannelFinitelyAndRefuseTooFew) {
+  const auto s = catalog().surfaces.create(GetParam().name);
+  EXPECT_EQ(s->type_name(), GetParam().name);
+  ASSERT_GE(s->num_outputs(), 1);
+  EXPECT_NO_THROW(s->check_channels(1));  // the defaults fit a scalar loop
+  const std::vector<double> y{0.7}, r{0.2};
+  std::vector<double> a(static_cast<std::size_t>(s->num_outputs()), kNaN), b = a;
+  s->evaluate(y, r, a);
+  s->evaluate(y, r, b);
+  EXPECT_TRUE(all_finite(a));
+  EXPECT_EQ(a, b);
+  EXPECT_THROW(s->check_channels(0), ConfigError);
+}
+
+INSTANTIATE_TEST_SUITE_P(Conformance, SurfaceConformance, ::testing::ValuesIn(surface_components()),
+                         component_test_name);
+GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(SurfaceConformance);
 
 // ---------------------------------------------------------------------------------------------
 // Parameter rules: one case per component, parameter and kind of bad value
@@ -437,6 +509,9 @@ std::vector<std::pair<std::string, ParamValue>> bad_values(const ParamSpec& s) {
     }
     case ::vsclab::ParamType::Bool:
       out.emplace_back("wrong_type", std::string("yes"));
+      break;
+    case ::vsclab::ParamType::Path:
+      out.emplace_back("wrong_type", 1.0);
       break;
     case ::vsclab::ParamType::Choice:
       if (!s.choices.empty()) out.emplace_back("typo", s.choices.front() + "x");

@@ -14,12 +14,7 @@ namespace {
 
 constexpr int kSamples = 100000;
 
-double measure1(const Sensor& s, std::uint64_t j, double y) {
-  double out = 0.0;
-  const double in = y;
-  s.measure(j, ConstSpan(&in, 1), Span(&out, 1));
-  return out;
-}
+double measure1(const Sensor& s, std::uint64_t j, double y) { return s.measure(0, j, y); }
 
 struct Moments {
   double mean = 0, var = 0, min = 1e300, max = -1e300;
@@ -42,14 +37,14 @@ TEST(coreSensor, NonePassesTheOutputThrough) {
   const Sensor s;
   for (double y : {-3.5, 0.0, 1e-300, 123.456}) EXPECT_EQ(measure1(s, 17, y), y);
   // Amplitude without a noise kind does nothing either.
-  const Sensor s2({.noise = "none", .amplitude = 5.0, .std_dev = 1.0});
+  const Sensor s2({.noise = "none", .amplitude = {5.0}, .std_dev = {1.0}});
   EXPECT_EQ(measure1(s2, 3, 2.25), 2.25);
 }
 
 TEST(coreSensor, NoiseIsAPureFunctionOfSeedAndIndex) {
-  const Sensor a({.noise = "uniform", .amplitude = 0.5, .seed = 7});
-  const Sensor b({.noise = "uniform", .amplitude = 0.5, .seed = 7});
-  const Sensor c({.noise = "uniform", .amplitude = 0.5, .seed = 8});
+  const Sensor a({.noise = "uniform", .amplitude = {0.5}, .seed = 7});
+  const Sensor b({.noise = "uniform", .amplitude = {0.5}, .seed = 7});
+  const Sensor c({.noise = "uniform", .amplitude = {0.5}, .seed = 8});
   int same_as_other_seed = 0, same_as_next_index = 0;
   for (std::uint64_t j = 0; j < 1000; ++j) {
     const double v = measure1(a, j, 1.0);
@@ -63,12 +58,11 @@ TEST(coreSensor, NoiseIsAPureFunctionOfSeedAndIndex) {
 }
 
 TEST(coreSensor, ChannelsGetIndependentNoise) {
-  const Sensor s({.noise = "gaussian", .std_dev = 1.0, .seed = 3});
-  const std::vector<double> y{0.0, 0.0};
+  const Sensor s({.noise = "gaussian", .std_dev = {1.0}, .seed = 3});
   std::vector<double> out(2);
   double sum01 = 0;
   for (std::uint64_t j = 0; j < 10000; ++j) {
-    s.measure(j, y, out);
+    out[0] = s.measure(0, j, 0.0), out[1] = s.measure(1, j, 0.0);
     ASSERT_NE(out[0], out[1]);
     sum01 += out[0] * out[1];
   }
@@ -92,7 +86,7 @@ TEST(coreSensor, CounterUniformIsInUnitInterval) {
 
 TEST(coreSensor, UniformNoiseStatistics) {
   const double a = 0.4;
-  const Moments m = noise_moments(Sensor({.noise = "uniform", .amplitude = a, .seed = 11}));
+  const Moments m = noise_moments(Sensor({.noise = "uniform", .amplitude = {a}, .seed = 11}));
   EXPECT_GE(m.min, -a);
   EXPECT_LE(m.max, a);
   // The extremes are approached (1e5 samples: gap to the bound ~ 2a/1e5).
@@ -106,7 +100,7 @@ TEST(coreSensor, UniformNoiseStatistics) {
 
 TEST(coreSensor, GaussianNoiseStatistics) {
   const double sd = 0.25;
-  const Sensor s({.noise = "gaussian", .std_dev = sd, .seed = 5});
+  const Sensor s({.noise = "gaussian", .std_dev = {sd}, .seed = 5});
   const Moments m = noise_moments(s);
   // std of the mean: σ/√N ≈ 3.2e-3 σ → bound 2e-2 σ; relative std of the sample std: 1/√(2N)
   // ≈ 2.2e-3 → 2 %.
@@ -127,15 +121,15 @@ TEST(coreSensor, GaussianNoiseStatistics) {
 }
 
 TEST(coreSensor, QuantizationRoundsToMultiples) {
-  const Sensor s({.quantization_step = 0.25});
+  const Sensor s({.quantization_step = {0.25}});
   EXPECT_EQ(measure1(s, 0, 0.3), 0.25);
   EXPECT_EQ(measure1(s, 0, 0.38), 0.5);
   EXPECT_EQ(measure1(s, 0, -0.3), -0.25);
   EXPECT_EQ(measure1(s, 0, 1.0), 1.0);
   EXPECT_EQ(measure1(s, 0, 0.1), 0.0);
   // With noise, the result is still a multiple of the step, within half a step of y + n.
-  const Sensor noisy({.noise = "uniform", .amplitude = 1.0, .quantization_step = 0.25, .seed = 2});
-  const Sensor raw({.noise = "uniform", .amplitude = 1.0, .seed = 2});
+  const Sensor noisy({.noise = "uniform", .amplitude = {1.0}, .quantization_step = {0.25}, .seed = 2});
+  const Sensor raw({.noise = "uniform", .amplitude = {1.0}, .seed = 2});
   for (std::uint64_t j = 0; j < 1000; ++j) {
     const double q = measure1(noisy, j, 0.1);
     EXPECT_EQ(std::fmod(q, 0.25), 0.0) << q;
@@ -152,10 +146,10 @@ TEST(coreSensor, ParametersAreChecked) {
     EXPECT_NE(std::string(e.what()).find("did you mean \"gaussian\""), std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(Sensor({.noise = "uniform", .amplitude = -1.0}), ParamError);
-  EXPECT_THROW(Sensor({.std_dev = -0.1}), ParamError);
-  EXPECT_THROW(Sensor({.sample_period_s = -1e-3}), ParamError);
-  EXPECT_THROW(Sensor({.quantization_step = std::nan("")}), ParamError);
+  EXPECT_THROW(Sensor({.noise = "uniform", .amplitude = {-1.0}}), ParamError);
+  EXPECT_THROW(Sensor({.std_dev = {-0.1}}), ParamError);
+  EXPECT_THROW(Sensor({.sample_period_s = {-1e-3}}), ParamError);
+  EXPECT_THROW(Sensor({.quantization_step = {std::nan("")}}), ParamError);
   EXPECT_THROW(Sensor({.seed = -1}), ParamError);
 }
 

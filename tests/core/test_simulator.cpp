@@ -21,41 +21,13 @@
 #include "vsclab/core/filters/integrator.h"
 #include "vsclab/core/simulator.h"
 #include "vsclab/plants/mass_spring_damper.h"
+#include "sim_support.h"
 
 namespace vsclab {
 namespace {
 
 // ---------------------------------------------------------------------------------------------
 // Helpers
-
-/// Keeps every recorded row in memory.
-class MemorySink final : public SignalSink {
- public:
-  void begin(const std::vector<std::string>& c) override {
-    columns = c;
-    rows.clear();
-    ++begins;
-  }
-  void row(ConstSpan v) override { rows.emplace_back(v.begin(), v.end()); }
-  void end() override { ++ends; }
-
-  std::size_t index(const std::string& name) const {
-    const auto it = std::find(columns.begin(), columns.end(), name);
-    if (it == columns.end()) throw std::out_of_range("no column " + name);
-    return static_cast<std::size_t>(it - columns.begin());
-  }
-  std::vector<double> column(const std::string& name) const {
-    const std::size_t i = index(name);
-    std::vector<double> out;
-    out.reserve(rows.size());
-    for (const auto& r : rows) out.push_back(r[i]);
-    return out;
-  }
-
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
-  int begins = 0, ends = 0;
-};
 
 /// Closed-form response of m x'' + c x' + k x = F (underdamped) from (x0, v0).
 struct MsdExact {
@@ -84,40 +56,6 @@ ClosedLoop msd_loop(const MassSpringDamperParams& p, std::shared_ptr<const Contr
 
 std::shared_ptr<const Controller> passive(double u0) {
   return std::make_shared<Passive>(PassiveParams{.u0 = u0});
-}
-
-RunSettings settings(double t_end, double h, const std::string& stepper = "rk4") {
-  RunSettings s;
-  s.t_end_s = t_end;
-  s.step_s = h;
-  s.stepper = stepper;
-  return s;
-}
-
-/// Runs and returns the recorded rows; fails the test if the run did not succeed.
-MemorySink run_ok(const Simulator& sim, RunResult* result = nullptr) {
-  MemorySink sink;
-  const RunResult r = sim.run(&sink);
-  EXPECT_TRUE(r.ok) << r.reason;
-  EXPECT_EQ(sink.begins, 1);
-  EXPECT_EQ(sink.ends, 1);
-  if (result) *result = r;
-  return sink;
-}
-
-template <class F>
-std::string config_error_message(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected a ConfigError";
-  return {};
-}
-
-bool has(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -331,7 +269,7 @@ TEST(simulatorZoh, ControllerEveryStepByDefault) {
 TEST(simulatorSensor, SamplePeriodHoldsTheMeasurement) {
   const double h = 1e-3;
   ClosedLoop loop = msd_loop({.x0_m = 1.0}, passive(0.0));
-  loop.sensor = Sensor({.sample_period_s = 5 * h});
+  loop.sensor = Sensor({.sample_period_s = {5 * h}});
   const MemorySink out = run_ok(Simulator(std::move(loop), settings(0.5, h)));
   const auto ym = out.column("y_measured"), y = out.column("y");
   for (std::size_t k = 0; k < y.size(); ++k) {
@@ -344,15 +282,13 @@ TEST(simulatorSensor, SamplePeriodHoldsTheMeasurement) {
 
 TEST(simulatorSensor, NoisePeriodHoldsTheNoise) {
   const double h = 1e-3;
-  const Sensor sensor({.noise = "uniform", .amplitude = 0.01, .noise_period_s = 20 * h, .seed = 4});
+  const Sensor sensor({.noise = "uniform", .amplitude = {0.01}, .noise_period_s = {20 * h}, .seed = 4});
   ClosedLoop loop = msd_loop({.x0_m = 1.0}, passive(0.0));
   loop.sensor = sensor;
   const MemorySink out = run_ok(Simulator(std::move(loop), settings(0.5, h)));
   const auto ym = out.column("y_measured"), y = out.column("y");
   for (std::size_t k = 0; k < y.size(); ++k) {
-    double expected = 0.0;
-    sensor.measure(k / 20, ConstSpan(&y[k], 1),
-                   Span(&expected, 1));  // noise sample j = floor(k h / (20 h))
+    const double expected = sensor.measure(0, k / 20, y[k]);  // noise j = floor(k h / (20 h))
     ASSERT_EQ(ym[k], expected) << "step " << k;
     // Measured every step (y moves) but with the noise held for 20 steps.
     if (k % 20 != 0) {
@@ -365,15 +301,14 @@ TEST(simulatorSensor, NoisePeriodHoldsTheNoise) {
 
 TEST(simulatorSensor, NoiseIndexFollowsTheMeasurementSamples) {
   const double h = 1e-3;
-  const Sensor sensor({.noise = "gaussian", .std_dev = 0.01, .sample_period_s = 5 * h, .seed = 9});
+  const Sensor sensor({.noise = "gaussian", .std_dev = {0.01}, .sample_period_s = {5 * h}, .seed = 9});
   ClosedLoop loop = msd_loop({.x0_m = 1.0}, passive(0.0));
   loop.sensor = sensor;
   const MemorySink out = run_ok(Simulator(std::move(loop), settings(0.2, h)));
   const auto ym = out.column("y_measured"), y = out.column("y");
   for (std::size_t k = 0; k < y.size(); ++k) {
     const std::size_t k0 = k - k % 5;
-    double expected = 0.0;
-    sensor.measure(k0 / 5, ConstSpan(&y[k0], 1), Span(&expected, 1));
+    const double expected = sensor.measure(0, k0 / 5, y[k0]);
     ASSERT_EQ(ym[k], expected) << "step " << k;
   }
 }
@@ -541,10 +476,10 @@ TEST(simulatorConfig, ControllerPeriodMustBeAMultipleOfTheStep) {
 
 TEST(simulatorConfig, SensorPeriodsMustBeMultiplesOfTheStep) {
   ClosedLoop loop = msd_loop({}, passive(0.0));
-  loop.sensor = Sensor({.sample_period_s = 2.5e-3});
+  loop.sensor = Sensor({.sample_period_s = {2.5e-3}});
   EXPECT_TRUE(has(config_error_message([&] { Simulator(loop, settings(1.0, 1e-3)); }),
                   "sensor: sample_period_s"));
-  loop.sensor = Sensor({.noise_period_s = 1.2e-3});
+  loop.sensor = Sensor({.noise_period_s = {1.2e-3}});
   EXPECT_TRUE(has(config_error_message([&] { Simulator(loop, settings(1.0, 1e-3)); }),
                   "sensor: noise_period_s"));
 }
@@ -633,7 +568,9 @@ class NanAtHalf final : public Plant {
 
 void expect_finite_metrics(const Metrics& m) {
   for (const auto& info : metric_infos()) {
-    if (std::string_view(info.name) == "reaching_time_s") continue;  // NaN means "never"
+    // NaN means "never" and "no chattering".
+    if (std::string_view(info.name) == "reaching_time_s") continue;
+    if (std::string_view(info.name) == "chatter_frequency_hz") continue;
     EXPECT_TRUE(std::isfinite(m.*info.member)) << info.name << " = " << m.*info.member;
   }
 }
@@ -682,7 +619,7 @@ TEST(simulatorFailure, NonFiniteStateStopsTheRun) {
   // the NaN appears in that step or the next.
   EXPECT_NEAR(r.t_stop_s, 0.5, 1.01e-3);
   expect_finite_metrics(r.metrics);
-  EXPECT_NEAR(r.metrics.max_force, r.t_stop_s - 1e-3, 1e-9);  // q = t up to the last good sample
+  EXPECT_NEAR(r.metrics.max_output, r.t_stop_s - 1e-3, 1e-9);  // q = t up to the last good sample
 }
 
 TEST(simulatorFailure, ExplodingFilterIsNamed) {
@@ -712,7 +649,7 @@ TEST(simulatorFailure, HugePiGainDiverges) {
 
 Simulator noisy_pi_simulator() {
   ClosedLoop loop = msd_loop(kStiff, std::make_shared<Pi>(PiParams{.kp = 100.0, .ki = 1000.0}));
-  loop.sensor = Sensor({.noise = "gaussian", .std_dev = 1e-4, .noise_period_s = 2e-3, .seed = 12});
+  loop.sensor = Sensor({.noise = "gaussian", .std_dev = {1e-4}, .noise_period_s = {2e-3}, .seed = 12});
   loop.controller_slot.sample_period_s = 1e-3;
   loop.filters.push_back(std::make_shared<FirstOrderLag>(FirstOrderLagParams{.tau_s = 0.02}));
   RunSettings s = settings(2.0, 1e-4);
@@ -763,18 +700,19 @@ TEST(simulatorMetrics, StaticEquilibrium) {
   // The plant sits at x = F/k up to the rounding of k·(F/k) ≈ 1e-16 N.
   EXPECT_NEAR(m.max_abs_error, F / k - r, 1e-12);
   EXPECT_NEAR(m.rms_error, F / k - r, 1e-12);
-  EXPECT_NEAR(m.mean_force, F / k, 1e-12);
-  EXPECT_LT(m.std_force, 1e-12);
-  EXPECT_NEAR(m.min_force, F / k, 1e-12);
-  EXPECT_NEAR(m.max_force, F / k, 1e-12);
-  EXPECT_NEAR(m.stat_max_force - m.stat_min_force, 6 * m.std_force, 1e-15);
+  EXPECT_NEAR(m.mean_output, F / k, 1e-12);
+  EXPECT_LT(m.std_output, 1e-12);
+  EXPECT_NEAR(m.min_output, F / k, 1e-12);
+  EXPECT_NEAR(m.max_output, F / k, 1e-12);
+  // The default surface is the error: sigma's metrics are the error's.
+  EXPECT_EQ(m.max_abs_sigma, m.max_abs_error);
+  EXPECT_NEAR(m.rms_sigma, m.rms_error, 1e-15);
   EXPECT_EQ(m.command_rms, F);
   EXPECT_EQ(m.command_peak, F);
   EXPECT_EQ(m.command_tv_per_s, 0.0);
   EXPECT_EQ(m.effort_rms, F);
   EXPECT_EQ(m.saturation_fraction, 0.0);
-  EXPECT_EQ(m.contact_loss_fraction, 0.0);
-  EXPECT_EQ(m.contact_loss_events, 0.0);
+  EXPECT_TRUE(m.plant_names.empty());  // the mass-spring-damper declares no metric of its own
   EXPECT_EQ(m.eval_samples, 1001.0);
   EXPECT_DOUBLE_EQ(m.eval_duration_s, 1.0);
   // Default band 2 % of |r| = 2e-4 m; the error 0.02 m is never inside it.
@@ -842,7 +780,7 @@ TEST(simulatorMetrics, WindowedMetricsMatchTheRecordedSignals) {
   EXPECT_DOUBLE_EQ(m.max_abs_error, max_e);
   EXPECT_DOUBLE_EQ(m.t_max_abs_error_s, t_max);
   EXPECT_NEAR(m.rms_error, std::sqrt(sum_e2 / n), 1e-12 * r);
-  EXPECT_NEAR(m.mean_force, sum_y / n, 1e-12 * r);
+  EXPECT_NEAR(m.mean_output, sum_y / n, 1e-12 * r);
   EXPECT_NEAR(m.command_rms, std::sqrt(sum_u2 / n), 1e-12);
   EXPECT_DOUBLE_EQ(m.command_peak, peak_u);
   EXPECT_GT(tv, 0.0);

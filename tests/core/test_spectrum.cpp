@@ -42,9 +42,16 @@ double dft_dominant(const std::vector<double>& x, double dt, double min_hz) {
       std::ceil(std::max(2.0 / (static_cast<double>(n) * dt), min_hz) / df));
   std::vector<double> a(m / 2 + 1, 0.0);
   for (std::size_t k = 0; k <= m / 2; ++k) a[k] = mag(k);
+  const std::size_t k0 = std::max<std::size_t>(k_min, 1);
   std::size_t best = 0;
-  for (std::size_t k = std::max<std::size_t>(k_min, 1); k < m / 2; ++k)
+  for (std::size_t k = k0; k < m / 2; ++k)
     if (a[k] > a[best] || best == 0) best = k;
+  // A clear peak: not on an edge, and 10 times the median of the bins from half to twice it.
+  if (best == k0 || best + 1 >= m / 2) return std::nan("");
+  std::vector<double> around(a.begin() + static_cast<long>(std::max(k0, best / 2)),
+                             a.begin() + static_cast<long>(std::min(m / 2, 2 * best + 1)));
+  std::sort(around.begin(), around.end());
+  if (a[best] < 10.0 * around[around.size() / 2]) return std::nan("");
   double shift = 0.0;
   if (best + 1 < m / 2 && best > k_min) {
     const double l = std::log(std::max(a[best - 1] / a[best], 1e-300));
@@ -92,17 +99,21 @@ TEST(coreSpectrum, EqualsTheDirectDft) {
       const auto x = noisy_signal(n, 37.2, 1e-3, n);
       const double fast = dominant_frequency_hz(x, 1e-3, min_hz),
                    direct = dft_dominant(x, 1e-3, min_hz);
-      EXPECT_NEAR(fast, direct, 1e-9 * direct) << "n = " << n << ", min_hz = " << min_hz;
+      if (std::isnan(direct))
+        EXPECT_TRUE(std::isnan(fast)) << "n = " << n << ", min_hz = " << min_hz << ": " << fast;
+      else
+        EXPECT_NEAR(fast, direct, 1e-9 * direct) << "n = " << n << ", min_hz = " << min_hz;
     }
 }
 
 TEST(coreSpectrum, MinimumFrequencySkipsLowerPeaks) {
-  // The slow wave (0.11 Hz) is the largest peak; with min_hz = 5 the 37.2 Hz one is reported.
-  const auto x = noisy_signal(20000, 37.2, 1e-3, 7);
-  EXPECT_LT(dominant_frequency_hz(x, 1e-3, 0.0), 1.0);
+  // The slow wave (0.7 rad/s = 0.111 Hz, 22 periods in the record) is the largest peak; with
+  // min_hz = 5 the 37.2 Hz one is reported.
+  const auto x = noisy_signal(200000, 37.2, 1e-3, 7);
+  EXPECT_NEAR(dominant_frequency_hz(x, 1e-3, 0.0), 0.7 / (2.0 * std::numbers::pi), 0.002);
   EXPECT_NEAR(dominant_frequency_hz(x, 1e-3, 5.0), 37.2, 0.01);
-  // Above every peak: the largest of the noise, which is above min_hz.
-  EXPECT_GE(dominant_frequency_hz(x, 1e-3, 100.0), 100.0);
+  // Above every peak only the noise is left: no peak stands clearly above it.
+  EXPECT_TRUE(std::isnan(dominant_frequency_hz(x, 1e-3, 100.0)));
 }
 
 TEST(coreSpectrum, ScaleDoesNotMoveThePeakAndDegenerateInputsGiveZero) {
@@ -114,9 +125,30 @@ TEST(coreSpectrum, ScaleDoesNotMoveThePeakAndDegenerateInputsGiveZero) {
     for (double& v : y) v *= scale;
     EXPECT_NEAR(dominant_frequency_hz(y, 1e-3, 5.0), f, 1e-9 * f) << "scale " << scale;
   }
-  EXPECT_EQ(dominant_frequency_hz(std::vector<double>(100, 3.0), 1e-3), 0.0);
-  EXPECT_EQ(dominant_frequency_hz(std::vector<double>(100, 0.0), 1e-3), 0.0);
-  EXPECT_EQ(dominant_frequency_hz(std::vector<double>(7, 1.0), 1e-3), 0.0);
+  EXPECT_TRUE(std::isnan(dominant_frequency_hz(std::vector<double>(100, 3.0), 1e-3)));
+  EXPECT_TRUE(std::isnan(dominant_frequency_hz(std::vector<double>(100, 0.0), 1e-3)));
+  EXPECT_TRUE(std::isnan(dominant_frequency_hz(std::vector<double>(7, 1.0), 1e-3)));
+}
+
+TEST(coreSpectrum, NoChatteringWithoutAClearPeak) {
+  // A smooth transient (a decaying exponential, as a well-damped loop's error), white noise, and
+  // the two together: no peak stands 10 times above its neighbourhood.
+  const std::size_t n = 20000;
+  const double dt = 1e-3;
+  std::vector<double> transient(n), noise(n), both(n);
+  std::uint64_t s = 5;
+  for (std::size_t i = 0; i < n; ++i) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    transient[i] = std::exp(-3.0 * dt * static_cast<double>(i));
+    noise[i] = static_cast<double>(s >> 11) * 0x1.0p-53 - 0.5;
+    both[i] = transient[i] + 0.01 * noise[i];
+  }
+  for (const auto* x : {&transient, &noise, &both})
+    EXPECT_TRUE(std::isnan(dominant_frequency_hz(*x, dt, 5.0))) << dominant_frequency_hz(*x, dt, 5.0);
+  // A line 1/20 of the transient's size over the same noise is a peak.
+  for (std::size_t i = 0; i < n; ++i)
+    both[i] += 0.05 * std::sin(2.0 * std::numbers::pi * 47.0 * dt * static_cast<double>(i));
+  EXPECT_NEAR(dominant_frequency_hz(both, dt, 5.0), 47.0, 0.01);
 }
 
 }  // namespace

@@ -90,7 +90,8 @@ void exercise_controller(const vsclab::Registry<vsclab::Controller>& reg, const 
   std::vector<double> mem(c->memory_size()), x(c->num_states()), dx(c->num_states()),
       u(c->num_outputs());
   std::vector<double> y(c->num_inputs(), 1.0), r(c->num_inputs(), 0.0);
-  const vsclab::ControllerSample s{0.0, 1e-4, y, r};
+  const std::vector<double> sigma(c->num_inputs(), 1.0);  // y - r
+  const vsclab::ControllerSample s{0.0, 1e-4, y, r, sigma};
   c->reset(s, mem, x);
   c->sample(s, mem, x, u);
   c->derivatives(0.0, x, y, r, u, dx);

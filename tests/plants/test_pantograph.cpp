@@ -180,7 +180,9 @@ TEST(Pantograph, FreeResponseMatchesMatrixExponential) {
 TEST(Pantograph, UnilateralContactOpens) {
   const Pantograph p;
   std::vector<double> z{0.01, 0.0, 0.0, 0.0, 0.0, 0.0};  // wire 1 cm above the head
-  EXPECT_TRUE(p.contact_lost(0.0, z));
+  std::vector<double> signals(2);
+  p.metric_signals(0.0, z, std::vector<double>{contact(p, z)}, signals);
+  EXPECT_EQ(signals[1], 1.0);  // the contact_lost metric signal
   EXPECT_EQ(contact(p, z), 0.0);
   const auto dz = derivs(p, 0.0, z, 0.0);
   const CatenaryPoint c = p.catenary(0.0);

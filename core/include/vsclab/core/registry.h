@@ -33,6 +33,9 @@ class Registry {
     std::vector<ParamRule> rules;  ///< cross-field rules of the parameters (ParamSchema::rule)
     Factory factory;
     std::string origin;  ///< where it came from ("" on add(): the registry's origin)
+    /// Built from other components by the study loader (the `sum` source from its terms), not
+    /// from parameters: its factory refuses a parameter map.
+    bool composite = false;
   };
 
   /// `kind` is the plural used in listings and messages ("plants", "controllers").
