@@ -17,3 +17,6 @@ vsclab_test(test_simulator
 vsclab_test(test_conformance
   test_conformance.cpp
 )
+vsclab_test(test_sources
+  test_sources.cpp
+)
