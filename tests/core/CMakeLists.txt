@@ -20,3 +20,6 @@ vsclab_test(test_loop
 vsclab_test(test_conformance
   test_conformance.cpp
 )
+vsclab_test(test_sources
+  test_sources.cpp
+)
