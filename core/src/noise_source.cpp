@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "vsclab/core/catalog.h"
-#include "vsclab/core/sensor.h"
+#include "vsclab/core/counter_random.h"
 
 namespace vsclab {
 namespace {
@@ -52,9 +52,8 @@ SourceValue NoiseSource::do_evaluate(double t) const {
   const std::uint64_t j = hold_index(t, p_.period_s);
   const double u1 = counter_uniform(seed, kStreamU1, j);  // [0, 1)
   if (!gaussian_) return {p_.mean + p_.amplitude * (2.0 * u1 - 1.0), 0.0, 0.0};
-  // Box–Muller on two independent streams; 1 − u1 is in (0, 1], so the log is finite.
-  const double u2 = counter_uniform(seed, kStreamU2, j);
-  const double z = std::sqrt(-2.0 * std::log1p(-u1)) * std::cos(2.0 * std::numbers::pi * u2);
+  // Box–Muller on two independent streams.
+  const double z = box_muller(u1, counter_uniform(seed, kStreamU2, j));
   return {p_.mean + p_.std_dev * z, 0.0, 0.0};
 }
 

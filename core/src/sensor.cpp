@@ -81,10 +81,8 @@ double Sensor::measure_noisy(int channel, std::uint64_t j, double y) const {
     n = at(p_.amplitude, channel) * (2.0 * counter_uniform(seed, 2 * c, j) - 1.0);
   } else if (noise_ == Noise::Gaussian) {
     // Box–Muller on two independent counter streams.
-    const double u1 = 1.0 - counter_uniform(seed, 2 * c, j);  // (0, 1]
-    const double u2 = counter_uniform(seed, 2 * c + 1, j);
-    n = at(p_.std_dev, channel) * std::sqrt(-2.0 * std::log(u1)) *
-        std::cos(2.0 * std::numbers::pi * u2);
+    n = at(p_.std_dev, channel) *
+        box_muller(counter_uniform(seed, 2 * c, j), counter_uniform(seed, 2 * c + 1, j));
   }
   double v = y + n;
   const double q = at(p_.quantization_step, channel);

@@ -46,6 +46,7 @@ void register_sum_source(Catalog& c) {
   Registry<Source>::Entry e;
   e.name = SumSource::kName;
   e.description = "sum of the sources in terms = [...] (a study table)";
+  e.composite = true;
   e.factory = [](const ParamMap&) -> std::unique_ptr<const Source> {
     throw ConfigError("sum: give its terms = [{ type = ... }, ...]; a sum is built from its terms");
   };

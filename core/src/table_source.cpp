@@ -144,20 +144,11 @@ SourceValue TableSource::do_evaluate(double t) const {
 
 namespace builtin {
 void register_table_source(Catalog& c) {
-  // By hand rather than add_component: a table has no default (it needs its points), and
-  // add_component requires the default parameters to build.
-  using P = TableSourceParams;
-  check_component_name(c.sources.kind(), TableSource::kName, TableSource::kName,
-                       P::schema().component());
-  Registry<Source>::Entry e;
-  e.name = TableSource::kName;
-  e.description = "piecewise-linear through points (times_s, values) or a CSV file, ends held";
-  e.params = P::schema().specs();
-  e.rules = P::schema().rules();
-  e.factory = [](const ParamMap& m) -> std::unique_ptr<const Source> {
-    return std::make_unique<TableSource>(P::schema().from_map(m));
-  };
-  c.sources.add(std::move(e));
+  // No default: a table needs its points.
+  add_component<TableSource>(c.sources,
+                             "piecewise-linear through points (times_s, values) or a CSV file, "
+                             "ends held",
+                             Defaults::None);
 }
 }  // namespace builtin
 }  // namespace vsclab

@@ -1,5 +1,6 @@
 // An out-of-tree controller: the twisting algorithm (Levant), a second-order sliding mode,
-//   v = −r1 sgn(σ) − r2 sgn(σ̇),   r1 > r2 > 0,   σ = y_measured − y_ref,
+//   v = −r1 sgn(σ) − r2 sgn(σ̇),   r1 > r2 > 0,   σ the slot's sliding variable (default
+//   y_measured − y_ref),
 // with σ̇ estimated by the first difference of the sampled σ. Like the 2-VSC it drives a
 // chattering-avoidance integrator. The whole component — parameters with units, ranges and the
 // rule between them, the law, and its registration — is this one file; VSCLAB_PLUGIN makes the
@@ -23,7 +24,8 @@ class Twisting final : public vsclab::Controller {
  public:
   using Params = TwistingParams;
   static constexpr const char* kName = "twisting";
-  explicit Twisting(const Params& p) : Controller(kName, 1, 1, 1, 0, vsclab::ControllerInput::SlidingVariable), p_(p) {
+  explicit Twisting(const Params& p)
+      : Controller(kName, 1, 1, 1, 0, vsclab::ControllerInput::SlidingVariable), p_(p) {
     Params::schema().validate(p_);  // every field's range and the rule r2 < r1
   }
   std::vector<std::string> memory_names() const override { return {"sigma_prev"}; }

@@ -103,6 +103,14 @@ void collect_parametric(const Registry<I>& r, std::vector<Component>& out) {
     if (!kv.second.composite) out.push_back({r.kind(), kv.first});
 }
 
+/// Those of `components` whose defaults build (not a `table`, which needs its points).
+std::vector<Component> with_defaults(std::vector<Component> components) {
+  std::erase_if(components, [](const Component& c) {
+    return c.kind == "sources" && catalog().sources.at(c.name).needs_parameters;
+  });
+  return components;
+}
+
 std::vector<Component> source_components() {
   std::vector<Component> out;
   collect_parametric(catalog().sources, out);
@@ -199,11 +207,15 @@ TEST_P(EntryConformance, DescriptionAndSchemaAreConsistent) {
 }
 
 TEST_P(EntryConformance, ExplicitDefaultsAreAccepted) {
-  // Passing every default explicitly through the factory (as a study file could) must work.
+  // Passing every default explicitly through the factory (as a study file could) must work,
+  // unless the component has no default (a table without points is refused).
   const Component& c = GetParam();
   ParamMap m;
   for (const auto& s : specs_of(c)) m.emplace(s.name, s.default_value);
-  EXPECT_NO_THROW(make_any(c, m)) << c;
+  if (c.kind == "sources" && catalog().sources.at(c.name).needs_parameters)
+    EXPECT_THROW(make_any(c, m), ConfigError) << c;
+  else
+    EXPECT_NO_THROW(make_any(c, m)) << c;
 }
 
 TEST_P(EntryConformance, UnknownParameterIsRefused) {
@@ -428,7 +440,8 @@ TEST_P(SourceConformance, DefaultsGiveAFiniteDeterministicSignal) {
   EXPECT_LE(src->derivative_order(), 2);
   for (double t : {-1.0, 0.0, 1e-3, 0.37, 2.5, 100.0}) {
     const SourceValue a = src->evaluate(t), b = src->evaluate(t);
-    EXPECT_TRUE(std::isfinite(a.value) && std::isfinite(a.d1) && std::isfinite(a.d2)) << "t = " << t;
+    EXPECT_TRUE(std::isfinite(a.value) && std::isfinite(a.d1) && std::isfinite(a.d2))
+        << "t = " << t;
     EXPECT_EQ(a.value, b.value) << "t = " << t;
     EXPECT_EQ(a.d1, b.d1) << "t = " << t;
     EXPECT_EQ(a.d2, b.d2) << "t = " << t;
@@ -437,7 +450,8 @@ TEST_P(SourceConformance, DefaultsGiveAFiniteDeterministicSignal) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Conformance, SourceConformance, ::testing::ValuesIn(source_components()),
+INSTANTIATE_TEST_SUITE_P(Conformance, SourceConformance,
+                         ::testing::ValuesIn(with_defaults(source_components())),
                          component_test_name);
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(SourceConformance);
 

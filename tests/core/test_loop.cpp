@@ -73,8 +73,8 @@ TEST(loopReference, OneSourceGivesTheChannelsItsDerivatives) {
 }
 
 TEST(loopReference, OneSourcePerChannelAndTheErrorOfTheTrackedChannel) {
-  ClosedLoop loop = double_integrator_loop(std::make_shared<Passive>(PassiveParams{.u0 = 0.0}),
-                                           {0.25, 0.0});
+  ClosedLoop loop =
+      double_integrator_loop(std::make_shared<Passive>(PassiveParams{.u0 = 0.0}), {0.25, 0.0});
   loop.reference = {constant(1.0), constant(7.0)};
   RunResult res;
   const MemorySink out = run_ok(Simulator(std::move(loop), settings(1.0, 1e-2)), &res);
@@ -117,7 +117,8 @@ TEST(loopSurface, LinearSurfaceSlidesOnTheDoubleIntegrator) {
   EXPECT_NEAR(x1[k6], x1[k3] * std::exp(-1.5 * 3.0), 0.01 * std::fabs(x1[k3]) + 4 * h);
   // σ̇ by differences of the recorded σ.
   double sd = 0.0;
-  for (std::size_t k = k3 + 1; k <= k6; ++k) sd = std::max(sd, std::fabs(sigma[k] - sigma[k - 1]) / h);
+  for (std::size_t k = k3 + 1; k <= k6; ++k)
+    sd = std::max(sd, std::fabs(sigma[k] - sigma[k - 1]) / h);
   EXPECT_NEAR(res.metrics.max_abs_sigma_dot, sd, 1e-9 * sd);
 }
 
@@ -178,13 +179,14 @@ TEST(loopDisturbance, OutputDisturbanceIsMeasuredButNotInTheMetrics) {
 
 TEST(loopSensor, ChannelsHaveTheirOwnNoiseAndClock) {
   ClosedLoop loop = double_integrator_loop(std::make_shared<Passive>(PassiveParams{.u0 = 1.0}));
-  loop.sensor = Sensor({.noise = "uniform", .amplitude = {0.0, 0.1}, .sample_period_s = {1e-3, 5e-3}});
+  loop.sensor =
+      Sensor({.noise = "uniform", .amplitude = {0.0, 0.1}, .sample_period_s = {1e-3, 5e-3}});
   const MemorySink out = run_ok(Simulator(std::move(loop), settings(0.5, 1e-3)));
   const auto y0 = out.column("y_0"), y1 = out.column("y_1");
   const auto m0 = out.column("y_measured_0"), m1 = out.column("y_measured_1");
   double noise1 = 0.0;
   for (std::size_t k = 0; k < y0.size(); ++k) {
-    EXPECT_EQ(m0[k], y0[k]);  // channel 0: no noise, every step
+    EXPECT_EQ(m0[k], y0[k]);           // channel 0: no noise, every step
     const std::size_t k0 = k - k % 5;  // channel 1: held for 5 steps, with noise
     EXPECT_LE(std::fabs(m1[k] - y1[k0]), 0.1);
     noise1 = std::max(noise1, std::fabs(m1[k] - y1[k0]));

@@ -2,8 +2,11 @@
 /// \file first_order_smc.h
 /// Classical first-order sliding-mode control (Utkin [12]):
 ///
-///   σ = e = y_measured − y_ref,     u = u0 − K sgn(σ)          (phi = 0)
-///                                   u = u0 − K sat(σ / phi)    (boundary layer, phi > 0)
+///   u = u0 − K sgn(σ)          (phi = 0)
+///   u = u0 − K sat(σ / phi)    (boundary layer, phi > 0)
+///
+/// σ is the slot's sliding variable (surface.h): by default the error e = y_measured − y_ref,
+/// or e.g. σ = ė + λ e on a measured state (a `linear` surface).
 ///
 /// For the pantograph σ has relative degree one from the wire force (C B1 = b1/m2 ≠ 0), so the
 /// law drives the actuator command directly, as a classical SMC would; u0 is the static wire force

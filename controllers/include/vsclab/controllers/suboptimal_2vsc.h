@@ -3,7 +3,8 @@
 /// The "generalized sub-optimal" second-order sliding-mode controller (2-VSC) of Bartolini,
 /// Ferrara, Usai [17], as used by Allotta et al., eq. (16) and (19):
 ///
-///   v = −V sgn(e − β e_M),    e = y_measured − y_ref,    V > 0,  β ∈ (0.5, 1),
+///   v = −V sgn(e − β e_M),    V > 0,  β ∈ (0.5, 1),    e = σ, the slot's sliding variable
+///   (surface.h; default the error y_measured − y_ref),
 ///
 /// where e_M is the most recent extremal value of e. The law is meant to drive a
 /// chattering-avoidance integrator (ḟ_c = v, eq. 16), so the discontinuity acts on the

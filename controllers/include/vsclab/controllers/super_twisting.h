@@ -2,7 +2,8 @@
 /// \file super_twisting.h
 /// Super-twisting algorithm (Levant [21]), sampled with period T:
 ///
-///   σ = y_measured − y_ref,   u = u0 − λ |σ|^½ sgn σ + w,   w_{k+1} = w_k − α T sgn σ_k,
+///   u = u0 − λ |σ|^½ sgn σ + w,   w_{k+1} = w_k − α T sgn σ_k,   σ the slot's sliding variable
+///   (surface.h; default σ = y_measured − y_ref),
 ///
 /// a second-order sliding mode for a relative-degree-one σ with a continuous control. With
 /// |d/dt of the perturbation| ≤ C, the usual gains are λ = 1.5 √C, α = 1.1 C (defaults when

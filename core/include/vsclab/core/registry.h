@@ -36,6 +36,8 @@ class Registry {
     /// Built from other components by the study loader (the `sum` source from its terms), not
     /// from parameters: its factory refuses a parameter map.
     bool composite = false;
+    /// Has no default: a user must give some parameters (a `table` source needs its points).
+    bool needs_parameters = false;
   };
 
   /// `kind` is the plural used in listings and messages ("plants", "controllers").
@@ -84,20 +86,27 @@ class Registry {
 void check_component_name(std::string_view kind, std::string_view name, std::string_view reported,
                           std::string_view schema_name);
 
+/// Whether a component's default parameters build it (add_component checks that they do), or
+/// it has no default and needs some parameters (a table of points).
+enum class Defaults { Build, None };
+
 /// Registers a component class `C` that has `using Params = ...;` with a static
-/// `Params::schema()` and a constructor `C(const Params&)`, under `name`. A default-built `C`
-/// must report `name` as its type_name(), and its schema must carry the same name
-/// (check_component_name); a default that does not build is refused too.
+/// `Params::schema()` and a constructor `C(const Params&)`, under `name`. Its schema must carry
+/// that name, and with Defaults::Build a default-built `C` must report it as its type_name()
+/// (check_component_name); a default that does not build is refused then.
 template <class C, class Interface>
-void add_component(Registry<Interface>& r, std::string name, std::string description) {
+void add_component(Registry<Interface>& r, std::string name, std::string description,
+                   Defaults defaults = Defaults::Build) {
   using P = typename C::Params;
-  std::string reported;
-  try {
-    reported = C(P{}).type_name();
-  } catch (const std::exception& e) {
-    throw ConfigError(r.kind() + ": \"" + name +
-                      "\" cannot be registered: its default parameters do not build (" + e.what() +
-                      ")");
+  std::string reported = name;
+  if (defaults == Defaults::Build) {
+    try {
+      reported = C(P{}).type_name();
+    } catch (const std::exception& e) {
+      throw ConfigError(r.kind() + ": \"" + name +
+                        "\" cannot be registered: its default parameters do not build (" +
+                        e.what() + ")");
+    }
   }
   check_component_name(r.kind(), name, reported, P::schema().component());
   typename Registry<Interface>::Entry e;
@@ -105,6 +114,7 @@ void add_component(Registry<Interface>& r, std::string name, std::string descrip
   e.description = std::move(description);
   e.params = P::schema().specs();
   e.rules = P::schema().rules();
+  e.needs_parameters = defaults == Defaults::None;
   e.factory = [](const ParamMap& m) -> std::unique_ptr<const Interface> {
     return std::make_unique<C>(P::schema().from_map(m));
   };
@@ -113,8 +123,9 @@ void add_component(Registry<Interface>& r, std::string name, std::string descrip
 
 /// The same under the class's own name, `C::kName`: the usual way to register a component.
 template <class C, class Interface>
-void add_component(Registry<Interface>& r, std::string description) {
-  add_component<C>(r, std::string(C::kName), std::move(description));
+void add_component(Registry<Interface>& r, std::string description,
+                   Defaults defaults = Defaults::Build) {
+  add_component<C>(r, std::string(C::kName), std::move(description), defaults);
 }
 
 }  // namespace vsclab

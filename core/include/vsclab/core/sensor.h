@@ -18,13 +18,14 @@
 #include <string>
 #include <vector>
 
+#include "vsclab/core/counter_random.h"
 #include "vsclab/core/params.h"
 #include "vsclab/core/span.h"
 
 namespace vsclab {
 
 struct SensorParams {
-  std::string noise = "none";                 ///< none | uniform | gaussian
+  std::string noise = "none";                  ///< none | uniform | gaussian
   std::vector<double> amplitude{0.0};          ///< uniform half-width, per channel [output unit]
   std::vector<double> std_dev{0.0};            ///< Gaussian standard deviation [output unit]
   std::vector<double> sample_period_s{0.0};    ///< sample-and-hold period [s], 0: every step
@@ -61,8 +62,5 @@ class Sensor {
   Noise noise_;
   bool exact_ = false;  ///< no noise, no quantization
 };
-
-/// Counter-based uniform random number in [0, 1): a SplitMix64 hash of (seed, stream, index).
-double counter_uniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t index);
 
 }  // namespace vsclab
