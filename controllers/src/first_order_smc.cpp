@@ -18,7 +18,8 @@ const ParamSchema<FirstOrderSmcParams>& FirstOrderSmcParams::schema() {
   return s;
 }
 
-FirstOrderSmc::FirstOrderSmc(const Params& p) : Controller(kName, 1, 1, 0, 0, ControllerInput::SlidingVariable), p_(p) {
+FirstOrderSmc::FirstOrderSmc(const Params& p)
+    : Controller(kName, 1, 1, 0, 0, ControllerInput::SlidingVariable), p_(p) {
   Params::schema().validate(p_);
 }
 

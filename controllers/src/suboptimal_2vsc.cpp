@@ -14,7 +14,8 @@ const ParamSchema<Suboptimal2VscParams>& Suboptimal2VscParams::schema() {
   return s;
 }
 
-Suboptimal2Vsc::Suboptimal2Vsc(const Params& p) : Controller(kName, 1, 1, 3, 0, ControllerInput::SlidingVariable), p_(p) {
+Suboptimal2Vsc::Suboptimal2Vsc(const Params& p)
+    : Controller(kName, 1, 1, 3, 0, ControllerInput::SlidingVariable), p_(p) {
   Params::schema().validate(p_);
 }
 

@@ -21,7 +21,8 @@ const ParamSchema<SuperTwistingParams>& SuperTwistingParams::schema() {
   return s;
 }
 
-SuperTwisting::SuperTwisting(const Params& p) : Controller(kName, 1, 1, 1, 0, ControllerInput::SlidingVariable), p_(p) {
+SuperTwisting::SuperTwisting(const Params& p)
+    : Controller(kName, 1, 1, 1, 0, ControllerInput::SlidingVariable), p_(p) {
   Params::schema().validate(p_);
   lambda_ = p_.lambda > 0.0 ? p_.lambda : 1.5 * std::sqrt(p_.C);
   alpha_ = p_.alpha > 0.0 ? p_.alpha : 1.1 * p_.C;

@@ -107,7 +107,8 @@ class Chain {
   /// plant_drive = plant_in + d_in(t), one source per channel or one for all (closed_loop.h).
   void disturb_input(double t, Workspace& w) const {
     for (int i = 0; i < nu_; ++i) {
-      const double d = d_in_[d_in_.size() == 1 ? 0 : static_cast<std::size_t>(i)]->evaluate(t).value;
+      const double d =
+          d_in_[d_in_.size() == 1 ? 0 : static_cast<std::size_t>(i)]->evaluate(t).value;
       w.d_in[static_cast<std::size_t>(i)] = d;
       w.plant_drive[static_cast<std::size_t>(i)] = w.plant_in[static_cast<std::size_t>(i)] + d;
     }

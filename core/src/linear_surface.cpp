@@ -10,11 +10,11 @@ namespace vsclab {
 
 const ParamSchema<LinearSurfaceParams>& LinearSurfaceParams::schema() {
   using P = LinearSurfaceParams;
-  static const auto s = ParamSchema<P>(LinearSurface::kName)
-                            .reals("c", &P::c, "", Range::any(), 1,
-                                   std::numeric_limits<std::size_t>::max(),
-                                   "coefficients c_i of sigma = sum c_i (y_m,i - r_i), one per "
-                                   "measured channel");
+  static const auto s =
+      ParamSchema<P>(LinearSurface::kName)
+          .reals("c", &P::c, "", Range::any(), 1, std::numeric_limits<std::size_t>::max(),
+                 "coefficients c_i of sigma = sum c_i (y_m,i - r_i), one per "
+                 "measured channel");
   return s;
 }
 

@@ -61,18 +61,19 @@ void check_controller_input(const ClosedLoop& loop) {
           "laws that act on sigma (smc1, super_twisting, vsc2, ...)",
           who));
     if (c.num_inputs() > ny)
-      throw ConfigError(fmt::format("closed loop: {} reads {} measured channel(s) but the plant "
-                                    "({}) gives {} output(s)",
-                                    who, c.num_inputs(), loop.plant->type_name(), ny));
+      throw ConfigError(
+          fmt::format("closed loop: {} reads {} measured channel(s) but the plant "
+                      "({}) gives {} output(s)",
+                      who, c.num_inputs(), loop.plant->type_name(), ny));
     return;
   }
   const int ns = loop.surface ? loop.surface->num_outputs() : 1;
   if (loop.surface) loop.surface->check_channels(ny);
   if (c.num_inputs() != ns)
-    throw ConfigError(fmt::format("closed loop: {} acts on {} sliding variable(s) but the surface "
-                                  "({}) gives {}",
-                                  who, c.num_inputs(),
-                                  loop.surface ? loop.surface->type_name() : "error", ns));
+    throw ConfigError(
+        fmt::format("closed loop: {} acts on {} sliding variable(s) but the surface "
+                    "({}) gives {}",
+                    who, c.num_inputs(), loop.surface ? loop.surface->type_name() : "error", ns));
 }
 
 /// A list of sources for `channels` channels: none, one for all, or one per channel.
@@ -81,9 +82,10 @@ void check_sources(const std::vector<std::shared_ptr<const Source>>& sources, in
   for (const auto& s : sources)
     if (!s) throw ConfigError(fmt::format("closed loop: {}: a source is empty", what));
   if (sources.size() > 1 && static_cast<int>(sources.size()) != channels)
-    throw ConfigError(fmt::format("closed loop: {} has {} sources: give one (for every channel) or "
-                                  "{}, one per {}",
-                                  what, sources.size(), channels, per));
+    throw ConfigError(
+        fmt::format("closed loop: {} has {} sources: give one (for every channel) or "
+                    "{}, one per {}",
+                    what, sources.size(), channels, per));
 }
 
 /// The reference: a single source gives r_i = r^(i), so it needs a derivative per extra channel.
@@ -104,9 +106,10 @@ void check_plant_metrics(const Plant& plant) {
   const auto signals = static_cast<int>(plant.metric_signal_names().size());
   for (const PlantMetric& m : plant.metrics())
     if (m.signal < 0 || m.signal >= signals || m.name.empty())
-      throw ConfigError(fmt::format("plant ({}): metric \"{}\" reads metric signal {}, but the "
-                                    "plant has {} metric signal(s)",
-                                    plant.type_name(), m.name, m.signal, signals));
+      throw ConfigError(
+          fmt::format("plant ({}): metric \"{}\" reads metric signal {}, but the "
+                      "plant has {} metric signal(s)",
+                      plant.type_name(), m.name, m.signal, signals));
 }
 
 }  // namespace

@@ -13,8 +13,8 @@ const std::vector<MetricInfo>& metric_infos() {
        &Metrics::t_max_abs_error_s, B::Neither},
       {"rms_error", "[y]", "root mean square of y_0 - r_0 over the window", &Metrics::rms_error,
        B::Lower},
-      {"mean_output", "[y]", "mean of the tracked output y_0 over the window", &Metrics::mean_output,
-       B::Neither},
+      {"mean_output", "[y]", "mean of the tracked output y_0 over the window",
+       &Metrics::mean_output, B::Neither},
       {"std_output", "[y]", "standard deviation of y_0 over the window", &Metrics::std_output,
        B::Lower},
       {"min_output", "[y]", "minimum of y_0 over the window", &Metrics::min_output, B::Neither},
@@ -84,9 +84,12 @@ double Metrics::value(std::string_view name) const {
 
 const char* to_string(Better b) {
   switch (b) {
-    case Better::Lower: return "lower";
-    case Better::Higher: return "higher";
-    case Better::Neither: return "neither";
+    case Better::Lower:
+      return "lower";
+    case Better::Higher:
+      return "higher";
+    case Better::Neither:
+      return "neither";
   }
   return "?";
 }

@@ -6,16 +6,26 @@ namespace vsclab::detail {
 
 double SignalStats::value(Statistic s) const {
   switch (s) {
-    case Statistic::Mean: return mean;
-    case Statistic::StdDev: return std_dev();
-    case Statistic::Min: return min;
-    case Statistic::Max: return max;
-    case Statistic::MeanMinus3Std: return mean - 3.0 * std_dev();
-    case Statistic::MeanPlus3Std: return mean + 3.0 * std_dev();
-    case Statistic::Rms: return std::sqrt(sum2 / static_cast<double>(n));
-    case Statistic::MaxAbs: return max_abs;
-    case Statistic::Fraction: return static_cast<double>(set) / static_cast<double>(n);
-    case Statistic::Onsets: return static_cast<double>(onsets);
+    case Statistic::Mean:
+      return mean;
+    case Statistic::StdDev:
+      return std_dev();
+    case Statistic::Min:
+      return min;
+    case Statistic::Max:
+      return max;
+    case Statistic::MeanMinus3Std:
+      return mean - 3.0 * std_dev();
+    case Statistic::MeanPlus3Std:
+      return mean + 3.0 * std_dev();
+    case Statistic::Rms:
+      return std::sqrt(sum2 / static_cast<double>(n));
+    case Statistic::MaxAbs:
+      return max_abs;
+    case Statistic::Fraction:
+      return static_cast<double>(set) / static_cast<double>(n);
+    case Statistic::Onsets:
+      return static_cast<double>(onsets);
   }
   return std::numeric_limits<double>::quiet_NaN();
 }

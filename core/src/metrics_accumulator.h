@@ -112,7 +112,8 @@ class MetricsAccumulator {
   void add_sigma(double sigma) {
     m_.max_abs_sigma = std::max(m_.max_abs_sigma, std::fabs(sigma));
     sum_sigma2_ += sigma * sigma;
-    if (n_ > 1) m_.max_abs_sigma_dot = std::max(m_.max_abs_sigma_dot, std::fabs(sigma - last_sigma_));
+    if (n_ > 1)
+      m_.max_abs_sigma_dot = std::max(m_.max_abs_sigma_dot, std::fabs(sigma - last_sigma_));
     last_sigma_ = sigma;
   }
   bool add_exceedance(double t, double ae) {
@@ -160,7 +161,8 @@ class MetricsAccumulator {
   double reach_band_, reach_start_;
   double window_e2_ = 0.0;
   std::vector<double> errors_;
-  std::vector<std::vector<double>> window_aux_;  ///< the profile windows' aux storage, sized up front
+  std::vector<std::vector<double>>
+      window_aux_;  ///< the profile windows' aux storage, sized up front
   std::int64_t block_ = 1, block_n_ = 0;
   double block_sum_ = 0.0;
   std::int64_t window_n_ = 0;

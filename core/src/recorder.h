@@ -23,7 +23,7 @@ class Recorder {
 
  private:
   const ClosedLoop* loop_;
-  bool states_;  ///< continuous states and the controller memory
+  bool states_;        ///< continuous states and the controller memory
   bool d_in_, d_out_;  ///< the disturbances, when the loop has them
   bool sigma_;         ///< the sliding variable, when the slot has an explicit surface
   std::size_t num_aux_ = 0;

@@ -30,10 +30,11 @@ const ParamSchema<RunSettings>& RunSettings::schema() {
           .real("profile_window_s", &RunSettings::profile_window_s, "s", Range::non_negative(),
                 "window length of the error profile (max |y - r| per window, with the plant's aux "
                 "signals); 0: none")
-          .real("chatter_min_hz", &RunSettings::chatter_min_hz, "Hz", Range::non_negative(),
-                "chatter_frequency_hz looks for the largest spectral peak of y - r at or above "
-                "this frequency "
-                "(default 5 Hz: above a slow disturbance band; set it above the plant's own motion)")
+          .real(
+              "chatter_min_hz", &RunSettings::chatter_min_hz, "Hz", Range::non_negative(),
+              "chatter_frequency_hz looks for the largest spectral peak of y - r at or above "
+              "this frequency "
+              "(default 5 Hz: above a slow disturbance band; set it above the plant's own motion)")
           .real("divergence_limit", &RunSettings::divergence_limit, "state unit", Range::positive(),
                 "a state whose magnitude exceeds this stops the run as diverged")
           .integer("decimation", &RunSettings::decimation, "-", Range::at_least(1),

@@ -11,8 +11,8 @@ const ParamSchema<SecondOrderActuatorParams>& SecondOrderActuatorParams::schema(
                 Range::positive(), "natural frequency omega_n, eq. (6)")
           .real("zeta", &SecondOrderActuatorParams::zeta, "", Range::non_negative(),
                 "damping ratio zeta, eq. (6)")
-          .real("gain", &SecondOrderActuatorParams::gain, "output unit / command unit", Range::any(),
-                "static gain K_a, eq. (6)");
+          .real("gain", &SecondOrderActuatorParams::gain, "output unit / command unit",
+                Range::any(), "static gain K_a, eq. (6)");
   return s;
 }
 

@@ -53,7 +53,8 @@ void Simulator::Impl::fill_reference(double t, detail::Workspace& w) const {
     return;
   }
   for (int i = 0; i < ny; ++i)
-    w.ref[static_cast<std::size_t>(i)] = loop.reference[static_cast<std::size_t>(i)]->evaluate(t).value;
+    w.ref[static_cast<std::size_t>(i)] =
+        loop.reference[static_cast<std::size_t>(i)]->evaluate(t).value;
 }
 
 void Simulator::Impl::sense(double t, detail::Workspace& w) const {
@@ -112,16 +113,22 @@ RunResult Simulator::Impl::run(SignalSink* sink, const std::atomic<bool>* cancel
     if (d_out) sense(t, w);
     for (std::size_t c = 0; c < clocks.size(); ++c) {
       std::uint64_t j = 0;
-      if (clocks[c].tick(k, j)) w.y_meas[c] = loop.sensor.measure(static_cast<int>(c), j, sensed[c]);
+      if (clocks[c].tick(k, j))
+        w.y_meas[c] = loop.sensor.measure(static_cast<int>(c), j, sensed[c]);
     }
     if (sample_ctrl) sample_controller(k, t, x, w);
     step.prepare(t);  // the first stage: the chain with the new command
     if (feedthrough) chain->plant_output(t, x, w);  // the output with the new command
     sliding_variable(w.y_true, w, w.sigma_true);
     if (plant_signals > 0) plant.metric_signals(t, plant_x, w.y_true, w.plant_signals);
-    const detail::StepSample sample{t,         w.ref[0],       w.y_true[0],
-                                    w.sigma_true[0], w.cmd[0], w.plant_in[0],
-                                    loop.saturation.active(w.act_out[0]), w.plant_signals};
+    const detail::StepSample sample{t,
+                                    w.ref[0],
+                                    w.y_true[0],
+                                    w.sigma_true[0],
+                                    w.cmd[0],
+                                    w.plant_in[0],
+                                    loop.saturation.active(w.act_out[0]),
+                                    w.plant_signals};
     if (acc.add(sample)) {
       plant.aux(t, plant_x, ConstSpan(w.plant_u, w.plant_in.size()), aux_values);
       acc.store_aux(aux_values);
@@ -156,10 +163,9 @@ void Simulator::Impl::fail_diverged(const double* x, double t, std::int64_t k,
                                     RunResult& res) const {
   for (int i = 0; i < chain->num_states(); ++i) {
     if (std::isfinite(x[i]) && std::fabs(x[i]) <= s.divergence_limit) continue;
-    const std::string value =
-        std::isfinite(x[i])
-            ? fmt::format("{} (beyond divergence_limit = {})", x[i], s.divergence_limit)
-            : fmt::format("{}", x[i]);
+    const std::string value = std::isfinite(x[i]) ? fmt::format("{} (beyond divergence_limit = {})",
+                                                                x[i], s.divergence_limit)
+                                                  : fmt::format("{}", x[i]);
     res.ok = false;
     res.reason = fmt::format("{} became {} in the step from t = {} s to t = {} s (state index {})",
                              chain->describe_state(i), value, t, t + s.step_s, i);
@@ -170,7 +176,8 @@ void Simulator::Impl::fail_diverged(const double* x, double t, std::int64_t k,
 }
 
 double Simulator::Impl::default_reach_band() const {
-  const double r0 = loop.reference.empty() ? s.reference : loop.reference[0]->evaluate(s.t0_s).value;
+  const double r0 =
+      loop.reference.empty() ? s.reference : loop.reference[0]->evaluate(s.t0_s).value;
   return r0 != 0.0 ? 0.02 * std::fabs(r0) : 1e-3;
 }
 
@@ -203,7 +210,8 @@ std::vector<std::string> Simulator::signal_names() const { return impl_->recorde
 std::vector<MetricDescription> Simulator::metric_descriptions() const {
   std::vector<MetricDescription> out;
   for (const MetricInfo& m : metric_infos()) out.push_back({m.name, m.unit, m.doc, m.better});
-  for (const PlantMetric& m : impl_->plant_metrics) out.push_back({m.name, m.unit, m.doc, m.better});
+  for (const PlantMetric& m : impl_->plant_metrics)
+    out.push_back({m.name, m.unit, m.doc, m.better});
   return out;
 }
 

@@ -128,7 +128,8 @@ TEST(coreSensor, QuantizationRoundsToMultiples) {
   EXPECT_EQ(measure1(s, 0, 1.0), 1.0);
   EXPECT_EQ(measure1(s, 0, 0.1), 0.0);
   // With noise, the result is still a multiple of the step, within half a step of y + n.
-  const Sensor noisy({.noise = "uniform", .amplitude = {1.0}, .quantization_step = {0.25}, .seed = 2});
+  const Sensor noisy(
+      {.noise = "uniform", .amplitude = {1.0}, .quantization_step = {0.25}, .seed = 2});
   const Sensor raw({.noise = "uniform", .amplitude = {1.0}, .seed = 2});
   for (std::uint64_t j = 0; j < 1000; ++j) {
     const double q = measure1(noisy, j, 0.1);

@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "sim_support.h"
 #include "vsclab/controllers/passive.h"
 #include "vsclab/controllers/pi.h"
 #include "vsclab/core/actuators/ideal_gain.h"
@@ -21,7 +22,6 @@
 #include "vsclab/core/filters/integrator.h"
 #include "vsclab/core/simulator.h"
 #include "vsclab/plants/mass_spring_damper.h"
-#include "sim_support.h"
 
 namespace vsclab {
 namespace {
@@ -282,7 +282,8 @@ TEST(simulatorSensor, SamplePeriodHoldsTheMeasurement) {
 
 TEST(simulatorSensor, NoisePeriodHoldsTheNoise) {
   const double h = 1e-3;
-  const Sensor sensor({.noise = "uniform", .amplitude = {0.01}, .noise_period_s = {20 * h}, .seed = 4});
+  const Sensor sensor(
+      {.noise = "uniform", .amplitude = {0.01}, .noise_period_s = {20 * h}, .seed = 4});
   ClosedLoop loop = msd_loop({.x0_m = 1.0}, passive(0.0));
   loop.sensor = sensor;
   const MemorySink out = run_ok(Simulator(std::move(loop), settings(0.5, h)));
@@ -301,7 +302,8 @@ TEST(simulatorSensor, NoisePeriodHoldsTheNoise) {
 
 TEST(simulatorSensor, NoiseIndexFollowsTheMeasurementSamples) {
   const double h = 1e-3;
-  const Sensor sensor({.noise = "gaussian", .std_dev = {0.01}, .sample_period_s = {5 * h}, .seed = 9});
+  const Sensor sensor(
+      {.noise = "gaussian", .std_dev = {0.01}, .sample_period_s = {5 * h}, .seed = 9});
   ClosedLoop loop = msd_loop({.x0_m = 1.0}, passive(0.0));
   loop.sensor = sensor;
   const MemorySink out = run_ok(Simulator(std::move(loop), settings(0.2, h)));
@@ -649,7 +651,8 @@ TEST(simulatorFailure, HugePiGainDiverges) {
 
 Simulator noisy_pi_simulator() {
   ClosedLoop loop = msd_loop(kStiff, std::make_shared<Pi>(PiParams{.kp = 100.0, .ki = 1000.0}));
-  loop.sensor = Sensor({.noise = "gaussian", .std_dev = {1e-4}, .noise_period_s = {2e-3}, .seed = 12});
+  loop.sensor =
+      Sensor({.noise = "gaussian", .std_dev = {1e-4}, .noise_period_s = {2e-3}, .seed = 12});
   loop.controller_slot.sample_period_s = 1e-3;
   loop.filters.push_back(std::make_shared<FirstOrderLag>(FirstOrderLagParams{.tau_s = 0.02}));
   RunSettings s = settings(2.0, 1e-4);

@@ -144,7 +144,8 @@ TEST(coreSpectrum, NoChatteringWithoutAClearPeak) {
     both[i] = transient[i] + 0.01 * noise[i];
   }
   for (const auto* x : {&transient, &noise, &both})
-    EXPECT_TRUE(std::isnan(dominant_frequency_hz(*x, dt, 5.0))) << dominant_frequency_hz(*x, dt, 5.0);
+    EXPECT_TRUE(std::isnan(dominant_frequency_hz(*x, dt, 5.0)))
+        << dominant_frequency_hz(*x, dt, 5.0);
   // A line 1/20 of the transient's size over the same noise is a peak.
   for (std::size_t i = 0; i < n; ++i)
     both[i] += 0.05 * std::sin(2.0 * std::numbers::pi * 47.0 * dt * static_cast<double>(i));

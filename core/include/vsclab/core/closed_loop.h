@@ -27,7 +27,8 @@ struct ControllerSlotParams {
 
 /// The components of the loop. The actuator is required (use ideal_gain for none).
 ///
-///   r(t) ──► surface σ = S(y_m, r) ──► controller ──► filters ─► actuator ─► saturation ─(+ d_in)─► plant
+///   r(t) ──► surface σ = S(y_m, r) ──► controller ──► filters ─► actuator ─► saturation ─(+
+///   d_in)─► plant
 ///                    ▲                                                                         │
 ///                    └──────────── sensor (per channel) ◄──────────────────────── (+ d_out) ◄── y
 ///

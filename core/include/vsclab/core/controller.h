@@ -56,8 +56,9 @@ class Controller {
     assert(static_cast<int>(memory.size()) == memory_size_ &&
            static_cast<int>(x.size()) == num_states_);
     assert(static_cast<int>(u.size()) == num_outputs_);
-    assert(static_cast<int>((input_ == ControllerInput::Measurement ? s.measured : s.sigma).size()) ==
-           num_inputs_);
+    assert(
+        static_cast<int>((input_ == ControllerInput::Measurement ? s.measured : s.sigma).size()) ==
+        num_inputs_);
     do_sample(s, memory, x, u);
   }
   /// Time derivative of the continuous states, with the held measurement and command.

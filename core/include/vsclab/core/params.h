@@ -145,9 +145,10 @@ class ParamSchema {
         [m](const P& p) { return ParamValue(p.*m); });
   }
   ParamSchema& path(const char* name, std::string P::*m, const char* doc) {
-    return add({name, "-", doc, ParamType::Path, P{}.*m, {}, {}, 0, 0},
-               [m](P& p, const ParamValue& v) { p.*m = std::get<std::string>(v); },
-               [m](const P& p) { return ParamValue(p.*m); });
+    return add(
+        {name, "-", doc, ParamType::Path, P{}.*m, {}, {}, 0, 0},
+        [m](P& p, const ParamValue& v) { p.*m = std::get<std::string>(v); },
+        [m](const P& p) { return ParamValue(p.*m); });
   }
   ParamSchema& reals(const char* name, std::vector<double> P::*m, const char* unit, Range element,
                      std::size_t min_size, std::size_t max_size, const char* doc) {

@@ -24,10 +24,10 @@ struct RunSettings {
   std::string stepper = "rk4";  ///< euler | midpoint | rk4
   double reference = 0.0;       ///< constant reference r [y]
   double t_eval_start_s = 0.0;  ///< start of the evaluation window [s]
-  double reach_band = 0.0;  ///< |e| band for reaching_time_s [y]; 0: 2 % of |r(t0)| (1e-3 if 0)
+  double reach_band = 0.0;      ///< |e| band for reaching_time_s [y]; 0: 2 % of |r(t0)| (1e-3 if 0)
   /// reaching_time_s counts from here [s]; -inf (the default): from the first sample, t0_s.
   double reach_from_s = -std::numeric_limits<double>::infinity();
-  double exceed_band = 0.0;     ///< |e| band for exceedances [y]; 0: not analysed
+  double exceed_band = 0.0;       ///< |e| band for exceedances [y]; 0: not analysed
   double profile_window_s = 0.0;  ///< window of the error profile (max |e| per window) [s]; 0: none
   double chatter_min_hz = 5.0;    ///< lowest frequency considered by chatter_frequency_hz [Hz]
   double divergence_limit = 1e9;  ///< a state with |x| above this stops the run as exploding

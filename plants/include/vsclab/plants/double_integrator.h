@@ -18,7 +18,7 @@
 namespace vsclab {
 
 struct DoubleIntegratorParams {
-  double gain = 1.0;              ///< input gain b [x2 unit/s per input unit]
+  double gain = 1.0;             ///< input gain b [x2 unit/s per input unit]
   std::vector<double> x0{0, 0};  ///< initial state (x1, x2)
   static const ParamSchema<DoubleIntegratorParams>& schema();
 };

@@ -103,7 +103,9 @@ class Pantograph final : public FusedBlock<Pantograph, Plant> {
     return {"x_c", "xdot_c", "x2", "xdot2", "x3", "xdot3"};
   }
   std::vector<std::string> aux_names() const override;
-  std::vector<std::string> metric_signal_names() const override { return {"lambda", "contact_lost"}; }
+  std::vector<std::string> metric_signal_names() const override {
+    return {"lambda", "contact_lost"};
+  }
   /// The contact-force statistics over the window (F_m, σ, F_m ± 3σ as in EN 50367, min, max)
   /// and the contact losses (fraction of samples, onsets).
   std::vector<PlantMetric> metrics() const override;
