@@ -102,7 +102,7 @@ void rhs(const Consts& c, double t, const double* x, double v, double* dx) {
   dx[5] = (c.b2 * rel_v + c.k2 * rel_x - c.b3 * x[5] - c.k3 * x[4] + c.F) / c.m3;
 }
 
-/// The loop. Record: called with (t, λ, x) at every step when kRecord.
+/// The loop. Record: called with (t, λ, x, v) at every step when kRecord (after the sample).
 template <bool kRecord, class Record>
 FusedFinal run(const FusedTest2Config& cfg, Record&& record) {
   constexpr int n = kFusedStates;
@@ -130,7 +130,7 @@ FusedFinal run(const FusedTest2Config& cfg, Record&& record) {
     }
     e_prev = e;
     v = -c.V * sgn(e - c.beta * e_m);
-    if constexpr (kRecord) record(t, y, x);
+    if constexpr (kRecord) record(t, y, x, v);
     if (k == steps) {
       out.steps = k;
       out.force_N = y;
@@ -173,7 +173,24 @@ FusedState fused_initial_state(const FusedTest2Config& cfg) {
 }
 
 FusedFinal fused_test2_final(const FusedTest2Config& c) {
-  return run<false>(c, [](double, double, const double*) {});
+  return run<false>(c, [](double, double, const double*, double) {});
+}
+
+Metrics fused_test2_metrics(const FusedTest2Config& c) {
+  MetricsAccumulator acc(c.run, c.reach_band, {}, c.plant_metrics, 2);
+  const double r = c.run.reference;
+  double signals[2];
+  run<true>(c, [&](double t, double y, const double* x, double v) {
+    // The framework's sample of this step: σ = e (the default surface), the command, the
+    // saturated actuator output as the effort, the pantograph's signals [λ, contact lost].
+    const double raw = c.plant.k1_N_per_m * (x[2] - x[0]) + c.plant.b1_N_s_per_m * (x[3] - x[1]);
+    signals[0] = y;
+    signals[1] = raw <= 0.0 ? 1.0 : 0.0;
+    const bool saturated = x[6] < c.lower_N || x[6] > c.upper_N;
+    acc.add({t, r, y, y - r, v, std::clamp(x[6], c.lower_N, c.upper_N), saturated,
+             ConstSpan(signals, 2)});
+  });
+  return acc.finish();
 }
 
 FusedTrace fused_test2_trace(const FusedTest2Config& c, bool with_states) {
@@ -183,7 +200,7 @@ FusedTrace fused_test2_trace(const FusedTest2Config& c, bool with_states) {
   tr.t_s.reserve(n);
   tr.force_N.reserve(n);
   if (with_states) tr.x.reserve(n);
-  run<true>(c, [&](double t, double y, const double* x) {
+  run<true>(c, [&](double t, double y, const double* x, double) {
     tr.t_s.push_back(t);
     tr.force_N.push_back(y);
     if (with_states) {
@@ -235,6 +252,8 @@ FusedTest2Config fused_config(const Simulator& sim) {
   c.lower_N = loop.saturation.lower();
   c.upper_N = loop.saturation.upper();
   c.run = s;
+  c.reach_band = sim.reach_band();
+  c.plant_metrics = plant->metrics();
   return c;
 }
 

@@ -23,6 +23,7 @@
 #include "vsclab/core/actuators/second_order.h"
 #include "vsclab/core/filters/first_order_lag.h"
 #include "vsclab/core/filters/integrator.h"
+#include "vsclab/core/metrics_accumulator.h"
 #include "vsclab/core/simulator.h"
 #include "vsclab/plants/pantograph.h"
 
@@ -41,7 +42,9 @@ struct FusedTest2Config {
   Suboptimal2VscParams controller;
   double lower_N = -std::numeric_limits<double>::infinity();  ///< saturation bounds [N]
   double upper_N = std::numeric_limits<double>::infinity();
-  RunSettings run;  ///< t0_s, t_end_s, step_s, reference (the rest is unused)
+  RunSettings run;  ///< the run's settings (the loop reads t0_s, t_end_s, step_s, reference)
+  double reach_band = 0.0;  ///< the band of reaching_time_s (Simulator::reach_band())
+  std::vector<PlantMetric> plant_metrics;  ///< the pantograph's own metrics (Plant::metrics())
 };
 
 /// The parameters of a framework simulator whose loop has Test 2's shape (pantograph,
@@ -70,6 +73,12 @@ struct FusedTrace {
   std::vector<double> force_N;  ///< λ(t_k), the framework's column "y"
   std::vector<FusedState> x;    ///< the state at t_k (only if asked for)
 };
+
+/// Runs the loop and computes, at every step, the metrics the framework computes for the run
+/// (the same MetricsAccumulator, fed the same samples): the fair baseline of the framework's
+/// cost (bench/abstraction_cost.cpp's ratio_metrics/test2). The plant's aux signals are not
+/// computed (they are reported at peaks only, not in the scalar metrics).
+Metrics fused_test2_metrics(const FusedTest2Config& c);
 
 /// Runs the loop and records λ (and the state if `with_states`) at every step.
 FusedTrace fused_test2_trace(const FusedTest2Config& c, bool with_states = false);

@@ -1,8 +1,8 @@
-#include "metrics_accumulator.h"
+#include "vsclab/core/metrics_accumulator.h"
 
 #include "vsclab/core/spectrum.h"
 
-namespace vsclab::detail {
+namespace vsclab {
 
 double SignalStats::value(Statistic s) const {
   switch (s) {
@@ -126,4 +126,4 @@ void MetricsAccumulator::close_window() {
   window_e2_ = 0.0, window_n_ = 0;
 }
 
-}  // namespace vsclab::detail
+}  // namespace vsclab

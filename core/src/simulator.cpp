@@ -8,7 +8,7 @@
 #include "chain.h"
 #include "fixed_steppers.h"
 #include "loop_checks.h"
-#include "metrics_accumulator.h"
+#include "vsclab/core/metrics_accumulator.h"
 #include "recorder.h"
 #include "vsclab/core/error.h"
 
@@ -92,7 +92,7 @@ RunResult Simulator::Impl::run(SignalSink* sink, const std::atomic<bool>* cancel
   const Plant& plant = *loop.plant;
   const ConstSpan plant_x(x, static_cast<std::size_t>(plant.num_states()));
   std::vector<double> aux_values(plant.aux_names().size());
-  detail::MetricsAccumulator acc(s, reach_band, plant.aux_names(), plant_metrics, plant_signals);
+  MetricsAccumulator acc(s, reach_band, plant.aux_names(), plant_metrics, plant_signals);
   std::vector<detail::ChannelClock> clocks = grid.sensor;
   RunResult res;
   if (sink) sink->begin(recorder->columns());
@@ -121,7 +121,7 @@ RunResult Simulator::Impl::run(SignalSink* sink, const std::atomic<bool>* cancel
     if (feedthrough) chain->plant_output(t, x, w);  // the output with the new command
     sliding_variable(w.y_true, w, w.sigma_true);
     if (plant_signals > 0) plant.metric_signals(t, plant_x, w.y_true, w.plant_signals);
-    const detail::StepSample sample{t,
+    const StepSample sample{t,
                                     w.ref[0],
                                     w.y_true[0],
                                     w.sigma_true[0],

@@ -105,6 +105,26 @@ TEST(FusedTest2, FinalStateEqualsTheTracedOne) {
   EXPECT_EQ(f.x, tr.x.back());
 }
 
+TEST(FusedTest2, WithMetricsGivesTheFrameworksMetrics) {
+  // The fair baseline computes the framework's metrics: every scalar metric of the run (generic
+  // and the pantograph's) equal to 1e-12 relative (the trajectories are bit-identical, and the
+  // same accumulator is fed the same samples).
+  const PreparedStudy ps = load_study(kPaper, builtin_catalog());
+  const Simulator& sim = find_run(ps, "test2");
+  const RunResult r = sim.run();
+  ASSERT_TRUE(r.ok) << r.reason;
+  const Metrics m = fused_test2_metrics(fused_config(sim));
+  std::size_t compared = 0;
+  for (const MetricDescription& d : sim.metric_descriptions()) {
+    const double a = r.metrics.value(d.name), b = m.value(d.name);
+    if (std::isnan(a) && std::isnan(b)) continue;  // e.g. "never reached"
+    EXPECT_NEAR(b, a, 1e-12 * std::max(1.0, std::fabs(a))) << d.name;
+    ++compared;
+  }
+  EXPECT_GE(compared, metric_infos().size());
+  EXPECT_GT(r.metrics.max_abs_error, 0.0);  // a real run
+}
+
 TEST(FusedTest2, StartsAtThePantographEquilibrium) {
   const PreparedStudy ps = load_study(kPaper, builtin_catalog());
   const Simulator& sim = find_run(ps, "test2");

@@ -1,7 +1,8 @@
 #pragma once
 /// \file metrics_accumulator.h
-/// (internal) The online computation of a run's metrics (metrics.h; definitions in
-/// docs/metrics.md), fed by the simulator at every integration step.
+/// The online computation of a run's metrics (metrics.h; definitions in docs/metrics.md), fed by
+/// the simulator at every integration step. Public so that a hand-written loop (the benchmark's
+/// fused Test 2 loop) computes the same metrics by the same code.
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +15,7 @@
 #include "vsclab/core/run_settings.h"
 #include "vsclab/core/span.h"
 
-namespace vsclab::detail {
+namespace vsclab {
 
 /// Online statistics of one signal over the window: what the tracked output's and the plant's
 /// metrics (Statistic) need. Welford's update for the mean and the variance.
@@ -180,4 +181,4 @@ class MetricsAccumulator {
   bool in_exceed_ = false, ever_outside_ = false, settled_ = false;
 };
 
-}  // namespace vsclab::detail
+}  // namespace vsclab
