@@ -212,10 +212,11 @@ TEST_P(EntryConformance, ExplicitDefaultsAreAccepted) {
   const Component& c = GetParam();
   ParamMap m;
   for (const auto& s : specs_of(c)) m.emplace(s.name, s.default_value);
-  if (c.kind == "sources" && catalog().sources.at(c.name).needs_parameters)
+  if (c.kind == "sources" && catalog().sources.at(c.name).needs_parameters) {
     EXPECT_THROW(make_any(c, m), ConfigError) << c;
-  else
+  } else {
     EXPECT_NO_THROW(make_any(c, m)) << c;
+  }
 }
 
 TEST_P(EntryConformance, UnknownParameterIsRefused) {
@@ -445,8 +446,12 @@ TEST_P(SourceConformance, DefaultsGiveAFiniteDeterministicSignal) {
     EXPECT_EQ(a.value, b.value) << "t = " << t;
     EXPECT_EQ(a.d1, b.d1) << "t = " << t;
     EXPECT_EQ(a.d2, b.d2) << "t = " << t;
-    if (src->derivative_order() < 1) EXPECT_EQ(a.d1, 0.0) << "t = " << t;
-    if (src->derivative_order() < 2) EXPECT_EQ(a.d2, 0.0) << "t = " << t;
+    if (src->derivative_order() < 1) {
+      EXPECT_EQ(a.d1, 0.0) << "t = " << t;
+    }
+    if (src->derivative_order() < 2) {
+      EXPECT_EQ(a.d2, 0.0) << "t = " << t;
+    }
   }
 }
 

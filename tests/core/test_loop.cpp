@@ -190,7 +190,9 @@ TEST(loopSensor, ChannelsHaveTheirOwnNoiseAndClock) {
     const std::size_t k0 = k - k % 5;  // channel 1: held for 5 steps, with noise
     EXPECT_LE(std::fabs(m1[k] - y1[k0]), 0.1);
     noise1 = std::max(noise1, std::fabs(m1[k] - y1[k0]));
-    if (k % 5 != 0) EXPECT_EQ(m1[k], m1[k - 1]);
+    if (k % 5 != 0) {
+      EXPECT_EQ(m1[k], m1[k - 1]);
+    }
   }
   EXPECT_GT(noise1, 0.05);
   ClosedLoop bad = double_integrator_loop(smc(1.0));

@@ -99,10 +99,11 @@ TEST(coreSpectrum, EqualsTheDirectDft) {
       const auto x = noisy_signal(n, 37.2, 1e-3, n);
       const double fast = dominant_frequency_hz(x, 1e-3, min_hz),
                    direct = dft_dominant(x, 1e-3, min_hz);
-      if (std::isnan(direct))
+      if (std::isnan(direct)) {
         EXPECT_TRUE(std::isnan(fast)) << "n = " << n << ", min_hz = " << min_hz << ": " << fast;
-      else
+      } else {
         EXPECT_NEAR(fast, direct, 1e-9 * direct) << "n = " << n << ", min_hz = " << min_hz;
+      }
     }
 }
 
