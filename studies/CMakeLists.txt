@@ -9,6 +9,7 @@ add_library(vsclab_studies
   src/key_location.cpp
   src/layer.cpp
   src/loop_builder.cpp
+  src/metric_set.cpp
   src/report_config.cpp
   src/run_key.cpp
   src/run_resolver.cpp

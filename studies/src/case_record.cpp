@@ -46,6 +46,9 @@ std::string format_case_record(const CaseRecord& r) {
   const Metrics& m = res.metrics;
   json metrics = json::object();
   for (const auto& info : metric_infos()) metrics[info.name] = num(m.*info.member);
+  json plant_metrics = json::object();  // in the plant's order (ordered_json keeps it)
+  for (std::size_t k = 0; k < m.plant_names.size() && k < m.plant_values.size(); ++k)
+    plant_metrics[m.plant_names[k]] = num(m.plant_values[k]);
   json ex = json::array();
   for (const auto& e : m.exceedances)
     ex.push_back(json::array({num(e.t_start_s), num(e.t_end_s), num(e.t_peak_s),
@@ -69,6 +72,7 @@ std::string format_case_record(const CaseRecord& r) {
                   {"t_stop_s", num(res.t_stop_s)},
                   {"steps", res.steps},
                   {"metrics", metrics},
+                  {"plant_metrics", plant_metrics},
                   {"aux_names", m.aux_names},
                   {"aux_at_max", nums(m.aux_at_max)},
                   {"exceedances", ex},
@@ -93,6 +97,10 @@ std::optional<CaseRecord> parse_case_record(const std::string& line) {
     Metrics& m = res.metrics;
     const json& metrics = j.at("metrics");
     for (const auto& info : metric_infos()) m.*info.member = get_num(metrics.at(info.name));
+    for (const auto& [name, value] : j.at("plant_metrics").items()) {
+      m.plant_names.push_back(name);
+      m.plant_values.push_back(get_num(value));
+    }
     m.aux_names = j.at("aux_names").get<std::vector<std::string>>();
     m.aux_at_max = get_nums(j.at("aux_at_max"));
     for (const auto& e : j.at("exceedances"))

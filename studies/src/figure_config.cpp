@@ -165,7 +165,8 @@ void FigureReader::read_sweep_figure(const toml::table& t, const TableReader& g,
                                   g.loc(g.node("sweep")), g.context(), f.sweep,
                                   sweep_names.empty() ? "(none)" : join(sweep_names)));
   f.y = g.str("y", true);
-  require_metric(f.y, g.loc(g.node("y")), g.context(), "y");
+  require_metric(MetricSet(ps_, sc->runs), f.y, g.loc(g.node("y")), g.context(), "y",
+                 fmt::format("the cases of sweep \"{}\"", sc->name));
   if (map) read_map_x(g, *sc, f);
   f.ylabel = g.str("ylabel", false);
   f.logscale_y = g.flag("logscale_y", f.logscale_y);

@@ -12,6 +12,7 @@
 #include <map>
 #include <numbers>
 
+#include "metric_set.h"
 #include "vsclab/core/error.h"
 #include "vsclab/core/linearize.h"
 #include "vsclab/studies/output_files.h"
@@ -154,7 +155,7 @@ struct SweepPoint {
 using SweepGroups = std::vector<std::map<double, SweepPoint>>;
 
 SweepGroups gather_sweep_values(const FigureConfig& f, const SweepConfig& sc,
-                                const StudyOutcome& outcome, const MetricInfo& mi) {
+                                const StudyOutcome& outcome) {
   const bool map = f.kind == "sweep_map";
   std::size_t xk = 0;
   if (map)
@@ -171,7 +172,7 @@ SweepGroups gather_sweep_values(const FigureConfig& f, const SweepConfig& sc,
       ++p.failures;
       continue;
     }
-    const double y = r.metrics.*(mi.member);
+    const double y = r.metrics.value(f.y);
     if (std::isfinite(y)) p.values.push_back(y);
   }
   for (auto& g : groups)
@@ -185,7 +186,7 @@ struct GnuplotFiles {
 };
 
 /// The lines every sweep figure's script starts with: size, grid, title and y axis.
-std::string sweep_script_preamble(const FigureConfig& f, const MetricInfo& mi) {
+std::string sweep_script_preamble(const FigureConfig& f, const MetricDescription& mi) {
   const std::string ylabel = f.ylabel.empty() ? fmt::format("{} {}", f.y, mi.unit) : f.ylabel;
   std::string s = script_preamble(f.name, "1000,650");
   s += "set grid\n";
@@ -331,9 +332,10 @@ std::vector<std::string> write_sweep_figures(const PreparedStudy& ps, const Stud
     const SweepConfig* sc = nullptr;
     for (const auto& s : st.sweeps)
       if (s.name == f.sweep) sc = &s;
-    const MetricInfo& mi = *find_metric(f.y);
+    const MetricSet known(ps, sc->runs);
+    const MetricDescription& mi = *known.find(f.y);  // checked when loaded
     std::filesystem::create_directories(out / "figures");
-    const SweepGroups groups = gather_sweep_values(f, *sc, outcome, mi);
+    const SweepGroups groups = gather_sweep_values(f, *sc, outcome);
     const GnuplotFiles files =
         f.kind == "sweep_map" ? sweep_map_files(f, *sc, groups) : sweep_box_files(f, *sc, groups);
     write_file_atomic(out / "figures" / (f.name + ".dat"), files.data);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 
+#include "metric_set.h"
 #include "report_sweeps.h"
 #include "report_text.h"
 
@@ -31,27 +32,31 @@ std::string header_section(const Study& st) {
   return r;
 }
 
-/// A metric's cell in the runs table: a fraction (unit 1, "fraction" in its name) in per cent.
-std::string metric_cell(const std::string& metric, double v) {
-  const bool fraction =
-      std::string(find_metric(metric)->unit) == "1" && metric.find("fraction") != std::string::npos;
+/// A metric's cell in the runs table: a fraction (unit 1, "fraction" in its name) in per cent;
+/// "—" for NaN and for a run that does not report the metric.
+std::string metric_cell(const MetricDescription& metric, double v) {
+  const bool fraction = metric.unit == "1" && metric.name.find("fraction") != std::string::npos;
   if (!fraction) return report_number(v);
   return std::isnan(v) ? "—" : fmt::format("{:.3g} %", 100.0 * v);
 }
 
-/// The runs of the study file (not the cases of sweeps) with the report's metrics.
-std::string runs_table(const Study& st, const StudyOutcome& outcome) {
+/// The runs of the study file (not the cases of sweeps) with the report's metrics; each column's
+/// unit is the one its runs declare (metric_descriptions()).
+std::string runs_table(const PreparedStudy& ps, const StudyOutcome& outcome) {
+  const Study& st = ps.study;
+  const MetricSet known(ps);
+  std::vector<const MetricDescription*> cols;
+  for (const auto& m : st.report.metrics) cols.push_back(known.find(m));  // checked when loaded
   std::string r = "## Runs\n\n| run | status |";
-  for (const auto& m : st.report.metrics) r += fmt::format(" {} {} |", m, find_metric(m)->unit);
+  for (const auto* m : cols) r += fmt::format(" {} {} |", m->name, m->unit);
   r += " paper |\n|---|---|";
-  for (std::size_t i = 0; i < st.report.metrics.size(); ++i) r += "---:|";
+  for (std::size_t i = 0; i < cols.size(); ++i) r += "---:|";
   r += "---|\n";
   for (std::size_t i = 0; i < st.runs.size(); ++i) {
     if (!st.runs[i].sweep.empty()) continue;
     const RunResult& res = outcome.runs[i].result;
     r += fmt::format("| {} | {} |", st.runs[i].name, res.ok ? "ok" : "failed");
-    for (const auto& m : st.report.metrics)
-      r += " " + metric_cell(m, res.metrics.*(find_metric(m)->member)) + " |";
+    for (const auto* m : cols) r += " " + metric_cell(*m, res.metrics.value(m->name)) + " |";
     r += fmt::format(" {} |\n", escape_pipes(st.runs[i].paper));
   }
   return r + "\n";
@@ -248,7 +253,7 @@ std::vector<ConvergenceRow> convergence_rows(const PreparedStudy& ps, const Stud
     row.stepper = st.runs[i].settings.stepper;
     row.step_s = st.runs[i].settings.step_s;
     row.ok = o.result.ok;
-    row.metric = o.result.metrics.*(find_metric(c.metric)->member);
+    row.metric = o.result.metrics.value(c.metric);
     row.max_diff = row.rms_diff = std::numeric_limits<double>::quiet_NaN();
     if (!c.reference.empty() && o.result.ok) {
       double mx = 0.0, s2 = 0.0;
@@ -270,7 +275,7 @@ std::vector<ConvergenceRow> convergence_rows(const PreparedStudy& ps, const Stud
 std::string make_report(const PreparedStudy& ps, const StudyOutcome& outcome,
                         const std::vector<std::string>& figures) {
   const Study& st = ps.study;
-  std::string r = header_section(st) + runs_table(st, outcome) + run_list(st, outcome);
+  std::string r = header_section(st) + runs_table(ps, outcome) + run_list(st, outcome);
   for (const auto& c : st.report.convergence) r += convergence_section(ps, outcome, c);
   for (const auto& sc : st.sweeps) r += sweep_section(ps, outcome, sc);
   r += largest_deviation(st, outcome) + error_profiles(st, outcome) + exceedances(st, outcome);

@@ -6,7 +6,6 @@
 
 #include "toml_reader.h"
 #include "vsclab/core/error.h"
-#include "vsclab/core/metrics.h"
 
 namespace vsclab::loader {
 namespace {
@@ -67,9 +66,12 @@ ConvergenceConfig read_convergence(const StudyFile& file, const PreparedStudy& p
     if (!file.has_run(name))
       throw ConfigError(fmt::format("{}: {}: \"{}\" is not a run; runs: {}", g.loc(g.node("runs")),
                                     kConvergence, name, join(file.file_runs())));
-  if (!find_metric(cc.metric))
-    throw ConfigError(fmt::format("{}: {}: unknown metric \"{}\"", g.loc(g.node("metric")),
-                                  kConvergence, cc.metric));
+  std::vector<std::size_t> runs;
+  for (const auto& name : cc.runs)
+    for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
+      if (ps.study.runs[i].name == name) runs.push_back(i);
+  require_metric(MetricSet(ps, runs), cc.metric, g.loc(g.node("metric")), kConvergence, "metric",
+                 "the table's runs");
   return cc;
 }
 
@@ -77,8 +79,8 @@ ConvergenceConfig read_convergence(const StudyFile& file, const PreparedStudy& p
 
 ReportConfig read_report(const StudyFile& file, const PreparedStudy& ps) {
   ReportConfig report;
-  report.metrics = {"max_abs_error", "rms_error", "mean_force",           "std_force",
-                    "min_force",     "max_force", "contact_loss_fraction"};
+  report.metrics = {"max_abs_error", "rms_error",  "mean_output",
+                    "std_output",    "min_output", "max_output"};
   const toml::table* r = file.root().subtable("report", "study file");
   if (!r) return report;
   check_keys(file.root(), *r, "[report]", {"title", "file", "metrics", "convergence"});
@@ -91,12 +93,9 @@ ReportConfig read_report(const StudyFile& file, const PreparedStudy& ps) {
         fmt::format("{}: [report]: file = \"{}\" must be a plain file name other than summary.json",
                     g.loc(g.node("file")), report.file));
   if (g.node("metrics")) report.metrics = g.strs("metrics", true);
-  const std::vector<std::string>& names = metric_names();
+  const MetricSet known(ps);
   for (const auto& m : report.metrics)
-    if (!find_metric(m))
-      throw ConfigError(fmt::format("{}: [report]: unknown metric \"{}\"{}; metrics: {}",
-                                    g.loc(g.node("metrics")), m, did_you_mean(m, names),
-                                    join(names)));
+    require_metric(known, m, g.loc(g.node("metrics")), "[report]", "metrics", "this study's runs");
   if (const toml::node* c = g.node("convergence")) {
     if (!c->is_array_of_tables())
       throw ConfigError(fmt::format(

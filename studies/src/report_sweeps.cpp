@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "metric_set.h"
 #include "report_text.h"
 #include "vsclab/studies/sweep_table.h"
 
@@ -76,15 +77,17 @@ std::string sweep_statistics(const PreparedStudy& ps, const StudyOutcome& outcom
   if (!has_base_statistics(sc)) return "";
   std::string r =
       "Statistics over the cases that finished (p5, p95: 5th and 95th percentiles; worst: the "
-      "largest value):\n\n";
+      "largest value of a metric where lower is better, the smallest where higher is better, "
+      "— for a metric that is better neither way, such as a mean):\n\n";
   r += "| base | metric | cases | failed | mean | median | p5 | p95 | worst | worst case |\n"
        "|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  const MetricSet known(ps, sc.runs);
   const auto metrics = sweep_stat_metrics(ps.study, sc);
   for (const auto& bs : sweep_stats(ps, outcome, sc, metrics))
     for (const auto& m : bs.metrics)
       r +=
           fmt::format("| {} | {} {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", bs.base, m.metric,
-                      find_metric(m.metric)->unit, bs.cases, bs.failures, report_number(m.mean),
+                      known.find(m.metric)->unit, bs.cases, bs.failures, report_number(m.mean),
                       report_number(m.median), report_number(m.p5), report_number(m.p95),
                       report_number(m.worst), m.worst_case.empty() ? "—" : m.worst_case);
   return r + "\n";
@@ -129,7 +132,7 @@ std::string case_table_row(const Study& st, const StudyOutcome& outcome, const S
   if (sc.bases.size() > 1) r += fmt::format(" {} |", sc.bases[sc.case_base[c]]);
   if (sc.draws > 0) r += fmt::format(" {} |", sc.case_draw[c]);
   for (const auto& v : sc.values[c]) r += fmt::format(" {} |", escape_pipes(v));
-  for (const auto& m : cols) r += " " + report_number(res.metrics.*(find_metric(m)->member)) + " |";
+  for (const auto& m : cols) r += " " + report_number(res.metrics.value(m)) + " |";
   return r + fmt::format(" {} |\n", res.ok ? "ok" : "failed");
 }
 

@@ -1,6 +1,7 @@
 // The study loader: the orchestration of its named steps. Each step is a unit of its own:
 //   study_file     the TOML document, [study], the [[run]] index, [defaults], extends, --set
-//   sweep_config   a [[sweep]] table;  sweep_cases  its cases as typed override layers
+//   sweep_config   a [[sweep]] table (its metrics checked once its cases are built);
+//   sweep_cases    its cases as typed override layers
 //   run_resolver   a run's layers -> RunConfig through the schemas
 //   loop_builder   RunConfig -> ClosedLoop and Simulator, component errors at their keys
 //   figure_config  [[figure]];  report_config  [report] and [[report.convergence]]
@@ -16,6 +17,7 @@
 #include "run_resolver.h"
 #include "study_file.h"
 #include "sweep_cases.h"
+#include "sweep_config.h"
 
 namespace vsclab {
 namespace {
@@ -51,6 +53,7 @@ PreparedStudy load(loader::StudyFile& file, const Catalog& catalog) {
   });
   file.check_override_targets();
   prepare_runs(file, catalog, ps);
+  loader::check_sweep_metrics(file, ps);
   st.figures = loader::read_figures(file, ps);
   st.report = loader::read_report(file, ps);
   return ps;

@@ -44,7 +44,7 @@ void write_study_outputs(const PreparedStudy& ps, const StudyOutcome& outcome,
   const std::vector<std::string> figure_files = write_all_figures(ps, outcome, out, plots);
   Json sweeps = write_sweeps(ps, outcome, out);
   write_file_atomic(out / st.report.file, make_report(ps, outcome, figure_files));
-  const Json summary = study_summary(st, std::move(runs), std::move(sweeps), figure_files);
+  const Json summary = study_summary(ps, std::move(runs), std::move(sweeps), figure_files);
   write_file_atomic(out / "summary.json", summary.dump(2) + "\n");
 }
 

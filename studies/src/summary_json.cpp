@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "metric_set.h"
 #include "vsclab/core/version.h"
 
 namespace vsclab {
@@ -90,8 +91,9 @@ Json config_json(const RunConfig& rc, const Simulator& sim) {
 }
 
 Json run_entry(const RunConfig& rc, const Simulator& sim, const RunResult& r) {
-  Json metrics = Json::object();
-  for (const auto& m : metric_infos()) metrics[m.name] = number_or_null(r.metrics.*m.member);
+  Json metrics = Json::object();  // the generic metrics, then the plant's
+  for (const auto& m : sim.metric_descriptions())
+    metrics[m.name] = number_or_null(r.metrics.value(m.name));
   Json cfg = config_json(rc, sim);
   return {{"name", rc.name},
           {"status", r.ok ? "ok" : "failed"},
@@ -132,16 +134,22 @@ Json sweep_entry(const Study& st, const SweepConfig& sc, const std::string& best
           {"cases", cases}};
 }
 
-Json study_summary(const Study& st, Json runs, Json sweeps,
+Json study_summary(const PreparedStudy& ps, Json runs, Json sweeps,
                    const std::vector<std::string>& figure_files) {
-  Json units = Json::object();
-  for (const auto& m : metric_infos()) units[m.name] = m.unit;
+  const Study& st = ps.study;
+  Json units = Json::object(), better = Json::object();
+  const MetricSet known(ps);
+  for (const auto& m : known.metrics()) {
+    units[m.name] = m.unit;
+    better[m.name] = to_string(m.better);
+  }
   return {{"study", st.name},
           {"description", st.description},
           {"source", st.source.generic_string()},
           {"vsclab_version", kVersion},
           {"seed", st.seed},
           {"metric_units", units},
+          {"metric_better", better},
           {"runs", std::move(runs)},
           {"sweeps", std::move(sweeps)},
           {"figures", figure_files},

@@ -28,8 +28,9 @@ Json run_entry(const RunConfig& run, const Simulator& sim, const RunResult& resu
 Json sweep_entry(const Study& study, const SweepConfig& sweep, const std::string& best,
                  const std::vector<std::string>& tables);
 
-/// summary.json: the study, the entries of its runs and sweeps, its figures and report.
-Json study_summary(const Study& study, Json runs, Json sweeps,
+/// summary.json: the study, the units and directions of the metrics of its runs (generic, then
+/// the plants'), the entries of its runs and sweeps, its figures and report.
+Json study_summary(const PreparedStudy& study, Json runs, Json sweeps,
                    const std::vector<std::string>& figure_files);
 
 }  // namespace vsclab

@@ -197,9 +197,7 @@ void read_header(const StudyFile& file, const toml::table& t, SweepConfig& sc) {
   sc.allow_failures = get.flag("allow_failures", sc.allow_failures);
   sc.signals = get.flag("signals", sc.signals);
   sc.common_random_numbers = get.flag("common_random_numbers", sc.common_random_numbers);
-  if (!sc.select.empty()) require_metric(sc.select, get.loc(t.get("select")), ctx, "select");
   sc.stats = get.strs("stats", false);
-  for (const auto& m : sc.stats) require_metric(m, get.loc(t.get("stats")), ctx, "stats");
 }
 
 }  // namespace
@@ -236,6 +234,23 @@ SweepTable read_sweep_table(const StudyFile& file, const toml::table& t) {
     throw ConfigError(fmt::format("{}: {}: {} cases is more than 100000", s.location, ctx,
                                   s.per_base > 100000 ? s.per_base : s.cases));
   return s;
+}
+
+void check_sweep_metrics(const StudyFile& file, const PreparedStudy& ps) {
+  const Layer& root = file.root();
+  const toml::node* sw = root.table->get("sweep");
+  if (!sw) return;
+  std::size_t i = 0;
+  for (const auto& n : *sw->as_array()) {  // the sweeps in file order, as Study::sweeps
+    const SweepConfig& sc = ps.study.sweeps[i++];
+    const TableReader get(root, *n.as_table(), fmt::format("sweep \"{}\"", sc.name));
+    const MetricSet known(ps, sc.runs);
+    const std::string what = fmt::format("the cases of sweep \"{}\"", sc.name);
+    if (!sc.select.empty())
+      require_metric(known, sc.select, get.loc(get.node("select")), get.context(), "select", what);
+    for (const auto& m : sc.stats)
+      require_metric(known, m, get.loc(get.node("stats")), get.context(), "stats", what);
+  }
 }
 
 }  // namespace vsclab::loader

@@ -35,4 +35,8 @@ struct SweepTable {
 /// Reads one [[sweep]] table of `file` (throws ConfigError at the offending key).
 SweepTable read_sweep_table(const StudyFile& file, const toml::table& t);
 
+/// Checks each sweep's `select` and `stats` against the metrics of its cases, generic or
+/// declared by their plants (known once the cases are built), at the key's location.
+void check_sweep_metrics(const StudyFile& file, const PreparedStudy& study);
+
 }  // namespace vsclab::loader

@@ -7,6 +7,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "metric_set.h"
 #include "vsclab/studies/output_files.h"
 
 namespace vsclab {
@@ -46,39 +47,52 @@ std::vector<std::string> sweep_stat_metrics(const Study& st, const SweepConfig& 
   return m;
 }
 
+namespace {
+
+/// The statistics of one metric over the cases of base b that finished with a finite value.
+MetricStats metric_stats(const PreparedStudy& ps, const StudyOutcome& outcome,
+                         const SweepConfig& sc, std::size_t b, const MetricDescription& metric) {
+  MetricStats s;
+  s.metric = metric.name;
+  s.better = metric.better;
+  std::vector<double> v;
+  double sum = 0.0, worst = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t c = 0; c < sc.runs.size(); ++c) {
+    if (sc.case_base[c] != b) continue;
+    const RunResult& r = outcome.runs[sc.runs[c]].result;
+    if (!r.ok) continue;
+    const double x = r.metrics.value(metric.name);
+    if (!std::isfinite(x)) continue;
+    v.push_back(x);
+    sum += x;
+    // Strict comparisons: ties go to the first case.
+    const bool worse = metric.better == Better::Lower    ? !(x <= worst)
+                       : metric.better == Better::Higher ? !(x >= worst)
+                                                         : false;
+    if (worse) worst = x, s.worst_case = ps.study.runs[sc.runs[c]].name;
+  }
+  std::sort(v.begin(), v.end());
+  s.n = v.size();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.mean = v.empty() ? nan : sum / static_cast<double>(v.size());
+  s.median = quantile(v, 0.5);
+  s.p5 = quantile(v, 0.05), s.p25 = quantile(v, 0.25), s.p75 = quantile(v, 0.75),
+  s.p95 = quantile(v, 0.95);
+  s.worst = worst;
+  return s;
+}
+
+}  // namespace
+
 std::vector<BaseStats> sweep_stats(const PreparedStudy& ps, const StudyOutcome& outcome,
                                    const SweepConfig& sc, const std::vector<std::string>& metrics) {
+  const MetricSet known(ps, sc.runs);
   std::vector<BaseStats> out;
   for (std::size_t b = 0; b < sc.bases.size(); ++b) {
     BaseStats bs;
     bs.base = sc.bases[b];
-    for (const auto& name : metrics) {
-      const MetricInfo& mi = *find_metric(name);  // names validated by the loader
-      MetricStats s;
-      s.metric = name;
-      std::vector<double> v;
-      double sum = 0.0, worst = -std::numeric_limits<double>::infinity();
-      for (std::size_t c = 0; c < sc.runs.size(); ++c) {
-        if (sc.case_base[c] != b) continue;
-        const RunResult& r = outcome.runs[sc.runs[c]].result;
-        if (!r.ok) continue;
-        const double x = r.metrics.*mi.member;
-        if (!std::isfinite(x)) continue;
-        v.push_back(x);
-        sum += x;
-        if (x > worst)
-          worst = x, s.worst_case = ps.study.runs[sc.runs[c]].name;  // ties: the first case
-      }
-      std::sort(v.begin(), v.end());
-      s.n = v.size();
-      const double nan = std::numeric_limits<double>::quiet_NaN();
-      s.mean = v.empty() ? nan : sum / static_cast<double>(v.size());
-      s.median = quantile(v, 0.5);
-      s.p5 = quantile(v, 0.05), s.p25 = quantile(v, 0.25), s.p75 = quantile(v, 0.75),
-      s.p95 = quantile(v, 0.95);
-      s.worst = v.empty() ? nan : worst;
-      bs.metrics.push_back(s);
-    }
+    for (const auto& name : metrics)  // names validated by the loader
+      bs.metrics.push_back(metric_stats(ps, outcome, sc, b, *known.find(name)));
     for (std::size_t c = 0; c < sc.runs.size(); ++c) {
       if (sc.case_base[c] != b) continue;
       ++bs.cases;
@@ -95,10 +109,12 @@ std::vector<std::string> write_sweep_tables(const PreparedStudy& ps, const Study
   const Study& st = ps.study;
   const std::string csv_name = "sweep_" + sc.name + ".csv",
                     json_name = "sweep_" + sc.name + ".json";
+  const MetricSet known(ps, sc.runs);
+  const std::vector<MetricDescription>& columns = known.metrics();
   std::string csv = "case,base,draw";
   for (const auto& k : sc.keys) csv += "," + csv_field(k);
   csv += ",status";
-  for (const auto& m : metric_infos()) csv += fmt::format(",{}", m.name);
+  for (const auto& m : columns) csv += fmt::format(",{}", m.name);
   csv += ",reason\n";
   json cases = json::array();
   for (std::size_t c = 0; c < sc.runs.size(); ++c) {
@@ -112,9 +128,10 @@ std::vector<std::string> write_sweep_tables(const PreparedStudy& ps, const Study
     }
     csv += r.ok ? ",ok" : ",failed";
     json metrics = json::object();
-    for (const auto& m : metric_infos()) {
-      csv += "," + csv_num(r.metrics.*m.member);
-      metrics[m.name] = json_num(r.metrics.*m.member);
+    for (const auto& m : columns) {
+      const std::optional<double> v = reported_value(r.metrics, m.name);
+      csv += "," + (v ? csv_num(*v) : std::string());
+      metrics[m.name] = v ? json_num(*v) : json(nullptr);
     }
     csv += "," + csv_field(r.reason) + "\n";
     cases.push_back({{"case", st.runs[i].name},
@@ -137,7 +154,8 @@ std::vector<std::string> write_sweep_tables(const PreparedStudy& ps, const Study
                      {"p75", json_num(s.p75)},
                      {"p95", json_num(s.p95)},
                      {"worst", json_num(s.worst)},
-                     {"worst_case", s.worst_case.empty() ? json(nullptr) : json(s.worst_case)}};
+                     {"worst_case", s.worst_case.empty() ? json(nullptr) : json(s.worst_case)},
+                     {"better", to_string(s.better)}};
     stats.push_back(
         {{"base", bs.base}, {"cases", bs.cases}, {"failures", bs.failures}, {"metrics", m}});
   }

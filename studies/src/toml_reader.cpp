@@ -79,11 +79,17 @@ void check_keys(const Layer& l, const toml::table& t, const std::string& context
   }
 }
 
-void require_metric(const std::string& m, const std::string& loc, const std::string& context,
-                    const std::string& key) {
-  if (find_metric(m)) return;
-  throw ConfigError(fmt::format("{}: {}: {} = \"{}\" is not a metric{}", loc, context, key, m,
-                                did_you_mean(m, metric_names())));
+void require_metric(const MetricSet& known, const std::string& m, const std::string& loc,
+                    const std::string& context, const std::string& key, std::string_view what) {
+  if (known.find(m)) return;
+  std::vector<std::string> all;
+  for (const auto& d : known.metrics()) all.push_back(d.name);
+  std::string plants;
+  for (const auto& [type, names] : known.plant_metrics())
+    if (!names.empty()) plants += fmt::format("; metrics of the plant {}: {}", type, join(names));
+  throw ConfigError(
+      fmt::format("{}: {}: {} = \"{}\" is not a metric of {}{}; generic metrics: {}{}", loc,
+                  context, key, m, what, did_you_mean(m, all), join(metric_names()), plants));
 }
 
 std::string TableReader::loc(const toml::node* n) const {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "layer.h"
+#include "metric_set.h"
 #include "vsclab/core/params.h"
 
 namespace vsclab::loader {
@@ -40,9 +41,11 @@ ParamValue to_param(const toml::node& n, const std::string& loc, const std::stri
 void check_keys(const Layer& l, const toml::table& t, const std::string& context,
                 const std::vector<std::string>& allowed);
 
-/// Throws unless `m` names a metric: "<loc>: <context>: <key> = "m" is not a metric (...)".
-void require_metric(const std::string& m, const std::string& loc, const std::string& context,
-                    const std::string& key);
+/// Throws unless `m` names a metric of `known` (the metrics of the runs concerned, described as
+/// `what`): "<loc>: <context>: <key> = "m" is not a metric of <what> (did you mean ...?);
+/// generic metrics: ...; metrics of the plant <type>: ...".
+void require_metric(const MetricSet& known, const std::string& m, const std::string& loc,
+                    const std::string& context, const std::string& key, std::string_view what);
 
 /// Typed reads of the keys of one table, errors at the key's location (or the table's, for a
 /// missing key).

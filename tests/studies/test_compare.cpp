@@ -85,7 +85,7 @@ TEST(CompareStudy, Findings) {
   for (const char* other : {"smc1_t2", "hgo_vsc_t2", "super_twisting_t2", "pi_t2", "passive_t2"})
     EXPECT_LT(r.m("vsc2_t2").max_abs_error, r.m(other).max_abs_error) << other;
   for (const char* run : {"vsc2_t1", "vsc2_t2", "smc1_t1", "super_twisting_t2", "pi_t2"})
-    EXPECT_EQ(r.m(run).contact_loss_fraction, 0.0) << run;
+    EXPECT_EQ(r.m(run).value("contact_loss_fraction"), 0.0) << run;
 
   // First-order SMC (sgn) with the ideal actuator: band ∝ h.
   for (int i = 0; i < 4; ++i) {

@@ -75,8 +75,8 @@ TEST_F(PaperStudy, HasTheRunsTheSummaryPromises) {
 
 TEST_F(PaperStudy, Test1IdealActuator) {
   EXPECT_LE(m("test1").max_abs_error, 0.15);  // paper: ±0.04 N
-  EXPECT_EQ(m("test1").contact_loss_fraction, 0.0);
-  EXPECT_NEAR(m("test1").mean_force, 100.0, 0.01);
+  EXPECT_EQ(m("test1").value("contact_loss_fraction"), 0.0);
+  EXPECT_NEAR(m("test1").value("mean_force"), 100.0, 0.01);
 }
 
 TEST_F(PaperStudy, Test1BandShrinksAsHSquared) {
@@ -90,13 +90,13 @@ TEST_F(PaperStudy, Test1BandShrinksAsHSquared) {
 
 TEST_F(PaperStudy, Test2PrecompensatedActuator) {
   EXPECT_LE(m("test2").max_abs_error, 1.0);  // paper: ±1 N
-  EXPECT_EQ(m("test2").contact_loss_fraction, 0.0);
+  EXPECT_EQ(m("test2").value("contact_loss_fraction"), 0.0);
   EXPECT_GT(m("test2").max_abs_error, m("test1").max_abs_error);  // "a small detriment"
 }
 
 TEST_F(PaperStudy, Test3NoiseOnlyMattersNearTheResonance) {
   const Metrics& t3 = m("test3");
-  EXPECT_EQ(t3.contact_loss_fraction, 0.0);
+  EXPECT_EQ(t3.value("contact_loss_fraction"), 0.0);
   const std::size_t v = aux(t3, "speed_kmh");
   ASSERT_LT(v, t3.aux_names.size());
   // Every excursion beyond the ±2 N noise level (if any) is near the main resonance.
@@ -113,14 +113,16 @@ TEST_F(PaperStudy, Test3NoiseOnlyMattersNearTheResonance) {
 
 TEST_F(PaperStudy, PassivePantographIsFarWorse) {
   const Metrics& p = m("passive");
-  EXPECT_GT(p.max_force - p.min_force, 10.0 * (m("test2").max_force - m("test2").min_force));
-  EXPECT_NEAR(p.mean_force, 100.0, 2.0);  // −40 N of wire force leaves F − 40 = 100 N on average
+  EXPECT_GT(p.value("max_force") - p.value("min_force"),
+            10.0 * (m("test2").value("max_force") - m("test2").value("min_force")));
+  EXPECT_NEAR(p.value("mean_force"), 100.0,
+              2.0);  // −40 N of wire force leaves F − 40 = 100 N on average
 }
 
 TEST_F(PaperStudy, LiteralReadingOfEq19LosesContact) {
   // Without the integrator the discontinuity reaches the actuator command: the loop is not a
   // second-order sliding mode any more (docs/pantograph.md).
-  EXPECT_GT(m("literal19").contact_loss_fraction, 0.0);
+  EXPECT_GT(m("literal19").value("contact_loss_fraction"), 0.0);
   EXPECT_GT(m("literal19").max_abs_error, 10.0 * m("test2").max_abs_error);
 }
 

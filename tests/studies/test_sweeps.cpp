@@ -430,9 +430,12 @@ TEST(CaseRecord, RoundTripIsExact) {
   m.rms_error = std::nextafter(1.0, 2.0);
   m.reaching_time_s = std::numeric_limits<double>::quiet_NaN();
   m.command_peak = std::numeric_limits<double>::infinity();
-  m.min_force = -std::numeric_limits<double>::infinity();
-  m.mean_force = -0.0;
-  m.std_force = 5e-324;
+  m.min_output = -std::numeric_limits<double>::infinity();
+  m.mean_output = -0.0;
+  m.std_output = 5e-324;
+  // Plant metrics in the plant's order, with values that only an exact round trip keeps.
+  m.plant_names = {"mean_force", "min_force", "contact_loss_events", "std_force"};
+  m.plant_values = {-0.0, -std::numeric_limits<double>::infinity(), 3.0, 5e-324};
   m.aux_names = {"speed_kmh", "span_position_m"};
   m.aux_at_max = {350.0, 12.5};
   m.exceedances.push_back({1.0, 1.5, 1.25, 2.0 / 7.0, {300.0, 1.0 / 9.0}});
@@ -456,6 +459,11 @@ TEST(CaseRecord, RoundTripIsExact) {
   };
   for (const auto& info : metric_infos())
     EXPECT_EQ(bits(back->result.metrics.*info.member), bits(m.*info.member)) << info.name;
+  EXPECT_EQ(back->result.metrics.plant_names, m.plant_names);
+  ASSERT_EQ(back->result.metrics.plant_values.size(), m.plant_values.size());
+  for (std::size_t k = 0; k < m.plant_values.size(); ++k)
+    EXPECT_EQ(bits(back->result.metrics.plant_values[k]), bits(m.plant_values[k]))
+        << m.plant_names[k];
   EXPECT_EQ(back->result.metrics.aux_names, m.aux_names);
   EXPECT_EQ(back->result.metrics.aux_at_max, m.aux_at_max);
   ASSERT_EQ(back->result.metrics.exceedances.size(), 1u);

@@ -2,11 +2,14 @@
 /// \file sweep_table.h
 /// The results of a sweep as tables, and their statistics per base run (e.g. per controller):
 ///   sweep_<name>.csv    one row per case: case, base, draw, every key's value, status, every
-///                       metric, reason
-///   sweep_<name>.json   the same rows, and the statistics
+///                       metric of the sweep's runs (the generic ones, then those their plants
+///                       declare, in first-seen order; empty for a case without it), reason
+///   sweep_<name>.json   the same rows (null for a metric a case does not have), and the
+///                       statistics
 /// Statistics are over the cases that finished (status ok) and whose value is finite:
 /// mean, median, 5th and 95th percentiles (linear interpolation between order statistics,
-/// numpy's default), and the worst case — the largest value, with its case.
+/// numpy's default), and the worst case with its value: the largest value of a metric where
+/// lower is better, the smallest where higher is better, none (NaN) where neither is.
 
 #include <filesystem>
 #include <string>
@@ -18,9 +21,10 @@ namespace vsclab {
 
 struct MetricStats {
   std::string metric;
-  std::size_t n = 0;  ///< finite values among the ok cases
+  Better better = Better::Lower;  ///< which way the metric improves (decides the worst case)
+  std::size_t n = 0;              ///< finite values among the ok cases
   double mean = 0.0, median = 0.0, p5 = 0.0, p25 = 0.0, p75 = 0.0, p95 = 0.0, worst = 0.0;
-  std::string worst_case;
+  std::string worst_case;  ///< "" when no case has a finite value or better is Neither
 };
 
 struct BaseStats {
