@@ -13,6 +13,8 @@ add_library(vsclab_studies
   src/report_config.cpp
   src/run_key.cpp
   src/run_resolver.cpp
+  src/source_resolver.cpp
+  src/component_table.cpp
   src/study.cpp
   src/study_file.cpp
   src/sweep_cases.cpp

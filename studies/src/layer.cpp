@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
+
 #include "vsclab/core/error.h"
 
 namespace vsclab::loader {
@@ -18,6 +20,12 @@ const toml::table* Layer::subtable(std::string_view key, std::string_view contex
   if (!n->is_table())
     throw ConfigError(fmt::format("{}: {}: \"{}\" must be a table", where(*n), context, key));
   return n->as_table();
+}
+
+std::string Layer::resolve_path(const std::string& path) const {
+  const std::filesystem::path p(path);
+  if (p.is_absolute() || path_base.empty()) return path;
+  return (std::filesystem::path(path_base) / p).lexically_normal().generic_string();
 }
 
 }  // namespace vsclab::loader

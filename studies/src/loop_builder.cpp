@@ -6,6 +6,7 @@
 
 #include "key_location.h"
 #include "vsclab/core/error.h"
+#include "vsclab/core/sources/sum_source.h"
 
 namespace vsclab {
 namespace {
@@ -35,6 +36,27 @@ auto build_part(const RunConfig& rc, const ComponentConfig& c, std::string_view 
   }
 }
 
+/// A source of the loop: a registered one from its parameters, a sum from its terms.
+std::shared_ptr<const Source> build_source(const RunConfig& rc, const SourceConfig& s,
+                                           const Catalog& catalog) {
+  const ComponentConfig& c = s.component;
+  if (c.type != SumSource::kName)
+    return build_part(rc, c, s.part, c.type,
+                      [&] { return catalog.sources.create(c.type, c.params); });
+  std::vector<std::shared_ptr<const Source>> terms;
+  for (const SourceConfig& t : s.terms) terms.push_back(build_source(rc, t, catalog));
+  return build_part(rc, c, s.part, c.type,
+                    [&] { return std::make_shared<const SumSource>(std::move(terms)); });
+}
+
+std::vector<std::shared_ptr<const Source>> build_sources(const RunConfig& rc,
+                                                         const std::vector<SourceConfig>& list,
+                                                         const Catalog& catalog) {
+  std::vector<std::shared_ptr<const Source>> out;
+  for (const SourceConfig& s : list) out.push_back(build_source(rc, s, catalog));
+  return out;
+}
+
 }  // namespace
 
 ClosedLoop build_loop(const RunConfig& rc, const Catalog& catalog) {
@@ -53,6 +75,13 @@ ClosedLoop build_loop(const RunConfig& rc, const Catalog& catalog) {
     return catalog.controllers.create(rc.controller.type, rc.controller.params);
   });
   loop.controller_slot = rc.controller_slot;
+  if (!rc.surface.type.empty())
+    loop.surface = build_part(rc, rc.surface, "controller.surface", rc.surface.type, [&] {
+      return catalog.surfaces.create(rc.surface.type, rc.surface.params);
+    });
+  loop.reference = build_sources(rc, rc.reference, catalog);
+  loop.input_disturbance = build_sources(rc, rc.input_disturbance, catalog);
+  loop.output_disturbance = build_sources(rc, rc.output_disturbance, catalog);
   loop.saturation = build_part(rc, rc.saturation_config, "saturation", "saturation",
                                [&] { return Saturation(rc.saturation); });
   loop.sensor =
@@ -62,6 +91,9 @@ ClosedLoop build_loop(const RunConfig& rc, const Catalog& catalog) {
 
 Simulator build_simulator(const RunConfig& rc, const Catalog& catalog) {
   ClosedLoop loop = build_loop(rc, catalog);
+  // The simulator refuses a surface for a law that acts on the measurement: said at the surface.
+  const bool surface_unused =
+      loop.surface && loop.controller->input() == ControllerInput::Measurement;
   try {
     return Simulator(std::move(loop), rc.settings);
   } catch (const ParamError& e) {
@@ -76,12 +108,17 @@ Simulator build_simulator(const RunConfig& rc, const Catalog& catalog) {
         {ControllerSlotParams::schema().component(), rc.controller_slot_config, "controller",
          rc.controller.type},
         {SensorParams::schema().component(), rc.sensor_config, "sensor", "sensor"},
+        {rc.surface.type, rc.surface, "controller.surface", rc.surface.type},
     };
     for (const auto& t : tables)
       if (t.component == e.component())
         loader::throw_at_key(e, t.config, part_context(rc, t.part, t.type));
     throw_at_run(e, rc);
   } catch (const ConfigError& e) {
+    if (surface_unused)
+      throw ConfigError(fmt::format("{}: {}: {}", rc.surface.table_location,
+                                    part_context(rc, "controller.surface", rc.surface.type),
+                                    e.what()));
     throw_at_run(e, rc);
   }
 }

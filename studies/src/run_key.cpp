@@ -1,5 +1,7 @@
 #include "run_key.h"
 
+#include <utility>
+
 namespace vsclab::loader {
 
 std::size_t filter_index(std::string_view head) {
@@ -17,11 +19,40 @@ std::size_t filter_of_key(std::string_view key) {
   return dot == std::string_view::npos ? 0 : filter_index(key.substr(0, dot));
 }
 
+namespace {
+
+/// The component of a single source (`reference.<key>`, `disturbance.input.<key>`): null for
+/// none, a list of them or a sum.
+const ComponentConfig* single_source(const std::vector<SourceConfig>& list) {
+  return list.size() == 1 && list[0].terms.empty() ? &list[0].component : nullptr;
+}
+
+/// The component of a key with a two-part head ("disturbance.input.<key>",
+/// "controller.surface.<key>"); `name` becomes the rest. Null if `key` has no such head.
+const ComponentConfig* nested_component(const RunConfig& rc, const std::string& key,
+                                        std::string& name) {
+  for (const auto& [head, c] : {
+           std::pair{"disturbance.input.", single_source(rc.input_disturbance)},
+           std::pair{"disturbance.output.", single_source(rc.output_disturbance)},
+           std::pair{"controller.surface.", rc.surface.type.empty() ? nullptr : &rc.surface},
+       })
+    if (key.rfind(head, 0) == 0) {
+      name = key.substr(std::string_view(head).size());
+      return c;
+    }
+  return nullptr;
+}
+
+}  // namespace
+
 const ParamValue* effective_value(const RunConfig& rc, const std::string& key) {
   const auto dot = key.find('.');
   const ComponentConfig* c = &rc.settings_config;
   std::string name = key;
-  if (dot != std::string::npos) {
+  if (key.rfind("disturbance.", 0) == 0 || key.rfind("controller.surface.", 0) == 0) {
+    c = nested_component(rc, key, name);
+    if (!c) return nullptr;
+  } else if (dot != std::string::npos) {
     const std::string head = key.substr(0, dot);
     name = key.substr(dot + 1);
     if (const std::size_t f = filter_index(head); f > 0) {
@@ -38,6 +69,8 @@ const ParamValue* effective_value(const RunConfig& rc, const std::string& key) {
       c = &rc.sensor_config;
     } else if (head == "saturation") {
       c = &rc.saturation_config;
+    } else if (head == "reference") {
+      if (!(c = single_source(rc.reference))) return nullptr;
     } else {
       return nullptr;
     }

@@ -1,8 +1,10 @@
 #pragma once
 /// \file run_key.h
 /// A run key as sweeps name it: "step_s" (a run setting), "plant.kc0_N_per_m", "actuator.<key>",
-/// "controller.V", "sensor.seed", "saturation.upper", or "filterN.<key>" — a parameter of the
-/// N-th filter of the chain, numbered from 1 as in Bode figures.
+/// "controller.V", "sensor.seed", "saturation.upper", "filterN.<key>" — a parameter of the
+/// N-th filter of the chain, numbered from 1 as in Bode figures —, "controller.surface.<key>",
+/// and "reference.<key>", "disturbance.input.<key>", "disturbance.output.<key>" — a parameter
+/// of the run's single source there.
 
 #include <cstddef>
 #include <string>

@@ -45,7 +45,10 @@ toml::table override_table(const std::vector<std::string>& key, const std::strin
 
 StudyFile::StudyFile(const std::string& source, const std::string* text,
                      const std::vector<std::string>& overrides)
-    : source_(source), doc_(parse_document(source, text)), root_{&doc_, source_, true} {
+    : source_(source),
+      doc_(parse_document(source, text)),
+      folder_(std::filesystem::path(source).parent_path().generic_string()),
+      root_{&doc_, source_, true, folder_} {
   for (const auto& o : overrides) add_override(o);
 }
 
@@ -70,7 +73,7 @@ void StudyFile::add_override(const std::string& text) {
       throw ConfigError(
           fmt::format("{}: \"{}\" cannot be overridden from the command line", origin, fixed));
   auto table = std::make_unique<toml::table>(override_table(parts, value));
-  Layer layer{table.get(), origin, false};
+  Layer layer{table.get(), origin, false, ""};  // a path given on the command line: from the cwd
   overrides_.push_back({key.substr(0, dot), std::move(table), std::move(layer)});
 }
 
@@ -136,10 +139,12 @@ bool StudyFile::has_run(const std::string& name) const {
 
 void StudyFile::add_generated(GeneratedRun run) {
   auto table = std::make_unique<toml::table>(std::move(run.table));
-  Layer layer{table.get(), std::move(run.origin), false};
+  auto resolved = std::make_unique<toml::table>(std::move(run.resolved));
+  Layer layer{table.get(), run.origin, false, folder_};  // its values are the file's
+  Layer resolved_layer{resolved.get(), std::move(run.origin), false, ""};
   generated_order_.push_back(run.name);
   generated_[run.name] = {std::move(run.base), std::move(run.sweep), std::move(table),
-                          std::move(layer)};
+                          std::move(resolved), std::move(layer),     std::move(resolved_layer)};
 }
 
 void StudyFile::check_override_targets() const {
@@ -164,6 +169,7 @@ RunSource StudyFile::run_source(const std::string& name) const {
     out.layers = file_layers(g->second.base);
     for (const auto& o : overrides_)
       if (o.head == g->second.base) out.layers.push_back(o.layer);
+    if (!g->second.resolved->empty()) out.layers.push_back(g->second.resolved_layer);
     out.layers.push_back(g->second.layer);
   } else {
     out.layers = file_layers(name);
@@ -185,7 +191,7 @@ std::vector<Layer> StudyFile::file_layers(const std::string& name) const {
       if (k.str() == "name" || k.str() == "extends")
         throw ConfigError(fmt::format("{}: [defaults]: \"{}\" belongs in a [[run]]",
                                       root_.where(k.source()), k.str()));
-    out.push_back({d, source_, true});
+    out.push_back({d, source_, true, folder_});
   }
   append_overrides(out, "defaults");
   // The extends chain, from the run to its oldest ancestor.
@@ -209,7 +215,8 @@ std::vector<Layer> StudyFile::file_layers(const std::string& name) const {
           root_.where(*e), cur, parent, did_you_mean(parent, run_order_), join(run_order_)));
     cur = parent;
   }
-  for (auto it = chain.rbegin(); it != chain.rend(); ++it) out.push_back({*it, source_, true});
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+    out.push_back({*it, source_, true, folder_});
   return out;
 }
 

@@ -27,6 +27,9 @@ struct GeneratedRun {
   /// Where its values come from, for messages: `file:line:col (sweep "s", case 3: ...)`.
   std::string origin;
   toml::table table;  ///< the case's keys, as if written in a [[run]] that extends the base
+  /// Keys copied from the resolved base run (its filter chain, when the case sets a filterN
+  /// key): a layer just below the case's, whose file paths are already resolved.
+  toml::table resolved;
 };
 
 /// Where a run's keys come from.
@@ -79,8 +82,8 @@ class StudyFile {
   };
   struct Generated {
     std::string base, sweep;
-    std::unique_ptr<toml::table> table;
-    Layer layer;
+    std::unique_ptr<toml::table> table, resolved;
+    Layer layer, resolved_layer;
   };
 
   void add_override(const std::string& text);
@@ -91,6 +94,7 @@ class StudyFile {
 
   std::string source_;
   toml::table doc_;
+  std::string folder_;  ///< the study file's folder: relative file paths in it start there
   Layer root_;
   std::map<std::string, const toml::table*> run_tables_;
   std::vector<std::string> run_order_;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "metric_set.h"
+#include "vsclab/core/sources/sum_source.h"
 #include "vsclab/core/version.h"
 
 namespace vsclab {
@@ -36,6 +37,48 @@ Json params_json(const ParamMap& m) {
 
 Json component_json(const ComponentConfig& c) {
   return Json{{"type", c.type}, {"params", params_json(c.effective)}};
+}
+
+/// A source: {type, params}, and a sum's terms.
+Json source_json(const SourceConfig& s) {
+  Json j = component_json(s.component);
+  if (s.component.type == SumSource::kName) {
+    Json terms = Json::array();
+    for (const auto& t : s.terms) terms.push_back(source_json(t));
+    j["terms"] = std::move(terms);
+  }
+  return j;
+}
+
+/// One source as an object, one per channel as a list.
+Json sources_json(const std::vector<SourceConfig>& list) {
+  if (list.size() == 1) return source_json(list[0]);
+  Json a = Json::array();
+  for (const auto& s : list) a.push_back(source_json(s));
+  return a;
+}
+
+/// The components of the loop; surface, reference and disturbance only when the run has them.
+Json components_json(const RunConfig& rc) {
+  Json filters = Json::array();
+  for (const auto& f : rc.filters) filters.push_back(component_json(f));
+  const double period_s = rc.controller_slot.sample_period_s > 0
+                              ? rc.controller_slot.sample_period_s
+                              : rc.settings.step_s;
+  Json j = {{"plant", component_json(rc.plant)},
+            {"filters", filters},
+            {"actuator", component_json(rc.actuator)},
+            {"controller", component_json(rc.controller)},
+            {"controller_sample_period_s", period_s},
+            {"saturation", params_json(rc.saturation_config.effective)},
+            {"sensor", params_json(rc.sensor_config.effective)}};
+  if (!rc.surface.type.empty()) j["surface"] = component_json(rc.surface);
+  if (!rc.reference.empty()) j["reference"] = sources_json(rc.reference);
+  Json disturbance = Json::object();
+  if (!rc.input_disturbance.empty()) disturbance["input"] = sources_json(rc.input_disturbance);
+  if (!rc.output_disturbance.empty()) disturbance["output"] = sources_json(rc.output_disturbance);
+  if (!disturbance.empty()) j["disturbance"] = std::move(disturbance);
+  return j;
 }
 
 Json number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
@@ -73,21 +116,9 @@ Json error_profile_json(const Metrics& m) {
 }  // namespace
 
 Json config_json(const RunConfig& rc, const Simulator& sim) {
-  Json filters = Json::array();
-  for (const auto& f : rc.filters) filters.push_back(component_json(f));
-  const double period_s = rc.controller_slot.sample_period_s > 0
-                              ? rc.controller_slot.sample_period_s
-                              : rc.settings.step_s;
   return {{"settings", params_json(rc.settings_config.effective)},
           {"reach_band_used", sim.reach_band()},
-          {"components",
-           {{"plant", component_json(rc.plant)},
-            {"filters", filters},
-            {"actuator", component_json(rc.actuator)},
-            {"controller", component_json(rc.controller)},
-            {"controller_sample_period_s", period_s},
-            {"saturation", params_json(rc.saturation_config.effective)},
-            {"sensor", params_json(rc.sensor_config.effective)}}}};
+          {"components", components_json(rc)}};
 }
 
 Json run_entry(const RunConfig& rc, const Simulator& sim, const RunResult& r) {

@@ -113,8 +113,11 @@ class CaseLayer {
       refuse(key, "conflicts with another key of the sweep");
   }
 
-  /// Repeats the base run's filter chain in the layer, with this case's filterN values in it.
-  void add_filter_chain(const RunConfig& base) {
+  /// The base run's filter chain with this case's filterN values in it: its values as the base
+  /// resolved them (file paths included), so it goes in a layer of its own below the case's.
+  toml::table filter_chain(const RunConfig& base) const {
+    if (table_.contains("filters"))
+      refuse("filters", "conflicts with the filterN keys of the sweep");
     toml::array chain;
     for (std::size_t i = 0; i < base.filters.size(); ++i) {
       const ComponentConfig& f = base.filters[i];
@@ -125,8 +128,9 @@ class CaseLayer {
         for (auto&& [k, v] : set->second) t.insert_or_assign(k, v);
       chain.push_back(std::move(t));
     }
-    if (!table_.insert("filters", std::move(chain)).second)
-      refuse("filters", "conflicts with the filterN keys of the sweep");
+    toml::table out;
+    out.insert("filters", std::move(chain));
+    return out;
   }
 
   /// Whether a filterN.<key> was set (the layer then needs the base run's filter chain).
@@ -188,7 +192,7 @@ GeneratedRun make_case(const SweepTable& s, std::size_t c, std::uint64_t seed, B
     }
   }
   GeneratedRun out;
-  if (layer.sets_filters()) layer.add_filter_chain(bases[b]);
+  if (layer.sets_filters()) out.resolved = layer.filter_chain(bases[b]);
   out.table = layer.take();
   const std::string label = case_label(sc, b, d, row);
   out.table.insert_or_assign("description", fmt::format("{} case {}: {}", sc.name, c, label));

@@ -115,8 +115,8 @@ TEST(LoaderSlot, SlotKeysAreListedWithTheLawsAndHoldAcrossATypeChange) {
   EXPECT_EQ(error_of(typo),
             at(typo, "sample_periods") +
                 ": run \"r\", controller (pi): unknown key \"sample_periods\" (did you mean "
-                "\"sample_period_s\"?); allowed keys: type, sample_period_s, kp, ki, u0, u_min, "
-                "u_max, anti_windup");
+                "\"sample_period_s\"?); allowed keys: type, surface, sample_period_s, kp, ki, u0, "
+                "u_min, u_max, anti_windup");
   // The slot belongs to the loop, not to the law: a run that changes the law keeps the period.
   const std::string text = study("controller = { type = \"smc1\", K = 5.0 }\n",
                                  "{ type = \"pi\", kp = 300.0, sample_period_s = 1e-3 }");

@@ -31,6 +31,15 @@ struct ComponentConfig {
   std::string table_location;
 };
 
+/// A signal source as configured (a reference or a disturbance): a registered source type and
+/// its parameters, or a `sum` and its terms.
+struct SourceConfig {
+  ComponentConfig component;
+  std::vector<SourceConfig> terms;  ///< the terms of a `sum` (empty for any other type)
+  /// What messages call it: "reference", "reference[2]", "disturbance.input.terms[1]", ...
+  std::string part;
+};
+
 struct RunConfig {
   std::string name;
   std::string description;
@@ -43,6 +52,14 @@ struct RunConfig {
   ComponentConfig plant, actuator, controller;
   std::vector<ComponentConfig> filters;
   ControllerSlotParams controller_slot;  ///< the controller slot (sample_period_s)
+  /// The controller slot's sliding surface (`controller.surface`); type "" for none (the
+  /// default σ = y_m,0 − r_0).
+  ComponentConfig surface;
+  /// The reference: one source, or one per measured channel; none when the run gives a number,
+  /// the constant settings.reference.
+  std::vector<SourceConfig> reference;
+  /// `disturbance.input` and `disturbance.output`: none, one source or one per channel.
+  std::vector<SourceConfig> input_disturbance, output_disturbance;
   SaturationParams saturation;
   SensorParams sensor;
   /// The run settings, controller slot, sensor and saturation as read (with locations), for
