@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "metric_set.h"
 #include "report_text.h"
@@ -49,6 +50,14 @@ std::string sweep_grid(const SweepConfig& sc) {
   return r;
 }
 
+/// ", truncated to [min, max]" for a truncated normal ("" otherwise).
+std::string truncation(const RandomParam& p) {
+  if (!p.truncated()) return "";
+  if (!std::isfinite(p.min)) return fmt::format(", truncated to ≤ {}", p.max);
+  if (!std::isfinite(p.max)) return fmt::format(", truncated to ≥ {}", p.min);
+  return fmt::format(", truncated to [{}, {}]", p.min, p.max);
+}
+
 std::string random_distribution(const RandomParam& p) {
   if (p.dist == "uniform_rel")
     return fmt::format("uniform, ±{} % of the base run's value", 100.0 * p.a);
@@ -67,7 +76,7 @@ std::string sweep_random_keys(const Study& st, const SweepConfig& sc) {
                       ? "common random numbers: draw d is the same for every base and grid point"
                       : "an independent stream per case");
   for (const auto& p : sc.random)
-    r += fmt::format("- `{}`: {}{}\n", p.key, random_distribution(p),
+    r += fmt::format("- `{}`: {}{}{}\n", p.key, random_distribution(p), truncation(p),
                      p.group.empty() ? "" : fmt::format(" (group `{}`)", p.group));
   return r + "\n";
 }

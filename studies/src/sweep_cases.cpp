@@ -72,6 +72,13 @@ std::vector<std::vector<double>> relative_base_values(const SweepTable& s, BaseR
               pv ? "this one is not a real number"
                  : "the run has no such key (keys look like plant.kc0_N_per_m or step_s)"));
         v = std::get<double>(*pv);
+        RandomParam at_base = p;
+        at_base.base_value = v;
+        if (const std::string why = truncation_problem(at_base); !why.empty())
+          throw ConfigError(fmt::format(
+              "{}: {}: random.\"{}\": the truncated normal cannot be drawn for the base run "
+              "\"{}\" ({} = {}): {}",
+              s.random_location, context(s), p.key, sc.bases[b], p.key, v, why));
       }
       out[b].push_back(v);
     }

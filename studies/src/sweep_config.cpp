@@ -54,7 +54,27 @@ void read_distribution(const Layer& root, const toml::node& dv, const std::strin
                                   kctx, node_text(dv)));
 }
 
-/// One entry `"<key>" = { <dist> = ..., group = "..." }` of a sweep's random table.
+/// min and max of a random key: only for a normal draw, min < max, and a range that can be
+/// drawn (normal_rel's depends on the base run's value: checked with the cases).
+void check_truncation(const Layer& root, const toml::node& v, const std::string& kctx,
+                      const RandomParam& p) {
+  if (!p.truncated()) return;
+  const toml::node* at = v.as_table()->get(v.as_table()->contains("min") ? "min" : "max");
+  if (p.dist != "normal" && p.dist != "normal_rel")
+    throw ConfigError(fmt::format(
+        "{}: {}: min and max truncate a normal draw (normal, normal_rel); {} is bounded by its "
+        "own parameters",
+        root.where(*at), kctx, p.dist));
+  if (!(p.min < p.max))
+    throw ConfigError(
+        fmt::format("{}: {}: min = {} must be < max = {}", root.where(*at), kctx, p.min, p.max));
+  if (const std::string why = truncation_problem(p); !why.empty())
+    throw ConfigError(fmt::format("{}: {}: the truncated normal cannot be drawn: {}",
+                                  root.where(*at), kctx, why));
+}
+
+/// One entry `"<key>" = { <dist> = ..., group = "...", min = ..., max = ... }` of a sweep's
+/// random table.
 RandomParam read_random_key(const Layer& root, std::string key, const toml::node& v,
                             const std::string& ctx) {
   RandomParam p;
@@ -66,10 +86,14 @@ RandomParam read_random_key(const Layer& root, std::string key, const toml::node
         fmt::format("{}: {} must be a table such as {{ uniform_rel = 0.2 }} (distributions: {})",
                     root.where(v), kctx, join(dists)));
   std::vector<std::string> allowed = dists;
-  allowed.push_back("group");
+  allowed.insert(allowed.end(), {"group", "min", "max"});
   check_keys(root, *v.as_table(), kctx, allowed);
   for (auto&& [dk, dv] : *v.as_table()) {
     const std::string d(dk.str());
+    if (d == "min" || d == "max") {
+      (d == "min" ? p.min : p.max) = sweep_number(root, dv, kctx, d);
+      continue;
+    }
     if (d == "group") {
       if (!dv.is_string() || dv.as_string()->get().empty())
         throw ConfigError(fmt::format("{}: {}: group = {} must be a non-empty string",
@@ -86,6 +110,7 @@ RandomParam read_random_key(const Layer& root, std::string key, const toml::node
   if (p.dist.empty())
     throw ConfigError(
         fmt::format("{}: {}: no distribution; give one of: {}", root.where(v), kctx, join(dists)));
+  check_truncation(root, v, kctx, p);
   return p;
 }
 

@@ -160,12 +160,15 @@ std::vector<std::string> write_sweep_tables(const PreparedStudy& ps, const Study
         {{"base", bs.base}, {"cases", bs.cases}, {"failures", bs.failures}, {"metrics", m}});
   }
   json random = json::array();
-  for (const auto& p : sc.random)
+  for (const auto& p : sc.random) {
     random.push_back({{"key", p.key},
                       {"distribution", p.dist},
                       {"group", p.group.empty() ? p.key : p.group},
                       {"a", p.a},
                       {"b", p.b}});
+    if (p.truncated())
+      random.back()["min"] = json_num(p.min), random.back()["max"] = json_num(p.max);
+  }
   const json j = {{"sweep", sc.name},  {"study", st.name},
                   {"seed", st.seed},   {"bases", sc.bases},
                   {"keys", sc.keys},   {"grid_keys", sc.grid_keys},

@@ -18,6 +18,8 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <string>
@@ -177,6 +179,104 @@ TEST(SweepRandom, DrawsAreReproducibleAndFollowTheirDistribution) {
     EXPECT_NE(draw_random(k0, 3, "s", d), draw_random(k0, 4, "s", d));
     EXPECT_NE(draw_random(k0, 3, "s", d), draw_random(k0, 3, "t", d));
   }
+}
+
+/// Φ and the standard normal density, for the moments of a truncated normal.
+double phi(double z) { return std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi); }
+double cdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
+
+TEST(SweepRandom, ATruncatedNormalStaysInItsBoundsWithTheMomentsOfItsFormula) {
+  const double inf = std::numeric_limits<double>::infinity();
+  struct Case {
+    RandomParam p;
+    double m, s;  ///< the untruncated normal m + s z
+  };
+  RandomParam two_sided{"x", "normal", "", 1.0, 2.0, 0.0};
+  two_sided.min = 0.0, two_sided.max = 4.0;
+  RandomParam upper_tail{"x", "normal", "", 0.0, 1.0, 0.0};  // the far tail: z in [3, 3.5]
+  upper_tail.min = 3.0, upper_tail.max = 3.5;
+  RandomParam lower_tail{"x", "normal", "", 0.0, 1.0, 0.0};  // one-sided: z ≤ −2.5
+  lower_tail.max = -2.5;
+  RandomParam mass{"plant.mc0_kg", "normal_rel", "", 0.5, 0.0, 7.6};  // a mass never below 1 kg
+  mass.min = 1.0;
+  RandomParam negative{"x", "normal_rel", "", 0.3, 0.0, -10.0};  // s = base·a < 0
+  negative.min = -12.0, negative.max = -9.0;
+  const Case cases[] = {{two_sided, 1.0, 2.0},
+                        {upper_tail, 0.0, 1.0},
+                        {lower_tail, 0.0, 1.0},
+                        {mass, 7.6, 7.6 * 0.5},
+                        {negative, -10.0, 3.0}};
+  const int n = 100000;
+  for (const Case& k : cases) {
+    SCOPED_TRACE(k.p.key + " " + k.p.dist + " in [" + std::to_string(k.p.min) + ", " +
+                 std::to_string(k.p.max) + "]");
+    EXPECT_EQ(truncation_problem(k.p), "");
+    double s1 = 0.0, s2 = 0.0, lo = inf, hi = -inf;
+    for (int d = 0; d < n; ++d) {
+      const double v = draw_random(k.p, 3, "s", static_cast<std::uint64_t>(d));
+      ASSERT_EQ(v, draw_random(k.p, 3, "s", static_cast<std::uint64_t>(d)));  // pure
+      ASSERT_GE(v, k.p.min);
+      ASSERT_LE(v, k.p.max);
+      s1 += v, s2 += v * v, lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+    // The moments of the normal m + s z truncated to z in [α, β], Z = Φ(β) − Φ(α):
+    //   E = m + s (φ(α) − φ(β)) / Z,   Var = s² [1 + (α φ(α) − β φ(β)) / Z − ((φ(α) − φ(β)) / Z)²]
+    const double a = std::min((k.p.min - k.m) / k.s, (k.p.max - k.m) / k.s);
+    const double b = std::max((k.p.min - k.m) / k.s, (k.p.max - k.m) / k.s);
+    const double z = cdf(b) - cdf(a), d = (phi(a) - phi(b)) / z;
+    const double ta = std::isfinite(a) ? a * phi(a) : 0.0, tb = std::isfinite(b) ? b * phi(b) : 0.0;
+    const double mean = k.m + std::fabs(k.s) * (k.s > 0 ? d : -d);
+    const double var = k.s * k.s * (1.0 + (ta - tb) / z - d * d);
+    const double got_mean = s1 / n, got_var = s2 / n - got_mean * got_mean;
+    // Within 5 standard errors: sd/√n for the mean, and σ²·√(2/n) for the variance (a truncated
+    // normal has a negative excess kurtosis, so its sample variance varies less than that).
+    EXPECT_NEAR(got_mean, mean, 5.0 * std::sqrt(var / n));
+    EXPECT_NEAR(got_var, var, 5.0 * var * std::sqrt(2.0 / n));
+    // The whole range is reached: within 1 % of its width of each finite bound (or 3 σ).
+    const double width =
+        std::isfinite(k.p.max - k.p.min) ? k.p.max - k.p.min : 3.0 * std::fabs(k.s);
+    if (std::isfinite(k.p.min)) {
+      EXPECT_LT(lo, k.p.min + 0.01 * width);
+    }
+    if (std::isfinite(k.p.max)) {
+      EXPECT_GT(hi, k.p.max - 0.01 * width);
+    }
+  }
+  // The untruncated draw is unchanged (Box–Muller): setting no bound is not a truncation.
+  RandomParam plain{"x", "normal", "", 1.0, 2.0, 0.0};
+  EXPECT_FALSE(plain.truncated());
+  RandomParam far{"x", "normal", "", 0.0, 1.0, 0.0};
+  far.min = 50.0;
+  EXPECT_NE(truncation_problem(far).find("it has no probability"), std::string::npos);
+  RandomParam flat{"x", "normal", "", 5.0, 0.0, 0.0};
+  flat.max = 4.0;
+  EXPECT_NE(truncation_problem(flat).find("every draw is 5, outside [-inf, 4]"), std::string::npos)
+      << truncation_problem(flat);
+}
+
+TEST(SweepLoad, AnUntruncatedDrawThatIsInvalidFailsNamingTheCaseAndMinKeepsItValid) {
+  // mc0_kg ~ N(−100, 100²): most of the 5 draws are negative masses.
+  std::string text = sweep_study();
+  replace_once(text, "\"plant.mc0_kg\" = { uniform_rel = 0.2 }",
+               "\"plant.mc0_kg\" = { normal = [-100.0, 100.0] }");
+  try {
+    load(text);
+    ADD_FAILURE() << "a negative mass was accepted";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("(sweep \"robust\", case "), std::string::npos) << m;
+    EXPECT_NE(m.find("plant (pantograph): mc0_kg = -"), std::string::npos) << m;
+    EXPECT_NE(m.find("must be > 0"), std::string::npos) << m;
+  }
+  // With min = 150 kg every draw is a valid catenary mass (mc0_kg > |mc1_kg| = 100 kg).
+  replace_once(text, "normal = [-100.0, 100.0] }", "normal = [-100.0, 100.0], min = 150.0 }");
+  const PreparedStudy ps = load(text);
+  const SweepConfig& sc = ps.study.sweeps[0];
+  const std::size_t k = static_cast<std::size_t>(
+      std::find(sc.keys.begin(), sc.keys.end(), "plant.mc0_kg") - sc.keys.begin());
+  ASSERT_LT(k, sc.keys.size());
+  for (std::size_t c = 0; c < sc.runs.size(); ++c)
+    EXPECT_GE(std::stod(sc.values[c][k]), 150.0) << "case " << c;
 }
 
 TEST(SweepLoad, CasesAreBasesTimesGridTimesDrawsWithCommonRandomNumbers) {
@@ -518,6 +618,53 @@ TEST(SweepStats, PerBaseStatisticsMatchTheTable) {
   fs::remove_all(d);
 }
 
+TEST(SweepStats, TheWorstCaseFollowsWhichWayTheMetricImproves) {
+  const fs::path d = scratch("worst");
+  const PreparedStudy ps = load(sweep_study());
+  const StudyOutcome o = run_study(ps, d, options(2));
+  const SweepConfig& sc = ps.study.sweeps[0];
+  // rms_error: lower is better; the pantograph's min_force: higher; its mean_force: neither.
+  const auto stats = sweep_stats(ps, o, sc, {"rms_error", "min_force", "mean_force"});
+  ASSERT_EQ(stats.size(), 2u);
+  for (std::size_t b = 0; b < 2; ++b) {
+    std::vector<std::pair<double, std::string>> rms, fmin;  // (value, case), in case order
+    for (std::size_t c = 0; c < sc.runs.size(); ++c) {
+      const RunOutcome& r = o.runs[sc.runs[c]];
+      if (sc.case_base[c] != b || !r.result.ok) continue;
+      rms.emplace_back(r.result.metrics.rms_error, r.name);
+      fmin.emplace_back(r.result.metrics.value("min_force"), r.name);
+    }
+    ASSERT_GE(rms.size(), 2u);
+    const auto larger = [](const auto& x, const auto& y) { return x.first < y.first; };
+    const auto largest_rms = *std::max_element(rms.begin(), rms.end(), larger);
+    const auto smallest_min = *std::min_element(fmin.begin(), fmin.end(), larger);
+    const MetricStats& r = stats[b].metrics[0];
+    const MetricStats& f = stats[b].metrics[1];
+    const MetricStats& m = stats[b].metrics[2];
+    EXPECT_EQ(r.better, Better::Lower);
+    EXPECT_EQ(r.worst, largest_rms.first);
+    EXPECT_EQ(r.worst_case, largest_rms.second);
+    EXPECT_EQ(f.better, Better::Higher);
+    EXPECT_EQ(f.worst, smallest_min.first);  // the lowest contact force is the worst
+    EXPECT_EQ(f.worst_case, smallest_min.second);
+    EXPECT_LT(f.worst, f.median);
+    EXPECT_EQ(m.better, Better::Neither);
+    EXPECT_TRUE(std::isnan(m.worst));
+    EXPECT_EQ(m.worst_case, "");
+    EXPECT_EQ(m.n, rms.size());  // the other statistics are there
+  }
+  // The tables: the plant's metrics after the generic ones, the directions in the JSON.
+  const std::string csv = slurp(d / "sweep_robust.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_NE(header.find(",eval_samples,mean_force,std_force,min_force,max_force,stat_min_force,"
+                        "stat_max_force,contact_loss_fraction,contact_loss_events,reason"),
+            std::string::npos)
+      << header;
+  const auto j = nlohmann::json::parse(slurp(d / "sweep_robust.json"));
+  EXPECT_EQ(j["statistics"][0]["metrics"]["rms_error"]["better"], "lower");
+  fs::remove_all(d);
+}
+
 struct BadSweep {
   const char* name;
   const char* from;  ///< replaced in sweep_study() by `to`
@@ -585,7 +732,20 @@ INSTANTIATE_TEST_SUITE_P(
                  "[\"y\"]\n[[figure]]\nname = \"map\"",
                  "run \"robust_003\" is a case of sweep \"robust\", which writes no signals"},
         BadSweep{"bad_flag", "signals = false", "signals = \"no\"",
-                 "signals = \"no\" must be true or false"}),
+                 "signals = \"no\" must be true or false"},
+        BadSweep{"truncated_uniform", "{ uniform_rel = 0.2 }", "{ uniform_rel = 0.2, min = 1.0 }",
+                 "min and max truncate a normal draw (normal, normal_rel); uniform_rel is "
+                 "bounded by its own parameters"},
+        BadSweep{"min_above_max", "{ uniform_rel = 0.2 }",
+                 "{ normal_rel = 0.2, min = 9.0, max = 8.0 }", "min = 9 must be < max = 8"},
+        BadSweep{"truncated_without_probability", "{ uniform_rel = 0.2 }",
+                 "{ normal = [7.5, 0.125], min = 20.0 }",
+                 "the truncated normal cannot be drawn: [20, inf] is 100 standard deviations"},
+        BadSweep{"relative_truncation_without_probability", "{ uniform_rel = 0.2 }",
+                 "{ normal_rel = 0.001, max = 1.0 }",
+                 "the truncated normal cannot be drawn for the base run \"vsc2\""},
+        BadSweep{"bound_not_a_number", "{ uniform_rel = 0.2 }", "{ normal_rel = 0.2, min = \"0\" }",
+                 "min = \"0\" must be a finite number"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(SweepProgress, ALineWithCountRateAndEtaOnlyWhenEnabled) {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -117,6 +118,15 @@ struct RandomParam {
   double a = 0.0;     ///< uniform: low; normal: mean; integers: low; *_rel: the relative spread
   double b = 0.0;     ///< uniform: high; normal: standard deviation; integers: high
   double base_value = 0.0;  ///< *_rel: the value of the key in each base run (set per base)
+  /// normal, normal_rel: the drawn value is truncated to [min, max] (a truncated normal); the
+  /// infinities (the default) leave that side untruncated.
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  /// Whether min or max truncates the draw.
+  bool truncated() const {
+    return min > -std::numeric_limits<double>::infinity() ||
+           max < std::numeric_limits<double>::infinity();
+  }
 };
 
 /// A sweep: runs generated from one or several base runs (e.g. one per controller), over every
