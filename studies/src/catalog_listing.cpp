@@ -38,7 +38,8 @@ Row row_of(const ParamSpec& s) {
           s.rule()};
 }
 
-/// A block of a listing: a title line (none for the first) and its parameters.
+/// A block of a listing: a title line (none for the first) and its parameters (null for a note
+/// that is only its title).
 struct Block {
   std::string title;
   const std::vector<ParamSpec>* specs;
@@ -54,7 +55,8 @@ std::array<std::size_t, 4> column_widths(const Row& header, const std::vector<Bl
   };
   widen(header);
   for (const auto& b : blocks)
-    for (const auto& s : *b.specs) widen(row_of(s));
+    if (b.specs)
+      for (const auto& s : *b.specs) widen(row_of(s));
   return w;
 }
 
@@ -80,6 +82,7 @@ void print_params(const std::string& title, const std::string& description,
   for (std::size_t k = 0; k < blocks.size(); ++k) {
     const Block& b = blocks[k];
     if (k > 0) fmt::print("\n  {}\n", b.title);
+    if (!b.specs) continue;  // a note, no table
     if (b.specs->empty()) {
       fmt::print("  (no parameters)\n");
       continue;
@@ -109,6 +112,8 @@ std::vector<std::string> describable(const Catalog& c) {
   add(c.actuators);
   add(c.filters);
   add(c.controllers);
+  add(c.sources);
+  add(c.surfaces);
   return all;
 }
 
@@ -129,6 +134,8 @@ void list_components(const Catalog& c, const std::string& kind) {
   if (kind.empty() || kind == "actuators") list_registry(c.actuators);
   if (kind.empty() || kind == "filters") list_registry(c.filters);
   if (kind.empty() || kind == "controllers") list_registry(c.controllers);
+  if (kind.empty() || kind == "sources") list_registry(c.sources);
+  if (kind.empty() || kind == "surfaces") list_registry(c.surfaces);
 }
 
 void describe_component(const Catalog& c, const std::string& name) {
@@ -150,7 +157,12 @@ void describe_component(const Catalog& c, const std::string& name) {
   entry(c.actuators, "actuator");
   entry(c.filters, "filter");
   entry(c.controllers, "controller",
-        {block_of(ControllerSlotParams::schema(), "slot keys (any controller):")});
+        {block_of(ControllerSlotParams::schema(), "slot keys (any controller):"),
+         {"slot table (a law that acts on sigma): surface = { type = \"<surface>\", ... } "
+          "(vsclab list surfaces)",
+          nullptr, nullptr}});
+  entry(c.sources, "source");
+  entry(c.surfaces, "surface");
   table("sensor", "sensor ([run.sensor] table)",
         "measurement noise, sample-and-hold and quantization", block_of(SensorParams::schema()));
   table("saturation", "saturation ([run.saturation] table)",

@@ -4,7 +4,7 @@
 /// of a catalog, and one component's parameters (type, unit, default, rule, doc) in columns as
 /// wide as their content, with the cross-field rules under the table. A controller's listing
 /// also shows the keys of the controller slot (ControllerSlotParams: sample_period_s), which
-/// every controller table accepts.
+/// every controller table accepts, and its `surface` table.
 
 #include <string>
 
@@ -12,8 +12,8 @@
 
 namespace vsclab {
 
-/// Prints the components of one kind ("plants", "actuators", "filters", "controllers"), or of
-/// every kind for "".
+/// Prints the components of one kind ("plants", "actuators", "filters", "controllers",
+/// "sources", "surfaces"), or of every kind for "".
 void list_components(const Catalog& catalog, const std::string& kind);
 
 /// Prints the parameters of the component `name`, or of "run", "sensor", "saturation". Throws

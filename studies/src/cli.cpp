@@ -69,8 +69,11 @@ Commands add_commands(CLI::App& app, CliArgs& a) {
       ->allow_extra_args(false);
   Commands c{add_run_command(app, a.run), nullptr, nullptr};
   c.list = app.add_subcommand("list", "list the registered components");
-  c.list->add_option("kind", a.kind, "plants | actuators | filters | controllers (default: all)")
-      ->check(CLI::IsMember({"plants", "actuators", "filters", "controllers"}));
+  c.list
+      ->add_option("kind", a.kind,
+                   "plants | actuators | filters | controllers | sources | surfaces (default: all)")
+      ->check(
+          CLI::IsMember({"plants", "actuators", "filters", "controllers", "sources", "surfaces"}));
   c.describe = app.add_subcommand(
       "describe", "print a component's parameters: unit, default, allowed range, doc");
   c.describe

@@ -35,7 +35,8 @@ ComponentConfig read_component(const RunSource& src, const Catalog& catalog, con
 }
 
 /// controller.surface: the slot's sliding variable, merged over the layers like a component
-/// table whatever the controller's type (a key of the slot, as sample_period_s).
+/// table whatever the controller's type (a key of the slot, as sample_period_s); an empty table
+/// removes the surface of the layers below.
 ComponentConfig read_surface(const RunSource& src, const Catalog& catalog,
                              const std::vector<LayerTable>& controller) {
   const std::string context = fmt::format("run \"{}\", controller.surface", src.name);
@@ -46,7 +47,10 @@ ComponentConfig read_surface(const RunSource& src, const Catalog& catalog,
         throw ConfigError(fmt::format(
             "{}: {}: surface = {} must be a table such as {{ type = \"linear\", c = [1.5, 1.0] }}",
             c.layer->where(*n), context, node_text(*n)));
-      tables.push_back({c.layer, n->as_table()});
+      if (n->as_table()->empty())
+        tables.clear();  // `surface = {}`: no surface (an inherited one removed)
+      else
+        tables.push_back({c.layer, n->as_table()});
     }
   if (tables.empty()) return {};
   return merge_component(tables, catalog, {ComponentRegistry::Surface, "", "controller.surface"},

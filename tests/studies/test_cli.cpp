@@ -102,6 +102,43 @@ TEST_F(Cli, DescribeListsTheControllerSlotKeysAndTheRules) {
   EXPECT_EQ(run("describe pantograph").out.find("slot keys"), std::string::npos);
 }
 
+TEST_F(Cli, ListAndDescribeShowSourcesAndSurfaces) {
+  const Result all = run("list");
+  ASSERT_EQ(all.code, 0) << all.out;
+  const std::size_t sources = all.out.find("\nsources:\n"),
+                    surfaces = all.out.find("\nsurfaces:\n");
+  ASSERT_NE(sources, std::string::npos) << all.out;
+  ASSERT_NE(surfaces, std::string::npos) << all.out;
+  for (const char* n : {"  constant ", "  sum ", "  sine ", "  table "})
+    EXPECT_NE(all.out.find(n, sources), std::string::npos) << n;
+  for (const char* n : {"  error ", "  linear "})
+    EXPECT_NE(all.out.find(n, surfaces), std::string::npos) << n;
+  const Result only_sources = run("list sources");
+  EXPECT_EQ(only_sources.code, 0);
+  EXPECT_EQ(only_sources.out.rfind("sources:\n", 0), 0u) << only_sources.out;
+  EXPECT_EQ(only_sources.out.find("linear"), std::string::npos) << only_sources.out;
+  const Result only_surfaces = run("list surfaces");
+  EXPECT_EQ(only_surfaces.out, "surfaces:\n" + all.out.substr(surfaces + 11));
+  // describe: the parameters, as for other components.
+  const Result linear = run("describe linear");
+  ASSERT_EQ(linear.code, 0) << linear.out;
+  EXPECT_EQ(linear.out.rfind("linear (surface, built-in)\n", 0), 0u) << linear.out;
+  EXPECT_EQ(lines_starting(linear.out, "  c ").size(), 1u) << linear.out;
+  EXPECT_NE(linear.out.find("list of reals"), std::string::npos) << linear.out;
+  const Result sine = run("describe sine");
+  ASSERT_EQ(sine.code, 0) << sine.out;
+  EXPECT_EQ(sine.out.rfind("sine (source, built-in)\n", 0), 0u) << sine.out;
+  ASSERT_EQ(lines_starting(sine.out, "  frequency_hz ").size(), 1u) << sine.out;
+  EXPECT_NE(lines_starting(sine.out, "  frequency_hz ")[0].find("must be > 0"), std::string::npos)
+      << sine.out;
+  // A controller's listing names its slot's surface table.
+  EXPECT_NE(run("describe smc1").out.find("surface = { type = \"<surface>\", ... }"),
+            std::string::npos);
+  const Result typo = run("describe linaer");
+  EXPECT_EQ(typo.code, 2);
+  EXPECT_NE(typo.out.find("did you mean \"linear\""), std::string::npos) << typo.out;
+}
+
 TEST_F(Cli, DescribeColumnsAreAsWideAsTheirContent) {
   // pi's ki has the unit "command unit / (output unit s)": every row's default still starts
   // under the header's "default", the slot block's too.

@@ -155,6 +155,43 @@ const BadStudy kBad[] = {
      "did you mean \"kp\"", true},
     {"study_name_path", "[study]\nname = \"../x\"\n", "must be a plain folder name"},
     {"malformed", "[study\nname = \"s\"\n", "malformed TOML"},
+    // The general loop (issue #13): sources, surfaces, per-channel sensors.
+    {"negative_frequency",
+     "[study]\nname = \"s\"\n[defaults]\nreference = { type = \"sine\", amplitude = 1.0, "
+     "frequency_hz = -2.0 }\n",
+     "s.toml:4:47: run \"r\", reference (sine): frequency_hz = -2 must be > 0", true},
+    {"unsorted_table",
+     "[study]\nname = \"s\"\n[defaults]\ndisturbance = { input = { type = \"table\", times_s = "
+     "[0.0, 0.2, 0.1], values = [0.0, 1.0, 2.0] } }\n",
+     "s.toml:4:43: run \"r\", disturbance.input (table): times_s = [0, 0.2, 0.1]", true},
+    {"missing_csv",
+     "[study]\nname = \"s\"\n[defaults]\nreference = { type = \"table\", file = "
+     "\"no_such_profile.csv\" }\n",
+     "s.toml:4:31: run \"r\", reference (table): file = ", true},
+    {"unknown_source", "[study]\nname = \"s\"\n[defaults]\nreference = { type = \"sinus\" }\n",
+     "s.toml:4:22: run \"r\", reference: unknown source \"sinus\" (did you mean \"sine\"?); known "
+     "sources: ",
+     true},
+    {"unknown_surface",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"mass_spring_damper\" }\n"
+     "controller = { type = \"smc1\", surface = { type = \"lineer\" } }\n",
+     "s.toml:6:50: run \"r\", controller.surface: unknown surface \"lineer\" (did you mean "
+     "\"linear\"?); known surfaces: error, linear; plug-ins add components"},
+    {"surface_length",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"double_integrator\" }\n"
+     "controller = { type = \"smc1\", surface = { type = \"linear\", c = [1.5, 1.0, 0.5] } }\n",
+     "s.toml:6:60: run \"r\", controller.surface (linear): c = [1.5, 1, 0.5] must have one "
+     "coefficient per measured channel: the plant has 2 output(s), c has 3"},
+    {"surface_on_measurement_law",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"double_integrator\" }\n"
+     "controller = { type = \"pi\", surface = { type = \"linear\", c = [1.5, 1.0] } }\n",
+     "s.toml:6:39: run \"r\", controller.surface (linear): closed loop: the controller (pi) acts "
+     "on the measurement, not on a sliding variable"},
+    {"sensor_list_length",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"double_integrator\" }\n"
+     "controller = { type = \"smc1\" }\nsensor = { std_dev = [1e-3, 1e-3, 1e-3] }\n",
+     "s.toml:7:12: run \"r\", sensor (sensor): std_dev = [0.001, 0.001, 0.001] must have 1 value "
+     "(every channel) or 2 (one per plant output); it has 3"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Study, BadStudies, ::testing::ValuesIn(kBad),
