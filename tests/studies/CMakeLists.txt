@@ -31,3 +31,10 @@ if(VSCLAB_WITH_MPI AND MPIEXEC_EXECUTABLE)
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_small.toml ${CMAKE_CURRENT_BINARY_DIR}/mpi_sweep)
   set_tests_properties(Mpi.TwoRanksGiveTheFilesOfTheThreadedRun PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
+
+# The result-folder comparison tool (tests/tools/compare_results.py) on small folders.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Tools.CompareResultsByName
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/test_compare_results.py)
+endif()

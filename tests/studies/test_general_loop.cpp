@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "cli_support.h"
+#include "loader_support.h"
 #include "vsclab/core/catalog.h"
 #include "vsclab/core/error.h"
 #include "vsclab/core/source.h"
@@ -26,6 +27,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace vsclab;
+using vsclab_test::at;
+using vsclab_test::error_of;
+using vsclab_test::load;
 
 /// The double integrator x1' = x2, x2' = u (+ d), y = (x1, x2), from x0 = (1, -2), under smc1 on
 /// σ = 1.5 (x1 − r) + (x2 − ṙ); `run_extra` is appended to its only run "r".
@@ -36,31 +40,6 @@ std::string di_study(const std::string& run_extra, const std::string& defaults_e
          "controller = { type = \"smc1\", K = 5.0, u0 = 0.0, surface = { type = \"linear\", c = "
          "[1.5, 1.0] } }\n" +
          defaults_extra + "[[run]]\nname = \"r\"\n" + run_extra;
-}
-
-PreparedStudy load(const std::string& text, const std::vector<std::string>& sets = {},
-                   const std::string& source = "s.toml") {
-  return load_study_text(text, source, builtin_catalog(), sets);
-}
-
-std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
-  try {
-    load(text, sets);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-/// "s.toml:<line>:<col>" of the first occurrence of `needle` in `text` (both from 1).
-std::string at(const std::string& text, const std::string& needle) {
-  const std::size_t pos = text.find(needle);
-  EXPECT_NE(pos, std::string::npos) << needle;
-  const std::size_t line_start =
-      text.rfind('\n', pos) == std::string::npos ? 0 : text.rfind('\n', pos) + 1;
-  std::size_t line = 1;
-  for (std::size_t i = 0; i < pos; ++i) line += text[i] == '\n';
-  return fmt::format("s.toml:{}:{}", line, pos - line_start + 1);
 }
 
 double param(const ComponentConfig& c, const std::string& key) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "loader_support.h"
 #include "vsclab/core/error.h"
 #include "vsclab/studies/builtin.h"
 #include "vsclab/studies/study.h"
@@ -16,6 +17,9 @@
 namespace {
 
 using namespace vsclab;
+using vsclab_test::at;
+using vsclab_test::error_of;
+using vsclab_test::load;
 
 /// A mass-spring-damper under PI; `run_extra` is appended to its only run "r", `controller` is
 /// the controller of [defaults].
@@ -26,31 +30,6 @@ std::string study(const std::string& run_extra,
          "plant = { type = \"mass_spring_damper\" }\n"
          "controller = " +
          controller + "\n[[run]]\nname = \"r\"\n" + run_extra;
-}
-
-PreparedStudy load(const std::string& text, const std::vector<std::string>& sets = {}) {
-  return load_study_text(text, "s.toml", builtin_catalog(), sets);
-}
-
-/// The message of the ConfigError that loading gives ("" if it loads).
-std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
-  try {
-    load(text, sets);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-/// "s.toml:<line>:<col>" of the first occurrence of `needle` in `text` (both from 1).
-std::string at(const std::string& text, const std::string& needle) {
-  const std::size_t pos = text.find(needle);
-  EXPECT_NE(pos, std::string::npos) << needle;
-  const std::size_t line_start =
-      text.rfind('\n', pos) == std::string::npos ? 0 : text.rfind('\n', pos) + 1;
-  std::size_t line = 1;
-  for (std::size_t i = 0; i < pos; ++i) line += text[i] == '\n';
-  return fmt::format("s.toml:{}:{}", line, pos - line_start + 1);
 }
 
 TEST(LoaderLocations, TheFilterWhoseCheckFailsIsBlamedAmongTwoOfTheSameType) {

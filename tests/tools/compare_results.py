@@ -172,29 +172,34 @@ class ByName:
         return out
 
 
-def compare_by_name(args, common):
+def read_renames(pairs):
     renames = {}
-    for r in args.rename:
+    for r in pairs:
         old, sep, new = r.partition("=")
         if not sep or not old or not new:
             sys.exit(f"--rename {r}: expected OLD=NEW")
         renames[old] = new
-    c = ByName(renames, set(args.key), args.rtol)
-    same_bytes = 0
-    for rel in common:
-        with open(os.path.join(args.ref, rel), "rb") as f:
-            a = f.read()
-        with open(os.path.join(args.new, rel), "rb") as f:
-            b = f.read()
-        if a == b:
-            same_bytes += 1
-        elif rel.endswith(".json"):
-            c.json(json.loads(a), json.loads(b), rel)
-        elif rel.endswith(".csv"):
-            c.csv(a.decode(), b.decode(), rel)
-        else:
-            c.text(a.decode(errors="replace"), b.decode(errors="replace"), rel)
-    return c.diffs, c.info_lines(), same_bytes
+    return renames
+
+
+def compare_exact(a, b, rel, args, diffs):
+    """The default mode: bytes, or numbers of the --key keys and columns within --rtol."""
+    if rel.endswith(".json") and args.key:
+        compare_json(json.loads(a), json.loads(b), rel, set(args.key), args.rtol, diffs)
+    elif rel.endswith(".csv") and args.key:
+        compare_csv(a.decode(), b.decode(), rel, set(args.key), args.rtol, diffs)
+    else:
+        diffs.append(f"{rel}: bytes differ")
+
+
+def compare_named(a, b, rel, c):
+    """--by-name: JSON key by key, CSV column by column, other files line by line."""
+    if rel.endswith(".json"):
+        c.json(json.loads(a), json.loads(b), rel)
+    elif rel.endswith(".csv"):
+        c.csv(a.decode(), b.decode(), rel)
+    else:
+        c.text(a.decode(errors="replace"), b.decode(errors="replace"), rel)
 
 
 def main():
@@ -216,24 +221,21 @@ def main():
     fa, fb = files_of(args.ref, args.ignore), files_of(args.new, args.ignore)
     diffs = [f"only in {args.ref}: {f}" for f in sorted(fa - fb)]
     diffs += [f"only in {args.new}: {f}" for f in sorted(fb - fa)]
-    info = []
+    named = ByName(read_renames(args.rename), set(args.key), args.rtol) if args.by_name else None
     same_bytes = 0
-    if args.by_name:
-        d, info, same_bytes = compare_by_name(args, sorted(fa & fb))
-        diffs += d
-    for rel in [] if args.by_name else sorted(fa & fb):
+    for rel in sorted(fa & fb):
         with open(os.path.join(args.ref, rel), "rb") as f:
             a = f.read()
         with open(os.path.join(args.new, rel), "rb") as f:
             b = f.read()
         if a == b:
             same_bytes += 1
-        elif rel.endswith(".json") and args.key:
-            compare_json(json.loads(a), json.loads(b), rel, set(args.key), args.rtol, diffs)
-        elif rel.endswith(".csv") and args.key:
-            compare_csv(a.decode(), b.decode(), rel, set(args.key), args.rtol, diffs)
+        elif named:
+            compare_named(a, b, rel, named)
         else:
-            diffs.append(f"{rel}: bytes differ")
+            compare_exact(a, b, rel, args, diffs)
+    info = named.info_lines() if named else []
+    diffs += named.diffs if named else []
     for line in info:
         print(line)
     limit = args.max_shown
