@@ -103,6 +103,47 @@ std::vector<BaseStats> sweep_stats(const PreparedStudy& ps, const StudyOutcome& 
   return out;
 }
 
+namespace {
+
+/// The statistics of sweep_<name>.json: per base, per metric of sweep_stat_metrics().
+json statistics_json(const PreparedStudy& ps, const StudyOutcome& outcome, const SweepConfig& sc) {
+  json stats = json::array();
+  for (const auto& bs : sweep_stats(ps, outcome, sc, sweep_stat_metrics(ps.study, sc))) {
+    json m = json::object();
+    for (const auto& s : bs.metrics)
+      m[s.metric] = {{"n", s.n},
+                     {"mean", json_num(s.mean)},
+                     {"median", json_num(s.median)},
+                     {"p5", json_num(s.p5)},
+                     {"p25", json_num(s.p25)},
+                     {"p75", json_num(s.p75)},
+                     {"p95", json_num(s.p95)},
+                     {"worst", json_num(s.worst)},
+                     {"worst_case", s.worst_case.empty() ? json(nullptr) : json(s.worst_case)},
+                     {"better", to_string(s.better)}};
+    stats.push_back(
+        {{"base", bs.base}, {"cases", bs.cases}, {"failures", bs.failures}, {"metrics", m}});
+  }
+  return stats;
+}
+
+/// The random keys of sweep_<name>.json, with the bounds of a truncated normal.
+json random_json(const SweepConfig& sc) {
+  json random = json::array();
+  for (const auto& p : sc.random) {
+    random.push_back({{"key", p.key},
+                      {"distribution", p.dist},
+                      {"group", p.group.empty() ? p.key : p.group},
+                      {"a", p.a},
+                      {"b", p.b}});
+    if (p.truncated())
+      random.back()["min"] = json_num(p.min), random.back()["max"] = json_num(p.max);
+  }
+  return random;
+}
+
+}  // namespace
+
 std::vector<std::string> write_sweep_tables(const PreparedStudy& ps, const StudyOutcome& outcome,
                                             const SweepConfig& sc,
                                             const std::filesystem::path& out) {
@@ -142,38 +183,16 @@ std::vector<std::string> write_sweep_tables(const PreparedStudy& ps, const Study
                      {"reason", r.ok ? json(nullptr) : json(r.reason)},
                      {"metrics", metrics}});
   }
-  json stats = json::array();
-  for (const auto& bs : sweep_stats(ps, outcome, sc, sweep_stat_metrics(st, sc))) {
-    json m = json::object();
-    for (const auto& s : bs.metrics)
-      m[s.metric] = {{"n", s.n},
-                     {"mean", json_num(s.mean)},
-                     {"median", json_num(s.median)},
-                     {"p5", json_num(s.p5)},
-                     {"p25", json_num(s.p25)},
-                     {"p75", json_num(s.p75)},
-                     {"p95", json_num(s.p95)},
-                     {"worst", json_num(s.worst)},
-                     {"worst_case", s.worst_case.empty() ? json(nullptr) : json(s.worst_case)},
-                     {"better", to_string(s.better)}};
-    stats.push_back(
-        {{"base", bs.base}, {"cases", bs.cases}, {"failures", bs.failures}, {"metrics", m}});
-  }
-  json random = json::array();
-  for (const auto& p : sc.random) {
-    random.push_back({{"key", p.key},
-                      {"distribution", p.dist},
-                      {"group", p.group.empty() ? p.key : p.group},
-                      {"a", p.a},
-                      {"b", p.b}});
-    if (p.truncated())
-      random.back()["min"] = json_num(p.min), random.back()["max"] = json_num(p.max);
-  }
-  const json j = {{"sweep", sc.name},  {"study", st.name},
-                  {"seed", st.seed},   {"bases", sc.bases},
-                  {"keys", sc.keys},   {"grid_keys", sc.grid_keys},
-                  {"draws", sc.draws}, {"common_random_numbers", sc.common_random_numbers},
-                  {"random", random},  {"statistics", stats},
+  const json j = {{"sweep", sc.name},
+                  {"study", st.name},
+                  {"seed", st.seed},
+                  {"bases", sc.bases},
+                  {"keys", sc.keys},
+                  {"grid_keys", sc.grid_keys},
+                  {"draws", sc.draws},
+                  {"common_random_numbers", sc.common_random_numbers},
+                  {"random", random_json(sc)},
+                  {"statistics", statistics_json(ps, outcome, sc)},
                   {"cases", cases}};
   write_file_atomic(out / csv_name, csv);
   write_file_atomic(out / json_name, j.dump(1) + "\n");

@@ -116,7 +116,8 @@ TEST_F(Cli, ListAndDescribeShowSourcesAndSurfaces) {
   const Result only_sources = run("list sources");
   EXPECT_EQ(only_sources.code, 0);
   EXPECT_EQ(only_sources.out.rfind("sources:\n", 0), 0u) << only_sources.out;
-  EXPECT_EQ(only_sources.out.find("linear"), std::string::npos) << only_sources.out;
+  EXPECT_EQ(only_sources.out.find("surfaces:"), std::string::npos) << only_sources.out;
+  EXPECT_EQ(only_sources.out.find("controllers:"), std::string::npos) << only_sources.out;
   const Result only_surfaces = run("list surfaces");
   EXPECT_EQ(only_surfaces.out, "surfaces:\n" + all.out.substr(surfaces + 11));
   // describe: the parameters, as for other components.

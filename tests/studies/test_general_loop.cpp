@@ -346,6 +346,30 @@ TEST(LoopPaths, AFileIsRelativeToTheStudyFileAndAnOverrideToTheWorkingDirectory)
   EXPECT_EQ(ps.study.runs[3].name, "w_000");
 }
 
+TEST(LoopPaths, ATableSourceReadsItsFileNextToTheStudyWhereverVsclabRuns) {
+  const fs::path d = scratch("table");
+  fs::create_directories(d / "sub" / "data");
+  std::ofstream(d / "sub" / "data" / "profile.csv") << "t,value\n0.0,0.0\n0.01,1.0\n";
+  const std::string text =
+      "[study]\nname = \"t\"\n[[run]]\nname = \"r\"\nt_end_s = 0.02\nstep_s = 1e-3\n"
+      "plant = { type = \"mass_spring_damper\" }\ncontroller = { type = \"pi\" }\n"
+      "reference = { type = \"table\", file = \"data/profile.csv\" }\n";
+  std::ofstream(d / "sub" / "t.toml") << text;
+  // The study is given by a path from elsewhere (the test's working directory).
+  const PreparedStudy ps = load_study(d / "sub" / "t.toml", builtin_catalog());
+  const std::string file =
+      std::get<std::string>(ps.study.runs[0].reference.at(0).component.params.at("file"));
+  EXPECT_EQ(file, (d / "sub" / "data" / "profile.csv").lexically_normal().generic_string());
+  ASSERT_TRUE(run_study(ps, d / "out", quiet_options()).all_ok());
+  const auto r = csv_column(d / "out" / "r.csv", "reference");
+  ASSERT_EQ(r.size(), 21u);
+  EXPECT_EQ(r[0], 0.0);
+  EXPECT_NEAR(r[5], 0.5, 1e-12);  // piecewise linear between the file's points
+  EXPECT_EQ(r[10], 1.0);
+  EXPECT_EQ(r[20], 1.0);  // the last value held
+  fs::remove_all(d);
+}
+
 TEST(LoopRunKeys, SweepsDrawAndGridTheNewKeys) {
   const std::string text = di_study(
       "t_end_s = 0.01\ndisturbance = { input = { type = \"constant\", value = 0.5 } }\n"

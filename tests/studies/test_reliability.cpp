@@ -159,15 +159,19 @@ const BadStudy kBad[] = {
     {"negative_frequency",
      "[study]\nname = \"s\"\n[defaults]\nreference = { type = \"sine\", amplitude = 1.0, "
      "frequency_hz = -2.0 }\n",
-     "s.toml:4:47: run \"r\", reference (sine): frequency_hz = -2 must be > 0", true},
+     "s.toml:4:47: run \"r\", reference (sine): frequency_hz = -2 must be > 0 (Hz)", true},
     {"unsorted_table",
      "[study]\nname = \"s\"\n[defaults]\ndisturbance = { input = { type = \"table\", times_s = "
      "[0.0, 0.2, 0.1], values = [0.0, 1.0, 2.0] } }\n",
-     "s.toml:4:43: run \"r\", disturbance.input (table): times_s = [0, 0.2, 0.1]", true},
+     "s.toml:4:43: run \"r\", disturbance.input (table): times_s = [0, 0.2, 0.1] must satisfy "
+     "times_s strictly increasing",
+     true},
     {"missing_csv",
      "[study]\nname = \"s\"\n[defaults]\nreference = { type = \"table\", file = "
-     "\"no_such_profile.csv\" }\n",
-     "s.toml:4:31: run \"r\", reference (table): file = ", true},
+     "\"/nonexistent/profile.csv\" }\n",
+     "s.toml:4:31: run \"r\", reference (table): file = \"/nonexistent/profile.csv\" must be a CSV "
+     "file: no such file",
+     true},
     {"unknown_source", "[study]\nname = \"s\"\n[defaults]\nreference = { type = \"sinus\" }\n",
      "s.toml:4:22: run \"r\", reference: unknown source \"sinus\" (did you mean \"sine\"?); known "
      "sources: ",

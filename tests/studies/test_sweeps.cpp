@@ -277,6 +277,23 @@ TEST(SweepLoad, AnUntruncatedDrawThatIsInvalidFailsNamingTheCaseAndMinKeepsItVal
   ASSERT_LT(k, sc.keys.size());
   for (std::size_t c = 0; c < sc.runs.size(); ++c)
     EXPECT_GE(std::stod(sc.values[c][k]), 150.0) << "case " << c;
+  // The bounds are in the sweep's table and in the report.
+  const fs::path d = scratch("truncated");
+  run_study(ps, d, options(2));
+  const auto j = nlohmann::json::parse(slurp(d / "sweep_robust.json"));
+  bool found = false;
+  for (const auto& r : j["random"])
+    if (r["key"] == "plant.mc0_kg") {
+      found = true;
+      EXPECT_EQ(r["min"], 150.0);
+      EXPECT_TRUE(r["max"].is_null());
+    }
+  EXPECT_TRUE(found);
+  EXPECT_NE(slurp(d / "report.md")
+                .find("- `plant.mc0_kg`: normal, mean -100, standard deviation 100, truncated to "
+                      "≥ 150\n"),
+            std::string::npos);
+  fs::remove_all(d);
 }
 
 TEST(SweepLoad, CasesAreBasesTimesGridTimesDrawsWithCommonRandomNumbers) {
