@@ -9,9 +9,12 @@ add_library(vsclab_studies
   src/key_location.cpp
   src/layer.cpp
   src/loop_builder.cpp
+  src/metric_set.cpp
   src/report_config.cpp
   src/run_key.cpp
   src/run_resolver.cpp
+  src/source_resolver.cpp
+  src/component_table.cpp
   src/study.cpp
   src/study_file.cpp
   src/sweep_cases.cpp

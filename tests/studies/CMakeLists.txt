@@ -14,7 +14,7 @@ vsclab_warnings(linked_twisting)
 target_link_libraries(linked_twisting PRIVATE vsclab::studies)
 
 vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugins.cpp test_reliability.cpp test_accuracy.cpp
-  test_sweeps.cpp test_study_loader.cpp test_linked_cli.cpp)
+  test_sweeps.cpp test_study_loader.cpp test_linked_cli.cpp test_general_loop.cpp)
 target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(test_studies vsclab linked_twisting good_plugin clash_plugin old_version_plugin no_entry_library)
 target_compile_definitions(test_studies PRIVATE
@@ -30,4 +30,11 @@ if(VSCLAB_WITH_MPI AND MPIEXEC_EXECUTABLE)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.sh $<TARGET_FILE:vsclab> ${MPIEXEC_EXECUTABLE}
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_small.toml ${CMAKE_CURRENT_BINARY_DIR}/mpi_sweep)
   set_tests_properties(Mpi.TwoRanksGiveTheFilesOfTheThreadedRun PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+endif()
+
+# The result-folder comparison tool (tests/tools/compare_results.py) on small folders.
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Tools.CompareResultsByName
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/test_compare_results.py)
 endif()
