@@ -21,11 +21,16 @@ const ParamSchema<SuperTwistingParams>& SuperTwistingParams::schema() {
   return s;
 }
 
+SuperTwistingGains super_twisting_gains(double C, double lambda, double alpha) {
+  return {lambda > 0.0 ? lambda : 1.5 * std::sqrt(C), alpha > 0.0 ? alpha : 1.1 * C};
+}
+
 SuperTwisting::SuperTwisting(const Params& p)
     : Controller(kName, 1, 1, 1, 0, ControllerInput::SlidingVariable), p_(p) {
   Params::schema().validate(p_);
-  lambda_ = p_.lambda > 0.0 ? p_.lambda : 1.5 * std::sqrt(p_.C);
-  alpha_ = p_.alpha > 0.0 ? p_.alpha : 1.1 * p_.C;
+  const SuperTwistingGains gains = super_twisting_gains(p_.C, p_.lambda, p_.alpha);
+  lambda_ = gains.lambda;
+  alpha_ = gains.alpha;
 }
 
 void SuperTwisting::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {

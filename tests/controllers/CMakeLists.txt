@@ -1,1 +1,2 @@
-vsclab_test(test_controllers test_vsc2.cpp test_first_order_smc.cpp test_super_twisting.cpp test_hgo_vsc.cpp)
+vsclab_test(test_controllers test_vsc2.cpp test_first_order_smc.cpp test_super_twisting.cpp test_hgo_vsc.cpp
+            test_implicit_smc.cpp)

@@ -14,6 +14,14 @@
 
 namespace vsclab {
 
+/// The gains of the super-twisting laws (this one and super_twisting_implicit): λ and α as
+/// given, or where 0 the usual λ = 1.5 √C, α = 1.1 C for |d/dt of the perturbation| ≤ C.
+struct SuperTwistingGains {
+  double lambda;  ///< [command unit / output unit^½]
+  double alpha;   ///< [command unit / s]
+};
+SuperTwistingGains super_twisting_gains(double C, double lambda, double alpha);
+
 struct SuperTwistingParams {
   double C = 1e5;       ///< bound of the perturbation's derivative [command unit / s]
   double lambda = 0.0;  ///< [command unit / output unit^½]; 0: 1.5 √C

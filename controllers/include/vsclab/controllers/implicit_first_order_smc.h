@@ -1,0 +1,58 @@
+#pragma once
+/// \file implicit_first_order_smc.h
+/// First-order sliding-mode control discretized implicitly (backward Euler): Acary & Brogliato,
+/// "Implicit Euler numerical scheme and chattering-free implementation of sliding mode systems",
+/// Syst. Control Lett. 59 (2010); Huber, Acary & Brogliato, IEEE TAC 61 (2016).
+///
+/// The law acts on the slot's sliding variable σ (surface.h), whose nominal model is
+/// σ̇ = g (u − u0) + d with g the input gain of σ (1 for ẋ2 = u + d with σ = x2 + c x1;
+/// C·B1 = b1/m2 = 657.9 s⁻¹ for the pantograph's contact force under the wire force) and d an
+/// unknown perturbation. Over one sample period T the backward-Euler step of the nominal loop
+/// σ̇ = −g K Sgn(σ) is the generalized equation in σ_{k+1}
+///
+///   σ_{k+1} = σ_k + T g (u_k − u0),   u_k − u0 ∈ −K Sgn(σ_{k+1}),
+///   i.e.  σ_{k+1} + T g K Sgn(σ_{k+1}) ∋ σ_k,
+///
+/// whose unique solution (Sgn is maximal monotone, T g K > 0) is the projection
+///
+///   u_k = u0 − K proj_[−1,1]( σ_k / (T g K) ):
+///   |σ_k| ≤ T g K:  u_k = u0 − σ_k / (T g),   σ_{k+1} = 0 (the set-valued Sgn(0) selects the
+///                    value that lands on the surface: a discrete equivalent control);
+///   |σ_k| > T g K:  u_k = u0 − K sgn σ_k,     σ_{k+1} = σ_k − T g K sgn σ_k (the relay).
+///
+/// With the perfect gain and |d| ≤ D < K g on the surface, σ_{k+1} = ∫ d over the sample
+/// (|σ| ≤ T D), the command follows the equivalent control −d/g with one sample of delay and
+/// stops switching. With a wrong nominal gain ĝ the linear branch multiplies σ by 1 − g/ĝ each
+/// sample: ĝ > g/2 is stable (σ ≈ (ĝ/g) T d, a bias), ĝ ≤ g/2 brings the chattering back.
+///
+/// This is a separate controller, not a `discretization` key of smc1: it needs the model gain g
+/// that the explicit law has no use for, and has no boundary layer φ (its linear zone, |σ| ≤ TgK,
+/// is set by the sampling), so each law's schema lists only what it reads, and smc1 is untouched.
+/// No memory, no state; T is the controller's sample period (ControllerSample::period_s).
+
+#include "vsclab/core/controller.h"
+#include "vsclab/core/params.h"
+
+namespace vsclab {
+
+struct ImplicitFirstOrderSmcParams {
+  double K = 200.0;        ///< switching gain [command unit]
+  double g = 5000.0 / 7.6;  ///< nominal input gain of σ [σ unit / (s command unit)]; C·B1
+  double u0 = -40.0;       ///< constant offset [command unit]
+  static const ParamSchema<ImplicitFirstOrderSmcParams>& schema();
+};
+
+class ImplicitFirstOrderSmc final : public Controller {
+ public:
+  using Params = ImplicitFirstOrderSmcParams;
+  static constexpr const char* kName = "smc1_implicit";
+  explicit ImplicitFirstOrderSmc(const Params& p = {});
+  const Params& params() const { return p_; }
+
+ private:
+  void do_reset(const ControllerSample&, Span, Span) const override {}
+  void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
+  Params p_;
+};
+
+}  // namespace vsclab
