@@ -26,7 +26,7 @@ ImplicitFirstOrderSmc::ImplicitFirstOrderSmc(const Params& p)
 }
 
 void ImplicitFirstOrderSmc::do_sample(const ControllerSample& s, Span, ConstSpan, Span u) const {
-  assert(s.period_s > 0.0);  // the simulator samples with a positive period
+  assert(s.period_s > 0.0);                       // the simulator samples with a positive period
   const double width = s.period_s * p_.g * p_.K;  // T g K: the linear zone of σ_k
   u[0] = p_.u0 - p_.K * std::clamp(s.sigma[0] / width, -1.0, 1.0);
 }

@@ -34,8 +34,7 @@ ImplicitSuperTwisting::ImplicitSuperTwisting(const Params& p)
   alpha_ = gains.alpha;
 }
 
-void ImplicitSuperTwisting::do_sample(const ControllerSample& s, Span m, ConstSpan,
-                                      Span u) const {
+void ImplicitSuperTwisting::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
   assert(s.period_s > 0.0);  // the simulator samples with a positive period
   const double sigma = s.sigma[0], tg = s.period_s * p_.g;
   // The generalized equation σ̃ + a|σ̃|^½ sgn σ̃ + b Sgn(σ̃) ∋ z (header).

@@ -10,24 +10,24 @@
 //   σ_{k+1} = σ_k + h u_k + δ_k,   δ_k = ∫_{t_k}^{t_k+h} p dt,   |ṗ| = |ḋ + 1.5 (u + d)| ≤ Ṗ.
 //
 // Perfect gain, |σ_k| ≤ h K (the linear zone): u_k = −σ_k/h, hence σ_{k+1} = δ_k and
-//   |σ| ≤ h P + h² Ṗ/2                    (P = max |p| on the samples, |p| grows ≤ Ṗ in a step),
+//   |σ| ≤ h P + h² Ṗ/2     (P = max |p| on the samples; within a step |p| ≤ P + Ṗ (t − t_k)),
 //   |u_{k+1} − u_k| = |δ_k − δ_{k−1}|/h ≤ h Ṗ, so command_tv_per_s ≤ Ṗ,
 //   |u_k + p(t_k)| = |∫_{t_{k−1}}^{t_k} (p(t_k) − p) dt| / h ≤ h Ṗ/2 (the equivalent control −p,
 //   recovered with a delay of half a sample).
 // Nominal gain ĝ: u_k = −σ_k/(h ĝ), σ_{k+1} = a σ_k + δ_k with a = 1 − 1/ĝ. For |a| < 1
 // (ĝ > 1/2) e_k = σ_k − δ_{k−1}/(1 − a) obeys e_{k+1} = a e_k + a (δ_{k−1} − δ_k)/(1 − a), so
 //   σ = (ĝ/g) δ ± E,  E = |a| h² Ṗ / ((1 − a)(1 − |a|)):  a bias of σ by the factor ĝ/g;
-// at ĝ = 1/2 (a = −1) nothing damps the alternating mode: the chattering returns.
+// at ĝ = 1/2 (a = −1) nothing damps the alternating mode: the chattering returns
+// (TextbookHalvedGainBringsTheChatteringBack gives the loop's exact eigenvalues).
 // Explicit relay: σ_k ≤ 0 ⇒ σ_{k+1} ≤ h (K + D), D = max |δ_k|/h, and each sample of one sign
 // moves σ by at least h (K − D) towards 0; a run of one sign lasts at most
 // R = ⌊(K + D)/(K − D)⌋ + 1 samples and each sign change moves u by 2K, so over N samples
 //   command_tv_per_s ≥ 2K (N/R − 2) / ((N − 1) h) ≈ 2K/(R h)  (relay_tv_bound()).
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include <fmt/format.h>
-#include <fmt/ranges.h>
-
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -50,8 +50,8 @@
 namespace vsclab {
 namespace {
 
-constexpr double kK = 2.0;                       // the switching gain of the textbook loop
-constexpr double kWindow = 3.0, kEnd = 6.0;      // the textbook window [s]
+constexpr double kK = 2.0;                   // the switching gain of the textbook loop
+constexpr double kWindow = 3.0, kEnd = 6.0;  // the textbook window [s]
 const std::vector<double> kSteps{1e-2, 5e-3, 2.5e-3, 1.25e-3};
 
 /// The observed order between two rungs whose steps differ by 2.
@@ -100,8 +100,8 @@ TEST(ImplicitSmc, IsTheProjectionInsideAndAtTheSwitchingBoundary) {
 MemorySink run_nominal(const std::shared_ptr<const Controller>& c, double g, double sigma0,
                        double h, double T) {
   ClosedLoop loop;
-  loop.plant = std::make_shared<DoubleIntegrator>(
-      DoubleIntegratorParams{.gain = g, .x0 = {0.0, sigma0}});
+  loop.plant =
+      std::make_shared<DoubleIntegrator>(DoubleIntegratorParams{.gain = g, .x0 = {0.0, sigma0}});
   loop.actuator = std::make_shared<IdealGain>();
   loop.controller = c;
   loop.controller_slot.sample_period_s = T;
@@ -160,7 +160,7 @@ TEST(ImplicitSuperTwisting, StepSolvesItsGeneralizedEquation) {
       double m[] = {w};
       const double v = command(c, sigma, T, m) - u0, w_next = m[0];
       const double z = sigma + T * g * w, next = sigma + T * g * v;  // σ̃_{k+1}
-      const double s = (w - w_next) / (T * alpha);                  // the selection of Sgn(σ̃)
+      const double s = (w - w_next) / (T * alpha);                   // the selection of Sgn(σ̃)
       SCOPED_TRACE(fmt::format("sigma = {}, w = {}, z = {}", sigma, w, z));
       EXPECT_LE(std::fabs(s), 1.0 + 1e-12);
       if (std::fabs(z) <= b) {  // the discrete sliding set: σ̃ = 0, b s = z
@@ -240,7 +240,7 @@ struct Rung {
   double D = 0.0;     ///< max |δ_k| / h
   double eq_rms = 0.0, eq_max = 0.0;  ///< RMS and max of u + d + 1.5 x2 over the window
   double N = 0.0;                     ///< samples in the window
-  bool in_sliding_set = true;  ///< super_twisting_implicit: u_k = w_{k+1} at every sample
+  bool in_sliding_set = true;         ///< super_twisting_implicit: u_k = w_{k+1} at every sample
   double alt_first = 0.0, alt_last = 0.0;  ///< max |σ_{k+1} − σ_k| in the window's first, last s
 };
 
@@ -264,7 +264,7 @@ Rung run_textbook(std::shared_ptr<const Controller> c, double h) {
   Rung r{.h = h, .m = res.metrics};
   const auto t = out.column("t"), u = out.column("command"), d = out.column("d_input");
   const auto x2 = out.column("y_1"), sigma = out.column("sigma");
-  const bool sta = has(fmt::format("{}", fmt::join(out.columns, ",")), "memory.w");
+  const bool sta = std::ranges::find(out.columns, "memory.w") != out.columns.end();
   const auto w = sta ? out.column("memory.w") : std::vector<double>{};
   double sum2 = 0.0, ud = 0.0;
   for (std::size_t k = 0; k < t.size(); ++k) {
@@ -300,20 +300,18 @@ void expect_order(const std::vector<Rung>& l, F f, double expected, const char* 
 }
 
 void print_rungs(const char* title, const std::vector<Rung>& l) {
-  fmt::print("{}\n  {:>9} {:>11} {:>6} {:>12} {:>6} {:>11} {:>9} {:>8}\n", title, "h",
-             "max|sigma|", "order", "tv_per_s", "order", "rms(u+p)", "max|s|/hP", "P_dot");
+  fmt::print("{}\n  {:>9} {:>11} {:>6} {:>12} {:>6} {:>11} {:>9} {:>8}\n", title, "h", "max|sigma|",
+             "order", "tv_per_s", "order", "rms(u+p)", "max|s|/hP", "P_dot");
   for (std::size_t i = 0; i < l.size(); ++i) {
     const Rung& r = l[i];
     const bool next = i + 1 < l.size();
-    fmt::print("  {:>9.3g} {:>11.4g} {:>6} {:>12.4g} {:>6} {:>11.4g} {:>9.4f} {:>8.4f}\n", r.h,
-               r.m.max_abs_sigma,
-               next ? fmt::format("{:.2f}", order(r.m.max_abs_sigma, l[i + 1].m.max_abs_sigma))
-                    : "",
-               r.m.command_tv_per_s,
-               next ? fmt::format("{:.2f}", order(r.m.command_tv_per_s,
-                                                  l[i + 1].m.command_tv_per_s))
-                    : "",
-               r.eq_rms, r.m.max_abs_sigma / (r.h * r.P), r.Pdot);
+    fmt::print(
+        "  {:>9.3g} {:>11.4g} {:>6} {:>12.4g} {:>6} {:>11.4g} {:>9.4f} {:>8.4f}\n", r.h,
+        r.m.max_abs_sigma,
+        next ? fmt::format("{:.2f}", order(r.m.max_abs_sigma, l[i + 1].m.max_abs_sigma)) : "",
+        r.m.command_tv_per_s,
+        next ? fmt::format("{:.2f}", order(r.m.command_tv_per_s, l[i + 1].m.command_tv_per_s)) : "",
+        r.eq_rms, r.m.max_abs_sigma / (r.h * r.P), r.Pdot);
   }
 }
 
@@ -341,14 +339,216 @@ TEST(ImplicitSmcLadder, TextbookPerfectGainStopsSwitching) {
     // Hence the ratio of the total variations is at least tv_min / Ṗ ∝ 1/h.
     const double ratio = e.m.command_tv_per_s / r.m.command_tv_per_s;
     EXPECT_GE(ratio, tv_min / r.Pdot);
-    fmt::print("  h = {:.3g}: tv ratio explicit/implicit = {:.1f} (asserted >= {:.1f})\n", h,
-               ratio, tv_min / r.Pdot);
+    fmt::print("  h = {:.3g}: tv ratio explicit/implicit = {:.1f} (asserted >= {:.1f})\n", h, ratio,
+               tv_min / r.Pdot);
   }
-  expect_order(ex, [](const Rung& r) { return r.m.max_abs_sigma; }, 1.0, "explicit max|sigma|");
-  expect_order(im, [](const Rung& r) { return r.m.max_abs_sigma; }, 1.0, "implicit max|sigma|");
-  expect_order(im, [](const Rung& r) { return r.eq_rms; }, 1.0, "implicit rms(u + p)");
-  expect_order(ex, [](const Rung& r) { return 1.0 / r.m.command_tv_per_s; }, 1.0,
-               "explicit 1/tv");
+  expect_order(
+      ex, [](const Rung& r) { return r.m.max_abs_sigma; }, 1.0, "explicit max|sigma|");
+  expect_order(
+      im, [](const Rung& r) { return r.m.max_abs_sigma; }, 1.0, "implicit max|sigma|");
+  expect_order(
+      im, [](const Rung& r) { return r.eq_rms; }, 1.0, "implicit rms(u + p)");
+  expect_order(
+      ex, [](const Rung& r) { return 1.0 / r.m.command_tv_per_s; }, 1.0, "explicit 1/tv");
+}
+
+TEST(ImplicitSmcLadder, TextbookWrongButStableGainBiasesSigmaByTheGainRatio) {
+  // ĝ > g/2: |a| = |1 − g/ĝ| < 1, σ = (ĝ/g) δ ± E (header): no switching, σ scaled by ĝ/g.
+  for (double g_hat : {2.0, 0.6}) {
+    const auto im = ladder([g_hat] { return smc1_implicit(kK, g_hat, 0.0); });
+    print_rungs(fmt::format("textbook, smc1_implicit, g_hat = {} g", g_hat).c_str(), im);
+    const double a = 1.0 - 1.0 / g_hat;
+    for (const Rung& r : im) {
+      const double h = r.h, E = std::fabs(a) * h * h * r.Pdot / ((1 - a) * (1 - std::fabs(a)));
+      SCOPED_TRACE(fmt::format("g_hat = {}, h = {}", g_hat, h));
+      EXPECT_LT(r.m.max_abs_sigma, h * g_hat * kK);  // the linear zone of the nominal model
+      EXPECT_LE(r.m.max_abs_sigma, g_hat * (h * r.P + h * h * r.Pdot / 2) + E);
+      EXPECT_GE(r.m.max_abs_sigma, g_hat * (h * r.P - h * h * r.Pdot / 2) - E);
+      // |Δσ| ≤ h² Ṗ / (1 − |a|), u = −σ/(h ĝ): the command stays smooth.
+      EXPECT_LE(r.m.command_tv_per_s, r.Pdot / (g_hat * (1 - std::fabs(a))));
+    }
+    expect_order(
+        im, [](const Rung& r) { return r.m.max_abs_sigma; }, 1.0, "max|sigma|");
+  }
+}
+
+TEST(ImplicitSmcLadder, TextbookHalvedGainBringsTheChatteringBack) {
+  // The sampled loop with u_k = −σ_k/(h ĝ) in (x1, x2) is x⁺ = [[1 − 0.75h/ĝ, h − h/(2ĝ)],
+  // [−1.5/ĝ, 1 − 1/ĝ]] x: an eigenvalue leaves the unit disc through −1 exactly at ĝ = g/2, for
+  // every h. At ĝ = g/2 the eigenvalues are 1 − 1.5 h (the surface's e^{−1.5 t}) and −1: the
+  // alternating mode left by the reaching neither grows nor decays, and the command chatters
+  // by ±A/(h ĝ), far above the smooth law's total variation bound Ṗ.
+  const auto half = ladder([] { return smc1_implicit(kK, 0.5, 0.0); });
+  print_rungs("textbook, smc1_implicit, g_hat = 0.5 g", half);
+  for (const Rung& r : half) {
+    SCOPED_TRACE(fmt::format("h = {}", r.h));
+    EXPECT_GT(r.m.command_tv_per_s, 10.0 * r.Pdot);
+    EXPECT_NEAR(r.alt_last / r.alt_first, 1.0, 0.05);  // undamped (a stable law: |a|^(1/h)/s)
+    fmt::print("  h = {:.3g}: max|sigma_(k+1) - sigma_k| first second {:.4g}, last {:.4g}\n", r.h,
+               r.alt_first, r.alt_last);
+  }
+  // ĝ < g/2 (|a| = 1.22): the linear zone repels, the law is the explicit relay again.
+  const auto ex = ladder([] { return smc1(kK, 0.0); });
+  const auto low = ladder([] { return smc1_implicit(kK, 0.45, 0.0); });
+  print_rungs("textbook, smc1_implicit, g_hat = 0.45 g", low);
+  for (std::size_t i = 0; i < kSteps.size(); ++i)
+    EXPECT_GE(low[i].m.command_tv_per_s, 0.9 * ex[i].m.command_tv_per_s) << kSteps[i];
+}
+
+TEST(ImplicitSuperTwistingLadder, TextbookStaysInTheDiscreteSlidingSet) {
+  // C = 4: λ = 3, α = 4.4 for both laws. In the set σ̃ = 0, z_k = δ_{k−1} − δ_{k−2}, |z_k| ≤ h² Ṗ
+  // ≤ h² g α = b: the set is invariant while Ṗ ≤ g α, and there σ_{k+1} = δ_k as for smc1_implicit.
+  auto params = [] {
+    ImplicitSuperTwistingParams p = sta_params(0.0, 0.0, 1.0, 0.0);
+    p.C = 4.0;
+    return p;
+  };
+  const auto im = ladder([&] { return std::make_shared<ImplicitSuperTwisting>(params()); });
+  const auto ex = ladder([] {
+    SuperTwistingParams p;
+    p.C = 4.0, p.u0 = 0.0;
+    return std::make_shared<SuperTwisting>(p);
+  });
+  print_rungs("textbook, super_twisting (explicit), C = 4", ex);
+  print_rungs("textbook, super_twisting_implicit, C = 4, g = 1", im);
+  const double alpha = ImplicitSuperTwisting(params()).alpha();
+  for (const Rung& r : im) {
+    const double h = r.h;
+    SCOPED_TRACE(fmt::format("h = {}", h));
+    ASSERT_LT(r.Pdot, alpha);  // the condition of the set's invariance
+    EXPECT_TRUE(r.in_sliding_set);
+    EXPECT_LE(r.m.max_abs_sigma, h * r.P + h * h * r.Pdot / 2);
+    EXPECT_GE(r.m.max_abs_sigma, h * r.P - h * h * r.Pdot / 2);
+    EXPECT_LE(r.m.command_tv_per_s, r.Pdot);
+  }
+  // First order for the implicit law, second order for the explicit one (issue 13's ladder).
+  expect_order(
+      im, [](const Rung& r) { return r.m.max_abs_sigma; }, 1.0, "implicit max|sigma|");
+  expect_order(
+      ex, [](const Rung& r) { return r.m.max_abs_sigma; }, 2.0, "explicit max|sigma|");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Pantograph, Test 1's chain: smc1 → ideal actuator → saturation f_c ≤ 0 → pantograph, σ = λ − 100
+// N, K = 50 N, u0 = −40 N (the static wire force), g = C·B1 = b1/m2; 2 s (0 → 70 km/h), window
+// t ≥ 1 s. With σ > 0 the relay commands u0 − K = −90 N (f_c − u0 = −K); with σ < 0 it commands
+// u0 + K = +10 N, clipped to f_c = 0 (f_c − u0 = −u0 = 40 N).
+
+constexpr double kPantoK = 50.0, kPantoU0 = -40.0;
+
+struct PantoRung {
+  double T = 0.0;
+  Metrics m;
+  double D = 0.0;        ///< max drift of σ per sample [N of wire force] (drift_bound)
+  double N = 0.0;        ///< samples in the window
+  double mean_fc = 0.0;  ///< mean wire force f_c over the window [N]
+};
+
+PantoRung run_pantograph(std::shared_ptr<const Controller> c, double T) {
+  ClosedLoop loop;
+  loop.plant = std::make_shared<Pantograph>();
+  loop.actuator = std::make_shared<IdealGain>();
+  loop.controller = std::move(c);
+  loop.saturation = Saturation({.upper = 0.0});
+  RunSettings s = settings(2.0, T);
+  s.reference = 100.0;
+  s.t_eval_start_s = 1.0;
+  s.record_aux = false;
+  RunResult res;
+  const MemorySink out = run_ok(Simulator(std::move(loop), s), &res);
+  const auto t = out.column("t"), y = out.column("y"), f = out.column("plant_input");
+  std::vector<double> sigma(t.size());
+  for (std::size_t k = 0; k < t.size(); ++k) sigma[k] = y[k] - 100.0;
+  PantoRung r{.T = T, .m = res.metrics};
+  r.D = drift_bound(t, sigma, f, T, Pantograph().cb1(), kPantoU0, 1.0 - 1.5 * T);
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= 1.0 - 1e-9) r.mean_fc += f[k], r.N += 1.0;
+  r.mean_fc /= r.N;
+  return r;
+}
+
+TEST(ImplicitSmcLadder, PantographTestOneChain) {
+  const double g = Pantograph().cb1();
+  std::vector<PantoRung> ex, im;
+  for (double T : {1e-4, 5e-5, 2.5e-5}) {
+    ex.push_back(run_pantograph(smc1(kPantoK, kPantoU0), T));
+    im.push_back(run_pantograph(smc1_implicit(kPantoK, g, kPantoU0), T));
+  }
+  fmt::print("pantograph, Test 1's chain, K = 50 N, g = C B1 = {:.2f} 1/s\n", g);
+  fmt::print("  {:>8} {:>12} {:>12} {:>11} {:>11} {:>8} {:>8} {:>9} {:>9} {:>8}\n", "T",
+             "ex max|s|", "im max|s|", "ex tv/s", "im tv/s", "ex sat", "im sat", "ex f_c", "im f_c",
+             "ex D");
+  for (std::size_t i = 0; i < ex.size(); ++i)
+    fmt::print(
+        "  {:>8.3g} {:>12.4g} {:>12.4g} {:>11.4g} {:>11.4g} {:>8.3f} {:>8.3f} {:>9.3f} "
+        "{:>9.3f} {:>8.3f}\n",
+        ex[i].T, ex[i].m.max_abs_sigma, im[i].m.max_abs_sigma, ex[i].m.command_tv_per_s,
+        im[i].m.command_tv_per_s, ex[i].m.saturation_fraction, im[i].m.saturation_fraction,
+        ex[i].mean_fc, im[i].mean_fc, ex[i].D);
+  for (std::size_t i = 0; i < ex.size(); ++i) {
+    const PantoRung &e = ex[i], &r = im[i];
+    const double T = r.T;
+    SCOPED_TRACE(fmt::format("T = {}", T));
+    // Implicit: never leaves its linear zone (no switching), never reaches the saturation.
+    EXPECT_LT(r.m.max_abs_sigma, T * g * kPantoK);
+    EXPECT_EQ(r.m.saturation_fraction, 0.0);
+    // Explicit: the relay's band and its switching (header, with k_down = K, k_up = −u0).
+    ASSERT_LT(e.D, -kPantoU0);
+    EXPECT_LE(e.m.max_abs_sigma, T * g * (kPantoK + e.D));
+    EXPECT_GE(e.m.command_tv_per_s, relay_tv_bound(kPantoK, -kPantoU0, e.D, 2 * kPantoK, e.N, T));
+    EXPECT_GT(e.m.saturation_fraction, 0.0);  // the +10 N half of the relay is clipped
+    // The relay's bound is 2K (2N/(R+ + R−) − 2)/((N − 1) T) ≈ 6.7e5 N/s at T = 1e-4 (R+ = 1,
+    // R− = 2) and grows as 1/T; the implicit law's is the variation of the equivalent control
+    // (a few N/s, converging below): four orders of magnitude at least.
+    EXPECT_GT(e.m.command_tv_per_s / r.m.command_tv_per_s, 1e4);
+  }
+  for (std::size_t i = 0; i + 1 < ex.size(); ++i) {
+    SCOPED_TRACE(fmt::format("T = {}", ex[i].T));
+    // Both bands are first order in T.
+    EXPECT_NEAR(order(ex[i].m.max_abs_sigma, ex[i + 1].m.max_abs_sigma), 1.0, 0.3);
+    EXPECT_NEAR(order(im[i].m.max_abs_sigma, im[i + 1].m.max_abs_sigma), 1.0, 0.3);
+    // The implicit command is the equivalent control one sample late: its variation converges
+    // as T → 0 (that of the wire force the plant needs), while the relay's grows as 1/T.
+    EXPECT_NEAR(im[i].m.command_tv_per_s / im[i + 1].m.command_tv_per_s, 1.0, 0.1);
+    EXPECT_NEAR(order(ex[i].m.command_tv_per_s, ex[i + 1].m.command_tv_per_s), -1.0, 0.3);
+    // The relay's mean wire force (its duty cycle) is the equivalent control that the implicit
+    // law outputs directly: the two means meet at first order in T.
+    EXPECT_NEAR(order(std::fabs(ex[i].mean_fc - im[i].mean_fc),
+                      std::fabs(ex[i + 1].mean_fc - im[i + 1].mean_fc)),
+                1.0, 0.3);
+  }
+}
+
+TEST(ImplicitSmcLadder, PantographWrongGain) {
+  // In its linear zone the law is u = u0 − σ/(T ĝ): ĝ = 2 g doubles the bias of σ up to O(T)
+  // (σ ≈ (ĝ/g) ∫ drift, header) and stays smooth; ĝ = g/2 puts the sampled loop at the stability
+  // limit (the eigenvalue 1 − g/ĝ = −1 of the textbook loop), where the plant's other modes
+  // decide: here the alternation grows, more so the smaller T, and the chattering returns.
+  const double g = Pantograph().cb1();
+  std::vector<double> bias_error;
+  double tv_half_prev = 0.0;
+  fmt::print(
+      "pantograph, Test 1's chain, smc1_implicit with a wrong g_hat\n  {:>8} {:>14} {:>14} "
+      "{:>12} {:>12} {:>12}\n",
+      "T", "max|s| g_hat=g", "max|s| g_hat=2g", "tv/s g_hat=g", "tv/s 2g", "tv/s g/2");
+  for (double T : {1e-4, 5e-5, 2.5e-5}) {
+    const PantoRung r = run_pantograph(smc1_implicit(kPantoK, g, kPantoU0), T);
+    const PantoRung twice = run_pantograph(smc1_implicit(kPantoK, 2 * g, kPantoU0), T);
+    const PantoRung half = run_pantograph(smc1_implicit(kPantoK, g / 2, kPantoU0), T);
+    fmt::print("  {:>8.3g} {:>14.4g} {:>14.4g} {:>12.4g} {:>12.4g} {:>12.4g}\n", T,
+               r.m.max_abs_sigma, twice.m.max_abs_sigma, r.m.command_tv_per_s,
+               twice.m.command_tv_per_s, half.m.command_tv_per_s);
+    SCOPED_TRACE(fmt::format("T = {}", T));
+    EXPECT_LT(twice.m.max_abs_sigma, T * 2 * g * kPantoK);                   // no switching
+    EXPECT_NEAR(twice.m.command_tv_per_s / r.m.command_tv_per_s, 1.0, 0.1);  // smooth
+    bias_error.push_back(2.0 - twice.m.max_abs_sigma / r.m.max_abs_sigma);
+    EXPECT_GT(half.m.command_tv_per_s, r.m.command_tv_per_s);
+    EXPECT_GT(half.m.command_tv_per_s, tv_half_prev);  // grows as T shrinks
+    tv_half_prev = half.m.command_tv_per_s;
+  }
+  // The bias factor tends to ĝ/g = 2 at first order in T.
+  for (std::size_t i = 0; i + 1 < bias_error.size(); ++i)
+    EXPECT_NEAR(order(bias_error[i], bias_error[i + 1]), 1.0, 0.3) << i;
 }
 
 }  // namespace

@@ -20,10 +20,12 @@
 ///                    value that lands on the surface: a discrete equivalent control);
 ///   |σ_k| > T g K:  u_k = u0 − K sgn σ_k,     σ_{k+1} = σ_k − T g K sgn σ_k (the relay).
 ///
-/// With the perfect gain and |d| ≤ D < K g on the surface, σ_{k+1} = ∫ d over the sample
-/// (|σ| ≤ T D), the command follows the equivalent control −d/g with one sample of delay and
-/// stops switching. With a wrong nominal gain ĝ the linear branch multiplies σ by 1 − g/ĝ each
-/// sample: ĝ > g/2 is stable (σ ≈ (ĝ/g) T d, a bias), ĝ ≤ g/2 brings the chattering back.
+/// With the perfect gain and |d| ≤ D < g K, σ_{k+1} = ∫ d over the sample (|σ| ≤ T D), and
+/// u_k − u0 = −(mean of d over the last sample)/g: the equivalent control, half a sample late; the
+/// command stops switching. In its linear zone the law is the proportional u = u0 − σ/(T g), so a
+/// wrong g acts as a wrong T: with the plant's true gain g*, σ is multiplied by 1 − g*/g each
+/// sample; g > g*/2 is stable (σ ≈ (g/g*) ∫ d, a bias), g ≤ g*/2 brings the chattering back.
+/// g > 0: for a σ whose input gain is negative, change the surface's sign.
 ///
 /// This is a separate controller, not a `discretization` key of smc1: it needs the model gain g
 /// that the explicit law has no use for, and has no boundary layer φ (its linear zone, |σ| ≤ TgK,
@@ -36,9 +38,9 @@
 namespace vsclab {
 
 struct ImplicitFirstOrderSmcParams {
-  double K = 200.0;        ///< switching gain [command unit]
+  double K = 200.0;         ///< switching gain [command unit]
   double g = 5000.0 / 7.6;  ///< nominal input gain of σ [σ unit / (s command unit)]; C·B1
-  double u0 = -40.0;       ///< constant offset [command unit]
+  double u0 = -40.0;        ///< constant offset [command unit]
   static const ParamSchema<ImplicitFirstOrderSmcParams>& schema();
 };
 
