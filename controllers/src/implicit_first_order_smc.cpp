@@ -35,8 +35,7 @@ namespace builtin {
 void register_smc1_implicit(Catalog& c) {
   add_component<ImplicitFirstOrderSmc>(
       c.controllers,
-      "implicit (backward-Euler) first-order SMC u = u0 - K proj[-1,1](sigma/(T g K)): "
-      "chattering-free with the nominal input gain g");
+      "first-order SMC, implicit: u = u0 - K proj[-1,1](sigma/(T g K)), g the input gain of sigma");
 }
 }  // namespace builtin
 }  // namespace vsclab

@@ -57,8 +57,7 @@ namespace builtin {
 void register_super_twisting_implicit(Catalog& c) {
   add_component<ImplicitSuperTwisting>(
       c.controllers,
-      "implicit (backward-Euler) super-twisting (Brogliato, Polyakov, Efimov): the step solved "
-      "exactly with the nominal input gain g");
+      "super-twisting, implicit: the backward-Euler step solved exactly (Brogliato et al.)");
 }
 }  // namespace builtin
 }  // namespace vsclab
