@@ -203,7 +203,8 @@ TEST_F(Cli, UnknownControllerListsTheKnownOnes) {
   const Result r = run_study(study("controller = { type = \"vsc3\" }\n"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("unknown controller \"vsc3\""), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("known controllers: hgo_vsc, passive, pi, smc1, super_twisting, vsc2"),
+  EXPECT_NE(r.out.find("known controllers: hgo_vsc, passive, pi, smc1, smc1_implicit, "
+                       "super_twisting, super_twisting_implicit, vsc2"),
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("s.toml:12"), std::string::npos) << r.out;

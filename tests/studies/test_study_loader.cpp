@@ -163,7 +163,8 @@ TEST(LoaderNames, AnUnknownComponentNameSaysThatPlugInsAddComponents) {
   EXPECT_EQ(error_of(text),
             at(text, "\"vsc3\"") +
                 ": run \"r\", controller: unknown controller \"vsc3\" (did you mean \"vsc2\"?); "
-                "known controllers: hgo_vsc, passive, pi, smc1, super_twisting, vsc2" +
+                "known controllers: hgo_vsc, passive, pi, smc1, smc1_implicit, super_twisting, "
+                "super_twisting_implicit, vsc2" +
                 hint);
   text = study("plant = { type = \"msd\" }\n");
   EXPECT_NE(error_of(text).find("unknown plant \"msd\""), std::string::npos) << error_of(text);
