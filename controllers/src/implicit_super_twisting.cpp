@@ -12,13 +12,7 @@ namespace vsclab {
 const ParamSchema<ImplicitSuperTwistingParams>& ImplicitSuperTwistingParams::schema() {
   using P = ImplicitSuperTwistingParams;
   static const auto s =
-      ParamSchema<P>(ImplicitSuperTwisting::kName)
-          .real("C", &P::C, "command unit/s", Range::positive(),
-                "bound of the perturbation's derivative")
-          .real("lambda", &P::lambda, "command unit/output unit^0.5", Range::non_negative(),
-                "gain of |sigma|^1/2; 0: 1.5 sqrt(C)")
-          .real("alpha", &P::alpha, "command unit/s", Range::non_negative(),
-                "integral gain; 0: 1.1 C")
+      with_super_twisting_gains(ParamSchema<P>(ImplicitSuperTwisting::kName))
           .real("g", &P::g, "sigma unit/(s command unit)", Range::positive(),
                 "nominal input gain of sigma (sigma' = g u + d): 1 for the double integrator, "
                 "C B1 = b1/m2 for the pantograph")

@@ -10,13 +10,7 @@ namespace vsclab {
 const ParamSchema<SuperTwistingParams>& SuperTwistingParams::schema() {
   using P = SuperTwistingParams;
   static const auto s =
-      ParamSchema<P>(SuperTwisting::kName)
-          .real("C", &P::C, "command unit/s", Range::positive(),
-                "bound of the perturbation's derivative")
-          .real("lambda", &P::lambda, "command unit/output unit^0.5", Range::non_negative(),
-                "gain of |e|^1/2; 0: 1.5 sqrt(C)")
-          .real("alpha", &P::alpha, "command unit/s", Range::non_negative(),
-                "integral gain; 0: 1.1 C")
+      with_super_twisting_gains(ParamSchema<P>(SuperTwisting::kName))
           .real("u0", &P::u0, "command unit", Range::any(), "constant command offset");
   return s;
 }

@@ -22,6 +22,17 @@ struct SuperTwistingGains {
 };
 SuperTwistingGains super_twisting_gains(double C, double lambda, double alpha);
 
+/// `s` with the parameters C, lambda and alpha that both super-twisting laws read (the same
+/// names, units, rules and docs), for a parameter struct P that has those members.
+template <class P>
+ParamSchema<P> with_super_twisting_gains(ParamSchema<P> s) {
+  s.real("C", &P::C, "command unit/s", Range::positive(), "bound of the perturbation's derivative")
+      .real("lambda", &P::lambda, "command unit/output unit^0.5", Range::non_negative(),
+            "gain of |e|^1/2; 0: 1.5 sqrt(C)")
+      .real("alpha", &P::alpha, "command unit/s", Range::non_negative(), "integral gain; 0: 1.1 C");
+  return s;
+}
+
 struct SuperTwistingParams {
   double C = 1e5;       ///< bound of the perturbation's derivative [command unit / s]
   double lambda = 0.0;  ///< [command unit / output unit^½]; 0: 1.5 √C
