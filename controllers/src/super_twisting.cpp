@@ -10,22 +10,21 @@ namespace vsclab {
 const ParamSchema<SuperTwistingParams>& SuperTwistingParams::schema() {
   using P = SuperTwistingParams;
   static const auto s =
-      ParamSchema<P>(SuperTwisting::kName)
-          .real("C", &P::C, "command unit/s", Range::positive(),
-                "bound of the perturbation's derivative")
-          .real("lambda", &P::lambda, "command unit/output unit^0.5", Range::non_negative(),
-                "gain of |e|^1/2; 0: 1.5 sqrt(C)")
-          .real("alpha", &P::alpha, "command unit/s", Range::non_negative(),
-                "integral gain; 0: 1.1 C")
+      with_super_twisting_gains(ParamSchema<P>(SuperTwisting::kName))
           .real("u0", &P::u0, "command unit", Range::any(), "constant command offset");
   return s;
+}
+
+SuperTwistingGains super_twisting_gains(double C, double lambda, double alpha) {
+  return {lambda > 0.0 ? lambda : 1.5 * std::sqrt(C), alpha > 0.0 ? alpha : 1.1 * C};
 }
 
 SuperTwisting::SuperTwisting(const Params& p)
     : Controller(kName, 1, 1, 1, 0, ControllerInput::SlidingVariable), p_(p) {
   Params::schema().validate(p_);
-  lambda_ = p_.lambda > 0.0 ? p_.lambda : 1.5 * std::sqrt(p_.C);
-  alpha_ = p_.alpha > 0.0 ? p_.alpha : 1.1 * p_.C;
+  const SuperTwistingGains gains = super_twisting_gains(p_.C, p_.lambda, p_.alpha);
+  lambda_ = gains.lambda;
+  alpha_ = gains.alpha;
 }
 
 void SuperTwisting::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
