@@ -92,6 +92,9 @@ void register_abstraction_cases() {
   benchmark::RegisterBenchmark("ratio/test2", ratio)
       ->UseManualTime()
       ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("ratio_metrics/test2", ratio_metrics)
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
 }
 
 }  // namespace vsclab::bench

@@ -10,8 +10,12 @@
 namespace vsclab {
 namespace {
 
-/// A peak is clear when it is this many times its local floor (20 dB).
-constexpr double kPeakFactor = 10.0;
+/// An oscillation is clear when its largest bin is kLineFactor times the band's median (about
+/// 14 dB: white noise over 30 000 bins reaches about 3.9 times), or when the magnitude averaged
+/// over kSmoothBins bins reaches kBandFactor times it (about 10 dB: a broad hump).
+constexpr double kLineFactor = 5.0;
+constexpr double kBandFactor = 3.0;
+constexpr std::size_t kSmoothBins = 17;
 constexpr double kNoPeak = std::numeric_limits<double>::quiet_NaN();
 
 /// One thread's transform and buffers, reused from call to call: Eigen's FFT keeps its plan
@@ -20,12 +24,13 @@ constexpr double kNoPeak = std::numeric_limits<double>::quiet_NaN();
 struct SpectrumWorkspace {
   Eigen::FFT<double> fft;
   std::vector<double> hann, windowed;
-  std::vector<double> scratch;  ///< the magnitudes around a peak (clear_peak)
+  std::vector<double> scratch;  ///< the magnitudes of the considered band (clear_peak)
   std::vector<std::complex<double>> bins;
 
   SpectrumWorkspace() { fft.SetFlag(Eigen::FFT<double>::HalfSpectrum); }
   const std::vector<double>& hann_of(std::size_t n) {
-    if (hann.size() != n) {  // 0.5 − 0.5 cos(2πi/(n − 1))
+    if (scratch.capacity() < n) scratch.reserve(n);  // the band of clear_peak: at most m/2 < n
+    if (hann.size() != n) {                          // 0.5 − 0.5 cos(2πi/(n − 1))
       hann.resize(n);
       const double step = 2.0 * std::numbers::pi / static_cast<double>(n - 1);
       for (std::size_t i = 0; i < n; ++i)
@@ -35,19 +40,28 @@ struct SpectrumWorkspace {
   }
 };
 
-/// Whether bin `best` of the magnitudes in [k0, k_end) is a peak that stands clearly above the
-/// spectrum: not on an edge of the considered band (a spectrum that only falls or rises with
-/// frequency, a transient, has its maximum there), and at least kPeakFactor times the median
-/// magnitude of the bins from half to twice its frequency (the local floor).
+/// Whether the spectrum has an oscillation that stands clearly above its floor: the largest
+/// bin `best` of the band [k0, k_end) is not on an edge of the band (a spectrum that only falls or
+/// rises with frequency, such as a transient's, has its maximum there), and it is a line
+/// kLineFactor times the band's median, or the magnitude averaged over kSmoothBins neighbouring
+/// bins reaches kBandFactor times the median somewhere: a broad chattering hump counts (a sampled
+/// relay's switching is not one line), white noise does not.
 bool clear_peak(SpectrumWorkspace& ws, std::size_t k0, std::size_t k_end, std::size_t best,
                 double best_mag) {
   if (best == k0 || best + 1 >= k_end) return false;
-  const std::size_t lo = std::max(k0, best / 2), hi = std::min(k_end, 2 * best + 1);
-  std::vector<double>& around = ws.scratch;
-  around.clear();
-  for (std::size_t k = lo; k < hi; ++k) around.push_back(std::abs(ws.bins[k]));
-  std::nth_element(around.begin(), around.begin() + around.size() / 2, around.end());
-  return best_mag >= kPeakFactor * around[around.size() / 2];
+  std::vector<double>& band = ws.scratch;  // reserved for the largest band: no allocation here
+  band.clear();
+  for (std::size_t k = k0; k < k_end; ++k) band.push_back(std::abs(ws.bins[k]));
+  const std::size_t w = std::min(kSmoothBins, band.size());
+  double sum = 0.0, best_avg = 0.0;
+  for (std::size_t i = 0; i < band.size(); ++i) {
+    sum += band[i];
+    if (i >= w) sum -= band[i - w];
+    if (i + 1 >= w) best_avg = std::max(best_avg, sum / static_cast<double>(w));
+  }
+  std::nth_element(band.begin(), band.begin() + band.size() / 2, band.end());
+  const double median = band[band.size() / 2];
+  return best_mag >= kLineFactor * median || best_avg >= kBandFactor * median;
 }
 
 }  // namespace

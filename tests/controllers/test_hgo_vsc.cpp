@@ -114,7 +114,7 @@ TEST(HgoVsc, EstimateClippingProtectsTheLawFromPeaking) {
   const double x[] = {100.0, -1e6};  // a peaking estimate
   const double y[] = {0.0}, r[] = {0.0};
   double u[1];
-  c.sample({0.0, 1e-3, y, r}, Span(), x, u);
+  c.sample({0.0, 1e-3, y, r, {}}, Span(), x, u);             // a law on the measurement: no sigma
   EXPECT_DOUBLE_EQ(u[0], -5.0 * (-1.0 + 1.0 * 1.0) / 10.0);  // σ̂ = clip(ê2) + c1 clip(ê1) = −1 + 1
 }
 

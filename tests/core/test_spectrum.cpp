@@ -46,12 +46,20 @@ double dft_dominant(const std::vector<double>& x, double dt, double min_hz) {
   std::size_t best = 0;
   for (std::size_t k = k0; k < m / 2; ++k)
     if (a[k] > a[best] || best == 0) best = k;
-  // A clear peak: not on an edge, and 10 times the median of the bins from half to twice it.
+  // A clear oscillation: the peak is not on an edge of the band, and it is 5 times the band's
+  // median, or a 17-bin average of the magnitude reaches 3 times it.
   if (best == k0 || best + 1 >= m / 2) return std::nan("");
-  std::vector<double> around(a.begin() + static_cast<long>(std::max(k0, best / 2)),
-                             a.begin() + static_cast<long>(std::min(m / 2, 2 * best + 1)));
-  std::sort(around.begin(), around.end());
-  if (a[best] < 10.0 * around[around.size() / 2]) return std::nan("");
+  std::vector<double> band(a.begin() + static_cast<long>(k0), a.begin() + static_cast<long>(m / 2));
+  const std::size_t width = std::min<std::size_t>(17, band.size());
+  double best_avg = 0.0;
+  for (std::size_t i = 0; i + width <= band.size(); ++i) {
+    double sum = 0.0;
+    for (std::size_t j = i; j < i + width; ++j) sum += band[j];
+    best_avg = std::max(best_avg, sum / static_cast<double>(width));
+  }
+  std::sort(band.begin(), band.end());
+  const double median = band[band.size() / 2];
+  if (a[best] < 5.0 * median && best_avg < 3.0 * median) return std::nan("");
   double shift = 0.0;
   if (best + 1 < m / 2 && best > k_min) {
     const double l = std::log(std::max(a[best - 1] / a[best], 1e-300));
@@ -133,24 +141,39 @@ TEST(coreSpectrum, ScaleDoesNotMoveThePeakAndDegenerateInputsGiveZero) {
 
 TEST(coreSpectrum, NoChatteringWithoutAClearPeak) {
   // A smooth transient (a decaying exponential, as a well-damped loop's error), white noise, and
-  // the two together: no peak stands 10 times above its neighbourhood.
+  // the two together: no oscillation stands above the floor.
   const std::size_t n = 20000;
   const double dt = 1e-3;
-  std::vector<double> transient(n), noise(n), both(n);
+  std::vector<double> transient(n), noise(n), both(n), hump(n, 0.0);
   std::uint64_t s = 5;
-  for (std::size_t i = 0; i < n; ++i) {
+  auto uniform = [&] {
     s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(s >> 11) * 0x1.0p-53 - 0.5;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
     transient[i] = std::exp(-3.0 * dt * static_cast<double>(i));
-    noise[i] = static_cast<double>(s >> 11) * 0x1.0p-53 - 0.5;
+    noise[i] = uniform();
     both[i] = transient[i] + 0.01 * noise[i];
   }
   for (const auto* x : {&transient, &noise, &both})
     EXPECT_TRUE(std::isnan(dominant_frequency_hz(*x, dt, 5.0)))
         << dominant_frequency_hz(*x, dt, 5.0);
-  // A line 1/20 of the transient's size over the same noise is a peak.
+  // A line 1/20 of the transient's size over the same noise is an oscillation.
+  std::vector<double> line = both;
   for (std::size_t i = 0; i < n; ++i)
-    both[i] += 0.05 * std::sin(2.0 * std::numbers::pi * 47.0 * dt * static_cast<double>(i));
-  EXPECT_NEAR(dominant_frequency_hz(both, dt, 5.0), 47.0, 0.01);
+    line[i] += 0.05 * std::sin(2.0 * std::numbers::pi * 47.0 * dt * static_cast<double>(i));
+  EXPECT_NEAR(dominant_frequency_hz(line, dt, 5.0), 47.0, 0.01);
+  // So is a broad hump, as a sampled relay's chattering: 40 random-phase tones over 180–220 Hz,
+  // none of them a dominant line, over the noise.
+  for (int j = 0; j < 40; ++j) {
+    const double f = 180.0 + 1.0 * j, ph = 2.0 * std::numbers::pi * (uniform() + 0.5);
+    for (std::size_t i = 0; i < n; ++i)
+      hump[i] += 0.01 * std::sin(2.0 * std::numbers::pi * f * dt * static_cast<double>(i) + ph);
+  }
+  for (std::size_t i = 0; i < n; ++i) hump[i] += 0.01 * noise[i];
+  const double f_hump = dominant_frequency_hz(hump, dt, 5.0);
+  EXPECT_GE(f_hump, 179.0);
+  EXPECT_LE(f_hump, 220.0);
 }
 
 }  // namespace
