@@ -4,6 +4,7 @@ find_package(CLI11 REQUIRED)
 
 add_library(vsclab_studies
   src/builtin.cpp
+  src/case_layer.cpp
   src/dotted_key.cpp
   src/figure_config.cpp
   src/key_location.cpp
@@ -30,6 +31,7 @@ add_library(vsclab_studies
   src/summary_json.cpp
   src/study_outputs.cpp
   src/figures.cpp
+  src/gnuplot_script.cpp
   src/report.cpp
   src/report_sweeps.cpp
   src/report_text.cpp

@@ -26,6 +26,18 @@ void Progress::step(bool failed) {
   draw(false);
 }
 
+void Progress::set_note(std::string note) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  note_ = std::move(note);
+}
+
+void Progress::advance(std::size_t n) {
+  if (!enabled_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  done_ += n;
+  draw(false);
+}
+
 void Progress::clear() {
   if (!enabled_ || !shown_) return;
   fmt::print(out_, "\r\033[K");
@@ -57,11 +69,12 @@ void Progress::draw(bool force) {
   } else if (done_ == total_) {
     eta = fmt::format("done in {:.1f} s", elapsed);
   }
-  fmt::print(out_, "\r\033[K{}: {}/{} runs ({:.0f} %)  {:.1f} runs/s  {}{}{}", label_, done_,
-             total_,
+  fmt::print(out_, "\r\033[K{}: {}/{} {} ({:.0f} %)  {:.1f} {}/s  {}{}{}{}", label_, done_, total_,
+             unit_,
              total_ ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0,
-             rate, eta, failed_ ? fmt::format("  {} failed", failed_) : "",
-             resumed_ ? fmt::format("  ({} resumed)", resumed_) : "");
+             rate, unit_, eta, failed_ ? fmt::format("  {} failed", failed_) : "",
+             resumed_ ? fmt::format("  ({} resumed)", resumed_) : "",
+             note_.empty() ? "" : "  " + note_);
   std::fflush(out_);
   shown_ = true;
 }

@@ -68,10 +68,10 @@ std::string random_distribution(const RandomParam& p) {
   return fmt::format("integers {} … {}", p.a, p.b);
 }
 
-std::string sweep_random_keys(const Study& st, const SweepConfig& sc) {
+std::string sweep_random_keys(const SweepConfig& sc) {
   if (sc.random.empty()) return "";
   std::string r =
-      fmt::format("Random keys (study seed {}, {}):\n\n", st.seed,
+      fmt::format("Random keys ({} seed {}, {}):\n\n", sc.own_seed ? "sweep" : "study", sc.seed,
                   sc.common_random_numbers
                       ? "common random numbers: draw d is the same for every base and grid point"
                       : "an independent stream per case");
@@ -162,7 +162,7 @@ std::string sweep_case_table(const Study& st, const StudyOutcome& outcome, const
 std::string sweep_section(const PreparedStudy& ps, const StudyOutcome& outcome,
                           const SweepConfig& sc) {
   const std::string best = best_case(ps, outcome, sc);
-  std::string r = sweep_heading(sc) + sweep_grid(sc) + sweep_random_keys(ps.study, sc);
+  std::string r = sweep_heading(sc) + sweep_grid(sc) + sweep_random_keys(sc);
   r += fmt::format("Every case: `sweep_{}.csv` and `sweep_{}.json`.\n\n", sc.name, sc.name);
   r += sweep_statistics(ps, outcome, sc) + sweep_selection(sc, best);
   return r + sweep_case_table(ps.study, outcome, sc, best);

@@ -78,7 +78,8 @@ void StudyFile::add_override(const std::string& text) {
 }
 
 void StudyFile::check_top_level() const {
-  check_keys(root_, doc_, "study file", {"study", "defaults", "run", "sweep", "figure", "report"});
+  check_keys(root_, doc_, "study file",
+             {"study", "defaults", "run", "sweep", "figure", "report", "tune"});
 }
 
 void StudyFile::read_study_table(Study& st) const {
@@ -160,7 +161,7 @@ std::string StudyFile::run_location(const std::string& name) const {
   return fmt::format("{}:{}", source_, run_tables_.at(name)->source().begin.line);
 }
 
-RunSource StudyFile::run_source(const std::string& name) const {
+RunSource StudyFile::run_source(const std::string& name, const Layer* design) const {
   RunSource out{name, "", run_location(name), {}};
   if (auto g = generated_.find(name); g != generated_.end()) {
     // The base run as it is run (its file layers and --set <base>.*), the case's values, then
@@ -174,6 +175,7 @@ RunSource StudyFile::run_source(const std::string& name) const {
   } else {
     out.layers = file_layers(name);
   }
+  if (design) out.layers.push_back(*design);
   append_overrides(out.layers, "all");
   append_overrides(out.layers, name);
   return out;

@@ -7,7 +7,7 @@
 ///   [defaults], --set defaults.*, the extends chain (oldest ancestor first), the run,
 ///   --set all.*, --set <run>.*
 /// and, for a case of a sweep, the base run's layers up to --set <base>.*, the case's own layer,
-/// then --set all.* and --set <case>.*.
+/// then --set all.* and --set <case>.*. A tuning adds its design just above the run's own layer.
 
 #include <toml++/toml.h>
 
@@ -52,6 +52,8 @@ class StudyFile {
   const std::string& source() const { return source_; }
   /// The whole document as a layer (for the tables that are not run keys).
   const Layer& root() const { return root_; }
+  /// The parsed document (a tuning writes its tuned study file from a copy of it).
+  const toml::table& document() const { return doc_; }
 
   /// Refuses an unknown top-level key.
   void check_top_level() const;
@@ -71,8 +73,10 @@ class StudyFile {
 
   /// Refuses a `--set` whose head is neither defaults, all nor a run.
   void check_override_targets() const;
-  /// The layers of a run (file or generated) and where it is.
-  RunSource run_source(const std::string& name) const;
+  /// The layers of a run (file or generated) and where it is. `design`, if given, is a layer
+  /// placed just above the run's own table (a sweep case's own layer, or the [[run]] table):
+  /// the design a tuning evaluates, below `--set all.*` and `--set <run>.*`.
+  RunSource run_source(const std::string& name, const Layer* design = nullptr) const;
 
  private:
   struct Override {

@@ -3,12 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <map>
 #include <optional>
-#include <type_traits>
 #include <variant>
 
-#include "dotted_key.h"
+#include "case_layer.h"
 #include "run_key.h"
 #include "sweep_config.h"
 #include "toml_reader.h"
@@ -85,77 +83,6 @@ std::vector<std::vector<double>> relative_base_values(const SweepTable& s, BaseR
   return out;
 }
 
-/// Sets a parameter value at `key` of a filter's table.
-void assign_param(toml::table& t, const std::string& key, const ParamValue& v) {
-  std::visit(
-      [&](const auto& x) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(x)>, std::vector<double>>) {
-          toml::array a;
-          for (double e : x) a.push_back(e);
-          t.insert_or_assign(key, std::move(a));
-        } else {
-          t.insert_or_assign(key, x);
-        }
-      },
-      v);
-}
-
-/// The layer of one case, built key by key.
-class CaseLayer {
- public:
-  explicit CaseLayer(const SweepTable& s) : location_(s.keys_location()), context_(context(s)) {}
-
-  /// Sets `value` at the run key `key` ("controller.V", "filter2.tau_s", "step_s").
-  void set(const std::string& key, const toml::node& value) {
-    std::vector<std::string> parts = dotted_key_parts(key);
-    if (parts.empty()) refuse(key, "has an empty part");
-    const std::size_t f = filter_of_key(key);
-    if (f == 0) {
-      if (!insert_at(table_, parts, value)) refuse(key, "conflicts with another key of the sweep");
-      return;
-    }
-    parts.erase(parts.begin());
-    if (parts.front() == "type") refuse(key, "would change the type of the base run's filter");
-    if (!insert_at(filters_[f], parts, value))
-      refuse(key, "conflicts with another key of the sweep");
-  }
-
-  /// The base run's filter chain with this case's filterN values in it: its values as the base
-  /// resolved them (file paths included), so it goes in a layer of its own below the case's.
-  toml::table filter_chain(const RunConfig& base) const {
-    if (table_.contains("filters"))
-      refuse("filters", "conflicts with the filterN keys of the sweep");
-    toml::array chain;
-    for (std::size_t i = 0; i < base.filters.size(); ++i) {
-      const ComponentConfig& f = base.filters[i];
-      toml::table t;
-      t.insert("type", f.type);
-      for (const auto& [k, v] : f.params) assign_param(t, k, v);
-      if (auto set = filters_.find(i + 1); set != filters_.end())
-        for (auto&& [k, v] : set->second) t.insert_or_assign(k, v);
-      chain.push_back(std::move(t));
-    }
-    toml::table out;
-    out.insert("filters", std::move(chain));
-    return out;
-  }
-
-  /// Whether a filterN.<key> was set (the layer then needs the base run's filter chain).
-  bool sets_filters() const { return !filters_.empty(); }
-  toml::table take() { return std::move(table_); }
-
- private:
-  [[noreturn]] void refuse(const std::string& key, const char* why) const {
-    throw ConfigError(fmt::format(
-        "{}: {}: grid and random keys must be run keys such as \"controller.V\": \"{}\" {}",
-        location_, context_, key, why));
-  }
-
-  std::string location_, context_;
-  toml::table table_;
-  std::map<std::size_t, toml::table> filters_;  ///< per filter number, the keys set in it
-};
-
 /// "base = vsc2, draw 3, plant.v_max_m_s = 30, ...": what makes a case, for its description.
 std::string case_label(const SweepConfig& sc, std::size_t b, std::size_t d,
                        const std::vector<std::string>& row) {
@@ -169,12 +96,12 @@ std::string case_label(const SweepConfig& sc, std::size_t b, std::size_t d,
 
 /// Case c of the sweep: base b, grid point g and draw d with c = (b·G + g)·D + d. Appends its
 /// values as text to `row`.
-GeneratedRun make_case(const SweepTable& s, std::size_t c, std::uint64_t seed, BaseRuns& bases,
+GeneratedRun make_case(const SweepTable& s, std::size_t c, BaseRuns& bases,
                        const std::vector<std::vector<double>>& base_values,
                        std::vector<std::string>& row) {
   const SweepConfig& sc = s.config;
   const std::size_t b = c / s.per_base, d = c % s.draws;
-  CaseLayer layer(s);
+  CaseLayer layer(s.keys_location(), context(s), "grid and random keys", "the sweep");
   std::vector<std::size_t> pick(sc.grid_keys);
   std::size_t rest = (c % s.per_base) / s.draws;
   for (std::size_t k = sc.grid_keys; k-- > 0;) {  // the last grid key varies fastest
@@ -188,7 +115,7 @@ GeneratedRun make_case(const SweepTable& s, std::size_t c, std::uint64_t seed, B
   for (std::size_t r = 0; r < sc.random.size(); ++r) {
     RandomParam p = sc.random[r];
     p.base_value = base_values[b][r];
-    const double v = draw_random(p, seed, sc.name, sc.common_random_numbers ? d : c);
+    const double v = draw_random(p, sc.seed, sc.name, sc.common_random_numbers ? d : c);
     if (p.dist == "integers") {
       const auto i = static_cast<std::int64_t>(v);
       layer.set(p.key, toml::value<std::int64_t>(i));
@@ -211,12 +138,12 @@ GeneratedRun make_case(const SweepTable& s, std::size_t c, std::uint64_t seed, B
 }
 
 /// Adds the cases of one sweep to `file` and records them in the sweep's configuration.
-void add_cases(StudyFile& file, SweepTable& s, std::uint64_t seed, BaseRuns& bases) {
+void add_cases(StudyFile& file, SweepTable& s, BaseRuns& bases) {
   SweepConfig& sc = s.config;
   const auto base_values = relative_base_values(s, bases);
   for (std::size_t c = 0; c < s.cases; ++c) {
     std::vector<std::string> row;
-    GeneratedRun run = make_case(s, c, seed, bases, base_values, row);
+    GeneratedRun run = make_case(s, c, bases, base_values, row);
     if (file.has_run(run.name))
       throw ConfigError(fmt::format("{}: {}: generated run name \"{}\" is already taken",
                                     s.location, context(s), run.name));
@@ -242,7 +169,8 @@ std::vector<SweepConfig> read_sweeps(StudyFile& file, std::uint64_t seed,
     SweepTable s = read_sweep_table(file, *n.as_table());
     BaseRuns bases(s.config.bases, resolve);
     check_filter_keys(s, bases);
-    add_cases(file, s, seed, bases);
+    if (!s.config.own_seed) s.config.seed = seed;
+    add_cases(file, s, bases);
     out.push_back(std::move(s.config));
   }
   return out;

@@ -223,6 +223,14 @@ void read_header(const StudyFile& file, const toml::table& t, SweepConfig& sc) {
   sc.signals = get.flag("signals", sc.signals);
   sc.common_random_numbers = get.flag("common_random_numbers", sc.common_random_numbers);
   sc.stats = get.strs("stats", false);
+  if (const toml::node* sd = t.get("seed")) {
+    if (!sd->as_integer() || sd->as_integer()->get() < 0)
+      throw ConfigError(fmt::format(
+          "{}: {}: seed = {} must be an integer >= 0 (the root of this sweep's random draws)",
+          root.where(*sd), ctx, node_text(*sd)));
+    sc.seed = static_cast<std::uint64_t>(sd->as_integer()->get());
+    sc.own_seed = true;
+  }
 }
 
 }  // namespace
@@ -231,7 +239,7 @@ SweepTable read_sweep_table(const StudyFile& file, const toml::table& t) {
   const Layer& root = file.root();
   check_keys(root, t, "[[sweep]]",
              {"name", "base", "bases", "grid", "random", "draws", "common_random_numbers",
-              "signals", "select", "stats", "allow_failures"});
+              "signals", "select", "stats", "allow_failures", "seed"});
   SweepTable s;
   SweepConfig& sc = s.config;
   sc.name = TableReader(root, t, "[[sweep]]").str("name", true);

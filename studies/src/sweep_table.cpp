@@ -185,7 +185,7 @@ std::vector<std::string> write_sweep_tables(const PreparedStudy& ps, const Study
   }
   const json j = {{"sweep", sc.name},
                   {"study", st.name},
-                  {"seed", st.seed},
+                  {"seed", sc.seed},
                   {"bases", sc.bases},
                   {"keys", sc.keys},
                   {"grid_keys", sc.grid_keys},

@@ -144,6 +144,10 @@ struct SweepConfig {
   bool allow_failures = false;     ///< failed cases do not make the study fail (exit 0)
   bool signals = true;             ///< false: cases write no CSV (only the sweep table)
   bool common_random_numbers = true;
+  /// The root of the sweep's random draws: its own `seed` key if it has one (own_seed), else
+  /// [study] seed. A validation set is the training sweep's definition with another seed.
+  std::uint64_t seed = 0;
+  bool own_seed = false;
   std::int64_t draws = 0;         ///< random draws per base and grid point (0: no random keys)
   std::vector<std::string> keys;  ///< the grid keys, then the random keys
   std::size_t grid_keys = 0;      ///< how many of `keys` are grid keys
