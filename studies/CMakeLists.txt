@@ -31,7 +31,6 @@ add_library(vsclab_studies
   src/summary_json.cpp
   src/study_outputs.cpp
   src/figures.cpp
-  src/gnuplot_script.cpp
   src/report.cpp
   src/report_sweeps.cpp
   src/report_text.cpp
