@@ -23,11 +23,14 @@ std::string origin_note(const std::string& origin) {
   return "  [plug-in " + origin + "]";
 }
 
+/// The registry's entries, a name column as wide as its longest name (at least 20).
 template <class R>
 void list_registry(const R& reg) {
+  std::size_t width = 20;
+  for (const auto& [name, e] : reg.entries()) width = std::max(width, name.size());
   fmt::print("{}:\n", reg.kind());
   for (const auto& [name, e] : reg.entries())
-    fmt::print("  {:<20} {}{}\n", name, e.description, origin_note(e.origin));
+    fmt::print("  {:<{}} {}{}\n", name, width, e.description, origin_note(e.origin));
 }
 
 /// The cells of one row of a parameter table: parameter, type, unit, default, rule.

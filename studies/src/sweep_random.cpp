@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "vsclab/core/counter_random.h"
 #include "vsclab/core/sensor.h"
 
 namespace vsclab {
@@ -80,10 +81,7 @@ double draw_random(const RandomParam& p, std::uint64_t seed, const std::string& 
                    std::uint64_t index) {
   const std::uint64_t stream = stable_hash(sweep + "/" + (p.group.empty() ? p.key : p.group));
   const double u = counter_uniform(seed, stream, 2 * index);
-  auto gauss = [&] {
-    const double u2 = counter_uniform(seed, stream, 2 * index + 1);
-    return std::sqrt(-2.0 * std::log1p(-u)) * std::cos(2.0 * std::numbers::pi * u2);
-  };
+  auto gauss = [&] { return box_muller(u, counter_uniform(seed, stream, 2 * index + 1)); };
   if (p.truncated() && (p.dist == "normal" || p.dist == "normal_rel"))
     return draw_truncated(truncated_normal(p), u);
   if (p.dist == "uniform") return p.a + (p.b - p.a) * u;
