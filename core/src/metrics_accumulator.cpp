@@ -40,6 +40,15 @@ MetricsAccumulator::MetricsAccumulator(const RunSettings& s, double reach_band,
       plant_(plant_signals),
       plant_metrics_(std::move(plant_metrics)) {
   for (const auto& pm : plant_metrics_) m_.plant_names.push_back(pm.name);
+  // A signal that no metric reads other than as a flag needs no moments.
+  for (std::size_t i = 0; i < plant_.size(); ++i) {
+    bool flag_only = true;
+    for (const auto& pm : plant_metrics_)
+      if (static_cast<std::size_t>(pm.signal) == i && pm.statistic != Statistic::Fraction &&
+          pm.statistic != Statistic::Onsets)
+        flag_only = false;
+    plant_[i].flag_only = flag_only;
+  }
   m_.aux_at_max.reserve(aux_names.size());
   m_.aux_names = std::move(aux_names);
   // The error over the window, for its spectrum; means over blocks of steps keep at most 2^16

@@ -18,14 +18,21 @@
 namespace vsclab {
 
 /// Online statistics of one signal over the window: what the tracked output's and the plant's
-/// metrics (Statistic) need. Welford's update for the mean and the variance.
+/// metrics (Statistic) need. Welford's update for the mean and the variance. A signal read only
+/// as a flag (Fraction, Onsets) skips the moments (`flag_only`): one division less per step.
 struct SignalStats {
   std::int64_t n = 0, set = 0, onsets = 0;
   double mean = 0.0, m2 = 0.0, min = 0.0, max = 0.0, sum2 = 0.0, max_abs = 0.0;
   bool was_set = false;
+  bool flag_only = false;
 
   void add(double v) {
     ++n;
+    const bool on = v != 0.0;
+    if (on && !was_set) ++onsets;
+    if (on) ++set;
+    was_set = on;
+    if (flag_only) return;
     const double d = v - mean;
     mean += d / static_cast<double>(n);
     m2 += d * (v - mean);
@@ -33,10 +40,6 @@ struct SignalStats {
     max = n == 1 ? v : std::max(max, v);
     sum2 += v * v;
     max_abs = std::max(max_abs, std::fabs(v));
-    const bool on = v != 0.0;
-    if (on && !was_set) ++onsets;
-    if (on) ++set;
-    was_set = on;
   }
   double std_dev() const { return std::sqrt(m2 / static_cast<double>(n)); }
   double value(Statistic s) const;
