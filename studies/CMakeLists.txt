@@ -1,6 +1,9 @@
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+# pagmo2 (Debian libpagmo-dev): the optimizers of `vsclab tune`, linked privately and kept out of
+# the public headers (optimizer_pagmo.cpp only), so vsclab::studies's users do not need it.
+find_package(Pagmo REQUIRED)
 
 add_library(vsclab_studies
   src/builtin.cpp
@@ -41,7 +44,21 @@ add_library(vsclab_studies
   src/sweep_table.cpp
   src/cli.cpp
   src/catalog_listing.cpp
-  src/run_command.cpp)
+  src/run_command.cpp
+  src/tune_config.cpp
+  src/tune_objective.cpp
+  src/tuning_study.cpp
+  src/tuning_problem.cpp
+  src/tuning_batch.cpp
+  src/tuning_run.cpp
+  src/optimizer.cpp
+  src/optimizer_pagmo.cpp
+  src/tuned_study.cpp
+  src/tuning_outputs.cpp
+  src/tuning_figures.cpp
+  src/tuning_report.cpp
+  src/tuning.cpp
+  src/tune_command.cpp)
 add_library(vsclab::studies ALIAS vsclab_studies)
 vsclab_warnings(vsclab_studies)
 set_target_properties(vsclab_studies PROPERTIES EXPORT_NAME studies)
@@ -50,7 +67,7 @@ target_include_directories(vsclab_studies PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vsclab_studies
   PUBLIC vsclab::core vsclab::plants vsclab::controllers
-  PRIVATE Boost::headers CLI11::CLI11 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
+  PRIVATE Boost::headers CLI11::CLI11 Pagmo::pagmo tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(vsclab app/main.cpp)
 vsclab_warnings(vsclab)

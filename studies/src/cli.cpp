@@ -9,6 +9,7 @@
 
 #include "catalog_listing.h"
 #include "run_command.h"
+#include "tune_command.h"
 #include "vsclab/core/error.h"
 #include "vsclab/core/plugin.h"
 #include "vsclab/core/version.h"
@@ -22,6 +23,7 @@ namespace {
 struct CliArgs {
   std::vector<std::string> plugin_files;
   RunArgs run;
+  RunArgs tune;
   std::string kind;  ///< list
   std::string name;  ///< describe
 };
@@ -57,6 +59,7 @@ struct Commands {
   CLI::App* run;
   CLI::App* list;
   CLI::App* describe;
+  CLI::App* tune;
 };
 
 Commands add_commands(CLI::App& app, CliArgs& a) {
@@ -67,7 +70,7 @@ Commands add_commands(CLI::App& app, CliArgs& a) {
                  "load a plug-in (a shared library with a VSCLAB_PLUGIN entry point) before "
                  "anything else; repeatable")
       ->allow_extra_args(false);
-  Commands c{add_run_command(app, a.run), nullptr, nullptr};
+  Commands c{add_run_command(app, a.run), nullptr, nullptr, add_tune_command(app, a.tune)};
   c.list = app.add_subcommand("list", "list the registered components");
   c.list
       ->add_option("kind", a.kind,
@@ -102,19 +105,19 @@ class PluginLoader {
 
 /// The built-in catalog, the program's own components, then the plug-ins of --plugin and, for
 /// `run`, of the study file's `plugins` key.
-Catalog make_catalog(const CliOptions& options, const CliArgs& a, bool run) {
+Catalog make_catalog(const CliOptions& options, const CliArgs& a, const std::string& study) {
   Catalog catalog = make_builtin_catalog();
   catalog.set_origin(kLinkedOrigin);
   for (const auto& add : options.components) add(catalog);
   catalog.set_origin("built-in");
   PluginLoader plugins(catalog);
   for (const auto& p : a.plugin_files) plugins.load(p);
-  if (run)
-    for (const auto& p : study_plugins(a.run.study_file)) {
+  if (!study.empty())
+    for (const auto& p : study_plugins(study)) {
       try {
         plugins.load(p);
       } catch (const ConfigError& e) {
-        throw ConfigError(fmt::format("{}: [study] plugins: {}", a.run.study_file, e.what()));
+        throw ConfigError(fmt::format("{}: [study] plugins: {}", study, e.what()));
       }
     }
   return catalog;
@@ -132,10 +135,14 @@ int cli_main(int argc, char** argv, const CliOptions& options) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    const Catalog catalog = make_catalog(options, a, cmd.run->parsed());
+    const std::string study = cmd.run->parsed()    ? a.run.study_file
+                              : cmd.tune->parsed() ? a.tune.study_file
+                                                   : std::string();
+    const Catalog catalog = make_catalog(options, a, study);
     if (cmd.list->parsed()) list_components(catalog, a.kind);
     if (cmd.describe->parsed()) describe_component(catalog, a.name);
     if (cmd.run->parsed()) return run_command(a.run, catalog, options.transport, &argc, &argv);
+    if (cmd.tune->parsed()) return tune_command(a.tune, catalog);
     return 0;
   } catch (const ConfigError& e) {
     fmt::print(stderr, "vsclab: error: {}\n", e.what());

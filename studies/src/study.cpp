@@ -18,6 +18,8 @@
 #include "study_file.h"
 #include "sweep_cases.h"
 #include "sweep_config.h"
+#include "study_loader.h"
+#include "tune_config.h"
 
 namespace vsclab {
 namespace {
@@ -41,7 +43,9 @@ void prepare_runs(const loader::StudyFile& file, const Catalog& catalog, Prepare
       sc.runs.push_back(index_of.at(fmt::format("{}_{:03}", sc.name, c)));
 }
 
-PreparedStudy load(loader::StudyFile& file, const Catalog& catalog) {
+}  // namespace
+
+PreparedStudy load_study_file(loader::StudyFile& file, const Catalog& catalog) {
   PreparedStudy ps;
   Study& st = ps.study;
   st.source = file.source();
@@ -56,10 +60,9 @@ PreparedStudy load(loader::StudyFile& file, const Catalog& catalog) {
   loader::check_sweep_metrics(file, ps);
   st.figures = loader::read_figures(file, ps);
   st.report = loader::read_report(file, ps);
+  loader::read_tunes(file, ps);  // `run` refuses a bad [[tune]] too; `tune` reads them again
   return ps;
 }
-
-}  // namespace
 
 std::vector<std::filesystem::path> study_plugins(const std::filesystem::path& file) {
   std::vector<std::filesystem::path> out;
@@ -79,13 +82,13 @@ std::vector<std::filesystem::path> study_plugins(const std::filesystem::path& fi
 PreparedStudy load_study(const std::filesystem::path& file, const Catalog& catalog,
                          const std::vector<std::string>& overrides) {
   loader::StudyFile study_file(file.string(), nullptr, overrides);
-  return load(study_file, catalog);
+  return load_study_file(study_file, catalog);
 }
 
 PreparedStudy load_study_text(const std::string& text, const std::string& source_name,
                               const Catalog& catalog, const std::vector<std::string>& overrides) {
   loader::StudyFile study_file(source_name, &text, overrides);
-  return load(study_file, catalog);
+  return load_study_file(study_file, catalog);
 }
 
 }  // namespace vsclab
