@@ -150,6 +150,7 @@ DesignVariable read_variable(const Layer& root, const toml::table& t, const std:
   TableReader get(root, t, ctx);
   DesignVariable v;
   v.key = get.str("key", true);
+  v.location = get.loc(nullptr);
   get.set_context(fmt::format("{} \"{}\"", ctx, v.key));
   if (std::find(sc.keys.begin(), sc.keys.end(), v.key) != sc.keys.end())
     throw ConfigError(fmt::format("{}: {}: the key is a key of the training sweep \"{}\": a "

@@ -23,6 +23,7 @@ struct DesignVariable {
   bool integer = false;       ///< rounded to an integer (an integer parameter must be)
   bool integer_param = false;  ///< the parameter itself is an integer (written as one)
   double start = 0.0;         ///< the base run's value (clamped to the bounds): the first design
+  std::string location;       ///< where the variable is, for messages
 };
 
 /// A statistic over the scenarios of one metric: mean | median | max | min | pNN (the NN-th

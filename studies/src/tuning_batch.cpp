@@ -30,7 +30,6 @@ std::optional<std::vector<CaseRecord>> run_batch(const PreparedStudy& ps,
   RunOptions opt = options;
   opt.progress = false;  // the tuning's own progress line counts evaluations
   opt.quiet = true;
-  opt.on_run_done = nullptr;
   SingleProcess alone;
   const Execution ex = execute_runs(ps, plan, mine, dir, opt, alone, n - mine.size(), records);
   if (ex.interrupted || ex.completed != mine.size()) return std::nullopt;

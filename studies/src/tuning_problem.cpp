@@ -8,14 +8,39 @@
 #include <cmath>
 
 #include "run_resolver.h"
+#include "vsclab/core/error.h"
 #include "vsclab/studies/loop_builder.h"
 
 namespace vsclab {
+
+TuningProblem::TuningProblem(const TuningStudy& study, const TuneConfig& tune,
+                             const Catalog& catalog)
+    : study_(study), tune_(tune), catalog_(catalog), start_unit_(unit(start())) {
+  const std::size_t scenario = study.prepared.study.sweeps.at(tune.training_sweep).runs.at(0);
+  for (std::size_t k = 0; k < tune.variables.size(); ++k) {
+    const DesignVariable& v = tune.variables[k];
+    for (const double bound : {v.min, v.max}) {
+      std::vector<double> design = start();
+      design[k] = v.integer ? std::round(bound) : bound;
+      try {
+        build_simulator(design_case(design, scenario), catalog);
+      } catch (const ConfigError& e) {
+        throw ConfigError(fmt::format("{}: tune \"{}\", variable \"{}\": the bound {} is not a "
+                                      "value the run accepts: {}",
+                                      v.location, tune.name, v.key, bound, e.what()));
+      }
+    }
+  }
+}
 
 std::vector<double> TuningProblem::values(const std::vector<double>& unit) const {
   std::vector<double> out;
   for (std::size_t k = 0; k < tune_.variables.size(); ++k) {
     const DesignVariable& v = tune_.variables[k];
+    if (unit.at(k) == start_unit_.at(k)) {
+      out.push_back(v.start);
+      continue;
+    }
     const double u = std::clamp(unit.at(k), 0.0, 1.0);
     double x = v.log ? std::exp(std::log(v.min) + u * (std::log(v.max) - std::log(v.min)))
                      : v.min + u * (v.max - v.min);

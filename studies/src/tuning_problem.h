@@ -19,11 +19,13 @@ namespace vsclab {
 
 class TuningProblem {
  public:
-  TuningProblem(const TuningStudy& study, const TuneConfig& tune, const Catalog& catalog)
-      : study_(study), tune_(tune), catalog_(catalog) {}
+  /// Checks that each variable's bounds are values its parameter accepts (the other variables
+  /// at the start): a ConfigError at the variable otherwise.
+  TuningProblem(const TuningStudy& study, const TuneConfig& tune, const Catalog& catalog);
 
   const TuneConfig& tune() const { return tune_; }
-  /// The variables' values of a point of the unit cube (clamped to it).
+  /// The variables' values of a point of the unit cube (clamped to it); the starting design's
+  /// point gives the starting values exactly (a log scale's round trip would not).
   std::vector<double> values(const std::vector<double>& unit) const;
   /// The point of the unit cube of the variables' values (the inverse of values()).
   std::vector<double> unit(const std::vector<double>& values) const;
@@ -46,6 +48,7 @@ class TuningProblem {
   const TuningStudy& study_;
   const TuneConfig& tune_;
   const Catalog& catalog_;
+  std::vector<double> start_unit_;
 };
 
 /// Sets the design's values at the variables' keys of `layer` (an integer parameter as an

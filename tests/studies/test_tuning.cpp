@@ -1,0 +1,186 @@
+// `vsclab tune` (issue #15): a known optimum found, a constrained optimum reached from an
+// infeasible start, the same evaluations on 1 and 2 threads, a resumed tuning's table equal to an
+// uninterrupted one's, tuned.toml rerun to the reported objective, and bad [[tune]] sections
+// refused with exit 2 at file:line:col.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "cli_support.h"
+#include "vsclab/studies/builtin.h"
+#include "vsclab/studies/runner.h"
+#include "vsclab/studies/study.h"
+#include "vsclab/studies/tuning.h"
+
+namespace {
+
+using vsclab_test::cli;
+using vsclab_test::scratch;
+using vsclab_test::slurp;
+
+const std::filesystem::path kData = std::filesystem::path(VSCLAB_SOURCE_DIR) / "tests/studies/data";
+
+vsclab::TuningOutcome tune(const std::string& file, const std::filesystem::path& out,
+                           int threads, std::vector<std::string> sets = {},
+                           const std::atomic<bool>* cancel = nullptr,
+                           std::function<void(std::size_t)> on_run = nullptr) {
+  vsclab::RunOptions opt;
+  opt.plots = false;
+  opt.quiet = true;
+  opt.threads = threads;
+  opt.cancel = cancel;
+  opt.on_run_done = std::move(on_run);
+  return vsclab::tune_study(kData / file, vsclab::make_builtin_catalog(), sets, out, opt);
+}
+
+const vsclab::TuneResult& named(const vsclab::TuningOutcome& o, const std::string& name) {
+  for (const auto& t : o.tunes)
+    if (t.name == name) return t;
+  throw std::runtime_error("no tune " + name);
+}
+
+TEST(Tuning, CmaesFindsTheKnownOptimum) {
+  const auto out = scratch("tuning", "optimum");
+  const auto o = tune("tune_msd.toml", out, 2);
+  const auto& t = named(o, "u0");
+  ASSERT_EQ(t.best.size(), 1u);
+  // u0* = k r = 1 N; the objective there is the transient's residue, below 2e-5 m.
+  EXPECT_NEAR(t.best[0], 1.0, 1e-3);
+  EXPECT_LT(t.objective, 2e-5);
+  EXPECT_TRUE(t.feasible);
+  EXPECT_EQ(t.evaluations, 160u);
+}
+
+TEST(Tuning, CmaesBeatsRandomSearchOnTheSameBudget) {
+  const auto cma = tune("tune_msd.toml", scratch("tuning", "cma"), 2);
+  // The baseline: the same file with optimizer = "random".
+  const auto out = scratch("tuning", "random");
+  std::string text = slurp(kData / "tune_msd.toml");
+  text = std::regex_replace(text, std::regex("optimizer = \"cmaes\""), "optimizer = \"random\"");
+  std::ofstream(out / "random.toml") << text;
+  vsclab::RunOptions opt;
+  opt.plots = false;
+  opt.threads = 2;
+  const auto r = vsclab::tune_study(out / "random.toml", vsclab::make_builtin_catalog(), {},
+                                    out / "res", opt);
+  EXPECT_EQ(named(r, "u0").evaluations, named(cma, "u0").evaluations);
+  EXPECT_LT(named(cma, "u0").objective, named(r, "u0").objective);
+}
+
+TEST(Tuning, AnInfeasibleStartReachesTheConstrainedOptimum) {
+  const auto out = scratch("tuning", "constrained");
+  const auto o = tune("tune_msd.toml", out, 2);
+  const auto& t = named(o, "constrained");
+  EXPECT_TRUE(t.feasible);
+  // The start, u0 = 2.5 N, violates max |e| <= 2 mm; the optimum is the boundary u0 = 0.8 N.
+  // evaluation,batch,controller.u0,mean(max_output),objective,max(max_abs_error),failures,
+  // violation,fitness,feasible,best_fitness
+  std::istringstream table(slurp(out / "constrained/evaluations.csv"));
+  std::string header, first;
+  std::getline(table, header);
+  std::getline(table, first);
+  EXPECT_EQ(first.rfind("0,0,2.5,", 0), 0u) << first;
+  EXPECT_EQ(std::regex_search(first, std::regex(",0,[^,]+$")), true) << first;  // infeasible
+  // The window's transient residue at t = 1 s moves the boundary up by about 0.4 %.
+  EXPECT_NEAR(t.best[0], 0.8, 5e-3);
+}
+
+TEST(Tuning, EvaluationsDoNotDependOnTheThreadCount) {
+  const auto a = scratch("tuning", "j1"), b = scratch("tuning", "j2");
+  tune("tune_pantograph.toml", a, 1);
+  tune("tune_pantograph.toml", b, 2);
+  EXPECT_FALSE(slurp(a / "vsc2/evaluations.csv").empty());
+  EXPECT_EQ(slurp(a / "vsc2/evaluations.csv"), slurp(b / "vsc2/evaluations.csv"));
+  EXPECT_EQ(slurp(a / "vsc2/tuned.toml"), slurp(b / "vsc2/tuned.toml"));
+}
+
+TEST(Tuning, AResumedTuningGivesTheSameTable) {
+  const auto whole = scratch("tuning", "whole"), cut = scratch("tuning", "cut");
+  tune("tune_pantograph.toml", whole, 2);
+  std::atomic<bool> stop{false};
+  std::atomic<std::size_t> runs{0};
+  const auto first = tune("tune_pantograph.toml", cut, 2, {}, &stop, [&](std::size_t) {
+    if (++runs == 40) stop = true;  // in the second batch of 32 runs
+  });
+  EXPECT_TRUE(first.interrupted);
+  EXPECT_FALSE(std::filesystem::exists(cut / "vsc2/evaluations.csv"));
+  std::atomic<std::size_t> again{0};
+  const auto second =
+      tune("tune_pantograph.toml", cut, 2, {}, nullptr, [&](std::size_t) { ++again; });
+  EXPECT_FALSE(second.interrupted);
+  EXPECT_LT(again.load(), 64u + 12u - 30u);  // the journal's runs were not simulated again
+  EXPECT_EQ(slurp(whole / "vsc2/evaluations.csv"), slurp(cut / "vsc2/evaluations.csv"));
+}
+
+TEST(Tuning, TunedStudyRerunsToTheReportedObjective) {
+  const auto out = scratch("tuning", "tuned");
+  const auto o = tune("tune_pantograph.toml", out, 2);
+  const auto& t = named(o, "vsc2");
+  const auto catalog = vsclab::make_builtin_catalog();
+  const auto ps = vsclab::load_study(t.tuned_file, catalog);
+  vsclab::RunOptions opt;
+  opt.plots = false;
+  opt.quiet = true;
+  opt.threads = 2;
+  const auto outcome = vsclab::run_study(ps, out / "rerun", opt);
+  EXPECT_EQ(vsclab::tuning_objective(t.tuned_file, catalog, "vsc2", outcome), t.objective);
+  // and through the command line, unchanged
+  EXPECT_EQ(cli("run " + t.tuned_file.string() + " --out " + (out / "cli").string() +
+                " --no-plots --quiet -j 2")
+                .code,
+            0);
+}
+
+struct BadTune {
+  const char* what;
+  const char* from;
+  const char* to;
+  const char* message;
+};
+
+class BadTuneSection : public ::testing::TestWithParam<BadTune> {};
+
+TEST_P(BadTuneSection, IsRefusedWithExit2AtItsLocation) {
+  const BadTune& b = GetParam();
+  const auto dir = scratch("tuning", std::string("bad_") + b.what);
+  std::string text = slurp(kData / "tune_pantograph.toml");
+  const auto at = text.find(b.from);
+  ASSERT_NE(at, std::string::npos) << b.from;
+  text.replace(at, std::string(b.from).size(), b.to);
+  const auto file = dir / "bad.toml";
+  std::ofstream(file) << text;
+  const auto r = cli("tune " + file.string() + " --out " + (dir / "out").string() + " -q");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex(file.string() + ":[0-9]+:[0-9]+: "))) << r.out;
+  EXPECT_NE(r.out.find(b.message), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/vsc2/evaluations.csv"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Tuning, BadTuneSection,
+    ::testing::Values(
+        BadTune{"unknown_key", "budget = 16", "budgets = 16", "unknown key \"budgets\""},
+        BadTune{"reversed", "min = 100.0, max = 5000.0", "min = 5000.0, max = 100.0",
+                "must satisfy min < max"},
+        BadTune{"not_a_number", "key = \"controller.beta\"", "key = \"sensor.noise\"",
+                "must be a real or integer parameter"},
+        BadTune{"no_such_key", "key = \"controller.beta\"", "key = \"controller.gamma\"",
+                "the run has no such key"},
+        BadTune{"empty_scenarios", "training = \"train\"", "training = \"none\"",
+                "must name a [[sweep]] of the study"},
+        BadTune{"unknown_optimizer", "optimizer = \"cmaes\"", "optimizer = \"cmaez\"",
+                "is not an optimizer (did you mean \"cmaes\"?)"},
+        BadTune{"unknown_metric", "metric = \"max_abs_error\"", "metric = \"max_abs_eror\"",
+                "is not a metric"},
+        BadTune{"bound_out_of_range", "min = 0.51", "min = 0.3", "the bound 0.3 is not a value"},
+        BadTune{"same_seed", "seed = 99\n", "seed = 11\n", "draws with the training sweep's seed"},
+        BadTune{"bad_statistic", "statistic = \"p95\"", "statistic = \"p995\"",
+                "must be mean, median, max, min, pNN"}),
+    [](const auto& info) { return std::string(info.param.what); });
+
+}  // namespace
