@@ -59,7 +59,7 @@ pagmo::algorithm make_algorithm(const OptimizerSpec& s) {
   const auto seed = static_cast<unsigned>(s.seed & 0xffffffffu);
   // One generation per evolve(); memory keeps the adapted state between calls; tolerances 0:
   // the budget ends the search, not a convergence test.
-  if (s.name == "cmaes") return pagmo::algorithm{pagmo::cmaes(1, -1, -1, -1, -1, 0.3, 0.0, 0.0,
+  if (s.name == "cmaes") return pagmo::algorithm{pagmo::cmaes(1, -1, -1, -1, -1, 0.5, 0.0, 0.0,
                                                               true, true, seed)};
   if (s.name == "de") return pagmo::algorithm{pagmo::de(1, 0.8, 0.9, 2u, 0.0, 0.0, seed)};
   if (s.name == "pso")
@@ -72,12 +72,10 @@ class PagmoOptimizer final : public Optimizer {
  public:
   explicit PagmoOptimizer(const OptimizerSpec& spec)
       : spec_(spec),
-        answers_(std::make_shared<Answers>()),
+        answers_(std::make_shared<Answers>(Answers{false, {}, {}, nullptr, spec.objectives})),
         algorithm_(make_algorithm(spec)),
         population_(pagmo::problem{CubeProblem{answers_, spec.dimension}}, 0u,
-                    static_cast<unsigned>(spec.seed & 0xffffffffu)) {
-    answers_->objectives = spec.objectives;
-  }
+                    static_cast<unsigned>(spec.seed & 0xffffffffu)) {}
 
   bool step(const BatchEvaluator& evaluate) override {
     answers_->evaluate = &evaluate;

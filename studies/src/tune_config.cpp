@@ -145,7 +145,8 @@ double key_value(const TableReader& get, const std::string& key, const RunConfig
 }
 
 DesignVariable read_variable(const Layer& root, const toml::table& t, const std::string& ctx,
-                             const SweepConfig& sc, const PreparedStudy& ps) {
+                             const SweepConfig& sc, const std::vector<std::string>& bases,
+                             const PreparedStudy& ps) {
   check_keys(root, t, ctx, {"key", "min", "max", "scale", "integer"});
   TableReader get(root, t, ctx);
   DesignVariable v;
@@ -172,12 +173,12 @@ DesignVariable read_variable(const Layer& root, const toml::table& t, const std:
   if (v.log && v.min <= 0.0)
     throw ConfigError(fmt::format("{}: {}: scale = \"log\" needs min > 0 (min = {})",
                                   get.loc(get.node("min")), get.context(), v.min));
-  for (const auto& base : sc.bases)
+  for (const auto& base : bases)
     for (const auto& rc : ps.study.runs)
       if (rc.name == base) {
         bool is_int = false;
         const double x = key_value(get, v.key, rc, is_int);
-        if (base == sc.bases.front()) v.start = std::clamp(x, v.min, v.max);
+        if (base == bases.front()) v.start = std::clamp(x, v.min, v.max);
         v.integer_param = v.integer_param || is_int;
       }
   v.integer = get.flag("integer", v.integer_param);
@@ -199,6 +200,24 @@ void read_terms(const Layer& root, const TableReader& get, TuneConfig& tc,
     tc.constraints.push_back(read_statistic(root, *t, get.context() + ", constraints", true));
     require_metric(known, tc.constraints.back().metric, root.where(*t), get.context(),
                    "constraints.metric", what);
+  }
+}
+
+/// `compare`: named designs, each a value per variable key (in the variable's bounds).
+void read_compare(const Layer& root, const TableReader& get, TuneConfig& tc) {
+  if (get.node("compare") && tc.validation.empty())
+    throw ConfigError(fmt::format("{}: {}: compare needs a validation sweep (the designs are "
+                                  "compared on it)", get.loc(get.node("compare")), get.context()));
+  std::vector<std::string> keys = {"name"};
+  for (const auto& v : tc.variables) keys.push_back(v.key);
+  for (const toml::table* t : tables_of(get, "compare", false)) {
+    const std::string ctx = get.context() + ", compare";
+    check_keys(root, *t, ctx, keys);
+    const TableReader c(root, *t, ctx);
+    NamedDesign d{c.str("name", true), {}};
+    for (const auto& v : tc.variables)
+      d.values.push_back(c.num(v.key, v.start, Range::closed(v.min, v.max)));
+    tc.compare.push_back(std::move(d));
   }
 }
 
@@ -224,10 +243,37 @@ void read_optimizer(const TableReader& get, TuneConfig& tc, std::uint64_t study_
                                   get.loc(get.node("objective")), get.context()));
 }
 
+/// The cases of `sc` whose base is one of `bases`.
+std::vector<std::size_t> cases_of(const SweepConfig& sc, const std::vector<std::string>& bases) {
+  std::vector<std::size_t> out;
+  for (std::size_t c = 0; c < sc.runs.size(); ++c)
+    if (std::find(bases.begin(), bases.end(), sc.bases[sc.case_base[c]]) != bases.end())
+      out.push_back(sc.runs[c]);
+  return out;
+}
+
+/// `bases` (default: the training sweep's), each a base of the training sweep; the scenarios.
+void read_bases(const TableReader& get, TuneConfig& tc, const Study& st) {
+  const SweepConfig& train = st.sweeps[tc.training_sweep];
+  tc.bases = get.node("bases") ? get.strs("bases", true) : train.bases;
+  for (const auto& b : tc.bases)
+    if (std::find(train.bases.begin(), train.bases.end(), b) == train.bases.end())
+      throw ConfigError(fmt::format("{}: {}: bases: \"{}\" is not a base run of the training "
+                                    "sweep \"{}\" (its bases: {})",
+                                    get.loc(get.node("bases")), get.context(), b, train.name,
+                                    join(train.bases)));
+  if (tc.bases.empty())
+    throw ConfigError(fmt::format("{}: {}: bases = [] leaves no scenario",
+                                  get.loc(get.node("bases")), get.context()));
+  tc.training_runs = cases_of(train, tc.bases);
+  if (!tc.validation.empty())
+    tc.validation_runs = cases_of(st.sweeps[tc.validation_sweep], tc.bases);
+}
+
 TuneConfig read_tune(const StudyFile& file, const toml::table& t, const PreparedStudy& ps) {
   const Layer& root = file.root();
   check_keys(root, t, "[[tune]]",
-             {"name", "training", "validation", "variables", "objective", "constraints",
+             {"name", "training", "validation", "bases", "variables", "compare", "objective", "constraints",
               "penalty", "optimizer", "budget", "batch", "seed"});
   TableReader get(root, t, "[[tune]]");
   TuneConfig tc;
@@ -247,14 +293,17 @@ TuneConfig read_tune(const StudyFile& file, const toml::table& t, const Prepared
     tc.validation_sweep = sweep_index(get, "validation", tc.validation, st);
     check_validation(get, train, st.sweeps[tc.validation_sweep]);
   }
+  read_bases(get, tc, st);
   std::set<std::string> seen;
   for (const toml::table* v : tables_of(get, "variables", true)) {
-    tc.variables.push_back(read_variable(root, *v, get.context() + ", variables", train, ps));
+    tc.variables.push_back(
+        read_variable(root, *v, get.context() + ", variables", train, tc.bases, ps));
     if (!seen.insert(tc.variables.back().key).second)
       throw ConfigError(fmt::format("{}: {}: variable \"{}\" is given twice", root.where(*v),
                                     get.context(), tc.variables.back().key));
   }
-  read_terms(root, get, tc, MetricSet(ps, train.runs));
+  read_terms(root, get, tc, MetricSet(ps, tc.training_runs));
+  read_compare(root, get, tc);
   read_optimizer(get, tc, st.seed);
   return tc;
 }

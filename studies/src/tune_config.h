@@ -36,14 +36,25 @@ struct ScenarioStatistic {
   std::string location;  ///< where the term is, for messages
 };
 
+/// A design to compare with the tuned one on the validation set (e.g. a paper's gains).
+struct NamedDesign {
+  std::string name;
+  std::vector<double> values;  ///< per variable (the start's value where the entry has none)
+};
+
 struct TuneConfig {
   std::string name, location;
   std::string training, validation;  ///< sweep names (validation "" : none)
   std::size_t training_sweep = 0, validation_sweep = 0;  ///< indices into Study::sweeps
+  /// The base runs of the training sweep the design is set in (`bases`; default: all of them):
+  /// their cases are the scenarios (several bases: the design is the same in each).
+  std::vector<std::string> bases;
+  std::vector<std::size_t> training_runs, validation_runs;  ///< the scenarios (Study::runs)
   std::vector<DesignVariable> variables;
   /// One objective: the weighted sum of its terms; nsga2: every term is an objective.
   std::vector<ScenarioStatistic> objective;
   std::vector<ScenarioStatistic> constraints;
+  std::vector<NamedDesign> compare;  ///< `compare = [{ name = "paper", "controller.V" = 3000 }]`
   double penalty = 1000.0;  ///< added per unit of constraint violation and per failed scenario
   std::string optimizer = "cmaes";  ///< cmaes | de | pso | nsga2 | random
   std::size_t budget = 100;         ///< evaluations (rounded up to whole batches)

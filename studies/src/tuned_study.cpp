@@ -38,7 +38,7 @@ std::string tuned_study_text(const TuningStudy& study, const TuneConfig& tune,
     for (auto& node : *runs) {
       toml::table* t = node.as_table();
       const std::string name = t ? t->get_as<std::string>("name")->get() : "";
-      if (std::find(sc.bases.begin(), sc.bases.end(), name) == sc.bases.end()) continue;
+      if (std::find(tune.bases.begin(), tune.bases.end(), name) == tune.bases.end()) continue;
       loader::CaseLayer layer(tune.location, fmt::format("tune \"{}\"", tune.name),
                               "design variables", "the design");
       set_design(layer, tune, design);

@@ -72,7 +72,7 @@ double tuning_objective(const std::filesystem::path& path, const Catalog& catalo
   for (const TuneConfig& tc : st.tunes) {
     if (tc.name != tune) continue;
     std::vector<const RunResult*> runs;
-    for (std::size_t i : st.prepared.study.sweeps[tc.training_sweep].runs)
+    for (std::size_t i : tc.training_runs)
       runs.push_back(&outcome.runs.at(i).result);
     return evaluate_scenarios(tc, runs).objective;
   }

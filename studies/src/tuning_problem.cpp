@@ -16,7 +16,7 @@ namespace vsclab {
 TuningProblem::TuningProblem(const TuningStudy& study, const TuneConfig& tune,
                              const Catalog& catalog)
     : study_(study), tune_(tune), catalog_(catalog), start_unit_(unit(start())) {
-  const std::size_t scenario = study.prepared.study.sweeps.at(tune.training_sweep).runs.at(0);
+  const std::size_t scenario = tune.training_runs.at(0);
   for (std::size_t k = 0; k < tune.variables.size(); ++k) {
     const DesignVariable& v = tune.variables[k];
     for (const double bound : {v.min, v.max}) {
@@ -67,10 +67,6 @@ std::vector<double> TuningProblem::start() const {
   return out;
 }
 
-std::size_t TuningProblem::scenarios(std::size_t sweep) const {
-  return study_.prepared.study.sweeps.at(sweep).runs.size();
-}
-
 void set_design(loader::CaseLayer& layer, const TuneConfig& tune,
                 const std::vector<double>& design) {
   for (std::size_t k = 0; k < tune.variables.size(); ++k) {
@@ -101,15 +97,15 @@ RunConfig TuningProblem::design_case(const std::vector<double>& design, std::siz
 }
 
 PreparedStudy TuningProblem::cases(const std::vector<std::vector<double>>& designs,
-                                   std::size_t sweep, const std::string& label) const {
-  const SweepConfig& sc = study_.prepared.study.sweeps.at(sweep);
+                                   const std::vector<std::size_t>& scenarios,
+                                   const std::string& label) const {
   PreparedStudy ps;
   ps.study.name = study_.prepared.study.name + "/" + label;
   ps.study.seed = study_.prepared.study.seed;
   ps.study.source = study_.prepared.study.source;
   for (std::size_t d = 0; d < designs.size(); ++d)
-    for (std::size_t s = 0; s < sc.runs.size(); ++s) {
-      RunConfig rc = design_case(designs[d], sc.runs[s]);
+    for (std::size_t s = 0; s < scenarios.size(); ++s) {
+      RunConfig rc = design_case(designs[d], scenarios[s]);
       rc.name = fmt::format("{}_{:03}_{:03}", label, d, s);
       rc.write_signals = false;
       ps.simulators.push_back(build_simulator(rc, catalog_));
@@ -119,8 +115,7 @@ PreparedStudy TuningProblem::cases(const std::vector<std::vector<double>>& desig
 }
 
 Evaluation TuningProblem::evaluate(const std::vector<CaseRecord>& records, std::size_t d,
-                                   std::size_t sweep) const {
-  const std::size_t n = scenarios(sweep);
+                                   std::size_t n) const {
   std::vector<const RunResult*> runs;
   for (std::size_t s = 0; s < n; ++s) runs.push_back(&records.at(d * n + s).result);
   return evaluate_scenarios(tune_, runs);

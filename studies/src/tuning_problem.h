@@ -32,15 +32,14 @@ class TuningProblem {
   /// The variables' values of the base runs (clamped to the bounds): the starting design.
   std::vector<double> start() const;
 
-  /// Scenarios of sweep `sweep` (its cases).
-  std::size_t scenarios(std::size_t sweep) const;
-  /// The runs of `designs` (variables' values) on the scenarios of sweep `sweep`: run
-  /// d·S + s is design d on scenario s, named <label>_<d>_<s>, writing no signals.
-  PreparedStudy cases(const std::vector<std::vector<double>>& designs, std::size_t sweep,
-                      const std::string& label) const;
-  /// The evaluation of design d of a batch run by cases() from its records.
+  /// The runs of `designs` (variables' values) on the S scenarios `scenarios` (indices of
+  /// sweep cases in Study::runs): run d·S + s is design d on scenario s, named
+  /// <label>_<d>_<s>, writing no signals.
+  PreparedStudy cases(const std::vector<std::vector<double>>& designs,
+                      const std::vector<std::size_t>& scenarios, const std::string& label) const;
+  /// The evaluation of design d of a batch of cases() on S scenarios, from its records.
   Evaluation evaluate(const std::vector<CaseRecord>& records, std::size_t d,
-                      std::size_t sweep) const;
+                      std::size_t scenarios) const;
 
  private:
   RunConfig design_case(const std::vector<double>& design, std::size_t run) const;

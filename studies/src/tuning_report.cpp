@@ -73,8 +73,30 @@ std::string side_by_side(const TuneConfig& tc, const TuneRun& run) {
   return r + "\n";
 }
 
-std::string setup(const TuningStudy& st, const TuneConfig& tc, const TuneRun& run) {
-  const Study& s = st.prepared.study;
+/// The designs on the validation set: the start, the compared ones, the tuned one.
+std::string validation_table(const TuneConfig& tc, const TuneRun& run) {
+  if (!run.validation_best) return "";
+  const std::string m = tc.objective.front().metric;
+  std::string r = fmt::format(
+      "On the validation set ({} scenarios), `{}`:\n\n| design | values | objective | median | "
+      "p95 | worst | failed | feasible |\n|---|---|---:|---:|---:|---:|---:|---|\n",
+      run.validation_best->scenarios, m);
+  auto row = [&](const std::string& name, const std::vector<double>& v, const Evaluation& e) {
+    std::string vals;
+    for (std::size_t k = 0; k < v.size(); ++k)
+      vals += fmt::format("{}{} = {}", k ? ", " : "", tc.variables[k].key, num(v[k]));
+    r += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", name, vals, num(e.objective),
+                     num(e.median), num(e.p95), num(e.worst), e.failures,
+                     e.feasible() ? "yes" : "no");
+  };
+  row("start", run.rows.front().values, *run.validation_start);
+  for (std::size_t d = 0; d < tc.compare.size(); ++d)
+    row(tc.compare[d].name, tc.compare[d].values, run.validation_compare[d]);
+  row("tuned", run.rows[run.best].values, *run.validation_best);
+  return r + "\n";
+}
+
+std::string setup(const TuneConfig& tc, const TuneRun& run) {
   std::string terms;
   for (const auto& t : tc.objective)
     terms += fmt::format("{}{}{}", terms.empty() ? "" : " + ",
@@ -86,14 +108,15 @@ std::string setup(const TuningStudy& st, const TuneConfig& tc, const TuneRun& ru
   for (const auto& r : run.rows) feasible += r.eval.feasible() ? 1 : 0;
   return fmt::format(
       "Optimizer `{}`, budget {} evaluations in batches of {} (seed {}); {} evaluations made, "
-      "{} feasible; wall time {:.1f} s.\n\nTraining: sweep `{}` ({} scenarios); validation: {}.\n\n"
+      "{} feasible; wall time of this invocation {:.1f} s (runs in the batches' journals are not "
+      "simulated again).\n\nTraining: sweep `{}` ({} scenarios); validation: {}.\n\n"
       "Objective{}: {}; constraints: {} and no failed scenario, as a penalty of {} per unit of "
       "violation and per failed scenario.\n\n",
       tc.optimizer, tc.budget, tc.batch, tc.seed, run.rows.size(), feasible, run.wall_time_s,
-      tc.training, s.sweeps[tc.training_sweep].runs.size(),
+      tc.training, tc.training_runs.size(),
       tc.validation.empty() ? std::string("none")
                             : fmt::format("sweep `{}` ({} scenarios)", tc.validation,
-                                          s.sweeps[tc.validation_sweep].runs.size()),
+                                          tc.validation_runs.size()),
       tc.pareto() ? "s (each term one objective of the front)" : "", terms,
       cons.empty() ? "none" : cons, tc.penalty);
 }
@@ -108,8 +131,8 @@ std::string tuning_report(const TuningStudy& st, const std::vector<TuneRun>& run
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const TuneConfig& tc = st.tunes[i];
     const TuneRun& run = runs[i];
-    r += fmt::format("## Tune `{}`\n\n", tc.name) + setup(st, tc, run);
-    r += variables_table(tc, run) + side_by_side(tc, run);
+    r += fmt::format("## Tune `{}`\n\n", tc.name) + setup(tc, run);
+    r += variables_table(tc, run) + side_by_side(tc, run) + validation_table(tc, run);
     if (run.validation_best)
       r += fmt::format(
           "Generalization gap of the tuned design (validation − training objective): {}.\n\n",

@@ -36,13 +36,13 @@ class BatchRunner {
     std::vector<std::vector<double>> designs;
     for (const auto& x : xs) designs.push_back(p_.values(x));
     const std::string label = fmt::format("b{:04}", batch_);
-    const std::size_t sweep = p_.tune().training_sweep;
-    const PreparedStudy ps = p_.cases(designs, sweep, label);
+    const std::vector<std::size_t>& scenarios = p_.tune().training_runs;
+    const PreparedStudy ps = p_.cases(designs, scenarios, label);
     auto records = run_batch(ps, dir_ / "batches" / label, opt_);
     if (!records) throw Interrupted{};
     Designs fitness;
     for (std::size_t d = 0; d < designs.size(); ++d) {
-      run_.rows.push_back({batch_, designs[d], p_.evaluate(*records, d, sweep)});
+      run_.rows.push_back({batch_, designs[d], p_.evaluate(*records, d, scenarios.size())});
       fitness.push_back(run_.rows.back().eval.fitness);
     }
     ++batch_;
@@ -67,12 +67,15 @@ void validate(const TuningProblem& p, const std::filesystem::path& dir, const Ru
               TuneRun& run) {
   const TuneConfig& tc = p.tune();
   if (tc.validation.empty()) return;
-  const PreparedStudy ps =
-      p.cases({run.rows.front().values, run.rows[run.best].values}, tc.validation_sweep, "val");
+  std::vector<std::vector<double>> designs = {run.rows.front().values, run.rows[run.best].values};
+  for (const auto& d : tc.compare) designs.push_back(d.values);
+  const PreparedStudy ps = p.cases(designs, tc.validation_runs, "val");
   auto records = run_batch(ps, dir / "validation", opt);
   if (!records) throw Interrupted{};
-  run.validation_start = p.evaluate(*records, 0, tc.validation_sweep);
-  run.validation_best = p.evaluate(*records, 1, tc.validation_sweep);
+  run.validation_start = p.evaluate(*records, 0, tc.validation_runs.size());
+  run.validation_best = p.evaluate(*records, 1, tc.validation_runs.size());
+  for (std::size_t d = 0; d < tc.compare.size(); ++d)
+    run.validation_compare.push_back(p.evaluate(*records, 2 + d, tc.validation_runs.size()));
 }
 
 }  // namespace

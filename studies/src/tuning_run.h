@@ -25,6 +25,7 @@ struct TuneRun {
   std::size_t best = 0;              ///< the best row (nsga2: the knee of the front)
   std::vector<std::size_t> front;    ///< nsga2: the non-dominated feasible rows (else empty)
   std::optional<Evaluation> validation_start, validation_best;
+  std::vector<Evaluation> validation_compare;  ///< TuneConfig::compare's designs
   bool interrupted = false;
   double wall_time_s = 0.0;
 };

@@ -4,6 +4,7 @@
 // refused with exit 2 at file:line:col.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <fstream>
@@ -134,6 +135,57 @@ TEST(Tuning, TunedStudyRerunsToTheReportedObjective) {
                 " --no-plots --quiet -j 2")
                 .code,
             0);
+}
+
+/// `file` of the test data with each `from` replaced by its `to`, written into `dir`.
+std::filesystem::path variant(const std::string& file, const std::filesystem::path& dir,
+                              const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string text = slurp(kData / file);
+  for (const auto& [from, to] : edits) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  const auto out = dir / ("variant_" + file);
+  std::ofstream(out) << text;
+  return out;
+}
+
+TEST(Tuning, Nsga2GivesANonDominatedFrontWithItsKnee) {
+  const auto dir = scratch("tuning", "nsga2");
+  const auto file = variant(
+      "tune_pantograph.toml", dir,
+      {{"objective = { metric = \"max_abs_error\", statistic = \"p95\" }",
+        "objective = [{ metric = \"max_abs_error\", statistic = \"p95\" }, "
+        "{ metric = \"command_tv_per_s\", statistic = \"mean\" }]"},
+       {"optimizer = \"cmaes\"", "optimizer = \"nsga2\""},
+       {"budget = 16", "budget = 32"}});
+  vsclab::RunOptions opt;
+  opt.plots = false;
+  opt.threads = 2;
+  const auto o = vsclab::tune_study(file, vsclab::make_builtin_catalog(), {}, dir / "out", opt);
+  ASSERT_EQ(o.tunes.size(), 1u);
+  std::istringstream csv(slurp(dir / "out/vsc2/pareto.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "evaluation,controller.V,controller.beta,p95(max_abs_error),"
+                  "mean(command_tv_per_s),knee");
+  std::vector<std::array<double, 2>> front;
+  int knees = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 6u) << line;
+    front.push_back({std::stod(f[3]), std::stod(f[4])});
+    knees += f[5] == "1" ? 1 : 0;
+  }
+  EXPECT_GE(front.size(), 2u);
+  EXPECT_EQ(knees, 1);
+  for (const auto& a : front)
+    for (const auto& b : front)
+      EXPECT_FALSE(a[0] <= b[0] && a[1] <= b[1] && (a[0] < b[0] || a[1] < b[1]))
+          << "a front point dominates another";
 }
 
 struct BadTune {
