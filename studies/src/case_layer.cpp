@@ -36,8 +36,7 @@ void CaseLayer::set(const std::string& key, const toml::node& value) {
   }
   parts.erase(parts.begin());
   if (parts.front() == "type") refuse(key, "would change the type of the base run's filter");
-  if (!insert_at(filters_[f], parts, value))
-    refuse(key, "conflicts with another key of " + owner_);
+  if (!insert_at(filters_[f], parts, value)) refuse(key, "conflicts with another key of " + owner_);
 }
 
 toml::table CaseLayer::filter_chain(const RunConfig& run) const {

@@ -21,7 +21,8 @@ class RandomSearch final : public Optimizer {
     if (next_ == 0) {
       batch = first_batch(spec_);
     } else {
-      for (std::size_t i = 0; i < spec_.batch; ++i) batch.push_back(uniform_design(spec_, next_ + i));
+      for (std::size_t i = 0; i < spec_.batch; ++i)
+        batch.push_back(uniform_design(spec_, next_ + i));
     }
     next_ += batch.size();
     evaluate(batch);

@@ -35,7 +35,7 @@ class Optimizer {
 };
 
 struct OptimizerSpec {
-  std::string name;                   ///< cmaes | de | pso | nsga2 | random
+  std::string name;  ///< cmaes | de | pso | nsga2 | random
   std::size_t dimension = 1, objectives = 1, batch = 8;
   std::uint64_t seed = 0;
   std::vector<double> start;  ///< the first design of the first batch (unit cube)

@@ -6,6 +6,7 @@
 // the batch's values. The algorithms used sample a generation from the state at its start, so the
 // second pass asks for the same designs; one it did not foresee is evaluated alone (still
 // correct, only less parallel). pagmo is private to this file.
+#include <map>
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/cmaes.hpp>
 #include <pagmo/algorithms/de.hpp>
@@ -13,8 +14,6 @@
 #include <pagmo/algorithms/pso.hpp>
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
-
-#include <map>
 #include <stdexcept>
 
 #include "optimizer.h"
@@ -59,8 +58,8 @@ pagmo::algorithm make_algorithm(const OptimizerSpec& s) {
   const auto seed = static_cast<unsigned>(s.seed & 0xffffffffu);
   // One generation per evolve(); memory keeps the adapted state between calls; tolerances 0:
   // the budget ends the search, not a convergence test.
-  if (s.name == "cmaes") return pagmo::algorithm{pagmo::cmaes(1, -1, -1, -1, -1, 0.5, 0.0, 0.0,
-                                                              true, true, seed)};
+  if (s.name == "cmaes")
+    return pagmo::algorithm{pagmo::cmaes(1, -1, -1, -1, -1, 0.5, 0.0, 0.0, true, true, seed)};
   if (s.name == "de") return pagmo::algorithm{pagmo::de(1, 0.8, 0.9, 2u, 0.0, 0.0, seed)};
   if (s.name == "pso")
     return pagmo::algorithm{pagmo::pso(1, 0.7298, 2.05, 2.05, 0.5, 5u, 2u, 4u, true, seed)};

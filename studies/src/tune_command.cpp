@@ -50,28 +50,30 @@ int tune_command(const RunArgs& a, const Catalog& catalog) {
   std::signal(SIGINT, on_tune_signal);
   std::signal(SIGTERM, on_tune_signal);
   const std::filesystem::path study(a.study_file);
-  const std::filesystem::path out = a.out_dir.empty()
-                                        ? std::filesystem::path("results") /
-                                              (study.stem().string() + "_tuning")
-                                        : std::filesystem::path(a.out_dir);
+  const std::filesystem::path out =
+      a.out_dir.empty() ? std::filesystem::path("results") / (study.stem().string() + "_tuning")
+                        : std::filesystem::path(a.out_dir);
   const TuningOutcome o = tune_study(study, catalog, a.sets, out, opt);
   if (o.interrupted) {
-    fmt::print(stderr, "vsclab: interrupted: run the same command again to resume the tuning "
-                       "from the journals in {}\n", out.string());
+    fmt::print(stderr,
+               "vsclab: interrupted: run the same command again to resume the tuning "
+               "from the journals in {}\n",
+               out.string());
     return 130;
   }
   bool all = true;
   for (const auto& t : o.tunes) {
     all = all && t.feasible;
     if (!a.quiet)
-      fmt::print("tune {}: {} evaluations, best objective {:.6g}{} (validation {:.6g}) at {} = "
-                 "{}; {}\n",
-                 t.name, t.evaluations, t.objective, t.feasible ? "" : " INFEASIBLE",
-                 t.validation_objective, fmt::join(t.keys, ", "), fmt::join(t.best, ", "),
-                 t.tuned_file.string());
+      fmt::print(
+          "tune {}: {} evaluations, best objective {:.6g}{} (validation {:.6g}) at {} = "
+          "{}; {}\n",
+          t.name, t.evaluations, t.objective, t.feasible ? "" : " INFEASIBLE",
+          t.validation_objective, fmt::join(t.keys, ", "), fmt::join(t.best, ", "),
+          t.tuned_file.string());
   }
-  if (!a.quiet) fmt::print("elapsed {:.1f} s; report: {}\n", o.wall_time_s,
-                           (out / "tuning.md").string());
+  if (!a.quiet)
+    fmt::print("elapsed {:.1f} s; report: {}\n", o.wall_time_s, (out / "tuning.md").string());
   return all ? 0 : 1;
 }
 

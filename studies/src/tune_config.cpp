@@ -21,8 +21,8 @@ namespace {
 const std::vector<std::string> kOptimizers = {"cmaes", "de", "pso", "nsga2", "random"};
 
 /// A whole number in [lo, hi] at `key`, `def` if absent.
-std::int64_t whole(const TableReader& get, std::string_view key, std::int64_t def,
-                   std::int64_t lo, std::int64_t hi) {
+std::int64_t whole(const TableReader& get, std::string_view key, std::int64_t def, std::int64_t lo,
+                   std::int64_t hi) {
   const toml::node* n = get.node(key);
   if (!n) return def;
   if (!n->as_integer() || n->as_integer()->get() < lo || n->as_integer()->get() > hi)
@@ -61,15 +61,15 @@ void check_validation(const TableReader& get, const SweepConfig& tr, const Sweep
   else if (!same_random || tr.common_random_numbers != va.common_random_numbers)
     why = "draws its random keys from other distributions than the training sweep";
   else if (va.seed == tr.seed && !tr.random.empty())
-    why = fmt::format("draws with the training sweep's seed ({}): give it its own `seed`",
-                      tr.seed);
+    why = fmt::format("draws with the training sweep's seed ({}): give it its own `seed`", tr.seed);
   else if (va.runs.size() < tr.runs.size())
     why = fmt::format("has fewer cases ({}) than the training sweep ({})", va.runs.size(),
                       tr.runs.size());
   if (!why.empty())
-    throw ConfigError(fmt::format("{}: {}: validation = \"{}\" {} (the validation set is the "
-                                  "training definition drawn with another seed)",
-                                  get.loc(get.node("validation")), get.context(), va.name, why));
+    throw ConfigError(
+        fmt::format("{}: {}: validation = \"{}\" {} (the validation set is the "
+                    "training definition drawn with another seed)",
+                    get.loc(get.node("validation")), get.context(), va.name, why));
 }
 
 /// The tables of an array key (an inline table alone counts as an array of one).
@@ -79,8 +79,8 @@ std::vector<const toml::table*> tables_of(const TableReader& get, std::string_vi
   std::vector<const toml::table*> out;
   if (!n) {
     if (required)
-      throw ConfigError(fmt::format("{}: {}: missing key \"{}\"", get.loc(nullptr),
-                                    get.context(), key));
+      throw ConfigError(
+          fmt::format("{}: {}: missing key \"{}\"", get.loc(nullptr), get.context(), key));
     return out;
   }
   if (const toml::table* t = n->as_table()) return {t};
@@ -89,10 +89,10 @@ std::vector<const toml::table*> tables_of(const TableReader& get, std::string_vi
     for (const auto& e : *a)
       if (e.as_table()) out.push_back(e.as_table());
   if (!a || out.size() != a->size() || (required && out.empty()))
-    throw ConfigError(fmt::format("{}: {}: {} = {} must be a{} array of tables such as "
-                                  "{{ metric = \"max_abs_error\", statistic = \"p95\" }}",
-                                  get.loc(n), get.context(), key, node_text(*n),
-                                  required ? " non-empty" : "n"));
+    throw ConfigError(
+        fmt::format("{}: {}: {} = {} must be a{} array of tables such as "
+                    "{{ metric = \"max_abs_error\", statistic = \"p95\" }}",
+                    get.loc(n), get.context(), key, node_text(*n), required ? " non-empty" : "n"));
   return out;
 }
 
@@ -114,14 +114,17 @@ ScenarioStatistic read_statistic(const Layer& root, const toml::table& t, const 
         "{}: {}: statistic = \"{}\" must be mean, median, max, min, pNN (a percentile, e.g. "
         "p95) or cvar (the mean of the worst 1 - level fraction)",
         get.loc(get.node("statistic")), ctx, st));
-  if (st == "cvar") s.level = get.num("level", 0.9, Range{0.0, 1.0, false, true});
+  if (st == "cvar")
+    s.level = get.num("level", 0.9, Range{0.0, 1.0, false, true});
   else if (get.node("level"))
     throw ConfigError(fmt::format("{}: {}: level is the level of statistic = \"cvar\" only",
                                   get.loc(get.node("level")), ctx));
   if (constraint) {
     if (!get.node("max"))
-      throw ConfigError(fmt::format("{}: {}: missing key \"max\" (the constraint is "
-                                    "statistic(metric) <= max)", s.location, ctx));
+      throw ConfigError(
+          fmt::format("{}: {}: missing key \"max\" (the constraint is "
+                      "statistic(metric) <= max)",
+                      s.location, ctx));
     s.bound = get.num("max", 0.0, Range::any());
   } else {
     s.weight = get.num("weight", 1.0, Range::any());
@@ -154,9 +157,10 @@ DesignVariable read_variable(const Layer& root, const toml::table& t, const std:
   v.location = get.loc(nullptr);
   get.set_context(fmt::format("{} \"{}\"", ctx, v.key));
   if (std::find(sc.keys.begin(), sc.keys.end(), v.key) != sc.keys.end())
-    throw ConfigError(fmt::format("{}: {}: the key is a key of the training sweep \"{}\": a "
-                                  "scenario key cannot be a design variable",
-                                  get.loc(nullptr), get.context(), sc.name));
+    throw ConfigError(
+        fmt::format("{}: {}: the key is a key of the training sweep \"{}\": a "
+                    "scenario key cannot be a design variable",
+                    get.loc(nullptr), get.context(), sc.name));
   if (!get.node("min") || !get.node("max"))
     throw ConfigError(fmt::format("{}: {}: a variable needs its bounds min and max",
                                   get.loc(nullptr), get.context()));
@@ -188,8 +192,7 @@ DesignVariable read_variable(const Layer& root, const toml::table& t, const std:
   return v;
 }
 
-void read_terms(const Layer& root, const TableReader& get, TuneConfig& tc,
-                const MetricSet& known) {
+void read_terms(const Layer& root, const TableReader& get, TuneConfig& tc, const MetricSet& known) {
   const std::string what = fmt::format("the cases of sweep \"{}\"", tc.training);
   for (const toml::table* t : tables_of(get, "objective", true)) {
     tc.objective.push_back(read_statistic(root, *t, get.context() + ", objective", false));
@@ -206,8 +209,10 @@ void read_terms(const Layer& root, const TableReader& get, TuneConfig& tc,
 /// `compare`: named designs, each a value per variable key (in the variable's bounds).
 void read_compare(const Layer& root, const TableReader& get, TuneConfig& tc) {
   if (get.node("compare") && tc.validation.empty())
-    throw ConfigError(fmt::format("{}: {}: compare needs a validation sweep (the designs are "
-                                  "compared on it)", get.loc(get.node("compare")), get.context()));
+    throw ConfigError(
+        fmt::format("{}: {}: compare needs a validation sweep (the designs are "
+                    "compared on it)",
+                    get.loc(get.node("compare")), get.context()));
   std::vector<std::string> keys = {"name"};
   for (const auto& v : tc.variables) keys.push_back(v.key);
   for (const toml::table* t : tables_of(get, "compare", false)) {
@@ -224,9 +229,10 @@ void read_compare(const Layer& root, const TableReader& get, TuneConfig& tc) {
 void read_optimizer(const TableReader& get, TuneConfig& tc, std::uint64_t study_seed) {
   tc.optimizer = get.str("optimizer", false, tc.optimizer);
   if (std::find(kOptimizers.begin(), kOptimizers.end(), tc.optimizer) == kOptimizers.end())
-    throw ConfigError(fmt::format("{}: {}: optimizer = \"{}\" is not an optimizer{}; optimizers: {}",
-                                  get.loc(get.node("optimizer")), get.context(), tc.optimizer,
-                                  did_you_mean(tc.optimizer, kOptimizers), join(kOptimizers)));
+    throw ConfigError(
+        fmt::format("{}: {}: optimizer = \"{}\" is not an optimizer{}; optimizers: {}",
+                    get.loc(get.node("optimizer")), get.context(), tc.optimizer,
+                    did_you_mean(tc.optimizer, kOptimizers), join(kOptimizers)));
   const bool nsga2 = tc.optimizer == "nsga2", population = tc.optimizer != "random";
   tc.batch = static_cast<std::size_t>(whole(get, "batch", 8, population ? 5 : 1, 4096));
   if (nsga2 && tc.batch % 4 != 0)
@@ -238,9 +244,10 @@ void read_optimizer(const TableReader& get, TuneConfig& tc, std::uint64_t study_
             std::numeric_limits<std::int64_t>::max()));
   tc.penalty = get.num("penalty", tc.penalty, Range::positive());
   if (nsga2 && tc.objective.size() < 2)
-    throw ConfigError(fmt::format("{}: {}: optimizer = \"nsga2\" needs at least two objective "
-                                  "terms (each one an objective of the Pareto front)",
-                                  get.loc(get.node("objective")), get.context()));
+    throw ConfigError(
+        fmt::format("{}: {}: optimizer = \"nsga2\" needs at least two objective "
+                    "terms (each one an objective of the Pareto front)",
+                    get.loc(get.node("objective")), get.context()));
 }
 
 /// The cases of `sc` whose base is one of `bases`.
@@ -258,10 +265,10 @@ void read_bases(const TableReader& get, TuneConfig& tc, const Study& st) {
   tc.bases = get.node("bases") ? get.strs("bases", true) : train.bases;
   for (const auto& b : tc.bases)
     if (std::find(train.bases.begin(), train.bases.end(), b) == train.bases.end())
-      throw ConfigError(fmt::format("{}: {}: bases: \"{}\" is not a base run of the training "
-                                    "sweep \"{}\" (its bases: {})",
-                                    get.loc(get.node("bases")), get.context(), b, train.name,
-                                    join(train.bases)));
+      throw ConfigError(
+          fmt::format("{}: {}: bases: \"{}\" is not a base run of the training "
+                      "sweep \"{}\" (its bases: {})",
+                      get.loc(get.node("bases")), get.context(), b, train.name, join(train.bases)));
   if (tc.bases.empty())
     throw ConfigError(fmt::format("{}: {}: bases = [] leaves no scenario",
                                   get.loc(get.node("bases")), get.context()));
@@ -273,16 +280,17 @@ void read_bases(const TableReader& get, TuneConfig& tc, const Study& st) {
 TuneConfig read_tune(const StudyFile& file, const toml::table& t, const PreparedStudy& ps) {
   const Layer& root = file.root();
   check_keys(root, t, "[[tune]]",
-             {"name", "training", "validation", "bases", "variables", "compare", "objective", "constraints",
-              "penalty", "optimizer", "budget", "batch", "seed"});
+             {"name", "training", "validation", "bases", "variables", "compare", "objective",
+              "constraints", "penalty", "optimizer", "budget", "batch", "seed"});
   TableReader get(root, t, "[[tune]]");
   TuneConfig tc;
   tc.location = get.loc(nullptr);
   tc.name = get.str("name", true);
   if (!safe_file_name(tc.name))
-    throw ConfigError(fmt::format("{}: [[tune]]: name = \"{}\" must be a non-empty name without "
-                                  "'/', '\\', '.' or blanks (it names a folder)",
-                                  get.loc(get.node("name")), tc.name));
+    throw ConfigError(
+        fmt::format("{}: [[tune]]: name = \"{}\" must be a non-empty name without "
+                    "'/', '\\', '.' or blanks (it names a folder)",
+                    get.loc(get.node("name")), tc.name));
   get.set_context(fmt::format("tune \"{}\"", tc.name));
   const Study& st = ps.study;
   tc.training = get.str("training", true);
@@ -316,16 +324,18 @@ std::vector<TuneConfig> read_tunes(const StudyFile& file, const PreparedStudy& p
   if (!n) return out;
   const toml::array* a = n->as_array();
   if (!a)
-    throw ConfigError(fmt::format("{}: tune must be an array of tables: [[tune]]",
-                                  file.root().where(*n)));
+    throw ConfigError(
+        fmt::format("{}: tune must be an array of tables: [[tune]]", file.root().where(*n)));
   for (const auto& e : *a) {
     if (!e.as_table())
       throw ConfigError(fmt::format("{}: [[tune]] entries must be tables", file.root().where(e)));
     out.push_back(read_tune(file, *e.as_table(), ps));
     for (std::size_t i = 0; i + 1 < out.size(); ++i)
       if (out[i].name == out.back().name)
-        throw ConfigError(fmt::format("{}: [[tune]]: name = \"{}\" is already used by another "
-                                      "[[tune]]", out.back().location, out.back().name));
+        throw ConfigError(
+            fmt::format("{}: [[tune]]: name = \"{}\" is already used by another "
+                        "[[tune]]",
+                        out.back().location, out.back().name));
   }
   return out;
 }

@@ -17,22 +17,22 @@ namespace vsclab {
 
 /// A design variable: a real or integer run key of the training sweep's base runs.
 struct DesignVariable {
-  std::string key;            ///< a run key ("controller.V", "filter1.tau_s")
+  std::string key;              ///< a run key ("controller.V", "filter1.tau_s")
   double min = 0.0, max = 0.0;  ///< the bounds (min < max; min > 0 on a log scale)
-  bool log = false;           ///< searched on a logarithmic scale
-  bool integer = false;       ///< rounded to an integer (an integer parameter must be)
-  bool integer_param = false;  ///< the parameter itself is an integer (written as one)
-  double start = 0.0;         ///< the base run's value (clamped to the bounds): the first design
-  std::string location;       ///< where the variable is, for messages
+  bool log = false;             ///< searched on a logarithmic scale
+  bool integer = false;         ///< rounded to an integer (an integer parameter must be)
+  bool integer_param = false;   ///< the parameter itself is an integer (written as one)
+  double start = 0.0;           ///< the base run's value (clamped to the bounds): the first design
+  std::string location;         ///< where the variable is, for messages
 };
 
 /// A statistic over the scenarios of one metric: mean | median | max | min | pNN (the NN-th
 /// percentile, linear interpolation) | cvar (the mean of the worst 1 − level fraction).
 struct ScenarioStatistic {
   std::string metric, statistic;
-  double level = 0.9;   ///< cvar's level; pNN's NN/100
-  double weight = 1.0;  ///< objective terms: the weight of the term in their sum
-  double bound = 0.0;   ///< constraints: the statistic must be <= bound
+  double level = 0.9;    ///< cvar's level; pNN's NN/100
+  double weight = 1.0;   ///< objective terms: the weight of the term in their sum
+  double bound = 0.0;    ///< constraints: the statistic must be <= bound
   std::string location;  ///< where the term is, for messages
 };
 
@@ -44,7 +44,7 @@ struct NamedDesign {
 
 struct TuneConfig {
   std::string name, location;
-  std::string training, validation;  ///< sweep names (validation "" : none)
+  std::string training, validation;                      ///< sweep names (validation "" : none)
   std::size_t training_sweep = 0, validation_sweep = 0;  ///< indices into Study::sweeps
   /// The base runs of the training sweep the design is set in (`bases`; default: all of them):
   /// their cases are the scenarios (several bases: the design is the same in each).

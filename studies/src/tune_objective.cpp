@@ -47,8 +47,8 @@ Evaluation evaluate_scenarios(const TuneConfig& tc, const std::vector<const RunR
   for (const auto& c : tc.constraints) {
     e.constraints.push_back(scenario_statistic(values(c.metric), c));
     // A constraint that cannot be computed (every scenario failed, or NaN) counts as violated.
-    e.violation += std::isnan(e.constraints.back()) ? 1.0
-                                                    : std::max(0.0, e.constraints.back() - c.bound);
+    e.violation +=
+        std::isnan(e.constraints.back()) ? 1.0 : std::max(0.0, e.constraints.back() - c.bound);
   }
   const std::vector<double> first = values(tc.objective.front().metric);
   ScenarioStatistic summary;

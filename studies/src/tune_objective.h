@@ -20,9 +20,9 @@ struct Evaluation {
   std::vector<double> terms;        ///< each objective term's statistic (unweighted)
   std::vector<double> constraints;  ///< each constraint's statistic
   std::size_t scenarios = 0, failures = 0;
-  double violation = 0.0;         ///< Σ max(0, constraint − max) + failures
-  double objective = 0.0;         ///< Σ weight·term
-  std::vector<double> fitness;    ///< what the optimizer minimises (one value, or one per term)
+  double violation = 0.0;       ///< Σ max(0, constraint − max) + failures
+  double objective = 0.0;       ///< Σ weight·term
+  std::vector<double> fitness;  ///< what the optimizer minimises (one value, or one per term)
   /// The first objective term's metric over the scenarios that finished: median, p95, worst.
   double median = 0.0, p95 = 0.0, worst = 0.0;
   bool feasible() const { return violation == 0.0; }

@@ -42,8 +42,8 @@ TuningOutcome tune_study(const std::filesystem::path& path, const Catalog& catal
   const auto t0 = std::chrono::steady_clock::now();
   const TuningStudy st = load_tuning_study(path, catalog, overrides);
   if (st.tunes.empty())
-    throw ConfigError(fmt::format("{}: the study has no [[tune]] section (docs/tuning.md)",
-                                  path.string()));
+    throw ConfigError(
+        fmt::format("{}: the study has no [[tune]] section (docs/tuning.md)", path.string()));
   TuningOutcome outcome;
   std::vector<TuneRun> runs;
   std::vector<std::vector<std::string>> figures;
@@ -72,8 +72,7 @@ double tuning_objective(const std::filesystem::path& path, const Catalog& catalo
   for (const TuneConfig& tc : st.tunes) {
     if (tc.name != tune) continue;
     std::vector<const RunResult*> runs;
-    for (std::size_t i : tc.training_runs)
-      runs.push_back(&outcome.runs.at(i).result);
+    for (std::size_t i : tc.training_runs) runs.push_back(&outcome.runs.at(i).result);
     return evaluate_scenarios(tc, runs).objective;
   }
   throw ConfigError(fmt::format("{}: no [[tune]] named \"{}\"", path.string(), tune));

@@ -23,8 +23,8 @@ std::string preamble(const std::string& name, const std::string& title) {
 std::string convergence_script(const TuneConfig& tc, const TuneRun& run) {
   // Columns of evaluations.csv: evaluation, batch, variables, terms, objective, constraints,
   // failures, violation, fitness..., feasible, best_fitness.
-  const std::size_t fitness = 2 + tc.variables.size() + tc.objective.size() + 1 +
-                              tc.constraints.size() + 2 + 1;
+  const std::size_t fitness =
+      2 + tc.variables.size() + tc.objective.size() + 1 + tc.constraints.size() + 2 + 1;
   const std::size_t best = fitness + run.rows.front().eval.fitness.size() + 1;
   std::string s = preamble("convergence", fmt::format("tune {}: {} ({} evaluations)", tc.name,
                                                       tc.optimizer, run.rows.size()));
@@ -39,8 +39,8 @@ std::string convergence_script(const TuneConfig& tc, const TuneRun& run) {
 }
 
 std::string pareto_script(const TuneConfig& tc, const TuneRun&) {
-  const std::size_t x = 2 + tc.variables.size(), y = x + 1, knee = 2 + tc.variables.size() +
-                                                                 tc.objective.size();
+  const std::size_t x = 2 + tc.variables.size(), y = x + 1,
+                    knee = 2 + tc.variables.size() + tc.objective.size();
   std::string s = preamble("pareto", fmt::format("tune {}: Pareto front (nsga2)", tc.name));
   s += fmt::format("set xlabel '{}'\nset ylabel '{}'\nset key top right\n",
                    statistic_label(tc.objective[0]), statistic_label(tc.objective[1]));
@@ -56,8 +56,7 @@ void write_figure(const std::filesystem::path& dir, const std::string& name,
                   const std::string& script, bool plots, std::vector<std::string>& made) {
   write_file_atomic(dir / (name + ".gp"), script);
   if (!plots) return;
-  const std::string cmd =
-      fmt::format("cd '{}' && gnuplot '{}.gp' 2>/dev/null", dir.string(), name);
+  const std::string cmd = fmt::format("cd '{}' && gnuplot '{}.gp' 2>/dev/null", dir.string(), name);
   if (std::system(cmd.c_str()) == 0)
     made.push_back(name + ".png");
   else

@@ -25,9 +25,10 @@ TuningProblem::TuningProblem(const TuningStudy& study, const TuneConfig& tune,
       try {
         build_simulator(design_case(design, scenario), catalog);
       } catch (const ConfigError& e) {
-        throw ConfigError(fmt::format("{}: tune \"{}\", variable \"{}\": the bound {} is not a "
-                                      "value the run accepts: {}",
-                                      v.location, tune.name, v.key, bound, e.what()));
+        throw ConfigError(
+            fmt::format("{}: tune \"{}\", variable \"{}\": the bound {} is not a "
+                        "value the run accepts: {}",
+                        v.location, tune.name, v.key, bound, e.what()));
       }
     }
   }
@@ -89,9 +90,9 @@ RunConfig TuningProblem::design_case(const std::vector<double>& design, std::siz
   toml::table chain = filters ? layer.filter_chain(scenario) : toml::table{};
   toml::table table = layer.take();
   if (filters) table.insert("filters", std::move(*chain["filters"].as_array()));
-  const loader::Layer design_layer{&table, fmt::format("{} (tune \"{}\", design {})",
-                                                       tune_.location, tune_.name,
-                                                       fmt::join(design, ", ")),
+  const loader::Layer design_layer{&table,
+                                   fmt::format("{} (tune \"{}\", design {})", tune_.location,
+                                               tune_.name, fmt::join(design, ", ")),
                                    false, ""};
   return loader::resolve_run(study_.file->run_source(scenario.name, &design_layer), catalog_);
 }

@@ -20,10 +20,9 @@ std::string summary_table(const TuningStudy& st, const std::vector<TuneRun>& run
     const TuneConfig& tc = st.tunes[i];
     const Evaluation& e = runs[i].rows[runs[i].best].eval;
     const auto& v = runs[i].validation_best;
-    r += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", tc.name,
-                     tc.optimizer, runs[i].rows.size(), num(e.objective),
-                     v ? num(v->objective) : "—", v ? num(v->median) : "—",
-                     v ? num(v->p95) : "—", v ? num(v->worst) : "—",
+    r += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", tc.name, tc.optimizer,
+                     runs[i].rows.size(), num(e.objective), v ? num(v->objective) : "—",
+                     v ? num(v->median) : "—", v ? num(v->p95) : "—", v ? num(v->worst) : "—",
                      v ? fmt::format("{}", v->failures) : "—", e.feasible() ? "yes" : "no");
   }
   return r + "\n";
@@ -54,7 +53,8 @@ std::string side_by_side(const TuneConfig& tc, const TuneRun& run) {
   std::string r =
       "| | start, training | start, validation | tuned, training | tuned, validation |\n"
       "|---|---:|---:|---:|---:|\n";
-  r += side_row("scenarios", run, [](const Evaluation& e) { return fmt::format("{}", e.scenarios); });
+  r += side_row("scenarios", run,
+                [](const Evaluation& e) { return fmt::format("{}", e.scenarios); });
   r += side_row("objective", run, [](const Evaluation& e) { return num(e.objective); });
   for (std::size_t k = 0; k < tc.objective.size() && tc.objective.size() > 1; ++k)
     r += side_row(statistic_label(tc.objective[k]), run,
@@ -64,9 +64,9 @@ std::string side_by_side(const TuneConfig& tc, const TuneRun& run) {
   r += side_row("p95 " + m, run, [](const Evaluation& e) { return num(e.p95); });
   r += side_row("worst " + m, run, [](const Evaluation& e) { return num(e.worst); });
   for (std::size_t k = 0; k < tc.constraints.size(); ++k)
-    r += side_row(fmt::format("{} (≤ {})", statistic_label(tc.constraints[k]),
-                              tc.constraints[k].bound),
-                  run, [k](const Evaluation& e) { return num(e.constraints[k]); });
+    r += side_row(
+        fmt::format("{} (≤ {})", statistic_label(tc.constraints[k]), tc.constraints[k].bound), run,
+        [k](const Evaluation& e) { return num(e.constraints[k]); });
   r += side_row("failed scenarios", run,
                 [](const Evaluation& e) { return fmt::format("{}", e.failures); });
   r += side_row("feasible", run, [](const Evaluation& e) { return e.feasible() ? "yes" : "no"; });
@@ -114,9 +114,9 @@ std::string setup(const TuneConfig& tc, const TuneRun& run) {
       "violation and per failed scenario.\n\n",
       tc.optimizer, tc.budget, tc.batch, tc.seed, run.rows.size(), feasible, run.wall_time_s,
       tc.training, tc.training_runs.size(),
-      tc.validation.empty() ? std::string("none")
-                            : fmt::format("sweep `{}` ({} scenarios)", tc.validation,
-                                          tc.validation_runs.size()),
+      tc.validation.empty()
+          ? std::string("none")
+          : fmt::format("sweep `{}` ({} scenarios)", tc.validation, tc.validation_runs.size()),
       tc.pareto() ? "s (each term one objective of the front)" : "", terms,
       cons.empty() ? "none" : cons, tc.penalty);
 }
@@ -125,8 +125,8 @@ std::string setup(const TuneConfig& tc, const TuneRun& run) {
 
 std::string tuning_report(const TuningStudy& st, const std::vector<TuneRun>& runs,
                           const std::vector<std::vector<std::string>>& figures) {
-  std::string r = fmt::format("# Tuning: {}\n\n{}\n\n", st.prepared.study.name,
-                              st.prepared.study.description);
+  std::string r =
+      fmt::format("# Tuning: {}\n\n{}\n\n", st.prepared.study.name, st.prepared.study.description);
   r += summary_table(st, runs);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const TuneConfig& tc = st.tunes[i];
@@ -138,12 +138,14 @@ std::string tuning_report(const TuningStudy& st, const std::vector<TuneRun>& run
           "Generalization gap of the tuned design (validation − training objective): {}.\n\n",
           num(run.validation_best->objective - run.rows[run.best].eval.objective));
     if (tc.pareto())
-      r += fmt::format("Pareto front: {} non-dominated feasible designs in `{}/pareto.csv`; the "
-                       "knee point (evaluation {}) is the tuned design.\n\n",
-                       run.front.size(), tc.name, run.best);
-    r += fmt::format("Every evaluation: `{0}/evaluations.csv`; the tuned study: `{0}/tuned.toml`."
-                     "\n\n",
-                     tc.name);
+      r += fmt::format(
+          "Pareto front: {} non-dominated feasible designs in `{}/pareto.csv`; the "
+          "knee point (evaluation {}) is the tuned design.\n\n",
+          run.front.size(), tc.name, run.best);
+    r += fmt::format(
+        "Every evaluation: `{0}/evaluations.csv`; the tuned study: `{0}/tuned.toml`."
+        "\n\n",
+        tc.name);
     for (const auto& f : figures[i]) r += fmt::format("![{}]({})\n\n", f, f);
   }
   return r;

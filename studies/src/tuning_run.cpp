@@ -132,8 +132,9 @@ TuneRun run_tuning(const TuningProblem& p, const std::filesystem::path& dir,
   const auto t0 = std::chrono::steady_clock::now();
   const TuneConfig& tc = p.tune();
   const std::size_t total = (tc.budget + tc.batch - 1) / tc.batch * tc.batch;
-  OptimizerSpec spec{tc.optimizer, tc.variables.size(), tc.pareto() ? tc.objective.size() : 1,
-                     tc.batch, tc.seed, p.unit(p.start())};
+  OptimizerSpec spec{
+      tc.optimizer, tc.variables.size(), tc.pareto() ? tc.objective.size() : 1, tc.batch,
+      tc.seed,      p.unit(p.start())};
   const std::unique_ptr<Optimizer> optimizer = make_optimizer(spec);
   TuneRun run;
   Progress progress(opt.progress, tc.name, total, 0);

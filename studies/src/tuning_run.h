@@ -21,9 +21,9 @@ struct EvaluationRow {
 };
 
 struct TuneRun {
-  std::vector<EvaluationRow> rows;   ///< in the order evaluated; row 0 is the starting design
-  std::size_t best = 0;              ///< the best row (nsga2: the knee of the front)
-  std::vector<std::size_t> front;    ///< nsga2: the non-dominated feasible rows (else empty)
+  std::vector<EvaluationRow> rows;  ///< in the order evaluated; row 0 is the starting design
+  std::size_t best = 0;             ///< the best row (nsga2: the knee of the front)
+  std::vector<std::size_t> front;   ///< nsga2: the non-dominated feasible rows (else empty)
   std::optional<Evaluation> validation_start, validation_best;
   std::vector<Evaluation> validation_compare;  ///< TuneConfig::compare's designs
   bool interrupted = false;

@@ -26,8 +26,8 @@ using vsclab_test::slurp;
 
 const std::filesystem::path kData = std::filesystem::path(VSCLAB_SOURCE_DIR) / "tests/studies/data";
 
-vsclab::TuningOutcome tune(const std::string& file, const std::filesystem::path& out,
-                           int threads, std::vector<std::string> sets = {},
+vsclab::TuningOutcome tune(const std::string& file, const std::filesystem::path& out, int threads,
+                           std::vector<std::string> sets = {},
                            const std::atomic<bool>* cancel = nullptr,
                            std::function<void(std::size_t)> on_run = nullptr) {
   vsclab::RunOptions opt;
@@ -67,8 +67,8 @@ TEST(Tuning, CmaesBeatsRandomSearchOnTheSameBudget) {
   vsclab::RunOptions opt;
   opt.plots = false;
   opt.threads = 2;
-  const auto r = vsclab::tune_study(out / "random.toml", vsclab::make_builtin_catalog(), {},
-                                    out / "res", opt);
+  const auto r =
+      vsclab::tune_study(out / "random.toml", vsclab::make_builtin_catalog(), {}, out / "res", opt);
   EXPECT_EQ(named(r, "u0").evaluations, named(cma, "u0").evaluations);
   EXPECT_LT(named(cma, "u0").objective, named(r, "u0").objective);
 }
@@ -153,13 +153,12 @@ std::filesystem::path variant(const std::string& file, const std::filesystem::pa
 
 TEST(Tuning, Nsga2GivesANonDominatedFrontWithItsKnee) {
   const auto dir = scratch("tuning", "nsga2");
-  const auto file = variant(
-      "tune_pantograph.toml", dir,
-      {{"objective = { metric = \"max_abs_error\", statistic = \"p95\" }",
-        "objective = [{ metric = \"max_abs_error\", statistic = \"p95\" }, "
-        "{ metric = \"command_tv_per_s\", statistic = \"mean\" }]"},
-       {"optimizer = \"cmaes\"", "optimizer = \"nsga2\""},
-       {"budget = 16", "budget = 32"}});
+  const auto file = variant("tune_pantograph.toml", dir,
+                            {{"objective = { metric = \"max_abs_error\", statistic = \"p95\" }",
+                              "objective = [{ metric = \"max_abs_error\", statistic = \"p95\" }, "
+                              "{ metric = \"command_tv_per_s\", statistic = \"mean\" }]"},
+                             {"optimizer = \"cmaes\"", "optimizer = \"nsga2\""},
+                             {"budget = 16", "budget = 32"}});
   vsclab::RunOptions opt;
   opt.plots = false;
   opt.threads = 2;
@@ -168,8 +167,9 @@ TEST(Tuning, Nsga2GivesANonDominatedFrontWithItsKnee) {
   std::istringstream csv(slurp(dir / "out/vsc2/pareto.csv"));
   std::string line;
   std::getline(csv, line);
-  EXPECT_EQ(line, "evaluation,controller.V,controller.beta,p95(max_abs_error),"
-                  "mean(command_tv_per_s),knee");
+  EXPECT_EQ(line,
+            "evaluation,controller.V,controller.beta,p95(max_abs_error),"
+            "mean(command_tv_per_s),knee");
   std::vector<std::array<double, 2>> front;
   int knees = 0;
   while (std::getline(csv, line)) {

@@ -30,11 +30,11 @@ namespace vsclab {
 struct TuneResult {
   std::string name;
   std::size_t evaluations = 0;
-  std::vector<std::string> keys;  ///< the design variables
-  std::vector<double> best;       ///< the best design (nsga2: the knee point)
-  double best_fitness = 0.0;      ///< what the optimizer minimised, at the best design
-  double objective = 0.0;         ///< the weighted objective at the best design (training)
-  bool feasible = false;          ///< the best design satisfies every constraint
+  std::vector<std::string> keys;      ///< the design variables
+  std::vector<double> best;           ///< the best design (nsga2: the knee point)
+  double best_fitness = 0.0;          ///< what the optimizer minimised, at the best design
+  double objective = 0.0;             ///< the weighted objective at the best design (training)
+  bool feasible = false;              ///< the best design satisfies every constraint
   double validation_objective = 0.0;  ///< the same on the validation set (NaN without one)
   std::filesystem::path tuned_file;   ///< <out>/<tune>/tuned.toml
 };
