@@ -45,6 +45,20 @@ const vsclab::TuneResult& named(const vsclab::TuningOutcome& o, const std::strin
   throw std::runtime_error("no tune " + name);
 }
 
+/// `file` of the test data with each `from` replaced by its `to`, written into `dir`.
+std::filesystem::path variant(const std::string& file, const std::filesystem::path& dir,
+                              const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string text = slurp(kData / file);
+  for (const auto& [from, to] : edits) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  const auto out = dir / ("variant_" + file);
+  std::ofstream(out) << text;
+  return out;
+}
+
 TEST(Tuning, CmaesFindsTheKnownOptimum) {
   const auto out = scratch("tuning", "optimum");
   const auto o = tune("tune_msd.toml", out, 2);
@@ -61,14 +75,13 @@ TEST(Tuning, CmaesBeatsRandomSearchOnTheSameBudget) {
   const auto cma = tune("tune_msd.toml", scratch("tuning", "cma"), 2);
   // The baseline: the same file with optimizer = "random".
   const auto out = scratch("tuning", "random");
-  std::string text = slurp(kData / "tune_msd.toml");
-  text = std::regex_replace(text, std::regex("optimizer = \"cmaes\""), "optimizer = \"random\"");
-  std::ofstream(out / "random.toml") << text;
+  const auto file = variant("tune_msd.toml", out,
+                            {{"optimizer = \"cmaes\"", "optimizer = \"random\""},
+                             {"optimizer = \"cmaes\"", "optimizer = \"random\""}});
   vsclab::RunOptions opt;
   opt.plots = false;
   opt.threads = 2;
-  const auto r =
-      vsclab::tune_study(out / "random.toml", vsclab::make_builtin_catalog(), {}, out / "res", opt);
+  const auto r = vsclab::tune_study(file, vsclab::make_builtin_catalog(), {}, out / "res", opt);
   EXPECT_EQ(named(r, "u0").evaluations, named(cma, "u0").evaluations);
   EXPECT_LT(named(cma, "u0").objective, named(r, "u0").objective);
 }
@@ -137,20 +150,6 @@ TEST(Tuning, TunedStudyRerunsToTheReportedObjective) {
             0);
 }
 
-/// `file` of the test data with each `from` replaced by its `to`, written into `dir`.
-std::filesystem::path variant(const std::string& file, const std::filesystem::path& dir,
-                              const std::vector<std::pair<std::string, std::string>>& edits) {
-  std::string text = slurp(kData / file);
-  for (const auto& [from, to] : edits) {
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-  }
-  const auto out = dir / ("variant_" + file);
-  std::ofstream(out) << text;
-  return out;
-}
-
 TEST(Tuning, Nsga2GivesANonDominatedFrontWithItsKnee) {
   const auto dir = scratch("tuning", "nsga2");
   const auto file = variant("tune_pantograph.toml", dir,
@@ -200,12 +199,7 @@ class BadTuneSection : public ::testing::TestWithParam<BadTune> {};
 TEST_P(BadTuneSection, IsRefusedWithExit2AtItsLocation) {
   const BadTune& b = GetParam();
   const auto dir = scratch("tuning", std::string("bad_") + b.what);
-  std::string text = slurp(kData / "tune_pantograph.toml");
-  const auto at = text.find(b.from);
-  ASSERT_NE(at, std::string::npos) << b.from;
-  text.replace(at, std::string(b.from).size(), b.to);
-  const auto file = dir / "bad.toml";
-  std::ofstream(file) << text;
+  const auto file = variant("tune_pantograph.toml", dir, {{b.from, b.to}});
   const auto r = cli("tune " + file.string() + " --out " + (dir / "out").string() + " -q");
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_TRUE(std::regex_search(r.out, std::regex(file.string() + ":[0-9]+:[0-9]+: "))) << r.out;
