@@ -56,16 +56,6 @@ bool MpiTransport::any(bool v) {
   return y != 0;
 }
 
-std::string MpiTransport::broadcast(const std::string& text) {
-  if (rank_ == 0 && text.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-    throw std::runtime_error("MPI: the broadcast records exceed 2 GiB");
-  int len = rank_ == 0 ? static_cast<int>(text.size()) : 0;
-  MPI_Bcast(&len, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  std::string out = rank_ == 0 ? text : std::string(static_cast<std::size_t>(len), '\0');
-  MPI_Bcast(out.data(), len, MPI_CHAR, 0, MPI_COMM_WORLD);
-  return out;
-}
-
 void MpiTransport::abort_job(int code) {
   MPI_Abort(MPI_COMM_WORLD, code);
   std::exit(code);

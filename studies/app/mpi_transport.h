@@ -25,7 +25,6 @@ class MpiTransport final : public CaseTransport {
   void barrier() override;
   std::vector<std::string> gather(const std::string& mine) override;
   bool any(bool v) override;
-  std::string broadcast(const std::string& text) override;
   /// Processes of the job on this node (OMPI_COMM_WORLD_LOCAL_SIZE), 1 if unknown.
   int local_size() const override;
   /// MPI_Abort: ends every process of the job.

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <atomic>
 #include <csignal>
+#include <cstdlib>
+#include <stdexcept>
 #include <thread>
 
 #include "vsclab/studies/progress.h"
@@ -38,6 +40,12 @@ CLI::App* add_tune_command(CLI::App& app, RunArgs& a) {
 }
 
 int tune_command(const RunArgs& a, const Catalog& catalog) {
+  // Every process of an MPI job would run the whole tuning into the same folder: refuse it.
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const char* n = std::getenv(v); n && std::atoi(n) > 1)
+      throw std::runtime_error(
+          "`vsclab tune` runs in one process (its threads share each batch): run it without "
+          "mpirun");
   RunOptions opt;
   opt.plots = !a.no_plots;
   opt.quiet = true;

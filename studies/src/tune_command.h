@@ -14,7 +14,8 @@ namespace vsclab {
 CLI::App* add_tune_command(CLI::App& app, RunArgs& args);
 
 /// Runs it: 0 (every tune found a feasible design), 1 (one did not) or 130 (interrupted: run
-/// again to resume). Throws ConfigError for a bad study or [[tune]].
+/// again to resume). Throws ConfigError for a bad study or [[tune]], std::runtime_error under
+/// mpirun (a tuning is one process).
 int tune_command(const RunArgs& args, const Catalog& catalog);
 
 }  // namespace vsclab

@@ -3,8 +3,7 @@
 /// How the runs of a study are shared among processes and their results brought together.
 /// run_study gives process `rank` of `size` every size-th run still to do (round robin over the
 /// runs in study order) and gathers every process's records on rank 0, which alone writes the
-/// summary, the tables, the report and the figures (a tuning also broadcasts each batch's records
-/// from rank 0 to every process). A single process is rank 0 of 1
+/// summary, the tables, the report and the figures. A single process is rank 0 of 1
 /// (SingleProcess); the `vsclab` program provides an MPI implementation when built with MPI.
 /// The library itself does not depend on MPI.
 
@@ -24,9 +23,6 @@ class CaseTransport {
   virtual std::vector<std::string> gather(const std::string& mine) = 0;
   /// The logical or of `v` over all processes, on every process.
   virtual bool any(bool v) = 0;
-  /// Rank 0's `text`, on every process (what the others pass is ignored): how a tuning gives
-  /// every process the records of a batch, so that each one's optimizer is told the same values.
-  virtual std::string broadcast(const std::string& text) = 0;
   /// Processes of the job on this node, which share its hardware threads (1 if unknown).
   virtual int local_size() const { return 1; }
   /// After an error on this process, which the others would wait for at their next barrier:
@@ -43,7 +39,6 @@ class SingleProcess final : public CaseTransport {
   void barrier() override {}
   std::vector<std::string> gather(const std::string& mine) override { return {mine}; }
   bool any(bool v) override { return v; }
-  std::string broadcast(const std::string& text) override { return text; }
 };
 
 }  // namespace vsclab
