@@ -30,6 +30,8 @@ add_library(vsclab_studies
   src/summary_json.cpp
   src/study_outputs.cpp
   src/figures.cpp
+  src/gnuplot.cpp
+  src/signal_figures.cpp
   src/report.cpp
   src/report_sweeps.cpp
   src/report_text.cpp

@@ -2,7 +2,8 @@
 /// \file capture_sink.h
 /// A signal sink that keeps (t, value) of some signals in memory (private to vsclab_studies):
 /// the runs a convergence table compares with a reference run record the compared signal
-/// this way, whether or not they also write a CSV file.
+/// this way, and the runs of a time figure the signals it low-passes, whether or not they also
+/// write a CSV file.
 
 #include <cstddef>
 #include <map>

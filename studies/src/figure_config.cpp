@@ -24,6 +24,8 @@ class FigureReader {
   void check_signals(const TableReader& g, const std::vector<std::string>& runs,
                      const std::vector<std::string>& signals, const char* key) const;
   void read_time(const toml::table& t, const TableReader& g, FigureConfig& f) const;
+  void read_lowpass(const TableReader& g, FigureConfig& f) const;
+  void read_phase(const toml::table& t, const TableReader& g, FigureConfig& f) const;
   void read_bode(const toml::table& t, const TableReader& g, FigureConfig& f) const;
   void read_sweep_figure(const toml::table& t, const TableReader& g, FigureConfig& f) const;
 
@@ -62,7 +64,7 @@ void FigureReader::check_signals(const TableReader& g, const std::vector<std::st
 void FigureReader::read_time(const toml::table& t, const TableReader& g, FigureConfig& f) const {
   check_keys(file_.root(), t, g.context(),
              {"name", "kind", "title", "runs", "signals", "lower_signals", "lower_runs", "ylabel",
-              "lower_ylabel", "yrange", "xrange"});
+              "lower_ylabel", "yrange", "xrange", "lowpass", "lowpass_s"});
   f.runs = g.strs("runs", true);
   f.signals = g.strs("signals", true);
   f.lower_signals = g.strs("lower_signals", false);
@@ -80,6 +82,58 @@ void FigureReader::read_time(const toml::table& t, const TableReader& g, FigureC
         fmt::format("{}: {}: runs and signals must not be empty", g.loc(&t), g.context()));
   check_signals(g, f.runs, f.signals, "signals");
   check_signals(g, f.lower_runs, f.lower_signals, "lower_signals");
+  read_lowpass(g, f);
+}
+
+/// `lowpass` (signals of every run) and `lowpass_s` (> 0) come together.
+void FigureReader::read_lowpass(const TableReader& g, FigureConfig& f) const {
+  const toml::node* signals = g.node("lowpass");
+  const toml::node* tau = g.node("lowpass_s");
+  if (!signals && !tau) return;
+  if (!signals || !tau)
+    throw ConfigError(fmt::format(
+        "{}: {}: lowpass (the signals to filter) and lowpass_s (the filter's time constant) go "
+        "together; {} is missing",
+        g.loc(signals ? signals : tau), g.context(), signals ? "lowpass_s" : "lowpass"));
+  f.lowpass = g.strs("lowpass", true);
+  if (f.lowpass.empty())
+    throw ConfigError(
+        fmt::format("{}: {}: lowpass must name at least one signal", g.loc(signals), g.context()));
+  check_signals(g, f.runs, f.lowpass, "lowpass");
+  f.lowpass_s = g.num("lowpass_s", 0.0, Range::positive());
+}
+
+void FigureReader::read_phase(const toml::table& t, const TableReader& g, FigureConfig& f) const {
+  check_keys(
+      file_.root(), t, g.context(),
+      {"name", "kind", "title", "runs", "x", "y", "line", "xlabel", "ylabel", "xrange", "yrange"});
+  f.runs = g.strs("runs", true);
+  if (f.runs.empty())
+    throw ConfigError(
+        fmt::format("{}: {}: runs must not be empty", g.loc(g.node("runs")), g.context()));
+  f.x = g.str("x", true);
+  f.y = g.str("y", true);
+  check_signals(g, f.runs, {f.x}, "x");
+  check_signals(g, f.runs, {f.y}, "y");
+  f.xlabel = g.str("xlabel", false, f.x);
+  f.ylabel = g.str("ylabel", false, f.y);
+  f.xrange = g.pair("xrange");
+  f.yrange = g.pair("yrange");
+  const toml::node* line = g.node("line");
+  if (!line) return;
+  if (!line->is_table())
+    throw ConfigError(fmt::format(
+        "{}: {}: line = {} must be a table {{ slope = ..., intercept = ..., title = ... }}",
+        g.loc(line), g.context(), node_text(*line)));
+  const toml::table& lt = *line->as_table();
+  const std::string context = g.context() + ", line";
+  check_keys(file_.root(), lt, context, {"slope", "intercept", "title"});
+  const TableReader l(file_.root(), lt, context);
+  if (!l.node("slope"))
+    throw ConfigError(
+        fmt::format("{}: {}: missing required key \"slope\"", l.loc(nullptr), context));
+  f.line = FigureLine{l.num("slope", 0.0, Range::any()), l.num("intercept", 0.0, Range::any()),
+                      l.str("title", false)};
 }
 
 void FigureReader::read_bode(const toml::table& t, const TableReader& g, FigureConfig& f) const {
@@ -187,13 +241,15 @@ FigureConfig FigureReader::read(const toml::table& t, std::set<std::string>& nam
   f.title = g.str("title", false);
   if (f.kind == "time")
     read_time(t, g, f);
+  else if (f.kind == "phase")
+    read_phase(t, g, f);
   else if (f.kind == "bode")
     read_bode(t, g, f);
   else if (f.kind == "sweep_map" || f.kind == "sweep_box")
     read_sweep_figure(t, g, f);
   else
     throw ConfigError(
-        fmt::format("{}: {}: kind = \"{}\" must be one of: time, bode, sweep_map, sweep_box",
+        fmt::format("{}: {}: kind = \"{}\" must be one of: time, phase, bode, sweep_map, sweep_box",
                     g.loc(g.node("kind")), g.context(), f.kind));
   return f;
 }

@@ -9,14 +9,18 @@
 namespace vsclab {
 namespace {
 
-/// Run name → the signals the convergence tables compare (the reference's and each run's).
-std::map<std::string, std::set<std::string>> signals_to_capture(const ReportConfig& report) {
+/// Run name → the signals the convergence tables compare (the reference's and each run's) and
+/// those the time figures low-pass.
+std::map<std::string, std::set<std::string>> signals_to_capture(const Study& st) {
   std::map<std::string, std::set<std::string>> capture;
-  for (const auto& c : report.convergence) {
+  for (const auto& c : st.report.convergence) {
     if (c.reference.empty()) continue;
     capture[c.reference].insert(c.signal);
     for (const auto& r : c.runs) capture[r].insert(c.signal);
   }
+  for (const auto& f : st.figures)
+    if (!f.lowpass.empty())
+      for (const auto& r : f.runs) capture[r].insert(f.lowpass.begin(), f.lowpass.end());
   return capture;
 }
 
@@ -35,7 +39,7 @@ std::string fingerprint(const RunConfig& rc, const Simulator& sim,
 
 RunPlan plan_runs(const PreparedStudy& ps) {
   const Study& st = ps.study;
-  const auto capture = signals_to_capture(st.report);
+  const auto capture = signals_to_capture(st);
   RunPlan plan;
   plan.captured.resize(st.runs.size());
   plan.fingerprints.reserve(st.runs.size());

@@ -2,7 +2,7 @@
 /// \file run_plan.h
 /// The plan of a study's runs (private to vsclab_studies), made before anything runs: for each
 /// run, the fingerprint of everything that determines its results, and the signals it keeps in
-/// memory for the convergence tables of the report.
+/// memory for the convergence tables of the report and the low-passed curves of time figures.
 
 #include <set>
 #include <string>
@@ -17,7 +17,8 @@ struct RunPlan {
   /// whether it writes signals and what it captures. A journal record with another fingerprint
   /// is not resumed.
   std::vector<std::string> fingerprints;
-  /// Per run: the signals a convergence table compares with a reference run (often none).
+  /// Per run: the signals a convergence table compares with a reference run or a time figure
+  /// low-passes (often none).
   std::vector<std::set<std::string>> captured;
 };
 

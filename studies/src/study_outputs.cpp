@@ -15,7 +15,7 @@ namespace {
 /// Every figure of the study: those of the file, of the convergence tables and of the sweeps.
 std::vector<std::string> write_all_figures(const PreparedStudy& ps, const StudyOutcome& outcome,
                                            const std::filesystem::path& out, bool plots) {
-  std::vector<std::string> files = write_figures(ps, out, plots);
+  std::vector<std::string> files = write_figures(ps, outcome, out, plots);
   for (auto& f : write_convergence_figures(ps, outcome, out, plots)) files.push_back(std::move(f));
   for (auto& f : write_sweep_figures(ps, outcome, out, plots)) files.push_back(std::move(f));
   return files;

@@ -2,7 +2,10 @@
 /// \file figures.h
 /// Figures of a study as gnuplot scripts (and data, for Bode plots) under <out>/figures/, and
 /// PNGs when gnuplot is available and plotting is asked for.
-///  - kind "time": chosen signals of chosen runs against time, with an optional lower panel.
+///  - kind "time": chosen signals of chosen runs against time, with an optional lower panel
+///    and first-order low-passed copies of signals (figures/<name>.dat).
+///  - kind "phase": one recorded signal against another (a phase portrait), with an optional
+///    straight line such as a sliding surface.
 ///  - kind "bode": magnitude (dB) and phase (deg) of blocks of a run in series, from their
 ///    linearisation (core/linearize.h).
 ///  - kinds "sweep_map" and "sweep_box": statistics of a sweep's results (write_sweep_figures).
@@ -16,9 +19,11 @@
 
 namespace vsclab {
 
-/// Returns the PNG files produced, relative to `out`.
-std::vector<std::string> write_figures(const PreparedStudy& study, const std::filesystem::path& out,
-                                       bool plot);
+/// The figures of kinds "time", "phase" and "bode"; the low-passed curves of time figures come
+/// from the signals the runs captured (`outcome`). Returns the PNG files produced, relative to
+/// `out`.
+std::vector<std::string> write_figures(const PreparedStudy& study, const StudyOutcome& outcome,
+                                       const std::filesystem::path& out, bool plot);
 
 /// Log-log figures of the convergence tables that name a `figure`; returns the PNGs made.
 std::vector<std::string> write_convergence_figures(const PreparedStudy& study,

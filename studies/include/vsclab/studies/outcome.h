@@ -20,7 +20,8 @@ struct RunOutcome {
   RunResult result;
   double wall_time_s = 0.0;
   bool failure_allowed = false;  ///< a case of a sweep with allow_failures
-  /// Recorded (t, value) of the signals a convergence table compares with a reference run.
+  /// Recorded (t, value) of the signals a convergence table compares with a reference run or a
+  /// time figure low-passes (`lowpass`).
   std::map<std::string, std::vector<std::pair<double, double>>> series;
 };
 

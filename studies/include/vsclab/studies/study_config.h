@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,15 +69,30 @@ struct RunConfig {
   ComponentConfig settings_config, controller_slot_config, sensor_config, saturation_config;
 };
 
+/// A straight line y = slope x + intercept drawn over a phase portrait (e.g. a sliding surface).
+struct FigureLine {
+  double slope = 0.0, intercept = 0.0;
+  std::string title;  ///< legend entry ("" = "y = <slope> x + <intercept>" in signal names)
+};
+
 struct FigureConfig {
-  std::string name, kind, title;  ///< kind: "time" | "bode" | "sweep_map" | "sweep_box"
-  // time
+  /// kind: "time" | "phase" | "bode" | "sweep_map" | "sweep_box"
+  std::string name, kind, title;
+  // time (and the runs of a phase portrait)
   std::vector<std::string> runs, signals, lower_signals;
   std::vector<std::string> lower_runs;  ///< runs plotted in the lower panel (default: runs)
+  /// time: signals whose first-order low-passed copies (time constant lowpass_s) are plotted in
+  /// the upper panel, from the rows the runs record (figures/<name>.dat)
+  std::vector<std::string> lowpass;
+  double lowpass_s = 0.0;
+  // phase: signal y against signal x of each run, with an optional straight line
+  std::optional<FigureLine> line;
   // sweep_map (a metric against a key, median and 5–95 % band per base) and sweep_box (a box
   // plot of a metric per base: 5, 25, 50, 75, 95 % percentiles)
-  std::string sweep, x, y;  ///< the sweep, the key on the x axis (sweep_map), the metric
-  double x_scale = 1.0;     ///< x values are multiplied by this (e.g. 3.6: m/s to km/h)
+  /// the sweep; x: the key on the x axis (sweep_map) or the signal on it (phase); y: the metric
+  /// (sweep figures) or the signal on the y axis (phase)
+  std::string sweep, x, y;
+  double x_scale = 1.0;  ///< x values are multiplied by this (e.g. 3.6: m/s to km/h)
   std::string xlabel;
   bool logscale_y = false;
   std::string ylabel, lower_ylabel;
