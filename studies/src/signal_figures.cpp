@@ -102,6 +102,12 @@ std::string lowpass_data(const FigureConfig& f, const Study& st, const StudyOutc
     std::size_t i = 0;
     while (st.runs[i].name != run) ++i;  // checked when loaded
     const auto& series = outcome.runs[i].series;
+    // Every lowpass signal of a run is captured by the same sink: all or none are there (none
+    // when the run failed before its first row); a run without them gets an empty block.
+    if (!series.contains(f.lowpass[0])) {
+      d += fmt::format("# run {}: not recorded\n\n\n", run);
+      continue;
+    }
     std::vector<std::vector<double>> filtered;
     d += fmt::format("# run {}: t", run);
     for (const auto& sig : f.lowpass) {
