@@ -51,9 +51,10 @@ class Recorder : public SignalSink {
   std::vector<std::vector<double>> rows_;
 };
 
-/// t, x1, x2, σ, the reference of channel 0 and its derivative, of one run.
+/// t, x1, x2, σ, the reference of channel 0 and its derivative, the plant input u and the
+/// input disturbance d, of one run.
 struct Signals {
-  std::vector<double> t, x1, x2, sigma, r, r_dot;
+  std::vector<double> t, x1, x2, sigma, r, r_dot, u, d;
 };
 
 /// The reaching time: the first sample after which |σ| stays within `band` to the end.
@@ -115,8 +116,9 @@ class Textbook : public ::testing::Test {
     Recorder rec;
     const RunResult result = study_->simulators[index_of(run)].run(&rec);
     if (!result.ok) throw std::runtime_error(run + " failed: " + result.reason);
-    return {rec.column("t"),     rec.column("y_0"),         rec.column("y_1"),
-            rec.column("sigma"), rec.column("reference_0"), rec.column("reference_1")};
+    return {rec.column("t"),           rec.column("y_0"),         rec.column("y_1"),
+            rec.column("sigma"),       rec.column("reference_0"), rec.column("reference_1"),
+            rec.column("plant_input"), rec.column("d_input")};
   }
   /// The case names of sweep `sweep`, in ladder order.
   static std::vector<std::string> cases(const std::string& sweep) {
@@ -208,12 +210,30 @@ TEST_F(Textbook, BoundaryLayerBandIsSetByTheLayerNotByH) {
   for (const auto& r : band) EXPECT_NEAR(r.metric, 0.025, 0.0025) << r.run;
 }
 
+/// The reaching time of a run: when |σ| enters twice its band over the evaluation window for
+/// good. The band is that of the window, so reaching a second before the window opens says the
+/// window holds only sliding (what the ladders measure), not the end of a reaching phase.
+double reaching_of(const Signals& s, double window_start_s) {
+  return reaching_time(s, 2.0 * max_abs_sigma_from(s, window_start_s));
+}
+
+TEST_F(Textbook, EveryRunReachesItsBandASecondBeforeTheWindowAtEveryStep) {
+  std::vector<std::string> runs = {"smc_sgn", "smc_boundary", "super_twisting", "vsc2",
+                                   "smc_tracking"};
+  for (const char* sweep :
+       {"smc_sgn_h", "smc_boundary_h", "super_twisting_h", "vsc2_h", "smc_tracking_h"})
+    for (const auto& c : cases(sweep)) runs.push_back(c);
+  for (const auto& run : runs) {
+    const double window = config(run).settings.t_eval_start_s;
+    EXPECT_LT(reaching_of(record(run), window), window - 1.0) << run;
+  }
+}
+
 /// After reaching (t_r), x1' = σ − 1.5 x1 gives x1(t) = x1(t_r) e^{−1.5 (t − t_r)} + ∫ e^{−1.5 (t−s)}
 /// σ(s) ds: within S/1.5 of the surface's exponential, S = max|σ| after t_r.
 void expect_surface_rate(const std::string& run, const Signals& s, double window_start_s) {
-  const double band = max_abs_sigma_from(s, window_start_s);
-  const double t_r = reaching_time(s, 2.0 * band);
-  ASSERT_LT(t_r, window_start_s - 1.0) << run << ": reached at " << t_r;
+  const double t_r = reaching_of(s, window_start_s);
+  ASSERT_LT(t_r, window_start_s) << run;
   const double sliding = max_abs_sigma_from(s, t_r);
   std::size_t r = 0;
   while (s.t[r] < t_r) ++r;
@@ -234,11 +254,24 @@ TEST_F(Textbook, X1DecaysAtTheSurfaceRateAfterReachingAtEveryStep) {
     expect_surface_rate(run, record(run), config(run).settings.t_eval_start_s);
 }
 
+TEST_F(Textbook, SuperTwistingPerturbationStaysWithinItsBoundAfterReaching) {
+  // σ' = u + φ, φ = d + 1.5 x2: the gains are designed for |φ'| = |d' + 1.5 x2'| ≤ C = 6.5
+  // (docs/textbook.md); x2' = u + d exactly (no saturation), d' = 2 cos 2t.
+  const Signals s = record("super_twisting");
+  const double t_r = reaching_of(s, 3.0);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < s.t.size(); ++k)
+    if (s.t[k] >= t_r)
+      worst = std::max(worst, std::fabs(2.0 * std::cos(2.0 * s.t[k]) + 1.5 * (s.u[k] + s.d[k])));
+  EXPECT_LE(worst, std::get<double>(config("super_twisting").controller.params.at("C")));
+  EXPECT_GT(worst, 2.0);  // ḋ alone reaches 2: the bound is used, not vacuous
+}
+
 TEST_F(Textbook, X1DecaysAtTheSurfaceRateNotAnother) {
   // The check above with the wrong rate (e^{−t} instead of e^{−1.5 t}) fails by far: x1 leaves
   // the band around that exponential by 5 times its width.
   const Signals s = record("smc_sgn");
-  const double t_r = reaching_time(s, 2.0 * max_abs_sigma_from(s, 3.0));
+  const double t_r = reaching_of(s, 3.0);
   std::size_t r = 0;
   while (s.t[r] < t_r) ++r;
   double worst = 0.0;
@@ -261,8 +294,6 @@ TEST_F(Textbook, TrackingErrorWithinTheSlidingAccuracyAfterReaching) {
   EXPECT_LT(error.back().metric, 0.1 * error.front().metric);  // it shrinks with h
   for (const auto& c : cases("smc_tracking_h")) {
     const Signals s = record(c);
-    const double window = config(c).settings.t_eval_start_s;
-    EXPECT_LT(reaching_time(s, 2.0 * max_abs_sigma_from(s, window)), window - 1.0) << c;
     for (std::size_t k = 0; k < s.t.size(); k += 97) {  // r = sin t, channel 1 its derivative
       ASSERT_NEAR(s.r[k], std::sin(s.t[k]), 1e-12) << c;
       ASSERT_NEAR(s.r_dot[k], std::cos(s.t[k]), 1e-12) << c;
