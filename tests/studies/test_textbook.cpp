@@ -14,7 +14,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <numbers>
 
 #include "vsclab/core/signal_sink.h"
@@ -76,17 +78,16 @@ class Textbook : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     try {
-      const fs::path out =
-          fs::temp_directory_path() / ("vsclab_textbook_" + std::to_string(::getpid()));
+      out_ = fs::temp_directory_path() / ("vsclab_textbook_" + std::to_string(::getpid()));
       study_ = new PreparedStudy(
           load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / "textbook.toml", builtin_catalog()));
-      outcome_ = new StudyOutcome(run_study(*study_, out, {.plots = false, .quiet = true}));
-      fs::remove_all(out);
+      outcome_ = new StudyOutcome(run_study(*study_, out_, {.plots = false, .quiet = true}));
     } catch (const std::exception& e) {
       error_ = e.what();
     }
   }
   static void TearDownTestSuite() {
+    fs::remove_all(out_);
     delete study_;
     delete outcome_;
   }
@@ -127,10 +128,12 @@ class Textbook : public ::testing::Test {
     return names;
   }
 
+  static fs::path out_;  ///< the study's output folder (its figures' data)
   static PreparedStudy* study_;
   static StudyOutcome* outcome_;
   static std::string error_;
 };
+fs::path Textbook::out_;
 PreparedStudy* Textbook::study_ = nullptr;
 StudyOutcome* Textbook::outcome_ = nullptr;
 std::string Textbook::error_;
@@ -278,6 +281,32 @@ TEST_F(Textbook, X1DecaysAtTheSurfaceRateNotAnother) {
   for (std::size_t k = r; k < s.t.size(); ++k)
     worst = std::max(worst, std::fabs(s.x1[k] - s.x1[r] * std::exp(-1.0 * (s.t[k] - t_r))));
   EXPECT_GT(worst, 5.0 * max_abs_sigma_from(s, t_r) / 1.5);
+}
+
+TEST_F(Textbook, LowPassedCommandIsTheEquivalentControl) {
+  // On the surface u_eq = −d − 1.5 x2, and |1.5 x2| < 0.02 after 3 s: the command low-passed with
+  // τ = 50 ms (figures/equivalent_control.dat) follows the same filter's response to −sin 2t,
+  // −(sin ωt − ωτ cos ωt)/(1 + ω²τ²), to within the filtered relay's ripple (≈ 2K h/τ / 2) and
+  // that 0.02; the response to +sin 2t (the wrong sign) is 2 away.
+  std::ifstream in(out_ / "figures" / "equivalent_control.dat");
+  ASSERT_TRUE(in) << "no figures/equivalent_control.dat";
+  const double w = 2.0, tau = 0.05;
+  double to_minus_d = 0.0, to_plus_d = 0.0;
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    double t = 0.0, u = 0.0;
+    char comma = 0;
+    std::istringstream(line) >> t >> comma >> u;
+    if (t < 3.0) continue;
+    const double lp = (std::sin(w * t) - w * tau * std::cos(w * t)) / (1.0 + w * w * tau * tau);
+    to_minus_d = std::max(to_minus_d, std::fabs(u + lp));
+    to_plus_d = std::max(to_plus_d, std::fabs(u - lp));
+    ++n;
+  }
+  EXPECT_EQ(n, 7001u);  // every step of t in [3, 10] at h = 1e-3
+  EXPECT_LT(to_minus_d, 0.07);
+  EXPECT_GT(to_plus_d, 1.8);
 }
 
 TEST_F(Textbook, TrackingErrorWithinTheSlidingAccuracyAfterReaching) {
