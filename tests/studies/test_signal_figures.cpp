@@ -9,7 +9,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -47,10 +46,11 @@ std::string slurp(const fs::path& p) {
 }
 
 TEST(PhaseFigure, KeysAreValidatedWhereTheyAre) {
-  std::string t = study("name = \"p\"\nkind = \"phase\"\nruns = [\"r\"]\nx = \"y_0\"\ny = \"y_2\"\n");
-  EXPECT_NE(error_of(t).find(at(t, "\"y_2\"") +
-                             ": figure \"p\": y: run \"r\" records no signal \"y_2\""),
-            std::string::npos)
+  std::string t =
+      study("name = \"p\"\nkind = \"phase\"\nruns = [\"r\"]\nx = \"y_0\"\ny = \"y_2\"\n");
+  EXPECT_NE(
+      error_of(t).find(at(t, "\"y_2\"") + ": figure \"p\": y: run \"r\" records no signal \"y_2\""),
+      std::string::npos)
       << error_of(t);
   t = study("name = \"p\"\nkind = \"phase\"\nruns = [\"r\"]\ny = \"y_1\"\n");
   EXPECT_NE(error_of(t).find("missing required key \"x\""), std::string::npos) << error_of(t);
@@ -103,8 +103,7 @@ TEST(LowpassFigure, KeysAreValidatedWhereTheyAre) {
             std::string::npos)
       << error_of(t);
   t = study(head + "lowpass = []\nlowpass_s = 0.05\n");
-  EXPECT_EQ(error_of(t),
-            at(t, "[]") + ": figure \"f\": lowpass must name at least one signal");
+  EXPECT_EQ(error_of(t), at(t, "[]") + ": figure \"f\": lowpass must name at least one signal");
   EXPECT_EQ(error_of(study(head + "lowpass = [\"command\"]\nlowpass_s = 0.05\n")), "");
 }
 

@@ -17,7 +17,6 @@
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <numbers>
 
 #include "vsclab/core/signal_sink.h"
 #include "vsclab/studies/builtin.h"
@@ -75,6 +74,12 @@ double max_abs_sigma_from(const Signals& s, double t0) {
 }
 
 class Textbook : public ::testing::Test {
+ public:
+  /// Observed order of the table's metric between rows i and i + 1.
+  static double order(const std::vector<ConvergenceRow>& r, std::size_t i) {
+    return std::log(r[i].metric / r[i + 1].metric) / std::log(r[i].step_s / r[i + 1].step_s);
+  }
+
  protected:
   static void SetUpTestSuite() {
     try {
@@ -98,10 +103,6 @@ class Textbook : public ::testing::Test {
     for (const auto& c : study_->study.report.convergence)
       if (c.sweep == sweep && c.metric == metric) return convergence_rows(*study_, *outcome_, c);
     throw std::runtime_error("no convergence table for " + sweep + " on " + metric);
-  }
-  /// Observed order of the table's metric between rows i and i + 1.
-  static double order(const std::vector<ConvergenceRow>& r, std::size_t i) {
-    return std::log(r[i].metric / r[i + 1].metric) / std::log(r[i].step_s / r[i + 1].step_s);
   }
   static std::size_t index_of(const std::string& run) {
     const auto& runs = study_->study.runs;
@@ -169,22 +170,23 @@ TEST_F(Textbook, SgnSmcSlidesWithFirstOrderAccuracy) {
   }
 }
 
-TEST_F(Textbook, SuperTwistingSlidesWithSecondOrderAccuracy) {
-  const auto band = rows("super_twisting_h", "max_abs_sigma");
-  const auto dot = rows("super_twisting_h", "max_abs_sigma_dot");
+/// Second-order real sliding: max|σ| = O(h²) and max|σ̇| = O(h), orders ± 0.3.
+void expect_second_order(const std::vector<ConvergenceRow>& band,
+                         const std::vector<ConvergenceRow>& dot) {
+  ASSERT_EQ(band.size(), dot.size());
   for (std::size_t i = 0; i + 1 < band.size(); ++i) {
-    EXPECT_NEAR(order(band, i), 2.0, 0.3) << band[i].run;
-    EXPECT_NEAR(order(dot, i), 1.0, 0.3) << dot[i].run;
+    EXPECT_NEAR(Textbook::order(band, i), 2.0, 0.3) << band[i].run;
+    EXPECT_NEAR(Textbook::order(dot, i), 1.0, 0.3) << dot[i].run;
   }
 }
 
+TEST_F(Textbook, SuperTwistingSlidesWithSecondOrderAccuracy) {
+  expect_second_order(rows("super_twisting_h", "max_abs_sigma"),
+                      rows("super_twisting_h", "max_abs_sigma_dot"));
+}
+
 TEST_F(Textbook, SubOptimalOnX1SlidesWithSecondOrderAccuracy) {
-  const auto band = rows("vsc2_h", "max_abs_sigma");
-  const auto dot = rows("vsc2_h", "max_abs_sigma_dot");
-  for (std::size_t i = 0; i + 1 < band.size(); ++i) {
-    EXPECT_NEAR(order(band, i), 2.0, 0.3) << band[i].run;
-    EXPECT_NEAR(order(dot, i), 1.0, 0.3) << dot[i].run;
-  }
+  expect_second_order(rows("vsc2_h", "max_abs_sigma"), rows("vsc2_h", "max_abs_sigma_dot"));
   EXPECT_EQ(config("vsc2").surface.type, "error");  // σ = x1 − 0, relative degree two
 }
 
@@ -232,8 +234,9 @@ TEST_F(Textbook, EveryRunReachesItsBandASecondBeforeTheWindowAtEveryStep) {
   }
 }
 
-/// After reaching (t_r), x1' = σ − 1.5 x1 gives x1(t) = x1(t_r) e^{−1.5 (t − t_r)} + ∫ e^{−1.5 (t−s)}
-/// σ(s) ds: within S/1.5 of the surface's exponential, S = max|σ| after t_r.
+/// After reaching (t_r), x1' = σ − 1.5 x1 gives
+///   x1(t) = x1(t_r) e^{−1.5 (t − t_r)} + ∫ e^{−1.5 (t − s)} σ(s) ds,
+/// within S/1.5 of the surface's exponential, S = max|σ| after t_r.
 void expect_surface_rate(const std::string& run, const Signals& s, double window_start_s) {
   const double t_r = reaching_of(s, window_start_s);
   ASSERT_LT(t_r, window_start_s) << run;
