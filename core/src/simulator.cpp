@@ -8,9 +8,9 @@
 #include "chain.h"
 #include "fixed_steppers.h"
 #include "loop_checks.h"
-#include "vsclab/core/metrics_accumulator.h"
 #include "recorder.h"
 #include "vsclab/core/error.h"
+#include "vsclab/core/metrics_accumulator.h"
 
 namespace vsclab {
 
@@ -122,13 +122,13 @@ RunResult Simulator::Impl::run(SignalSink* sink, const std::atomic<bool>* cancel
     sliding_variable(w.y_true, w, w.sigma_true);
     if (plant_signals > 0) plant.metric_signals(t, plant_x, w.y_true, w.plant_signals);
     const StepSample sample{t,
-                                    w.ref[0],
-                                    w.y_true[0],
-                                    w.sigma_true[0],
-                                    w.cmd[0],
-                                    w.plant_in[0],
-                                    loop.saturation.active(w.act_out[0]),
-                                    w.plant_signals};
+                            w.ref[0],
+                            w.y_true[0],
+                            w.sigma_true[0],
+                            w.cmd[0],
+                            w.plant_in[0],
+                            loop.saturation.active(w.act_out[0]),
+                            w.plant_signals};
     if (acc.add(sample)) {
       plant.aux(t, plant_x, ConstSpan(w.plant_u, w.plant_in.size()), aux_values);
       acc.store_aux(aux_values);
