@@ -36,6 +36,16 @@ if(VSCLAB_BUILD_FUZZERS)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# The lane path (SIMD ensembles of cases, core/include/vsclab/core/lanes.h): x86-64 with GCC or
+# Clang, and xsimd (Debian: libxsimd-dev).
+set(VSCLAB_HAVE_LANES OFF)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  find_package(xsimd QUIET)
+  if(xsimd_FOUND)
+    set(VSCLAB_HAVE_LANES ON)
+  endif()
+endif()
+message(STATUS "vsclab: lane path (AVX2/AVX-512 ensembles) ${VSCLAB_HAVE_LANES}")
 find_package(Boost 1.71 REQUIRED)
 find_package(fmt REQUIRED)
 

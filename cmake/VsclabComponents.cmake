@@ -40,3 +40,25 @@ ${calls}}
 " @ONLY)
   target_sources(${target} PRIVATE "${out}")
 endfunction()
+
+# The lane path (core/include/vsclab/core/lanes.h): a library's per-architecture units.
+#
+#   vsclab_lane_units(<target> <dir>)
+#       adds <dir>/lanes_avx2.cpp (compiled with -mavx2) and <dir>/lanes_avx512.cpp (-mavx512f)
+#       to <target> on x86-64 with GCC or Clang, with no FMA contraction (-ffp-contract=off;
+#       -mfma for AVX-512 only because Eigen requires it there): the lanes compute what
+#       the scalar path computes, to the bit), with xsimd's headers. Elsewhere the lane path is off
+#       (VSCLAB_HAVE_LANES is 0 and every case runs in the scalar path).
+function(vsclab_lane_units target dir)
+  if(NOT VSCLAB_HAVE_LANES)
+    return()
+  endif()
+  target_sources(${target} PRIVATE ${dir}/lanes_avx2.cpp ${dir}/lanes_avx512.cpp)
+  set_source_files_properties(${dir}/lanes_avx2.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
+  set_source_files_properties(${dir}/lanes_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mfma;-ffp-contract=off")
+  # xsimd is header-only: its include directories, not its link interface (which names xtl).
+  target_include_directories(${target} PRIVATE
+    $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
+endfunction()

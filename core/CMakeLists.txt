@@ -2,6 +2,7 @@ add_library(vsclab_core
   src/error.cpp
   src/params.cpp
   src/block.cpp
+  src/lanes.cpp
   src/source.cpp
   src/surface.cpp
   src/controller.cpp
@@ -37,6 +38,8 @@ target_include_directories(vsclab_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(vsclab_core PUBLIC cxx_std_20)  # public headers use std::span
 target_link_libraries(vsclab_core PUBLIC Eigen3::Eigen PRIVATE Boost::headers fmt::fmt ${CMAKE_DL_LIBS})
+target_compile_definitions(vsclab_core PUBLIC VSCLAB_HAVE_LANES=$<BOOL:${VSCLAB_HAVE_LANES}>)
+vsclab_lane_units(vsclab_core src)
 
 # Generic blocks: one file and one line each.
 vsclab_component(vsclab_core integrator src/integrator.cpp)

@@ -11,3 +11,5 @@ vsclab_component(vsclab_plants mass_spring_damper src/mass_spring_damper.cpp)
 vsclab_component(vsclab_plants pantograph src/pantograph.cpp)
 vsclab_component(vsclab_plants double_integrator src/double_integrator.cpp)
 vsclab_generate_registration(vsclab_plants register_plants)
+
+vsclab_lane_units(vsclab_plants src)

@@ -16,7 +16,7 @@ const ParamSchema<FirstOrderLagParams>& FirstOrderLagParams::schema() {
 
 FirstOrderLag::FirstOrderLag(const Params& p) : Base(kName, 1, 1, 1, false), p_(p) {
   Params::schema().validate(p_);
-  inv_tau_ = 1.0 / p_.tau_s;
+  c_ = {p_.gain, 1.0 / p_.tau_s};
 }
 
 namespace builtin {

@@ -13,6 +13,7 @@ const ParamSchema<IdealGainParams>& IdealGainParams::schema() {
 
 IdealGain::IdealGain(const Params& p) : Base(kName, 0, 1, 1, true), p_(p) {
   Params::schema().validate(p_);
+  c_ = {p_.gain};
 }
 
 namespace builtin {

@@ -15,6 +15,7 @@ const ParamSchema<IntegratorParams>& IntegratorParams::schema() {
 
 Integrator::Integrator(const Params& p) : Base(kName, 1, 1, 1, false), p_(p) {
   Params::schema().validate(p_);
+  c_ = {p_.gain};
 }
 
 namespace builtin {

@@ -18,6 +18,7 @@ const ParamSchema<SecondOrderActuatorParams>& SecondOrderActuatorParams::schema(
 
 SecondOrderActuator::SecondOrderActuator(const Params& p) : Base(kName, 2, 1, 1, false), p_(p) {
   Params::schema().validate(p_);
+  c_ = {p_.omega_n_rad_s, p_.zeta, p_.gain};
 }
 
 namespace builtin {

@@ -17,6 +17,7 @@ const ParamSchema<DoubleIntegratorParams>& DoubleIntegratorParams::schema() {
 
 DoubleIntegrator::DoubleIntegrator(const Params& p) : Base(kName, 2, 1, 2, false), p_(p) {
   Params::schema().validate(p_);
+  c_ = {p_.gain};
 }
 
 namespace builtin {

@@ -21,6 +21,7 @@ const ParamSchema<MassSpringDamperParams>& MassSpringDamperParams::schema() {
 
 MassSpringDamper::MassSpringDamper(const Params& p) : Base(kName, 2, 1, 1, false), p_(p) {
   Params::schema().validate(p_);
+  c_ = {p_.disturbance_N, p_.damping_N_s_per_m, p_.stiffness_N_per_m, p_.mass_kg};
 }
 
 namespace builtin {

@@ -1,5 +1,7 @@
 #include "vsclab/plants/pantograph.h"
 
+#include "pantograph_calc.h"
+
 #include <fmt/format.h>
 
 #include <Eigen/LU>
@@ -76,6 +78,11 @@ Pantograph::Pantograph(const Params& p) : Base(kName, 6, 1, 1, false), p_(p) {
   unilateral_ = p_.contact == "unilateral";
   accel_ = p_.t_ramp_s > 0.0 ? p_.v_max_m_s / p_.t_ramp_s : 0.0;
   wave_ = 2.0 * std::numbers::pi / p_.span_m;
+  c_ = {p_.k1_N_per_m,    p_.b1_N_s_per_m,  p_.m2_kg,         p_.k2_N_per_m,    p_.b2_N_s_per_m,
+        p_.m3_kg,         p_.k3_N_per_m,    p_.b3_N_s_per_m,  p_.preload_N,     p_.mc0_kg,
+        p_.mc1_kg,        p_.mc2_kg,        p_.bc0_N_s_per_m, p_.bc1_N_s_per_m, p_.bc2_N_s_per_m,
+        p_.kc0_N_per_m,   p_.kc1_N_per_m,   p_.kc2_N_per_m,   wave_,            p_.s0_m,
+        p_.v_max_m_s,     p_.t_ramp_s,      accel_,           unilateral_ ? 1.0 : 0.0};
   if (p_.initial_state == "equilibrium") {
     const auto z = equilibrium(p_.s0_m, p_.initial_wire_force_N);
     if (unilateral_ && !(contact_force_raw(z) > 0.0))
@@ -115,28 +122,10 @@ double Pantograph::position_m(double t) const { return position_at(p_, accel_, t
 
 CatenaryPoint Pantograph::catenary(double s) const { return catenary_at(p_, wave_, s); }
 
-// Defined in this unit, which also emits the vtable (the key function aux_names() is here), so
-// FusedBlock's hooks, compiled here, inline it: the simulator's per-stage call.
-void Pantograph::calc(double t, ConstSpan z, ConstSpan u, Span y, Span dz) const {
-  if (!y.empty()) {
-    const double raw = contact_force_raw(z);  // eq. (4)
-    y[0] = unilateral_ && raw < 0.0 ? 0.0 : raw;
-  }
-  if (dz.empty()) return;
-  const CatenaryPoint c = catenary_at(p_, wave_, position_at(p_, accel_, t));
-  double lambda = contact_force_raw(z);  // eq. (4)
-  if (unilateral_ && lambda < 0.0) lambda = 0.0;
-  const double fc = u[0];
-  const double rel_x = z[2] - z[4], rel_v = z[3] - z[5];
-  dz[0] = z[1];
-  dz[1] = (lambda - c.b_c * z[1] - c.k_c * z[0]) / c.m_c;  // eq. (2)
-  dz[2] = z[3];
-  dz[3] = (-p_.b2_N_s_per_m * rel_v - p_.k2_N_per_m * rel_x + fc - lambda) / p_.m2_kg;  // eq. (3)
-  dz[4] = z[5];
-  dz[5] = (p_.b2_N_s_per_m * rel_v + p_.k2_N_per_m * rel_x - p_.b3_N_s_per_m * z[5] -
-           p_.k3_N_per_m * z[4] + p_.preload_N) /
-          p_.m3_kg;  // eq. (3)
-}
+// The one-case instantiation, in the unit that emits the vtable (the key function aux_names()
+// is here): FusedBlock's hooks, compiled here, inline it — the simulator's per-stage call.
+template void Pantograph::calc_t<double>(const Coefficients<double>&, double, const double*,
+                                         const double*, double*, double*);
 
 std::vector<double> Pantograph::equilibrium(double s, double fc) const {
   // Static balance of (2)–(4) in contact: K q = [0, f_c, F] for q = [x_c, x2, x3].

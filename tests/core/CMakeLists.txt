@@ -17,6 +17,9 @@ vsclab_test(test_simulator
 vsclab_test(test_loop
   test_loop.cpp
 )
+vsclab_test(test_lanes
+  test_lanes.cpp
+)
 vsclab_test(test_conformance
   test_conformance.cpp
 )

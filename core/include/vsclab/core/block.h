@@ -17,9 +17,12 @@
 /// own code inlined there, so a stage costs one indirect call per block.
 
 #include <cassert>
+#include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "vsclab/core/lanes.h"
 #include "vsclab/core/span.h"
 
 namespace vsclab {
@@ -55,6 +58,13 @@ class ContinuousBlock {
   void evaluate(double t, const double* x, const double* u, double* y, double* dx) const {
     do_evaluate(t, x, u, y, dx);
   }
+  /// The evaluation of `lanes` — W blocks of this one's type, this one among them — side by
+  /// side for the ensemble path (lanes.h), or null when the type has no lane path for `arch` or
+  /// the lanes cannot share one (a choice parameter that differs). Default: null.
+  std::unique_ptr<const LaneBlock> make_lanes(std::span<const ContinuousBlock* const> lanes,
+                                              LaneArch arch) const {
+    return do_make_lanes(lanes, arch);
+  }
   /// The state at the start of a run; may depend on parameters (e.g. a static equilibrium).
   void initial_state(Span x0) const {
     assert(static_cast<int>(x0.size()) == num_states_);
@@ -76,6 +86,10 @@ class ContinuousBlock {
   /// Default: do_output() if `y` is not null, then do_derivatives() if `dx` is not null.
   virtual void do_evaluate(double t, const double* x, const double* u, double* y, double* dx) const;
   virtual void do_initial_state(Span x0) const;  ///< default: zeros
+  virtual std::unique_ptr<const LaneBlock> do_make_lanes(std::span<const ContinuousBlock* const>,
+                                                         LaneArch) const {
+    return nullptr;
+  }
   virtual void do_aux(double, ConstSpan, ConstSpan, Span) const {}
 
   std::string type_name_;

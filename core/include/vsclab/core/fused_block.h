@@ -1,28 +1,51 @@
 #pragma once
 /// \file fused_block.h
-/// FusedBlock<Derived, Interface>: write a block as one function, `calc()`, that computes the
-/// output and the derivatives together, and get the three evaluation hooks of ContinuousBlock
-/// (do_evaluate, do_output, do_derivatives) from it.
+/// FusedBlock<Derived, Interface>: write a block's evaluation once — the output and the
+/// derivatives together — and get the evaluation hooks of ContinuousBlock (do_evaluate,
+/// do_output, do_derivatives) from it. Two ways to write it:
 ///
+/// 1. One case: `void calc(double t, ConstSpan x, ConstSpan u, Span y, Span dx) const`, where
+///    `y` or `dx` is empty when it is not wanted:
 /// \code
 ///   class Integrator final : public FusedBlock<Integrator, Filter> {
 ///    public:
-///     explicit Integrator(const Params& p) : FusedBlock(kName, 1, 1, 1, false), p_(p) {}
-///     /// y = x, ẋ = K u. `y` or `dx` is empty when it is not wanted.
 ///     void calc(double, ConstSpan x, ConstSpan u, Span y, Span dx) const {
 ///       if (!y.empty()) y[0] = x[0];
 ///       if (!dx.empty()) dx[0] = p_.gain * u[0];
 ///     }
 ///   };
 /// \endcode
+/// 2. One case or W lanes (the ensemble path, lanes.h): a template on the scalar type T over the
+///    block's coefficients — the numbers the evaluation reads, an array with the same layout for
+///    one case and for lanes — plus `kLanes = true`:
+/// \code
+///   class Integrator final : public FusedBlock<Integrator, Filter> {
+///    public:
+///     static constexpr bool kLanes = true;
+///     enum : std::size_t { kGain, kCoefficients };
+///     template <class T> using Coefficients = std::array<T, kCoefficients>;
+///     const Coefficients<double>& coefficients() const { return c_; }
+///     template <class T>
+///     static void calc_t(const Coefficients<T>& c, double t, const T* x, const T* u, T* y, T* dx) {
+///       if (y) y[0] = x[0];
+///       if (dx) dx[0] = c[kGain] * u[0];
+///     }
+///   };
+/// \endcode
+///    T is double for one case and a SIMD batch (one lane per case) in the per-architecture
+///    units, where the library instantiates make_lane_block<Integrator, Arch>. A discontinuity
+///    is written as lane::Ops<T>::select; an optional `bool lanes_compatible(const Derived&)`
+///    refuses lanes that cannot share a pass (a choice parameter that differs).
 ///
-/// `calc` is called through the exact type Derived, so the compiler inlines it into each hook:
-/// the simulator's per-stage call (`evaluate`) costs one virtual call per block, and output()
-/// alone (empty `dx`) compiles to the output code alone. Derived must be final-safe: it is the
-/// most derived type whenever calc is reached. Blocks that need more than one scalar type (the
-/// ensemble path) extend this class; plug-ins may use it or override the hooks themselves.
+/// The evaluation is called through the exact type Derived, so the compiler inlines it into each
+/// hook: the simulator's per-stage call (`evaluate`) costs one virtual call per block, and
+/// output() alone compiles to the output code alone. Plug-ins may use either way, or override
+/// the hooks themselves; without the lane path a case runs in the scalar path.
+
+#include <vector>
 
 #include "vsclab/core/block.h"
+#include "vsclab/core/lanes.h"
 
 namespace vsclab {
 
@@ -33,26 +56,59 @@ class FusedBlock : public Interface {
   using Base = FusedBlock;
 
  private:
+  static constexpr bool has_lanes() {
+    if constexpr (requires { Derived::kLanes; })
+      return Derived::kLanes;
+    else
+      return false;
+  }
   const Derived& self() const { return static_cast<const Derived&>(*this); }
-  // flatten: calc, and what it calls where visible, is inlined here (the per-stage call); the
-  // three branches let the compiler drop the code of an output or derivative not asked for.
+  /// The one-case evaluation: calc_t<double> over the coefficients, or calc.
+  void eval(double t, const double* x, const double* u, double* y, double* dx) const {
+    if constexpr (has_lanes()) {
+      Derived::calc_t(self().coefficients(), t, x, u, y, dx);
+    } else {
+      self().calc(t, ConstSpan(x, n(this->num_states())), ConstSpan(u, n(this->num_inputs())),
+                  y ? Span(y, n(this->num_outputs())) : Span(),
+                  dx ? Span(dx, n(this->num_states())) : Span());
+    }
+  }
+  // flatten: the evaluation, and what it calls where visible, is inlined here (the per-stage
+  // call); the three branches let the compiler drop the code of an output or derivative not
+  // asked for.
   [[gnu::flatten]] void do_evaluate(double t, const double* x, const double* u, double* y,
                                     double* dx) const final {
-    // Every block has an output (the base class checks it): calc's `y.empty()` tests fold away.
+    // Every block has an output (the base class checks it): the `y` tests fold away.
     if (this->num_outputs() < 1) __builtin_unreachable();
-    const ConstSpan xs(x, n(this->num_states())), us(u, n(this->num_inputs()));
     if (y && dx)
-      self().calc(t, xs, us, Span(y, n(this->num_outputs())), Span(dx, n(this->num_states())));
+      eval(t, x, u, y, dx);
     else if (y)
-      self().calc(t, xs, us, Span(y, n(this->num_outputs())), Span());
+      eval(t, x, u, y, nullptr);
     else if (dx)
-      self().calc(t, xs, us, Span(), Span(dx, n(this->num_states())));
+      eval(t, x, u, nullptr, dx);
   }
   void do_output(double t, ConstSpan x, ConstSpan u, Span y) const final {
-    self().calc(t, x, u, y, Span());
+    eval(t, x.data(), u.data(), y.data(), nullptr);
   }
   void do_derivatives(double t, ConstSpan x, ConstSpan u, Span dx) const final {
-    self().calc(t, x, u, Span(), dx);
+    eval(t, x.data(), u.data(), nullptr, dx.empty() ? nullptr : dx.data());
+  }
+  std::unique_ptr<const LaneBlock> do_make_lanes(std::span<const ContinuousBlock* const> lanes,
+                                                 LaneArch arch) const final {
+    if constexpr (has_lanes() && VSCLAB_HAVE_LANES) {
+      std::vector<const Derived*> typed;
+      for (const ContinuousBlock* b : lanes) {
+        const auto* d = dynamic_cast<const Derived*>(b);
+        if (!d) return nullptr;
+        if constexpr (requires { self().lanes_compatible(*d); })
+          if (!self().lanes_compatible(*d)) return nullptr;
+        typed.push_back(d);
+      }
+      const std::span<const Derived* const> all(typed);
+      if (arch == LaneArch::Avx2) return make_lane_block<Derived, LaneArch::Avx2>(all);
+      if (arch == LaneArch::Avx512) return make_lane_block<Derived, LaneArch::Avx512>(all);
+    }
+    return nullptr;
   }
   static std::size_t n(int size) { return static_cast<std::size_t>(size); }
 };

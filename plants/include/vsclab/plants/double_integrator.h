@@ -9,6 +9,7 @@
 /// disturbance, ẋ2 = b u + d for b = 1). Both states are measured, so a linear surface
 /// σ = c1 (x1 − r) + (x2 − ṙ) can be formed from the measurement (linear_surface.h).
 
+#include <array>
 #include <vector>
 
 #include "vsclab/core/fused_block.h"
@@ -30,17 +31,25 @@ class DoubleIntegrator final : public FusedBlock<DoubleIntegrator, Plant> {
   explicit DoubleIntegrator(const Params& p = {});
   const Params& params() const { return p_; }
   std::vector<std::string> state_names() const override { return {"x1", "x2"}; }
-  /// y = (x1, x2), ẋ = (x2, b u) (fused_block.h: `y` or `dx` empty when not wanted).
-  void calc(double, ConstSpan x, ConstSpan u, Span y, Span dx) const {
-    if (!y.empty()) y[0] = x[0], y[1] = x[1];
-    if (dx.empty()) return;
+  // The lane path (fused_block.h): one evaluation for one case and for W lanes.
+  static constexpr bool kLanes = true;
+  enum : std::size_t { kGain, kCoefficients };
+  template <class T>
+  using Coefficients = std::array<T, kCoefficients>;
+  const Coefficients<double>& coefficients() const { return c_; }
+  /// y = (x1, x2), ẋ = (x2, b u) (`y` or `dx` null when not wanted).
+  template <class T>
+  static void calc_t(const Coefficients<T>& c, double, const T* x, const T* u, T* y, T* dx) {
+    if (y) y[0] = x[0], y[1] = x[1];
+    if (!dx) return;
     dx[0] = x[1];
-    dx[1] = p_.gain * u[0];
+    dx[1] = c[kGain] * u[0];
   }
 
  private:
   void do_initial_state(Span x0) const override { x0[0] = p_.x0[0], x0[1] = p_.x0[1]; }
   Params p_;
+  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

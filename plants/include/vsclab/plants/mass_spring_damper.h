@@ -7,6 +7,8 @@
 /// with a constant disturbance force d. Natural frequency ω_n = √(k/m), damping ratio
 /// ζ = c / (2√(k m)), static gain 1/k. The framework's second, simple plant.
 
+#include <array>
+
 #include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
 #include "vsclab/core/plant.h"
@@ -30,13 +32,19 @@ class MassSpringDamper final : public FusedBlock<MassSpringDamper, Plant> {
   explicit MassSpringDamper(const Params& p = {});
   const Params& params() const { return p_; }
   std::vector<std::string> state_names() const override { return {"x", "v"}; }
-  /// y = x, m ẍ = u + d − c ẋ − k x (fused_block.h: `y` or `dx` empty when not wanted).
-  void calc(double, ConstSpan x, ConstSpan u, Span y, Span dx) const {
-    if (!y.empty()) y[0] = x[0];
-    if (dx.empty()) return;
+  // The lane path (fused_block.h): one evaluation for one case and for W lanes.
+  static constexpr bool kLanes = true;
+  enum : std::size_t { kDisturbance, kDamping, kStiffness, kMass, kCoefficients };
+  template <class T>
+  using Coefficients = std::array<T, kCoefficients>;
+  const Coefficients<double>& coefficients() const { return c_; }
+  /// y = x, m ẍ = u + d − c ẋ − k x (`y` or `dx` null when not wanted).
+  template <class T>
+  static void calc_t(const Coefficients<T>& c, double, const T* x, const T* u, T* y, T* dx) {
+    if (y) y[0] = x[0];
+    if (!dx) return;
     dx[0] = x[1];
-    dx[1] = (u[0] + p_.disturbance_N - p_.damping_N_s_per_m * x[1] - p_.stiffness_N_per_m * x[0]) /
-            p_.mass_kg;
+    dx[1] = (u[0] + c[kDisturbance] - c[kDamping] * x[1] - c[kStiffness] * x[0]) / c[kMass];
   }
 
  private:
@@ -45,6 +53,7 @@ class MassSpringDamper final : public FusedBlock<MassSpringDamper, Plant> {
     x0[1] = p_.v0_m_s;
   }
   Params p_;
+  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

@@ -22,6 +22,7 @@
 /// f_c0 (default 0, so λ(0) = F + f_c0 when k3 = 0), at s0; or rest (z = 0); or a given z.
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "vsclab/core/fused_block.h"
@@ -109,8 +110,22 @@ class Pantograph final : public FusedBlock<Pantograph, Plant> {
   /// The contact-force statistics over the window (F_m, σ, F_m ± 3σ as in EN 50367, min, max)
   /// and the contact losses (fraction of samples, onsets).
   std::vector<PlantMetric> metrics() const override;
-  /// λ of (4) into `y` and ż of (2)–(3) into `dz` (fused_block.h: either may be empty).
-  void calc(double t, ConstSpan z, ConstSpan u, Span y, Span dz) const;
+  // The lane path (fused_block.h): one evaluation for one case and for W lanes.
+  static constexpr bool kLanes = true;
+  enum : std::size_t {
+    kK1, kB1, kM2, kK2, kB2, kM3, kK3, kB3, kPreload,
+    kMc0, kMc1, kMc2, kBc0, kBc1, kBc2, kKc0, kKc1, kKc2,
+    kWave, kS0, kVmax, kTramp, kAccel, kUnilateral, kCoefficients
+  };
+  template <class T>
+  using Coefficients = std::array<T, kCoefficients>;
+  const Coefficients<double>& coefficients() const { return c_; }
+  /// λ of (4) into `y` and ż of (2)–(3) into `dz` (either null when not wanted), for one case
+  /// (T = double) or W lanes. Defined in plants/src/pantograph_calc.h.
+  template <class T>
+  static void calc_t(const Coefficients<T>& c, double t, const T* z, const T* u, T* y, T* dz);
+  /// Lanes of one pass share the contact model (unilateral or bilateral).
+  bool lanes_compatible(const Pantograph& other) const { return unilateral_ == other.unilateral_; }
 
  private:
   void do_initial_state(Span z0) const override;
@@ -125,6 +140,7 @@ class Pantograph final : public FusedBlock<Pantograph, Plant> {
   bool unilateral_;
   double accel_;  ///< v_max / t_ramp
   double wave_;   ///< 2π / L
+  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

@@ -8,6 +8,8 @@
 /// ω_r = ω_n √(1 − 2ζ²) with |G| = K / (2ζ√(1 − ζ²)). The paper's wire actuator:
 /// ω_n = 508.0354 rad/s, ζ = 0.1772, K = 1 (peak ≈ 2.868, +9.15 dB, at 491.8 rad/s).
 
+#include <array>
+
 #include "vsclab/core/actuator.h"
 #include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
@@ -28,17 +30,25 @@ class SecondOrderActuator final : public FusedBlock<SecondOrderActuator, Actuato
   explicit SecondOrderActuator(const Params& p = {});
   const Params& params() const { return p_; }
   std::vector<std::string> state_names() const override { return {"f", "f_dot"}; }
-  /// y = f, f̈ = ω_n² (K u − f) − 2 ζ ω_n ḟ (fused_block.h: `y` or `dx` empty when not wanted).
-  void calc(double, ConstSpan x, ConstSpan u, Span y, Span dx) const {
-    if (!y.empty()) y[0] = x[0];
-    if (dx.empty()) return;
-    const double w = p_.omega_n_rad_s;
+  // The lane path (fused_block.h): one evaluation for one case and for W lanes.
+  static constexpr bool kLanes = true;
+  enum : std::size_t { kOmega, kZeta, kGain, kCoefficients };
+  template <class T>
+  using Coefficients = std::array<T, kCoefficients>;
+  const Coefficients<double>& coefficients() const { return c_; }
+  /// y = f, f̈ = ω_n² (K u − f) − 2 ζ ω_n ḟ (`y` or `dx` null when not wanted).
+  template <class T>
+  static void calc_t(const Coefficients<T>& c, double, const T* x, const T* u, T* y, T* dx) {
+    if (y) y[0] = x[0];
+    if (!dx) return;
+    const T w = c[kOmega];
     dx[0] = x[1];
-    dx[1] = w * w * (p_.gain * u[0] - x[0]) - 2.0 * p_.zeta * w * x[1];
+    dx[1] = w * w * (c[kGain] * u[0] - x[0]) - 2.0 * c[kZeta] * w * x[1];
   }
 
  private:
   Params p_;
+  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

@@ -4,6 +4,8 @@
 /// Transfer function K/(τ s + 1): DC gain K, −3 dB (|G| = K/√2) and −45° at ω = 1/τ,
 /// −20 dB/decade above. The paper's pre-filter, eq. (19), is τ = 0.1 s, K = 1.
 
+#include <array>
+
 #include "vsclab/core/filter.h"
 #include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
@@ -23,16 +25,23 @@ class FirstOrderLag final : public FusedBlock<FirstOrderLag, Filter> {
   static constexpr const char* kName = "first_order_lag";
   explicit FirstOrderLag(const Params& p = {});
   const Params& params() const { return p_; }
-  /// y = x, ẋ = (K u − x)/τ (fused_block.h: `y` or `dx` is empty when not wanted).
-  void calc(double, ConstSpan x, ConstSpan u, Span y, Span dx) const {
-    if (!y.empty()) y[0] = x[0];
-    if (!dx.empty()) dx[0] = (p_.gain * u[0] - x[0]) * inv_tau_;
+  // The lane path (fused_block.h): one evaluation for one case and for W lanes.
+  static constexpr bool kLanes = true;
+  enum : std::size_t { kGain, kInvTau, kCoefficients };
+  template <class T>
+  using Coefficients = std::array<T, kCoefficients>;
+  const Coefficients<double>& coefficients() const { return c_; }
+  /// y = x, ẋ = (K u − x)/τ (`y` or `dx` null when not wanted).
+  template <class T>
+  static void calc_t(const Coefficients<T>& c, double, const T* x, const T* u, T* y, T* dx) {
+    if (y) y[0] = x[0];
+    if (dx) dx[0] = (c[kGain] * u[0] - x[0]) * c[kInvTau];
   }
 
  private:
   void do_initial_state(Span x0) const override { x0[0] = p_.initial_output; }
   Params p_;
-  double inv_tau_;
+  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

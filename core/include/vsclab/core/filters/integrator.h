@@ -4,6 +4,8 @@
 /// The chattering-avoidance integrator of a second-order sliding-mode scheme: the
 /// discontinuous law acts on the derivative of the actuator command (paper, Section II.A).
 
+#include <array>
+
 #include "vsclab/core/filter.h"
 #include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
@@ -22,15 +24,23 @@ class Integrator final : public FusedBlock<Integrator, Filter> {
   static constexpr const char* kName = "integrator";
   explicit Integrator(const Params& p = {});
   const Params& params() const { return p_; }
-  /// y = x, ẋ = K u (fused_block.h: `y` or `dx` is empty when not wanted).
-  void calc(double, ConstSpan x, ConstSpan u, Span y, Span dx) const {
-    if (!y.empty()) y[0] = x[0];
-    if (!dx.empty()) dx[0] = p_.gain * u[0];
+  // The lane path (fused_block.h): one evaluation for one case and for W lanes.
+  static constexpr bool kLanes = true;
+  enum : std::size_t { kGain, kCoefficients };
+  template <class T>
+  using Coefficients = std::array<T, kCoefficients>;
+  const Coefficients<double>& coefficients() const { return c_; }
+  /// y = x, ẋ = K u (`y` or `dx` null when not wanted).
+  template <class T>
+  static void calc_t(const Coefficients<T>& c, double, const T* x, const T* u, T* y, T* dx) {
+    if (y) y[0] = x[0];
+    if (dx) dx[0] = c[kGain] * u[0];
   }
 
  private:
   void do_initial_state(Span x0) const override { x0[0] = p_.initial_output; }
   Params p_;
+  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

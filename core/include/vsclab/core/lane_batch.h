@@ -1,0 +1,105 @@
+#pragma once
+/// \file lane_batch.h
+/// The SIMD side of the lane path (lanes.h), for the per-architecture units only (a library's
+/// lanes_avx2.cpp / lanes_avx512.cpp, compiled with that instruction set): the batch type of
+/// each LaneArch (xsimd: 4 doubles on AVX2, 8 on AVX-512F), lane::Ops for batches, and the
+/// LaneBlock of a block type B written with calc_t<T> (fused_block.h). Include it first in such
+/// a unit, then the blocks' headers, then instantiate:
+///   template std::unique_ptr<const LaneBlock> make_lane_block<Integrator, LaneArch::Avx2>(...);
+///
+/// Only IEEE-exact operations are used on the batches (+ − × ÷, comparisons, selects), and the
+/// units are compiled without FMA contraction: a lane computes what the scalar path computes,
+/// to the bit. Functions without an exact SIMD counterpart (std::cos) run per lane through
+/// Ops::map, once for all lanes when their arguments are equal (the usual case: the lanes of a
+/// sweep differ in the catenary's stiffness, not in the train's position).
+
+#include <xsimd/xsimd.hpp>
+
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <span>
+#include <stdexcept>
+
+#include "vsclab/core/lanes.h"
+
+namespace vsclab {
+
+template <LaneArch Arch>
+struct LaneBatch;
+template <>
+struct LaneBatch<LaneArch::Avx2> {
+  using type = xsimd::batch<double, xsimd::avx2>;
+};
+template <>
+struct LaneBatch<LaneArch::Avx512> {
+  using type = xsimd::batch<double, xsimd::avx512f>;
+};
+
+namespace lane {
+
+template <class A>
+struct Ops<xsimd::batch<double, A>> {
+  using B = xsimd::batch<double, A>;
+  static B select(const xsimd::batch_bool<double, A>& m, const B& a, const B& b) {
+    return xsimd::select(m, a, b);
+  }
+  template <class F>
+  static B map(const B& x, F&& f) {
+    alignas(B::arch_type::alignment()) std::array<double, B::size> v;
+    x.store_aligned(v.data());
+    bool uniform = true;
+    for (std::size_t l = 1; l < B::size; ++l) uniform &= v[l] == v[0];
+    if (uniform) return B(f(v[0]));
+    for (auto& e : v) e = f(e);
+    return B::load_aligned(v.data());
+  }
+};
+
+}  // namespace lane
+
+/// The lanes of a block type B (B::kLanes): the coefficients of every lane gathered into
+/// batches at construction; evaluate() loads the lane arrays into batches, runs B::calc_t on
+/// them and stores the results.
+template <class B, class Batch>
+class LaneBlockImpl final : public LaneBlock {
+ public:
+  static constexpr std::size_t kMaxSignals = 16;
+  explicit LaneBlockImpl(std::span<const B* const> lanes)
+      : ns_(n(lanes[0]->num_states())),
+        ni_(n(lanes[0]->num_inputs())),
+        no_(n(lanes[0]->num_outputs())) {
+    if (lanes.size() != Batch::size || ns_ > kMaxSignals || ni_ > kMaxSignals || no_ > kMaxSignals)
+      throw std::logic_error("LaneBlockImpl: wrong lane count or too many signals");
+    for (std::size_t i = 0; i < c_.size(); ++i) {
+      alignas(Batch::arch_type::alignment()) std::array<double, Batch::size> v;
+      for (std::size_t l = 0; l < Batch::size; ++l) v[l] = lanes[l]->coefficients()[i];
+      c_[i] = Batch::load_aligned(v.data());
+    }
+  }
+
+  void evaluate(double t, const double* x, const double* u, double* y,
+                double* dx) const override {
+    constexpr std::size_t W = Batch::size;
+    std::array<Batch, kMaxSignals> xb, ub, yb, db;
+    for (std::size_t i = 0; i < ns_; ++i) xb[i] = Batch::load_unaligned(x + i * W);
+    for (std::size_t i = 0; i < ni_; ++i) ub[i] = Batch::load_unaligned(u + i * W);
+    B::calc_t(c_, t, xb.data(), ub.data(), y ? yb.data() : nullptr, dx ? db.data() : nullptr);
+    if (y)
+      for (std::size_t i = 0; i < no_; ++i) yb[i].store_unaligned(y + i * W);
+    if (dx)
+      for (std::size_t i = 0; i < ns_; ++i) db[i].store_unaligned(dx + i * W);
+  }
+
+ private:
+  static std::size_t n(int v) { return static_cast<std::size_t>(v); }
+  typename B::template Coefficients<Batch> c_;
+  std::size_t ns_, ni_, no_;
+};
+
+template <class B, LaneArch Arch>
+std::unique_ptr<const LaneBlock> make_lane_block(std::span<const B* const> lanes) {
+  return std::make_unique<LaneBlockImpl<B, typename LaneBatch<Arch>::type>>(lanes);
+}
+
+}  // namespace vsclab

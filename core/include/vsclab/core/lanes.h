@@ -1,0 +1,73 @@
+#pragma once
+/// \file lanes.h
+/// Lanes: W cases of the same chain evaluated side by side, one SIMD lane per case (the
+/// ensemble path, ensemble.h). This header has no SIMD types: a block's lane evaluation is
+/// compiled per instruction set in its library's per-architecture units (core/src/lanes_*.cpp,
+/// plants/src/lanes_*.cpp) and reached through the small LaneBlock interface below.
+///
+/// Layout: a lane array of n values holds value i of lane l at [i * W + l] (structure of
+/// arrays: the W lanes of one value are contiguous, one SIMD register).
+///
+/// A block author provides the lane path by writing its evaluation once as a template on the
+/// scalar type (fused_block.h: `calc_t<T>` with T = double for one case, a SIMD batch for W
+/// lanes) over its coefficients; blocks without it (plug-ins, the transfer function) run in the
+/// scalar path.
+
+#include <cstddef>
+#include <memory>
+#include <span>
+
+namespace vsclab {
+
+class ContinuousBlock;
+
+/// The instruction set of the lane path, chosen at run time.
+enum class LaneArch {
+  Scalar,  ///< no lane path: every case in the scalar path
+  Avx2,    ///< 4 lanes of double (256-bit)
+  Avx512,  ///< 8 lanes of double (512-bit)
+};
+
+/// Lanes per pass: 1, 4 or 8.
+int lane_width(LaneArch arch);
+/// "scalar", "avx2", "avx512".
+const char* to_string(LaneArch arch);
+/// The widest instruction set of this CPU that vsclab was built for; the environment variable
+/// VSCLAB_LANES (scalar | avx2 | avx512) may ask for a narrower one (tests, benchmarks).
+LaneArch best_lane_arch();
+
+/// The evaluation of one block for W lanes: the same y = g(t, x, u) and ẋ = f(t, x, u) as the
+/// block's evaluate(), lane by lane, to the bit (the same operations in the same order).
+class LaneBlock {
+ public:
+  virtual ~LaneBlock() = default;
+  /// x, u, y, dx: lane arrays of num_states, num_inputs, num_outputs, num_states values; y or
+  /// dx null when not wanted.
+  virtual void evaluate(double t, const double* x, const double* u, double* y,
+                        double* dx) const = 0;
+};
+
+/// The lane evaluation of `lanes` (W blocks of type B, B::kLanes) for `arch`: defined and
+/// explicitly instantiated in the per-architecture unit of B's library.
+template <class B, LaneArch Arch>
+std::unique_ptr<const LaneBlock> make_lane_block(std::span<const B* const> lanes);
+
+namespace lane {
+
+/// What a block's calc_t<T> needs beyond arithmetic, for T = double here; the per-architecture
+/// units specialise it for their SIMD batches.
+template <class T>
+struct Ops;
+
+template <>
+struct Ops<double> {
+  static double select(bool m, double a, double b) { return m ? a : b; }
+  /// f(x) for a function of one double (e.g. std::cos): per lane for a batch.
+  template <class F>
+  static double map(double x, F&& f) {
+    return f(x);
+  }
+};
+
+}  // namespace lane
+}  // namespace vsclab

@@ -1,0 +1,134 @@
+// The lane path (lanes.h): for every block of the built-in catalog that has one, W instances
+// with different parameters evaluated side by side give, lane by lane, the bits of each
+// instance's own evaluate() (AVX2, 4 lanes, and AVX-512, 8 lanes, where the CPU has them);
+// lanes that cannot share a pass (a different contact model) and blocks without a lane path
+// give none.
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "vsclab/core/catalog.h"
+#include "vsclab/core/params.h"
+#include "vsclab/studies/builtin.h"
+
+namespace vsclab {
+namespace {
+
+std::vector<double> pseudo_random(std::size_t n, std::uint64_t seed) {
+  std::vector<double> v(n);
+  for (auto& x : v) {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    x = static_cast<double>(seed >> 11) * 0x1.0p-53 - 0.5;
+  }
+  return v;
+}
+
+/// The defaults of `specs`, every real parameter scaled by 1 + 0.1 (lane + 1) (lane 0: × 1.1):
+/// W blocks of one type that differ in every coefficient.
+ParamMap lane_params(const std::vector<ParamSpec>& specs, int lane) {
+  ParamMap m;
+  for (const ParamSpec& s : specs)
+    if (s.type == ParamType::Real) {
+      const double d = std::get<double>(s.default_value);
+      const double v = d * (1.0 + 0.1 * (lane + 1));
+      if (s.range.contains(v)) m.emplace(s.name, v);
+    }
+  return m;
+}
+
+std::vector<LaneArch> archs() {
+  std::vector<LaneArch> out;
+  const LaneArch best = best_lane_arch();
+  if (best == LaneArch::Avx2 || best == LaneArch::Avx512) out.push_back(LaneArch::Avx2);
+  if (best == LaneArch::Avx512) out.push_back(LaneArch::Avx512);
+  return out;
+}
+
+/// Evaluates W blocks through their lane path and one by one; returns how many blocks of the
+/// registry had a lane path.
+template <class I>
+int check_registry(const Registry<I>& reg, LaneArch arch) {
+  const int W = lane_width(arch);
+  int with_lanes = 0;
+  for (const auto& [name, e] : reg.entries()) {
+    std::vector<std::unique_ptr<const I>> owned;
+    std::vector<const ContinuousBlock*> lanes;
+    for (int l = 0; l < W; ++l) {
+      owned.push_back(reg.create(name, lane_params(e.params, l)));
+      lanes.push_back(owned.back().get());
+    }
+    const auto lb = lanes[0]->make_lanes(lanes, arch);
+    if (!lb) continue;
+    ++with_lanes;
+    const auto ns = static_cast<std::size_t>(lanes[0]->num_states());
+    const auto ni = static_cast<std::size_t>(lanes[0]->num_inputs());
+    const auto no = static_cast<std::size_t>(lanes[0]->num_outputs());
+    const auto w = static_cast<std::size_t>(W);
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      // Meaningful states (each lane's initial state, e.g. the pantograph's equilibrium), kicked.
+      std::vector<double> x(ns * w), u(ni * w), y(no * w, -7.0), dx(ns * w, -7.0);
+      for (std::size_t l = 0; l < w; ++l) {
+        std::vector<double> x0(ns);
+        lanes[l]->initial_state(x0);
+        const auto kick = pseudo_random(ns, seed * 31 + l), in = pseudo_random(ni, seed * 7 + l);
+        for (std::size_t i = 0; i < ns; ++i) x[i * w + l] = x0[i] + 1e-3 * kick[i];
+        for (std::size_t i = 0; i < ni; ++i) u[i * w + l] = 10.0 * in[i];
+      }
+      const double t = 0.61 * static_cast<double>(seed);
+      lb->evaluate(t, x.data(), u.data(), y.data(), dx.data());
+      for (std::size_t l = 0; l < w; ++l) {
+        std::vector<double> xl(ns), ul(ni), yl(no), dxl(ns);
+        for (std::size_t i = 0; i < ns; ++i) xl[i] = x[i * w + l];
+        for (std::size_t i = 0; i < ni; ++i) ul[i] = u[i * w + l];
+        lanes[l]->evaluate(t, xl.data(), ul.data(), yl.data(), dxl.data());
+        for (std::size_t i = 0; i < no; ++i)
+          EXPECT_EQ(y[i * w + l], yl[i]) << name << " lane " << l << " output " << i;
+        for (std::size_t i = 0; i < ns; ++i)
+          EXPECT_EQ(dx[i * w + l], dxl[i]) << name << " lane " << l << " state " << i;
+      }
+    }
+  }
+  return with_lanes;
+}
+
+TEST(coreLanes, EveryLaneGivesItsBlocksOwnBits) {
+  const Catalog cat = make_builtin_catalog();
+  const auto all = archs();
+  if (all.empty()) GTEST_SKIP() << "this CPU has no AVX2: every case runs in the scalar path";
+  for (LaneArch arch : all) {
+    SCOPED_TRACE(to_string(arch));
+    EXPECT_EQ(check_registry(cat.plants, arch), 3);     // pantograph, msd, double integrator
+    EXPECT_EQ(check_registry(cat.actuators, arch), 2);  // ideal_gain, second_order
+    EXPECT_EQ(check_registry(cat.filters, arch), 2);    // integrator, first_order_lag
+  }
+}
+
+TEST(coreLanes, LanesThatCannotSharePassGiveNone) {
+  const Catalog cat = make_builtin_catalog();
+  if (archs().empty()) GTEST_SKIP() << "no AVX2";
+  std::vector<std::unique_ptr<const Plant>> owned;
+  std::vector<const ContinuousBlock*> lanes;
+  for (int l = 0; l < 4; ++l) {
+    owned.push_back(cat.plants.create(
+        "pantograph", {{"contact", std::string(l == 2 ? "bilateral" : "unilateral")}}));
+    lanes.push_back(owned.back().get());
+  }
+  EXPECT_EQ(lanes[0]->make_lanes(lanes, LaneArch::Avx2), nullptr);  // lane 2 differs
+  // Another type among the lanes, and a block without a lane path.
+  const auto msd = cat.plants.create("mass_spring_damper");
+  lanes[2] = msd.get();
+  EXPECT_EQ(lanes[0]->make_lanes(lanes, LaneArch::Avx2), nullptr);
+  const auto tf = cat.filters.create("transfer_function");
+  std::vector<const ContinuousBlock*> tfs(4, tf.get());
+  EXPECT_EQ(tf->make_lanes(tfs, LaneArch::Avx2), nullptr);
+  EXPECT_EQ(lane_width(LaneArch::Avx2), 4);
+  EXPECT_EQ(lane_width(LaneArch::Avx512), 8);
+  EXPECT_EQ(lane_width(LaneArch::Scalar), 1);
+}
+
+}  // namespace
+}  // namespace vsclab
