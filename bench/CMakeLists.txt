@@ -6,6 +6,7 @@ add_executable(vsclab_bench
   main.cpp
   step_cost.cpp
   abstraction_cost.cpp
+  ensemble_cost.cpp
   pieces.cpp
   loops.cpp
   summary.cpp

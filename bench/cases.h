@@ -25,6 +25,8 @@ void register_abstraction_cases();
 /// piece/…, recorder/…, scaling/…, study/…: the pieces, the recorder, h-scaling, the paper study
 /// (pieces.cpp).
 void register_piece_cases();
+/// ensemble/…, ratio_ensemble/…, allocs_ensemble/…: ensemble stepping (ensemble_cost.cpp).
+void register_ensemble_cases();
 /// Removes the temporary CSV files of the recorder cases.
 void remove_temp_files();
 

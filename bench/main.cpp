@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   try {
     vsclab::bench::register_abstraction_cases();
+    vsclab::bench::register_ensemble_cases();
     vsclab::bench::register_loop_cases();
     vsclab::bench::register_piece_cases();
   } catch (const std::exception& e) {

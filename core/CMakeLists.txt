@@ -20,6 +20,8 @@ add_library(vsclab_core
   src/recorder.cpp
   src/fixed_steppers.cpp
   src/simulator.cpp
+  src/lane_case.cpp
+  src/ensemble.cpp
   src/linearize.cpp
   src/spectrum.cpp
   src/plugin.cpp

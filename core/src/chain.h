@@ -91,6 +91,16 @@ class Chain {
     plant_->evaluate(t, x, w.plant_u, w.y_true.data(), nullptr);
   }
 
+  /// plant_drive = plant_in + d_in(t), one source per channel or one for all (closed_loop.h).
+  void disturb_input(double t, Workspace& w) const {
+    for (int i = 0; i < nu_; ++i) {
+      const double d =
+          d_in_[d_in_.size() == 1 ? 0 : static_cast<std::size_t>(i)]->evaluate(t).value;
+      w.d_in[static_cast<std::size_t>(i)] = d;
+      w.plant_drive[static_cast<std::size_t>(i)] = w.plant_in[static_cast<std::size_t>(i)] + d;
+    }
+  }
+
   /// "plant (mass_spring_damper) state v" for a stacked-state index.
   std::string describe_state(int i) const;
 
@@ -102,16 +112,6 @@ class Chain {
       out[0] = std::clamp(in[0], sat_lo_, sat_hi_);
     else
       for (int i = 0; i < nu_; ++i) out[i] = std::clamp(in[i], sat_lo_, sat_hi_);
-  }
-
-  /// plant_drive = plant_in + d_in(t), one source per channel or one for all (closed_loop.h).
-  void disturb_input(double t, Workspace& w) const {
-    for (int i = 0; i < nu_; ++i) {
-      const double d =
-          d_in_[d_in_.size() == 1 ? 0 : static_cast<std::size_t>(i)]->evaluate(t).value;
-      w.d_in[static_cast<std::size_t>(i)] = d;
-      w.plant_drive[static_cast<std::size_t>(i)] = w.plant_in[static_cast<std::size_t>(i)] + d;
-    }
   }
 
   // Raw views of the loop's blocks and their sizes: the per-stage path reads no shared_ptr, no

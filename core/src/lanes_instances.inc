@@ -8,6 +8,7 @@
 #include "vsclab/core/actuators/second_order.h"
 #include "vsclab/core/filters/first_order_lag.h"
 #include "vsclab/core/filters/integrator.h"
+#include "ensemble_engine.h"
 
 namespace vsclab {
 
@@ -21,5 +22,9 @@ VSCLAB_LANE_BLOCK(IdealGain)
 VSCLAB_LANE_BLOCK(SecondOrderActuator)
 
 #undef VSCLAB_LANE_BLOCK
+
+namespace detail {
+template std::unique_ptr<const Ensemble> make_lane_ensemble<VSCLAB_LANE_ARCH>(EnsembleSetup);
+}
 
 }  // namespace vsclab

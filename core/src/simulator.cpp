@@ -5,45 +5,15 @@
 #include <cmath>
 #include <limits>
 
-#include "chain.h"
+#include "case_run.h"
 #include "fixed_steppers.h"
-#include "loop_checks.h"
-#include "vsclab/core/metrics_accumulator.h"
 #include "recorder.h"
+#include "simulator_impl.h"
 #include "vsclab/core/error.h"
+#include "vsclab/core/metrics_accumulator.h"
 
 namespace vsclab {
 
-struct Simulator::Impl {
-  ClosedLoop loop;
-  RunSettings s;
-  detail::Schedule grid;
-  double reach_band = 0.0;
-  detail::StepperKind stepper = detail::StepperKind::Rk4;
-  std::unique_ptr<detail::Chain> chain;  ///< views of `loop`'s blocks: built after loop is set
-  std::unique_ptr<detail::Recorder> recorder;
-  std::vector<PlantMetric> plant_metrics;
-  std::size_t plant_signals = 0;
-  int ny = 1;
-
-  RunResult run(SignalSink* sink, const std::atomic<bool>* cancel) const;
-  /// r(t) of every measured channel, from the reference sources (closed_loop.h).
-  void fill_reference(double t, detail::Workspace& w) const;
-  /// The plant output with the output disturbance: what the sensor measures.
-  void sense(double t, detail::Workspace& w) const;
-  /// σ of the slot's surface (default σ = y_0 − r_0) of the output `y`.
-  void sliding_variable(const std::vector<double>& y, detail::Workspace& w, Span sigma) const {
-    if (loop.surface)
-      loop.surface->evaluate(y, w.ref, sigma);
-    else
-      sigma[0] = y[0] - w.ref[0];
-  }
-  /// The controller's sample at step k of time t.
-  void sample_controller(std::int64_t k, double t, double* x, detail::Workspace& w) const;
-  /// The end of a run whose step from t produced a NaN or a state beyond divergence_limit.
-  void fail_diverged(const double* x, double t, std::int64_t k, RunResult& res) const;
-  double default_reach_band() const;
-};
 
 void Simulator::Impl::fill_reference(double t, detail::Workspace& w) const {
   if (loop.reference.size() == 1) {
@@ -81,71 +51,32 @@ void Simulator::Impl::sample_controller(std::int64_t k, double t, double* x,
 }
 
 RunResult Simulator::Impl::run(SignalSink* sink, const std::atomic<bool>* cancel) const {
-  detail::Workspace w;
-  chain->init_workspace(w, s.reference, recorder->columns().size(), recorder->num_aux(),
-                        static_cast<std::size_t>(loop.surface ? loop.surface->num_outputs() : 1),
-                        plant_signals);
+  detail::CaseRun c(*this);
+  detail::Workspace& w = c.workspace();
+  RunResult& res = c.result();
   const auto stepper_state = detail::make_state_stepper(stepper, *chain, w, s.divergence_limit);
   detail::StateStepper& step = *stepper_state;
   double* x = step.state();
   chain->initial_state(x);
-  const Plant& plant = *loop.plant;
-  const ConstSpan plant_x(x, static_cast<std::size_t>(plant.num_states()));
-  std::vector<double> aux_values(plant.aux_names().size());
-  MetricsAccumulator acc(s, reach_band, plant.aux_names(), plant_metrics, plant_signals);
-  std::vector<detail::ChannelClock> clocks = grid.sensor;
-  RunResult res;
   if (sink) sink->begin(recorder->columns());
   const double h = s.step_s;
-  const bool feedthrough = plant.direct_feedthrough(), sources = !loop.reference.empty();
-  const bool d_out = !loop.output_disturbance.empty();
-  const std::vector<double>& sensed = d_out ? w.y_sensed : w.y_true;
-  std::int64_t to_ctrl = 0;  // countdown to the next controller sample
+  const bool feedthrough = loop.plant->direct_feedthrough();
   for (std::int64_t k = 0;; ++k) {
     const double t = s.t0_s + static_cast<double>(k) * h;
-    const bool sample_ctrl = to_ctrl-- == 0;
-    if (sample_ctrl) to_ctrl = grid.ctrl_every - 1;
-    if (sources) fill_reference(t, w);
+    c.fill_reference(t);
     // The output with the command held from the last sample: what the sensor measures now. Without
     // feedthrough it does not read the plant input, which step.prepare() below sets.
     if (feedthrough) chain->forward(t, x, w);
     chain->plant_output(t, x, w);
-    if (d_out) sense(t, w);
-    for (std::size_t c = 0; c < clocks.size(); ++c) {
-      std::uint64_t j = 0;
-      if (clocks[c].tick(k, j))
-        w.y_meas[c] = loop.sensor.measure(static_cast<int>(c), j, sensed[c]);
-    }
-    if (sample_ctrl) sample_controller(k, t, x, w);
+    c.measure_and_sample(k, t, x);
     step.prepare(t);  // the first stage: the chain with the new command
     if (feedthrough) chain->plant_output(t, x, w);  // the output with the new command
-    sliding_variable(w.y_true, w, w.sigma_true);
-    if (plant_signals > 0) plant.metric_signals(t, plant_x, w.y_true, w.plant_signals);
-    const StepSample sample{t,
-                                    w.ref[0],
-                                    w.y_true[0],
-                                    w.sigma_true[0],
-                                    w.cmd[0],
-                                    w.plant_in[0],
-                                    loop.saturation.active(w.act_out[0]),
-                                    w.plant_signals};
-    if (acc.add(sample)) {
-      plant.aux(t, plant_x, ConstSpan(w.plant_u, w.plant_in.size()), aux_values);
-      acc.store_aux(aux_values);
-    }
+    c.account(k, t, x);
     if (sink && (k % grid.decimation == 0 || k == grid.steps)) {
       recorder->fill_row(t, x, w);
       sink->row(w.row);
     }
-    res.t_stop_s = t;
-    res.steps = k;
-    if (k == grid.steps) break;
-    if (cancel && (k & 1023) == 0 && cancel->load(std::memory_order_relaxed)) {
-      res.ok = false;
-      res.interrupted = true;
-      res.reason = fmt::format("interrupted at t = {} s", t);
-      break;
-    }
+    if (k == grid.steps || c.interrupted(k, t, cancel)) break;
     if (step.step(t, h)) fail_diverged(x, t, k, res);
     if (!res.ok) break;
   }
@@ -155,8 +86,7 @@ RunResult Simulator::Impl::run(SignalSink* sink, const std::atomic<bool>* cancel
     else
       sink->end();
   }
-  res.metrics = acc.finish();
-  return res;
+  return c.finish();
 }
 
 void Simulator::Impl::fail_diverged(const double* x, double t, std::int64_t k,

@@ -14,7 +14,7 @@ vsclab_warnings(linked_twisting)
 target_link_libraries(linked_twisting PRIVATE vsclab::studies)
 
 vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugins.cpp test_reliability.cpp test_accuracy.cpp
-  test_sweeps.cpp test_study_loader.cpp test_linked_cli.cpp test_general_loop.cpp)
+  test_sweeps.cpp test_study_loader.cpp test_linked_cli.cpp test_general_loop.cpp test_ensemble.cpp)
 target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(test_studies vsclab linked_twisting good_plugin clash_plugin old_version_plugin no_entry_library)
 target_compile_definitions(test_studies PRIVATE

@@ -28,6 +28,9 @@
 #include "vsclab/core/signal_sink.h"
 
 namespace vsclab {
+namespace detail {
+class CaseRun;
+}
 
 struct RunResult {
   bool ok = true;
@@ -70,6 +73,7 @@ class Simulator {
   RunResult run(SignalSink* sink = nullptr, const std::atomic<bool>* cancel = nullptr) const;
 
  private:
+  friend class detail::CaseRun;  // a run of a case, on the scalar or the ensemble path
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,0 +1,48 @@
+#pragma once
+/// \file ensemble.h
+/// Ensemble stepping: W cases (Simulators) of one chain stepped in lockstep, one SIMD lane per
+/// case (lanes.h; W = 4 on AVX2, 8 on AVX-512F, chosen at run time). The continuous chain —
+/// filters, actuator, saturation, plant — and the fixed-step integration run on the lanes; the
+/// sampled parts — the sensor (per-lane noise streams), the reference and disturbance sources,
+/// the surface, the controller (its memory and its continuous states) — and the metrics run per
+/// lane with each case's own objects, as in its scalar run. Every lane computes what its case's
+/// Simulator::run computes, with the same operations: results are bit-identical (tested).
+///
+/// Cases qualify together when they share the chain's shape and time grid (compatible()): the
+/// same component types, sizes and choice parameters (e.g. the pantograph's contact model),
+/// stepper, step, start and end times, controller and sensor sample periods; numeric
+/// parameters, seeds, windows and bands may differ per lane. A block type without a lane path
+/// (a plug-in, the transfer function) makes its cases run in the scalar path. A lane that
+/// diverges is stopped and reported as that case's failure; the others go on. An ensemble runs
+/// without a signal sink (the cases of a sweep with `signals = false`).
+
+#include <atomic>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "vsclab/core/lanes.h"
+#include "vsclab/core/simulator.h"
+
+namespace vsclab {
+
+class Ensemble {
+ public:
+  /// Whether two cases can share an ensemble (see the file comment). Cheap; no lane path built.
+  static bool compatible(const Simulator& a, const Simulator& b);
+
+  /// The ensemble of `cases` (1 … lane_width(arch) compatible Simulators, which must outlive
+  /// it) on `arch`, or null when a block has no lane path for them or arch is Scalar. Fewer
+  /// cases than lanes are padded with copies of the last one, whose results are dropped.
+  static std::unique_ptr<const Ensemble> make(std::span<const Simulator* const> cases,
+                                              LaneArch arch);
+
+  virtual ~Ensemble() = default;
+  /// The cases' results, in the order given: each equal to cases[i]->run(nullptr, cancel).
+  /// If `cancel` becomes true (checked every 1024 steps) every case stops with interrupted.
+  virtual std::vector<RunResult> run(const std::atomic<bool>* cancel = nullptr) const = 0;
+  virtual LaneArch arch() const = 0;
+  virtual std::size_t size() const = 0;  ///< the cases, without the padding
+};
+
+}  // namespace vsclab

@@ -1,0 +1,96 @@
+#include "vsclab/core/ensemble.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "chain.h"
+#include "ensemble_setup.h"
+#include "vsclab/core/closed_loop.h"
+
+namespace vsclab {
+namespace {
+
+bool same_block(const ContinuousBlock& a, const ContinuousBlock& b) {
+  return a.type_name() == b.type_name() && a.num_states() == b.num_states() &&
+         a.num_inputs() == b.num_inputs() && a.num_outputs() == b.num_outputs();
+}
+
+/// The lane evaluation of block `get(case)` over every case, or null.
+template <class Get>
+std::unique_ptr<const LaneBlock> lanes_of(const std::vector<const Simulator*>& cases, LaneArch arch,
+                                          Get get) {
+  std::vector<const ContinuousBlock*> blocks;
+  for (const Simulator* c : cases) blocks.push_back(get(c->loop()));
+  return blocks[0]->make_lanes(blocks, arch);
+}
+
+}  // namespace
+
+bool Ensemble::compatible(const Simulator& a, const Simulator& b) {
+  const ClosedLoop &la = a.loop(), &lb = b.loop();
+  const RunSettings &sa = a.settings(), &sb = b.settings();
+  if (sa.stepper != sb.stepper || sa.step_s != sb.step_s || sa.t0_s != sb.t0_s ||
+      a.num_steps() != b.num_steps() || a.num_states() != b.num_states())
+    return false;
+  if (la.plant->direct_feedthrough() || lb.plant->direct_feedthrough()) return false;
+  if (!same_block(*la.plant, *lb.plant) || !same_block(*la.actuator, *lb.actuator) ||
+      la.filters.size() != lb.filters.size())
+    return false;
+  for (std::size_t i = 0; i < la.filters.size(); ++i)
+    if (!same_block(*la.filters[i], *lb.filters[i])) return false;
+  return la.controller->num_states() == lb.controller->num_states() &&
+         la.controller->num_outputs() == lb.controller->num_outputs() &&
+         la.input_disturbance.empty() == lb.input_disturbance.empty();
+}
+
+std::unique_ptr<const Ensemble> Ensemble::make(std::span<const Simulator* const> cases,
+                                               LaneArch arch) {
+  const auto w = static_cast<std::size_t>(lane_width(arch));
+  if (arch == LaneArch::Scalar || cases.empty() || cases.size() > w) return nullptr;
+  for (const Simulator* c : cases)
+    if (!compatible(*cases[0], *c)) return nullptr;
+  detail::EnsembleSetup s;
+  s.cases.assign(cases.begin(), cases.end());
+  s.real = cases.size();
+  s.cases.resize(w, cases.back());
+  const ClosedLoop& loop = cases[0]->loop();
+  for (std::size_t i = 0; i < loop.filters.size(); ++i) {
+    s.filters.push_back(
+        lanes_of(s.cases, arch, [i](const ClosedLoop& l) { return l.filters[i].get(); }));
+    if (!s.filters.back()) return nullptr;
+  }
+  s.actuator = lanes_of(s.cases, arch, [](const ClosedLoop& l) { return l.actuator.get(); });
+  s.plant = lanes_of(s.cases, arch, [](const ClosedLoop& l) { return l.plant.get(); });
+  if (!s.actuator || !s.plant) return nullptr;
+  const detail::Chain chain(loop);
+  s.n_states = chain.num_states();
+  s.off_actuator = chain.actuator_offset();
+  s.off_controller = chain.controller_offset();
+  s.n_controller = loop.controller->num_states();
+  for (std::size_t i = 0; i < loop.filters.size(); ++i) {
+    s.off_filters.push_back(chain.filter_offset(i));
+    s.filter_outputs.push_back(loop.filters[i]->num_outputs());
+  }
+  s.n_cmd = loop.controller->num_outputs();
+  s.n_act_out = loop.actuator->num_outputs();
+  s.n_plant_in = loop.plant->num_inputs();
+  s.n_y = loop.plant->num_outputs();
+  s.input_disturbance = !loop.input_disturbance.empty();
+  const RunSettings& rs = cases[0]->settings();
+  s.stepper = detail::stepper_kind(rs.stepper);
+  s.t0 = rs.t0_s;
+  s.h = rs.step_s;
+  s.steps = cases[0]->num_steps();
+  for (const Simulator* c : s.cases) {
+    s.sat_lower.push_back(c->loop().saturation.lower());
+    s.sat_upper.push_back(c->loop().saturation.upper());
+    s.limit.push_back(std::min(c->settings().divergence_limit, std::numeric_limits<double>::max()));
+  }
+#if VSCLAB_HAVE_LANES
+  if (arch == LaneArch::Avx2) return detail::make_lane_ensemble<LaneArch::Avx2>(std::move(s));
+  if (arch == LaneArch::Avx512) return detail::make_lane_ensemble<LaneArch::Avx512>(std::move(s));
+#endif
+  return nullptr;
+}
+
+}  // namespace vsclab

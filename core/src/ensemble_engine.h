@@ -1,0 +1,240 @@
+#pragma once
+/// \file ensemble_engine.h
+/// (internal) The ensemble engine: W cases stepped in lockstep, their stacked states and chain
+/// signals as lane arrays (lanes.h: value i of lane l at [i * W + l]). Included only by the
+/// per-architecture units (lanes_instances.inc), after lane_batch.h.
+///
+/// Each step does what Simulator::run does (simulator.cpp), in the same order, for W cases:
+/// the plant output on the lanes; per lane, the case's references, sensor and controller sample
+/// (LaneCase, baseline code); the step's first stage on the lanes; per lane, the metrics; then
+/// the stepper's remaining stages on the lanes. The stepper's arithmetic is odeint's, operation
+/// for operation (generic_rk_algorithm.hpp: x_tmp = 1·x + (a_1 h)·k_1 + …, summed left to right;
+/// stage times t + c_i h; the classic RK4 tableau a = {½}, {0, ½}, {0, 0, 1}, b = {⅙, ⅓, ⅓, ⅙};
+/// euler x + h k; the explicit midpoint a = {½}, b = {0, 1}), so each lane's trajectory is its
+/// scalar run's to the bit. A lane whose step diverges is reported by its case and no longer
+/// sampled or accounted (its arithmetic goes on, unread); the run ends when every lane has.
+
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstddef>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "ensemble_setup.h"
+#include "vsclab/core/lane_batch.h"
+
+namespace vsclab::detail {
+
+template <class Batch>
+class LaneEnsemble final : public Ensemble {
+ public:
+  static constexpr std::size_t W = Batch::size;
+
+  LaneEnsemble(EnsembleSetup setup, LaneArch arch) : s_(std::move(setup)), arch_(arch) {
+    std::size_t off = 0;
+    for (const int n : s_.filter_outputs) {
+      fout_off_.push_back(off);
+      off += static_cast<std::size_t>(n);
+    }
+    n_fout_ = off;
+  }
+
+  std::vector<RunResult> run(const std::atomic<bool>* cancel) const override;
+  LaneArch arch() const override { return arch_; }
+  std::size_t size() const override { return s_.real; }
+
+ private:
+  /// One run's lane arrays and cases.
+  struct Run {
+    std::vector<std::unique_ptr<LaneCase>> cases;
+    std::array<bool, W> active{};
+    std::vector<double> x, xt, k1, k2, k3, k4, cmd, fout, act, pin, pdrive, y;
+    std::vector<double> xs;  ///< lane l's stacked state at [l * n, (l + 1) * n): what it reads
+    std::vector<double> xc, dxc;  ///< one lane's controller states and their derivatives
+    double* lane_state(std::size_t l, std::size_t n) { return xs.data() + l * n; }
+  };
+
+  static std::size_t z(int n) { return static_cast<std::size_t>(n); }
+  static Batch lanes_of(const std::vector<double>& v) { return Batch::load_unaligned(v.data()); }
+
+  void derivatives(double t, const double* x, double* dx, Run& r) const;
+  void step(double t, double h, Run& r) const;
+  /// out = 1·x + c[0]·k[0] + … + c[m−1]·k[m−1], lane by lane, summed left to right (odeint's
+  /// scale_sum).
+  template <std::size_t M>
+  void combine(double* out, const double* x, const std::array<double, M>& c,
+               const std::array<const double*, M>& k) const {
+    const Batch one(1.0);
+    for (std::size_t i = 0; i < z(s_.n_states) * W; i += W) {
+      Batch acc = one * Batch::load_unaligned(x + i);
+      for (std::size_t j = 0; j < M; ++j) acc = acc + Batch(c[j]) * Batch::load_unaligned(k[j] + i);
+      acc.store_unaligned(out + i);
+    }
+  }
+  void gather_state(Run& r, std::size_t l) const {
+    const std::size_t n = z(s_.n_states);
+    double* xl = r.lane_state(l, n);
+    for (std::size_t i = 0; i < n; ++i) xl[i] = r.x[i * W + l];
+  }
+  void check_divergence(double t, std::int64_t k, Run& r) const;
+
+  EnsembleSetup s_;
+  LaneArch arch_;
+  std::vector<std::size_t> fout_off_;
+  std::size_t n_fout_ = 0;
+};
+
+template <class Batch>
+void LaneEnsemble<Batch>::derivatives(double t, const double* x, double* dx, Run& r) const {
+  const double* in = r.cmd.data();
+  for (std::size_t i = 0; i < s_.filters.size(); ++i) {
+    double* out = r.fout.data() + fout_off_[i] * W;
+    const std::size_t off = z(s_.off_filters[i]) * W;
+    s_.filters[i]->evaluate(t, x + off, in, out, dx + off);
+    in = out;
+  }
+  const std::size_t off_a = z(s_.off_actuator) * W;
+  s_.actuator->evaluate(t, x + off_a, in, r.act.data(), dx + off_a);
+  // The saturation, std::clamp's operations: v < lo ? lo : (hi < v ? hi : v).
+  const Batch lo = lanes_of(s_.sat_lower), hi = lanes_of(s_.sat_upper);
+  for (std::size_t i = 0; i < z(s_.n_plant_in) * W; i += W) {
+    const Batch v = Batch::load_unaligned(r.act.data() + i);
+    xsimd::select(v < lo, lo, xsimd::select(hi < v, hi, v)).store_unaligned(r.pin.data() + i);
+  }
+  const double* u = r.pin.data();
+  if (s_.input_disturbance) {
+    for (std::size_t l = 0; l < W; ++l) {
+      if (!r.active[l]) continue;
+      LaneCase& c = *r.cases[l];
+      for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) c.plant_in()[i] = r.pin[i * W + l];
+      c.disturb_input(t);
+      for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) r.pdrive[i * W + l] = c.plant_drive()[i];
+    }
+    u = r.pdrive.data();
+  }
+  s_.plant->evaluate(t, x, u, nullptr, dx);
+  if (s_.n_controller == 0) return;
+  const std::size_t nc = z(s_.n_controller), off_c = z(s_.off_controller);
+  for (std::size_t l = 0; l < W; ++l) {
+    for (std::size_t i = 0; i < nc; ++i) r.xc[i] = x[(off_c + i) * W + l];
+    if (r.active[l]) r.cases[l]->controller_derivatives(t, r.xc.data(), r.dxc.data());
+    for (std::size_t i = 0; i < nc; ++i) dx[(off_c + i) * W + l] = r.active[l] ? r.dxc[i] : 0.0;
+  }
+}
+
+template <class Batch>
+void LaneEnsemble<Batch>::step(double t, double h, Run& r) const {
+  double* x = r.x.data();
+  switch (s_.stepper) {
+    case StepperKind::Euler:
+      combine<1>(x, x, {h}, {r.k1.data()});
+      return;
+    case StepperKind::Midpoint:
+      combine<1>(r.xt.data(), x, {0.5 * h}, {r.k1.data()});
+      derivatives(t + 0.5 * h, r.xt.data(), r.k2.data(), r);
+      combine<2>(x, x, {0.0 * h, 1.0 * h}, {r.k1.data(), r.k2.data()});
+      return;
+    case StepperKind::Rk4:
+      break;
+  }
+  const double b0 = 1.0 / 6.0, b1 = 1.0 / 3.0;
+  combine<1>(r.xt.data(), x, {0.5 * h}, {r.k1.data()});
+  derivatives(t + 0.5 * h, r.xt.data(), r.k2.data(), r);
+  combine<2>(r.xt.data(), x, {0.0 * h, 0.5 * h}, {r.k1.data(), r.k2.data()});
+  derivatives(t + 0.5 * h, r.xt.data(), r.k3.data(), r);
+  combine<3>(r.xt.data(), x, {0.0 * h, 0.0 * h, 1.0 * h},
+             {r.k1.data(), r.k2.data(), r.k3.data()});
+  derivatives(t + 1.0 * h, r.xt.data(), r.k4.data(), r);
+  combine<4>(x, x, {b0 * h, b1 * h, b1 * h, b0 * h},
+             {r.k1.data(), r.k2.data(), r.k3.data(), r.k4.data()});
+}
+
+template <class Batch>
+void LaneEnsemble<Batch>::check_divergence(double t, std::int64_t k, Run& r) const {
+  // As the scalar stepper: the sum of magnitudes within the limit clears a lane; otherwise the
+  // states are compared one by one, and the case reports the first bad one.
+  const std::size_t n = z(s_.n_states);
+  const Batch limit = lanes_of(s_.limit);
+  Batch sum(0.0);
+  for (std::size_t i = 0; i < n; ++i) sum = sum + xsimd::abs(Batch::load_unaligned(&r.x[i * W]));
+  alignas(64) std::array<double, W> within{};
+  xsimd::select(sum <= limit, Batch(1.0), Batch(0.0)).store_unaligned(within.data());
+  for (std::size_t l = 0; l < W; ++l) {
+    if (!r.active[l] || within[l] != 0.0) continue;
+    bool bad = false;
+    for (std::size_t i = 0; i < n; ++i) bad |= !(std::fabs(r.x[i * W + l]) <= s_.limit[l]);
+    if (!bad) continue;
+    gather_state(r, l);
+    r.cases[l]->fail_diverged(r.lane_state(l, n), t, k);
+    if (!r.cases[l]->ok()) r.active[l] = false;
+  }
+}
+
+template <class Batch>
+std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel) const {
+  const std::size_t n = z(s_.n_states);
+  Run r;
+  for (const Simulator* sim : s_.cases) r.cases.push_back(std::make_unique<LaneCase>(*sim));
+  for (auto* v : {&r.x, &r.xt, &r.k1, &r.k2, &r.k3, &r.k4}) v->assign(n * W, 0.0);
+  r.cmd.assign(z(s_.n_cmd) * W, 0.0);
+  r.fout.assign(n_fout_ * W, 0.0);
+  r.act.assign(z(s_.n_act_out) * W, 0.0);
+  r.pin.assign(z(s_.n_plant_in) * W, 0.0);
+  r.pdrive.assign(z(s_.n_plant_in) * W, 0.0);
+  r.y.assign(z(s_.n_y) * W, 0.0);
+  r.xs.assign(n * W, 0.0);
+  r.xc.assign(z(s_.n_controller), 0.0);
+  r.dxc.assign(z(s_.n_controller), 0.0);
+  r.active.fill(true);
+  for (std::size_t l = 0; l < W; ++l) {
+    double* xl = r.lane_state(l, n);
+    r.cases[l]->initial_state(xl);
+    for (std::size_t i = 0; i < n; ++i) r.x[i * W + l] = xl[i];
+  }
+  const std::size_t off_c = z(s_.off_controller), nc = z(s_.n_controller);
+  for (std::int64_t k = 0;; ++k) {
+    const double t = s_.t0 + static_cast<double>(k) * s_.h;
+    // The plant output (no direct feedthrough: the plant input is not read).
+    s_.plant->evaluate(t, r.x.data(), r.pin.data(), r.y.data(), nullptr);
+    for (std::size_t l = 0; l < W; ++l) {
+      if (!r.active[l]) continue;
+      LaneCase& c = *r.cases[l];
+      for (std::size_t i = 0; i < z(s_.n_y); ++i) c.y_true()[i] = r.y[i * W + l];
+      gather_state(r, l);
+      double* xl = r.lane_state(l, n);
+      c.begin_step(k, t, xl);
+      // The controller's first sample sets its states in the stacked state.
+      for (std::size_t i = 0; i < nc; ++i) r.x[(off_c + i) * W + l] = xl[off_c + i];
+      for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cmd[i * W + l] = c.cmd()[i];
+    }
+    derivatives(t, r.x.data(), r.k1.data(), r);  // the first stage, with the new commands
+    bool any = false;
+    for (std::size_t l = 0; l < W; ++l) {
+      if (!r.active[l]) continue;
+      LaneCase& c = *r.cases[l];
+      for (std::size_t i = 0; i < z(s_.n_act_out); ++i) c.act_out()[i] = r.act[i * W + l];
+      for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) c.plant_in()[i] = r.pin[i * W + l];
+      c.account(k, t, r.lane_state(l, n));
+      if (k < s_.steps && c.interrupted(k, t, cancel)) r.active[l] = false;
+      any |= r.active[l];
+    }
+    if (k == s_.steps || !any) break;
+    step(t, s_.h, r);
+    check_divergence(t, k, r);
+    any = false;
+    for (const bool a : r.active) any |= a;
+    if (!any) break;
+  }
+  std::vector<RunResult> out;
+  for (std::size_t l = 0; l < s_.real; ++l) out.push_back(r.cases[l]->finish());
+  return out;
+}
+
+template <LaneArch Arch>
+std::unique_ptr<const Ensemble> make_lane_ensemble(EnsembleSetup setup) {
+  return std::make_unique<LaneEnsemble<typename LaneBatch<Arch>::type>>(std::move(setup), Arch);
+}
+
+}  // namespace vsclab::detail

@@ -1,0 +1,40 @@
+#pragma once
+/// \file ensemble_setup.h
+/// (internal) What the ensemble engine (ensemble_engine.h, compiled per instruction set) is
+/// given by ensemble.cpp: the W cases (padded), their lane blocks, and the layout and time grid
+/// they share. Each run makes one LaneCase per lane (lane_case.h): the run's mutable part.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "fixed_steppers.h"
+#include "lane_case.h"
+#include "vsclab/core/ensemble.h"
+#include "vsclab/core/lanes.h"
+
+namespace vsclab::detail {
+
+struct EnsembleSetup {
+  std::vector<const Simulator*> cases;  ///< W of them: the real ones, then copies of the last
+  std::size_t real = 0;                 ///< how many are real
+  std::vector<std::unique_ptr<const LaneBlock>> filters;
+  std::unique_ptr<const LaneBlock> actuator, plant;
+  // The layout (every case's Chain: [plant | actuator | filter 1 … n | controller]) and sizes.
+  int n_states = 0, off_actuator = 0, off_controller = 0, n_controller = 0;
+  std::vector<int> off_filters, filter_outputs;
+  int n_cmd = 0, n_act_out = 0, n_plant_in = 0, n_y = 0;
+  bool input_disturbance = false;
+  // The time grid and the stepper.
+  StepperKind stepper = StepperKind::Rk4;
+  double t0 = 0.0, h = 0.0;
+  std::int64_t steps = 0;
+  std::vector<double> sat_lower, sat_upper, limit;  ///< per lane: saturation, divergence limit
+};
+
+/// The engine for `setup` on Arch: defined in ensemble_engine.h, instantiated per architecture
+/// (lanes_instances.inc).
+template <LaneArch Arch>
+std::unique_ptr<const Ensemble> make_lane_ensemble(EnsembleSetup setup);
+
+}  // namespace vsclab::detail

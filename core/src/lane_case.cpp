@@ -1,0 +1,45 @@
+#include "lane_case.h"
+
+#include "case_run.h"
+
+namespace vsclab::detail {
+
+LaneCase::LaneCase(const Simulator& sim)
+    : run_(std::make_unique<CaseRun>(CaseRun::impl_of(sim))) {}
+LaneCase::~LaneCase() = default;
+
+double* LaneCase::y_true() { return run_->workspace().y_true.data(); }
+double* LaneCase::act_out() { return run_->workspace().act_out.data(); }
+double* LaneCase::plant_in() { return run_->workspace().plant_in.data(); }
+const double* LaneCase::plant_drive() const { return run_->workspace().plant_u; }
+const double* LaneCase::cmd() const { return run_->workspace().cmd.data(); }
+
+void LaneCase::initial_state(double* x) const { run_->simulator().chain->initial_state(x); }
+
+void LaneCase::begin_step(std::int64_t k, double t, double* x) {
+  run_->fill_reference(t);
+  run_->measure_and_sample(k, t, x);
+}
+
+void LaneCase::account(std::int64_t k, double t, const double* x) { run_->account(k, t, x); }
+
+void LaneCase::disturb_input(double t) {
+  run_->simulator().chain->disturb_input(t, run_->workspace());
+}
+
+void LaneCase::controller_derivatives(double t, const double* x, double* dx) const {
+  run_->controller_derivatives(t, x, dx);
+}
+
+bool LaneCase::interrupted(std::int64_t k, double t, const std::atomic<bool>* cancel) {
+  return run_->interrupted(k, t, cancel);
+}
+
+void LaneCase::fail_diverged(const double* x, double t, std::int64_t k) {
+  run_->simulator().fail_diverged(x, t, k, run_->result());
+}
+
+bool LaneCase::ok() const { return run_->result().ok; }
+RunResult LaneCase::finish() { return run_->finish(); }
+
+}  // namespace vsclab::detail

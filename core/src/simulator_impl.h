@@ -1,0 +1,50 @@
+#pragma once
+/// \file simulator_impl.h
+/// (internal) What a Simulator holds: its loop, settings, time grid, chain and recorder, and
+/// the per-step pieces of its run (references, sensing, σ, the controller's sample), shared by
+/// Simulator::run (simulator.cpp) and the ensemble's per-case work (lane_case.cpp).
+
+#include <atomic>
+#include <memory>
+#include <vector>
+
+#include "chain.h"
+#include "fixed_steppers.h"
+#include "loop_checks.h"
+#include "recorder.h"
+#include "vsclab/core/simulator.h"
+
+namespace vsclab {
+
+struct Simulator::Impl {
+  ClosedLoop loop;
+  RunSettings s;
+  detail::Schedule grid;
+  double reach_band = 0.0;
+  detail::StepperKind stepper = detail::StepperKind::Rk4;
+  std::unique_ptr<detail::Chain> chain;  ///< views of `loop`'s blocks: built after loop is set
+  std::unique_ptr<detail::Recorder> recorder;
+  std::vector<PlantMetric> plant_metrics;
+  std::size_t plant_signals = 0;
+  int ny = 1;
+
+  RunResult run(SignalSink* sink, const std::atomic<bool>* cancel) const;
+  /// r(t) of every measured channel, from the reference sources (closed_loop.h).
+  void fill_reference(double t, detail::Workspace& w) const;
+  /// The plant output with the output disturbance: what the sensor measures.
+  void sense(double t, detail::Workspace& w) const;
+  /// σ of the slot's surface (default σ = y_0 − r_0) of the output `y`.
+  void sliding_variable(const std::vector<double>& y, detail::Workspace& w, Span sigma) const {
+    if (loop.surface)
+      loop.surface->evaluate(y, w.ref, sigma);
+    else
+      sigma[0] = y[0] - w.ref[0];
+  }
+  /// The controller's sample at step k of time t.
+  void sample_controller(std::int64_t k, double t, double* x, detail::Workspace& w) const;
+  /// The end of a run whose step from t produced a NaN or a state beyond divergence_limit.
+  void fail_diverged(const double* x, double t, std::int64_t k, RunResult& res) const;
+  double default_reach_band() const;
+};
+
+}  // namespace vsclab

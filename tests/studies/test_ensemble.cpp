@@ -1,0 +1,145 @@
+// Ensemble stepping (ensemble.h): W cases of one chain stepped in lockstep give, case by case,
+// the bits of each case's own scalar run — on the robustness study's cases (random catenaries,
+// speeds, Test 3's noise, every controller), on compare.toml's HGO ε × h sweep (lanes that
+// diverge among lanes that do not), for AVX2 (4 lanes) and AVX-512 (8) where the CPU has them;
+// and cases that cannot share a pass are refused.
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "vsclab/core/ensemble.h"
+#include "vsclab/studies/builtin.h"
+#include "vsclab/studies/study.h"
+
+namespace vsclab {
+namespace {
+
+namespace fs = std::filesystem;
+
+PreparedStudy load(const std::string& name) {
+  return load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / (name + ".toml"), builtin_catalog());
+}
+
+std::vector<LaneArch> archs() {
+  std::vector<LaneArch> out;
+  const LaneArch best = best_lane_arch();
+  if (best == LaneArch::Avx2 || best == LaneArch::Avx512) out.push_back(LaneArch::Avx2);
+  if (best == LaneArch::Avx512) out.push_back(LaneArch::Avx512);
+  return out;
+}
+
+/// Every metric of `a` and `b` equal to the bit (NaN included), and the run's outcome.
+void expect_same(const Simulator& sim, const RunResult& a, const RunResult& b,
+                 const std::string& what) {
+  EXPECT_EQ(a.ok, b.ok) << what;
+  EXPECT_EQ(a.reason, b.reason) << what;
+  EXPECT_EQ(a.steps, b.steps) << what;
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(a.t_stop_s), std::bit_cast<std::uint64_t>(b.t_stop_s))
+      << what;
+  for (const MetricDescription& m : sim.metric_descriptions())
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.metrics.value(m.name)),
+              std::bit_cast<std::uint64_t>(b.metrics.value(m.name)))
+        << what << ": " << m.name << " " << a.metrics.value(m.name) << " vs "
+        << b.metrics.value(m.name);
+  ASSERT_EQ(a.metrics.aux_at_max.size(), b.metrics.aux_at_max.size()) << what;
+  for (std::size_t i = 0; i < a.metrics.aux_at_max.size(); ++i)
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.metrics.aux_at_max[i]),
+              std::bit_cast<std::uint64_t>(b.metrics.aux_at_max[i]))
+        << what << ": aux " << a.metrics.aux_names[i];
+  EXPECT_EQ(a.metrics.exceedances.size(), b.metrics.exceedances.size()) << what;
+  EXPECT_EQ(a.metrics.profile.size(), b.metrics.profile.size()) << what;
+}
+
+/// Runs `idx` (indices into the study's runs, compatible) as ensembles of at most W cases and
+/// one by one; returns how many ensembles ran.
+int check(const PreparedStudy& ps, const std::vector<std::size_t>& idx, LaneArch arch) {
+  const auto w = static_cast<std::size_t>(lane_width(arch));
+  int ensembles = 0;
+  for (std::size_t start = 0; start < idx.size(); start += w) {
+    std::vector<const Simulator*> group;
+    for (std::size_t j = start; j < std::min(idx.size(), start + w); ++j)
+      group.push_back(&ps.simulators[idx[j]]);
+    const auto e = Ensemble::make(group, arch);
+    if (!e) {
+      ADD_FAILURE() << "no ensemble for runs from " << ps.study.runs[idx[start]].name;
+      continue;
+    }
+    EXPECT_EQ(e->size(), group.size());
+    EXPECT_EQ(e->arch(), arch);
+    ++ensembles;
+    const std::vector<RunResult> lanes = e->run();
+    EXPECT_EQ(lanes.size(), group.size());
+    for (std::size_t j = 0; j < group.size() && j < lanes.size(); ++j)
+      expect_same(*group[j], group[j]->run(), lanes[j],
+                  std::string(to_string(arch)) + " " + ps.study.runs[idx[start + j]].name);
+  }
+  return ensembles;
+}
+
+/// The runs whose name starts with `prefix`.
+std::vector<std::size_t> runs_named(const PreparedStudy& ps, const std::string& prefix) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
+    if (ps.study.runs[i].name.rfind(prefix, 0) == 0) out.push_back(i);
+  return out;
+}
+
+TEST(Ensemble, RobustnessCasesGiveTheirScalarBits) {
+  if (archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
+  const PreparedStudy ps = load("robustness");
+  // Every base of the sweep (one controller each): its first 8 cases, which differ in the
+  // catenary's draw, the speed and the noise seed.
+  std::map<std::string, std::vector<std::size_t>> by_controller;
+  for (std::size_t i = 0; i < ps.study.runs.size(); ++i) {
+    const RunConfig& r = ps.study.runs[i];
+    auto& g = by_controller[r.controller.type];
+    if (r.sweep == "robust" && g.size() < 8) g.push_back(i);
+  }
+  std::vector<std::vector<std::size_t>> groups;
+  for (const auto& [type, g] : by_controller) groups.push_back(g);
+  ASSERT_GE(groups.size(), 6u);
+  for (const LaneArch arch : archs())
+    for (const auto& g : groups) {
+      ASSERT_EQ(g.size(), 8u);
+      EXPECT_EQ(check(ps, g, arch), 8 / lane_width(arch));
+    }
+}
+
+TEST(Ensemble, DivergingLanesFailAsTheirScalarRunsAndTheOthersGoOn) {
+  if (archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
+  const PreparedStudy ps = load("compare");
+  // hgo_eps_h: ε × h (h the inner key); the five cases at h = 1e-4 share a pass, and the ones
+  // with ε = 3e-5 and 1e-5 diverge there.
+  const std::vector<std::size_t> all = runs_named(ps, "hgo_eps_h_");
+  ASSERT_EQ(all.size(), 15u);
+  std::vector<std::size_t> h_1e4;
+  for (std::size_t i = 0; i < all.size(); i += 3) h_1e4.push_back(all[i]);
+  int failed = 0;
+  for (const std::size_t i : h_1e4) failed += ps.simulators[i].run().ok ? 0 : 1;
+  EXPECT_EQ(failed, 2);  // the lanes below include diverging ones
+  for (const LaneArch arch : archs())
+    EXPECT_EQ(check(ps, h_1e4, arch), (5 + lane_width(arch) - 1) / lane_width(arch));
+}
+
+TEST(Ensemble, CasesThatCannotSharePassesAreRefused) {
+  const PreparedStudy ps = load("compare");
+  const std::vector<std::size_t> hgo = runs_named(ps, "hgo_eps_h_");
+  ASSERT_GE(hgo.size(), 2u);
+  const Simulator& a = ps.simulators[hgo[0]];
+  const Simulator& b = ps.simulators[hgo[1]];  // another step
+  EXPECT_NE(a.settings().step_s, b.settings().step_s);
+  EXPECT_FALSE(Ensemble::compatible(a, b));
+  const std::vector<const Simulator*> two{&a, &b};
+  for (const LaneArch arch : archs()) EXPECT_EQ(Ensemble::make(two, arch), nullptr);
+  const std::vector<const Simulator*> one{&a};
+  EXPECT_EQ(Ensemble::make(one, LaneArch::Scalar), nullptr);
+}
+
+}  // namespace
+}  // namespace vsclab
