@@ -46,6 +46,9 @@ CLI::App* add_run_command(CLI::App& app, RunArgs& a) {
                   "worker threads (default: one per hardware thread; under mpirun: the hardware "
                   "threads shared among the node's processes)")
       ->check(CLI::Range(1, 1024));
+  run->add_flag("--no-ensemble", a.no_ensemble,
+                "step every sweep case on its own (default: cases without signals that share a "
+                "chain are stepped W at a time in SIMD lanes, with the same results)");
   run->add_flag("--fresh", a.fresh,
                 "do not resume: simulate every run even if an interrupted run left a journal in "
                 "the folder");

@@ -42,6 +42,7 @@ RunOptions run_options(const RunArgs& a, CaseTransport* transport) {
   opt.progress = !a.quiet && stderr_is_terminal() && rank0;
   opt.threads = a.threads > 0 ? a.threads : std::max(1, hw / per_node);
   opt.fresh = a.fresh;
+  opt.ensemble = !a.no_ensemble;
   opt.cancel = &g_stop;
   opt.transport = transport;
   return opt;

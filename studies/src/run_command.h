@@ -18,6 +18,7 @@ struct RunArgs {
   std::string out_dir;            ///< "" : results/<study name>
   std::vector<std::string> sets;  ///< --set KEY=VALUE, in order
   bool no_plots = false;
+  bool no_ensemble = false;
   bool quiet = false;
   bool fresh = false;
   int threads = -1;  ///< -j; <= 0: the hardware threads shared among the node's processes

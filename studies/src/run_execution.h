@@ -21,6 +21,7 @@ namespace vsclab {
 
 struct Execution {
   std::size_t completed = 0;            ///< runs this process completed
+  std::size_t in_lanes = 0;             ///< of those, the runs stepped in ensembles
   bool interrupted = false;             ///< RunOptions::cancel stopped it
   double simulation_wall_time_s = 0.0;  ///< sum of the wall times of the runs completed
   std::string record_lines;             ///< the records of the runs completed, in study order

@@ -55,6 +55,7 @@ StudyOutcome run_study(const PreparedStudy& ps, const std::filesystem::path& out
   const std::vector<std::size_t> mine = share_of(records, tp);
   const Execution ex = execute_runs(ps, plan, mine, out, opt, tp, outcome.resumed, records);
   outcome.computed = ex.completed;
+  outcome.in_lanes = ex.in_lanes;
   outcome.simulation_wall_time_s = ex.simulation_wall_time_s;
   outcome.interrupted = tp.any(ex.interrupted);
   gather_records(tp, ex.record_lines, records);

@@ -8,13 +8,18 @@
 
 #include <bit>
 #include <cstdint>
+#include <unistd.h>
+
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "vsclab/core/ensemble.h"
 #include "vsclab/studies/builtin.h"
+#include "vsclab/studies/runner.h"
 #include "vsclab/studies/study.h"
 
 namespace vsclab {
@@ -139,6 +144,81 @@ TEST(Ensemble, CasesThatCannotSharePassesAreRefused) {
   for (const LaneArch arch : archs()) EXPECT_EQ(Ensemble::make(two, arch), nullptr);
   const std::vector<const Simulator*> one{&a};
   EXPECT_EQ(Ensemble::make(one, LaneArch::Scalar), nullptr);
+}
+
+/// Every file of a folder (the journal aside: it holds wall times), by relative path.
+std::map<std::string, std::string> folder(const fs::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string name = fs::relative(e.path(), dir).string();
+    if (!e.is_regular_file() || name.rfind("journal", 0) == 0) continue;
+    std::ifstream in(e.path(), std::ios::binary);
+    out[name] =
+        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  return out;
+}
+
+/// A small robustness-like study: three controllers on Test 2's chain, random catenaries and
+/// noise seeds, and a grid whose inner key is the step (consecutive cases cannot share a pass).
+const char* const kSweepStudy = R"(
+[study]
+name = "lanes"
+seed = 7
+[defaults]
+t_end_s = 0.6
+step_s = 1e-4
+reference = 100.0
+t_eval_start_s = 0.2
+plant = { type = "pantograph", t_ramp_s = 0.0, v_max_m_s = 55.0 }
+saturation = { upper = 0.0 }
+actuator = { type = "second_order" }
+sensor = { noise = "uniform", amplitude = 2.0, noise_period_s = 1e-3, seed = 1 }
+[[run]]
+name = "vsc2"
+filters = [{ type = "integrator" }, { type = "first_order_lag", tau_s = 0.1 }]
+controller = { type = "vsc2", V = 1000.0, beta = 0.6 }
+[[run]]
+name = "smc1"
+controller = { type = "smc1", K = 10.0, phi = 3.0, u0 = -40.0 }
+[[run]]
+name = "hgo_vsc"
+controller = { type = "hgo_vsc", order = 3, sliding_poles = [-60.0, -60.0], epsilon_s = 3e-4, K = 2.0, u0 = -40.0 }
+[[sweep]]
+name = "robust"
+bases = ["vsc2", "smc1", "hgo_vsc"]
+draws = 3
+signals = false
+allow_failures = true
+[sweep.grid]
+"plant.v_max_m_s" = [40.0, 80.0]
+step_s = [1e-4, 5e-5]
+[sweep.random]
+"plant.kc0_N_per_m" = { uniform_rel = 0.2 }
+"plant.mc0_kg" = { uniform_rel = 0.2 }
+"sensor.seed" = { integers = [1, 1000000] }
+)";
+
+TEST(Ensemble, SweepsGiveTheSameFilesWithAndWithoutLanes) {
+  if (archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
+  const PreparedStudy ps = load_study_text(kSweepStudy, "lanes.toml", builtin_catalog());
+  const fs::path base =
+      fs::temp_directory_path() / ("vsclab_ensemble_" + std::to_string(::getpid()));
+  RunOptions opt{.plots = false, .quiet = true, .threads = 2};
+  const StudyOutcome lanes = run_study(ps, base / "lanes", opt);
+  opt.ensemble = false;
+  const StudyOutcome scalar = run_study(ps, base / "scalar", opt);
+  EXPECT_EQ(lanes.in_lanes, 36u);  // every sweep case: groups of one base and one step
+  EXPECT_EQ(scalar.in_lanes, 0u);
+  EXPECT_EQ(lanes.computed, scalar.computed);
+  const auto a = folder(base / "lanes"), b = folder(base / "scalar");
+  EXPECT_EQ(a.size(), b.size());
+  for (const auto& [name, text] : a) {
+    const auto it = b.find(name);
+    ASSERT_NE(it, b.end()) << name;
+    EXPECT_TRUE(text == it->second) << name << " differs";
+  }
+  fs::remove_all(base);
 }
 
 }  // namespace

@@ -33,6 +33,7 @@ struct StudyOutcome {
   std::size_t total_runs = 0;  ///< runs of the study
   std::size_t resumed = 0;     ///< runs taken from the journal of an interrupted run
   std::size_t computed = 0;    ///< runs simulated by this process
+  std::size_t in_lanes = 0;    ///< of those, the runs stepped in ensembles (SIMD lanes)
   bool writer = true;          ///< this process wrote the files (rank 0); others have runs empty
   /// True when no run failed, except cases of sweeps that allow failures.
   bool all_ok() const;

@@ -18,6 +18,10 @@ struct RunOptions {
   bool progress = false;
   int threads = 1;     ///< worker threads; 0: one per hardware thread
   bool fresh = false;  ///< ignore a journal left by an interrupted run of the study in the folder
+  /// Step the sweep cases that qualify W at a time in SIMD lanes (ensemble.h: cases without
+  /// signals whose chains share a shape and time grid); their results are the bits of their
+  /// scalar runs. false (`--no-ensemble`): every case on its own.
+  bool ensemble = true;
   /// Processes to share the runs with (nullptr: this one only).
   CaseTransport* transport = nullptr;
   /// Called (from a worker thread, serialised) after each run this process completes, with the
