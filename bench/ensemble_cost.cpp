@@ -116,22 +116,20 @@ void register_ensemble_cases() {
   if (best == LaneArch::Avx512) archs.push_back(LaneArch::Avx512);
   for (const LaneArch arch : archs) {
     const std::string a = to_string(arch);
-    benchmark::RegisterBenchmark(("ensemble/test2/" + a).c_str(),
-                                 [arch](benchmark::State& s) {
-                                   run_ensemble(s, copies(paper_simulator("test2"), arch), arch);
-                                 })
-        ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(
-        ("ensemble/robust/" + a).c_str(),
-        [arch](benchmark::State& s) { run_ensemble(s, robust_cases(arch), arch); })
-        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("ensemble/test2/" + a).c_str(), [arch](benchmark::State& s) {
+      run_ensemble(s, copies(paper_simulator("test2"), arch), arch);
+    })->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("ensemble/robust/" + a).c_str(), [arch](benchmark::State& s) {
+      run_ensemble(s, robust_cases(arch), arch);
+    })->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("ratio_ensemble/test2/" + a).c_str(),
                                  [arch](benchmark::State& s) { ratio(s, arch); })
         ->UseManualTime()
         ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark(("allocs_ensemble/test2/" + a).c_str(),
-                                 [arch](benchmark::State& s) { allocations(s, arch); })
-        ->Iterations(1);
+    benchmark::RegisterBenchmark(("allocs_ensemble/test2/" + a).c_str(), [arch](
+                                                                             benchmark::State& s) {
+      allocations(s, arch);
+    })->Iterations(1);
   }
 }
 

@@ -51,7 +51,7 @@ class LaneEnsemble final : public Ensemble {
     std::vector<std::unique_ptr<LaneCase>> cases;
     std::array<bool, W> active{};
     std::vector<double> x, xt, k1, k2, k3, k4, cmd, fout, act, pin, pdrive, y;
-    std::vector<double> xs;  ///< lane l's stacked state at [l * n, (l + 1) * n): what it reads
+    std::vector<double> xs;       ///< lane l's stacked state at [l * n, (l + 1) * n): what it reads
     std::vector<double> xc, dxc;  ///< one lane's controller states and their derivatives
     double* lane_state(std::size_t l, std::size_t n) { return xs.data() + l * n; }
   };
@@ -144,8 +144,7 @@ void LaneEnsemble<Batch>::step(double t, double h, Run& r) const {
   derivatives(t + 0.5 * h, r.xt.data(), r.k2.data(), r);
   combine<2>(r.xt.data(), x, {0.0 * h, 0.5 * h}, {r.k1.data(), r.k2.data()});
   derivatives(t + 0.5 * h, r.xt.data(), r.k3.data(), r);
-  combine<3>(r.xt.data(), x, {0.0 * h, 0.0 * h, 1.0 * h},
-             {r.k1.data(), r.k2.data(), r.k3.data()});
+  combine<3>(r.xt.data(), x, {0.0 * h, 0.0 * h, 1.0 * h}, {r.k1.data(), r.k2.data(), r.k3.data()});
   derivatives(t + 1.0 * h, r.xt.data(), r.k4.data(), r);
   combine<4>(x, x, {b0 * h, b1 * h, b1 * h, b0 * h},
              {r.k1.data(), r.k2.data(), r.k3.data(), r.k4.data()});

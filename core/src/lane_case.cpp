@@ -4,8 +4,7 @@
 
 namespace vsclab::detail {
 
-LaneCase::LaneCase(const Simulator& sim)
-    : run_(std::make_unique<CaseRun>(CaseRun::impl_of(sim))) {}
+LaneCase::LaneCase(const Simulator& sim) : run_(std::make_unique<CaseRun>(CaseRun::impl_of(sim))) {}
 LaneCase::~LaneCase() = default;
 
 double* LaneCase::y_true() { return run_->workspace().y_true.data(); }

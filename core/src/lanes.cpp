@@ -7,18 +7,24 @@ namespace vsclab {
 
 int lane_width(LaneArch arch) {
   switch (arch) {
-    case LaneArch::Avx2: return 4;
-    case LaneArch::Avx512: return 8;
-    case LaneArch::Scalar: break;
+    case LaneArch::Avx2:
+      return 4;
+    case LaneArch::Avx512:
+      return 8;
+    case LaneArch::Scalar:
+      break;
   }
   return 1;
 }
 
 const char* to_string(LaneArch arch) {
   switch (arch) {
-    case LaneArch::Avx2: return "avx2";
-    case LaneArch::Avx512: return "avx512";
-    case LaneArch::Scalar: break;
+    case LaneArch::Avx2:
+      return "avx2";
+    case LaneArch::Avx512:
+      return "avx512";
+    case LaneArch::Scalar:
+      break;
   }
   return "scalar";
 }

@@ -14,7 +14,6 @@
 
 namespace vsclab {
 
-
 void Simulator::Impl::fill_reference(double t, detail::Workspace& w) const {
   if (loop.reference.size() == 1) {
     const SourceValue v = loop.reference[0]->evaluate(t);

@@ -166,14 +166,16 @@ void Executor::run_group(const std::vector<std::size_t>& group) noexcept {
     const auto ensemble = Ensemble::make(cases, arch_);
     if (!ensemble) throw std::logic_error("vsclab: a planned ensemble cannot be made");
     std::vector<RunResult> results = ensemble->run(opt_.cancel);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (std::size_t j = 0; j < group.size(); ++j) {
       if (results[j].interrupted) {
         interrupted_ = true;
         return;
       }
       // The lanes share the wall time: each case's record holds its share.
-      keep(group[j], record(group[j], std::move(results[j]), wall / static_cast<double>(group.size())));
+      keep(group[j],
+           record(group[j], std::move(results[j]), wall / static_cast<double>(group.size())));
       ++in_lanes_;
     }
   });
@@ -216,8 +218,9 @@ std::optional<CaseRecord> Executor::simulate(std::size_t i) const {
   const auto t0 = std::chrono::steady_clock::now();
   RunResult r = ps_.simulators[i].run(sink, opt_.cancel);
   if (r.interrupted) return std::nullopt;
-  CaseRecord rec = record(
-      i, std::move(r), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  CaseRecord rec =
+      record(i, std::move(r),
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   rec.series = std::move(series);
   return rec;
 }

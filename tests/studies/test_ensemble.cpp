@@ -5,11 +5,10 @@
 // and cases that cannot share a pass are refused.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <bit>
 #include <cstdint>
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -153,8 +152,7 @@ std::map<std::string, std::string> folder(const fs::path& dir) {
     const std::string name = fs::relative(e.path(), dir).string();
     if (!e.is_regular_file() || name.rfind("journal", 0) == 0) continue;
     std::ifstream in(e.path(), std::ios::binary);
-    out[name] =
-        std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    out[name] = std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
   return out;
 }

@@ -26,7 +26,8 @@
 ///     template <class T> using Coefficients = std::array<T, kCoefficients>;
 ///     const Coefficients<double>& coefficients() const { return c_; }
 ///     template <class T>
-///     static void calc_t(const Coefficients<T>& c, double t, const T* x, const T* u, T* y, T* dx) {
+///     static void calc_t(const Coefficients<T>& c, double t, const T* x, const T* u, T* y, T* dx)
+///     {
 ///       if (y) y[0] = x[0];
 ///       if (dx) dx[0] = c[kGain] * u[0];
 ///     }

@@ -13,13 +13,12 @@
 /// Ops::map, once for all lanes when their arguments are equal (the usual case: the lanes of a
 /// sweep differ in the catenary's stiffness, not in the train's position).
 
-#include <xsimd/xsimd.hpp>
-
 #include <array>
 #include <cstddef>
 #include <memory>
 #include <span>
 #include <stdexcept>
+#include <xsimd/xsimd.hpp>
 
 #include "vsclab/core/lanes.h"
 
@@ -78,8 +77,7 @@ class LaneBlockImpl final : public LaneBlock {
     }
   }
 
-  void evaluate(double t, const double* x, const double* u, double* y,
-                double* dx) const override {
+  void evaluate(double t, const double* x, const double* u, double* y, double* dx) const override {
     constexpr std::size_t W = Batch::size;
     std::array<Batch, kMaxSignals> xb, ub, yb, db;
     for (std::size_t i = 0; i < ns_; ++i) xb[i] = Batch::load_unaligned(x + i * W);

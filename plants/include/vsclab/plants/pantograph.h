@@ -113,9 +113,31 @@ class Pantograph final : public FusedBlock<Pantograph, Plant> {
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.
   static constexpr bool kLanes = true;
   enum : std::size_t {
-    kK1, kB1, kM2, kK2, kB2, kM3, kK3, kB3, kPreload,
-    kMc0, kMc1, kMc2, kBc0, kBc1, kBc2, kKc0, kKc1, kKc2,
-    kWave, kS0, kVmax, kTramp, kAccel, kUnilateral, kCoefficients
+    kK1,
+    kB1,
+    kM2,
+    kK2,
+    kB2,
+    kM3,
+    kK3,
+    kB3,
+    kPreload,
+    kMc0,
+    kMc1,
+    kMc2,
+    kBc0,
+    kBc1,
+    kBc2,
+    kKc0,
+    kKc1,
+    kKc2,
+    kWave,
+    kS0,
+    kVmax,
+    kTramp,
+    kAccel,
+    kUnilateral,
+    kCoefficients
   };
   template <class T>
   using Coefficients = std::array<T, kCoefficients>;
