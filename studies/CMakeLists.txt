@@ -9,9 +9,12 @@ add_library(vsclab_studies
   src/key_location.cpp
   src/layer.cpp
   src/loop_builder.cpp
+  src/metric_set.cpp
   src/report_config.cpp
   src/run_key.cpp
   src/run_resolver.cpp
+  src/source_resolver.cpp
+  src/component_table.cpp
   src/study.cpp
   src/study_file.cpp
   src/sweep_cases.cpp
@@ -27,6 +30,8 @@ add_library(vsclab_studies
   src/summary_json.cpp
   src/study_outputs.cpp
   src/figures.cpp
+  src/gnuplot.cpp
+  src/signal_figures.cpp
   src/report.cpp
   src/report_sweeps.cpp
   src/report_text.cpp

@@ -3,11 +3,20 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <numbers>
 #include <unsupported/Eigen/FFT>
 
 namespace vsclab {
 namespace {
+
+/// An oscillation is clear when its largest bin is kLineFactor times the band's median (about
+/// 14 dB: white noise over 30 000 bins reaches about 3.9 times), or when the magnitude averaged
+/// over kSmoothBins bins reaches kBandFactor times it (about 10 dB: a broad hump).
+constexpr double kLineFactor = 5.0;
+constexpr double kBandFactor = 3.0;
+constexpr std::size_t kSmoothBins = 17;
+constexpr double kNoPeak = std::numeric_limits<double>::quiet_NaN();
 
 /// One thread's transform and buffers, reused from call to call: Eigen's FFT keeps its plan
 /// (twiddles, factorisation) per size, and a study computes many spectra of one size. The Hann
@@ -15,11 +24,13 @@ namespace {
 struct SpectrumWorkspace {
   Eigen::FFT<double> fft;
   std::vector<double> hann, windowed;
+  std::vector<double> scratch;  ///< the magnitudes of the considered band (clear_peak)
   std::vector<std::complex<double>> bins;
 
   SpectrumWorkspace() { fft.SetFlag(Eigen::FFT<double>::HalfSpectrum); }
   const std::vector<double>& hann_of(std::size_t n) {
-    if (hann.size() != n) {  // 0.5 − 0.5 cos(2πi/(n − 1))
+    if (scratch.capacity() < n) scratch.reserve(n);  // the band of clear_peak: at most m/2 < n
+    if (hann.size() != n) {                          // 0.5 − 0.5 cos(2πi/(n − 1))
       hann.resize(n);
       const double step = 2.0 * std::numbers::pi / static_cast<double>(n - 1);
       for (std::size_t i = 0; i < n; ++i)
@@ -29,11 +40,35 @@ struct SpectrumWorkspace {
   }
 };
 
+/// Whether the spectrum has an oscillation that stands clearly above its floor: the largest
+/// bin `best` of the band [k0, k_end) is not on an edge of the band (a spectrum that only falls or
+/// rises with frequency, such as a transient's, has its maximum there), and it is a line
+/// kLineFactor times the band's median, or the magnitude averaged over kSmoothBins neighbouring
+/// bins reaches kBandFactor times the median somewhere: a broad chattering hump counts (a sampled
+/// relay's switching is not one line), white noise does not.
+bool clear_peak(SpectrumWorkspace& ws, std::size_t k0, std::size_t k_end, std::size_t best,
+                double best_mag) {
+  if (best == k0 || best + 1 >= k_end) return false;
+  std::vector<double>& band = ws.scratch;  // reserved for the largest band: no allocation here
+  band.clear();
+  for (std::size_t k = k0; k < k_end; ++k) band.push_back(std::abs(ws.bins[k]));
+  const std::size_t w = std::min(kSmoothBins, band.size());
+  double sum = 0.0, best_avg = 0.0;
+  for (std::size_t i = 0; i < band.size(); ++i) {
+    sum += band[i];
+    if (i >= w) sum -= band[i - w];
+    if (i + 1 >= w) best_avg = std::max(best_avg, sum / static_cast<double>(w));
+  }
+  std::nth_element(band.begin(), band.begin() + band.size() / 2, band.end());
+  const double median = band[band.size() / 2];
+  return best_mag >= kLineFactor * median || best_avg >= kBandFactor * median;
+}
+
 }  // namespace
 
 double dominant_frequency_hz(const std::vector<double>& x, double dt, double min_hz) {
   const std::size_t n = x.size();
-  if (n < 8) return 0.0;
+  if (n < 8) return kNoPeak;
   double mean = 0.0;
   for (double v : x) mean += v;
   mean /= static_cast<double>(n);
@@ -48,13 +83,15 @@ double dominant_frequency_hz(const std::vector<double>& x, double dt, double min
   const auto k_min = static_cast<std::size_t>(
       std::ceil(std::max(2.0 / (static_cast<double>(n) * dt), min_hz) / df));
   // The first bin of largest |a_k| below Nyquist, from k_min (at least two periods in the record).
+  const std::size_t k0 = std::max<std::size_t>(k_min, 1);
   std::size_t best = 0;
   double best_mag = 0.0;
-  for (std::size_t k = std::max<std::size_t>(k_min, 1); k < m / 2; ++k) {
+  for (std::size_t k = k0; k < m / 2; ++k) {
     const double a = std::abs(ws.bins[k]);
     if (a > best_mag) best_mag = a, best = k;
   }
-  if (best == 0 || !(best_mag > 0.0) || !std::isfinite(best_mag)) return 0.0;
+  if (best == 0 || !(best_mag > 0.0) || !std::isfinite(best_mag)) return kNoPeak;
+  if (!clear_peak(ws, k0, m / 2, best, best_mag)) return kNoPeak;
   // Parabolic interpolation of the log-magnitude (relative to the peak, so the result does not
   // depend on the signal's scale), only between considered bins.
   double shift = 0.0;

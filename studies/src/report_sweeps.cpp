@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
+#include "metric_set.h"
 #include "report_text.h"
 #include "vsclab/studies/sweep_table.h"
 
@@ -48,6 +50,14 @@ std::string sweep_grid(const SweepConfig& sc) {
   return r;
 }
 
+/// ", truncated to [min, max]" for a truncated normal ("" otherwise).
+std::string truncation(const RandomParam& p) {
+  if (!p.truncated()) return "";
+  if (!std::isfinite(p.min)) return fmt::format(", truncated to ≤ {}", p.max);
+  if (!std::isfinite(p.max)) return fmt::format(", truncated to ≥ {}", p.min);
+  return fmt::format(", truncated to [{}, {}]", p.min, p.max);
+}
+
 std::string random_distribution(const RandomParam& p) {
   if (p.dist == "uniform_rel")
     return fmt::format("uniform, ±{} % of the base run's value", 100.0 * p.a);
@@ -66,7 +76,7 @@ std::string sweep_random_keys(const Study& st, const SweepConfig& sc) {
                       ? "common random numbers: draw d is the same for every base and grid point"
                       : "an independent stream per case");
   for (const auto& p : sc.random)
-    r += fmt::format("- `{}`: {}{}\n", p.key, random_distribution(p),
+    r += fmt::format("- `{}`: {}{}{}\n", p.key, random_distribution(p), truncation(p),
                      p.group.empty() ? "" : fmt::format(" (group `{}`)", p.group));
   return r + "\n";
 }
@@ -76,15 +86,17 @@ std::string sweep_statistics(const PreparedStudy& ps, const StudyOutcome& outcom
   if (!has_base_statistics(sc)) return "";
   std::string r =
       "Statistics over the cases that finished (p5, p95: 5th and 95th percentiles; worst: the "
-      "largest value):\n\n";
+      "largest value of a metric where lower is better, the smallest where higher is better, "
+      "— for a metric that is better neither way, such as a mean):\n\n";
   r += "| base | metric | cases | failed | mean | median | p5 | p95 | worst | worst case |\n"
        "|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  const MetricSet known(ps, sc.runs);
   const auto metrics = sweep_stat_metrics(ps.study, sc);
   for (const auto& bs : sweep_stats(ps, outcome, sc, metrics))
     for (const auto& m : bs.metrics)
       r +=
           fmt::format("| {} | {} {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", bs.base, m.metric,
-                      find_metric(m.metric)->unit, bs.cases, bs.failures, report_number(m.mean),
+                      known.find(m.metric)->unit, bs.cases, bs.failures, report_number(m.mean),
                       report_number(m.median), report_number(m.p5), report_number(m.p95),
                       report_number(m.worst), m.worst_case.empty() ? "—" : m.worst_case);
   return r + "\n";
@@ -129,7 +141,7 @@ std::string case_table_row(const Study& st, const StudyOutcome& outcome, const S
   if (sc.bases.size() > 1) r += fmt::format(" {} |", sc.bases[sc.case_base[c]]);
   if (sc.draws > 0) r += fmt::format(" {} |", sc.case_draw[c]);
   for (const auto& v : sc.values[c]) r += fmt::format(" {} |", escape_pipes(v));
-  for (const auto& m : cols) r += " " + report_number(res.metrics.*(find_metric(m)->member)) + " |";
+  for (const auto& m : cols) r += " " + report_number(res.metrics.value(m)) + " |";
   return r + fmt::format(" {} |\n", res.ok ? "ok" : "failed");
 }
 

@@ -2,7 +2,8 @@
 /// \file super_twisting.h
 /// Super-twisting algorithm (Levant [21]), sampled with period T:
 ///
-///   σ = y_measured − y_ref,   u = u0 − λ |σ|^½ sgn σ + w,   w_{k+1} = w_k − α T sgn σ_k,
+///   u = u0 − λ |σ|^½ sgn σ + w,   w_{k+1} = w_k − α T sgn σ_k,   σ the slot's sliding variable
+///   (surface.h; default σ = y_measured − y_ref),
 ///
 /// a second-order sliding mode for a relative-degree-one σ with a continuous control. With
 /// |d/dt of the perturbation| ≤ C, the usual gains are λ = 1.5 √C, α = 1.1 C (defaults when
@@ -12,6 +13,25 @@
 #include "vsclab/core/params.h"
 
 namespace vsclab {
+
+/// The gains of the super-twisting laws (this one and super_twisting_implicit): λ and α as
+/// given, or where 0 the usual λ = 1.5 √C, α = 1.1 C for |d/dt of the perturbation| ≤ C.
+struct SuperTwistingGains {
+  double lambda;  ///< [command unit / output unit^½]
+  double alpha;   ///< [command unit / s]
+};
+SuperTwistingGains super_twisting_gains(double C, double lambda, double alpha);
+
+/// `s` with the parameters C, lambda and alpha that both super-twisting laws read (the same
+/// names, units, rules and docs), for a parameter struct P that has those members.
+template <class P>
+ParamSchema<P> with_super_twisting_gains(ParamSchema<P> s) {
+  s.real("C", &P::C, "command unit/s", Range::positive(), "bound of the perturbation's derivative")
+      .real("lambda", &P::lambda, "command unit/output unit^0.5", Range::non_negative(),
+            "gain of |e|^1/2; 0: 1.5 sqrt(C)")
+      .real("alpha", &P::alpha, "command unit/s", Range::non_negative(), "integral gain; 0: 1.1 C");
+  return s;
+}
 
 struct SuperTwistingParams {
   double C = 1e5;       ///< bound of the perturbation's derivative [command unit / s]

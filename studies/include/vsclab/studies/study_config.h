@@ -6,7 +6,9 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,15 @@ struct ComponentConfig {
   std::string table_location;
 };
 
+/// A signal source as configured (a reference or a disturbance): a registered source type and
+/// its parameters, or a `sum` and its terms.
+struct SourceConfig {
+  ComponentConfig component;
+  std::vector<SourceConfig> terms;  ///< the terms of a `sum` (empty for any other type)
+  /// What messages call it: "reference", "reference[2]", "disturbance.input.terms[1]", ...
+  std::string part;
+};
+
 struct RunConfig {
   std::string name;
   std::string description;
@@ -43,6 +54,14 @@ struct RunConfig {
   ComponentConfig plant, actuator, controller;
   std::vector<ComponentConfig> filters;
   ControllerSlotParams controller_slot;  ///< the controller slot (sample_period_s)
+  /// The controller slot's sliding surface (`controller.surface`); type "" for none (the
+  /// default σ = y_m,0 − r_0).
+  ComponentConfig surface;
+  /// The reference: one source, or one per measured channel; none when the run gives a number,
+  /// the constant settings.reference.
+  std::vector<SourceConfig> reference;
+  /// `disturbance.input` and `disturbance.output`: none, one source or one per channel.
+  std::vector<SourceConfig> input_disturbance, output_disturbance;
   SaturationParams saturation;
   SensorParams sensor;
   /// The run settings, controller slot, sensor and saturation as read (with locations), for
@@ -50,15 +69,30 @@ struct RunConfig {
   ComponentConfig settings_config, controller_slot_config, sensor_config, saturation_config;
 };
 
+/// A straight line y = slope x + intercept drawn over a phase portrait (e.g. a sliding surface).
+struct FigureLine {
+  double slope = 0.0, intercept = 0.0;
+  std::string title;  ///< legend entry ("" = "y = <slope> x + <intercept>" in signal names)
+};
+
 struct FigureConfig {
-  std::string name, kind, title;  ///< kind: "time" | "bode" | "sweep_map" | "sweep_box"
-  // time
+  /// kind: "time" | "phase" | "bode" | "sweep_map" | "sweep_box"
+  std::string name, kind, title;
+  // time (and the runs of a phase portrait)
   std::vector<std::string> runs, signals, lower_signals;
   std::vector<std::string> lower_runs;  ///< runs plotted in the lower panel (default: runs)
+  /// time: signals whose first-order low-passed copies (time constant lowpass_s) are plotted in
+  /// the upper panel, from the rows the runs record (figures/<name>.dat)
+  std::vector<std::string> lowpass;
+  double lowpass_s = 0.0;
+  // phase: signal y against signal x of each run, with an optional straight line
+  std::optional<FigureLine> line;
   // sweep_map (a metric against a key, median and 5–95 % band per base) and sweep_box (a box
   // plot of a metric per base: 5, 25, 50, 75, 95 % percentiles)
-  std::string sweep, x, y;  ///< the sweep, the key on the x axis (sweep_map), the metric
-  double x_scale = 1.0;     ///< x values are multiplied by this (e.g. 3.6: m/s to km/h)
+  /// the sweep; x: the key on the x axis (sweep_map) or the signal on it (phase); y: the metric
+  /// (sweep figures) or the signal on the y axis (phase)
+  std::string sweep, x, y;
+  double x_scale = 1.0;  ///< x values are multiplied by this (e.g. 3.6: m/s to km/h)
   std::string xlabel;
   bool logscale_y = false;
   std::string ylabel, lower_ylabel;
@@ -100,6 +134,15 @@ struct RandomParam {
   double a = 0.0;     ///< uniform: low; normal: mean; integers: low; *_rel: the relative spread
   double b = 0.0;     ///< uniform: high; normal: standard deviation; integers: high
   double base_value = 0.0;  ///< *_rel: the value of the key in each base run (set per base)
+  /// normal, normal_rel: the drawn value is truncated to [min, max] (a truncated normal); the
+  /// infinities (the default) leave that side untruncated.
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  /// Whether min or max truncates the draw.
+  bool truncated() const {
+    return min > -std::numeric_limits<double>::infinity() ||
+           max < std::numeric_limits<double>::infinity();
+  }
 };
 
 /// A sweep: runs generated from one or several base runs (e.g. one per controller), over every
