@@ -109,10 +109,14 @@ void expect_same_results(const fs::path& a, const fs::path& b) {
 }
 
 /// Runs the study and stops it (as a SIGINT would) once `after` runs have completed.
+/// The study run until `after` runs are done, then cancelled. With ensembles the cases of the
+/// group that completes the count are kept too (they are computed together), so exact counts
+/// need `ensemble = false`.
 StudyOutcome run_interrupted(const PreparedStudy& ps, const fs::path& out, std::size_t after,
-                             int threads) {
+                             int threads, bool ensemble = true) {
   std::atomic<bool> cancel{false};
   RunOptions o = options(threads);
+  o.ensemble = ensemble;
   o.cancel = &cancel;
   o.on_run_done = [&](std::size_t done) {
     if (done == after) cancel = true;
@@ -459,7 +463,7 @@ TEST(SweepRun, InterruptedThenRerunCompletesTheSameFiles) {
 TEST(SweepRun, ResumeSkipsOnlyRunsWithTheSameConfigurationAndIgnoresACutLine) {
   const fs::path d = scratch("resume_changed");
   const PreparedStudy ps = load(sweep_study());
-  const StudyOutcome cut = run_interrupted(ps, d / "out", 6, 1);
+  const StudyOutcome cut = run_interrupted(ps, d / "out", 6, 1, /*ensemble=*/false);
   ASSERT_TRUE(cut.interrupted);
   ASSERT_EQ(cut.computed, 6u);
 
