@@ -20,6 +20,15 @@ add_library(vsclab_core
   src/fixed_steppers.cpp
   src/simulator.cpp
   src/linearize.cpp
+  src/describing_function.cpp
+  src/analysis/linear_part.cpp
+  src/analysis/frequency_band.cpp
+  src/analysis/frequency_data.cpp
+  src/analysis/harmonic_balance.cpp
+  src/analysis/lprs.cpp
+  src/analysis/sampled_orbit.cpp
+  src/analysis/numerical_describing_function.cpp
+  src/analysis/predictions.cpp
   src/spectrum.cpp
   src/plugin.cpp
 )

@@ -29,6 +29,11 @@ void FirstOrderSmc::do_sample(const ControllerSample& s, Span, ConstSpan, Span u
   u[0] = p_.u0 - p_.K * sw;
 }
 
+std::optional<DescribingFunction> FirstOrderSmc::do_describing_function() const {
+  if (p_.phi > 0.0) return saturation_describing_function(p_.K, p_.phi, p_.u0);
+  return relay_describing_function(p_.K, p_.u0);
+}
+
 namespace builtin {
 void register_smc1(Catalog& c) {
   add_component<FirstOrderSmc>(

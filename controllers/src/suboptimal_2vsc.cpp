@@ -1,5 +1,7 @@
 #include "vsclab/controllers/suboptimal_2vsc.h"
 
+#include <cmath>
+
 #include "vsclab/core/catalog.h"
 #include "vsclab/core/sign.h"
 
@@ -35,6 +37,12 @@ void Suboptimal2Vsc::do_sample(const ControllerSample& s, Span m, ConstSpan, Spa
   }
   m[0] = e;
   u[0] = -p_.V * sgn(e - p_.beta * m[1]);  // eq. (16)
+}
+
+std::optional<DescribingFunction> Suboptimal2Vsc::do_describing_function() const {
+  DescribingFunction df = phase_lead_relay_describing_function(p_.V, std::asin(p_.beta));
+  df.name = "sub-optimal 2-VSC: relay with phase lead asin(beta)";
+  return df;
 }
 
 namespace builtin {

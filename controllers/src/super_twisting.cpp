@@ -1,6 +1,7 @@
 #include "vsclab/controllers/super_twisting.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "vsclab/core/catalog.h"
 #include "vsclab/core/sign.h"
@@ -33,6 +34,16 @@ void SuperTwisting::do_sample(const ControllerSample& s, Span m, ConstSpan, Span
   const double sg = sgn(sigma);
   u[0] = p_.u0 - lambda_ * std::sqrt(std::fabs(sigma)) * sg + m[0];
   m[0] -= alpha_ * s.period_s * sg;
+}
+
+std::optional<DescribingFunction> SuperTwisting::do_describing_function() const {
+  const double kappa = 2.0 * std::tgamma(1.25) / (std::sqrt(std::numbers::pi) * std::tgamma(1.75));
+  const double lambda = lambda_, alpha = alpha_;
+  auto n = [kappa, lambda, alpha](double a, double omega) {
+    return std::complex<double>(kappa * lambda / std::sqrt(a),
+                                -4.0 * alpha / (std::numbers::pi * a * omega));
+  };
+  return DescribingFunction{"super-twisting", n, p_.u0, 0.0};
 }
 
 namespace builtin {

@@ -5,6 +5,15 @@
 // chattering-avoidance integrator. The whole component — parameters with units, ranges and the
 // rule between them, the law, and its registration — is this one file; VSCLAB_PLUGIN makes the
 // same file a run-time plug-in as well. Its name is written once, as kName.
+//
+// Describing function (vsclab/core/describing_function.h): for σ = a sin ωt, sgn σ̇ =
+// sgn cos ωt = sgn sin(ωt + π/2), so v is the sum of a relay in phase with σ and one a quarter
+// period ahead; their first harmonics give N(a) = (4/(πa)) (r1 + j r2), a phase lead of
+// atan(r2/r1). The sampled σ̇ (a first difference) lags by half a
+// sample period.
+
+#include <complex>
+#include <numbers>
 
 #include "vsclab/core/catalog.h"
 #include "vsclab/core/controller.h"
@@ -41,6 +50,11 @@ class Twisting final : public vsclab::Controller {
     const double dsigma = sigma - m[0];  // only its sign is used
     m[0] = sigma;
     u[0] = -p_.r1 * vsclab::sgn(sigma) - p_.r2 * vsclab::sgn(dsigma);
+  }
+  std::optional<vsclab::DescribingFunction> do_describing_function() const override {
+    const std::complex<double> r(p_.r1, p_.r2);
+    return vsclab::DescribingFunction{
+        "twisting", [r](double a, double) { return 4.0 / (std::numbers::pi * a) * r; }, 0.0, 0.0};
   }
   Params p_;
 };

@@ -157,6 +157,16 @@ void Pantograph::do_initial_state(Span z0) const {
   std::copy(z.begin(), z.end(), z0.begin());
 }
 
+std::optional<std::string> Pantograph::do_operating_point_problem(double t, ConstSpan z,
+                                                                  ConstSpan) const {
+  const double lambda = contact_force_raw(z);
+  if (!unilateral_ || lambda > 0.0) return std::nullopt;
+  return fmt::format(
+      "the contact is open at the operating point: lambda = k1 (x2 - x_c) + b1 (xdot2 - xdot_c) "
+      "= {} N at s = {} m, t = {} s must be > 0 (eq. 4 has no linearisation there)",
+      lambda, position_m(t), t);
+}
+
 PantographFrozenModel Pantograph::frozen_model(double s) const {
   const CatenaryPoint c = catenary(s);
   const double k1 = p_.k1_N_per_m, b1 = p_.b1_N_s_per_m, m2 = p_.m2_kg, k2 = p_.k2_N_per_m,

@@ -23,3 +23,11 @@ vsclab_test(test_conformance
 vsclab_test(test_sources
   test_sources.cpp
 )
+# The chattering analysis (core/analysis): one executable; the twisting example's describing
+# function is tested from the example's own source.
+vsclab_test(test_analysis
+  test_analysis_linear_part.cpp
+  test_analysis_describing.cpp
+  test_analysis_predictions.cpp
+  ${PROJECT_SOURCE_DIR}/examples/custom_controller/twisting.cpp
+)

@@ -13,6 +13,10 @@
 /// (F − y_ref). With a sampled relay the sliding accuracy is first order in the sample period,
 /// |σ| = O(T); an unmodelled resonant actuator turns the switching into a limit cycle (the paper's
 /// motivation for the 2-VSC).
+///
+/// Describing function (describing_function.h): the relay's N(a) = 4K/(πa) for phi = 0, the
+/// saturation's for phi > 0 (K/phi inside the layer); offset u0. The relay is the law to which
+/// the LPRS applies (analysis/lprs.h).
 
 #include "vsclab/core/controller.h"
 #include "vsclab/core/params.h"
@@ -36,6 +40,7 @@ class FirstOrderSmc final : public Controller {
  private:
   void do_reset(const ControllerSample&, Span, Span) const override {}
   void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
+  std::optional<DescribingFunction> do_describing_function() const override;
   Params p_;
 };
 

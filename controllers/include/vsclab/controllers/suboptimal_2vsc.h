@@ -18,6 +18,14 @@
 /// hides an extremum. e_M starts at e(0).
 ///
 /// Memory: [e_prev, e_M, sign of the last non-zero difference].
+///
+/// Describing function (describing_function.h): driven by σ = a sin ωt, e_M is a after the
+/// maximum at ωt = π/2 and −a after the minimum at 3π/2, so v switches to +V where
+/// sin ωt = β on the way down (ωt = π − asin β) and to −V where sin ωt = −β on the way up
+/// (ωt = 2π − asin β): v = −V sgn(sin(ωt + ψ)), ψ = asin β, the relay advanced by ψ, and
+///   N(a) = (4V/(πa)) e^{jψ} = (4V/(πa)) (√(1 − β²) + jβ),
+/// independent of ω. With the sampled first-difference detection the extremum is seen one sample
+/// late, which delays the switching to −V by about one sample period.
 
 #include "vsclab/core/controller.h"
 #include "vsclab/core/params.h"
@@ -41,6 +49,7 @@ class Suboptimal2Vsc final : public Controller {
  private:
   void do_reset(const ControllerSample& first, Span memory, Span x) const override;
   void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
+  std::optional<DescribingFunction> do_describing_function() const override;
   Params p_;
 };
 

@@ -8,6 +8,15 @@
 /// a second-order sliding mode for a relative-degree-one σ with a continuous control. With
 /// |d/dt of the perturbation| ≤ C, the usual gains are λ = 1.5 √C, α = 1.1 C (defaults when
 /// lambda or alpha is 0). Memory: [w].
+///
+/// Describing function (describing_function.h), the sum of its two terms' for σ = a sin ωt:
+///  - λ|σ|^½ sgn σ, odd and memoryless: N1 = (λ/(πa)) ∫₀^{2π} |a sin θ|^½ sgn(sin θ) sin θ dθ
+///    = (4λ/(π√a)) ∫₀^{π/2} sin^{3/2}θ dθ = κ λ/√a, κ = 2Γ(5/4)/(√π Γ(7/4)) ≈ 1.1128;
+///  - w = −α ∫ sgn σ dt: the square wave's first harmonic (4/π) sin ωt, integrated, gives
+///    −(4α/(πω)) (−cos ωt), a lag of π/2 behind the relay: N2 = −j 4α/(πaω).
+///   N(a, ω) = κ λ/√a − j 4α/(π a ω)       (Boiko and Fridman, 2005),
+/// amplitude- and frequency-dependent; offset u0. The sampled w (updated after u) lags by
+/// half a sample period.
 
 #include "vsclab/core/controller.h"
 #include "vsclab/core/params.h"
@@ -35,6 +44,7 @@ class SuperTwisting final : public Controller {
  private:
   void do_reset(const ControllerSample&, Span memory, Span) const override { memory[0] = 0.0; }
   void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
+  std::optional<DescribingFunction> do_describing_function() const override;
   Params p_;
   double lambda_, alpha_;
 };

@@ -11,9 +11,11 @@
 ///    measurement and the command held, e.g. a high-gain observer.
 
 #include <cassert>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "vsclab/core/describing_function.h"
 #include "vsclab/core/span.h"
 
 namespace vsclab {
@@ -69,6 +71,10 @@ class Controller {
   }
   virtual std::vector<std::string> memory_names() const;
   virtual std::vector<std::string> state_names() const;
+  /// The law's describing function N(a, ω) (describing_function.h), for the frequency-domain
+  /// analysis of its chattering; none (the default) for a law that declares none. Built from
+  /// the parameters alone: it reads no state and may be called at any time.
+  std::optional<DescribingFunction> describing_function() const { return do_describing_function(); }
 
  protected:
   /// `num_inputs`: the measured channels it reads (Measurement) or the size of σ (SlidingVariable).
@@ -79,6 +85,7 @@ class Controller {
   virtual void do_reset(const ControllerSample& first, Span memory, Span x) const = 0;
   virtual void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const = 0;
   virtual void do_derivatives(double, ConstSpan, ConstSpan, ConstSpan, ConstSpan, Span dx) const;
+  virtual std::optional<DescribingFunction> do_describing_function() const { return std::nullopt; }
 
   std::string type_name_;
   int num_inputs_, num_outputs_, memory_size_, num_states_;

@@ -9,6 +9,7 @@
 /// (do_metric_signals). A plant declares the statistics of its own quantities this way; core
 /// names none of them.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,9 +29,19 @@ class Plant : public ContinuousBlock {
   void metric_signals(double t, ConstSpan x, ConstSpan y, Span out) const {
     do_metric_signals(t, x, y, out);
   }
+  /// Why the plant's linearisation at (t, x, u) does not describe it (the rule the point breaks,
+  /// with the values), or none when it does (the default: any point). The analysis of a loop
+  /// (analysis/linear_part.h) refuses such an operating point with this reason.
+  std::optional<std::string> operating_point_problem(double t, ConstSpan x, ConstSpan u) const {
+    return do_operating_point_problem(t, x, u);
+  }
 
  private:
   virtual void do_metric_signals(double, ConstSpan, ConstSpan, Span) const {}
+  virtual std::optional<std::string> do_operating_point_problem(double, ConstSpan,
+                                                                ConstSpan) const {
+    return std::nullopt;
+  }
 };
 
 }  // namespace vsclab

@@ -115,6 +115,10 @@ class Pantograph final : public FusedBlock<Pantograph, Plant> {
  private:
   void do_initial_state(Span z0) const override;
   void do_aux(double t, ConstSpan z, ConstSpan u, Span out) const override;
+  /// Unilateral contact with λ ≤ 0 at z: the max of (4) is not differentiable at λ = 0 and the
+  /// open contact's linearisation (λ ≡ 0) is not the loop's (σ would not depend on f_c).
+  std::optional<std::string> do_operating_point_problem(double t, ConstSpan z,
+                                                        ConstSpan u) const override;
   /// [λ, contact lost (1) or not (0)]: the signals of the plant's metrics (metrics()).
   void do_metric_signals(double, ConstSpan z, ConstSpan y, Span out) const override {
     out[0] = y[0];

@@ -1,0 +1,69 @@
+#pragma once
+/// \file lprs.h
+/// The exact symmetric oscillation of a relay loop: Boiko's locus of a perturbed relay system
+/// (LPRS; I. Boiko, "Discontinuous Control Systems: Frequency-Domain Analysis and Design",
+/// Birkhäuser 2009, ch. 2–3), from the state space (A, B, C) of the linear part to σ.
+///
+/// The loop: ẋ = A x + B u(t − τ), σ = C x, u = −c sgn σ with hysteresis b (u switches to +c
+/// when σ falls to −b, to −c when σ rises to +b), τ the delay (default the hold's T/2,
+/// linear_part.h). A symmetric orbit of frequency ω, half-period θ = π/ω, has the command
+/// u = +c on (0, θ) and −c on (θ, 2θ); over the half-period
+///
+///   x(t) = e^{At} x0 + Γ(t) c,   Γ(t) = ∫₀ᵗ e^{As} ds B,
+///
+/// and the symmetry x(θ) = −x0 gives x0 = −(I + e^{Aθ})⁻¹ Γ(θ) c (I + e^{Aθ} is invertible for
+/// a plant with integrators too: their eigenvalue 1 of e^{Aθ} becomes 2). Both are exact,
+/// computed with one matrix exponential of the block matrix [[A, B], [0, 0]] θ. The command
+/// switches at θ because σ reached +b at θ − τ, so ω is a root of
+///
+///   σ(θ − τ) = C x(θ − τ) = b      ⇔      Im J(ω) = −π b / (4c),
+///
+/// Boiko's frequency equation, since Im J(ω) = (π/(4c)) σ at the instant the relay switches
+/// to +c (σ(−τ) = −σ(θ − τ) by the symmetry). The amplitude of σ is then max |σ(t)| over the
+/// orbit (exact, on a grid of `waveform_points` per half-period), and likewise the amplitudes
+/// of the plant input and outputs (half their peak-to-peak: about their mean, 0 here). Each
+/// root is checked: σ must stay below b between the two switching conditions, or the relay
+/// would switch earlier (`consistent` false: not an orbit of the relay).
+///
+/// lprs_point() gives J(ω) itself in Boiko's closed form for invertible A:
+///   Re J = −½ C [A⁻¹ + (2π/ω)(I − e^{2πA/ω})⁻¹ e^{(π/ω − τ)A}] B,
+///   Im J = (π/4) C (I + e^{πA/ω})⁻¹ (I + e^{πA/ω} − 2 e^{(π/ω − τ)A}) A⁻¹ B;
+/// for a singular A (an integrating plant) Im J from the orbit and Re J NaN.
+
+#include <complex>
+#include <optional>
+#include <vector>
+
+#include "vsclab/core/analysis/frequency_band.h"
+#include "vsclab/core/analysis/linear_part.h"
+
+namespace vsclab::analysis {
+
+struct LprsOptions {
+  FrequencyBand band;
+  double hysteresis = 0.0;        ///< b ≥ 0 [σ unit]
+  std::optional<double> delay_s;  ///< τ; default: LinearPart::delay_s (the hold's T/2)
+  int waveform_points = 4096;     ///< grid of the half-period for the amplitudes
+};
+
+/// One symmetric orbit of the relay loop.
+struct RelayOscillation {
+  double omega_rad_s = 0.0;
+  double frequency_hz = 0.0;
+  double sigma_amplitude = 0.0;           ///< max |σ(t)|
+  double command_amplitude = 0.0;         ///< c (a square wave ±c about the offset)
+  double plant_input_amplitude = 0.0;     ///< max |plant input − offset|
+  std::vector<double> output_amplitudes;  ///< max |y_i(t) − ȳ_i| of each plant output
+  bool consistent = false;                ///< σ stays below b between the switching conditions
+};
+
+/// J(ω) of σ (the SISO `ss`, D = 0) with the delay τ (see the file comment).
+std::complex<double> lprs_point(const StateSpace& ss, double omega_rad_s, double delay_s = 0.0);
+
+/// Every root of the frequency equation in the band for the relay level c > 0, in increasing
+/// ω. Throws ConfigError for c ≤ 0, b < 0, or a σ of relative degree 0 (an algebraic loop
+/// through the relay).
+std::vector<RelayOscillation> lprs(const LinearPart& lp, double relay_level,
+                                   const LprsOptions& options = {});
+
+}  // namespace vsclab::analysis

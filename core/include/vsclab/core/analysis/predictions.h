@@ -1,0 +1,52 @@
+#pragma once
+/// \file predictions.h
+/// The predicted chattering of one run, as a study asks for it per run: the loop's linear part
+/// (linear_part.h), the law's describing function, and the three predictions of the orbit —
+/// the harmonic balance (harmonic_balance.h: every law with a describing function), the LPRS
+/// (lprs.h: the exact orbit of the relay under the hold's delay; only for a relay) and the
+/// exact orbits of the sampled loop (sampled_orbit.h: the law itself under the exact hold; for
+/// laws on σ without continuous states).
+///
+/// \code
+///   const Simulator sim(loop, settings);
+///   const analysis::Predictions p = analysis::analyse(sim);
+///   for (const auto& o : p.harmonic_balance) fmt::print("{} Hz, a = {}\n", o.frequency_hz,
+///                                                       o.sigma_amplitude);
+/// \endcode
+
+#include <vector>
+
+#include "vsclab/core/analysis/harmonic_balance.h"
+#include "vsclab/core/analysis/linear_part.h"
+#include "vsclab/core/analysis/lprs.h"
+#include "vsclab/core/analysis/sampled_orbit.h"
+#include "vsclab/core/describing_function.h"
+#include "vsclab/core/simulator.h"
+
+namespace vsclab::analysis {
+
+struct AnalysisOptions {
+  LinearPartOptions linear;
+  HarmonicBalanceOptions balance;
+  LprsOptions lprs;
+  bool sampled = true;  ///< search the exact sampled orbits (sampled_orbit.h)
+  SampledOrbitOptions sampled_orbit;
+};
+
+struct Predictions {
+  LinearPart linear;
+  DescribingFunction describing_function;
+  std::vector<Oscillation> harmonic_balance;
+  std::vector<RelayOscillation> lprs;  ///< empty unless the law is a relay
+  std::vector<SampledOrbit> sampled;   ///< empty when not searched
+};
+
+/// The predictions for `loop` run with `settings`. Throws ConfigError for a law that acts on
+/// the measurement or declares no describing function, and as linear_part() does.
+Predictions analyse(const ClosedLoop& loop, const RunSettings& settings,
+                    const AnalysisOptions& options = {});
+
+/// The same for the simulator's loop and settings.
+Predictions analyse(const Simulator& simulator, const AnalysisOptions& options = {});
+
+}  // namespace vsclab::analysis

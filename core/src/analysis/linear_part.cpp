@@ -1,0 +1,184 @@
+#include "vsclab/core/analysis/linear_part.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cmath>
+#include <string>
+
+#include "vsclab/core/error.h"
+
+namespace vsclab::analysis {
+
+namespace {
+
+/// The block's output at (t, x, u).
+std::vector<double> output_at(const ContinuousBlock& b, double t, const BlockPoint& p) {
+  std::vector<double> y(static_cast<std::size_t>(b.num_outputs()));
+  b.output(t, p.x, p.u, y);
+  return y;
+}
+
+std::vector<double> initial_state_of(const ContinuousBlock& b) {
+  std::vector<double> x(static_cast<std::size_t>(b.num_states()));
+  b.initial_state(x);
+  return x;
+}
+
+/// linearize() of one block, refused when a derivative is not finite.
+StateSpace linearized(const ContinuousBlock& b, const std::string& role, double t,
+                      const BlockPoint& p, double rel_step) {
+  StateSpace ss = linearize(b, t, p.x, p.u, rel_step);
+  const std::pair<const char*, const Eigen::MatrixXd*> parts[] = {
+      {"A", &ss.A}, {"B", &ss.B}, {"C", &ss.C}, {"D", &ss.D}};
+  for (const auto& [name, m] : parts)
+    for (Eigen::Index i = 0; i < m->rows(); ++i)
+      for (Eigen::Index j = 0; j < m->cols(); ++j)
+        if (!std::isfinite((*m)(i, j)))
+          throw ConfigError(fmt::format(
+              "{} ({}) cannot be linearised at the operating point (t = {} s, x = [{}], u = [{}]): "
+              "{}({}, {}) = {} is not finite",
+              role, b.type_name(), t, fmt::join(p.x, ", "), fmt::join(p.u, ", "), name, i, j,
+              (*m)(i, j)));
+  return ss;
+}
+
+/// The blocks' states, inputs and outputs at the operating point, forward along the chain.
+OperatingPoint operating_point(const ClosedLoop& loop, const RunSettings& s,
+                               const LinearPartOptions& o) {
+  OperatingPoint op;
+  op.t_s = s.t0_s;
+  if (o.command) {
+    op.command = *o.command;
+  } else if (const auto df = loop.controller->describing_function()) {
+    op.command = df->offset;
+  }
+  std::vector<double> signal{op.command};
+  for (const auto& f : loop.filters) {
+    BlockPoint p{initial_state_of(*f), signal, {}};
+    p.y = output_at(*f, op.t_s, p);
+    signal = p.y;
+    op.filters.push_back(std::move(p));
+  }
+  op.actuator = {initial_state_of(*loop.actuator), signal, {}};
+  op.actuator.y = output_at(*loop.actuator, op.t_s, op.actuator);
+  for (const double v : op.actuator.y)
+    if (loop.saturation.active(v))
+      throw ConfigError(fmt::format(
+          "the saturation is active at the operating point: the actuator ({}) output {} at t = "
+          "{} s with the command {} is outside [{}, {}], where the plant input does not depend "
+          "on the command (choose another command or initial state)",
+          loop.actuator->type_name(), v, op.t_s, op.command, loop.saturation.lower(),
+          loop.saturation.upper()));
+  const Plant& plant = *loop.plant;
+  op.plant.x = o.plant_state ? *o.plant_state : initial_state_of(plant);
+  if (static_cast<int>(op.plant.x.size()) != plant.num_states())
+    throw ConfigError(
+        fmt::format("linear part: the plant state has {} values, the plant ({}) "
+                    "has {} states",
+                    op.plant.x.size(), plant.type_name(), plant.num_states()));
+  op.plant.u = op.actuator.y;
+  const auto& d = loop.input_disturbance;
+  for (std::size_t i = 0; i < op.plant.u.size() && !d.empty(); ++i)
+    op.plant.u[i] += d[d.size() == 1 ? 0 : i]->evaluate(op.t_s).value;
+  if (const auto problem = plant.operating_point_problem(op.t_s, op.plant.x, op.plant.u))
+    throw ConfigError(fmt::format("plant ({}): {}", plant.type_name(), *problem));
+  op.plant.y = output_at(plant, op.t_s, op.plant);
+  return op;
+}
+
+/// ∂σ/∂y of the slot's surface at the plant's output (the default surface: the unit row of
+/// channel 0), by central differences (exact for the linear surfaces).
+Eigen::RowVectorXd surface_row(const ClosedLoop& loop, const std::vector<double>& y) {
+  const auto ny = static_cast<Eigen::Index>(y.size());
+  Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(ny);
+  if (!loop.surface) {
+    row(0) = 1.0;
+    return row;
+  }
+  if (loop.surface->num_outputs() != 1)
+    throw ConfigError(fmt::format("surface ({}): the analysis needs a scalar sigma, it has {}",
+                                  loop.surface->type_name(), loop.surface->num_outputs()));
+  const std::vector<double> r(y.size(), 0.0);
+  std::vector<double> yp = y;
+  double sp = 0.0, sm = 0.0;
+  for (Eigen::Index j = 0; j < ny; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    const double step = 1e-6 * std::max(1.0, std::fabs(y[k]));
+    yp[k] = y[k] + step;
+    loop.surface->evaluate(yp, r, Span(&sp, 1));
+    yp[k] = y[k] - step;
+    loop.surface->evaluate(yp, r, Span(&sm, 1));
+    yp[k] = y[k];
+    row(j) = (sp - sm) / (2.0 * step);
+  }
+  return row;
+}
+
+std::complex<double> delayed(const StateSpace& ss, double omega, int out, double delay) {
+  return frequency_response(ss, omega, out, 0) * std::polar(1.0, -omega * delay);
+}
+
+}  // namespace
+
+LinearPart linear_part(const ClosedLoop& loop, const RunSettings& s, const LinearPartOptions& o) {
+  if (!loop.plant || !loop.actuator || !loop.controller)
+    throw ConfigError("linear part: the loop needs a plant, an actuator and a controller");
+  LinearPart lp;
+  lp.point = operating_point(loop, s, o);
+  const OperatingPoint& op = lp.point;
+  std::optional<StateSpace> chain;
+  for (std::size_t i = 0; i < loop.filters.size(); ++i) {
+    const StateSpace f = linearized(*loop.filters[i], fmt::format("filter {}", i + 1), op.t_s,
+                                    op.filters[i], o.rel_step);
+    chain = chain ? series(*chain, f) : f;
+  }
+  const StateSpace a = linearized(*loop.actuator, "actuator", op.t_s, op.actuator, o.rel_step);
+  lp.to_plant_input = chain ? series(*chain, a) : a;
+  lp.to_outputs =
+      series(lp.to_plant_input, linearized(*loop.plant, "plant", op.t_s, op.plant, o.rel_step));
+  lp.surface_row = surface_row(loop, op.plant.y);
+  lp.to_sigma = {lp.to_outputs.A, lp.to_outputs.B, lp.surface_row * lp.to_outputs.C,
+                 lp.surface_row * lp.to_outputs.D};
+  const double tc = loop.controller_slot.sample_period_s;
+  lp.sample_period_s = tc > 0.0 ? tc : s.step_s;
+  lp.delay_s = 0.5 * lp.sample_period_s;
+  lp.relative_degree = relative_degree(lp.to_sigma);
+  return lp;
+}
+
+std::complex<double> LinearPart::W(double omega) const {
+  return delayed(to_sigma, omega, 0, delay_s);
+}
+
+std::complex<double> LinearPart::output(double omega, int channel) const {
+  return delayed(to_outputs, omega, channel, delay_s);
+}
+
+std::complex<double> LinearPart::plant_input(double omega) const {
+  return delayed(to_plant_input, omega, 0, delay_s);
+}
+
+int relative_degree(const StateSpace& ss, double tol) {
+  if (ss.D(0, 0) != 0.0) return 0;
+  const Eigen::Index n = ss.A.rows();
+  const Eigen::RowVectorXd c = ss.C.row(0);
+  Eigen::VectorXd v = ss.B.col(0);
+  for (Eigen::Index r = 1; r <= n; ++r) {
+    // Zero when the sum cancels to within `tol` of its terms: the rounding of the terms (and
+    // of their differences) is what is left of a Markov parameter that is zero.
+    const double scale = c.cwiseAbs().dot(v.cwiseAbs());
+    if (scale > 0.0 && std::fabs(c.dot(v)) > tol * scale) return static_cast<int>(r);
+    v = ss.A * v;
+  }
+  return static_cast<int>(n) + 1;
+}
+
+double high_frequency_gain(const StateSpace& ss, int r) {
+  if (r == 0) return ss.D(0, 0);
+  Eigen::VectorXd v = ss.B.col(0);
+  for (int k = 1; k < r; ++k) v = ss.A * v;
+  return ss.C.row(0).dot(v);
+}
+
+}  // namespace vsclab::analysis

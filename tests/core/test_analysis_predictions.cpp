@@ -1,0 +1,266 @@
+// The chattering predictions (analysis/predictions.h) against simulation of the same loops at
+// a small step: the LPRS within 1 % in frequency and 2 % in amplitude for the relay, the
+// harmonic balance within 10 % and 25 % wherever its filtering check passes (and the check
+// failing where the prediction is off), the exact sampled orbit against a loop whose chattering
+// comes from the sampling alone. Suites are named analysis* (`ctest -R analysis`).
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include "analysis_support.h"
+#include "vsclab/controllers/first_order_smc.h"
+#include "vsclab/controllers/suboptimal_2vsc.h"
+#include "vsclab/controllers/super_twisting.h"
+#include "vsclab/core/analysis/predictions.h"
+#include "vsclab/core/catalog.h"
+#include "vsclab/core/filters/integrator.h"
+#include "vsclab/core/surfaces/linear_surface.h"
+#include "vsclab/plants/double_integrator.h"
+#include "vsclab/plants/mass_spring_damper.h"
+#include "vsclab/plants/pantograph.h"
+
+namespace example {
+void register_twisting(vsclab::Catalog& catalog);  // examples/custom_controller/twisting.cpp
+}
+
+namespace vsclab {
+namespace {
+
+using analysis::Predictions;
+
+/// A loop, its run settings and the simulated steady oscillation of σ.
+struct Case {
+  std::string name;
+  ClosedLoop loop;
+  RunSettings run;
+  double t_from = 0.0;  ///< start of the steady window [s]
+
+  Case(std::string n, RunSettings r, double from) : name(std::move(n)), run(r), t_from(from) {}
+  Measured simulate() const {
+    const MemorySink out = run_ok(Simulator(loop, run));
+    return measure(out, "sigma", t_from);
+  }
+};
+
+void report(const std::string& c, const std::string& by, double w, double a, const Measured& s,
+            const std::string& note = "") {
+  fmt::print("| {} | {} | {:.5g} | {:.5g} | {:+.2f} % | {:.5g} | {:.5g} | {:+.2f} % | {} |\n", c,
+             by, w, s.omega_rad_s, 100.0 * (w - s.omega_rad_s) / s.omega_rad_s, a, s.amplitude,
+             100.0 * (a - s.amplitude) / s.amplitude, note);
+}
+
+RunSettings run(double t_end, double h, std::int64_t decimation = 1) {
+  RunSettings s = settings(t_end, h);
+  s.decimation = decimation;
+  return s;
+}
+
+std::shared_ptr<const Surface> error_surface() { return std::make_shared<ErrorSurface>(); }
+
+/// The law → lag τ = 0.1 → ideal actuator → m ẍ + 2 ẋ + 100 x = u, σ = x: relative degree
+/// three, a lightly damped resonance at 10 rad/s.
+Case lag_msd(std::shared_ptr<const Controller> law, const std::string& name) {
+  Case c(name, run(20.0, 1e-4), 10.0);
+  c.loop.plant = std::make_shared<MassSpringDamper>(MassSpringDamperParams{.x0_m = 0.01});
+  c.loop.actuator = std::make_shared<IdealGain>();
+  c.loop.filters = {std::make_shared<FirstOrderLag>(FirstOrderLagParams{.tau_s = 0.1})};
+  c.loop.controller = std::move(law);
+  c.loop.surface = error_surface();
+  return c;
+}
+
+/// The law → lag τ → double integrator (x0 = (x1, 0)) with the surface `c`: the textbook
+/// plant with a first-order actuator.
+Case lag_double_integrator(std::shared_ptr<const Controller> law, double tau, std::vector<double> c,
+                           double x1, const std::string& name) {
+  Case k(name, run(10.0, 1e-5, 10), 5.0);
+  k.loop.plant = std::make_shared<DoubleIntegrator>(DoubleIntegratorParams{.x0 = {x1, 0.0}});
+  k.loop.actuator = std::make_shared<IdealGain>();
+  k.loop.filters = {std::make_shared<FirstOrderLag>(FirstOrderLagParams{.tau_s = tau})};
+  k.loop.controller = std::move(law);
+  k.loop.surface = std::make_shared<LinearSurface>(LinearSurfaceParams{.c = std::move(c)});
+  return k;
+}
+
+std::shared_ptr<const Controller> smc(double K, double phi = 0.0) {
+  return std::make_shared<FirstOrderSmc>(FirstOrderSmcParams{.K = K, .phi = phi, .u0 = 0.0});
+}
+
+/// Asserts the harmonic balance's one stable prediction: within 10 % and 25 % if its filtering
+/// check passes; returns whether it passes.
+bool check_harmonic_balance(const Case& c, const Predictions& p, const Measured& s) {
+  EXPECT_EQ(p.harmonic_balance.size(), 1u) << c.name;
+  if (p.harmonic_balance.empty()) return false;
+  const analysis::Oscillation& o = p.harmonic_balance[0];
+  report(c.name, "harmonic balance", o.omega_rad_s, o.sigma_amplitude, s,
+         fmt::format("filtering {:.3f} {}, {}", o.filtering.ratio,
+                     o.filtering.passes ? "passes" : "fails", o.stable ? "stable" : "unstable"));
+  EXPECT_TRUE(o.stable) << c.name;
+  const bool accurate =
+      rel(o.omega_rad_s, s.omega_rad_s) <= 0.10 && rel(o.sigma_amplitude, s.amplitude) <= 0.25;
+  // The check's promise: where it passes, the prediction is within the tolerances.
+  EXPECT_TRUE(!o.filtering.passes || accurate) << c.name;
+  return o.filtering.passes;
+}
+
+TEST(analysisPredictions, RelayThroughALagAndAResonance) {
+  const Case c = lag_msd(smc(1.0), "relay, lag + msd");
+  const Predictions p = analysis::analyse(Simulator(c.loop, c.run));
+  const Measured s = c.simulate();
+  ASSERT_GE(s.crossings, 10);
+  EXPECT_TRUE(check_harmonic_balance(c, p, s));  // this loop filters well
+  // The LPRS: the exact orbit, one consistent root.
+  ASSERT_EQ(p.lprs.size(), 1u);
+  const analysis::RelayOscillation& l = p.lprs[0];
+  report(c.name, "LPRS", l.omega_rad_s, l.sigma_amplitude, s);
+  EXPECT_TRUE(l.consistent);
+  EXPECT_LT(rel(l.omega_rad_s, s.omega_rad_s), 0.01);
+  EXPECT_LT(rel(l.sigma_amplitude, s.amplitude), 0.02);
+  EXPECT_EQ(l.command_amplitude, 1.0);
+  ASSERT_EQ(l.output_amplitudes.size(), 1u);
+  EXPECT_NEAR(l.output_amplitudes[0], l.sigma_amplitude, 1e-12);  // σ = y
+}
+
+TEST(analysisPredictions, BoundaryLayerAboveItsCriticalGain) {
+  // K/φ = 100 above the critical gain 1/|W(jω₁₈₀)| ≈ 44: an orbit beyond the layer.
+  const Case c = lag_msd(smc(1.0, 0.01), "boundary layer, lag + msd");
+  const Predictions p = analysis::analyse(Simulator(c.loop, c.run));
+  EXPECT_TRUE(p.lprs.empty());  // not a relay
+  const Measured s = c.simulate();
+  ASSERT_GE(s.crossings, 10);
+  EXPECT_TRUE(check_harmonic_balance(c, p, s));
+  EXPECT_GT(p.harmonic_balance[0].sigma_amplitude, 0.01);  // beyond the layer φ
+}
+
+TEST(analysisPredictions, SubOptimalOnTheDoubleIntegratorWithALag) {
+  // σ = x1 of relative degree two, the lag τ: harmonic balance at ωτ = tan(asin β).
+  const double tau = 0.05, beta = 0.9;
+  const Case c = lag_double_integrator(
+      std::make_shared<Suboptimal2Vsc>(Suboptimal2VscParams{.V = 10.0, .beta = beta}), tau,
+      {1.0, 0.0}, 0.01, "2-VSC, lag + double integrator");
+  const Predictions p = analysis::analyse(Simulator(c.loop, c.run));
+  const Measured s = c.simulate();
+  ASSERT_GE(s.crossings, 10);
+  EXPECT_TRUE(check_harmonic_balance(c, p, s));
+  // Without the hold's small delay the frequency is tan(asin β)/τ.
+  EXPECT_NEAR(p.harmonic_balance[0].omega_rad_s * tau, std::tan(std::asin(beta)), 2e-3);
+}
+
+TEST(analysisPredictions, TwistingOnTheDoubleIntegratorWithALag) {
+  Catalog catalog;
+  example::register_twisting(catalog);
+  std::shared_ptr<const Controller> law =
+      catalog.controllers.create("twisting", {{"r1", ParamValue(10.0)}, {"r2", ParamValue(5.0)}});
+  Case c = lag_double_integrator(law, 0.05, {1.0, 0.0}, 0.01, "twisting, lag + double integrator");
+  c.run = run(40.0, 1e-4);
+  c.t_from = 20.0;
+  const Predictions p = analysis::analyse(Simulator(c.loop, c.run));
+  const Measured s = c.simulate();
+  ASSERT_GE(s.crossings, 10);
+  EXPECT_TRUE(check_harmonic_balance(c, p, s));
+}
+
+TEST(analysisPredictions, SuperTwistingWithAnActuatorLag) {
+  // The textbook σ = x2 + 1.5 x1 (relative degree one) behind a lag: super-twisting chatters.
+  const Case c = lag_double_integrator(
+      std::make_shared<SuperTwisting>(SuperTwistingParams{.C = 2.0, .u0 = 0.0}), 0.01, {1.5, 1.0},
+      0.1, "super-twisting, lag + double integrator");
+  const Predictions p = analysis::analyse(Simulator(c.loop, c.run));
+  const Measured s = c.simulate();
+  ASSERT_GE(s.crossings, 10);
+  check_harmonic_balance(c, p, s);
+}
+
+TEST(analysisPredictions, SampledRelayChattersFromTheSamplingAlone) {
+  // The relay straight on ẍ + 20 ẋ + 100 x = u, σ = x (relative degree two, no lag), sampled
+  // every 1 ms and integrated at 10 µs: in continuous time it would converge with an ever faster
+  // switching; the hold makes an orbit of a few samples. The harmonic balance with the delay T/2
+  // finds it where the third harmonic is hardly filtered: its check fails.
+  Case c("sampled relay, msd", run(3.0, 1e-5), 2.0);
+  c.loop.plant = std::make_shared<MassSpringDamper>(
+      MassSpringDamperParams{.damping_N_s_per_m = 20.0, .x0_m = 0.01});
+  c.loop.actuator = std::make_shared<IdealGain>();
+  c.loop.controller = smc(10.0);
+  c.loop.controller_slot.sample_period_s = 1e-3;
+  c.loop.surface = error_surface();
+  const Predictions p = analysis::analyse(Simulator(c.loop, c.run));
+  const Measured s = c.simulate();
+  ASSERT_GE(s.crossings, 10);
+  EXPECT_FALSE(check_harmonic_balance(c, p, s));
+  ASSERT_FALSE(p.sampled.empty());
+  const analysis::SampledOrbit* seen = nullptr;
+  // Many orbits coexist (N = 1 … 24 here); the simulation settles on one of them, from its
+  // initial state.
+  for (const auto& o : p.sampled) {
+    EXPECT_LT(o.spectral_radius, 1.0);
+    if (rel(o.omega_rad_s, s.omega_rad_s) < 1e-3) seen = &o;
+  }
+  ASSERT_NE(seen, nullptr) << "the simulated orbit is not among the predicted ones";
+  report(c.name,
+         fmt::format("sampled orbit N = {} (of {} found, N = {} … {})", seen->half_period_samples,
+                     p.sampled.size(), p.sampled.front().half_period_samples,
+                     p.sampled.back().half_period_samples),
+         seen->omega_rad_s, seen->sigma_amplitude, s);
+  EXPECT_LT(rel(seen->sigma_amplitude, s.amplitude), 0.01);
+}
+
+TEST(analysisPredictions, TestOneFrozenChattersFromTheSamplingAlone) {
+  // Paper Test 1 frozen at mid-span: 2-VSC → integrator → ideal actuator → saturation →
+  // pantograph, sampled every step h = 1e-4 s, y_ref = 100 N. The chattering is the sampled
+  // orbit of half-period N = 2 (the command +V, +V, −V, −V), modulated: W has the integrator, so
+  // ρ(Φ) = 1 and the orbit is only neutrally stable; its pattern slips (three equal commands)
+  // now and then. The harmonic balance's delay model finds an orbit of 1.4 samples per half-
+  // period, where its filtering check fails.
+  PantographParams pp;
+  pp.v_max_m_s = 0.0;
+  pp.s0_m = 30.0;
+  Case c("Test 1 frozen at mid-span", run(3.0, 1e-4), 2.0);
+  c.run.reference = 100.0;
+  c.loop.plant = std::make_shared<Pantograph>(pp);
+  c.loop.actuator = std::make_shared<IdealGain>();
+  c.loop.filters = {std::make_shared<Integrator>()};
+  c.loop.controller = std::make_shared<Suboptimal2Vsc>();
+  c.loop.saturation = Saturation({.upper = 0.0});
+  c.loop.surface = error_surface();
+  const Predictions p = analysis::analyse(Simulator(c.loop, c.run));
+  const MemorySink out = run_ok(Simulator(c.loop, c.run));
+  const Measured s = measure(out, "sigma", c.t_from);
+  ASSERT_EQ(p.harmonic_balance.size(), 1u);
+  const analysis::Oscillation& hb = p.harmonic_balance[0];
+  report(c.name, "harmonic balance", hb.omega_rad_s, hb.sigma_amplitude, s,
+         fmt::format("filtering {:.3f} {}", hb.filtering.ratio,
+                     hb.filtering.passes ? "passes" : "fails"));
+  EXPECT_FALSE(hb.filtering.passes);
+  const analysis::SampledOrbit* two = nullptr;
+  for (const auto& o : p.sampled) {
+    report(c.name, fmt::format("sampled orbit N = {}", o.half_period_samples), o.omega_rad_s,
+           o.sigma_sample_amplitude, s);
+    if (o.half_period_samples == 2) two = &o;
+  }
+  ASSERT_NE(two, nullptr);
+  EXPECT_NEAR(two->spectral_radius, 1.0, 1e-9);
+  ASSERT_EQ(two->command.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(std::fabs(two->command[k]), 3000.0);
+    EXPECT_EQ(two->command[(k + 2) % 4], -two->command[k]);
+  }
+  // The simulated command follows the pattern of N = 2, u_k = −u_{k−2}, at most samples.
+  const auto t = out.column("t"), u = out.column("command");
+  int in_pattern = 0, total = 0;
+  for (std::size_t k = 2; k < t.size(); ++k) {
+    if (t[k] < c.t_from) continue;
+    ++total;
+    in_pattern += u[k] == -u[k - 2] ? 1 : 0;
+  }
+  const double fraction = static_cast<double>(in_pattern) / total;
+  fmt::print("Test 1 frozen: u_k = -u_(k-2) at {:.1f} % of the steady samples\n", 100 * fraction);
+  EXPECT_GT(fraction, 0.8);
+}
+
+}  // namespace
+}  // namespace vsclab
