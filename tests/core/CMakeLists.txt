@@ -28,6 +28,7 @@ vsclab_test(test_sources
 vsclab_test(test_analysis
   test_analysis_linear_part.cpp
   test_analysis_describing.cpp
+  test_analysis_balance.cpp
   test_analysis_predictions.cpp
   ${PROJECT_SOURCE_DIR}/examples/custom_controller/twisting.cpp
 )

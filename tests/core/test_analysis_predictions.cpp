@@ -16,6 +16,7 @@
 #include "vsclab/controllers/first_order_smc.h"
 #include "vsclab/controllers/suboptimal_2vsc.h"
 #include "vsclab/controllers/super_twisting.h"
+#include "vsclab/core/analysis/lprs.h"
 #include "vsclab/core/analysis/predictions.h"
 #include "vsclab/core/catalog.h"
 #include "vsclab/core/filters/integrator.h"
@@ -124,6 +125,50 @@ TEST(analysisPredictions, RelayThroughALagAndAResonance) {
   EXPECT_EQ(l.command_amplitude, 1.0);
   ASSERT_EQ(l.output_amplitudes.size(), 1u);
   EXPECT_NEAR(l.output_amplitudes[0], l.sigma_amplitude, 1e-12);  // σ = y
+}
+
+/// The relay with hysteresis b, u = −c h, h switching to +1 when σ rises above b and to −1 when
+/// it falls below −b: the LPRS's relay, which no built-in law is. Memory: [h].
+class HysteresisRelay final : public Controller {
+ public:
+  HysteresisRelay(double c, double b)
+      : Controller("hysteresis_relay", 1, 1, 1, 0, ControllerInput::SlidingVariable),
+        c_(c),
+        b_(b) {}
+
+ private:
+  void do_reset(const ControllerSample& s, Span m, Span) const override {
+    m[0] = s.sigma[0] >= 0.0 ? 1.0 : -1.0;
+  }
+  void do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const override {
+    if (s.sigma[0] > b_) m[0] = 1.0;
+    if (s.sigma[0] < -b_) m[0] = -1.0;
+    u[0] = -c_ * m[0];
+  }
+  double c_, b_;
+};
+
+TEST(analysisPredictions, LprsWithHysteresis) {
+  const double c = 1.0, b = 0.01;
+  Case k = lag_msd(std::make_shared<HysteresisRelay>(c, b), "relay with hysteresis, lag + msd");
+  const analysis::LinearPart lp = analysis::linear_part(k.loop, k.run);
+  analysis::LprsOptions o;
+  o.hysteresis = b;
+  const auto orbits = analysis::lprs(lp, c, o);
+  ASSERT_EQ(orbits.size(), 1u);
+  const analysis::RelayOscillation& l = orbits[0];
+  EXPECT_TRUE(l.consistent);
+  // Boiko's frequency equation, Im J(Ω) = −πb/(4c), with J in closed form (A is invertible).
+  const std::complex<double> J = analysis::lprs_point(lp.to_sigma, l.omega_rad_s, lp.delay_s);
+  EXPECT_NEAR(J.imag(), -std::numbers::pi * b / (4.0 * c), 1e-9);
+  EXPECT_TRUE(std::isfinite(J.real()));
+  const Measured s = k.simulate();
+  ASSERT_GE(s.crossings, 10);
+  report(k.name, "LPRS", l.omega_rad_s, l.sigma_amplitude, s);
+  EXPECT_LT(rel(l.omega_rad_s, s.omega_rad_s), 0.01);
+  EXPECT_LT(rel(l.sigma_amplitude, s.amplitude), 0.02);
+  // The hysteresis slows the orbit down (more lag to make up).
+  EXPECT_LT(l.omega_rad_s, analysis::lprs(lp, c)[0].omega_rad_s);
 }
 
 TEST(analysisPredictions, BoundaryLayerAboveItsCriticalGain) {
