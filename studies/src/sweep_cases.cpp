@@ -72,6 +72,13 @@ std::vector<std::vector<double>> relative_base_values(const SweepTable& s, BaseR
               pv ? "this one is not a real number"
                  : "the run has no such key (keys look like plant.kc0_N_per_m or step_s)"));
         v = std::get<double>(*pv);
+        RandomParam at_base = p;
+        at_base.base_value = v;
+        if (const std::string why = truncation_problem(at_base); !why.empty())
+          throw ConfigError(fmt::format(
+              "{}: {}: random.\"{}\": the truncated normal cannot be drawn for the base run "
+              "\"{}\" ({} = {}): {}",
+              s.random_location, context(s), p.key, sc.bases[b], p.key, v, why));
       }
       out[b].push_back(v);
     }
@@ -113,8 +120,11 @@ class CaseLayer {
       refuse(key, "conflicts with another key of the sweep");
   }
 
-  /// Repeats the base run's filter chain in the layer, with this case's filterN values in it.
-  void add_filter_chain(const RunConfig& base) {
+  /// The base run's filter chain with this case's filterN values in it: its values as the base
+  /// resolved them (file paths included), so it goes in a layer of its own below the case's.
+  toml::table filter_chain(const RunConfig& base) const {
+    if (table_.contains("filters"))
+      refuse("filters", "conflicts with the filterN keys of the sweep");
     toml::array chain;
     for (std::size_t i = 0; i < base.filters.size(); ++i) {
       const ComponentConfig& f = base.filters[i];
@@ -125,8 +135,9 @@ class CaseLayer {
         for (auto&& [k, v] : set->second) t.insert_or_assign(k, v);
       chain.push_back(std::move(t));
     }
-    if (!table_.insert("filters", std::move(chain)).second)
-      refuse("filters", "conflicts with the filterN keys of the sweep");
+    toml::table out;
+    out.insert("filters", std::move(chain));
+    return out;
   }
 
   /// Whether a filterN.<key> was set (the layer then needs the base run's filter chain).
@@ -188,7 +199,7 @@ GeneratedRun make_case(const SweepTable& s, std::size_t c, std::uint64_t seed, B
     }
   }
   GeneratedRun out;
-  if (layer.sets_filters()) layer.add_filter_chain(bases[b]);
+  if (layer.sets_filters()) out.resolved = layer.filter_chain(bases[b]);
   out.table = layer.take();
   const std::string label = case_label(sc, b, d, row);
   out.table.insert_or_assign("description", fmt::format("{} case {}: {}", sc.name, c, label));
