@@ -16,6 +16,7 @@
 #include "vsclab/controllers/first_order_smc.h"
 #include "vsclab/controllers/suboptimal_2vsc.h"
 #include "vsclab/controllers/super_twisting.h"
+#include "vsclab/core/actuators/second_order.h"
 #include "vsclab/core/analysis/lprs.h"
 #include "vsclab/core/analysis/predictions.h"
 #include "vsclab/core/catalog.h"
@@ -305,6 +306,28 @@ TEST(analysisPredictions, TestOneFrozenChattersFromTheSamplingAlone) {
   const double fraction = static_cast<double>(in_pattern) / total;
   fmt::print("Test 1 frozen: u_k = -u_(k-2) at {:.1f} % of the steady samples\n", 100 * fraction);
   EXPECT_GT(fraction, 0.8);
+}
+
+TEST(analysisPredictions, TestTwoFrozenAtMidSpan) {
+  // Paper Test 2 frozen at mid-span: 2-VSC → integrator → pre-filter 0.1 s → wire actuator (6)
+  // → saturation → pantograph, h = 1e-4 s sampled every step, y_ref = 100 N. The pre-filter and
+  // the actuator filter the third harmonic; the harmonic balance predicts the chattering.
+  PantographParams pp;
+  pp.v_max_m_s = 0.0;
+  pp.s0_m = 30.0;
+  Case c("Test 2 frozen at mid-span", run(8.0, 1e-4), 5.0);
+  c.run.reference = 100.0;
+  c.loop.plant = std::make_shared<Pantograph>(pp);
+  c.loop.actuator = std::make_shared<SecondOrderActuator>();
+  c.loop.filters = {std::make_shared<Integrator>(),
+                    std::make_shared<FirstOrderLag>(FirstOrderLagParams{.tau_s = 0.1})};
+  c.loop.controller = std::make_shared<Suboptimal2Vsc>();
+  c.loop.saturation = Saturation({.upper = 0.0});
+  c.loop.surface = error_surface();
+  const Predictions p = analysis::analyse(Simulator(c.loop, c.run));
+  const Measured s = c.simulate();
+  ASSERT_GE(s.crossings, 10);
+  check_harmonic_balance(c, p, s);
 }
 
 }  // namespace
