@@ -93,21 +93,28 @@ std::shared_ptr<const Controller> smc(double K, double phi = 0.0) {
   return std::make_shared<FirstOrderSmc>(FirstOrderSmcParams{.K = K, .phi = phi, .u0 = 0.0});
 }
 
-/// Asserts the harmonic balance's one stable prediction: within 10 % and 25 % if its filtering
-/// check passes; returns whether it passes.
+/// Prints every solution of the harmonic balance and asserts the one nearest the simulated
+/// frequency: stable, and within 10 % and 25 % if its filtering check passes. Returns whether
+/// that check passes.
 bool check_harmonic_balance(const Case& c, const Predictions& p, const Measured& s) {
-  EXPECT_EQ(p.harmonic_balance.size(), 1u) << c.name;
-  if (p.harmonic_balance.empty()) return false;
-  const analysis::Oscillation& o = p.harmonic_balance[0];
-  report(c.name, "harmonic balance", o.omega_rad_s, o.sigma_amplitude, s,
-         fmt::format("filtering {:.3f} {}, {}", o.filtering.ratio,
-                     o.filtering.passes ? "passes" : "fails", o.stable ? "stable" : "unstable"));
-  EXPECT_TRUE(o.stable) << c.name;
-  const bool accurate =
-      rel(o.omega_rad_s, s.omega_rad_s) <= 0.10 && rel(o.sigma_amplitude, s.amplitude) <= 0.25;
+  EXPECT_FALSE(p.harmonic_balance.empty()) << c.name;
+  const analysis::Oscillation* nearest = nullptr;
+  for (const analysis::Oscillation& o : p.harmonic_balance) {
+    report(c.name, "harmonic balance", o.omega_rad_s, o.sigma_amplitude, s,
+           fmt::format("filtering {:.3f} {}, {}", o.filtering.ratio,
+                       o.filtering.passes ? "passes" : "fails", o.stable ? "stable" : "unstable"));
+    auto distance = [&](const analysis::Oscillation& x) {
+      return std::fabs(std::log(x.omega_rad_s / s.omega_rad_s));
+    };
+    if (!nearest || distance(o) < distance(*nearest)) nearest = &o;
+  }
+  if (!nearest) return false;
+  EXPECT_TRUE(nearest->stable) << c.name;
+  const bool accurate = rel(nearest->omega_rad_s, s.omega_rad_s) <= 0.10 &&
+                        rel(nearest->sigma_amplitude, s.amplitude) <= 0.25;
   // The check's promise: where it passes, the prediction is within the tolerances.
-  EXPECT_TRUE(!o.filtering.passes || accurate) << c.name;
-  return o.filtering.passes;
+  EXPECT_TRUE(!nearest->filtering.passes || accurate) << c.name;
+  return nearest->filtering.passes;
 }
 
 TEST(analysisPredictions, RelayThroughALagAndAResonance) {
@@ -116,11 +123,10 @@ TEST(analysisPredictions, RelayThroughALagAndAResonance) {
   const Measured s = c.simulate();
   ASSERT_GE(s.crossings, 10);
   EXPECT_TRUE(check_harmonic_balance(c, p, s));  // this loop filters well
-  // The LPRS: the exact orbit, one consistent root.
+  // The LPRS: the exact orbit, one.
   ASSERT_EQ(p.lprs.size(), 1u);
   const analysis::RelayOscillation& l = p.lprs[0];
   report(c.name, "LPRS", l.omega_rad_s, l.sigma_amplitude, s);
-  EXPECT_TRUE(l.consistent);
   EXPECT_LT(rel(l.omega_rad_s, s.omega_rad_s), 0.01);
   EXPECT_LT(rel(l.sigma_amplitude, s.amplitude), 0.02);
   EXPECT_EQ(l.command_amplitude, 1.0);
@@ -158,7 +164,6 @@ TEST(analysisPredictions, LprsWithHysteresis) {
   const auto orbits = analysis::lprs(lp, c, o);
   ASSERT_EQ(orbits.size(), 1u);
   const analysis::RelayOscillation& l = orbits[0];
-  EXPECT_TRUE(l.consistent);
   // Boiko's frequency equation, Im J(Ω) = −πb/(4c), with J in closed form (A is invertible).
   const std::complex<double> J = analysis::lprs_point(lp.to_sigma, l.omega_rad_s, lp.delay_s);
   EXPECT_NEAR(J.imag(), -std::numbers::pi * b / (4.0 * c), 1e-9);
@@ -327,7 +332,12 @@ TEST(analysisPredictions, TestTwoFrozenAtMidSpan) {
   const Predictions p = analysis::analyse(Simulator(c.loop, c.run));
   const Measured s = c.simulate();
   ASSERT_GE(s.crossings, 10);
-  check_harmonic_balance(c, p, s);
+  EXPECT_TRUE(check_harmonic_balance(c, p, s));
+  // A second solution, at a few rad/s, with an amplitude that the saturation would cut: far
+  // from the simulated orbit, and its filtering check fails.
+  ASSERT_EQ(p.harmonic_balance.size(), 2u);
+  EXPECT_LT(p.harmonic_balance[0].omega_rad_s, 10.0);
+  EXPECT_FALSE(p.harmonic_balance[0].filtering.passes);
 }
 
 }  // namespace

@@ -87,8 +87,9 @@ double max_abs(const std::vector<VectorXd>& xs, const Eigen::RowVectorXd& C, dou
   return m;
 }
 
-RelayOscillation oscillation(const LinearPart& lp, double omega, double c, double tau, double b,
-                             int points) {
+/// The orbit at a root ω of the frequency equation, or none if it is not consistent.
+std::optional<RelayOscillation> oscillation(const LinearPart& lp, double omega, double c,
+                                            double tau, double b, int points) {
   const RelayOrbit orbit(lp.to_outputs, omega, c);
   const std::vector<VectorXd> xs = orbit.waveform(points);
   RelayOscillation o;
@@ -106,7 +107,7 @@ RelayOscillation oscillation(const LinearPart& lp, double omega, double c, doubl
         std::fabs(lp.to_plant_input.C.row(0).dot(x.head(na)) + lp.to_plant_input.D(0, 0) * c));
   for (Eigen::Index i = 0; i < lp.to_outputs.C.rows(); ++i)
     o.output_amplitudes.push_back(max_abs(xs, lp.to_outputs.C.row(i), lp.to_outputs.D(i, 0) * c));
-  o.consistent = consistent(sigma, orbit.theta(), tau, b);
+  if (!consistent(sigma, orbit.theta(), tau, b)) return std::nullopt;
   return o;
 }
 
@@ -151,7 +152,7 @@ std::vector<RelayOscillation> lprs(const LinearPart& lp, double c, const LprsOpt
   };
   std::vector<RelayOscillation> out;
   for (const double w : detail::grid_roots(condition, log_grid(resolved(o.band, lp))))
-    out.push_back(oscillation(lp, w, c, tau, b, o.waveform_points));
+    if (auto orbit = oscillation(lp, w, c, tau, b, o.waveform_points)) out.push_back(*orbit);
   return out;
 }
 

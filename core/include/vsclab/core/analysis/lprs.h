@@ -23,7 +23,7 @@
 /// orbit (exact, on a grid of `waveform_points` per half-period), and likewise the amplitudes
 /// of the plant input and outputs (half their peak-to-peak: about their mean, 0 here). Each
 /// root is checked: σ must stay below b between the two switching conditions, or the relay
-/// would switch earlier (`consistent` false: not an orbit of the relay).
+/// would switch earlier; a root that fails is no orbit of the relay and is not returned.
 ///
 /// lprs_point() gives J(ω) itself in Boiko's closed form for invertible A:
 ///   Re J = −½ C [A⁻¹ + (2π/ω)(I − e^{2πA/ω})⁻¹ e^{(π/ω − τ)A}] B,
@@ -54,15 +54,14 @@ struct RelayOscillation {
   double command_amplitude = 0.0;         ///< c (a square wave ±c about the offset)
   double plant_input_amplitude = 0.0;     ///< max |plant input − offset|
   std::vector<double> output_amplitudes;  ///< max |y_i(t) − ȳ_i| of each plant output
-  bool consistent = false;                ///< σ stays below b between the switching conditions
 };
 
 /// J(ω) of σ (the SISO `ss`, D = 0) with the delay τ (see the file comment).
 std::complex<double> lprs_point(const StateSpace& ss, double omega_rad_s, double delay_s = 0.0);
 
-/// Every root of the frequency equation in the band for the relay level c > 0, in increasing
-/// ω. Throws ConfigError for c ≤ 0, b < 0, or a σ of relative degree 0 (an algebraic loop
-/// through the relay).
+/// Every orbit (a consistent root of the frequency equation) in the band for the relay level
+/// c > 0, in increasing ω. Throws ConfigError for c ≤ 0, b < 0, or a σ of relative degree 0 (an
+/// algebraic loop through the relay).
 std::vector<RelayOscillation> lprs(const LinearPart& lp, double relay_level,
                                    const LprsOptions& options = {});
 
