@@ -260,6 +260,25 @@ TEST(analysisPredictions, SampledRelayChattersFromTheSamplingAlone) {
   EXPECT_LT(rel(seen->sigma_amplitude, s.amplitude), 0.01);
 }
 
+/// A paper test's chain (the 2-VSC with the paper's gains → filters → actuator → saturation
+/// f_c ≤ 0 → pantograph) frozen at mid-span, at h = 1e-4 s sampled every step, y_ref = 100 N.
+Case frozen_paper_test(const std::string& name, std::shared_ptr<const Actuator> actuator,
+                       std::vector<std::shared_ptr<const Filter>> filters, double t_end,
+                       double t_from) {
+  PantographParams pp;
+  pp.v_max_m_s = 0.0;
+  pp.s0_m = 30.0;
+  Case c(name, run(t_end, 1e-4), t_from);
+  c.run.reference = 100.0;
+  c.loop.plant = std::make_shared<Pantograph>(pp);
+  c.loop.actuator = std::move(actuator);
+  c.loop.filters = std::move(filters);
+  c.loop.controller = std::make_shared<Suboptimal2Vsc>();
+  c.loop.saturation = Saturation({.upper = 0.0});
+  c.loop.surface = error_surface();
+  return c;
+}
+
 TEST(analysisPredictions, TestOneFrozenChattersFromTheSamplingAlone) {
   // Paper Test 1 frozen at mid-span: 2-VSC → integrator → ideal actuator → saturation →
   // pantograph, sampled every step h = 1e-4 s, y_ref = 100 N. The chattering is the sampled
@@ -267,17 +286,8 @@ TEST(analysisPredictions, TestOneFrozenChattersFromTheSamplingAlone) {
   // ρ(Φ) = 1 and the orbit is only neutrally stable; its pattern slips (three equal commands)
   // now and then. The harmonic balance's delay model finds an orbit of 1.4 samples per half-
   // period, where its filtering check fails.
-  PantographParams pp;
-  pp.v_max_m_s = 0.0;
-  pp.s0_m = 30.0;
-  Case c("Test 1 frozen at mid-span", run(3.0, 1e-4), 2.0);
-  c.run.reference = 100.0;
-  c.loop.plant = std::make_shared<Pantograph>(pp);
-  c.loop.actuator = std::make_shared<IdealGain>();
-  c.loop.filters = {std::make_shared<Integrator>()};
-  c.loop.controller = std::make_shared<Suboptimal2Vsc>();
-  c.loop.saturation = Saturation({.upper = 0.0});
-  c.loop.surface = error_surface();
+  const Case c = frozen_paper_test("Test 1 frozen at mid-span", std::make_shared<IdealGain>(),
+                                   {std::make_shared<Integrator>()}, 3.0, 2.0);
   const Predictions p = analysis::analyse(Simulator(c.loop, c.run));
   const MemorySink out = run_ok(Simulator(c.loop, c.run));
   const Measured s = measure(out, "sigma", c.t_from);
@@ -317,18 +327,11 @@ TEST(analysisPredictions, TestTwoFrozenAtMidSpan) {
   // Paper Test 2 frozen at mid-span: 2-VSC → integrator → pre-filter 0.1 s → wire actuator (6)
   // → saturation → pantograph, h = 1e-4 s sampled every step, y_ref = 100 N. The pre-filter and
   // the actuator filter the third harmonic; the harmonic balance predicts the chattering.
-  PantographParams pp;
-  pp.v_max_m_s = 0.0;
-  pp.s0_m = 30.0;
-  Case c("Test 2 frozen at mid-span", run(8.0, 1e-4), 5.0);
-  c.run.reference = 100.0;
-  c.loop.plant = std::make_shared<Pantograph>(pp);
-  c.loop.actuator = std::make_shared<SecondOrderActuator>();
-  c.loop.filters = {std::make_shared<Integrator>(),
-                    std::make_shared<FirstOrderLag>(FirstOrderLagParams{.tau_s = 0.1})};
-  c.loop.controller = std::make_shared<Suboptimal2Vsc>();
-  c.loop.saturation = Saturation({.upper = 0.0});
-  c.loop.surface = error_surface();
+  const Case c =
+      frozen_paper_test("Test 2 frozen at mid-span", std::make_shared<SecondOrderActuator>(),
+                        {std::make_shared<Integrator>(),
+                         std::make_shared<FirstOrderLag>(FirstOrderLagParams{.tau_s = 0.1})},
+                        8.0, 5.0);
   const Predictions p = analysis::analyse(Simulator(c.loop, c.run));
   const Measured s = c.simulate();
   ASSERT_GE(s.crossings, 10);
