@@ -29,6 +29,7 @@ add_library(vsclab_core
   src/analysis/sampled_orbit.cpp
   src/analysis/numerical_describing_function.cpp
   src/analysis/predictions.cpp
+  src/analysis/steady_oscillation.cpp
   src/spectrum.cpp
   src/plugin.cpp
 )

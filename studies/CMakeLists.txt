@@ -40,7 +40,11 @@ add_library(vsclab_studies
   src/sweep_table.cpp
   src/cli.cpp
   src/catalog_listing.cpp
-  src/run_command.cpp)
+  src/run_command.cpp
+  src/analysis_config.cpp
+  src/run_analysis.cpp
+  src/analysis_outputs.cpp
+  src/analyze_command.cpp)
 add_library(vsclab::studies ALIAS vsclab_studies)
 vsclab_warnings(vsclab_studies)
 set_target_properties(vsclab_studies PROPERTIES EXPORT_NAME studies)

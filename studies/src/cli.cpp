@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 
+#include "analyze_command.h"
 #include "catalog_listing.h"
 #include "run_command.h"
 #include "vsclab/core/error.h"
@@ -22,6 +23,7 @@ namespace {
 struct CliArgs {
   std::vector<std::string> plugin_files;
   RunArgs run;
+  AnalyzeArgs analyze;
   std::string kind;  ///< list
   std::string name;  ///< describe
 };
@@ -52,11 +54,29 @@ CLI::App* add_run_command(CLI::App& app, RunArgs& a) {
   return run;
 }
 
-/// The whole command line: global options and the subcommands `run`, `list`, `describe`.
+CLI::App* add_analyze_command(CLI::App& app, AnalyzeArgs& a) {
+  auto* an = app.add_subcommand(
+      "analyze",
+      "predict the chattering of a study's runs (describing functions, harmonic balance, LPRS, "
+      "exact sampled orbits; docs/chattering.md) and put it beside their simulated chattering: "
+      "analysis.json, predictions.csv, analysis.md. The study's [analysis] table chooses runs "
+      "and options.");
+  an->add_option("study", a.study_file, "study file (TOML)")->required();
+  an->add_option("--out,-o", a.out_dir, "output folder (default: results/<study name>/analysis)");
+  an->add_option("--set,-s", a.sets, "override a study key, as for `run`")->allow_extra_args(false);
+  an->add_flag("--quiet,-q", a.quiet, "no lines on stdout");
+  an->add_option("--threads,-j", a.threads, "worker threads (default: one per hardware thread)")
+      ->check(CLI::Range(1, 1024));
+  return an;
+}
+
+/// The whole command line: global options and the subcommands `run`, `analyze`, `list`,
+/// `describe`.
 struct Commands {
   CLI::App* run;
   CLI::App* list;
   CLI::App* describe;
+  CLI::App* analyze;
 };
 
 Commands add_commands(CLI::App& app, CliArgs& a) {
@@ -67,7 +87,7 @@ Commands add_commands(CLI::App& app, CliArgs& a) {
                  "load a plug-in (a shared library with a VSCLAB_PLUGIN entry point) before "
                  "anything else; repeatable")
       ->allow_extra_args(false);
-  Commands c{add_run_command(app, a.run), nullptr, nullptr};
+  Commands c{add_run_command(app, a.run), nullptr, nullptr, add_analyze_command(app, a.analyze)};
   c.list = app.add_subcommand("list", "list the registered components");
   c.list
       ->add_option("kind", a.kind,
@@ -100,21 +120,21 @@ class PluginLoader {
   std::set<std::filesystem::path> loaded_;
 };
 
-/// The built-in catalog, the program's own components, then the plug-ins of --plugin and, for
-/// `run`, of the study file's `plugins` key.
-Catalog make_catalog(const CliOptions& options, const CliArgs& a, bool run) {
+/// The built-in catalog, the program's own components, then the plug-ins of --plugin and of the
+/// `plugins` key of `study` (the study file of `run` or `analyze`; "" for none).
+Catalog make_catalog(const CliOptions& options, const CliArgs& a, const std::string& study) {
   Catalog catalog = make_builtin_catalog();
   catalog.set_origin(kLinkedOrigin);
   for (const auto& add : options.components) add(catalog);
   catalog.set_origin("built-in");
   PluginLoader plugins(catalog);
   for (const auto& p : a.plugin_files) plugins.load(p);
-  if (run)
-    for (const auto& p : study_plugins(a.run.study_file)) {
+  if (!study.empty())
+    for (const auto& p : study_plugins(study)) {
       try {
         plugins.load(p);
       } catch (const ConfigError& e) {
-        throw ConfigError(fmt::format("{}: [study] plugins: {}", a.run.study_file, e.what()));
+        throw ConfigError(fmt::format("{}: [study] plugins: {}", study, e.what()));
       }
     }
   return catalog;
@@ -132,10 +152,14 @@ int cli_main(int argc, char** argv, const CliOptions& options) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    const Catalog catalog = make_catalog(options, a, cmd.run->parsed());
+    const std::string study = cmd.run->parsed()       ? a.run.study_file
+                              : cmd.analyze->parsed() ? a.analyze.study_file
+                                                      : std::string();
+    const Catalog catalog = make_catalog(options, a, study);
     if (cmd.list->parsed()) list_components(catalog, a.kind);
     if (cmd.describe->parsed()) describe_component(catalog, a.name);
     if (cmd.run->parsed()) return run_command(a.run, catalog, options.transport, &argc, &argv);
+    if (cmd.analyze->parsed()) return analyze_command(a.analyze, catalog);
     return 0;
   } catch (const ConfigError& e) {
     fmt::print(stderr, "vsclab: error: {}\n", e.what());

@@ -16,6 +16,10 @@ target_link_libraries(linked_twisting PRIVATE vsclab::studies)
 vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugins.cpp test_reliability.cpp test_accuracy.cpp
   test_sweeps.cpp test_study_loader.cpp test_linked_cli.cpp test_general_loop.cpp)
 target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json)
+# `vsclab analyze` (issue #16): its own executable.
+vsclab_test(test_analyze test_analyze.cpp)
+target_link_libraries(test_analyze PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(test_analyze vsclab)
 add_dependencies(test_studies vsclab linked_twisting good_plugin clash_plugin old_version_plugin no_entry_library)
 target_compile_definitions(test_studies PRIVATE
   LINKED_CLI="$<TARGET_FILE:linked_twisting>"

@@ -25,9 +25,15 @@ std::vector<double> initial_state_of(const ContinuousBlock& b) {
   return x;
 }
 
-/// linearize() of one block, refused when a derivative is not finite.
-StateSpace linearized(const ContinuousBlock& b, const std::string& role, double t,
+using Block = OperatingPointError::Block;
+
+/// linearize() of one block (a filter: the 0-based `filter`), refused when a derivative is not
+/// finite.
+StateSpace linearized(const ContinuousBlock& b, Block block, int filter, double t,
                       const BlockPoint& p, double rel_step) {
+  const std::string role = block == Block::filter  ? fmt::format("filter {}", filter + 1)
+                           : block == Block::plant ? std::string("plant")
+                                                   : std::string("actuator");
   StateSpace ss = linearize(b, t, p.x, p.u, rel_step);
   const std::pair<const char*, const Eigen::MatrixXd*> parts[] = {
       {"A", &ss.A}, {"B", &ss.B}, {"C", &ss.C}, {"D", &ss.D}};
@@ -35,11 +41,12 @@ StateSpace linearized(const ContinuousBlock& b, const std::string& role, double 
     for (Eigen::Index i = 0; i < m->rows(); ++i)
       for (Eigen::Index j = 0; j < m->cols(); ++j)
         if (!std::isfinite((*m)(i, j)))
-          throw ConfigError(fmt::format(
-              "{} ({}) cannot be linearised at the operating point (t = {} s, x = [{}], u = [{}]): "
-              "{}({}, {}) = {} is not finite",
-              role, b.type_name(), t, fmt::join(p.x, ", "), fmt::join(p.u, ", "), name, i, j,
-              (*m)(i, j)));
+          throw OperatingPointError(block, filter,
+                                    fmt::format("{} ({}) cannot be linearised at the operating "
+                                                "point (t = {} s, x = [{}], u = [{}]): "
+                                                "{}({}, {}) = {} is not finite",
+                                                role, b.type_name(), t, fmt::join(p.x, ", "),
+                                                fmt::join(p.u, ", "), name, i, j, (*m)(i, j)));
   return ss;
 }
 
@@ -64,12 +71,14 @@ OperatingPoint operating_point(const ClosedLoop& loop, const RunSettings& s,
   op.actuator.y = output_at(*loop.actuator, op.t_s, op.actuator);
   for (const double v : op.actuator.y)
     if (loop.saturation.active(v))
-      throw ConfigError(fmt::format(
-          "the saturation is active at the operating point: the actuator ({}) output {} at t = "
-          "{} s with the command {} is outside [{}, {}], where the plant input does not depend "
-          "on the command (choose another command or initial state)",
-          loop.actuator->type_name(), v, op.t_s, op.command, loop.saturation.lower(),
-          loop.saturation.upper()));
+      throw OperatingPointError(
+          Block::saturation, 0,
+          fmt::format(
+              "the saturation is active at the operating point: the actuator ({}) output {} at t = "
+              "{} s with the command {} is outside [{}, {}], where the plant input does not depend "
+              "on the command (choose another command or initial state)",
+              loop.actuator->type_name(), v, op.t_s, op.command, loop.saturation.lower(),
+              loop.saturation.upper()));
   const Plant& plant = *loop.plant;
   op.plant.x = o.plant_state ? *o.plant_state : initial_state_of(plant);
   if (static_cast<int>(op.plant.x.size()) != plant.num_states())
@@ -82,7 +91,8 @@ OperatingPoint operating_point(const ClosedLoop& loop, const RunSettings& s,
   for (std::size_t i = 0; i < op.plant.u.size() && !d.empty(); ++i)
     op.plant.u[i] += d[d.size() == 1 ? 0 : i]->evaluate(op.t_s).value;
   if (const auto problem = plant.operating_point_problem(op.t_s, op.plant.x, op.plant.u))
-    throw ConfigError(fmt::format("plant ({}): {}", plant.type_name(), *problem));
+    throw OperatingPointError(Block::plant, 0,
+                              fmt::format("plant ({}): {}", plant.type_name(), *problem));
   op.plant.y = output_at(plant, op.t_s, op.plant);
   return op;
 }
@@ -97,8 +107,10 @@ Eigen::RowVectorXd surface_row(const ClosedLoop& loop, const std::vector<double>
     return row;
   }
   if (loop.surface->num_outputs() != 1)
-    throw ConfigError(fmt::format("surface ({}): the analysis needs a scalar sigma, it has {}",
-                                  loop.surface->type_name(), loop.surface->num_outputs()));
+    throw OperatingPointError(
+        Block::surface, 0,
+        fmt::format("surface ({}): the analysis needs a scalar sigma, it has {}",
+                    loop.surface->type_name(), loop.surface->num_outputs()));
   const std::vector<double> r(y.size(), 0.0);
   std::vector<double> yp = y;
   double sp = 0.0, sm = 0.0;
@@ -129,14 +141,15 @@ LinearPart linear_part(const ClosedLoop& loop, const RunSettings& s, const Linea
   const OperatingPoint& op = lp.point;
   std::optional<StateSpace> chain;
   for (std::size_t i = 0; i < loop.filters.size(); ++i) {
-    const StateSpace f = linearized(*loop.filters[i], fmt::format("filter {}", i + 1), op.t_s,
+    const StateSpace f = linearized(*loop.filters[i], Block::filter, static_cast<int>(i), op.t_s,
                                     op.filters[i], o.rel_step);
     chain = chain ? series(*chain, f) : f;
   }
-  const StateSpace a = linearized(*loop.actuator, "actuator", op.t_s, op.actuator, o.rel_step);
+  const StateSpace a =
+      linearized(*loop.actuator, Block::actuator, 0, op.t_s, op.actuator, o.rel_step);
   lp.to_plant_input = chain ? series(*chain, a) : a;
-  lp.to_outputs =
-      series(lp.to_plant_input, linearized(*loop.plant, "plant", op.t_s, op.plant, o.rel_step));
+  lp.to_outputs = series(lp.to_plant_input,
+                         linearized(*loop.plant, Block::plant, 0, op.t_s, op.plant, o.rel_step));
   lp.surface_row = surface_row(loop, op.plant.y);
   lp.to_sigma = {lp.to_outputs.A, lp.to_outputs.B, lp.surface_row * lp.to_outputs.C,
                  lp.surface_row * lp.to_outputs.D};

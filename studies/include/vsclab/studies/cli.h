@@ -1,8 +1,8 @@
 #pragma once
 /// \file cli.h
 /// The vsclab command line as a library function. A program that links its own components
-/// gets the whole CLI — `run` (alias `sweep`), `list`, `describe`, `--set`, `-j`, `--plugin`,
-/// `--fresh`, a clean stop on SIGINT/SIGTERM and the exit codes — in one line:
+/// gets the whole CLI — `run` (alias `sweep`), `analyze`, `list`, `describe`, `--set`, `-j`,
+/// `--plugin`, `--fresh`, a clean stop on SIGINT/SIGTERM and the exit codes — in one line:
 /// \code
 ///   int main(int argc, char** argv) { return vsclab::cli_main(argc, argv, {register_mine}); }
 /// \endcode

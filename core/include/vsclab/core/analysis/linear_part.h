@@ -32,9 +32,11 @@
 #include <Eigen/Core>
 #include <complex>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "vsclab/core/closed_loop.h"
+#include "vsclab/core/error.h"
 #include "vsclab/core/linearize.h"
 #include "vsclab/core/run_settings.h"
 
@@ -84,8 +86,24 @@ struct LinearPart {
   std::complex<double> plant_input(double omega_rad_s) const;
 };
 
-/// The linear part of `loop` run with `settings` (see the file comment). Throws ConfigError
-/// naming the block and the reason when it does not exist at the operating point.
+/// The ConfigError of linear_part() for a loop without a linear part at its operating point,
+/// with the block concerned, so that a study can report it where that block is configured.
+class OperatingPointError : public ConfigError {
+ public:
+  enum class Block { filter, actuator, saturation, plant, surface };
+  OperatingPointError(Block block, int filter_index, const std::string& what)
+      : ConfigError(what), block_(block), filter_index_(filter_index) {}
+  Block block() const { return block_; }
+  int filter_index() const { return filter_index_; }  ///< 0-based, for Block::filter
+
+ private:
+  Block block_;
+  int filter_index_;
+};
+
+/// The linear part of `loop` run with `settings` (see the file comment). Throws
+/// OperatingPointError naming the block and the reason when it does not exist at the operating
+/// point, ConfigError for a loop without a plant, an actuator or a controller.
 LinearPart linear_part(const ClosedLoop& loop, const RunSettings& settings,
                        const LinearPartOptions& options = {});
 

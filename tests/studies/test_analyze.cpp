@@ -1,0 +1,184 @@
+// `vsclab analyze STUDY.toml`: the predicted chattering of a study's runs beside their
+// simulated chattering (analysis.json, predictions.csv, analysis.md, <run>_W.csv), and bad
+// input refused with exit code 2, a message naming file:line:col, and no files written.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using vsclab_test::slurp;
+
+/// A relay → lag 0.1 s → m ẍ + 2 ẋ + 100 x = u (σ = x) study: the loop of
+/// analysisPredictions.RelayThroughALagAndAResonance, and a PI run without a describing
+/// function. `extra` is appended.
+constexpr const char* kStudy = R"([study]
+name = "relay_lag"
+
+[defaults]
+t_end_s = 20.0
+step_s = 1e-4
+t_eval_start_s = 10.0
+plant = { type = "mass_spring_damper", x0_m = 0.01 }
+filters = [{ type = "first_order_lag", tau_s = 0.1 }]
+
+[[run]]
+name = "relay"
+controller = { type = "smc1", K = 1.0, phi = 0.0, u0 = 0.0 }
+
+[[run]]
+name = "pi"
+controller = { type = "pi" }
+)";
+
+class Analyze : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = vsclab_test::scratch("analyze",
+                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path study(const std::string& text) {
+    const fs::path f = dir_ / "s.toml";
+    std::ofstream(f) << text;
+    return f;
+  }
+  vsclab_test::CliResult analyze(const fs::path& f) {
+    return vsclab_test::cli("analyze " + f.string() + " --out " + out().string() + " -q -j 2");
+  }
+  fs::path out() const { return dir_ / "out"; }
+  /// Expects exit 2, `message` in the output and no output folder.
+  void expect_refused(const fs::path& f, const std::string& message) {
+    const auto r = analyze(f);
+    EXPECT_EQ(r.code, 2) << slurp(f) << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << slurp(f) << r.out;
+    EXPECT_FALSE(fs::exists(out())) << slurp(f);
+  }
+  fs::path dir_;
+};
+
+double rel(double a, double b) { return std::fabs(a - b) / std::fabs(b); }
+
+TEST_F(Analyze, PredictionsBesideTheSimulation) {
+  const auto r = analyze(study(std::string(kStudy) + "\n[analysis]\nbode_points = 50\n"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(slurp(out() / "analysis.json"));
+  EXPECT_EQ(j["study"], "relay_lag");
+  ASSERT_EQ(j["runs"].size(), 2u);
+  const auto& relay = j["runs"][0];
+  EXPECT_EQ(relay["name"], "relay");
+  EXPECT_EQ(relay["describing_function"], "relay");
+  EXPECT_EQ(relay["linear_part"]["relative_degree"], 3);
+  EXPECT_EQ(relay["linear_part"]["delay_s"], 5e-5);  // the hold of T = h: T/2
+  // The LPRS against the run's own simulation: the tolerances of the core tests (1 %, 2 %).
+  const auto& sim = relay["simulated"];
+  ASSERT_TRUE(sim["ok"]);
+  EXPECT_EQ(sim["t_from_s"], 10.0);
+  ASSERT_EQ(relay["lprs"].size(), 1u);
+  const auto& l = relay["lprs"][0];
+  EXPECT_LT(rel(l["frequency_hz"], sim["sigma_frequency_hz"]), 0.01);
+  EXPECT_LT(rel(l["amplitude"]["sigma"], sim["sigma_amplitude"]), 0.02);
+  ASSERT_EQ(relay["harmonic_balance"].size(), 1u);
+  const auto& hb = relay["harmonic_balance"][0];
+  EXPECT_TRUE(hb["stable"]);
+  EXPECT_TRUE(hb["filtering_passes"]);
+  EXPECT_LT(rel(hb["frequency_hz"], sim["sigma_frequency_hz"]), 0.10);
+  // The chattering at 1.74 Hz is below chatter_min_hz = 5 Hz: the summary metric sees another
+  // line, and the table shows both frequencies.
+  EXPECT_GT(sim["chatter_frequency_hz"].get<double>(), 5.0);
+  EXPECT_EQ(j["runs"][1]["skipped"], "pi acts on the measurement, not on sigma");
+  const std::string md = slurp(out() / "analysis.md");
+  EXPECT_NE(md.find("| relay | smc1 | LPRS | 1.742 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("filtering 0.013 passes, stable"), std::string::npos) << md;
+  EXPECT_NE(md.find("- `pi` (pi): pi acts on the measurement, not on sigma"), std::string::npos);
+  const std::string csv = slurp(out() / "predictions.csv");
+  EXPECT_NE(csv.find("\nrelay,smc1,harmonic_balance,0,0,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nrelay,smc1,lprs,0,0,"), std::string::npos) << csv;
+  // W(jω) on 50 points: a header and 50 rows.
+  const std::string w = slurp(out() / "relay_W.csv");
+  EXPECT_EQ(std::count(w.begin(), w.end(), '\n'), 51) << w.substr(0, 200);
+  EXPECT_EQ(w.rfind("omega_rad_s,magnitude,magnitude_db,phase_deg,real,imag\n", 0), 0u);
+  EXPECT_FALSE(fs::exists(out() / "pi_W.csv"));
+}
+
+TEST_F(Analyze, BadAnalysisTableRefusedAtItsKey) {
+  struct Bad {
+    std::string table, message;
+  };
+  const Bad cases[] = {
+      {"[analysis]\nomega_max = 3.0\n",
+       "s.toml:20:1: [analysis]: unknown key \"omega_max\"; allowed keys: runs, sweeps, "
+       "omega_min_rad_s, omega_max_rad_s"},
+      {"[analysis]\nruns = [\"relai\"]\n",
+       "s.toml:20:8: [analysis]: runs: \"relai\" is not a run of the study (did you mean "
+       "\"relay\"?)"},
+      {"[analysis]\nruns = [\"pi\"]\n",
+       "s.toml:19:1: [analysis]: run \"pi\": pi acts on the measurement, not on sigma"},
+      {"[analysis]\nsweeps = [\"gains\"]\n",
+       "s.toml:20:10: [analysis]: sweeps: \"gains\" is not a sweep of the study"},
+      {"[analysis]\nomega_min_rad_s = 10.0\nomega_max_rad_s = 1.0\n",
+       "s.toml:20:19: [analysis]: omega_min_rad_s = 10 must be below omega_max_rad_s = 1"},
+      {"[analysis]\npoints = 20.5\n", "s.toml:20:10: [analysis]: points = 20.5 must be a whole"},
+      {"[analysis]\nsampled_orbits = 1\n",
+       "s.toml:20:18: [analysis]: sampled_orbits = 1 must be true or false"},
+  };
+  for (const Bad& b : cases) expect_refused(study(std::string(kStudy) + "\n" + b.table), b.message);
+}
+
+TEST_F(Analyze, NothingToAnalyse) {
+  // Only a law on the measurement.
+  const std::string text = R"([study]
+name = "only_pi"
+
+[[run]]
+name = "pi"
+t_end_s = 0.1
+plant = { type = "mass_spring_damper" }
+controller = { type = "pi" }
+)";
+  expect_refused(study(text),
+                 "s.toml: no run of study \"only_pi\" has a controller with a describing "
+                 "function");
+}
+
+TEST_F(Analyze, NoLinearPartAtTheOperatingPointRefusedAtTheBlock) {
+  // The pantograph frozen at rest: the contact is open (λ = 0) where the loop is linearised.
+  const std::string open_contact = R"([study]
+name = "open"
+
+[[run]]
+name = "rest"
+t_end_s = 0.1
+reference = 100.0
+plant = { type = "pantograph", v_max_m_s = 0.0, initial_state = "rest" }
+controller = { type = "smc1", K = 200.0, u0 = -40.0 }
+saturation = { upper = 0.0 }
+)";
+  expect_refused(study(open_contact),
+                 "s.toml:8:9: run \"rest\": the chattering analysis: plant (pantograph): the "
+                 "contact is open at the operating point");
+  // A saturation active at the operating point: the command u0 = 5 outside [−1, 1].
+  const std::string saturated = R"([study]
+name = "saturated"
+
+[[run]]
+name = "sat"
+t_end_s = 0.1
+plant = { type = "mass_spring_damper" }
+controller = { type = "smc1", K = 1.0, u0 = 5.0 }
+saturation = { lower = -1.0, upper = 1.0 }
+)";
+  expect_refused(study(saturated),
+                 "s.toml:9:14: run \"sat\": the chattering analysis: the saturation is active at "
+                 "the operating point");
+}
+
+}  // namespace
