@@ -37,6 +37,8 @@ Json predictions_json(const analysis::Predictions& p) {
            {"delay_s", lp.delay_s},
            {"states", lp.to_sigma.A.rows()},
            {"operating_command", lp.point.command},
+           {"centre_plant_input", lp.centre_plant_input},
+           {"saturation_margin", num(lp.saturation_margin)},
            {"operating_time_s", lp.point.t_s}}}};
   Json hb = Json::array(), lprs = Json::array(), sampled = Json::array();
   for (const auto& o : p.harmonic_balance)
@@ -47,12 +49,14 @@ Json predictions_json(const analysis::Predictions& p) {
                   {"loeb", num(o.loeb)},
                   {"stable", o.stable},
                   {"filtering_ratio", num(o.filtering.ratio)},
-                  {"filtering_passes", o.filtering.passes}});
+                  {"filtering_passes", o.filtering.passes},
+                  {"reaches_saturation", reaches_saturation(lp, o.plant_input_amplitude)}});
   for (const auto& o : p.lprs)
     lprs.push_back({{"omega_rad_s", o.omega_rad_s},
                     {"frequency_hz", o.frequency_hz},
                     {"amplitude", amplitudes(o.sigma_amplitude, o.command_amplitude,
-                                             o.plant_input_amplitude, o.output_amplitudes)}});
+                                             o.plant_input_amplitude, o.output_amplitudes)},
+                    {"reaches_saturation", reaches_saturation(lp, o.plant_input_amplitude)}});
   for (const auto& o : p.sampled)
     sampled.push_back({{"half_period_samples", o.half_period_samples},
                        {"omega_rad_s", o.omega_rad_s},
@@ -60,7 +64,8 @@ Json predictions_json(const analysis::Predictions& p) {
                        {"amplitude", amplitudes(o.sigma_amplitude, o.command_amplitude,
                                                 o.plant_input_amplitude, o.output_amplitudes)},
                        {"sigma_sample_amplitude", num(o.sigma_sample_amplitude)},
-                       {"spectral_radius", num(o.spectral_radius)}});
+                       {"spectral_radius", num(o.spectral_radius)},
+                       {"reaches_saturation", reaches_saturation(lp, o.plant_input_amplitude)}});
   j["harmonic_balance"] = hb;
   j["lprs"] = lprs;
   j["sampled_orbits"] = sampled;
@@ -102,6 +107,7 @@ struct Row {
   bool stable = true, filtering_passes = true;
   double filtering_ratio = NAN;
   int half_period = 0;
+  bool saturates = false;  ///< its plant input reaches the saturation (linear_part.h)
 };
 
 std::vector<Row> rows_of(const analysis::Predictions& p) {
@@ -112,33 +118,38 @@ std::vector<Row> rows_of(const analysis::Predictions& p) {
         {"harmonic_balance", i++, o.frequency_hz, o.sigma_amplitude, o.command_amplitude,
          fmt::format("filtering {:.3f} {}, {}", o.filtering.ratio,
                      o.filtering.passes ? "passes" : "fails", o.stable ? "stable" : "unstable"),
-         o.stable, o.filtering.passes, o.filtering.ratio, 0});
+         o.stable, o.filtering.passes, o.filtering.ratio, 0,
+         reaches_saturation(p.linear, o.plant_input_amplitude)});
   i = 0;
   for (const auto& o : p.lprs)
     rows.push_back({"lprs", i++, o.frequency_hz, o.sigma_amplitude, o.command_amplitude,
-                    "exact for the relay (hold as a delay T/2)", true, true, NAN, 0});
+                    "exact for the relay (hold as a delay T/2)", true, true, NAN, 0,
+                    reaches_saturation(p.linear, o.plant_input_amplitude)});
   i = 0;
   for (const auto& o : p.sampled)
     rows.push_back({"sampled_orbit", i++, o.frequency_hz, o.sigma_amplitude, o.command_amplitude,
                     fmt::format("N = {}, rho = {:.4f}", o.half_period_samples, o.spectral_radius),
-                    o.spectral_radius < 1.0, true, NAN, o.half_period_samples});
+                    o.spectral_radius < 1.0, true, NAN, o.half_period_samples,
+                    reaches_saturation(p.linear, o.plant_input_amplitude)});
+  for (Row& w : rows)
+    if (w.saturates) w.check += "; reaches the saturation: not this orbit";
   return rows;
 }
 
 void write_csv(const fs::path& file, const std::vector<RunAnalysis>& runs) {
   std::ofstream out(file);
   out << "run,controller,method,index,half_period_samples,frequency_hz,sigma_amplitude,"
-         "command_amplitude,stable,filtering_ratio,filtering_passes,simulated_chatter_frequency_hz,"
-         "simulated_sigma_frequency_hz,simulated_sigma_amplitude\n";
+         "command_amplitude,stable,filtering_ratio,filtering_passes,reaches_saturation,"
+         "simulated_chatter_frequency_hz,simulated_sigma_frequency_hz,simulated_sigma_amplitude\n";
   auto g = [](double v) { return std::isfinite(v) ? fmt::format("{:.10g}", v) : std::string(); };
   for (const auto& r : runs) {
     if (!r.predictions) continue;
     const SimulatedChattering& s = r.simulated;
     for (const Row& w : rows_of(*r.predictions))
-      out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.name, r.controller,
+      out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.name, r.controller,
                          w.method, w.index, w.half_period, g(w.frequency_hz), g(w.sigma_amplitude),
                          g(w.command_amplitude), w.stable ? 1 : 0, g(w.filtering_ratio),
-                         w.filtering_passes ? 1 : 0, g(s.chatter_frequency_hz),
+                         w.filtering_passes ? 1 : 0, w.saturates ? 1 : 0, g(s.chatter_frequency_hz),
                          s.sigma.crossings >= 2 ? g(s.sigma.frequency_hz) : std::string(),
                          g(s.sigma.amplitude));
   }
@@ -244,7 +255,9 @@ void write_analysis_outputs(const fs::path& out, const std::string& study_name,
         "simulated: half its peak-to-peak in the window). The harmonic balance is to be "
         "believed where its filtering check passes (|W(3jω)|/|W(jω)| ≤ 0.1); the LPRS is exact "
         "for the relay with the hold as a delay; a sampled orbit is exact with the hold, and "
-        "the one shown is the one nearest the simulated σ's frequency.\n\n"
+        "the one shown is the one nearest the simulated σ's frequency. All three assume a "
+        "symmetric orbit about the operating point: \"reaches the saturation\" marks an orbit "
+        "whose plant input would swing past the saturation, which clips it on one side.\n\n"
      << analysis_table(runs);
   if (!md) throw std::runtime_error("cannot write " + (out / "analysis.md").string());
 }

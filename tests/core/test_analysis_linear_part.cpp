@@ -122,6 +122,14 @@ TEST(analysisLinearPart, FrozenPantographInContact) {
   const LinearPart lp = linear_part(loop, settings(1.0, 1e-4));
   EXPECT_EQ(lp.point.command, -40.0);  // the law's offset u0
   EXPECT_EQ(lp.point.plant.u[0], -40.0);
+  // σ = λ − r with r = 0: the orbit's centre holds λ = 0, the wire force −F = −140 N.
+  ASSERT_EQ(lp.centre_plant_input.size(), 1u);
+  EXPECT_NEAR(lp.centre_plant_input[0], -140.0, 1e-6);
+  EXPECT_NEAR(lp.saturation_margin, 140.0, 1e-6);
+  RunSettings at_100 = settings(1.0, 1e-4);
+  at_100.reference = 100.0;  // λ = 100 N: the wire force −40 N, 40 N from f_c ≤ 0
+  EXPECT_NEAR(linear_part(loop, at_100).centre_plant_input[0], -40.0, 1e-6);
+  EXPECT_NEAR(linear_part(loop, at_100).saturation_margin, 40.0, 1e-6);
   EXPECT_EQ(lp.relative_degree, 1);
   EXPECT_NEAR(analysis::high_frequency_gain(lp.to_sigma, 1), plant->cb1(), 1e-6 * plant->cb1());
   EXPECT_NEAR(analysis::high_frequency_gain(lp.to_sigma, 2), plant->cab1(30.0),
@@ -218,7 +226,16 @@ TEST(analysisLinearPart, RefusesASaturationActiveThere) {
   EXPECT_TRUE(has(m, "output 5 at t = 0 s with the command 5 is outside [-1, 1]")) << m;
   analysis::LinearPartOptions inside;
   inside.command = 0.5;
-  EXPECT_NO_THROW(linear_part(loop, settings(1.0, 1e-3), inside));
+  const LinearPart lp = linear_part(loop, settings(1.0, 1e-3), inside);
+  // The orbit's centre holds x = r = 0 (σ = 0): the input 0, 1 from either bound; an orbit whose
+  // plant input swings further is clipped.
+  EXPECT_NEAR(lp.centre_plant_input[0], 0.0, 1e-9);
+  EXPECT_NEAR(lp.saturation_margin, 1.0, 1e-9);
+  EXPECT_FALSE(analysis::reaches_saturation(lp, 0.99));
+  EXPECT_TRUE(analysis::reaches_saturation(lp, 1.01));
+  loop.saturation = Saturation(SaturationParams{});
+  EXPECT_EQ(linear_part(loop, settings(1.0, 1e-3), inside).saturation_margin,
+            std::numeric_limits<double>::infinity());
 }
 
 TEST(analysisLinearPart, TheAnalysisNeedsALawOnSigmaWithADescribingFunction) {

@@ -182,3 +182,28 @@ saturation = { lower = -1.0, upper = 1.0 }
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(Analyze, AnOrbitPastTheSaturationIsMarked) {
+  // The relay study with the plant input limited to ±0.5: the predicted orbit's plant input
+  // (0.86 for the harmonic balance, 0.89 for the LPRS) would swing past it.
+  std::string text = kStudy;
+  text += "\n[analysis]\nruns = [\"relay\"]\nbode_points = 0\n";
+  text.replace(text.find("filters = ["), 0, "saturation = { lower = -0.5, upper = 0.5 }\n");
+  const auto r = analyze(study(text));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(slurp(out() / "analysis.json"));
+  ASSERT_EQ(j["runs"].size(), 1u);  // pi not named: not listed
+  const auto& relay = j["runs"][0];
+  // The orbit's centre is the input 0 that holds x = r = 0: 0.5 from either bound (to the
+  // rounding of the least-squares solve).
+  EXPECT_NEAR(relay["linear_part"]["saturation_margin"].get<double>(), 0.5, 1e-9);
+  EXPECT_TRUE(relay["harmonic_balance"][0]["reaches_saturation"]);
+  EXPECT_TRUE(relay["lprs"][0]["reaches_saturation"]);
+  EXPECT_NE(slurp(out() / "analysis.md").find("reaches the saturation: not this orbit"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(out() / "relay_W.csv"));  // bode_points = 0
+}
+
+}  // namespace

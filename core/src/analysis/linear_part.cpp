@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "vsclab/core/error.h"
@@ -127,6 +130,49 @@ Eigen::RowVectorXd surface_row(const ClosedLoop& loop, const std::vector<double>
   return row;
 }
 
+/// r(t) of every measured channel (closed_loop.h: the constant reference on channel 0 without a
+/// source, a source's value and derivatives, or one source per channel).
+std::vector<double> reference_at(const ClosedLoop& loop, const RunSettings& s, double t,
+                                 std::size_t ny) {
+  std::vector<double> r(ny, 0.0);
+  const auto& src = loop.reference;
+  if (src.empty()) {
+    r[0] = s.reference;
+  } else if (src.size() == 1) {
+    const SourceValue v = src[0]->evaluate(t);
+    const double d[3] = {v.value, v.d1, v.d2};
+    for (std::size_t i = 0; i < std::min<std::size_t>(ny, 3); ++i) r[i] = d[i];
+  } else {
+    for (std::size_t i = 0; i < ny; ++i) r[i] = src[i]->evaluate(t).value;
+  }
+  return r;
+}
+
+/// The plant input about which a symmetric orbit chatters: the one of the equilibrium where
+/// σ = 0, ẋ = 0 of the plant linearised at the point, i.e. the least-squares solution (Δx, Δu)
+/// of  A Δx + B Δu = −f(x_op, u_op),  c_σ (C Δx + D Δu) = −σ_op;  u_op + Δu.
+std::vector<double> centre_input(const ClosedLoop& loop, const RunSettings& s,
+                                 const OperatingPoint& op, const StateSpace& plant,
+                                 const Eigen::RowVectorXd& row) {
+  const Eigen::Index n = plant.A.rows(), m = plant.B.cols();
+  std::vector<double> f(static_cast<std::size_t>(n)), sigma(1, 0.0);
+  loop.plant->derivatives(op.t_s, op.plant.x, op.plant.u, f);
+  const std::vector<double> r = reference_at(loop, s, op.t_s, op.plant.y.size());
+  if (loop.surface)
+    loop.surface->evaluate(op.plant.y, r, Span(sigma.data(), 1));
+  else
+    sigma[0] = op.plant.y[0] - r[0];
+  Eigen::MatrixXd M(n + 1, n + m);
+  M << plant.A, plant.B, row * plant.C, row * plant.D;
+  Eigen::VectorXd rhs(n + 1);
+  for (Eigen::Index i = 0; i < n; ++i) rhs(i) = -f[static_cast<std::size_t>(i)];
+  rhs(n) = -sigma[0];
+  const Eigen::VectorXd d = M.completeOrthogonalDecomposition().solve(rhs);
+  std::vector<double> u = op.plant.u;
+  for (Eigen::Index j = 0; j < m; ++j) u[static_cast<std::size_t>(j)] += d(n + j);
+  return u;
+}
+
 std::complex<double> delayed(const StateSpace& ss, double omega, int out, double delay) {
   return frequency_response(ss, omega, out, 0) * std::polar(1.0, -omega * delay);
 }
@@ -148,8 +194,8 @@ LinearPart linear_part(const ClosedLoop& loop, const RunSettings& s, const Linea
   const StateSpace a =
       linearized(*loop.actuator, Block::actuator, 0, op.t_s, op.actuator, o.rel_step);
   lp.to_plant_input = chain ? series(*chain, a) : a;
-  lp.to_outputs = series(lp.to_plant_input,
-                         linearized(*loop.plant, Block::plant, 0, op.t_s, op.plant, o.rel_step));
+  const StateSpace plant = linearized(*loop.plant, Block::plant, 0, op.t_s, op.plant, o.rel_step);
+  lp.to_outputs = series(lp.to_plant_input, plant);
   lp.surface_row = surface_row(loop, op.plant.y);
   lp.to_sigma = {lp.to_outputs.A, lp.to_outputs.B, lp.surface_row * lp.to_outputs.C,
                  lp.surface_row * lp.to_outputs.D};
@@ -157,6 +203,16 @@ LinearPart linear_part(const ClosedLoop& loop, const RunSettings& s, const Linea
   lp.sample_period_s = tc > 0.0 ? tc : s.step_s;
   lp.delay_s = 0.5 * lp.sample_period_s;
   lp.relative_degree = relative_degree(lp.to_sigma);
+  lp.centre_plant_input = centre_input(loop, s, op, plant, lp.surface_row);
+  lp.saturation_margin = std::numeric_limits<double>::infinity();
+  const auto& d = loop.input_disturbance;
+  for (std::size_t i = 0; i < lp.centre_plant_input.size(); ++i) {
+    // The saturation acts before d_in: the actuator's output is the plant input less d_in(t0).
+    const double v = lp.centre_plant_input[i] -
+                     (d.empty() ? 0.0 : d[d.size() == 1 ? 0 : i]->evaluate(op.t_s).value);
+    lp.saturation_margin =
+        std::min({lp.saturation_margin, loop.saturation.upper() - v, v - loop.saturation.lower()});
+  }
   return lp;
 }
 

@@ -77,6 +77,15 @@ struct LinearPart {
   double delay_s = 0.0;            ///< T/2, the hold's delay in W
   /// Of to_sigma: the smallest r with C A^{r−1} B ≠ 0 (relative_degree()).
   int relative_degree = 0;
+  /// The plant input about which a symmetric orbit chatters: that of the equilibrium of the
+  /// linearised plant where σ = 0 and ẋ = 0 (least squares: with integrators in the plant, the
+  /// smallest change from the point), e.g. −40 N for the pantograph held at λ = 100 N.
+  std::vector<double> centre_plant_input;
+  /// How far the actuator's output for centre_plant_input is from the saturation's nearest
+  /// bound (infinite without one). An orbit whose plant input swings further about the centre
+  /// is clipped on one side: it is not the symmetric orbit that the predictions assume
+  /// (reaches_saturation()).
+  double saturation_margin = 0.0;
 
   /// W(jω) = to_sigma(jω) e^{−jω delay_s}.
   std::complex<double> W(double omega_rad_s) const;
@@ -106,6 +115,12 @@ class OperatingPointError : public ConfigError {
 /// point, ConfigError for a loop without a plant, an actuator or a controller.
 LinearPart linear_part(const ClosedLoop& loop, const RunSettings& settings,
                        const LinearPartOptions& options = {});
+
+/// Whether an orbit whose applied plant input swings by `plant_input_amplitude` about the
+/// operating point reaches the saturation (amplitude > LinearPart::saturation_margin).
+inline bool reaches_saturation(const LinearPart& lp, double plant_input_amplitude) {
+  return plant_input_amplitude > lp.saturation_margin;
+}
 
 /// The relative degree of a SISO state space: 0 if D ≠ 0, else the smallest r ≥ 1 with
 /// |C v| > tol Σ_i |C_i| |v_i|, v = A^{r−1} B (the Markov parameter is not a cancellation of its
