@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -204,6 +205,43 @@ TEST_F(Analyze, AnOrbitPastTheSaturationIsMarked) {
   EXPECT_NE(slurp(out() / "analysis.md").find("reaches the saturation: not this orbit"),
             std::string::npos);
   EXPECT_FALSE(fs::exists(out() / "relay_W.csv"));  // bode_points = 0
+}
+
+}  // namespace
+
+namespace {
+
+/// The committed study: it analyses, and its headline rows hold (docs/chattering.md §10).
+TEST_F(Analyze, TheChatteringStudy) {
+  const fs::path f = fs::path(VSCLAB_SOURCE_DIR) / "studies" / "chattering.toml";
+  const auto r = analyze(f);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(slurp(out() / "analysis.json"));
+  std::map<std::string, nlohmann::json> runs;
+  for (const auto& run : j["runs"]) runs[run["name"]] = run;
+  ASSERT_EQ(runs.size(), 47u);
+  // Test 2's chain frozen at mid-span: the solution whose filtering check passes is the orbit.
+  const auto& t2 = runs.at("vsc2_mid_prefilter");
+  const double f_sim = t2["simulated"]["sigma_frequency_hz"],
+               a_sim = t2["simulated"]["sigma_amplitude"];
+  int passing = 0;
+  for (const auto& o : t2["harmonic_balance"]) {
+    if (!o["filtering_passes"]) continue;
+    ++passing;
+    EXPECT_LT(rel(o["frequency_hz"], f_sim), 0.10);
+    EXPECT_LT(rel(o["amplitude"]["sigma"], a_sim), 0.25);
+  }
+  EXPECT_EQ(passing, 1);
+  // The relay without the pre-filter: clipped by f_c <= 0, every prediction says so.
+  for (const char* method : {"harmonic_balance", "lprs", "sampled_orbits"})
+    for (const auto& o : runs.at("smc1_mid")[method])
+      EXPECT_TRUE(o["reaches_saturation"]) << method;
+  // With the pre-filter the LPRS is within its tolerances of the simulated relay.
+  const auto& pf = runs.at("smc1_mid_prefilter");
+  ASSERT_EQ(pf["lprs"].size(), 1u);
+  EXPECT_FALSE(pf["lprs"][0]["reaches_saturation"]);
+  EXPECT_LT(rel(pf["lprs"][0]["frequency_hz"], pf["simulated"]["sigma_frequency_hz"]), 0.01);
+  EXPECT_LT(rel(pf["lprs"][0]["amplitude"]["sigma"], pf["simulated"]["sigma_amplitude"]), 0.02);
 }
 
 }  // namespace
