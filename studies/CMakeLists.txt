@@ -46,6 +46,7 @@ add_library(vsclab_studies
   src/analysis_config.cpp
   src/run_analysis.cpp
   src/analysis_outputs.cpp
+  src/analysis_figures.cpp
   src/analyze_command.cpp)
 add_library(vsclab::studies ALIAS vsclab_studies)
 vsclab_warnings(vsclab_studies)

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "nearest_orbit.h"
 #include "report_text.h"
 #include "vsclab/core/csv_writer.h"
 
@@ -175,13 +176,10 @@ std::string percent(double predicted, double simulated) {
 /// The sampled orbit nearest the simulated σ's frequency (the one a run reaches depends on its
 /// initial state: docs/chattering.md, section 7).
 const Row* nearest_sampled(const std::vector<Row>& rows, double f_sim) {
-  const Row* best = nullptr;
-  for (const Row& w : rows)
-    if (w.method == "sampled_orbit" &&
-        (!best || std::fabs(std::log(w.frequency_hz / f_sim)) <
-                      std::fabs(std::log(best->frequency_hz / f_sim))))
-      best = &w;
-  return best;
+  const std::size_t i = nearest_orbit(
+      rows, f_sim, [](const Row& w) { return w.frequency_hz; },
+      [](const Row& w) { return w.method == "sampled_orbit"; });
+  return i < rows.size() ? &rows[i] : nullptr;
 }
 
 void table_rows(std::string& md, const RunAnalysis& r) {

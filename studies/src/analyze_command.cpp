@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "analysis_config.h"
+#include "analysis_figures.h"
 #include "analysis_outputs.h"
 #include "run_analysis.h"
 #include "vsclab/core/error.h"
@@ -106,13 +107,18 @@ int analyze_command(const AnalyzeArgs& args, const Catalog& catalog) {
   const std::vector<RunAnalysis> all =
       in_study_order(ps, analyse_all(ps, config, runs, threads), std::move(skipped));
   write_analysis_outputs(out, ps.study.name, all);
+  const std::vector<std::string> pngs =
+      write_analysis_figures(out, ps, all, config, !args.no_plots);
   int failed = 0;
   for (const auto& r : all)
     if (r.predictions && !r.simulated.ok) {
       ++failed;
       fmt::print(stderr, "vsclab: run {} failed: {}\n", r.name, r.simulated.reason);
     }
-  if (!args.quiet) fmt::print("{}\n", (out / "analysis.md").string());
+  if (!args.quiet) {
+    fmt::print("{}\n", (out / "analysis.md").string());
+    for (const auto& png : pngs) fmt::print("{}\n", (out / png).string());
+  }
   return failed ? 1 : 0;
 }
 

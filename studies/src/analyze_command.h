@@ -3,9 +3,9 @@
 /// `vsclab analyze STUDY.toml`, private to vsclab_studies: for every run of the study whose law
 /// has a describing function (or the runs its `[analysis]` table names, analysis_config.h), the
 /// predicted chattering (core/analysis/predictions.h) beside the run's simulated chattering,
-/// written as analysis_outputs.h describes. A run named in `[analysis]` whose law has none, a
-/// loop that cannot be analysed at its operating point and a bad `[analysis]` key are refused
-/// (ConfigError, exit 2) before anything is written.
+/// written as analysis_outputs.h describes, with the figures of analysis_figures.h. A run named
+/// in `[analysis]` whose law has none, a loop that cannot be analysed at its operating point and
+/// a bad `[analysis]` key are refused (ConfigError, exit 2) before anything is written.
 
 #include <string>
 #include <vector>
@@ -20,7 +20,8 @@ struct AnalyzeArgs {
   std::string out_dir;            ///< "": results/<study name>/analysis
   std::vector<std::string> sets;  ///< --set KEY=VALUE, in order (as `run`)
   bool quiet = false;
-  int threads = -1;  ///< -j; <= 0: one per hardware thread
+  bool no_plots = false;  ///< --no-plots: figure scripts and data, no gnuplot
+  int threads = -1;       ///< -j; <= 0: one per hardware thread
 };
 
 /// Runs the command; returns 0, or 1 when a run's simulation failed (its predictions are still

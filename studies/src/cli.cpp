@@ -68,6 +68,7 @@ CLI::App* add_analyze_command(CLI::App& app, AnalyzeArgs& a) {
   an->add_option("--out,-o", a.out_dir, "output folder (default: results/<study name>/analysis)");
   an->add_option("--set,-s", a.sets, "override a study key, as for `run`")->allow_extra_args(false);
   an->add_flag("--quiet,-q", a.quiet, "no lines on stdout");
+  an->add_flag("--no-plots", a.no_plots, "write figure scripts and data but do not call gnuplot");
   an->add_option("--threads,-j", a.threads, "worker threads (default: one per hardware thread)")
       ->check(CLI::Range(1, 1024));
   return an;

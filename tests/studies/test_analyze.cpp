@@ -1,6 +1,8 @@
 // `vsclab analyze STUDY.toml`: the predicted chattering of a study's runs beside their
-// simulated chattering (analysis.json, predictions.csv, analysis.md, <run>_W.csv), and bad
-// input refused with exit code 2, a message naming file:line:col, and no files written.
+// simulated chattering (analysis.json, predictions.csv, analysis.md, <run>_W.csv), its figures
+// scripts and data (figures/nyquist_<run>, figures/predicted_<sweep>; the tests pass
+// --no-plots: no gnuplot), and bad input refused with exit code 2, a message naming
+// file:line:col, and no files written.
 
 #include <gtest/gtest.h>
 
@@ -9,7 +11,10 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_support.h"
 
@@ -53,7 +58,8 @@ class Analyze : public ::testing::Test {
     return f;
   }
   vsclab_test::CliResult analyze(const fs::path& f) {
-    return vsclab_test::cli("analyze " + f.string() + " --out " + out().string() + " -q -j 2");
+    return vsclab_test::cli("analyze " + f.string() + " --out " + out().string() +
+                            " -q -j 2 --no-plots");
   }
   fs::path out() const { return dir_ / "out"; }
   /// Expects exit 2, `message` in the output and no output folder.
@@ -108,6 +114,83 @@ TEST_F(Analyze, PredictionsBesideTheSimulation) {
   EXPECT_EQ(std::count(w.begin(), w.end(), '\n'), 51) << w.substr(0, 200);
   EXPECT_EQ(w.rfind("omega_rad_s,magnitude,magnitude_db,phase_deg,real,imag\n", 0), 0u);
   EXPECT_FALSE(fs::exists(out() / "pi_W.csv"));
+}
+
+/// The rows of gnuplot index `index` of a .dat file (blocks separated by two blank lines),
+/// split at blanks; comment lines dropped.
+std::vector<std::vector<std::string>> dat_block(const std::string& text, int index) {
+  std::vector<std::vector<std::string>> rows;
+  int block = 0, blank = 0;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) {
+      if (++blank == 2) ++block;
+      continue;
+    }
+    blank = 0;
+    if (line[0] == '#' || block != index) continue;
+    std::istringstream fields(line);
+    rows.emplace_back();
+    for (std::string f; fields >> f;) rows.back().push_back(f);
+  }
+  return rows;
+}
+
+TEST_F(Analyze, FiguresNyquistAndPredictedAgainstSimulated) {
+  std::string text = kStudy;
+  text += R"(
+[[sweep]]
+name = "lag"
+base = "relay"
+signals = false
+grid = { "filter1.tau_s" = [0.05, 0.2] }
+)";
+  const auto r = analyze(study(text));
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(slurp(out() / "analysis.json"));
+  const fs::path fig = out() / "figures";
+  // A Nyquist figure for the named run with a describing function only (not pi, not the
+  // sweep's cases), and no PNG with --no-plots.
+  EXPECT_TRUE(fs::exists(fig / "nyquist_relay.gp"));
+  EXPECT_FALSE(fs::exists(fig / "nyquist_pi.dat"));
+  EXPECT_FALSE(fs::exists(fig / "nyquist_lag_000.dat"));
+  EXPECT_FALSE(fs::exists(fig / "nyquist_relay.png"));
+  const std::string gp = slurp(fig / "nyquist_relay.gp");
+  EXPECT_NE(gp.find("set output 'figures/nyquist_relay.png'"), std::string::npos) << gp;
+  // Blocks: W(jω), the relay's locus −1/N(a) = −πa/(4K) (K = 1: the negative real axis), the
+  // harmonic-balance solution, W(jΩ) at the LPRS frequency.
+  const std::string nyq = slurp(fig / "nyquist_relay.dat");
+  const auto locus = dat_block(nyq, 1);
+  ASSERT_FALSE(locus.empty()) << nyq.substr(0, 300);
+  for (const auto& row : locus) {
+    const double a = std::stod(row[0]);
+    EXPECT_NEAR(std::stod(row[1]), -std::numbers::pi * a / 4.0, 1e-12 * a) << a;
+    EXPECT_EQ(std::stod(row[2]), 0.0) << a;
+  }
+  // The solution sits on the locus at its amplitude: W(jω) = −1/N(a) there.
+  const auto& hb = j["runs"][0]["harmonic_balance"][0];
+  const auto sol = dat_block(nyq, 2);
+  ASSERT_EQ(sol.size(), 1u);
+  const double a = hb["amplitude"]["sigma"];
+  EXPECT_LT(rel(std::stod(sol[0][0]), -std::numbers::pi * a / 4.0), 1e-4) << sol[0][0];
+  EXPECT_LT(std::fabs(std::stod(sol[0][1])), 1e-4 * a);
+  EXPECT_EQ(dat_block(nyq, 3).size(), 1u);  // the LPRS point
+  // Predicted against simulated: the base (τ = 0.1 s) and its two cases, sorted by τ, with the
+  // values of analysis.json.
+  EXPECT_TRUE(fs::exists(fig / "predicted_lag.gp"));
+  const auto pts = dat_block(slurp(fig / "predicted_lag.dat"), 0);
+  ASSERT_EQ(pts.size(), 3u);
+  EXPECT_EQ(std::stod(pts[0][0]), 0.05);
+  EXPECT_EQ(std::stod(pts[1][0]), 0.1);
+  EXPECT_EQ(std::stod(pts[2][0]), 0.2);
+  const auto& relay = j["runs"][0];
+  EXPECT_EQ(std::stod(pts[1][1]), relay["harmonic_balance"][0]["frequency_hz"].get<double>());
+  EXPECT_EQ(std::stod(pts[1][2]), relay["lprs"][0]["frequency_hz"].get<double>());
+  EXPECT_EQ(std::stod(pts[1][3]), relay["simulated"]["sigma_frequency_hz"].get<double>());
+  EXPECT_EQ(std::stod(pts[1][4]), relay["harmonic_balance"][0]["amplitude"]["sigma"].get<double>());
+  EXPECT_EQ(std::stod(pts[1][6]), relay["simulated"]["sigma_amplitude"].get<double>());
+  EXPECT_EQ(pts[1][7], "1");  // the check passes, stable, within the (absent) saturation
+  EXPECT_FALSE(fs::exists(fig / "predicted_lag.png"));
 }
 
 TEST_F(Analyze, BadAnalysisTableRefusedAtItsKey) {
