@@ -91,6 +91,22 @@ std::string nyquist_locus_block(const DescribingFunction& df, double omega, doub
   return b;
 }
 
+/// The points of W strictly between w0 and w1 where the curve moves more than R/100 between them
+/// (a lightly damped mode turns W round a circle within one step of the grid), bisected in log ω
+/// up to 2^12 points per step; nothing while both ends are far outside the box.
+void nyquist_refined(const analysis::LinearPart& lp, double w0, double w1, double R, int depth,
+                     std::string& out) {
+  const cd v0 = lp.W(w0), v1 = lp.W(w1);
+  if (depth >= 12 || std::abs(v1 - v0) <= R / 100.0 ||
+      std::min(std::abs(v0), std::abs(v1)) > 10.0 * R)
+    return;
+  const double wm = std::sqrt(w0 * w1);
+  const cd vm = lp.W(wm);
+  nyquist_refined(lp, w0, wm, R, depth + 1, out);
+  out += fmt::format("{} {} {}\n", wm, vm.real(), vm.imag());
+  nyquist_refined(lp, wm, w1, R, depth + 1, out);
+}
+
 void write_nyquist(const fs::path& out, const RunAnalysis& r,
                    const analysis::HarmonicBalanceOptions& o, bool have_gnuplot,
                    std::vector<std::string>& produced) {
@@ -100,9 +116,10 @@ void write_nyquist(const fs::path& out, const RunAnalysis& r,
   const std::string name = "nyquist_" + r.name;
   Blocks b;
   std::string w = "# W(jw) with the hold's delay: omega_rad_s re im\n";
-  for (const double om : omega) {
-    const cd v = p.linear.W(om);
-    w += fmt::format("{} {} {}\n", om, v.real(), v.imag());
+  for (std::size_t k = 0; k < omega.size(); ++k) {
+    if (k) nyquist_refined(p.linear, omega[k - 1], omega[k], R, 0, w);
+    const cd v = p.linear.W(omega[k]);
+    w += fmt::format("{} {} {}\n", omega[k], v.real(), v.imag());
   }
   b.add(w, b.ref(name) + " using 2:3 with lines lw 1.5 lc rgb '#1f77b4' title 'W(jw)'");
   const std::vector<double> loci = locus_frequencies(r, omega[omega.size() / 2]);
