@@ -60,7 +60,12 @@ add_library(vsclab_studies
   src/tuning_figures.cpp
   src/tuning_report.cpp
   src/tuning.cpp
-  src/tune_command.cpp)
+  src/tune_command.cpp
+  src/analysis_config.cpp
+  src/run_analysis.cpp
+  src/analysis_outputs.cpp
+  src/analysis_figures.cpp
+  src/analyze_command.cpp)
 add_library(vsclab::studies ALIAS vsclab_studies)
 vsclab_warnings(vsclab_studies)
 set_target_properties(vsclab_studies PROPERTIES EXPORT_NAME studies)
