@@ -76,8 +76,8 @@ CLI::App* add_analyze_command(CLI::App& app, AnalyzeArgs& a) {
   return an;
 }
 
-/// The whole command line: global options and the subcommands `run`, `analyze`, `list`,
-/// `describe`.
+/// The whole command line: global options and the subcommands `run`, `tune`, `analyze`,
+/// `list`, `describe`.
 struct Commands {
   CLI::App* run;
   CLI::App* list;
