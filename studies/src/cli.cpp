@@ -10,6 +10,7 @@
 #include "analyze_command.h"
 #include "catalog_listing.h"
 #include "run_command.h"
+#include "tune_command.h"
 #include "vsclab/core/error.h"
 #include "vsclab/core/plugin.h"
 #include "vsclab/core/version.h"
@@ -23,6 +24,7 @@ namespace {
 struct CliArgs {
   std::vector<std::string> plugin_files;
   RunArgs run;
+  RunArgs tune;
   AnalyzeArgs analyze;
   std::string kind;  ///< list
   std::string name;  ///< describe
@@ -74,12 +76,13 @@ CLI::App* add_analyze_command(CLI::App& app, AnalyzeArgs& a) {
   return an;
 }
 
-/// The whole command line: global options and the subcommands `run`, `analyze`, `list`,
-/// `describe`.
+/// The whole command line: global options and the subcommands `run`, `tune`, `analyze`,
+/// `list`, `describe`.
 struct Commands {
   CLI::App* run;
   CLI::App* list;
   CLI::App* describe;
+  CLI::App* tune;
   CLI::App* analyze;
 };
 
@@ -91,7 +94,8 @@ Commands add_commands(CLI::App& app, CliArgs& a) {
                  "load a plug-in (a shared library with a VSCLAB_PLUGIN entry point) before "
                  "anything else; repeatable")
       ->allow_extra_args(false);
-  Commands c{add_run_command(app, a.run), nullptr, nullptr, add_analyze_command(app, a.analyze)};
+  Commands c{add_run_command(app, a.run), nullptr, nullptr, add_tune_command(app, a.tune),
+             add_analyze_command(app, a.analyze)};
   c.list = app.add_subcommand("list", "list the registered components");
   c.list
       ->add_option("kind", a.kind,
@@ -125,7 +129,7 @@ class PluginLoader {
 };
 
 /// The built-in catalog, the program's own components, then the plug-ins of --plugin and of the
-/// `plugins` key of `study` (the study file of `run` or `analyze`; "" for none).
+/// `plugins` key of `study` (the study file of `run`, `tune` or `analyze`; "" for none).
 Catalog make_catalog(const CliOptions& options, const CliArgs& a, const std::string& study) {
   Catalog catalog = make_builtin_catalog();
   catalog.set_origin(kLinkedOrigin);
@@ -157,12 +161,14 @@ int cli_main(int argc, char** argv, const CliOptions& options) {
   }
   try {
     const std::string study = cmd.run->parsed()       ? a.run.study_file
+                              : cmd.tune->parsed()    ? a.tune.study_file
                               : cmd.analyze->parsed() ? a.analyze.study_file
                                                       : std::string();
     const Catalog catalog = make_catalog(options, a, study);
     if (cmd.list->parsed()) list_components(catalog, a.kind);
     if (cmd.describe->parsed()) describe_component(catalog, a.name);
     if (cmd.run->parsed()) return run_command(a.run, catalog, options.transport, &argc, &argv);
+    if (cmd.tune->parsed()) return tune_command(a.tune, catalog);
     if (cmd.analyze->parsed()) return analyze_command(a.analyze, catalog);
     return 0;
   } catch (const ConfigError& e) {
