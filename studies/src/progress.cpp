@@ -69,12 +69,11 @@ void Progress::draw(bool force) {
   } else if (done_ == total_) {
     eta = fmt::format("done in {:.1f} s", elapsed);
   }
-  fmt::print(out_, "\r\033[K{}: {}/{} {} ({:.0f} %)  {:.1f} {}/s  {}{}{}{}", label_, done_, total_,
-             unit_,
-             total_ ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0,
-             rate, unit_, eta, failed_ ? fmt::format("  {} failed", failed_) : "",
-             resumed_ ? fmt::format("  ({} resumed)", resumed_) : "",
-             note_.empty() ? "" : "  " + note_);
+  fmt::print(
+      out_, "\r\033[K{}: {}/{} {} ({:.0f} %)  {:.1f} {}/s  {}{}{}{}", label_, done_, total_, unit_,
+      total_ ? 100.0 * static_cast<double>(done_) / static_cast<double>(total_) : 100.0, rate,
+      unit_, eta, failed_ ? fmt::format("  {} failed", failed_) : "",
+      resumed_ ? fmt::format("  ({} resumed)", resumed_) : "", note_.empty() ? "" : "  " + note_);
   std::fflush(out_);
   shown_ = true;
 }

@@ -16,9 +16,9 @@
 #include "report_config.h"
 #include "run_resolver.h"
 #include "study_file.h"
+#include "study_loader.h"
 #include "sweep_cases.h"
 #include "sweep_config.h"
-#include "study_loader.h"
 #include "tune_config.h"
 
 namespace vsclab {
