@@ -80,17 +80,7 @@ std::vector<std::vector<std::size_t>> plan_tasks(const PreparedStudy& ps, const 
     tasks.push_back({i});
     if (lanes) open.push_back(tasks.size() - 1);
   }
-  // A group whose blocks have no lane path runs case by case.
-  std::vector<std::vector<std::size_t>> out;
-  for (auto& g : tasks) {
-    std::vector<const Simulator*> cases;
-    for (std::size_t i : g) cases.push_back(&ps.simulators[i]);
-    if (g.size() > 1 && !Ensemble::make(cases, arch))
-      for (std::size_t i : g) out.push_back({i});
-    else
-      out.push_back(std::move(g));
-  }
-  return out;
+  return tasks;
 }
 
 /// What the workers of one execution share. run_case() is what each task of the pool calls.
@@ -113,7 +103,8 @@ class Executor {
   /// thread, or cancel). The first exception is kept for finish().
   void run_case(std::size_t i) noexcept;
   /// Simulates the runs `group` (2 … W cases that share an ensemble) in lockstep and keeps
-  /// their results, as run_case() would one by one.
+  /// their results, as run_case() would one by one (and case by case when a block of theirs has
+  /// no lane path).
   void run_group(const std::vector<std::size_t>& group) noexcept;
   /// After every task ran: rethrows the first exception, or completes the progress line and
   /// returns what this process did.
@@ -164,7 +155,10 @@ void Executor::run_group(const std::vector<std::size_t>& group) noexcept {
     for (std::size_t i : group) cases.push_back(&ps_.simulators[i]);
     const auto t0 = std::chrono::steady_clock::now();
     const auto ensemble = Ensemble::make(cases, arch_);
-    if (!ensemble) throw std::logic_error("vsclab: a planned ensemble cannot be made");
+    if (!ensemble) {  // a block without a lane path (a plug-in, the transfer function)
+      for (std::size_t i : group) run_case(i);
+      return;
+    }
     std::vector<RunResult> results = ensemble->run(opt_.cancel);
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
