@@ -6,72 +6,81 @@ find_package(CLI11 REQUIRED)
 find_package(Pagmo REQUIRED)
 
 add_library(vsclab_studies
-  src/builtin.cpp
-  src/case_layer.cpp
-  src/dotted_key.cpp
-  src/figure_config.cpp
-  src/key_location.cpp
-  src/layer.cpp
-  src/loop_builder.cpp
-  src/metric_set.cpp
-  src/report_config.cpp
-  src/run_key.cpp
-  src/run_resolver.cpp
-  src/source_resolver.cpp
-  src/component_table.cpp
-  src/study.cpp
-  src/study_file.cpp
-  src/sweep_cases.cpp
-  src/sweep_config.cpp
-  src/toml_reader.cpp
-  src/outcome.cpp
-  src/output_files.cpp
-  src/runner.cpp
-  src/run_plan.cpp
-  src/resume.cpp
-  src/process_share.cpp
-  src/run_execution.cpp
-  src/summary_json.cpp
-  src/study_outputs.cpp
-  src/figures.cpp
-  src/gnuplot.cpp
-  src/signal_figures.cpp
-  src/report.cpp
-  src/report_sweeps.cpp
-  src/report_text.cpp
-  src/case_record.cpp
-  src/journal.cpp
-  src/progress.cpp
-  src/sweep_random.cpp
-  src/sweep_table.cpp
-  src/cli.cpp
-  src/catalog_listing.cpp
-  src/run_command.cpp
-  src/tune_config.cpp
-  src/tune_objective.cpp
-  src/tuning_study.cpp
-  src/tuning_problem.cpp
-  src/tuning_batch.cpp
-  src/tuning_run.cpp
-  src/optimizer.cpp
-  src/optimizer_pagmo.cpp
-  src/tuned_study.cpp
-  src/tuning_outputs.cpp
-  src/tuning_figures.cpp
-  src/tuning_report.cpp
-  src/tuning.cpp
-  src/tune_command.cpp
-  src/analysis_config.cpp
-  src/run_analysis.cpp
-  src/analysis_outputs.cpp
-  src/analysis_figures.cpp
-  src/analyze_command.cpp)
+  # study files resolved into runs: the TOML layers, [defaults], extends, --set, the schemas
+  src/study/builtin.cpp
+  src/study/case_layer.cpp
+  src/study/dotted_key.cpp
+  src/study/figure_config.cpp
+  src/study/key_location.cpp
+  src/study/layer.cpp
+  src/study/loop_builder.cpp
+  src/study/metric_set.cpp
+  src/study/report_config.cpp
+  src/study/run_key.cpp
+  src/study/run_resolver.cpp
+  src/study/source_resolver.cpp
+  src/study/component_table.cpp
+  src/study/study.cpp
+  src/study/study_file.cpp
+  src/study/toml_reader.cpp
+  # sweeps: [[sweep]] tables, their grid and random cases, their tables and statistics
+  src/sweeps/sweep_cases.cpp
+  src/sweeps/sweep_config.cpp
+  src/sweeps/sweep_random.cpp
+  src/sweeps/sweep_table.cpp
+  # execution: the plan, the thread pool or transport, each case's record, journal and resume
+  src/execution/outcome.cpp
+  src/execution/runner.cpp
+  src/execution/run_plan.cpp
+  src/execution/resume.cpp
+  src/execution/process_share.cpp
+  src/execution/run_execution.cpp
+  src/execution/case_record.cpp
+  src/execution/journal.cpp
+  src/execution/progress.cpp
+  # outputs: summary.json, report.md, the figures (gnuplot)
+  src/outputs/output_files.cpp
+  src/outputs/summary_json.cpp
+  src/outputs/study_outputs.cpp
+  src/outputs/figures.cpp
+  src/outputs/gnuplot.cpp
+  src/outputs/signal_figures.cpp
+  src/outputs/report.cpp
+  src/outputs/report_sweeps.cpp
+  src/outputs/report_text.cpp
+  # `vsclab tune`: design variables, scenario sets, objectives, the optimizers (pagmo2), its files
+  src/tune/tune_config.cpp
+  src/tune/tune_objective.cpp
+  src/tune/tuning_study.cpp
+  src/tune/tuning_problem.cpp
+  src/tune/tuning_batch.cpp
+  src/tune/tuning_run.cpp
+  src/tune/optimizer.cpp
+  src/tune/optimizer_pagmo.cpp
+  src/tune/tuned_study.cpp
+  src/tune/tuning_outputs.cpp
+  src/tune/tuning_figures.cpp
+  src/tune/tuning_report.cpp
+  src/tune/tuning.cpp
+  src/tune/tune_command.cpp
+  # `vsclab analyze`: the chattering analysis of a study's runs, its files and figures
+  src/analyze/analysis_config.cpp
+  src/analyze/run_analysis.cpp
+  src/analyze/analysis_outputs.cpp
+  src/analyze/analysis_figures.cpp
+  src/analyze/analyze_command.cpp
+  # the command line: its options, `list`/`describe`, `run`
+  src/cli/cli.cpp
+  src/cli/catalog_listing.cpp
+  src/cli/run_command.cpp)
 add_library(vsclab::studies ALIAS vsclab_studies)
 vsclab_warnings(vsclab_studies)
 set_target_properties(vsclab_studies PROPERTIES EXPORT_NAME studies)
-target_include_directories(vsclab_studies PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(vsclab_studies
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  # The private headers, named by their layer: "sweeps/sweep_config.h".
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(vsclab_studies
   PUBLIC vsclab::core vsclab::plants vsclab::controllers
   PRIVATE Boost::headers CLI11::CLI11 Pagmo::pagmo tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)

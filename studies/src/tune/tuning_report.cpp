@@ -1,0 +1,154 @@
+#include "tune/tuning_report.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "tune/tuning_outputs.h"
+
+namespace vsclab {
+namespace {
+
+std::string num(double x) { return std::isnan(x) ? "—" : fmt::format("{:.6g}", x); }
+
+std::string summary_table(const TuningStudy& st, const std::vector<TuneRun>& runs) {
+  std::string r =
+      "| tune | optimizer | evaluations | training objective | validation objective | "
+      "validation median | validation p95 | validation worst | validation failures | "
+      "feasible (training) |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const TuneConfig& tc = st.tunes[i];
+    const Evaluation& e = runs[i].rows[runs[i].best].eval;
+    const auto& v = runs[i].validation_best;
+    r += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", tc.name, tc.optimizer,
+                     runs[i].rows.size(), num(e.objective), v ? num(v->objective) : "—",
+                     v ? num(v->median) : "—", v ? num(v->p95) : "—", v ? num(v->worst) : "—",
+                     v ? fmt::format("{}", v->failures) : "—", e.feasible() ? "yes" : "no");
+  }
+  return r + "\n";
+}
+
+std::string variables_table(const TuneConfig& tc, const TuneRun& run) {
+  std::string r = "| variable | bounds | scale | start | tuned |\n|---|---|---|---:|---:|\n";
+  for (std::size_t k = 0; k < tc.variables.size(); ++k) {
+    const DesignVariable& v = tc.variables[k];
+    r += fmt::format("| `{}` | [{}, {}] | {}{} | {} | {} |\n", v.key, v.min, v.max,
+                     v.log ? "log" : "linear", v.integer ? ", integer" : "",
+                     num(run.rows.front().values[k]), num(run.rows[run.best].values[k]));
+  }
+  return r + "\n";
+}
+
+/// One row of the side-by-side table: a value of the four evaluations.
+template <class F>
+std::string side_row(const std::string& label, const TuneRun& run, F value) {
+  const Evaluation *ts = &run.rows.front().eval, *tb = &run.rows[run.best].eval;
+  const Evaluation* vs = run.validation_start ? &*run.validation_start : nullptr;
+  const Evaluation* vb = run.validation_best ? &*run.validation_best : nullptr;
+  return fmt::format("| {} | {} | {} | {} | {} |\n", label, value(*ts), vs ? value(*vs) : "—",
+                     value(*tb), vb ? value(*vb) : "—");
+}
+
+std::string side_by_side(const TuneConfig& tc, const TuneRun& run) {
+  std::string r =
+      "| | start, training | start, validation | tuned, training | tuned, validation |\n"
+      "|---|---:|---:|---:|---:|\n";
+  r += side_row("scenarios", run,
+                [](const Evaluation& e) { return fmt::format("{}", e.scenarios); });
+  r += side_row("objective", run, [](const Evaluation& e) { return num(e.objective); });
+  for (std::size_t k = 0; k < tc.objective.size() && tc.objective.size() > 1; ++k)
+    r += side_row(statistic_label(tc.objective[k]), run,
+                  [k](const Evaluation& e) { return num(e.terms[k]); });
+  const std::string m = tc.objective.front().metric;
+  r += side_row("median " + m, run, [](const Evaluation& e) { return num(e.median); });
+  r += side_row("p95 " + m, run, [](const Evaluation& e) { return num(e.p95); });
+  r += side_row("worst " + m, run, [](const Evaluation& e) { return num(e.worst); });
+  for (std::size_t k = 0; k < tc.constraints.size(); ++k)
+    r += side_row(
+        fmt::format("{} (≤ {})", statistic_label(tc.constraints[k]), tc.constraints[k].bound), run,
+        [k](const Evaluation& e) { return num(e.constraints[k]); });
+  r += side_row("failed scenarios", run,
+                [](const Evaluation& e) { return fmt::format("{}", e.failures); });
+  r += side_row("feasible", run, [](const Evaluation& e) { return e.feasible() ? "yes" : "no"; });
+  return r + "\n";
+}
+
+/// The designs on the validation set: the start, the compared ones, the tuned one.
+std::string validation_table(const TuneConfig& tc, const TuneRun& run) {
+  if (!run.validation_best) return "";
+  const std::string m = tc.objective.front().metric;
+  std::string r = fmt::format(
+      "On the validation set ({} scenarios), `{}`:\n\n| design | values | objective | median | "
+      "p95 | worst | failed | feasible |\n|---|---|---:|---:|---:|---:|---:|---|\n",
+      run.validation_best->scenarios, m);
+  auto row = [&](const std::string& name, const std::vector<double>& v, const Evaluation& e) {
+    std::string vals;
+    for (std::size_t k = 0; k < v.size(); ++k)
+      vals += fmt::format("{}{} = {}", k ? ", " : "", tc.variables[k].key, num(v[k]));
+    r += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", name, vals, num(e.objective),
+                     num(e.median), num(e.p95), num(e.worst), e.failures,
+                     e.feasible() ? "yes" : "no");
+  };
+  row("start", run.rows.front().values, *run.validation_start);
+  for (std::size_t d = 0; d < tc.compare.size(); ++d)
+    row(tc.compare[d].name, tc.compare[d].values, run.validation_compare[d]);
+  row("tuned", run.rows[run.best].values, *run.validation_best);
+  return r + "\n";
+}
+
+std::string setup(const TuneConfig& tc, const TuneRun& run) {
+  std::string terms;
+  for (const auto& t : tc.objective)
+    terms += fmt::format("{}{}{}", terms.empty() ? "" : " + ",
+                         t.weight == 1.0 ? "" : fmt::format("{}·", t.weight), statistic_label(t));
+  std::string cons;
+  for (const auto& c : tc.constraints)
+    cons += fmt::format("{}{} ≤ {}", cons.empty() ? "" : ", ", statistic_label(c), c.bound);
+  std::size_t feasible = 0;
+  for (const auto& r : run.rows) feasible += r.eval.feasible() ? 1 : 0;
+  return fmt::format(
+      "Optimizer `{}`, budget {} evaluations in batches of {} (seed {}); {} evaluations made, "
+      "{} feasible; wall time of this invocation {:.1f} s (runs in the batches' journals are not "
+      "simulated again).\n\nTraining: sweep `{}` ({} scenarios); validation: {}.\n\n"
+      "Objective{}: {}; constraints: {} and no failed scenario, as a penalty of {} per unit of "
+      "violation and per failed scenario.\n\n",
+      tc.optimizer, tc.budget, tc.batch, tc.seed, run.rows.size(), feasible, run.wall_time_s,
+      tc.training, tc.training_runs.size(),
+      tc.validation.empty()
+          ? std::string("none")
+          : fmt::format("sweep `{}` ({} scenarios)", tc.validation, tc.validation_runs.size()),
+      tc.pareto() ? "s (each term one objective of the front)" : "", terms,
+      cons.empty() ? "none" : cons, tc.penalty);
+}
+
+}  // namespace
+
+std::string tuning_report(const TuningStudy& st, const std::vector<TuneRun>& runs,
+                          const std::vector<std::vector<std::string>>& figures) {
+  std::string r =
+      fmt::format("# Tuning: {}\n\n{}\n\n", st.prepared.study.name, st.prepared.study.description);
+  r += summary_table(st, runs);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const TuneConfig& tc = st.tunes[i];
+    const TuneRun& run = runs[i];
+    r += fmt::format("## Tune `{}`\n\n", tc.name) + setup(tc, run);
+    r += variables_table(tc, run) + side_by_side(tc, run) + validation_table(tc, run);
+    if (run.validation_best)
+      r += fmt::format(
+          "Generalization gap of the tuned design (validation − training objective): {}.\n\n",
+          num(run.validation_best->objective - run.rows[run.best].eval.objective));
+    if (tc.pareto())
+      r += fmt::format(
+          "Pareto front: {} non-dominated feasible designs in `{}/pareto.csv`; the "
+          "knee point (evaluation {}) is the tuned design.\n\n",
+          run.front.size(), tc.name, run.best);
+    r += fmt::format(
+        "Every evaluation: `{0}/evaluations.csv`; the tuned study: `{0}/tuned.toml`."
+        "\n\n",
+        tc.name);
+    for (const auto& f : figures[i]) r += fmt::format("![{}]({})\n\n", f, f);
+  }
+  return r;
+}
+
+}  // namespace vsclab
