@@ -18,6 +18,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(VsclabComponents)
+include(VsclabPch)
 include(GNUInstallDirs)
 if(BUILD_SHARED_LIBS)
   # Installed libraries find each other, and bin/vsclab finds them: lib/ relative to their own folder.
@@ -25,14 +26,14 @@ if(BUILD_SHARED_LIBS)
 endif()
 
 if(VSCLAB_SANITIZE)
-  add_compile_options(-fsanitize=${VSCLAB_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  # -g1: line tables only, all a sanitizer's stack trace needs (file:line of every frame); full
+  # debug information made the sanitizer build's objects and executables several times larger
+  # and slower to compile, link and start (docs/development.md).
+  add_compile_options(-fsanitize=${VSCLAB_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=${VSCLAB_SANITIZE})
 endif()
-if(VSCLAB_BUILD_FUZZERS)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "VSCLAB_BUILD_FUZZERS needs Clang (libFuzzer): configure with CXX=clang++")
-  endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for every library the fuzzers reach
+if(VSCLAB_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "VSCLAB_BUILD_FUZZERS needs Clang (libFuzzer): configure with CXX=clang++")
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -55,6 +56,13 @@ find_package(fmt REQUIRED)
 # inlining. Clang behaves this way by default.
 add_compile_options($<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 
+# A program or library records only the shared libraries it uses: a test of the blocks does not
+# load pagmo2 (with TBB and Boost.Serialization), whose static initialisation was most of the
+# start-up of every test process under the sanitizers (docs/development.md).
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_link_options(LINKER:--as-needed)
+endif()
+
 # Warnings for the project's own targets (a function, not a target: nothing to export).
 function(vsclab_warnings target)
   target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>
@@ -62,11 +70,20 @@ function(vsclab_warnings target)
     $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 endfunction()
 
+# With the fuzzers, libFuzzer's coverage instrumentation goes into every library they reach (and
+# the vsclab program), not into the tests and benchmarks, which do not need it.
+if(VSCLAB_BUILD_FUZZERS)
+  get_directory_property(vsclab_compile_options COMPILE_OPTIONS)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 add_subdirectory(core)
 add_subdirectory(plants)
 add_subdirectory(controllers)
 if(VSCLAB_BUILD_STUDIES)
   add_subdirectory(studies)
+endif()
+if(VSCLAB_BUILD_FUZZERS)
+  set_directory_properties(PROPERTIES COMPILE_OPTIONS "${vsclab_compile_options}")
 endif()
 if(VSCLAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)
