@@ -54,10 +54,11 @@ function(vsclab_lane_units target dir)
     return()
   endif()
   target_sources(${target} PRIVATE ${dir}/lanes_avx2.cpp ${dir}/lanes_avx512.cpp)
+  # Other target options than the rest of the target: no precompiled header (VsclabPch.cmake).
   set_source_files_properties(${dir}/lanes_avx2.cpp PROPERTIES
-    COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
+    COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off" SKIP_PRECOMPILE_HEADERS ON)
   set_source_files_properties(${dir}/lanes_avx512.cpp PROPERTIES
-    COMPILE_OPTIONS "-mavx512f;-mfma;-ffp-contract=off")
+    COMPILE_OPTIONS "-mavx512f;-mfma;-ffp-contract=off" SKIP_PRECOMPILE_HEADERS ON)
   # xsimd is header-only: its include directories, not its link interface (which names xtl).
   target_include_directories(${target} PRIVATE
     $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)

@@ -1,0 +1,38 @@
+# Precompiled headers for the project's own heavy targets (not installed: a build-time measure).
+#
+#   vsclab_precompile_headers(<target> [EIGEN] [GTEST] [TOML])
+#       gives <target> one precompiled header of the standard library headers and fmt that most
+#       of its units include, and optionally Eigen/Core, GoogleTest and toml++.
+#
+# Parsing those headers was most of the compile time of a unit (`g++ -fsyntax-only` of
+# <Eigen/Core> 1.2 s, <gtest/gtest.h> 1.2 s, <toml++/toml.h> 1.2 s, C++20's <functional> +
+# <variant> + <map> + <string> 0.5 s, against 2-3 s for a whole small unit at -O3;
+# docs/development.md has the figures). A target gets its own precompiled header (Clang refuses
+# one made with other definitions), so only targets with many units use one. The per-ISA lane
+# units are compiled with other target options and skip it (vsclab_lane_units()).
+#
+# VSCLAB_PCH=OFF builds without them. CI's shared-library stage does, so that a unit that misses
+# an include it needs (and compiles only through the precompiled header) still fails CI.
+option(VSCLAB_PCH "Use precompiled headers for the project's heavy targets" ON)
+
+set(VSCLAB_PCH_STD <algorithm> <array> <cmath> <cstddef> <cstdint> <functional> <limits> <map>
+    <memory> <optional> <span> <stdexcept> <string> <string_view> <utility> <variant> <vector>
+    <fmt/format.h>)
+
+function(vsclab_precompile_headers target)
+  if(NOT VSCLAB_PCH)
+    return()
+  endif()
+  cmake_parse_arguments(PARSE_ARGV 1 arg "EIGEN;GTEST;TOML" "" "")
+  set(headers ${VSCLAB_PCH_STD})
+  if(arg_EIGEN)
+    list(APPEND headers <Eigen/Core>)
+  endif()
+  if(arg_GTEST)
+    list(APPEND headers <gtest/gtest.h>)
+  endif()
+  if(arg_TOML)
+    list(APPEND headers <toml++/toml.h>)
+  endif()
+  target_precompile_headers(${target} PRIVATE ${headers})
+endfunction()
