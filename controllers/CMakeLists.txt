@@ -1,12 +1,12 @@
 add_library(vsclab_controllers)
 add_library(vsclab::controllers ALIAS vsclab_controllers)
 vsclab_warnings(vsclab_controllers)
-set_target_properties(vsclab_controllers PROPERTIES EXPORT_NAME controllers)
+set_target_properties(vsclab_controllers PROPERTIES EXPORT_NAME controllers DEFINE_SYMBOL "")
 target_include_directories(vsclab_controllers PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vsclab_controllers PUBLIC vsclab::core PRIVATE fmt::fmt)
-vsclab_precompile_headers(vsclab_controllers)
+vsclab_precompile_headers(vsclab_controllers VSCLAB)
 
 # One line per controller: the file defines vsclab::builtin::register_<name>(Catalog&).
 vsclab_component(vsclab_controllers vsc2 src/suboptimal_2vsc.cpp)

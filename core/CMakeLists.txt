@@ -38,7 +38,10 @@ add_library(vsclab_core
 )
 add_library(vsclab::core ALIAS vsclab_core)
 vsclab_warnings(vsclab_core)
-set_target_properties(vsclab_core PROPERTIES EXPORT_NAME core OUTPUT_NAME vsclab_core)
+# DEFINE_SYMBOL "" (here and in the other libraries): no vsclab_core_EXPORTS macro in a shared
+# build (nothing reads it), so static and shared builds compile the same objects and CI's shared
+# stage reuses the static build's (.ci/run).
+set_target_properties(vsclab_core PROPERTIES EXPORT_NAME core OUTPUT_NAME vsclab_core DEFINE_SYMBOL "")
 # The version header, generated from project(vsclab VERSION ...): the one place it is written.
 set(VSCLAB_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/generated/include)
 configure_file(version.h.in ${VSCLAB_GENERATED_INCLUDE}/vsclab/core/version.h @ONLY)
@@ -52,7 +55,7 @@ target_compile_features(vsclab_core PUBLIC cxx_std_20)  # public headers use std
 target_link_libraries(vsclab_core PUBLIC Eigen3::Eigen PRIVATE Boost::headers fmt::fmt ${CMAKE_DL_LIBS})
 target_compile_definitions(vsclab_core PUBLIC VSCLAB_HAVE_LANES=$<BOOL:${VSCLAB_HAVE_LANES}>)
 vsclab_lane_units(vsclab_core src)
-vsclab_precompile_headers(vsclab_core EIGEN)
+vsclab_precompile_headers(vsclab_core VSCLAB EIGEN)
 
 # Generic blocks: one file and one line each.
 vsclab_component(vsclab_core integrator src/integrator.cpp)

@@ -1,7 +1,7 @@
 add_library(vsclab_plants)
 add_library(vsclab::plants ALIAS vsclab_plants)
 vsclab_warnings(vsclab_plants)
-set_target_properties(vsclab_plants PROPERTIES EXPORT_NAME plants)
+set_target_properties(vsclab_plants PROPERTIES EXPORT_NAME plants DEFINE_SYMBOL "")
 target_include_directories(vsclab_plants PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -13,4 +13,4 @@ vsclab_component(vsclab_plants double_integrator src/double_integrator.cpp)
 vsclab_generate_registration(vsclab_plants register_plants)
 
 vsclab_lane_units(vsclab_plants src)
-vsclab_precompile_headers(vsclab_plants EIGEN)
+vsclab_precompile_headers(vsclab_plants VSCLAB EIGEN)

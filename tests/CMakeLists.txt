@@ -1,5 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include(VsclabSuiteTests)
+option(VSCLAB_CTEST_PER_SUITE
+  "One CTest test per GoogleTest suite instead of one per test (cmake/VsclabSuiteTests.cmake)" OFF)
 
 # vsclab_test(<name> <sources...>): one GoogleTest executable, its tests registered with CTest.
 function(vsclab_test name)
@@ -9,7 +12,11 @@ function(vsclab_test name)
   target_compile_definitions(${name} PRIVATE
     VSCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     VSCLAB_CLI="$<TARGET_FILE:vsclab>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(VSCLAB_CTEST_PER_SUITE)
+    vsclab_suite_tests(${name})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 add_subdirectory(core)
