@@ -43,8 +43,11 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME Tools.CompareResultsByName
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/test_compare_results.py)
   # The docs check (tests/tools/check_docs.py): README.md and docs/*.md against the tree and the
-  # CLI's --help.
+  # CLI's --help; and its self-test, which injects faults into a copy of the pages.
   add_test(NAME Tools.DocsCheck
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/check_docs.py
+                   --vsclab $<TARGET_FILE:vsclab> --root ${PROJECT_SOURCE_DIR})
+  add_test(NAME Tools.DocsCheckFindsInjectedFaults
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/test_check_docs.py
                    --vsclab $<TARGET_FILE:vsclab> --root ${PROJECT_SOURCE_DIR})
 endif()
