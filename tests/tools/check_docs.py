@@ -32,7 +32,10 @@ Three checks, each problem printed as `FILE:LINE: message`; the exit code is 1 i
      (`summary.json`, `report.md`, `tuned.toml`) are mostly files that a study writes, and are
      not checked.
    A `:LINE` or `:LINE-LINE` suffix (in a link: `#LN` or `#LN-LM`) must name lines that exist.
-   Link anchors to headings are not checked.
+   A link's anchor into a markdown page (`sweeps.md#threads`, `#file-paths`) must be the anchor
+   of one of its headings, made as GitHub makes it: lower case, every character that is not a
+   letter, digit, `_`, `-` or space dropped, spaces turned into `-`, and `-1`, `-2`, ... added
+   to repeated ones.
    The tree is walked on disk, without .git, the top-level build*/ and results/ folders and
    examples/*/build/ (the ignored folders).
 
@@ -262,13 +265,30 @@ def check_code_span(tree, span, where, problems):
     return checked
 
 
+def heading_anchors(path):
+    """The anchors of a markdown file's headings (GitHub's rule, see the docstring)."""
+    with open(path, encoding="utf-8") as f:
+        text = f.read()
+    seen, out = {}, set()
+    for block in split_blocks(text):
+        m = re.match(r"^#{1,6}\s+(.*?)\s*#*\s*$", block[2]) if block[0] == "text" else None
+        if not m:
+            continue
+        slug = re.sub(r"[^\w\- ]", "", m.group(1).lower()).replace(" ", "-")
+        n = seen.get(slug, 0)
+        seen[slug] = n + 1
+        out.add(slug if n == 0 else f"{slug}-{n}")
+    return out
+
+
 def check_link(tree, page, target, where, problems):
-    if not target or target.startswith("#") or re.match(r"^[a-z][a-z0-9+.-]*:", target):
+    if not target or re.match(r"^[a-z][a-z0-9+.-]*:", target):
         return 0
     if not re.fullmatch(r"[A-Za-z0-9_.+\-/#%~]+", target):
         return 0  # not a link target (markdown-looking text such as [x](z/μ) in a formula)
     path, _, anchor = target.partition("#")
-    rel = os.path.normpath(os.path.join(os.path.dirname(page), path)).replace(os.sep, "/")
+    rel = os.path.normpath(os.path.join(os.path.dirname(page), path or os.path.basename(page)))
+    rel = rel.replace(os.sep, "/")
     problems.seen(*where, f"link `{target}`")
     if rel.startswith("../") or rel == "..":
         problems.add(*where, f"link `{target}` leaves the repository")
@@ -279,6 +299,10 @@ def check_link(tree, page, target, where, problems):
     m = LINK_LINES.fullmatch(anchor)
     if m and not rel.endswith(".md"):
         check_lines(tree, rel, m.group(1), m.group(2), where, problems)
+    elif anchor and rel.endswith(".md") and os.path.isfile(tree.real(rel)):
+        if anchor not in heading_anchors(tree.real(rel)):
+            problems.add(*where, f"link `{target}`: {rel} has no heading with the anchor "
+                                 f"#{anchor}")
     return 1
 
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Checks check_docs.py: the unmodified README.md and docs/ pass, and a copy of them with one
 fault injected fails, naming the file, the line and the fault: a stale path, a `file:line` past
-the file's end, a stale link, an unknown option in a `vsclab` command block, an unknown
+the file's end, a stale link or anchor, an unknown option in a `vsclab` command block, an unknown
 subcommand, and an option left out of docs/cli.md.
 
     test_check_docs.py --vsclab PATH [--root SRC]
@@ -92,6 +92,15 @@ def main():
     code, out, line = injected("docs/sweeps.md", "See [the old page](no_such_page.md).\n")
     expect(code == 1 and f"docs/sweeps.md:{line}: link `no_such_page.md`" in out,
            "a stale link fails", out)
+
+    # An anchor that no heading has, on another page and on the same page.
+    code, out, line = injected("docs/cli.md", "See [threads](sweeps.md#threads), "
+                               "[gone](sweeps.md#no-such-heading) and [here](#no-such-either).\n")
+    expect(code == 1 and f"docs/cli.md:{line}: link `sweeps.md#no-such-heading`: docs/sweeps.md "
+           "has no heading" in out, "a stale anchor fails", out)
+    expect(f"docs/cli.md:{line}: link `#no-such-either`: docs/cli.md has no heading" in out,
+           "a stale anchor on the same page fails", out)
+    expect("sweeps.md#threads`" not in out, "an existing anchor passes", out)
 
     # Output paths are not repository paths (the allow-rule).
     code, out, _ = injected("docs/sweeps.md", "Written to `results/robustness/summary.json` and "
