@@ -45,4 +45,8 @@ function(vsclab_precompile_headers target)
     list(APPEND headers <toml++/toml.h>)
   endif()
   target_precompile_headers(${target} PRIVATE ${headers})
+  # Through a precompiled header, GCC 12 reports libstdc++'s own -Wstringop-overflow false
+  # positives (std::string's operator+ inlined), which it keeps quiet in a system header; the
+  # code is the same (objdump -d of sweep_table.cpp's object with and without the header).
+  target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-overflow>)
 endfunction()

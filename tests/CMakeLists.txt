@@ -3,11 +3,15 @@ include(GoogleTest)
 include(VsclabSuiteTests)
 option(VSCLAB_CTEST_PER_SUITE
   "One CTest test per GoogleTest suite instead of one per test (cmake/VsclabSuiteTests.cmake)" OFF)
+# CI's sanitizer stage compiles the tests' own code at -O0 (the libraries they exercise stay at
+# the build type's level): it is not where the time of a test goes, and -O0 compiles faster.
+set(VSCLAB_TEST_COMPILE_OPTIONS "" CACHE STRING "Extra compile options of the test executables")
 
 # vsclab_test(<name> <sources...>): one GoogleTest executable, its tests registered with CTest.
 function(vsclab_test name)
   add_executable(${name} ${ARGN})
   vsclab_warnings(${name})
+  target_compile_options(${name} PRIVATE ${VSCLAB_TEST_COMPILE_OPTIONS})
   target_link_libraries(${name} PRIVATE vsclab::studies GTest::gtest_main fmt::fmt)
   target_compile_definitions(${name} PRIVATE
     VSCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

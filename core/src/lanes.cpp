@@ -31,7 +31,7 @@ const char* to_string(LaneArch arch) {
 
 LaneArch best_lane_arch() {
   LaneArch best = LaneArch::Scalar;
-#if defined(__x86_64__) && defined(VSCLAB_HAVE_LANES)
+#if defined(__x86_64__) && VSCLAB_HAVE_LANES  // 0 or 1 (core/CMakeLists.txt), never undefined
   __builtin_cpu_init();
   if (__builtin_cpu_supports("avx2")) best = LaneArch::Avx2;
   if (__builtin_cpu_supports("avx512f")) best = LaneArch::Avx512;
