@@ -176,16 +176,34 @@ TEST_F(coreCsvWriter, LargeFilesAreComplete) {
   EXPECT_EQ(std::strtod(lines.back()[0].c_str(), nullptr), kRows - 1.0);
 }
 
-TEST_F(coreCsvWriter, IdenticalRowsGiveIdenticalFiles) {
+TEST_F(coreCsvWriter, IdenticalRowsGiveTheExpectedText) {
+  // Each run writes the same bytes, and those bytes are the text written out here by hand: the
+  // shortest decimal that reads back to the same double (0.1 + 0.2 is the double just above
+  // 0.3, 0.30000000000000004; 1/3 and 2/3 need 16 significant digits; 1.1 * 1.1 is
+  // 1.2100000000000002), integral values without a decimal point, and -0, inf, nan.
   auto write = [&](const fs::path& p) {
     CsvWriter w(p);
-    w.begin({"t", "v"});
-    for (int i = 0; i < 5000; ++i) w.row(std::vector<double>{i * 1e-4, std::exp(-1e-3 * i)});
+    w.begin({"t", "v", "w"});
+    w.row(std::vector<double>{0.0, 1.0, -0.0});
+    w.row(std::vector<double>{0.25, -0.5, 0.1 + 0.2});
+    w.row(std::vector<double>{0.5, 1.0 / 3.0, 2.0 / 3.0});
+    w.row(std::vector<double>{1.1 * 1.1, -42.0, 1024.0});
+    w.row(std::vector<double>{std::numeric_limits<double>::infinity(),
+                              -std::numeric_limits<double>::infinity(),
+                              std::numeric_limits<double>::quiet_NaN()});
     w.end();
   };
+  const std::string expected =
+      "t,v,w\n"
+      "0,1,-0\n"
+      "0.25,-0.5,0.30000000000000004\n"
+      "0.5,0.3333333333333333,0.6666666666666666\n"
+      "1.2100000000000002,-42,1024\n"
+      "inf,-inf,nan\n";
   write(dir_ / "a.csv");
   write(dir_ / "b.csv");
-  EXPECT_EQ(slurp(dir_ / "a.csv"), slurp(dir_ / "b.csv"));
+  EXPECT_EQ(slurp(dir_ / "a.csv"), expected);
+  EXPECT_EQ(slurp(dir_ / "b.csv"), expected);
 }
 
 TEST_F(coreCsvWriter, UnwritablePathThrowsAtBegin) {
