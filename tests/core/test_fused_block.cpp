@@ -1,16 +1,23 @@
 // The fused evaluation hook (block.h, fused_block.h): for every block of the built-in catalog,
 // with its defaults, evaluate() gives the same bits as output() and derivatives() called
 // separately, with both outputs requested or one at a time; a block that overrides only
-// do_output and do_derivatives (as a plug-in may) gets the default fused hook, which calls them.
+// do_output and do_derivatives (as a plug-in may) gets the default fused hook, which calls them;
+// and the simple built-in blocks give the values of their equations worked out by hand.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "vsclab/core/actuators/second_order.h"
 #include "vsclab/core/catalog.h"
 #include "vsclab/core/filter.h"
+#include "vsclab/core/filters/first_order_lag.h"
+#include "vsclab/plants/double_integrator.h"
+#include "vsclab/plants/mass_spring_damper.h"
 #include "vsclab/studies/builtin.h"
 
 namespace vsclab {
@@ -58,6 +65,53 @@ TEST(coreFusedBlock, BuiltinBlocksGiveTheSeparateCallsBits) {
     expect_same_as_separate_calls(*cat.actuators.create(name), "actuator " + name);
   for (const auto& [name, e] : cat.filters.entries())
     expect_same_as_separate_calls(*cat.filters.create(name), "filter " + name);
+}
+
+/// evaluate(), output() and derivatives() of `b` at (t, x, u), each against y and ẋ worked out
+/// by hand from the block's equations.
+void expect_hand_values(const ContinuousBlock& b, std::vector<double> x, std::vector<double> u,
+                        const std::vector<double>& y_hand, const std::vector<double>& dx_hand,
+                        const std::string& what) {
+  const double t = 0.3;
+  std::vector<double> y(y_hand.size(), -7.0), dx(dx_hand.size(), -7.0);
+  auto expect_near = [&](const std::vector<double>& got, const std::vector<double>& hand,
+                         const char* call) {
+    ASSERT_EQ(got.size(), hand.size());
+    for (std::size_t i = 0; i < got.size(); ++i)
+      EXPECT_NEAR(got[i], hand[i], 1e-12 * (1.0 + std::abs(hand[i])))
+          << what << " " << call << " [" << i << "]";
+  };
+  b.evaluate(t, x.data(), u.data(), y.data(), dx.data());
+  expect_near(y, y_hand, "evaluate y");
+  expect_near(dx, dx_hand, "evaluate dx");
+  std::fill(y.begin(), y.end(), -7.0);
+  std::fill(dx.begin(), dx.end(), -7.0);
+  b.output(t, x, u, y);
+  b.derivatives(t, x, u, dx);
+  expect_near(y, y_hand, "output");
+  expect_near(dx, dx_hand, "derivatives");
+}
+
+TEST(coreFusedBlock, BuiltinBlocksGiveTheirEquationsByHand) {
+  // Mass–spring–damper, m ẍ + c ẋ + k x = u + d, with m = 2, c = 3, k = 5, d = 0.5 at
+  // x = 0.2, ẋ = −0.4, u = 1.5:  ẍ = (1.5 + 0.5 − 3·(−0.4) − 5·0.2)/2 = (2 + 1.2 − 1)/2 = 1.1.
+  expect_hand_values(MassSpringDamper({.mass_kg = 2.0,
+                                       .damping_N_s_per_m = 3.0,
+                                       .stiffness_N_per_m = 5.0,
+                                       .disturbance_N = 0.5}),
+                     {0.2, -0.4}, {1.5}, {0.2}, {-0.4, 1.1}, "mass_spring_damper");
+  // Double integrator, ẋ1 = x2, ẋ2 = b u, y = (x1, x2), with b = 4 at x = (0.3, −0.7),
+  // u = 0.25:  ẋ = (−0.7, 4·0.25) = (−0.7, 1).
+  expect_hand_values(DoubleIntegrator({.gain = 4.0}), {0.3, -0.7}, {0.25}, {0.3, -0.7}, {-0.7, 1.0},
+                     "double_integrator");
+  // Second-order actuator, f̈ = ω_n² (K u − f) − 2ζω_n ḟ, with ω_n = 10, ζ = 0.5, K = 2 at
+  // f = 0.1, ḟ = 0.4, u = 0.3:  f̈ = 100·(0.6 − 0.1) − 2·0.5·10·0.4 = 50 − 4 = 46.
+  expect_hand_values(SecondOrderActuator({.omega_n_rad_s = 10.0, .zeta = 0.5, .gain = 2.0}),
+                     {0.1, 0.4}, {0.3}, {0.1}, {0.4, 46.0}, "second_order");
+  // First-order lag, ẋ = (K u − x)/τ, y = x, with τ = 0.5, K = 3 at x = 0.2, u = 0.4:
+  // ẋ = (1.2 − 0.2)/0.5 = 2.
+  expect_hand_values(FirstOrderLag({.tau_s = 0.5, .gain = 3.0}), {0.2}, {0.4}, {0.2}, {2.0},
+                     "first_order_lag");
 }
 
 TEST(coreFusedBlock, TwoHookBlockGetsTheDefaultFusedHook) {
