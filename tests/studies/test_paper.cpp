@@ -1,10 +1,13 @@
-// The paper study (studies/paper.toml) against the acceptance figures of the case study:
-// Test 1 ≤ 0.15 N and second-order shrinking of the band with h, Test 2 ≤ 1 N, Test 3 within the
-// noise level except near the main resonance, no loss of contact, the passive pantograph worse.
+// The paper study (studies/paper.toml) against the figures the paper prints and the acceptance
+// figures of the case study: Test 1's RMS deviation at the paper's ±0.04 N, its band ≤ 0.15 N
+// and second-order shrinking of the band with h, Test 2's band at the paper's ±1 N, Test 3 within
+// the noise level except near the main resonance, no loss of contact, the passive pantograph
+// worse; and summary.json's metrics, which must satisfy the identities between them.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -64,9 +67,28 @@ TEST_F(PaperStudy, HasTheRunsTheSummaryPromises) {
   for (const auto& r : j["runs"]) {
     names.push_back(r["name"]);
     EXPECT_EQ(r["status"], "ok") << r["name"];
-    for (const char* k : {"max_abs_error", "rms_error", "mean_force", "std_force", "min_force",
-                          "max_force", "contact_loss_fraction"})
+    // summary.json holds the run's metrics, as computed (JSON numbers read back exactly).
+    const Metrics& mm = m(r["name"]);
+    const auto metric = [&](const char* k) {
       EXPECT_TRUE(r["metrics"][k].is_number()) << r["name"] << " " << k;
+      const double v = r["metrics"][k].is_number() ? r["metrics"][k].get<double>() : NAN;
+      EXPECT_EQ(v, mm.value(k)) << r["name"] << " " << k;
+      return v;
+    };
+    const double band = metric("max_abs_error"), rms = metric("rms_error"),
+                 mean = metric("mean_force"), sd = metric("std_force"), lo = metric("min_force"),
+                 hi = metric("max_force"), loss = metric("contact_loss_fraction");
+    // Identities of statistics of the same samples of λ, with e = λ − 100 N:
+    //  - max |e| = max(max λ − 100, 100 − min λ);
+    //  - RMS(e)² = σ(λ)² + (mean λ − 100)² (the mean square about 100 is the variance plus the
+    //    squared offset of the mean), to 1e-4 relative: a sample standard deviation (÷ (n − 1))
+    //    differs from the population one by ~1/(2n), n ≥ 20000 samples here;
+    //  - min λ ≤ mean λ ≤ max λ, and a contact loss (λ = 0) only where min λ = 0.
+    EXPECT_DOUBLE_EQ(band, std::max(hi - 100.0, 100.0 - lo)) << r["name"];
+    EXPECT_NEAR(rms, std::hypot(sd, mean - 100.0), 1e-4 * rms) << r["name"];
+    EXPECT_LE(lo, mean) << r["name"];
+    EXPECT_LE(mean, hi) << r["name"];
+    EXPECT_EQ(loss > 0.0, lo == 0.0) << r["name"];
   }
   EXPECT_EQ(names, (std::vector<std::string>{"test1", "test2", "test3", "literal19", "test1_h50us",
                                              "test1_h25us", "passive"}));
@@ -74,7 +96,14 @@ TEST_F(PaperStudy, HasTheRunsTheSummaryPromises) {
 }
 
 TEST_F(PaperStudy, Test1IdealActuator) {
-  EXPECT_LE(m("test1").max_abs_error, 0.15);  // paper: ±0.04 N
+  // Paper, Section III, Test 1 (Fig. 4): "F_ref = 100 N (±0.04 N)". Printed to one significant
+  // digit, ±0.04 N stands for a deviation in [0.035, 0.045) N. The run's RMS deviation is inside
+  // that; its worst sample (max |e|, 0.102 N at t = 2.04 s) is 2.5 times it, so the paper's
+  // figure can only be the typical deviation (docs/pantograph.md, "Test 1").
+  EXPECT_GE(m("test1").rms_error, 0.035);
+  EXPECT_LT(m("test1").rms_error, 0.045);
+  // The band, max |e|, has no figure in the paper: 0.15 N is the project's acceptance figure.
+  EXPECT_LE(m("test1").max_abs_error, 0.15);
   EXPECT_EQ(m("test1").value("contact_loss_fraction"), 0.0);
   EXPECT_NEAR(m("test1").value("mean_force"), 100.0, 0.01);
 }
@@ -89,7 +118,11 @@ TEST_F(PaperStudy, Test1BandShrinksAsHSquared) {
 }
 
 TEST_F(PaperStudy, Test2PrecompensatedActuator) {
-  EXPECT_LE(m("test2").max_abs_error, 1.0);  // paper: ±1 N
+  // Paper, Section III, Test 2 (Fig. 5): "y_ref = 100 N (±1 N)": the band is within 1 N and,
+  // the figure being printed to one significant digit, at least 0.5 N (a smaller one would be
+  // ±0.x N).
+  EXPECT_LE(m("test2").max_abs_error, 1.0);
+  EXPECT_GE(m("test2").max_abs_error, 0.5);
   EXPECT_EQ(m("test2").value("contact_loss_fraction"), 0.0);
   EXPECT_GT(m("test2").max_abs_error, m("test1").max_abs_error);  // "a small detriment"
 }
