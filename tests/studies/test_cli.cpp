@@ -199,6 +199,66 @@ TEST_F(Cli, ValidStudyWritesCompleteResults) {
   EXPECT_TRUE(j["runs"][0]["metrics"]["max_abs_error"].is_number());
   EXPECT_TRUE(j["runs"][0]["metrics"]["rms_error"].is_number());
   EXPECT_EQ(j["runs"][0]["files"]["signals"], "r.csv");
+  // The CSV (docs/metrics.md, "CSV signals"): a header of the chain's signals, then the
+  // pantograph's aux signals, and one row per step, decimation 1: 0.2 s / 1e-4 s + 1 = 2001 rows.
+  std::ifstream csv(out / "r.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  EXPECT_EQ(line,
+            "t,reference,y_measured,y,command,filter1,actuator,plant_input,speed_m_s,speed_kmh,"
+            "position_m,span_position_m,mc_kg,bc_N_s_per_m,kc_N_per_m,x_c_m,x2_m,x3_m");
+  std::size_t rows = 0;
+  std::string last;
+  while (std::getline(csv, line)) ++rows, last = line;
+  EXPECT_EQ(rows, 2001u);
+  EXPECT_EQ(last.substr(0, last.find(',')), "0.2");
+}
+
+TEST_F(Cli, RunAtRestWritesTheResultsKnownByHand) {
+  // The mass–spring–damper ẍ = (u + d − c ẋ − k x)/m with its defaults (m = 1, c = 2, k = 100,
+  // d = 0), started at x = 1 m, ẋ = 0 under the constant force u = 100 N: ẍ = (100 − 100)/1 = 0
+  // exactly, so x stays 1 at every RK4 stage, and y = x = 1. Against the reference 0.75 the error
+  // is 0.25 at every step: max |e| = RMS = 0.25, and the output's mean 1, spread 0, min = max = 1.
+  // The step 2⁻⁷ s over 0.5 s is 64 steps, recorded at k = 0, 8, …, 64: 9 rows, t = k/128, all
+  // exact in binary and in the shortest decimal form.
+  const fs::path f = dir_ / "rest.toml";
+  std::ofstream(f) << "[study]\nname = \"rest\"\n\n[[run]]\nname = \"still\"\nt_end_s = 0.5\n"
+                      "step_s = 0.0078125\ndecimation = 8\nreference = 0.75\n"
+                      "plant = { type = \"mass_spring_damper\", x0_m = 1.0 }\n"
+                      "controller = { type = \"passive\", u0 = 100.0 }\n"
+                      "actuator = { type = \"ideal_gain\" }\n";
+  const Result r = run_study(f);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const fs::path out = dir_ / "out";
+  std::stringstream csv;
+  csv << std::ifstream(out / "still.csv").rdbuf();
+  EXPECT_EQ(csv.str(),
+            "t,reference,y_measured,y,command,actuator,plant_input\n"
+            "0,0.75,1,1,100,100,100\n"
+            "0.0625,0.75,1,1,100,100,100\n"
+            "0.125,0.75,1,1,100,100,100\n"
+            "0.1875,0.75,1,1,100,100,100\n"
+            "0.25,0.75,1,1,100,100,100\n"
+            "0.3125,0.75,1,1,100,100,100\n"
+            "0.375,0.75,1,1,100,100,100\n"
+            "0.4375,0.75,1,1,100,100,100\n"
+            "0.5,0.75,1,1,100,100,100\n");
+  const auto j = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  ASSERT_EQ(j["runs"].size(), 1u);
+  const auto& m = j["runs"][0]["metrics"];
+  EXPECT_EQ(j["runs"][0]["status"], "ok");
+  EXPECT_EQ(m["max_abs_error"], 0.25);
+  EXPECT_EQ(m["rms_error"], 0.25);
+  EXPECT_EQ(m["mean_output"], 1.0);
+  EXPECT_EQ(m["std_output"], 0.0);
+  EXPECT_EQ(m["min_output"], 1.0);
+  EXPECT_EQ(m["max_output"], 1.0);
+  // The command is the constant 100 N: RMS 100, no variation; every step k = 0 … 64 of the
+  // 0.5 s window is a metrics sample.
+  EXPECT_EQ(m["command_rms"], 100.0);
+  EXPECT_EQ(m["command_tv_per_s"], 0.0);
+  EXPECT_EQ(m["eval_samples"], 65.0);
+  EXPECT_EQ(m["eval_duration_s"], 0.5);
 }
 
 TEST_F(Cli, TypoInAKeyIsRefusedWithASuggestion) {
