@@ -96,18 +96,24 @@ std::shared_ptr<const Controller> smc(double K, double phi = 0.0) {
 /// Prints every solution of the harmonic balance and asserts the one nearest the simulated
 /// frequency: stable, and within 10 % and 25 % if its filtering check passes. Returns whether
 /// that check passes.
+/// The harmonic-balance solution nearest the simulated frequency (null if there is none).
+const analysis::Oscillation* nearest_harmonic_balance(const Predictions& p, const Measured& s) {
+  const analysis::Oscillation* nearest = nullptr;
+  auto distance = [&](const analysis::Oscillation& x) {
+    return std::fabs(std::log(x.omega_rad_s / s.omega_rad_s));
+  };
+  for (const analysis::Oscillation& o : p.harmonic_balance)
+    if (!nearest || distance(o) < distance(*nearest)) nearest = &o;
+  return nearest;
+}
+
 bool check_harmonic_balance(const Case& c, const Predictions& p, const Measured& s) {
   EXPECT_FALSE(p.harmonic_balance.empty()) << c.name;
-  const analysis::Oscillation* nearest = nullptr;
-  for (const analysis::Oscillation& o : p.harmonic_balance) {
+  for (const analysis::Oscillation& o : p.harmonic_balance)
     report(c.name, "harmonic balance", o.omega_rad_s, o.sigma_amplitude, s,
            fmt::format("filtering {:.3f} {}, {}", o.filtering.ratio,
                        o.filtering.passes ? "passes" : "fails", o.stable ? "stable" : "unstable"));
-    auto distance = [&](const analysis::Oscillation& x) {
-      return std::fabs(std::log(x.omega_rad_s / s.omega_rad_s));
-    };
-    if (!nearest || distance(o) < distance(*nearest)) nearest = &o;
-  }
+  const analysis::Oscillation* nearest = nearest_harmonic_balance(p, s);
   if (!nearest) return false;
   EXPECT_TRUE(nearest->stable) << c.name;
   const bool accurate = rel(nearest->omega_rad_s, s.omega_rad_s) <= 0.10 &&
@@ -224,7 +230,14 @@ TEST(analysisPredictions, SuperTwistingWithAnActuatorLag) {
   const Predictions p = analysis::analyse(Simulator(c.loop, c.run));
   const Measured s = c.simulate();
   ASSERT_GE(s.crossings, 10);
-  check_harmonic_balance(c, p, s);
+  EXPECT_FALSE(check_harmonic_balance(c, p, s));  // docs/chattering.md: "filtering 0.133 fails"
+  // The accuracy docs/chattering.md §7 tabulates for this loop: ω +0.50 %, a +0.22 %, printed to
+  // 0.01 %, so |error| < 0.505 % and < 0.225 %; and the filtering ratio 0.133, printed to 0.001.
+  const analysis::Oscillation* hb = nearest_harmonic_balance(p, s);
+  ASSERT_NE(hb, nullptr);
+  EXPECT_LT(rel(hb->omega_rad_s, s.omega_rad_s), 0.00505);
+  EXPECT_LT(rel(hb->sigma_amplitude, s.amplitude), 0.00225);
+  EXPECT_NEAR(hb->filtering.ratio, 0.133, 0.0005);
 }
 
 TEST(analysisPredictions, SampledRelayChattersFromTheSamplingAlone) {
