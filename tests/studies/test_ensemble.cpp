@@ -1,8 +1,9 @@
 // Ensemble stepping (ensemble.h): W cases of one chain stepped in lockstep give, case by case,
-// the bits of each case's own scalar run — on the robustness study's cases (random catenaries,
-// speeds, Test 3's noise, every controller), on compare.toml's HGO ε × h sweep (lanes that
-// diverge among lanes that do not), for AVX2 (4 lanes) and AVX-512 (8) where the CPU has them;
-// and cases that cannot share a pass are refused.
+// the bits of each case's own scalar run — every metric, the exceedance list and the error
+// profile entry by entry (both switched on and non-empty) — on the robustness study's cases
+// (random catenaries, speeds, Test 3's noise, its controllers), on compare.toml's HGO ε × h
+// sweep (lanes that diverge among lanes that do not), for AVX2 (4 lanes) and AVX-512 (8) where
+// the CPU has them; and cases that cannot share a pass are refused.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -26,8 +27,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-PreparedStudy load(const std::string& name) {
-  return load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / (name + ".toml"), builtin_catalog());
+/// The study `name` of studies/, with the exceedance list and the error profile switched on.
+PreparedStudy load(const std::string& name, const std::string& exceed_band,
+                   const std::string& profile_window_s) {
+  return load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / (name + ".toml"), builtin_catalog(),
+                    {"all.exceed_band=" + exceed_band, "all.profile_window_s=" + profile_window_s});
 }
 
 std::vector<LaneArch> archs() {
@@ -56,8 +60,37 @@ void expect_same(const Simulator& sim, const RunResult& a, const RunResult& b,
     EXPECT_EQ(std::bit_cast<std::uint64_t>(a.metrics.aux_at_max[i]),
               std::bit_cast<std::uint64_t>(b.metrics.aux_at_max[i]))
         << what << ": aux " << a.metrics.aux_names[i];
-  EXPECT_EQ(a.metrics.exceedances.size(), b.metrics.exceedances.size()) << what;
-  EXPECT_EQ(a.metrics.profile.size(), b.metrics.profile.size()) << what;
+  const auto same = [&](double x, double y, const std::string& field) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(x), std::bit_cast<std::uint64_t>(y))
+        << what << ": " << field << " " << x << " vs " << y;
+  };
+  const auto same_aux = [&](const std::vector<double>& x, const std::vector<double>& y,
+                            const std::string& field) {
+    ASSERT_EQ(x.size(), y.size()) << what << ": " << field;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      same(x[i], y[i], field + "." + a.metrics.aux_names.at(i));
+  };
+  ASSERT_EQ(a.metrics.exceedances.size(), b.metrics.exceedances.size()) << what;
+  for (std::size_t i = 0; i < a.metrics.exceedances.size(); ++i) {
+    const Exceedance &x = a.metrics.exceedances[i], &y = b.metrics.exceedances[i];
+    const std::string at = "exceedance " + std::to_string(i);
+    same(x.t_start_s, y.t_start_s, at + " t_start_s");
+    same(x.t_end_s, y.t_end_s, at + " t_end_s");
+    same(x.t_peak_s, y.t_peak_s, at + " t_peak_s");
+    same(x.peak_abs_error, y.peak_abs_error, at + " peak_abs_error");
+    same_aux(x.aux_at_peak, y.aux_at_peak, at + " aux_at_peak");
+  }
+  ASSERT_EQ(a.metrics.profile.size(), b.metrics.profile.size()) << what;
+  for (std::size_t i = 0; i < a.metrics.profile.size(); ++i) {
+    const ProfileWindow &x = a.metrics.profile[i], &y = b.metrics.profile[i];
+    const std::string at = "profile window " + std::to_string(i);
+    same(x.t_start_s, y.t_start_s, at + " t_start_s");
+    same(x.t_end_s, y.t_end_s, at + " t_end_s");
+    same(x.t_peak_s, y.t_peak_s, at + " t_peak_s");
+    same(x.max_abs_error, y.max_abs_error, at + " max_abs_error");
+    same(x.rms_error, y.rms_error, at + " rms_error");
+    same_aux(x.aux_at_peak, y.aux_at_peak, at + " aux_at_peak");
+  }
 }
 
 /// Runs `idx` (indices into the study's runs, compatible) as ensembles of at most W cases and
@@ -79,9 +112,18 @@ int check(const PreparedStudy& ps, const std::vector<std::size_t>& idx, LaneArch
     ++ensembles;
     const std::vector<RunResult> lanes = e->run();
     EXPECT_EQ(lanes.size(), group.size());
-    for (std::size_t j = 0; j < group.size() && j < lanes.size(); ++j)
-      expect_same(*group[j], group[j]->run(), lanes[j],
-                  std::string(to_string(arch)) + " " + ps.study.runs[idx[start + j]].name);
+    for (std::size_t j = 0; j < group.size() && j < lanes.size(); ++j) {
+      const std::string what =
+          std::string(to_string(arch)) + " " + ps.study.runs[idx[start + j]].name;
+      const RunResult alone = group[j]->run();
+      // The exceedance list and the error profile are switched on for every case checked, and
+      // each has entries: their comparison below is not vacuous.
+      if (alone.ok) {
+        EXPECT_FALSE(alone.metrics.exceedances.empty()) << what;
+        EXPECT_FALSE(alone.metrics.profile.empty()) << what;
+      }
+      expect_same(*group[j], alone, lanes[j], what);
+    }
   }
   return ensembles;
 }
@@ -96,7 +138,7 @@ std::vector<std::size_t> runs_named(const PreparedStudy& ps, const std::string& 
 
 TEST(Ensemble, RobustnessCasesGiveTheirScalarBits) {
   if (archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
-  const PreparedStudy ps = load("robustness");
+  const PreparedStudy ps = load("robustness", "0.5", "0.5");
   // Every base of the sweep (one controller each): its first 8 cases, which differ in the
   // catenary's draw, the speed and the noise seed.
   std::map<std::string, std::vector<std::size_t>> by_controller;
@@ -117,7 +159,7 @@ TEST(Ensemble, RobustnessCasesGiveTheirScalarBits) {
 
 TEST(Ensemble, DivergingLanesFailAsTheirScalarRunsAndTheOthersGoOn) {
   if (archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
-  const PreparedStudy ps = load("compare");
+  const PreparedStudy ps = load("compare", "0.5", "0.5");
   // hgo_eps_h: ε × h (h the inner key); the five cases at h = 1e-4 share a pass, and the ones
   // with ε = 3e-5 and 1e-5 diverge there.
   const std::vector<std::size_t> all = runs_named(ps, "hgo_eps_h_");
@@ -132,7 +174,7 @@ TEST(Ensemble, DivergingLanesFailAsTheirScalarRunsAndTheOthersGoOn) {
 }
 
 TEST(Ensemble, CasesThatCannotSharePassesAreRefused) {
-  const PreparedStudy ps = load("compare");
+  const PreparedStudy ps = load("compare", "0", "0");
   const std::vector<std::size_t> hgo = runs_named(ps, "hgo_eps_h_");
   ASSERT_GE(hgo.size(), 2u);
   const Simulator& a = ps.simulators[hgo[0]];
@@ -168,6 +210,8 @@ t_end_s = 0.6
 step_s = 1e-4
 reference = 100.0
 t_eval_start_s = 0.2
+exceed_band = 2.0
+profile_window_s = 0.1
 plant = { type = "pantograph", t_ramp_s = 0.0, v_max_m_s = 55.0 }
 saturation = { upper = 0.0 }
 actuator = { type = "second_order" }
