@@ -2,7 +2,8 @@
 // the bits of each case's own scalar run — every metric, the exceedance list and the error
 // profile entry by entry (both switched on and non-empty) — on the robustness study's cases
 // (random catenaries, speeds, Test 3's noise, its controllers), on compare.toml's HGO ε × h
-// sweep (lanes that diverge among lanes that do not), for AVX2 (4 lanes) and AVX-512 (8) where
+// sweep (lanes that diverge among lanes that do not), on every built-in controller with every
+// plant that has a lane path (ensemble_coverage.toml), for AVX2 (4 lanes) and AVX-512 (8) where
 // the CPU has them; and cases that cannot share a pass are refused.
 
 #include <gtest/gtest.h>
@@ -185,6 +186,40 @@ TEST(Ensemble, CasesThatCannotSharePassesAreRefused) {
   for (const LaneArch arch : archs()) EXPECT_EQ(Ensemble::make(two, arch), nullptr);
   const std::vector<const Simulator*> one{&a};
   EXPECT_EQ(Ensemble::make(one, LaneArch::Scalar), nullptr);
+}
+
+// Every built-in controller (the implicit laws included) on every plant with a lane path (kLanes:
+// the pantograph, the mass-spring-damper, the double integrator), exceedances and profiles on
+// (tests/studies/data/ensemble_coverage.toml): each base's 8 cases, which differ in the plant's
+// coefficients, the band and the noise seed, in lanes and alone.
+TEST(Ensemble, EveryControllerOnEveryLanePlantGivesItsScalarBits) {
+  if (archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
+  const PreparedStudy ps = load_study(
+      fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / "ensemble_coverage.toml",
+      builtin_catalog());
+  const std::vector<std::string> lane_plants{"double_integrator", "mass_spring_damper",
+                                             "pantograph"};
+  // Every built-in plant has a lane path today. A new one fails here: add it to the study if it
+  // has a lane path, or say here why it is left out.
+  EXPECT_EQ(builtin_catalog().plants.names(), lane_plants);
+  std::map<std::pair<std::string, std::string>, std::vector<std::size_t>> by_pair;
+  for (std::size_t i = 0; i < ps.study.runs.size(); ++i) {
+    const RunConfig& r = ps.study.runs[i];
+    if (!r.sweep.empty()) by_pair[{r.plant.type, r.controller.type}].push_back(i);
+  }
+  // The study holds every pair, and only those: a controller added to the catalog fails here
+  // until it is added to the study.
+  const std::vector<std::string> controllers = builtin_catalog().controllers.names();
+  ASSERT_EQ(controllers.size(), 8u);
+  for (const std::string& plant : lane_plants)
+    for (const std::string& controller : controllers)
+      EXPECT_EQ(by_pair.count({plant, controller}), 1u) << plant << " with " << controller;
+  EXPECT_EQ(by_pair.size(), lane_plants.size() * controllers.size());
+  for (const LaneArch arch : archs())
+    for (const auto& [pair, g] : by_pair) {
+      ASSERT_EQ(g.size(), 8u) << pair.first << " with " << pair.second;
+      EXPECT_EQ(check(ps, g, arch), 8 / lane_width(arch)) << pair.first << " with " << pair.second;
+    }
 }
 
 /// Every file of a folder (the journal aside: it holds wall times), by relative path.
