@@ -13,6 +13,6 @@ add_executable(vsclab_bench
   fused_test2.cpp
   alloc_counter.cpp)
 vsclab_warnings(vsclab_bench)
-vsclab_precompile_headers(vsclab_bench VSCLAB)
+vsclab_precompile_headers(vsclab_bench)
 target_link_libraries(vsclab_bench PRIVATE vsclab::studies benchmark::benchmark fmt::fmt)
 target_compile_definitions(vsclab_bench PRIVATE VSCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,10 +1,11 @@
 # Precompiled headers for the project's own heavy targets (not installed: a build-time measure).
 #
-#   vsclab_precompile_headers(<target> [VSCLAB] [EIGEN] [GTEST] [TOML])
+#   vsclab_precompile_headers(<target> [EIGEN] [GTEST] [TOML])
 #       gives <target> one precompiled header of the standard library headers and fmt that most
-#       of its units include; VSCLAB adds the core headers of the loop (closed_loop.h,
-#       simulator.h, catalog.h and what they include), EIGEN <Eigen/Core>, GTEST GoogleTest and
-#       TOML toml++.
+#       of its units include; EIGEN adds <Eigen/Core>, GTEST GoogleTest and TOML toml++.
+#
+# A longer list (twice the standard headers, and the core loop headers) compiled the Release
+# build in the same time (555 s against 554 s summed over units), so the short one stays.
 #
 # Parsing those headers was most of the compile time of a unit (`g++ -fsyntax-only` of
 # <Eigen/Core> 1.2 s, <gtest/gtest.h> 1.2 s, <toml++/toml.h> 1.2 s, C++20's <functional> +
@@ -18,23 +19,16 @@
 # headers by the SDK check's example.
 option(VSCLAB_PCH "Use precompiled headers for the project's heavy targets" ON)
 
-set(VSCLAB_PCH_STD <algorithm> <array> <atomic> <cassert> <chrono> <cmath> <complex> <cstddef>
-    <cstdint> <cstdio> <cstring> <filesystem> <fstream> <functional> <iomanip>
-    <limits> <map> <memory> <mutex> <numeric> <optional> <set> <span> <sstream> <stdexcept>
-    <string> <string_view> <thread> <tuple> <type_traits> <unordered_map> <utility> <variant>
-    <vector> <fmt/format.h>)
-# Angle brackets: found on the include path (a quoted name would be a path in this folder).
-set(VSCLAB_PCH_CORE <vsclab/core/closed_loop.h> <vsclab/core/simulator.h> <vsclab/core/catalog.h>)
+set(VSCLAB_PCH_STD <algorithm> <array> <cmath> <cstddef> <cstdint> <functional> <limits> <map>
+    <memory> <optional> <span> <stdexcept> <string> <string_view> <utility> <variant> <vector>
+    <fmt/format.h>)
 
 function(vsclab_precompile_headers target)
   if(NOT VSCLAB_PCH)
     return()
   endif()
-  cmake_parse_arguments(PARSE_ARGV 1 arg "VSCLAB;EIGEN;GTEST;TOML" "" "")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "EIGEN;GTEST;TOML" "" "")
   set(headers ${VSCLAB_PCH_STD})
-  if(arg_VSCLAB)
-    list(APPEND headers ${VSCLAB_PCH_CORE})
-  endif()
   if(arg_EIGEN)
     list(APPEND headers <Eigen/Core>)
   endif()

@@ -6,7 +6,7 @@ target_include_directories(vsclab_controllers PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vsclab_controllers PUBLIC vsclab::core PRIVATE fmt::fmt)
-vsclab_precompile_headers(vsclab_controllers VSCLAB)
+vsclab_precompile_headers(vsclab_controllers)
 
 # One line per controller: the file defines vsclab::builtin::register_<name>(Catalog&).
 vsclab_component(vsclab_controllers vsc2 src/suboptimal_2vsc.cpp)

@@ -55,7 +55,7 @@ target_compile_features(vsclab_core PUBLIC cxx_std_20)  # public headers use std
 target_link_libraries(vsclab_core PUBLIC Eigen3::Eigen PRIVATE Boost::headers fmt::fmt ${CMAKE_DL_LIBS})
 target_compile_definitions(vsclab_core PUBLIC VSCLAB_HAVE_LANES=$<BOOL:${VSCLAB_HAVE_LANES}>)
 vsclab_lane_units(vsclab_core src)
-vsclab_precompile_headers(vsclab_core VSCLAB EIGEN)
+vsclab_precompile_headers(vsclab_core EIGEN)
 
 # Generic blocks: one file and one line each.
 vsclab_component(vsclab_core integrator src/integrator.cpp)

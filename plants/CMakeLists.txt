@@ -13,4 +13,4 @@ vsclab_component(vsclab_plants double_integrator src/double_integrator.cpp)
 vsclab_generate_registration(vsclab_plants register_plants)
 
 vsclab_lane_units(vsclab_plants src)
-vsclab_precompile_headers(vsclab_plants VSCLAB EIGEN)
+vsclab_precompile_headers(vsclab_plants EIGEN)

@@ -74,7 +74,7 @@ add_library(vsclab_studies
   src/cli/catalog_listing.cpp
   src/cli/run_command.cpp)
 add_library(vsclab::studies ALIAS vsclab_studies)
-vsclab_precompile_headers(vsclab_studies VSCLAB TOML)
+vsclab_precompile_headers(vsclab_studies TOML)
 vsclab_warnings(vsclab_studies)
 set_target_properties(vsclab_studies PROPERTIES EXPORT_NAME studies DEFINE_SYMBOL "")
 target_include_directories(vsclab_studies

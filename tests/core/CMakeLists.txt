@@ -11,7 +11,7 @@ vsclab_test(test_core
   test_spectrum.cpp
   test_fused_block.cpp
 )
-vsclab_precompile_headers(test_core VSCLAB GTEST)
+vsclab_precompile_headers(test_core GTEST)
 vsclab_test(test_simulator
   test_simulator.cpp
 )
@@ -36,4 +36,4 @@ vsclab_test(test_analysis
   test_analysis_predictions.cpp
   ${PROJECT_SOURCE_DIR}/examples/custom_controller/twisting.cpp
 )
-vsclab_precompile_headers(test_analysis VSCLAB GTEST EIGEN)
+vsclab_precompile_headers(test_analysis GTEST EIGEN)

@@ -17,7 +17,7 @@ vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugi
   test_sweeps.cpp test_study_loader.cpp test_linked_cli.cpp test_general_loop.cpp test_textbook.cpp
   test_signal_figures.cpp test_tuning.cpp test_ensemble.cpp)
 target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json)
-vsclab_precompile_headers(test_studies VSCLAB GTEST)
+vsclab_precompile_headers(test_studies GTEST)
 # `vsclab analyze` (issue #16): its own executable.
 vsclab_test(test_analyze test_analyze.cpp)
 target_link_libraries(test_analyze PRIVATE nlohmann_json::nlohmann_json)
