@@ -93,9 +93,6 @@ std::shared_ptr<const Controller> smc(double K, double phi = 0.0) {
   return std::make_shared<FirstOrderSmc>(FirstOrderSmcParams{.K = K, .phi = phi, .u0 = 0.0});
 }
 
-/// Prints every solution of the harmonic balance and asserts the one nearest the simulated
-/// frequency: stable, and within 10 % and 25 % if its filtering check passes. Returns whether
-/// that check passes.
 /// The harmonic-balance solution nearest the simulated frequency (null if there is none).
 const analysis::Oscillation* nearest_harmonic_balance(const Predictions& p, const Measured& s) {
   const analysis::Oscillation* nearest = nullptr;
@@ -107,6 +104,9 @@ const analysis::Oscillation* nearest_harmonic_balance(const Predictions& p, cons
   return nearest;
 }
 
+/// Prints every solution of the harmonic balance and asserts the one nearest the simulated
+/// frequency: stable, and within 10 % and 25 % if its filtering check passes. Returns whether
+/// that check passes.
 bool check_harmonic_balance(const Case& c, const Predictions& p, const Measured& s) {
   EXPECT_FALSE(p.harmonic_balance.empty()) << c.name;
   for (const analysis::Oscillation& o : p.harmonic_balance)
