@@ -24,6 +24,7 @@ add_library(vsclab_core
   src/ensemble.cpp
   src/linearize.cpp
   src/describing_function.cpp
+  src/analysis/linalg.cpp
   src/analysis/linear_part.cpp
   src/analysis/frequency_band.cpp
   src/analysis/frequency_data.cpp

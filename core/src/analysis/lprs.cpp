@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "grid_roots.h"
 #include "propagator.h"
@@ -136,8 +135,8 @@ std::complex<double> lprs_point(const StateSpace& ss, double omega, double tau) 
             0.25 * std::numbers::pi * sigma_at(orbit, C, -tau)};
   }
   const MatrixXd Ainv = lu.inverse();
-  const MatrixXd Eh = (ss.A * theta).exp(), Ef = (ss.A * period).exp();
-  const MatrixXd Ed = (ss.A * (theta - tau)).exp();
+  const MatrixXd Eh = detail::expm(ss.A * theta), Ef = detail::expm(ss.A * period);
+  const MatrixXd Ed = detail::expm(ss.A * (theta - tau));
   const double re = -0.5 * C.dot((Ainv + period * (I - Ef).partialPivLu().solve(Ed)) * B);
   const double im = 0.25 * std::numbers::pi *
                     C.dot((I + Eh).partialPivLu().solve((I + Eh - 2.0 * Ed) * (Ainv * B)));

@@ -5,7 +5,8 @@
 /// the block matrix [[A, B], [0, 0]] t (Van Loan), which needs no inverse of A (integrators).
 
 #include <Eigen/Core>
-#include <unsupported/Eigen/MatrixFunctions>
+
+#include "linalg.h"
 
 namespace vsclab::analysis::detail {
 
@@ -18,7 +19,7 @@ struct Propagator {
     Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n + 1, n + 1);
     M.topLeftCorner(n, n) = A * t;
     M.topRightCorner(n, 1) = B * t;
-    const Eigen::MatrixXd X = M.exp();
+    const Eigen::MatrixXd X = expm(M);
     return {X.topLeftCorner(n, n), X.topRightCorner(n, 1)};
   }
   Eigen::VectorXd step(const Eigen::VectorXd& x, double u) const { return E * x + G * u; }

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -35,7 +34,7 @@ RelayOrbitStability relay_orbit_stability(const StateSpace& ss, double omega, do
   if (!(std::fabs(cv) > 1e-12 * C.cwiseAbs().dot(v.cwiseAbs())))
     throw ConfigError("relay orbit stability: sigma crosses the section tangentially (C v = 0)");
   s.jacobian = -(I - v * C / cv) * half.E;
-  const Eigen::VectorXcd mu = s.jacobian.eigenvalues();
+  const Eigen::VectorXcd mu = detail::eigenvalues(s.jacobian);
   s.multipliers.assign(mu.begin(), mu.end());
   std::sort(s.multipliers.begin(), s.multipliers.end(),
             [](auto a, auto b) { return std::abs(a) > std::abs(b); });

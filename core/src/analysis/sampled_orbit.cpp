@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -174,7 +173,7 @@ std::vector<SampledOrbit> sampled_orbits(const LinearPart& lp, const Controller&
   SampledLoop loop(lp, law, offset, o);
   const auto phi =
       detail::Propagator::over(lp.to_outputs.A, lp.to_outputs.B.col(0), lp.sample_period_s).E;
-  const double rho = phi.rows() == 0 ? 0.0 : phi.eigenvalues().cwiseAbs().maxCoeff();
+  const double rho = phi.rows() == 0 ? 0.0 : detail::eigenvalues(phi).cwiseAbs().maxCoeff();
   MatrixXd phi_n = MatrixXd::Identity(phi.rows(), phi.cols());
   std::vector<SampledOrbit> out;
   for (int n = 1; n <= o.max_half_period; ++n) {

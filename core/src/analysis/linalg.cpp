@@ -1,0 +1,12 @@
+#include "linalg.h"
+
+#include <Eigen/Eigenvalues>
+#include <unsupported/Eigen/MatrixFunctions>
+
+namespace vsclab::analysis::detail {
+
+Eigen::MatrixXd expm(const Eigen::MatrixXd& M) { return M.exp(); }
+
+Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& M) { return M.eigenvalues(); }
+
+}  // namespace vsclab::analysis::detail
