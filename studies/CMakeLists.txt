@@ -86,7 +86,9 @@ add_library(vsclab_studies
   # the command line: its options, `list`/`describe`, `run`
   src/cli/cli.cpp
   src/cli/catalog_listing.cpp
-  src/cli/run_command.cpp)
+  src/cli/run_command.cpp
+  src/cli/search_command.cpp
+  src/cli/stop_signals.cpp)
 add_library(vsclab::studies ALIAS vsclab_studies)
 vsclab_precompile_headers(vsclab_studies TOML)
 vsclab_warnings(vsclab_studies)

@@ -32,6 +32,18 @@ struct CliArgs {
   std::string name;  ///< describe
 };
 
+/// The options `run`, `tune` and `falsify` share, up to -j (each adds its own after them).
+void add_study_options(CLI::App& cmd, RunArgs& a, const std::string& study, const std::string& out,
+                       const std::string& set, const std::string& quiet,
+                       const std::string& threads) {
+  cmd.add_option("study", a.study_file, study)->required();
+  cmd.add_option("--out,-o", a.out_dir, out);
+  cmd.add_option("--set,-s", a.sets, set)->allow_extra_args(false);
+  cmd.add_flag("--no-plots", a.no_plots, "write figure scripts but do not call gnuplot");
+  cmd.add_flag("--quiet,-q", a.quiet, quiet);
+  cmd.add_option("--threads,-j", a.threads, threads)->check(CLI::Range(1, 1024));
+}
+
 CLI::App* add_run_command(CLI::App& app, RunArgs& a) {
   auto* run = app.add_subcommand(
       "run",
@@ -40,18 +52,12 @@ CLI::App* add_run_command(CLI::App& app, RunArgs& a) {
       "study, run again into the same folder, resumes: the runs its journal records are not "
       "simulated again. Under mpirun the runs are shared among the processes.");
   run->alias("sweep");
-  run->add_option("study", a.study_file, "study file (TOML)")->required();
-  run->add_option("--out,-o", a.out_dir, "output folder (default: results/<study name>)");
-  run->add_option("--set,-s", a.sets,
-                  "override a study key, validated like the file: defaults.<key>=V, all.<key>=V "
-                  "or <run>.<key>=V (e.g. test1.controller.V=2500); repeatable")
-      ->allow_extra_args(false);
-  run->add_flag("--no-plots", a.no_plots, "write figure scripts but do not call gnuplot");
-  run->add_flag("--quiet,-q", a.quiet, "no per-run lines on stdout and no progress line on stderr");
-  run->add_option("--threads,-j", a.threads,
-                  "worker threads (default: one per hardware thread; under mpirun: the hardware "
-                  "threads shared among the node's processes)")
-      ->check(CLI::Range(1, 1024));
+  add_study_options(*run, a, "study file (TOML)", "output folder (default: results/<study name>)",
+                    "override a study key, validated like the file: defaults.<key>=V, "
+                    "all.<key>=V or <run>.<key>=V (e.g. test1.controller.V=2500); repeatable",
+                    "no per-run lines on stdout and no progress line on stderr",
+                    "worker threads (default: one per hardware thread; under mpirun: the "
+                    "hardware threads shared among the node's processes)");
   run->add_flag("--no-ensemble", a.no_ensemble,
                 "step every sweep case on its own (default: cases without signals that share a "
                 "chain are stepped W at a time in SIMD lanes, with the same results)");
@@ -59,6 +65,39 @@ CLI::App* add_run_command(CLI::App& app, RunArgs& a) {
                 "do not resume: simulate every run even if an interrupted run left a journal in "
                 "the folder");
   return run;
+}
+
+/// `tune` and `falsify`: the same options (search_command.h).
+CLI::App* add_search_command(CLI::App& app, RunArgs& a, const std::string& name,
+                             const std::string& description, const std::string& sections,
+                             const std::string& suffix, const std::string& fresh) {
+  auto* cmd = app.add_subcommand(name, description);
+  add_study_options(*cmd, a, "study file (TOML) with " + sections + " sections",
+                    "output folder (default: results/<study name>_" + suffix + ")",
+                    "override a study key, as for `run`",
+                    "no lines on stdout and no progress line on stderr",
+                    "worker threads (default: one per hardware thread)");
+  cmd->add_flag("--fresh", a.fresh, fresh);
+  return cmd;
+}
+
+CLI::App* add_tune_command(CLI::App& app, RunArgs& a) {
+  return add_search_command(
+      app, a, "tune",
+      "tune a study's design variables ([[tune]] sections, docs/tuning.md): every design's "
+      "scenarios run as cases on all cores; writes <out>/<tune>/evaluations.csv, tuned.toml, "
+      "figures and <out>/tuning.md. Interrupted, run again into the same folder: it resumes.",
+      "[[tune]]", "tuning", "do not resume: remove the tunes' folders first");
+}
+
+CLI::App* add_falsify_command(CLI::App& app, RunArgs& a) {
+  return add_search_command(
+      app, a, "falsify",
+      "search a sweep's uncertainty box for the scenario that breaks a design ([[falsify]] "
+      "sections, docs/falsification.md), with a random-draw baseline on the same budget; "
+      "writes <out>/<falsify>/evaluations.csv, worst.toml, worst/ and <out>/falsify.md. "
+      "Interrupted, run again into the same folder: it resumes.",
+      "[[falsify]]", "falsify", "do not resume: remove the sections' folders first");
 }
 
 CLI::App* add_analyze_command(CLI::App& app, AnalyzeArgs& a) {

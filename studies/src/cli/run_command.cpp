@@ -3,13 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
-#include <csignal>
 #include <filesystem>
 #include <memory>
 #include <thread>
 
 #include "analyze/report_predictions.h"
+#include "cli/stop_signals.h"
 #include "vsclab/studies/progress.h"
 #include "vsclab/studies/runner.h"
 #include "vsclab/studies/study.h"
@@ -18,20 +17,6 @@ namespace vsclab {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop.store(true); }
-
-/// SIGINT/SIGTERM ask the running study to stop cleanly; a second signal kills as usual.
-void install_signal_handlers() {
-  g_stop.store(false);
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sa.sa_flags = SA_RESETHAND;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-}
 
 RunOptions run_options(const RunArgs& a, CaseTransport* transport) {
   const bool rank0 = !transport || transport->rank() == 0;
@@ -44,7 +29,6 @@ RunOptions run_options(const RunArgs& a, CaseTransport* transport) {
   opt.threads = a.threads > 0 ? a.threads : std::max(1, hw / per_node);
   opt.fresh = a.fresh;
   opt.ensemble = !a.no_ensemble;
-  opt.cancel = &g_stop;
   opt.transport = transport;
   return opt;
 }
@@ -99,7 +83,7 @@ int run_command(const RunArgs& a, const Catalog& catalog, const TransportFactory
   RunOptions opt = run_options(a, transport.get());
   if (rank0) opt.report_predictions = report_predictions(ps);
   if (!opt.quiet) print_start(ps.study, out, opt);
-  install_signal_handlers();
+  opt.cancel = install_stop_signals();
   StudyOutcome o;
   try {
     o = run_study(ps, out, opt);

@@ -3,19 +3,14 @@
 /// `vsclab tune` (private to vsclab_studies): the options of `run`, the tuning of every [[tune]]
 /// section of the study (tuning.h), a line per tune and the exit code.
 
-#include <CLI/CLI.hpp>
-
 #include "cli/run_command.h"
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
 
-/// Adds the subcommand `tune` (its options in `args`).
-CLI::App* add_tune_command(CLI::App& app, RunArgs& args);
-
-/// Runs it: 0 (every tune found a feasible design), 1 (one did not) or 130 (interrupted: run
-/// again to resume). Throws ConfigError for a bad study or [[tune]], std::runtime_error under
-/// mpirun (a tuning is one process).
+/// Runs the command (its options, parsed in cli.cpp, in `args`): 0 (every tune found a feasible
+/// design), 1 (one did not) or 130 (interrupted: run again to resume). Throws ConfigError for a bad
+/// study or [[tune]], std::runtime_error under mpirun (a tuning is one process).
 int tune_command(const RunArgs& args, const Catalog& catalog);
 
 }  // namespace vsclab
