@@ -92,28 +92,38 @@ std::vector<RunAnalysis> in_study_order(const PreparedStudy& ps, std::vector<Run
 
 }  // namespace
 
-int analyze_command(const AnalyzeArgs& args, const Catalog& catalog) {
+StudyAnalysis analyse_study(const AnalyzeArgs& args, const Catalog& catalog) {
   std::vector<std::string> study_sets, analysis_sets;
   for (const std::string& set : args.sets)
     (is_analysis_set(set) ? analysis_sets : study_sets).push_back(set);
-  const PreparedStudy ps = load_study(args.study_file, catalog, study_sets);
-  const AnalysisConfig config = read_analysis_config(args.study_file, ps, analysis_sets);
+  StudyAnalysis a{load_study(args.study_file, catalog, study_sets), {}, {}, 0};
+  a.config = read_analysis_config(args.study_file, a.study, analysis_sets);
   std::vector<RunAnalysis> skipped;
-  const std::vector<std::size_t> runs = selected_runs(ps, config, skipped);
-  const fs::path out = args.out_dir.empty() ? fs::path("results") / ps.study.name / "analysis"
-                                            : fs::path(args.out_dir);
+  const std::vector<std::size_t> runs = selected_runs(a.study, a.config, skipped);
+  a.skipped = skipped.size();
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int threads = args.threads > 0 ? args.threads : hw;
+  a.runs =
+      in_study_order(a.study, analyse_all(a.study, a.config, runs, threads), std::move(skipped));
+  return a;
+}
+
+std::vector<std::string> write_study_analysis(const StudyAnalysis& a,
+                                              const std::filesystem::path& out, bool plots) {
+  write_analysis_outputs(out, a.study.study.name, a.runs);
+  return write_analysis_figures(out, a.study, a.runs, a.config, plots);
+}
+
+int analyze_command(const AnalyzeArgs& args, const Catalog& catalog) {
+  const StudyAnalysis a = analyse_study(args, catalog);
+  const fs::path out = args.out_dir.empty() ? fs::path("results") / a.study.study.name / "analysis"
+                                            : fs::path(args.out_dir);
   if (!args.quiet)
     fmt::print("analyze {}: {} run(s) with a describing function ({} without) -> {}\n",
-               ps.study.name, runs.size(), skipped.size(), out.string());
-  const std::vector<RunAnalysis> all =
-      in_study_order(ps, analyse_all(ps, config, runs, threads), std::move(skipped));
-  write_analysis_outputs(out, ps.study.name, all);
-  const std::vector<std::string> pngs =
-      write_analysis_figures(out, ps, all, config, !args.no_plots);
+               a.study.study.name, a.runs.size() - a.skipped, a.skipped, out.string());
+  const std::vector<std::string> pngs = write_study_analysis(a, out, !args.no_plots);
   int failed = 0;
-  for (const auto& r : all)
+  for (const auto& r : a.runs)
     if (r.predictions && !r.simulated.ok) {
       ++failed;
       fmt::print(stderr, "vsclab: run {} failed: {}\n", r.name, r.simulated.reason);

@@ -7,10 +7,15 @@
 /// in `[analysis]` whose law has none, a loop that cannot be analysed at its operating point and
 /// a bad `[analysis]` key are refused (ConfigError, exit 2) before anything is written.
 
+#include <cstddef>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "analyze/analysis_config.h"
+#include "analyze/run_analysis.h"
 #include "vsclab/core/catalog.h"
+#include "vsclab/studies/study_config.h"
 
 namespace vsclab {
 
@@ -23,6 +28,25 @@ struct AnalyzeArgs {
   bool no_plots = false;  ///< --no-plots: figure scripts and data, no gnuplot
   int threads = -1;       ///< -j; <= 0: one per hardware thread
 };
+
+/// A study analysed: the study as loaded, its [analysis] table, and every run analysed or
+/// skipped (with the reason), in study order.
+struct StudyAnalysis {
+  PreparedStudy study;
+  AnalysisConfig config;
+  std::vector<RunAnalysis> runs;
+  std::size_t skipped = 0;  ///< runs without predictions (a law without a describing function)
+};
+
+/// The command's work without its files: loads the study with its --set overrides (those of
+/// [analysis] apart), reads [analysis], and analyses and simulates the runs it selects on
+/// `args.threads` threads. Throws ConfigError for bad input (nothing is written).
+StudyAnalysis analyse_study(const AnalyzeArgs& args, const Catalog& catalog);
+
+/// Writes the files of analysis_outputs.h and the figures of analysis_figures.h into `out`
+/// (gnuplot run when `plots`); returns the PNGs' names.
+std::vector<std::string> write_study_analysis(const StudyAnalysis& analysis,
+                                              const std::filesystem::path& out, bool plots);
 
 /// Runs the command; returns 0, or 1 when a run's simulation failed (its predictions are still
 /// written). Throws ConfigError for bad input and std::exception for other errors.

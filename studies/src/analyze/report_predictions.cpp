@@ -44,8 +44,8 @@ std::string run_rows(const std::string& name, const std::string& law,
 
 }  // namespace
 
-std::string report_predictions(const PreparedStudy& ps) {
-  const std::string file = ps.study.source.string();
+std::string report_predictions(const PreparedStudy& ps, const std::string& study_file) {
+  const std::string file = study_file.empty() ? ps.study.source.string() : study_file;
   {
     const loader::StudyFile sf(file, nullptr, {});
     if (!sf.root().subtable("analysis", "study file")) return "";

@@ -12,7 +12,9 @@
 namespace vsclab {
 
 /// The report section ("" when the study file has no [analysis] table). Throws ConfigError as
-/// `vsclab analyze` does for a bad [analysis] table or a loop without a linear part.
-std::string report_predictions(const PreparedStudy& ps);
+/// `vsclab analyze` does for a bad [analysis] table or a loop without a linear part. `file`: the
+/// study file to read [analysis] from ("" : the study's source; the Python module passes a copy
+/// of a study given as text).
+std::string report_predictions(const PreparedStudy& ps, const std::string& file = "");
 
 }  // namespace vsclab

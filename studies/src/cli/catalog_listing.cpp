@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <iterator>
 #include <vector>
 
 #include "vsclab/core/closed_loop.h"
@@ -25,12 +26,13 @@ std::string origin_note(const std::string& origin) {
 
 /// The registry's entries, a name column as wide as its longest name (at least 20).
 template <class R>
-void list_registry(const R& reg) {
+void list_registry(const R& reg, std::string& out) {
   std::size_t width = 20;
   for (const auto& [name, e] : reg.entries()) width = std::max(width, name.size());
-  fmt::print("{}:\n", reg.kind());
+  fmt::format_to(std::back_inserter(out), "{}:\n", reg.kind());
   for (const auto& [name, e] : reg.entries())
-    fmt::print("  {:<{}} {}{}\n", name, width, e.description, origin_note(e.origin));
+    fmt::format_to(std::back_inserter(out), "  {:<{}} {}{}\n", name, width, e.description,
+                   origin_note(e.origin));
 }
 
 /// The cells of one row of a parameter table: parameter, type, unit, default, rule.
@@ -63,40 +65,40 @@ std::array<std::size_t, 4> column_widths(const Row& header, const std::vector<Bl
   return w;
 }
 
-void print_row(const Row& r, const std::array<std::size_t, 4>& w) {
-  fmt::print("  {:<{}}  {:<{}}  {:<{}}  {:<{}}  {}\n", r[0], w[0], r[1], w[1], r[2], w[2], r[3],
-             w[3], r[4]);
+void print_row(const Row& r, const std::array<std::size_t, 4>& w, std::string& out) {
+  fmt::format_to(std::back_inserter(out), "  {:<{}}  {:<{}}  {:<{}}  {:<{}}  {}\n", r[0], w[0],
+                 r[1], w[1], r[2], w[2], r[3], w[3], r[4]);
 }
 
-void print_rules(const std::vector<ParamRule>& rules) {
+void print_rules(const std::vector<ParamRule>& rules, std::string& out) {
   if (rules.empty()) return;
   std::string text;
   for (const auto& r : rules) text += (text.empty() ? "" : "; ") + r.text;
-  fmt::print("  rules: {}\n", text);
+  fmt::format_to(std::back_inserter(out), "  rules: {}\n", text);
 }
 
 /// Prints a component's title, description and parameter blocks.
 void print_params(const std::string& title, const std::string& description,
-                  const std::vector<Block>& blocks) {
-  fmt::print("{}\n  {}\n\n", title, description);
+                  const std::vector<Block>& blocks, std::string& out) {
+  fmt::format_to(std::back_inserter(out), "{}\n  {}\n\n", title, description);
   const Row header{"parameter", "type", "unit", "default", "rule"};
   const auto w = column_widths(header, blocks);
   bool header_printed = false;
   for (std::size_t k = 0; k < blocks.size(); ++k) {
     const Block& b = blocks[k];
-    if (k > 0) fmt::print("\n  {}\n", b.title);
+    if (k > 0) fmt::format_to(std::back_inserter(out), "\n  {}\n", b.title);
     if (!b.specs) continue;  // a note, no table
     if (b.specs->empty()) {
-      fmt::print("  (no parameters)\n");
+      fmt::format_to(std::back_inserter(out), "  (no parameters)\n");
       continue;
     }
-    if (!header_printed) print_row(header, w);
+    if (!header_printed) print_row(header, w, out);
     header_printed = true;
     for (const auto& s : *b.specs) {
-      print_row(row_of(s), w);
-      fmt::print("  {:<{}}  {}\n", "", w[0], s.doc);
+      print_row(row_of(s), w, out);
+      fmt::format_to(std::back_inserter(out), "  {:<{}}  {}\n", "", w[0], s.doc);
     }
-    print_rules(*b.rules);
+    print_rules(*b.rules, out);
   }
 }
 
@@ -132,28 +134,31 @@ std::vector<std::string> describable(const Catalog& c) {
 
 }  // namespace
 
-void list_components(const Catalog& c, const std::string& kind) {
-  if (kind.empty() || kind == "plants") list_registry(c.plants);
-  if (kind.empty() || kind == "actuators") list_registry(c.actuators);
-  if (kind.empty() || kind == "filters") list_registry(c.filters);
-  if (kind.empty() || kind == "controllers") list_registry(c.controllers);
-  if (kind.empty() || kind == "sources") list_registry(c.sources);
-  if (kind.empty() || kind == "surfaces") list_registry(c.surfaces);
+std::string list_text(const Catalog& c, const std::string& kind) {
+  std::string out;
+  if (kind.empty() || kind == "plants") list_registry(c.plants, out);
+  if (kind.empty() || kind == "actuators") list_registry(c.actuators, out);
+  if (kind.empty() || kind == "filters") list_registry(c.filters, out);
+  if (kind.empty() || kind == "controllers") list_registry(c.controllers, out);
+  if (kind.empty() || kind == "sources") list_registry(c.sources, out);
+  if (kind.empty() || kind == "surfaces") list_registry(c.surfaces, out);
+  return out;
 }
 
-void describe_component(const Catalog& c, const std::string& name) {
+std::string describe_text(const Catalog& c, const std::string& name) {
+  std::string out;
   bool found = false;
   auto entry = [&](const auto& reg, const char* kind, std::vector<Block> more = {}) {
     if (!reg.contains(name)) return;
     const auto& e = reg.at(name);
     std::vector<Block> blocks{{"", &e.params, &e.rules}};
     for (auto& b : more) blocks.push_back(std::move(b));
-    print_params(fmt::format("{} ({}, {})", name, kind, e.origin), e.description, blocks);
+    print_params(fmt::format("{} ({}, {})", name, kind, e.origin), e.description, blocks, out);
     found = true;
   };
   auto table = [&](const char* key, const char* title, const char* description, Block b) {
     if (name != key) return;
-    print_params(title, description, {std::move(b)});
+    print_params(title, description, {std::move(b)}, out);
     found = true;
   };
   entry(c.plants, "plant");
@@ -173,6 +178,15 @@ void describe_component(const Catalog& c, const std::string& name) {
   table("run", "run (keys of a [[run]] or [defaults] table)",
         "time grid, stepper, reference, metrics and recording", block_of(RunSettings::schema()));
   if (!found) throw_unknown(c, name);
+  return out;
+}
+
+void list_components(const Catalog& c, const std::string& kind) {
+  fmt::print("{}", list_text(c, kind));
+}
+
+void describe_component(const Catalog& c, const std::string& name) {
+  fmt::print("{}", describe_text(c, name));
 }
 
 }  // namespace vsclab

@@ -12,6 +12,14 @@
 
 namespace vsclab {
 
+/// The text of `vsclab list` for one kind ("plants", "actuators", "filters", "controllers",
+/// "sources", "surfaces"), or for every kind for "" (the Python module's vsclab.list()).
+std::string list_text(const Catalog& catalog, const std::string& kind);
+
+/// The text of `vsclab describe <name>` (the Python module's vsclab.describe() and help()).
+/// Throws ConfigError for an unknown name, with the nearest and every known one.
+std::string describe_text(const Catalog& catalog, const std::string& name);
+
 /// Prints the components of one kind ("plants", "actuators", "filters", "controllers",
 /// "sources", "surfaces"), or of every kind for "".
 void list_components(const Catalog& catalog, const std::string& kind);

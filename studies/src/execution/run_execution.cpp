@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -206,6 +207,9 @@ std::optional<CaseRecord> Executor::simulate(std::size_t i) const {
   std::optional<CsvWriter> csv;
   if (rc.write_signals) csv.emplace(out_ / (rc.name + ".csv"));
   SignalSink* file = csv ? &*csv : nullptr;
+  std::unique_ptr<SignalSink> wrapped;
+  if (opt_.wrap_sink && rc.write_signals) wrapped = opt_.wrap_sink(i, file);
+  if (wrapped) file = wrapped.get();
   decltype(CaseRecord::series) series;
   CaptureSink tee(file, plan_.captured[i], series);
   SignalSink* sink = plan_.captured[i].empty() ? file : &tee;

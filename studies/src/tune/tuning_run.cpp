@@ -29,8 +29,8 @@ bool dominates(const EvaluationRow& a, const EvaluationRow& b) {
 class BatchRunner {
  public:
   BatchRunner(const TuningProblem& p, const std::filesystem::path& dir, const RunOptions& opt,
-              TuneRun& run, Progress& progress)
-      : p_(p), dir_(dir), opt_(opt), run_(run), progress_(progress) {}
+              TuneRun& run, Progress& progress, std::size_t total)
+      : p_(p), dir_(dir), opt_(opt), run_(run), progress_(progress), total_(total) {}
 
   Designs operator()(const Designs& xs) {
     std::vector<std::vector<double>> designs;
@@ -50,6 +50,8 @@ class BatchRunner {
     progress_.set_note(fmt::format("best {:.6g}{}", best.eval.fitness.front(),
                                    best.eval.feasible() ? "" : " (infeasible)"));
     progress_.advance(xs.size());
+    if (opt_.on_tune_batch)
+      opt_.on_tune_batch(p_.tune().name, run_.rows.size(), total_, best.eval.fitness.front());
     return fitness;
   }
 
@@ -59,6 +61,7 @@ class BatchRunner {
   const RunOptions& opt_;
   TuneRun& run_;
   Progress& progress_;
+  std::size_t total_;  // the evaluations planned
   std::size_t batch_ = 0;
 };
 
@@ -139,7 +142,7 @@ TuneRun run_tuning(const TuningProblem& p, const std::filesystem::path& dir,
   TuneRun run;
   Progress progress(opt.progress, tc.name, total, 0);
   progress.set_unit("evaluations");
-  BatchRunner runner(p, dir, opt, run, progress);
+  BatchRunner runner(p, dir, opt, run, progress, total);
   try {
     while (run.rows.size() < total && optimizer->step(std::ref(runner))) {
     }

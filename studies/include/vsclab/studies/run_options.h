@@ -6,7 +6,10 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
+
+#include "vsclab/core/signal_sink.h"
 
 namespace vsclab {
 
@@ -28,6 +31,16 @@ struct RunOptions {
   /// Called (from a worker thread, serialised) after each run this process completes, with the
   /// number completed so far. For tests and front ends.
   std::function<void(std::size_t)> on_run_done = nullptr;
+  /// Called (from a worker thread) before run `run` (an index into the study's runs) that
+  /// writes signals starts, with the sink of its CSV file: a sink to use instead, which passes
+  /// the rows on to `csv` (nullptr: the file alone). The Python module keeps the rows in memory
+  /// this way. Calls for different runs may overlap.
+  std::function<std::unique_ptr<SignalSink>(std::size_t run, SignalSink* csv)> wrap_sink = nullptr;
+  /// `vsclab tune` (tuning.h): called after each batch of designs of a [[tune]], from the
+  /// calling thread, with the tune's name, the evaluations done, the evaluations planned and the
+  /// best fitness so far. For front ends (the Python module's progress callback).
+  std::function<void(const std::string& tune, std::size_t done, std::size_t total, double best)>
+      on_tune_batch = nullptr;
   /// When this becomes true (e.g. from a SIGINT handler) the current run stops, its partial
   /// files are removed, no further run starts and no summary, report or figure is written.
   const std::atomic<bool>* cancel = nullptr;
