@@ -85,6 +85,18 @@ add_subdirectory(controllers)
 if(VSCLAB_BUILD_STUDIES)
   add_subdirectory(studies)
 endif()
+# The Python package (python/CMakeLists.txt, docs/python.md): on when pybind11 and a Python with
+# NumPy are found. The first python3 on PATH may lack NumPy (a pyenv shim): then Debian's
+# /usr/bin/python3 is taken if it has it (Python3_EXECUTABLE chooses another).
+option(VSCLAB_WITH_PYTHON "Build the vsclab Python module when pybind11 and NumPy are found" ON)
+set(VSCLAB_PYTHON_BUILT OFF)
+if(VSCLAB_WITH_PYTHON AND VSCLAB_BUILD_STUDIES)
+  include(VsclabPython)
+  vsclab_choose_python()
+  add_subdirectory(python)
+else()
+  message(STATUS "vsclab: Python module OFF (VSCLAB_WITH_PYTHON=${VSCLAB_WITH_PYTHON})")
+endif()
 if(VSCLAB_BUILD_FUZZERS)
   set_directory_properties(PROPERTIES COMPILE_OPTIONS "${vsclab_compile_options}")
 endif()
