@@ -3,26 +3,28 @@
 # python/vsclab/. In the build tree the package is build/python/vsclab (PYTHONPATH=build/python);
 # `cmake --install` puts it in <prefix>/lib/python3/dist-packages, where Debian's python3 looks.
 
-# The pybind11 CMake package (Debian: pybind11-dev) finds Python itself with the new FindPython
-# (PYBIND11_FINDPYTHON): Python3_EXECUTABLE selects the interpreter.
-set(PYBIND11_FINDPYTHON ON)
+# Python first (Python3_EXECUTABLE, chosen in cmake/VsclabPython.cmake, selects the interpreter,
+# and its headers come with it); pybind11's CMake package (Debian: pybind11-dev) then uses this
+# Python3 instead of finding a Python of its own (which would be the first one on PATH).
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
+if(NOT Python3_NumPy_FOUND OR NOT Python3_Development.Module_FOUND)
+  message(STATUS "vsclab: Python module OFF (${Python3_EXECUTABLE}: no NumPy or no development "
+                 "files; Debian: python3-numpy python3-dev, or -DPython3_EXECUTABLE=...)")
+  return()
+endif()
 find_package(pybind11 2.10 CONFIG QUIET)
 if(NOT pybind11_FOUND)
   message(STATUS "vsclab: Python module OFF (pybind11 not found; Debian: pybind11-dev)")
-  return()
-endif()
-find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
-if(NOT Python3_NumPy_FOUND)
-  message(STATUS "vsclab: Python module OFF (${Python3_EXECUTABLE} has no NumPy; Debian: "
-                 "python3-numpy, or -DPython3_EXECUTABLE=/usr/bin/python3)")
   return()
 endif()
 message(STATUS "vsclab: Python module ON (${Python3_EXECUTABLE}, Python ${Python3_VERSION}, "
                "NumPy ${Python3_NumPy_VERSION}, pybind11 ${pybind11_VERSION}${vsclab_python_note})")
 
 # Binding units kept small (each pybind11 unit is slow to compile); pybind11's templates stay in
-# them, out of the headers other code includes.
-pybind11_add_module(vsclab_python MODULE
+# them, out of the headers other code includes. NO_EXTRAS: no link-time optimisation (GCC ran
+# the module's LTO code generation serially at link time, after the units; the engine is in the
+# static libraries, compiled without it) and no strip.
+pybind11_add_module(vsclab_python MODULE NO_EXTRAS
   src/module.cpp
   src/bind_catalog.cpp
   src/bind_study.cpp
@@ -52,6 +54,11 @@ add_dependencies(vsclab_python vsclab_python_package)
 
 set(VSCLAB_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
     "Where `cmake --install` puts the vsclab Python package, relative to the prefix")
+if(BUILD_SHARED_LIBS)  # the installed module finds the installed libraries
+  file(RELATIVE_PATH vsclab_py_to_lib "/p/${VSCLAB_PYTHON_INSTALL_DIR}/vsclab"
+       "/p/${CMAKE_INSTALL_LIBDIR}")
+  set_target_properties(vsclab_python PROPERTIES INSTALL_RPATH "$ORIGIN/${vsclab_py_to_lib}")
+endif()
 install(TARGETS vsclab_python LIBRARY DESTINATION ${VSCLAB_PYTHON_INSTALL_DIR}/vsclab)
 install(FILES ${vsclab_py_outputs} DESTINATION ${VSCLAB_PYTHON_INSTALL_DIR}/vsclab)
 set(VSCLAB_PYTHON_BUILT ON PARENT_SCOPE)

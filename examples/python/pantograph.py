@@ -9,10 +9,7 @@
 # (`examples/python/pantograph.py` is this notebook as a script; docs/python.md is the guide.)
 
 # %%
-import matplotlib
-
-matplotlib.use("Agg")  # no display needed; in Jupyter the figures show inline all the same
-import matplotlib.pyplot as plt
+import matplotlib.pyplot as plt  # CI runs this with MPLBACKEND=Agg (no display)
 
 import vsclab
 

@@ -163,15 +163,14 @@ def test_bad_input_raises_config_error_naming_key_value_and_rule(tmp_path):
 # --- simulate --------------------------------------------------------------------------------
 
 def test_simulate_is_the_study_run_it_stands_for():
-    r = vsclab.simulate(plant={"type": "mass_spring_damper", "damping_N_s_per_m": 20.0},
-                        controller={"type": "pi", "kp": 300.0, "ki": 2000.0,
-                                    "sample_period_s": 1e-3},
-                        t_end_s=0.5, step_s=1e-4, stepper="rk4", reference=0.01,
-                        reach_band=2e-4, decimation=1)
+    keys = dict(msd_dict()["defaults"])  # msd_pi's run "pi" is its [defaults]
+    keys.update(t_end_s=0.5, decimation=1)
+    r = vsclab.simulate(plant=keys.pop("plant"), controller=keys.pop("controller"),
+                        actuator=keys.pop("actuator", "ideal_gain"), name="pi", **keys)
     ref = vsclab.Study.load(os.path.join(ROOT, "studies", "msd_pi.toml"),
                             set=["defaults.t_end_s=0.5", "pi.decimation=1"]).run()["pi"]
-    assert r.ok and np.array_equal(r.data, ref.data) and r.columns == ref.columns
-    assert abs(r["y"][-1] - 0.01) < 2e-4
+    assert r.ok and r.columns == ref.columns and np.array_equal(r.data, ref.data)
+    assert r.metrics == pytest.approx(ref.metrics, rel=0, abs=0, nan_ok=True)
     with pytest.raises(vsclab.ConfigError, match="simulate: plant"):
         vsclab.simulate(plant=3, controller="pi")
 
