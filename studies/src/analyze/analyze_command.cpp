@@ -92,7 +92,8 @@ std::vector<RunAnalysis> in_study_order(const PreparedStudy& ps, std::vector<Run
 
 }  // namespace
 
-StudyAnalysis analyse_study(const AnalyzeArgs& args, const Catalog& catalog) {
+StudyAnalysis analyse_study(const AnalyzeArgs& args, const Catalog& catalog,
+                            const SelectedRuns& on_selected) {
   std::vector<std::string> study_sets, analysis_sets;
   for (const std::string& set : args.sets)
     (is_analysis_set(set) ? analysis_sets : study_sets).push_back(set);
@@ -101,6 +102,7 @@ StudyAnalysis analyse_study(const AnalyzeArgs& args, const Catalog& catalog) {
   std::vector<RunAnalysis> skipped;
   const std::vector<std::size_t> runs = selected_runs(a.study, a.config, skipped);
   a.skipped = skipped.size();
+  if (on_selected) on_selected(a.study, runs.size(), a.skipped);
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int threads = args.threads > 0 ? args.threads : hw;
   a.runs =
@@ -115,12 +117,16 @@ std::vector<std::string> write_study_analysis(const StudyAnalysis& a,
 }
 
 int analyze_command(const AnalyzeArgs& args, const Catalog& catalog) {
-  const StudyAnalysis a = analyse_study(args, catalog);
-  const fs::path out = args.out_dir.empty() ? fs::path("results") / a.study.study.name / "analysis"
-                                            : fs::path(args.out_dir);
-  if (!args.quiet)
-    fmt::print("analyze {}: {} run(s) with a describing function ({} without) -> {}\n",
-               a.study.study.name, a.runs.size() - a.skipped, a.skipped, out.string());
+  auto out_of = [&](const std::string& study) {
+    return args.out_dir.empty() ? fs::path("results") / study / "analysis" : fs::path(args.out_dir);
+  };
+  const StudyAnalysis a = analyse_study(
+      args, catalog, [&](const PreparedStudy& ps, std::size_t analysed, std::size_t skipped) {
+        if (!args.quiet)
+          fmt::print("analyze {}: {} run(s) with a describing function ({} without) -> {}\n",
+                     ps.study.name, analysed, skipped, out_of(ps.study.name).string());
+      });
+  const fs::path out = out_of(a.study.study.name);
   const std::vector<std::string> pngs = write_study_analysis(a, out, !args.no_plots);
   int failed = 0;
   for (const auto& r : a.runs)

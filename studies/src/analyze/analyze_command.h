@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,10 +39,16 @@ struct StudyAnalysis {
   std::size_t skipped = 0;  ///< runs without predictions (a law without a describing function)
 };
 
+/// Called once the runs to analyse are chosen, before they are analysed: the study, how many
+/// runs will be analysed and how many are skipped (`vsclab analyze` prints its first line).
+using SelectedRuns =
+    std::function<void(const PreparedStudy& study, std::size_t analysed, std::size_t skipped)>;
+
 /// The command's work without its files: loads the study with its --set overrides (those of
 /// [analysis] apart), reads [analysis], and analyses and simulates the runs it selects on
 /// `args.threads` threads. Throws ConfigError for bad input (nothing is written).
-StudyAnalysis analyse_study(const AnalyzeArgs& args, const Catalog& catalog);
+StudyAnalysis analyse_study(const AnalyzeArgs& args, const Catalog& catalog,
+                            const SelectedRuns& on_selected = nullptr);
 
 /// Writes the files of analysis_outputs.h and the figures of analysis_figures.h into `out`
 /// (gnuplot run when `plots`); returns the PNGs' names.
