@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "vsclab/controllers/hgo_vsc.h"
 #include "vsclab/core/actuators/ideal_gain.h"
@@ -62,7 +63,9 @@ std::array<double, 3> estimate_errors(double eps) {
   return sink.err;
 }
 
-TEST(HgoVsc, GainsAndSlidingCoefficients) {
+// (Its own suite: CI's sanitizer stage runs it and leaves out the simulations of HgoVsc,
+// whose lines other suites reach; docs/development.md.)
+TEST(HgoVscParams, GainsAndSlidingCoefficients) {
   HgoVscParams p;
   p.epsilon_s = 0.1;
   p.sliding_poles = {-2.0, -3.0};
@@ -76,7 +79,13 @@ TEST(HgoVsc, GainsAndSlidingCoefficients) {
               1e-12);  // (s + 2)(s + 3) = s² + 5 s + 6: c1 = 6, c2 = 5
   EXPECT_NEAR(c.sliding_coefficients()[1], 5.0, 1e-12);
   p.sliding_poles = {-1.0};
-  EXPECT_THROW(HgoVsc{p}, ParamError);  // ρ − 1 = 2 poles needed
+  try {
+    const HgoVsc c1(p);
+    ADD_FAILURE() << "one sliding pole accepted for order 3";
+  } catch (const ParamError& e) {  // ρ − 1 = 2 poles needed
+    EXPECT_NE(std::string(e.what()).find("must have 2 entries for order = 3"), std::string::npos)
+        << e.what();
+  }
   p.sliding_poles = {-1.0, 1.0};
   EXPECT_THROW(HgoVsc{p}, ParamError);  // a pole in the right half-plane
 }
