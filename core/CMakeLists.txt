@@ -30,8 +30,10 @@ add_library(vsclab_core
   src/analysis/harmonic_balance.cpp
   src/analysis/lprs.cpp
   src/analysis/relay_stability.cpp
+  src/analysis/relay_long_run.cpp
   src/analysis/asymmetric_relay.cpp
   src/analysis/sampled_orbit.cpp
+  src/analysis/sampled_shooting.cpp
   src/analysis/numerical_describing_function.cpp
   src/analysis/predictions.cpp
   src/analysis/screening.cpp

@@ -36,6 +36,7 @@ vsclab_test(test_analysis
   test_analysis_balance.cpp
   test_analysis_predictions.cpp
   test_analysis_poincare.cpp
+  test_analysis_shooting.cpp
   ${PROJECT_SOURCE_DIR}/examples/custom_controller/twisting.cpp
 )
 vsclab_precompile_headers(test_analysis GTEST EIGEN)
@@ -44,6 +45,6 @@ vsclab_precompile_headers(test_analysis GTEST EIGEN)
 # sanitizer build) this file is built at -O1, without the precompiled header (compiled at the
 # other level). At -O0 under ASan + UBSan its suite took 73 s in CI (92537da).
 if(VSCLAB_TEST_COMPILE_OPTIONS)
-  set_source_files_properties(test_analysis_poincare.cpp PROPERTIES
+  set_source_files_properties(test_analysis_poincare.cpp test_analysis_shooting.cpp PROPERTIES
     COMPILE_OPTIONS -O1 SKIP_PRECOMPILE_HEADERS ON)
 endif()

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "analysis_support.h"
+#include "return_map_support.h"
 #include "vsclab/controllers/first_order_smc.h"
 #include "vsclab/core/actuators/second_order.h"
 #include "vsclab/core/analysis/harmonic_balance.h"
@@ -49,34 +50,41 @@ class SimulatedRelay {
 
   /// From x on the section (σ rising through 0, the relay deciding −c): +c for τ, then −c
   /// until σ falls through 0; the state there, mirrored.
-  VectorXd first_return(const VectorXd& x) const {
+  VectorXd first_return(const VectorXd& x) const { return -half(x, c_, -c_, true); }
+
+  /// The period of the levels c1, c2 about the centre (an asymmetric orbit): from x where σ
+  /// rises through 0 (deciding c2) to where it rises through 0 again.
+  VectorXd period(const VectorXd& x, double c1, double c2) const {
+    return half(half(x, c1, c2, true), c2, c1, false);
+  }
+
+ private:
+  /// `held` for τ, then `next` until σ falls (rises) through 0: the state there.
+  VectorXd half(const VectorXd& x, double held, double next, bool falling) const {
     VectorXd y = x;
-    for (double left = tau_; left > 0.0; left -= h_) y = rk4(y, c_, std::min(h_, left));
+    for (double left = tau_; left > 0.0; left -= h_) y = rk4(y, held, std::min(h_, left));
+    auto beyond = [&](const VectorXd& z) { return falling ? C_.dot(z) <= 0.0 : C_.dot(z) >= 0.0; };
     for (int k = 0; k < 10'000'000; ++k) {
-      const VectorXd next = rk4(y, -c_, h_);
-      if (C_.dot(y) > 0.0 && C_.dot(next) <= 0.0) return -crossing(y);
-      y = next;
+      const VectorXd ahead = rk4(y, next, h_);
+      if (!beyond(y) && beyond(ahead)) return crossing(y, next, beyond);
+      y = ahead;
     }
     ADD_FAILURE() << "no switching";
     return y;
   }
 
  private:
-  VectorXd rk4(const VectorXd& x, double u, double h) const {
-    auto f = [&](const VectorXd& z) -> VectorXd { return A_ * z + B_ * u; };
-    const VectorXd k1 = f(x), k2 = f(x + 0.5 * h * k1), k3 = f(x + 0.5 * h * k2),
-                   k4 = f(x + h * k3);
-    return x + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-  }
+  VectorXd rk4(const VectorXd& x, double u, double h) const { return rk4_step(A_, B_, x, u, h); }
   /// The state where σ reaches 0 within the step from y (bisection on the step length).
-  VectorXd crossing(const VectorXd& y) const {
+  template <typename Beyond>
+  VectorXd crossing(const VectorXd& y, double u, const Beyond& beyond) const {
     double lo = 0.0, hi = h_;
     for (int i = 0; i < 200 && hi - lo > 0.0; ++i) {
       const double mid = 0.5 * (lo + hi);
       if (mid == lo || mid == hi) break;
-      (C_.dot(rk4(y, -c_, mid)) > 0.0 ? lo : hi) = mid;
+      (beyond(rk4(y, u, mid)) ? hi : lo) = mid;
     }
-    return rk4(y, -c_, hi);
+    return rk4(y, u, hi);
   }
   MatrixXd A_;
   VectorXd B_;
@@ -84,30 +92,8 @@ class SimulatedRelay {
   double c_, tau_, h_;
 };
 
-/// Central differences of the map at x, the step of each coordinate relative to its size (the
-/// states differ by orders of magnitude: N, m, m/s).
-MatrixXd jacobian(const SimulatedRelay& s, const VectorXd& x, double rel) {
-  MatrixXd J(x.size(), x.size());
-  const double floor = 1e-6 * x.cwiseAbs().maxCoeff();
-  for (Eigen::Index j = 0; j < x.size(); ++j) {
-    const double delta = rel * std::max(std::fabs(x[j]), floor);
-    VectorXd p = x, m = x;
-    p[j] += delta, m[j] -= delta;
-    J.col(j) = (s.first_return(p) - s.first_return(m)) / (2.0 * delta);
-  }
-  return J;
-}
-
-std::vector<double> moduli(const MatrixXd& J) {
-  const Eigen::VectorXcd mu = J.eigenvalues();
-  std::vector<double> m;
-  for (const auto& z : mu) m.push_back(std::abs(z));
-  std::sort(m.rbegin(), m.rend());
-  return m;
-}
-
-/// The simulated map's multipliers at its own fixed point, found by Newton's method from the
-/// predicted section state, against relay_orbit_stability at the LPRS orbit.
+/// The simulated map's multipliers at its own fixed point against relay_orbit_stability at the
+/// LPRS orbit.
 void check_against_simulation(const std::string& name, const analysis::LinearPart& lp, double c) {
   const std::vector<analysis::RelayOscillation> orbits = analysis::lprs(lp, c);
   ASSERT_FALSE(orbits.empty()) << name;
@@ -116,13 +102,8 @@ void check_against_simulation(const std::string& name, const analysis::LinearPar
     const analysis::RelayOrbitStability st =
         analysis::relay_orbit_stability(lp.to_sigma, o.omega_rad_s, c, lp.delay_s);
     const SimulatedRelay sim(lp.to_sigma, c, lp.delay_s, 10000.0, theta);
-    VectorXd x = st.section_state;
-    const double delta = 1e-5;  // relative: the map's rounding (~1e-12) over δ stays ≪ 1e-6
-    const auto I = MatrixXd::Identity(x.size(), x.size());
-    for (int it = 0; it < 4; ++it)  // Newton on P(x) − x = 0 (P − I is invertible off ρ = 1)
-      x -= (jacobian(sim, x, delta) - I).fullPivLu().solve(sim.first_return(x) - x);
-    EXPECT_LT((sim.first_return(x) - x).norm(), 1e-9 * x.norm()) << name;
-    const std::vector<double> fd = moduli(jacobian(sim, x, delta));
+    const std::vector<double> fd = simulated_moduli(
+        name, [&](const VectorXd& x) { return sim.first_return(x); }, st.section_state);
     const std::vector<double> exact = moduli(st.jacobian);
     fmt::print(
         "{} at {:.6g} Hz: rho {:.9f} (Poincare map) {:.9f} (finite differences), "
@@ -187,6 +168,68 @@ TEST(analysisPoincare, RelayIntegratorPantographAgainstSimulation) {
     if (std::fabs(h.frequency_hz / fast.frequency_hz - 1.0) < 0.2) hb = &h;  // 11.4 Hz
   ASSERT_NE(hb, nullptr);
   EXPECT_TRUE(hb->stable);  // Loeb's verdict, which the exact map contradicts
+}
+
+TEST(analysisPoincare, LongRunsMatchTheVerdicts) {
+  // The long run of the loop with the delay (relay_long_run.h), its switching instants not
+  // locked to samples, from each orbit perturbed by 1e-3: the slow orbit (ρ ≈ 0.54) is
+  // returned to, the fast one (ρ ≈ 1.0009, which the sampled relay's 300 s run does not
+  // leave: docs/chattering.md section 11) is left.
+  const RelayIntegratorPantograph c;
+  analysis::AnalysisOptions o;
+  o.sampled = false;
+  o.long_run = true;
+  const analysis::Predictions p = analysis::analyse(c.loop, c.run, o);
+  ASSERT_EQ(p.lprs.size(), 2u);
+  for (const analysis::RelayOscillation& orbit : p.lprs) {
+    ASSERT_TRUE(orbit.long_run.has_value());
+    const analysis::RelayLongRun& r = *orbit.long_run;
+    fmt::print(
+        "{:.6g} Hz, rho {:.6f}: {} s, deviation {:.3g} -> {:.3g} (largest {:.3g}), left "
+        "after {} s: {}\n",
+        orbit.frequency_hz, orbit.spectral_radius, r.duration_s, r.initial_deviation,
+        r.final_deviation, r.largest_deviation, r.left_after_s, r.stays ? "stays" : "leaves");
+    EXPECT_EQ(r.stays, orbit.orbitally_stable) << orbit.frequency_hz;
+  }
+  EXPECT_TRUE(p.lprs[0].long_run->stays);
+  EXPECT_FALSE(p.lprs[1].long_run->stays);
+  EXPECT_GT(p.lprs[1].long_run->largest_deviation, 0.1);  // e^6 × 1e-3 by the linear map
+}
+
+TEST(analysisPoincare, AsymmetricRelayOrbitAgainstSimulation) {
+  // The relay K = 12 about u0 = 0 → lag 0.1 s → ẍ + 2ẋ + 100x = u held at x = 0.1 m, which needs
+  // k x = 10 N: about the centre the levels are 2 and −22, held for unequal times
+  // (docs/chattering.md, section 5). The period's Poincaré map against the simulated period map.
+  ClosedLoop loop;
+  loop.plant = std::make_shared<MassSpringDamper>(MassSpringDamperParams{.x0_m = 0.01});
+  loop.actuator = std::make_shared<IdealGain>();
+  loop.filters = {std::make_shared<FirstOrderLag>(FirstOrderLagParams{.tau_s = 0.1})};
+  loop.controller = std::make_shared<FirstOrderSmc>(FirstOrderSmcParams{.K = 12.0, .u0 = 0.0});
+  loop.surface = std::make_shared<ErrorSurface>();
+  RunSettings run = settings(1.0, 1e-4);
+  run.reference = 0.1;
+  analysis::AnalysisOptions o;
+  o.sampled = false;
+  const analysis::Predictions p = analysis::analyse(loop, run, o);
+  ASSERT_EQ(p.lprs.size(), 1u);
+  ASSERT_TRUE(p.lprs[0].asymmetric.has_value());
+  const analysis::AsymmetricRelayOscillation& a = *p.lprs[0].asymmetric;
+  const double d = p.linear.command_bias;
+  EXPECT_NEAR(d, 10.0, 1e-6);
+  const SimulatedRelay sim(p.linear.to_sigma, 12.0, p.linear.delay_s, 10000.0,
+                           std::min(a.high_s, a.low_s));
+  const std::vector<double> fd = simulated_moduli(
+      "asymmetric relay", [&](const VectorXd& x) { return sim.period(x, 12.0 - d, -12.0 - d); },
+      a.section_state);
+  const std::vector<double> exact = moduli(a.jacobian);
+  fmt::print(
+      "asymmetric relay at {:.6g} Hz ({:.6g} s and {:.6g} s): rho {:.9f} (Poincare map) {:.9f} "
+      "(finite differences), rate {:+.5g} 1/s\n",
+      a.frequency_hz, a.high_s, a.low_s, a.spectral_radius, fd.front(), a.growth_rate_per_s);
+  for (std::size_t i = 0; i < fd.size(); ++i) EXPECT_NEAR(exact[i], fd[i], 1e-6) << i;
+  EXPECT_NEAR(a.spectral_radius, fd.front(), 1e-6);
+  EXPECT_TRUE(a.orbitally_stable);
+  EXPECT_DOUBLE_EQ(a.growth_rate_per_s, std::log(a.spectral_radius) / (a.high_s + a.low_s));
 }
 
 }  // namespace

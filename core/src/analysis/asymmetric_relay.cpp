@@ -1,5 +1,6 @@
 #include "vsclab/core/analysis/asymmetric_relay.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 #include <array>
@@ -29,9 +30,23 @@ class AsymmetricOrbit {
     x1_ = p1.step(x0_, c1);
   }
   bool invertible() const { return invertible_; }
-  double sigma(double t) const {
-    if (t <= t1_) return C_.dot(Propagator::over(A_, B_, t).step(x0_, c1_));
-    return C_.dot(Propagator::over(A_, B_, t - t1_).step(x1_, c2_));
+  /// The state at t of the period (the command c1 on [0, θ1], c2 after).
+  VectorXd state(double t) const {
+    if (t <= t1_) return Propagator::over(A_, B_, t).step(x0_, c1_);
+    return Propagator::over(A_, B_, t - t1_).step(x1_, c2_);
+  }
+  double sigma(double t) const { return C_.dot(state(t)); }
+  /// The period's Poincaré map at the state where σ rises through b (asymmetric_relay.h).
+  void stability(double tau, AsymmetricRelayOscillation& out) const {
+    const MatrixXd I = MatrixXd::Identity(A_.rows(), A_.cols());
+    const VectorXd up = state(t1_ - tau), down = state(t1_ + t2_ - tau);
+    auto correction = [&](const VectorXd& f) { return I - f * C_ / C_.dot(f); };
+    out.section_state = up;
+    out.jacobian = correction(A_ * up + B_ * c1_) * Propagator::over(A_, B_, t1_).E *
+                   correction(A_ * down + B_ * c2_) * Propagator::over(A_, B_, t2_).E;
+    out.spectral_radius = out.jacobian.eigenvalues().cwiseAbs().maxCoeff();
+    out.growth_rate_per_s = std::log(out.spectral_radius) / (t1_ + t2_);
+    out.orbitally_stable = out.spectral_radius < 1.0;
   }
 
  private:
@@ -103,6 +118,7 @@ std::optional<AsymmetricRelayOscillation> asymmetric_relay_orbit(const LinearPar
   }
   out.sigma_amplitude = 0.5 * (hi - lo);
   out.sigma_mean = sum / kPoints;
+  o.stability(lp.delay_s, out);
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "propagator.h"
+#include "sampled_law.h"
 #include "vsclab/core/error.h"
 
 namespace vsclab::analysis {
@@ -160,12 +161,7 @@ SampledOrbit SampledLoop::orbit(const Pattern& d, const MatrixXd& phi_n) const {
 
 std::vector<SampledOrbit> sampled_orbits(const LinearPart& lp, const Controller& law, double offset,
                                          const SampledOrbitOptions& o) {
-  if (law.input() != ControllerInput::SlidingVariable || law.num_states() != 0 ||
-      law.num_inputs() != 1 || law.num_outputs() != 1)
-    throw ConfigError(law.type_name() +
-                      ": the sampled orbit needs a scalar law on sigma without continuous states");
-  if (lp.relative_degree == 0)
-    throw ConfigError("sampled orbit: sigma depends directly on the command (relative degree 0)");
+  detail::check_sampled_law(lp, law, "sampled orbit");
   if (o.max_half_period < 1 || o.iterations < 1 || o.settle_periods < 1 || o.substeps < 1)
     throw ConfigError(
         fmt::format("sampled orbit: max_half_period = {}, iterations = {}, settle_periods = {} and "

@@ -55,8 +55,8 @@ std::vector<std::size_t> named_runs(const loader::TableReader& g, const Prepared
 }
 
 const std::vector<std::string> kKeys = {
-    "runs",   "sweeps",         "omega_min_rad_s", "omega_max_rad_s",
-    "points", "sampled_orbits", "max_half_period", "bode_points"};
+    "runs",           "sweeps",          "omega_min_rad_s", "omega_max_rad_s", "points",
+    "sampled_orbits", "max_half_period", "bode_points",     "shooting",        "long_run"};
 
 /// The table {KEY = VALUE} of `--set analysis.KEY=VALUE`: VALUE read as a TOML value, else as
 /// the string itself. Throws for a KEY that [analysis] does not have.
@@ -103,6 +103,8 @@ AnalysisConfig read_table(const loader::TableReader& g, const PreparedStudy& ps)
   c.options.sampled = g.flag("sampled_orbits", true);
   c.options.sampled_orbit.max_half_period =
       whole(g, "max_half_period", c.options.sampled_orbit.max_half_period, 1, 100000);
+  c.options.shooting = g.flag("shooting", true);
+  c.options.long_run = g.flag("long_run", false);
   c.bode_points = whole(g, "bode_points", c.bode_points, 0, 1000000);
   return c;
 }

@@ -14,6 +14,9 @@
 ///   sampled_orbits = true        # search the exact orbits of the sampled loop
 ///   max_half_period = 400        # the largest half-period searched [samples]
 ///   bode_points = 400            # W(jω) written per run on this many points (0: none)
+///   shooting = true              # the monodromy of a non-relay law's sampled orbit
+///                                #   (sampled_shooting.h), beside each harmonic-balance row
+///   long_run = false             # each relay orbit's long-run check (relay_long_run.h)
 ///
 /// Errors name file:line:col, the key, the value and the rule. `vsclab analyze --set
 /// analysis.KEY=VALUE` sets a key (e.g. `--set analysis.max_half_period=800`).

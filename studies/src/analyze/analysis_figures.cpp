@@ -298,6 +298,40 @@ void write_sweep_figure(const fs::path& out, const PreparedStudy& ps, const Swee
   gnuplot::write_script(out, name, s + "unset multiplot\n", have_gnuplot, produced);
 }
 
+/// long_run: the deviation from each relay orbit on its long run (relay_long_run.h) against the
+/// time, one curve per analysed run and orbit; none without long runs.
+void write_long_run_figure(const fs::path& out, const std::vector<RunAnalysis>& runs,
+                           bool have_gnuplot, std::vector<std::string>& produced) {
+  std::string data = "# per orbit (gnuplot index i): t [s] deviation |x - x*|/|x*|\n";
+  std::vector<std::string> titles;
+  for (const auto& r : runs) {
+    if (!r.predictions) continue;
+    for (const auto& o : r.predictions->lprs) {
+      if (!o.long_run) continue;
+      titles.push_back(
+          fmt::format("{} {:.4g} Hz, rho = {:.6f}", r.name, o.frequency_hz, o.spectral_radius));
+      data += "# " + titles.back() + "\n";
+      for (std::size_t k = 0; k < o.long_run->trace_t_s.size(); ++k)
+        data += fmt::format("{} {}\n", o.long_run->trace_t_s[k], o.long_run->trace_deviation[k]);
+      data += "\n\n";
+    }
+  }
+  if (titles.empty()) return;
+  const std::string name = "long_run";
+  write_file_atomic(out / "figures" / (name + ".dat"), data);
+  std::string s = gnuplot::script_preamble(name, "1100,650");
+  s += "set grid\nset logscale y\nset key outside right top\nset xlabel 't [s]'\n"
+       "set ylabel 'deviation from the orbit on the section, |x - x*| / |x*|'\n";
+  s += fmt::format("set title {}\n",
+                   quoted("Long runs of the relay loop with the delay (switching not locked to "
+                          "samples) from each LPRS orbit perturbed by 1e-3"));
+  s += "plot ";
+  for (std::size_t i = 0; i < titles.size(); ++i)
+    s += fmt::format("{}{} index {} using 1:2 with lines lw 2 title {}", i ? ", \\\n     " : "",
+                     quoted("figures/" + name + ".dat"), i, gnuplot::quoted(titles[i]));
+  gnuplot::write_script(out, name, s + "\n", have_gnuplot, produced);
+}
+
 }  // namespace
 
 std::vector<std::string> write_analysis_figures(const fs::path& out, const PreparedStudy& ps,
@@ -320,6 +354,7 @@ std::vector<std::string> write_analysis_figures(const fs::path& out, const Prepa
   }
   for (const auto& sc : ps.study.sweeps)
     if (sc.keys.size() == 1) write_sweep_figure(out, ps, sc, by_name, have_gnuplot, produced);
+  write_long_run_figure(out, runs, have_gnuplot, produced);
   return produced;
 }
 

@@ -15,6 +15,9 @@
 ///    crossings of its mean, half its peak-to-peak), one colour per base. The exact sampled
 ///    orbits are not drawn: tens of them often coexist, and which one a run reaches depends on
 ///    its initial state (the table lists the one nearest the simulation).
+///  - long_run, when the relay orbits have long runs (`[analysis] long_run = true`): the
+///    deviation from each orbit on its long run (relay_long_run.h) against the time, one curve
+///    per analysed run and LPRS orbit.
 
 #include <filesystem>
 #include <string>

@@ -45,6 +45,18 @@ Json predictions_json(const analysis::Predictions& p) {
            {"saturation_margin", num(lp.saturation_margin)},
            {"operating_time_s", lp.point.t_s}}}};
   Json hb = Json::array(), lprs = Json::array(), sampled = Json::array();
+  auto shot = [](const std::optional<analysis::SampledShooting>& s) {
+    if (!s) return Json();
+    return Json{{"period_samples", s->period_samples},
+                {"oscillations", s->oscillations},
+                {"frequency_hz", s->frequency_hz},
+                {"sigma_sample_amplitude", s->sigma_amplitude},
+                {"spectral_radius", num(s->spectral_radius)},
+                {"growth_rate_per_s", num(s->growth_rate_per_s)},
+                {"second_radius", num(s->second_radius)},
+                {"stable", s->stable},
+                {"neutral", s->neutral}};
+  };
   for (const auto& o : p.harmonic_balance)
     hb.push_back({{"omega_rad_s", o.omega_rad_s},
                   {"frequency_hz", o.frequency_hz},
@@ -54,14 +66,27 @@ Json predictions_json(const analysis::Predictions& p) {
                   {"stable", o.stable},
                   {"filtering_ratio", num(o.filtering.ratio)},
                   {"filtering_passes", o.filtering.passes},
-                  {"reaches_saturation", reaches_saturation(lp, o.plant_input_amplitude)}});
+                  {"reaches_saturation", reaches_saturation(lp, o.plant_input_amplitude)},
+                  {"shooting", shot(o.shooting)}});
   auto asym = [](const std::optional<analysis::AsymmetricRelayOscillation>& a) {
     if (!a) return Json();
     return Json{{"high_s", a->high_s},
                 {"low_s", a->low_s},
                 {"frequency_hz", a->frequency_hz},
                 {"sigma_amplitude", a->sigma_amplitude},
-                {"sigma_mean", a->sigma_mean}};
+                {"sigma_mean", a->sigma_mean},
+                {"spectral_radius", num(a->spectral_radius)},
+                {"growth_rate_per_s", num(a->growth_rate_per_s)},
+                {"orbitally_stable", a->orbitally_stable}};
+  };
+  auto long_run = [](const std::optional<analysis::RelayLongRun>& r) {
+    if (!r) return Json();
+    return Json{{"duration_s", r->duration_s},
+                {"initial_deviation", r->initial_deviation},
+                {"final_deviation", num(r->final_deviation)},
+                {"largest_deviation", num(r->largest_deviation)},
+                {"left_after_s", num(r->left_after_s)},
+                {"stays", r->stays}};
   };
   for (const auto& o : p.lprs)
     lprs.push_back({{"omega_rad_s", o.omega_rad_s},
@@ -73,6 +98,7 @@ Json predictions_json(const analysis::Predictions& p) {
                     {"orbitally_stable", o.orbitally_stable},
                     {"asymmetric", asymmetric(lp, o.command_amplitude)},
                     {"asymmetric_orbit", asym(o.asymmetric)},
+                    {"long_run", long_run(o.long_run)},
                     {"reaches_saturation", reaches_saturation(lp, o.plant_input_amplitude)}});
   for (const auto& o : p.sampled)
     sampled.push_back({{"half_period_samples", o.half_period_samples},
@@ -232,7 +258,10 @@ std::string analysis_table(const std::vector<RunAnalysis>& runs) {
       "| a(σ) | a(σ) simulated | err | stability | check |\n"
       "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---|---|\n";
   std::string skipped, dropped;
+  bool long_runs = false;
   for (const auto& r : runs) {
+    if (r.predictions)
+      for (const auto& o : r.predictions->lprs) long_runs = long_runs || o.long_run.has_value();
     if (r.predictions)
       table_rows(md, r);
     else
@@ -248,6 +277,10 @@ std::string analysis_table(const std::vector<RunAnalysis>& runs) {
         "\nFound but not predictions (analysis.json \"dropped\"; docs/chattering.md, section "
         "5):\n\n" +
         dropped;
+  if (long_runs)
+    md +=
+        "\nThe long runs of the LPRS rows (docs/chattering.md, section 4, \"The long-run check\"): "
+        "the deviation from each orbit against the time.\n\n![long runs](figures/long_run.png)\n";
   if (!skipped.empty()) md += "\nNot analysed:\n\n" + skipped;
   return md;
 }

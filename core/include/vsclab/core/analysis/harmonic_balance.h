@@ -22,10 +22,12 @@
 ///    (a square wave has b3 = b1/3) against the first, after the linear part. The first-harmonic
 ///    hypothesis is believed where it is ≤ 0.1 (FilteringCheck::kLimit).
 
+#include <optional>
 #include <vector>
 
 #include "vsclab/core/analysis/frequency_band.h"
 #include "vsclab/core/analysis/linear_part.h"
+#include "vsclab/core/analysis/sampled_shooting.h"
 #include "vsclab/core/describing_function.h"
 
 namespace vsclab::analysis {
@@ -48,6 +50,10 @@ struct Oscillation {
   double loeb = 0.0;                      ///< U_a V_ω − U_ω V_a, scaled by a ω (dimensionless)
   bool stable = false;                    ///< loeb > 0
   FilteringCheck filtering;
+  /// For a law other than the relay: the periodic orbit of the sampled loop that shooting from
+  /// this solution settles on, with its monodromy (sampled_shooting.h); nullopt when not
+  /// searched or not found. It may be another orbit (compare the frequencies).
+  std::optional<SampledShooting> shooting;
 };
 
 struct HarmonicBalanceOptions {

@@ -38,6 +38,7 @@
 #include "vsclab/core/analysis/asymmetric_relay.h"
 #include "vsclab/core/analysis/frequency_band.h"
 #include "vsclab/core/analysis/linear_part.h"
+#include "vsclab/core/analysis/relay_long_run.h"
 
 namespace vsclab::analysis {
 
@@ -67,6 +68,10 @@ struct RelayOscillation {
   /// With a biased command (asymmetric(), linear_part.h): the exact asymmetric orbit near this
   /// one (asymmetric_relay.h); nullopt when the loop is symmetric or none was found.
   std::optional<AsymmetricRelayOscillation> asymmetric;
+  /// The long run of the loop with the delay from this orbit perturbed (relay_long_run.h):
+  /// whether it stays, the nonlinear check of the verdict of ρ; nullopt unless asked for
+  /// (AnalysisOptions::long_run) or where ρ is not defined.
+  std::optional<RelayLongRun> long_run;
 };
 
 /// J(ω) of σ (the SISO `ss`, D = 0) with the delay τ (see the file comment).

@@ -32,6 +32,13 @@ struct AnalysisOptions {
   LprsOptions lprs;
   bool sampled = true;  ///< search the exact sampled orbits (sampled_orbit.h)
   SampledOrbitOptions sampled_orbit;
+  /// shoot the sampled loop's periodic orbit from each harmonic-balance solution of a law other
+  /// than the relay (sampled_shooting.h; with `sampled`)
+  bool shooting = true;
+  ShootingOptions shooting_options;
+  /// run each relay orbit's long-run check (relay_long_run.h: RelayOscillation::long_run)
+  bool long_run = false;
+  RelayLongRunOptions long_run_options;
 };
 
 struct Predictions {
@@ -40,6 +47,7 @@ struct Predictions {
   std::vector<Oscillation> harmonic_balance;
   std::vector<RelayOscillation> lprs;  ///< empty unless the law is a relay
   std::vector<SampledOrbit> sampled;   ///< empty when not searched
+  bool shot = false;  ///< the harmonic-balance solutions were shot (Oscillation::shooting)
   /// Orbits found but not predictions (screening.h), with the reason; not in the lists above.
   std::vector<DroppedOrbit> dropped;
 };
