@@ -4,6 +4,7 @@
 // --no-plots: no gnuplot), and bad input refused with exit code 2, a message naming
 // file:line:col, and no files written.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -410,6 +411,16 @@ bode_points = 0
             std::string::npos)
       << hb_row;
   EXPECT_EQ(hb_row.find("exact"), std::string::npos) << hb_row;
+  // The asymmetric orbit's own stability (its period's Poincaré map), in the JSON and the row;
+  // its value is tested against the simulated map in analysisPoincare.
+  EXPECT_TRUE(orbit["orbitally_stable"]);
+  EXPECT_LT(orbit["spectral_radius"].get<double>(), 1.0);
+  const std::size_t lp = md.find("| relay | smc1 | LPRS, asymmetric");
+  const std::string lprs_row = md.substr(lp, md.find('\n', lp) - lp);
+  EXPECT_NE(lprs_row.find(fmt::format("rho = {:.6f}", orbit["spectral_radius"].get<double>())),
+            std::string::npos)
+      << lprs_row;
+  EXPECT_EQ(lprs_row.find("not computed"), std::string::npos) << lprs_row;
 }
 
 TEST_F(Analyze, AnOrbitPastTheSaturationIsMarked) {
