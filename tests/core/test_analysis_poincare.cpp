@@ -116,14 +116,20 @@ void check_against_simulation(const std::string& name, const analysis::LinearPar
   }
 }
 
-TEST(analysisPoincare, RelayThroughALagAndAResonanceIsStable) {
-  // relay K = 1 → lag 0.1 s → ẍ + 2ẋ + 100x = u, σ = x, h = 1e-4 (the delay 5e-5 s).
+/// The relay K about u0 = 0 → lag 0.1 s → ẍ + 2ẋ + 100x = u, σ = x − r.
+ClosedLoop relay_lag_msd(double K) {
   ClosedLoop loop;
   loop.plant = std::make_shared<MassSpringDamper>(MassSpringDamperParams{.x0_m = 0.01});
   loop.actuator = std::make_shared<IdealGain>();
   loop.filters = {std::make_shared<FirstOrderLag>(FirstOrderLagParams{.tau_s = 0.1})};
-  loop.controller = std::make_shared<FirstOrderSmc>(FirstOrderSmcParams{.K = 1.0, .u0 = 0.0});
+  loop.controller = std::make_shared<FirstOrderSmc>(FirstOrderSmcParams{.K = K, .u0 = 0.0});
   loop.surface = std::make_shared<ErrorSurface>();
+  return loop;
+}
+
+TEST(analysisPoincare, RelayThroughALagAndAResonanceIsStable) {
+  // relay K = 1 → lag 0.1 s → ẍ + 2ẋ + 100x = u, σ = x, h = 1e-4 (the delay 5e-5 s).
+  const ClosedLoop loop = relay_lag_msd(1.0);
   const analysis::LinearPart lp = analysis::linear_part(loop, settings(1.0, 1e-4));
   check_against_simulation("relay, lag, msd", lp, 1.0);
   EXPECT_TRUE(analysis::lprs(lp, 1.0).front().orbitally_stable);
@@ -200,12 +206,7 @@ TEST(analysisPoincare, AsymmetricRelayOrbitAgainstSimulation) {
   // The relay K = 12 about u0 = 0 → lag 0.1 s → ẍ + 2ẋ + 100x = u held at x = 0.1 m, which needs
   // k x = 10 N: about the centre the levels are 2 and −22, held for unequal times
   // (docs/chattering.md, section 5). The period's Poincaré map against the simulated period map.
-  ClosedLoop loop;
-  loop.plant = std::make_shared<MassSpringDamper>(MassSpringDamperParams{.x0_m = 0.01});
-  loop.actuator = std::make_shared<IdealGain>();
-  loop.filters = {std::make_shared<FirstOrderLag>(FirstOrderLagParams{.tau_s = 0.1})};
-  loop.controller = std::make_shared<FirstOrderSmc>(FirstOrderSmcParams{.K = 12.0, .u0 = 0.0});
-  loop.surface = std::make_shared<ErrorSurface>();
+  const ClosedLoop loop = relay_lag_msd(12.0);
   RunSettings run = settings(1.0, 1e-4);
   run.reference = 0.1;
   analysis::AnalysisOptions o;
