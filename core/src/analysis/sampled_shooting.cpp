@@ -107,16 +107,17 @@ std::optional<Settled> settle(const SampledMap& f, double omega, double a,
                               const ShootingOptions& o) {
   const double samples_per_period = 2.0 * std::numbers::pi / (omega * f.sample_period_s());
   if (!(samples_per_period >= 2.0) || !std::isfinite(samples_per_period)) return std::nullopt;
-  const auto window = static_cast<std::int64_t>(std::ceil(12.0 * samples_per_period));
+  const std::int64_t window = std::min<std::int64_t>(
+      static_cast<std::int64_t>(std::ceil(12.0 * samples_per_period)), o.max_settle_samples);
   const std::int64_t settle = std::min<std::int64_t>(
       static_cast<std::int64_t>(o.settle_periods * samples_per_period), o.max_settle_samples);
   VectorXd z = f.start(a), next(z.size());
   std::int64_t k = 0;
   for (; k < settle; ++k) f.step(z, k, next), z.swap(next);
-  std::vector<VectorXd> zs;
+  const VectorXd window_start = z;  // σ only is kept over the window; z is found again
   std::vector<double> s;
   for (std::int64_t j = 0; j < window; ++j, ++k)
-    zs.push_back(z), s.push_back(f.sigma(z)), z = f.step(z, k);
+    s.push_back(f.sigma(z)), f.step(z, k, next), z.swap(next);
   double mean = 0.0;
   for (const double v : s) mean += v / static_cast<double>(s.size());
   std::vector<std::int64_t> up;  // the first sample at or above the mean after one below it
@@ -126,9 +127,10 @@ std::optional<Settled> settle(const SampledMap& f, double omega, double a,
     const std::int64_t p = up[q] - up[0];
     bool periodic = up.size() >= q + 3;
     for (std::size_t j = 0; periodic && j + q < up.size(); ++j) periodic = up[j + q] - up[j] == p;
-    if (periodic)
-      return Settled{zs[static_cast<std::size_t>(up[0])], k - window + up[0], static_cast<int>(p),
-                     static_cast<int>(q)};
+    if (!periodic) continue;
+    z = window_start;
+    for (std::int64_t j = 0; j < up[0]; ++j) f.step(z, settle + j, next), z.swap(next);
+    return Settled{z, settle + up[0], static_cast<int>(p), static_cast<int>(q)};
   }
   return std::nullopt;
 }
