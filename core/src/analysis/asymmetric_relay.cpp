@@ -1,6 +1,5 @@
 #include "vsclab/core/analysis/asymmetric_relay.h"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 #include <array>
@@ -44,7 +43,7 @@ class AsymmetricOrbit {
     out.section_state = up;
     out.jacobian = correction(A_ * up + B_ * c1_) * Propagator::over(A_, B_, t1_).E *
                    correction(A_ * down + B_ * c2_) * Propagator::over(A_, B_, t2_).E;
-    out.spectral_radius = out.jacobian.eigenvalues().cwiseAbs().maxCoeff();
+    out.spectral_radius = detail::eigenvalues(out.jacobian).cwiseAbs().maxCoeff();
     out.growth_rate_per_s = std::log(out.spectral_radius) / (t1_ + t2_);
     out.orbitally_stable = out.spectral_radius < 1.0;
   }

@@ -9,4 +9,9 @@ Eigen::MatrixXd expm(const Eigen::MatrixXd& M) { return M.exp(); }
 
 Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& M) { return M.eigenvalues(); }
 
+Eigendecomposition eigendecomposition(const Eigen::MatrixXd& M) {
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(M);
+  return {es.eigenvalues(), es.eigenvectors()};
+}
+
 }  // namespace vsclab::analysis::detail

@@ -17,4 +17,11 @@ Eigen::MatrixXd expm(const Eigen::MatrixXd& M);
 /// The eigenvalues of a square real matrix, in EigenSolver's order.
 Eigen::VectorXcd eigenvalues(const Eigen::MatrixXd& M);
 
+/// The eigenvalues and the eigenvectors (columns, in the same order) of a square real matrix.
+struct Eigendecomposition {
+  Eigen::VectorXcd values;
+  Eigen::MatrixXcd vectors;
+};
+Eigendecomposition eigendecomposition(const Eigen::MatrixXd& M);
+
 }  // namespace vsclab::analysis::detail

@@ -1,6 +1,5 @@
 #include "vsclab/core/analysis/relay_long_run.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -72,10 +71,10 @@ class HalfPeriod {
 /// The unit eigenvector of the multiplier of largest modulus (its real part, or its imaginary
 /// part where that is larger, for a complex pair: a direction of the invariant plane).
 VectorXd slowest_direction(const Eigen::MatrixXd& M) {
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(M);
+  const detail::Eigendecomposition es = detail::eigendecomposition(M);
   Eigen::Index i = 0;
-  es.eigenvalues().cwiseAbs().maxCoeff(&i);
-  const Eigen::VectorXcd v = es.eigenvectors().col(i);
+  es.values.cwiseAbs().maxCoeff(&i);
+  const Eigen::VectorXcd v = es.vectors.col(i);
   const VectorXd d = v.real().norm() >= v.imag().norm() ? VectorXd(v.real()) : VectorXd(v.imag());
   return d / d.norm();
 }

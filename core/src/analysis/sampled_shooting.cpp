@@ -1,6 +1,5 @@
 #include "vsclab/core/analysis/sampled_shooting.h"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -178,7 +177,7 @@ std::optional<SampledShooting> shoot_sampled_orbit(const LinearPart& lp, const C
   for (int j = 0; j < P; ++j)
     y = f.step(y, k0 + j), lo = std::min(lo, f.sigma(y)), hi = std::max(hi, f.sigma(y));
   out.sigma_amplitude = 0.5 * (hi - lo);
-  const Eigen::VectorXcd mu = M.eigenvalues();
+  const Eigen::VectorXcd mu = detail::eigenvalues(M);
   out.multipliers.assign(mu.begin(), mu.end());
   std::sort(out.multipliers.begin(), out.multipliers.end(),
             [](auto p, auto q) { return std::abs(p) > std::abs(q); });
