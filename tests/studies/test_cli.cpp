@@ -140,6 +140,19 @@ TEST_F(Cli, ListAndDescribeShowSourcesAndSurfaces) {
   EXPECT_NE(typo.out.find("did you mean \"linear\""), std::string::npos) << typo.out;
 }
 
+TEST_F(Cli, DescribeOffersTheSurfaceTableOnlyToLawsThatActOnSigma) {
+  // pi acts on the measurement: the loader refuses a surface on it, so describe offers none.
+  const Result pi = run("describe pi");
+  ASSERT_EQ(pi.code, 0) << pi.out;
+  EXPECT_EQ(pi.out.find("surface = {"), std::string::npos) << pi.out;
+  EXPECT_NE(pi.out.find("no surface table: the law acts on the measurement"), std::string::npos)
+      << pi.out;
+  for (const char* law : {"smc1", "vsc2", "super_twisting"}) {
+    const Result r = run(std::string("describe ") + law);
+    EXPECT_NE(r.out.find("(the law acts on sigma): surface = {"), std::string::npos) << r.out;
+  }
+}
+
 TEST_F(Cli, DescribeColumnsAreAsWideAsTheirContent) {
   // pi's ki has the unit "command unit / (output unit s)": every row's default still starts
   // under the header's "default", the slot block's too.
@@ -268,6 +281,66 @@ TEST_F(Cli, TypoInAKeyIsRefusedWithASuggestion) {
   EXPECT_NE(r.out.find("unknown key \"steper\""), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("did you mean \"stepper\""), std::string::npos) << r.out;
   EXPECT_FALSE(output_left());
+}
+
+TEST_F(Cli, AllowedKeysNameEachKeyOnce) {
+  // With a source as the reference, `reference` is both a run key and a run setting: the list
+  // of allowed keys names it once.
+  const fs::path f = dir_ / "s.toml";
+  std::ofstream(f) << "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nt_end_s = 0.1\n"
+                   << "reference = { type = \"constant\", value = 1.0 }\nsteper = \"rk4\"\n"
+                   << "plant = { type = \"mass_spring_damper\" }\n"
+                   << "controller = { type = \"pi\" }\n";
+  const Result r = run_study(f);
+  EXPECT_EQ(r.code, 2);
+  const std::size_t list = r.out.find("allowed keys: ");
+  ASSERT_NE(list, std::string::npos) << r.out;
+  const std::string keys = r.out.substr(list);
+  const std::size_t first = keys.find(" reference,");
+  ASSERT_NE(first, std::string::npos) << r.out;
+  EXPECT_EQ(keys.find(" reference,", first + 1), std::string::npos) << r.out;
+  EXPECT_FALSE(output_left());
+}
+
+TEST_F(Cli, AFloatWhereAnIntegerIsNeededIsCalledAFloat) {
+  const std::string sweep =
+      "\n[[sweep]]\nname = \"w\"\nbase = \"r\"\ndraws = 16.0\n"
+      "random = { \"controller.V\" = { uniform = [2000.0, 4000.0] } }\n";
+  const Result r = run_study(study(std::string(kController) + sweep));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("draws = 16 must be an integer in [1, 100000]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("16.0 is a float (an integer is written without a decimal point: 16)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(output_left());
+}
+
+TEST_F(Cli, AReportShowsThePantographsUnitAndThePaperColumnOnlyWhereTheyApply) {
+  // A mass-spring-damper study: no pantograph, and no run says what a paper reports.
+  const fs::path f = dir_ / "s.toml";
+  const std::string msd =
+      "[study]\nname = \"s\"\n[defaults]\nt_end_s = 0.2\nreference = 0.01\n"
+      "plant = { type = \"mass_spring_damper\" }\ncontroller = { type = \"pi\" }\n"
+      "[[run]]\nname = \"a\"\n[[run]]\nname = \"b\"\n";
+  std::ofstream(f) << msd;
+  ASSERT_EQ(run_study(f).code, 0);
+  const std::string report = vsclab_test::slurp(dir_ / "out" / "report.md");
+  EXPECT_NE(report.find("units: [y] is the unit of the controlled output, see docs/metrics.md."),
+            std::string::npos)
+      << report;
+  EXPECT_EQ(report.find("pantograph"), std::string::npos) << report;
+  const auto header = lines_starting(report, "| run | status |");
+  ASSERT_EQ(header.size(), 1u) << report;
+  EXPECT_EQ(header[0].find("paper"), std::string::npos) << header[0];
+  EXPECT_EQ(lines_starting(report, "| a | ok |")[0].back(), '|');
+  // A run that cites a paper brings the column back, for every run.
+  fs::remove_all(dir_ / "out");
+  std::ofstream(f) << msd << "paper = \"±1 mm\"\n";
+  ASSERT_EQ(run_study(f).code, 0);
+  const std::string cited = vsclab_test::slurp(dir_ / "out" / "report.md");
+  EXPECT_NE(lines_starting(cited, "| run | status |")[0].find(" paper |"), std::string::npos)
+      << cited;
+  EXPECT_NE(cited.find(" ±1 mm |\n"), std::string::npos) << cited;
 }
 
 TEST_F(Cli, TypoInAComponentParameter) {

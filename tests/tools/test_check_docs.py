@@ -141,6 +141,26 @@ def main():
     expect(code == 1 and "`--no-ensemble` of `vsclab run` (its --help) is not named" in out,
            "an option missing from cli.md fails", out)
 
+    # A study-file key the loader accepts but study-files.md leaves out: `tune` dropped from the
+    # allowed top-level keys, `seed` from the [[sweep]] key table.
+    d = tempfile.mkdtemp()
+    copy_docs(root, d)
+    page = os.path.join(d, "docs", "study-files.md")
+    with open(page, encoding="utf-8") as f:
+        text = f.read()
+    expect("`report`, `tune`,\n" in text and "\n| `seed` | integer ≥ 0, default `[study] seed`"
+           in text, "study-files.md has the lines the injection removes", "")
+    with open(page, "w", encoding="utf-8") as f:
+        f.write(text.replace("`report`, `tune`,\n", "`report`,\n").replace(
+            "\n| `seed` | integer ≥ 0, default `[study] seed`", "\n| `sed` | integer ≥ 0, default"))
+    code, out = run_check(a.vsclab, root, d)
+    shutil.rmtree(d)
+    expect(code == 1 and "`tune`, a top-level key the loader accepts "
+           "(studies/src/study/study_file.cpp), is missing from its list of allowed top-level "
+           "keys" in out, "a top-level key missing from study-files.md fails", out)
+    expect("`seed`, a sweep key the loader accepts (studies/src/sweeps/sweep_config.cpp), is "
+           "missing from the [[sweep]] key table" in out, "a sweep key missing fails", out)
+
     print("check_docs.py: every injected fault found, the tree as it is passes")
 
 

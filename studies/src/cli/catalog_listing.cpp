@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "vsclab/core/closed_loop.h"
+#include "vsclab/core/controller.h"
 #include "vsclab/core/error.h"
 #include "vsclab/core/run_settings.h"
 #include "vsclab/core/saturation.h"
@@ -130,6 +131,28 @@ std::vector<std::string> describable(const Catalog& c) {
                                 list));
 }
 
+/// The blocks `describe` adds after a controller's own parameters: the slot's keys, and for a
+/// law that acts on σ the slot's `surface` table (a law on the measurement refuses one). Which
+/// input a law takes is asked of the law built with its defaults; a law whose defaults do not
+/// build is listed with the surface line.
+std::vector<Block> controller_slot_blocks(const Catalog& c, const std::string& name) {
+  std::vector<Block> out{block_of(ControllerSlotParams::schema(), "slot keys (any controller):")};
+  bool on_sigma = true;
+  try {
+    on_sigma = c.controllers.create(name)->input() == ControllerInput::SlidingVariable;
+  } catch (const std::exception&) {
+  }
+  if (on_sigma)
+    out.push_back(
+        {"slot table (the law acts on sigma): surface = { type = \"<surface>\", ... } "
+         "(vsclab list surfaces)",
+         nullptr, nullptr});
+  else
+    out.push_back(
+        {"no surface table: the law acts on the measurement, not on sigma", nullptr, nullptr});
+  return out;
+}
+
 }  // namespace
 
 void list_components(const Catalog& c, const std::string& kind) {
@@ -159,11 +182,8 @@ void describe_component(const Catalog& c, const std::string& name) {
   entry(c.plants, "plant");
   entry(c.actuators, "actuator");
   entry(c.filters, "filter");
-  entry(c.controllers, "controller",
-        {block_of(ControllerSlotParams::schema(), "slot keys (any controller):"),
-         {"slot table (a law that acts on sigma): surface = { type = \"<surface>\", ... } "
-          "(vsclab list surfaces)",
-          nullptr, nullptr}});
+  if (c.controllers.contains(name))
+    entry(c.controllers, "controller", controller_slot_blocks(c, name));
   entry(c.sources, "source");
   entry(c.surfaces, "surface");
   table("sensor", "sensor ([run.sensor] table)",

@@ -19,16 +19,6 @@ namespace {
 
 const std::vector<std::string> kOptimizers = {"cmaes", "de", "random"};
 
-std::int64_t whole(const TableReader& get, std::string_view key, std::int64_t def, std::int64_t lo,
-                   std::int64_t hi) {
-  const toml::node* n = get.node(key);
-  if (!n) return def;
-  if (!n->as_integer() || n->as_integer()->get() < lo || n->as_integer()->get() > hi)
-    throw ConfigError(fmt::format("{}: {}: {} = {} must be an integer in [{}, {}]", get.loc(n),
-                                  get.context(), key, node_text(*n), lo, hi));
-  return n->as_integer()->get();
-}
-
 const SweepConfig& find_sweep(const TableReader& get, const std::string& name, const Study& st) {
   std::vector<std::string> names;
   for (const auto& sc : st.sweeps) {
@@ -128,11 +118,11 @@ void read_search(const TableReader& get, FalsifyConfig& fc, std::uint64_t study_
                                   get.loc(get.node("optimizer")), get.context(), fc.optimizer,
                                   did_you_mean(fc.optimizer, kOptimizers), join(kOptimizers)));
   const bool population = fc.optimizer != "random";
-  fc.batch = static_cast<std::size_t>(whole(get, "batch", 10, population ? 5 : 1, 4096));
-  fc.budget = static_cast<std::size_t>(whole(get, "budget", 100, 1, 1000000));
+  fc.batch = static_cast<std::size_t>(get.whole("batch", 10, population ? 5 : 1, 4096));
+  fc.budget = static_cast<std::size_t>(get.whole("budget", 100, 1, 1000000));
   fc.seed = static_cast<std::uint64_t>(
-      whole(get, "seed", static_cast<std::int64_t>(study_seed & 0x7fffffffffffffff), 0,
-            std::numeric_limits<std::int64_t>::max()));
+      get.whole("seed", static_cast<std::int64_t>(study_seed & 0x7fffffffffffffff), 0,
+                std::numeric_limits<std::int64_t>::max()));
   fc.baseline = get.flag("baseline", population) && population;
 }
 

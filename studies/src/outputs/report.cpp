@@ -10,6 +10,7 @@
 #include "outputs/report_sweeps.h"
 #include "outputs/report_text.h"
 #include "study/metric_set.h"
+#include "vsclab/plants/pantograph.h"
 
 namespace vsclab {
 namespace {
@@ -20,15 +21,27 @@ std::size_t run_index(const Study& st, const std::string& name) {
   return st.runs.size();
 }
 
+/// Whether a run of the study file (not a sweep's case) satisfies `pred`.
+template <class Pred>
+bool any_file_run(const Study& st, Pred pred) {
+  return std::any_of(st.runs.begin(), st.runs.end(),
+                     [&](const RunConfig& rc) { return rc.sweep.empty() && pred(rc); });
+}
+
 std::string header_section(const Study& st) {
   std::string r;
   r += fmt::format("# {}\n\n", st.report.title.empty() ? "Study " + st.name : st.report.title);
   if (!st.description.empty()) r += st.description + "\n\n";
+  // The pantograph's unit is named only where a run controls the pantograph.
+  const bool pantograph = std::any_of(st.runs.begin(), st.runs.end(), [](const RunConfig& rc) {
+    return rc.plant.type == Pantograph::kName;
+  });
   r += fmt::format(
       "Produced by `vsclab run {}` (study `{}`). Metrics are evaluated on the true plant output "
-      "over each run's evaluation window; units: [y] is the unit of the controlled output "
-      "(N for the pantograph's contact force), see docs/metrics.md.\n\n",
-      st.source.generic_string(), st.name);
+      "over each run's evaluation window; units: [y] is the unit of the controlled output{}, "
+      "see docs/metrics.md.\n\n",
+      st.source.generic_string(), st.name,
+      pantograph ? " (N for the pantograph's contact force)" : "");
   return r;
 }
 
@@ -47,17 +60,19 @@ std::string runs_table(const PreparedStudy& ps, const StudyOutcome& outcome) {
   const MetricSet known(ps);
   std::vector<const MetricDescription*> cols;
   for (const auto& m : st.report.metrics) cols.push_back(known.find(m));  // checked when loaded
+  // The "paper" column only when a run says what a paper reports.
+  const bool paper = any_file_run(st, [](const RunConfig& rc) { return !rc.paper.empty(); });
   std::string r = "## Runs\n\n| run | status |";
   for (const auto* m : cols) r += fmt::format(" {} {} |", m->name, m->unit);
-  r += " paper |\n|---|---|";
+  r += paper ? " paper |\n|---|---|" : "\n|---|---|";
   for (std::size_t i = 0; i < cols.size(); ++i) r += "---:|";
-  r += "---|\n";
+  r += paper ? "---|\n" : "\n";
   for (std::size_t i = 0; i < st.runs.size(); ++i) {
     if (!st.runs[i].sweep.empty()) continue;
     const RunResult& res = outcome.runs[i].result;
     r += fmt::format("| {} | {} |", st.runs[i].name, res.ok ? "ok" : "failed");
     for (const auto* m : cols) r += " " + metric_cell(*m, res.metrics.value(m->name)) + " |";
-    r += fmt::format(" {} |\n", escape_pipes(st.runs[i].paper));
+    r += paper ? fmt::format(" {} |\n", escape_pipes(st.runs[i].paper)) : "\n";
   }
   return r + "\n";
 }

@@ -17,7 +17,8 @@ std::vector<std::string> allowed_keys(const std::vector<SchemaPart>& parts,
                                       const std::vector<std::string>& skip) {
   std::vector<std::string> out = skip;
   for (const SchemaPart& p : parts)
-    for (const ParamSpec& s : *p.specs) out.push_back(s.name);
+    for (const ParamSpec& s : *p.specs)  // a key both skipped and in a schema (reference) once
+      if (std::find(out.begin(), out.end(), s.name) == out.end()) out.push_back(s.name);
   return out;
 }
 

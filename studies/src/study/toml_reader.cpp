@@ -41,6 +41,18 @@ std::string node_text(const toml::node& n) {
   return os.str();
 }
 
+std::string integer_note(const toml::node& n) {
+  if (const auto* d = n.as_floating_point()) {
+    const double v = d->get();
+    if (std::isfinite(v) && std::floor(v) == v && std::fabs(v) < 9.0e15)
+      return fmt::format("; {:.1f} is a float (an integer is written without a decimal point: {})",
+                         v, static_cast<std::int64_t>(v));
+    return fmt::format("; {} is a float", node_text(n));
+  }
+  if (n.is_string()) return "; it is a string";
+  return "";
+}
+
 ParamValue to_param(const toml::node& n, const std::string& loc, const std::string& context,
                     const std::string& key) {
   if (auto v = n.as_integer()) return std::int64_t{v->get()};
@@ -129,6 +141,16 @@ std::vector<std::string> TableReader::strs(std::string_view key, bool required) 
     out.push_back(e.as_string()->get());
   }
   return out;
+}
+
+std::int64_t TableReader::whole(std::string_view key, std::int64_t def, std::int64_t lo,
+                                std::int64_t hi) const {
+  const toml::node* n = node(key);
+  if (!n) return def;
+  if (!n->as_integer() || n->as_integer()->get() < lo || n->as_integer()->get() > hi)
+    throw ConfigError(fmt::format("{}: {}: {} = {} must be an integer in [{}, {}]{}", loc(n),
+                                  context_, key, node_text(*n), lo, hi, integer_note(*n)));
+  return n->as_integer()->get();
 }
 
 double TableReader::num(std::string_view key, double def, Range r) const {

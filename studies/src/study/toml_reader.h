@@ -6,6 +6,7 @@
 
 #include <toml++/toml.h>
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,6 +25,11 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string>& 
 
 /// A node as it is shown in messages: strings quoted, numbers as parameters print them.
 std::string node_text(const toml::node& n);
+
+/// What a value refused as "must be an integer" is, when that is not plain from node_text:
+/// "; 16.0 is a float (an integer is written without a decimal point: 16)" for a float, "; it
+/// is a string" for a string, "" otherwise. Messages append it after their rule.
+std::string integer_note(const toml::node& n);
 
 /// A name that also names files (runs, sweeps, figures): non-empty, without '/', '\', '.' or
 /// blanks.
@@ -66,6 +72,10 @@ class TableReader {
   std::vector<std::string> strs(std::string_view key, bool required) const;
   /// A number (an integer is taken as a real) inside `r`; `def` if absent.
   double num(std::string_view key, double def, Range r) const;
+  /// An integer in [lo, hi]; `def` if absent (a float such as 16.0 is refused, and the message
+  /// says it is a float).
+  std::int64_t whole(std::string_view key, std::int64_t def, std::int64_t lo,
+                     std::int64_t hi) const;
   /// [min, max] with min < max, both finite; empty if absent.
   std::vector<double> pair(std::string_view key) const;
   /// true or false; `def` if absent.

@@ -204,8 +204,9 @@ void read_draws(const Layer& root, const toml::table& t, const toml::node* rnd,
   if (!d || !d->as_integer() || d->as_integer()->get() < 1 || d->as_integer()->get() > 100000)
     throw ConfigError(
         fmt::format("{}: {}: draws = {} must be an integer in [1, 100000] (the "
-                    "random draws per base run and grid point)",
-                    d ? root.where(*d) : root.where(t), ctx, d ? node_text(*d) : "(missing)"));
+                    "random draws per base run and grid point){}",
+                    d ? root.where(*d) : root.where(t), ctx, d ? node_text(*d) : "(missing)",
+                    d ? integer_note(*d) : ""));
   sc.draws = d->as_integer()->get();
 }
 
@@ -226,8 +227,8 @@ void read_header(const StudyFile& file, const toml::table& t, SweepConfig& sc) {
   if (const toml::node* sd = t.get("seed")) {
     if (!sd->as_integer() || sd->as_integer()->get() < 0)
       throw ConfigError(fmt::format(
-          "{}: {}: seed = {} must be an integer >= 0 (the root of this sweep's random draws)",
-          root.where(*sd), ctx, node_text(*sd)));
+          "{}: {}: seed = {} must be an integer >= 0 (the root of this sweep's random draws){}",
+          root.where(*sd), ctx, node_text(*sd), integer_note(*sd)));
     sc.seed = static_cast<std::uint64_t>(sd->as_integer()->get());
     sc.own_seed = true;
   }

@@ -20,17 +20,6 @@ namespace {
 
 const std::vector<std::string> kOptimizers = {"cmaes", "de", "pso", "nsga2", "random"};
 
-/// A whole number in [lo, hi] at `key`, `def` if absent.
-std::int64_t whole(const TableReader& get, std::string_view key, std::int64_t def, std::int64_t lo,
-                   std::int64_t hi) {
-  const toml::node* n = get.node(key);
-  if (!n) return def;
-  if (!n->as_integer() || n->as_integer()->get() < lo || n->as_integer()->get() > hi)
-    throw ConfigError(fmt::format("{}: {}: {} = {} must be an integer in [{}, {}]", get.loc(n),
-                                  get.context(), key, node_text(*n), lo, hi));
-  return n->as_integer()->get();
-}
-
 /// The sweep called `name` (its index), or a ConfigError naming the file's sweeps.
 std::size_t sweep_index(const TableReader& get, std::string_view key, const std::string& name,
                         const Study& st) {
@@ -234,14 +223,14 @@ void read_optimizer(const TableReader& get, TuneConfig& tc, std::uint64_t study_
                     get.loc(get.node("optimizer")), get.context(), tc.optimizer,
                     did_you_mean(tc.optimizer, kOptimizers), join(kOptimizers)));
   const bool nsga2 = tc.optimizer == "nsga2", population = tc.optimizer != "random";
-  tc.batch = static_cast<std::size_t>(whole(get, "batch", 8, population ? 5 : 1, 4096));
+  tc.batch = static_cast<std::size_t>(get.whole("batch", 8, population ? 5 : 1, 4096));
   if (nsga2 && tc.batch % 4 != 0)
     throw ConfigError(fmt::format("{}: {}: batch = {} must be a multiple of 4 for nsga2",
                                   get.loc(get.node("batch")), get.context(), tc.batch));
-  tc.budget = static_cast<std::size_t>(whole(get, "budget", 100, 1, 1000000));
+  tc.budget = static_cast<std::size_t>(get.whole("budget", 100, 1, 1000000));
   tc.seed = static_cast<std::uint64_t>(
-      whole(get, "seed", static_cast<std::int64_t>(study_seed & 0x7fffffffffffffff), 0,
-            std::numeric_limits<std::int64_t>::max()));
+      get.whole("seed", static_cast<std::int64_t>(study_seed & 0x7fffffffffffffff), 0,
+                std::numeric_limits<std::int64_t>::max()));
   tc.penalty = get.num("penalty", tc.penalty, Range::positive());
   if (nsga2 && tc.objective.size() < 2)
     throw ConfigError(
