@@ -9,12 +9,13 @@ namespace vsclab {
 
 const ParamSchema<FirstOrderSmcParams>& FirstOrderSmcParams::schema() {
   using P = FirstOrderSmcParams;
-  static const auto s = ParamSchema<P>(FirstOrderSmc::kName)
-                            .real("K", &P::K, "command unit", Range::positive(), "switching gain")
-                            .real("phi", &P::phi, "output unit", Range::non_negative(),
-                                  "boundary-layer width; 0: sgn")
-                            .real("u0", &P::u0, "command unit", Range::any(),
-                                  "constant command offset (static wire force)");
+  static const auto s =
+      ParamSchema<P>(FirstOrderSmc::kName)
+          .real("K", &P::K, "command unit", Range::positive(), "switching gain")
+          .real("phi", &P::phi, "output unit", Range::non_negative(),
+                "boundary-layer width; 0: sgn")
+          .real("u0", &P::u0, "command unit", Range::any(),
+                "constant command offset (the pantograph's static wire force, -40 N)");
   return s;
 }
 

@@ -16,7 +16,7 @@ const ParamSchema<ImplicitFirstOrderSmcParams>& ImplicitFirstOrderSmcParams::sch
                 "nominal input gain of sigma (sigma' = g u + d): 1 for the double integrator, "
                 "C B1 = b1/m2 for the pantograph")
           .real("u0", &P::u0, "command unit", Range::any(),
-                "constant command offset (static wire force)");
+                "constant command offset (the pantograph's static wire force, -40 N)");
   return s;
 }
 

@@ -33,7 +33,11 @@ std::array<double, 3> estimate_errors(double eps) {
   ClosedLoop loop;
   loop.plant = std::make_shared<Oscillator>(w);
   loop.actuator = std::make_shared<IdealGain>();
-  HgoVscParams p;
+  HgoVscParams p;  // ρ = 3 with the pantograph study's poles and gains
+  p.order = 3;
+  p.sliding_poles = {-60.0, -60.0};
+  p.K = 200.0;
+  p.u0 = -40.0;
   p.epsilon_s = eps;
   loop.controller = std::make_shared<HgoVsc>(p);
   RunSettings rs;
@@ -64,6 +68,7 @@ std::array<double, 3> estimate_errors(double eps) {
 
 TEST(HgoVsc, GainsAndSlidingCoefficients) {
   HgoVscParams p;
+  p.order = 3;
   p.epsilon_s = 0.1;
   p.sliding_poles = {-2.0, -3.0};
   const HgoVsc c(p);

@@ -33,18 +33,23 @@ TEST(coreIdealGain, OutputIsGainTimesInput) {
   EXPECT_THROW(IdealGain({.gain = std::nan("")}), ParamError);
 }
 
-TEST(coreSecondOrderActuator, DefaultsAreThePapersWireActuator) {
+/// The paper's wire actuator, eq. (6): what the pantograph's studies state.
+const SecondOrderActuatorParams kWireActuator{.omega_n_rad_s = 508.0354, .zeta = 0.1772};
+
+TEST(coreSecondOrderActuator, DefaultsAreNeutral) {
+  // A generic block: ω_n = 1 rad/s and the Butterworth damping, not the pantograph's actuator.
   const SecondOrderActuator a;
-  EXPECT_EQ(a.params().omega_n_rad_s, 508.0354);
-  EXPECT_EQ(a.params().zeta, 0.1772);
+  EXPECT_EQ(a.params().omega_n_rad_s, 1.0);
+  EXPECT_EQ(a.params().zeta, std::numbers::sqrt2 / 2.0);
   EXPECT_EQ(a.params().gain, 1.0);
+  EXPECT_NEAR(std::abs(frequency_response(linearize(a), 1.0)), std::numbers::sqrt2 / 2.0, 1e-12);
   EXPECT_EQ(a.num_states(), 2);
   EXPECT_EQ(a.state_names(), (std::vector<std::string>{"f", "f_dot"}));
   EXPECT_FALSE(a.direct_feedthrough());
 }
 
 TEST(coreSecondOrderActuator, ResonancePeak) {
-  const SecondOrderActuator a;
+  const SecondOrderActuator a(kWireActuator);
   const double wn = a.params().omega_n_rad_s, z = a.params().zeta;
   const StateSpace ss = linearize(a);
   const double wr = wn * std::sqrt(1.0 - 2.0 * z * z);

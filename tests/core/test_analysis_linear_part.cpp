@@ -144,7 +144,8 @@ TEST(analysisLinearPart, FrozenPantographInContact) {
   }
   // With the integrator of Test 1: relative degree two, the same gain.
   loop.filters = {std::make_shared<Integrator>()};
-  loop.controller = std::make_shared<Suboptimal2Vsc>();
+  loop.controller =
+      std::make_shared<Suboptimal2Vsc>(Suboptimal2VscParams{.V = 3000.0, .beta = 0.9});
   const LinearPart lp1 = linear_part(loop, settings(1.0, 1e-4));
   EXPECT_EQ(lp1.point.command, 0.0);
   EXPECT_EQ(lp1.relative_degree, 2);

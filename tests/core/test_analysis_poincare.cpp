@@ -158,7 +158,8 @@ struct RelayIntegratorPantograph {
     pp.v_max_m_s = 0.0;
     pp.s0_m = 30.0;
     loop.plant = std::make_shared<Pantograph>(pp);
-    loop.actuator = std::make_shared<SecondOrderActuator>();
+    loop.actuator = std::make_shared<SecondOrderActuator>(
+        SecondOrderActuatorParams{.omega_n_rad_s = 508.0354, .zeta = 0.1772});  // eq. (6)
     loop.filters = {std::make_shared<Integrator>(IntegratorParams{.initial_output = -40.0}),
                     std::make_shared<FirstOrderLag>(
                         FirstOrderLagParams{.tau_s = 0.1, .initial_output = -40.0})};

@@ -287,7 +287,8 @@ Case frozen_paper_test(const std::string& name, std::shared_ptr<const Actuator> 
   c.loop.plant = std::make_shared<Pantograph>(pp);
   c.loop.actuator = std::move(actuator);
   c.loop.filters = std::move(filters);
-  c.loop.controller = std::make_shared<Suboptimal2Vsc>();
+  c.loop.controller =
+      std::make_shared<Suboptimal2Vsc>(Suboptimal2VscParams{.V = 3000.0, .beta = 0.9});
   c.loop.saturation = Saturation({.upper = 0.0});
   c.loop.surface = error_surface();
   return c;
@@ -354,7 +355,9 @@ TEST(analysisPredictions, TestTwoFrozenAtMidSpan) {
   // → saturation → pantograph, h = 1e-4 s sampled every step, y_ref = 100 N. The pre-filter and
   // the actuator filter the third harmonic; the harmonic balance predicts the chattering.
   const Case c =
-      frozen_paper_test("Test 2 frozen at mid-span", std::make_shared<SecondOrderActuator>(),
+      frozen_paper_test("Test 2 frozen at mid-span",
+                        std::make_shared<SecondOrderActuator>(
+                            SecondOrderActuatorParams{.omega_n_rad_s = 508.0354, .zeta = 0.1772}),
                         {std::make_shared<Integrator>(),
                          std::make_shared<FirstOrderLag>(FirstOrderLagParams{.tau_s = 0.1})},
                         8.0, 5.0);

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "cli_support.h"
@@ -458,6 +459,61 @@ TEST(LoopStudy, AVectorMeasurementStudyLoadsAndRuns) {
   EXPECT_TRUE(j["metric_units"].contains("max_abs_sigma"));
   EXPECT_FALSE(j["metric_units"].contains("mean_force"));  // no pantograph here
   EXPECT_EQ(j["metric_better"]["max_abs_sigma"], "lower");
+  fs::remove_all(d);
+}
+
+/// The default of the parameter `key` of `entry` (a registry entry).
+template <class Entry>
+ParamValue default_of(const Entry& entry, const std::string& key) {
+  for (const ParamSpec& s : entry.params)
+    if (s.name == key) return s.default_value;
+  ADD_FAILURE() << entry.name << " has no parameter " << key;
+  return ParamValue(0.0);
+}
+
+TEST(LoopDefaults, GenericLawsAndBlocksHaveNeutralDefaults) {
+  // No offset, unit gains; the pantograph's values (u0 = -40 N, K = 200 N, C = 1e5,
+  // g = 5000/7.6, V = 3000 N/s, rho = 3, the wire actuator) are stated by its studies.
+  const Catalog& c = builtin_catalog();
+  const std::vector<std::tuple<std::string, std::string, ParamValue>> defaults = {
+      {"smc1", "K", 1.0},
+      {"smc1", "u0", 0.0},
+      {"smc1_implicit", "K", 1.0},
+      {"smc1_implicit", "g", 1.0},
+      {"smc1_implicit", "u0", 0.0},
+      {"super_twisting", "C", 1.0},
+      {"super_twisting", "u0", 0.0},
+      {"super_twisting_implicit", "C", 1.0},
+      {"super_twisting_implicit", "g", 1.0},
+      {"super_twisting_implicit", "u0", 0.0},
+      {"hgo_vsc", "order", std::int64_t{2}},
+      {"hgo_vsc", "sliding_poles", std::vector<double>{-1.0}},
+      {"hgo_vsc", "K", 1.0},
+      {"hgo_vsc", "u0", 0.0},
+      {"vsc2", "V", 1.0},
+      {"pi", "u0", 0.0},
+      {"passive", "u0", 0.0}};
+  for (const auto& [law, key, value] : defaults)
+    EXPECT_EQ(to_string(default_of(c.controllers.at(law), key)), to_string(value))
+        << law << "." << key;
+  EXPECT_EQ(to_string(default_of(c.actuators.at("second_order"), "omega_n_rad_s")), "1");
+}
+
+TEST(LoopDefaults, ALawWithItsDefaultsRegulatesAMassSpringDamper) {
+  // The new user's case: the mass-spring-damper (m = 1 kg, c = 2 N s/m, k = 100 N/m) regulated
+  // to r = 5 mm by smc1 with every law parameter left out: u = -1 N sgn(e). The relay exceeds
+  // the k r = 0.5 N the spring needs, so x settles on r in a sampled limit cycle of 0.06 mm
+  // (measured: max |e| = 6.18e-5 m over the window). With the pantograph's defaults (u0 = -40 N,
+  // K = 200 N) the same run ends with max |e| = 9.97 mm, twice the reference, and "ok".
+  const std::string text =
+      "[study]\nname = \"msd\"\n[[run]]\nname = \"r\"\nt_end_s = 10.0\nstep_s = 1e-4\n"
+      "t_eval_start_s = 8.0\nreference = 0.005\nplant = { type = \"mass_spring_damper\" }\n"
+      "controller = { type = \"smc1\" }\n";
+  const PreparedStudy ps = load(text);
+  const fs::path d = scratch("msd_defaults");
+  const StudyOutcome o = run_study(ps, d, quiet_options());
+  ASSERT_TRUE(o.all_ok());
+  EXPECT_LT(o.runs[0].result.metrics.max_abs_error, 1e-4);  // 2 % of r
   fs::remove_all(d);
 }
 

@@ -24,9 +24,11 @@
 namespace vsclab {
 
 struct FirstOrderSmcParams {
-  double K = 200.0;   ///< switching gain [command unit]
-  double phi = 0.0;   ///< boundary-layer width [output unit]; 0: pure sign
-  double u0 = -40.0;  ///< constant offset [command unit]
+  // Neutral defaults for any plant (a unit gain, no offset); the pantograph's studies state
+  // theirs (K = 200 N, u0 = -40 N, the static wire force).
+  double K = 1.0;    ///< switching gain [command unit]
+  double phi = 0.0;  ///< boundary-layer width [output unit]; 0: pure sign
+  double u0 = 0.0;   ///< constant offset [command unit]
   static const ParamSchema<FirstOrderSmcParams>& schema();
 };
 

@@ -13,8 +13,9 @@
 ///   σ̂ = ê_ρ + c_{ρ−1} ê_{ρ−1} + … + c_1 ê_1,   u = u0 − K sat(σ̂ / μ)   (sgn if μ = 0),
 /// where s^(ρ−1) + c_{ρ−1} s^(ρ−2) + … + c_1 = Π (s − p_j) for the chosen sliding poles p_j < 0.
 /// Peaking protection: each estimate is clipped to ±estimate_bounds[i] in σ̂ (empty: none).
-/// ρ is the relative degree from the command to the output: 3 for the pantograph with the
-/// second-order wire actuator (2 + 1), 1 with an ideal actuator.
+/// ρ is the relative degree from the command to the output: 2 for a force on a mass whose
+/// position is measured (the default), 3 for the pantograph with the second-order wire actuator
+/// (2 + 1), 1 with an ideal actuator.
 
 #include <vector>
 
@@ -24,13 +25,16 @@
 namespace vsclab {
 
 struct HgoVscParams {
-  std::int64_t order = 3;                           ///< ρ
-  double epsilon_s = 1e-3;                          ///< ε [s]
-  std::vector<double> observer_alphas{};            ///< α_1..α_ρ; empty: binomial
-  std::vector<double> sliding_poles{-60.0, -60.0};  ///< ρ−1 poles [rad/s]
-  double K = 200.0;                                 ///< [command unit]
-  double mu = 0.0;    ///< boundary layer of σ̂ [output unit / s^(ρ−1)]; 0: sgn
-  double u0 = -40.0;  ///< [command unit]
+  // Neutral defaults: ρ = 2 (a position-measured mechanical plant, σ̂ = ê_2 + ê_1), a unit
+  // gain, no offset. The pantograph's studies state theirs (ρ = 3, poles −60, −60, K = 200 N,
+  // u0 = −40 N).
+  std::int64_t order = 2;                   ///< ρ
+  double epsilon_s = 1e-3;                  ///< ε [s]
+  std::vector<double> observer_alphas{};    ///< α_1..α_ρ; empty: binomial
+  std::vector<double> sliding_poles{-1.0};  ///< ρ−1 poles [rad/s]
+  double K = 1.0;                           ///< [command unit]
+  double mu = 0.0;  ///< boundary layer of σ̂ [output unit / s^(ρ−1)]; 0: sgn
+  double u0 = 0.0;  ///< [command unit]
   std::vector<double> estimate_bounds{};  ///< ρ bounds (inf allowed); empty: no clipping
   static const ParamSchema<HgoVscParams>& schema();
 };

@@ -38,9 +38,11 @@
 namespace vsclab {
 
 struct ImplicitFirstOrderSmcParams {
-  double K = 200.0;         ///< switching gain [command unit]
-  double g = 5000.0 / 7.6;  ///< nominal input gain of σ [σ unit / (s command unit)]; C·B1
-  double u0 = -40.0;        ///< constant offset [command unit]
+  // Neutral defaults (ẋ2 = u + d with σ = x2 + c x1: g = 1); the pantograph's studies state
+  // theirs (K = 200 N, g = C·B1 = 5000/7.6, u0 = -40 N).
+  double K = 1.0;   ///< switching gain [command unit]
+  double g = 1.0;   ///< nominal input gain of σ [σ unit / (s command unit)]
+  double u0 = 0.0;  ///< constant offset [command unit]
   static const ParamSchema<ImplicitFirstOrderSmcParams>& schema();
 };
 

@@ -38,11 +38,13 @@
 namespace vsclab {
 
 struct ImplicitSuperTwistingParams {
-  double C = 1e5;           ///< bound of the perturbation's derivative [command unit / s]
-  double lambda = 0.0;      ///< [command unit / output unit^½]; 0: 1.5 √C
-  double alpha = 0.0;       ///< [command unit / s]; 0: 1.1 C
-  double g = 5000.0 / 7.6;  ///< nominal input gain of σ [σ unit / (s command unit)]; C·B1
-  double u0 = -40.0;        ///< constant offset [command unit]
+  // Neutral defaults (see super_twisting.h; g = 1); the pantograph's studies state theirs
+  // (C = 1e5, g = C·B1 = 5000/7.6, u0 = -40 N).
+  double C = 1.0;       ///< bound of the perturbation's derivative [command unit / s]
+  double lambda = 0.0;  ///< [command unit / output unit^½]; 0: 1.5 √C
+  double alpha = 0.0;   ///< [command unit / s]; 0: 1.1 C
+  double g = 1.0;       ///< nominal input gain of σ [σ unit / (s command unit)]
+  double u0 = 0.0;      ///< constant offset [command unit]
   static const ParamSchema<ImplicitSuperTwistingParams>& schema();
 };
 

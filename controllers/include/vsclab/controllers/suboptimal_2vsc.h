@@ -33,7 +33,8 @@
 namespace vsclab {
 
 struct Suboptimal2VscParams {
-  double V = 3000.0;  ///< control magnitude [command unit], N/s with the integrator
+  // A neutral magnitude (the paper's pantograph tests state V = 3000 N/s) and the usual β.
+  double V = 1.0;     ///< control magnitude [command unit], N/s with the integrator
   double beta = 0.9;  ///< anticipation factor β ∈ (0.5, 1)
   static const ParamSchema<Suboptimal2VscParams>& schema();
 };

@@ -43,10 +43,12 @@ ParamSchema<P> with_super_twisting_gains(ParamSchema<P> s) {
 }
 
 struct SuperTwistingParams {
-  double C = 1e5;       ///< bound of the perturbation's derivative [command unit / s]
+  // Neutral defaults: C = 1 (λ = 1.5, α = 1.1), no offset; the pantograph's studies state
+  // theirs (C = 1e5, u0 = -40 N).
+  double C = 1.0;       ///< bound of the perturbation's derivative [command unit / s]
   double lambda = 0.0;  ///< [command unit / output unit^½]; 0: 1.5 √C
   double alpha = 0.0;   ///< [command unit / s]; 0: 1.1 C
-  double u0 = -40.0;    ///< constant offset [command unit]
+  double u0 = 0.0;      ///< constant offset [command unit]
   static const ParamSchema<SuperTwistingParams>& schema();
 };
 

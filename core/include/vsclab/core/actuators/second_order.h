@@ -6,9 +6,12 @@
 ///
 /// G(s) = K ω_n² / (s² + 2ζω_n s + ω_n²). For ζ < 1/√2 the magnitude peaks at
 /// ω_r = ω_n √(1 − 2ζ²) with |G| = K / (2ζ√(1 − ζ²)). The paper's wire actuator:
-/// ω_n = 508.0354 rad/s, ζ = 0.1772, K = 1 (peak ≈ 2.868, +9.15 dB, at 491.8 rad/s).
+/// ω_n = 508.0354 rad/s, ζ = 0.1772, K = 1 (peak ≈ 2.868, +9.15 dB, at 491.8 rad/s), which the
+/// pantograph's studies state. The defaults are neutral: ω_n = 1 rad/s and ζ = 1/√2 (the
+/// Butterworth damping: no resonance peak, |G(jω_n)| = 1/√2).
 
 #include <array>
+#include <numbers>
 
 #include "vsclab/core/actuator.h"
 #include "vsclab/core/fused_block.h"
@@ -17,9 +20,9 @@
 namespace vsclab {
 
 struct SecondOrderActuatorParams {
-  double omega_n_rad_s = 508.0354;  ///< natural frequency ω_n [rad/s]
-  double zeta = 0.1772;             ///< damping ratio ζ
-  double gain = 1.0;                ///< static gain K
+  double omega_n_rad_s = 1.0;               ///< natural frequency ω_n [rad/s]
+  double zeta = std::numbers::sqrt2 / 2.0;  ///< damping ratio ζ
+  double gain = 1.0;                        ///< static gain K
   static const ParamSchema<SecondOrderActuatorParams>& schema();
 };
 
