@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "loader_support.h"
 #include "vsclab/studies/runner.h"
@@ -170,6 +172,46 @@ TEST_F(SignalFigureOutput, LowpassOfTheSineReferenceIsTheFirstOrderResponse) {
   EXPECT_NE(gp.find("'figures/f.dat' index 0 using 1:2 with lines lw 2 lc rgb '#d62728' title "
                     "'reference_0, low-pass 0.1 s', \\\n     'figures/f.dat' index 0 using 1:3"),
             std::string::npos)
+      << gp;
+}
+
+/// The lines of `text` that contain `what`.
+std::vector<std::string> lines_with(const std::string& text, const std::string& what) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (line.find(what) != std::string::npos) out.push_back(line);
+  return out;
+}
+
+TEST_F(SignalFigureOutput, ARunKeepsItsColourInEveryPanelAndTheReferenceIsDrawnOnce) {
+  // Runs a (the file's run "r" renamed by the helper's text) and b, two signals per panel.
+  std::string text = study(
+      "name = \"f\"\nruns = [\"a\", \"b\"]\nsignals = [\"y_0\", \"reference_0\"]\n"
+      "lower_signals = [\"command\", \"y_measured_0\"]\n"
+      "[[run]]\nname = \"b\"\nt_end_s = 0.01\n");
+  text.replace(text.find("name = \"r\""), 10, "name = \"a\"\nt_end_s = 0.01");
+  run_study(load(text), out_, {.plots = false, .quiet = true});
+  const std::string gp = slurp(out_ / "figures" / "f.gp");
+  const auto references = lines_with(gp, "(column('reference_0'))");
+  ASSERT_EQ(references.size(), 1u) << gp;  // once, not once per run
+  EXPECT_NE(references[0].find("'a.csv'"), std::string::npos) << references[0];
+  EXPECT_NE(references[0].find("lc rgb '#000000' title 'reference_0'"), std::string::npos)
+      << references[0];
+  // Every curve of run a in the first colour, of run b in the second, in both panels; within
+  // a panel a run's second signal is dashed.
+  const std::pair<const char*, const char*> runs[] = {{"'a.csv'", "#1f77b4"},
+                                                      {"'b.csv'", "#d62728"}};
+  for (const auto& [csv, colour] : runs) {
+    std::size_t n = 0;
+    for (const auto& line : lines_with(gp, csv)) {
+      if (line.find("'reference_0'") != std::string::npos) continue;
+      EXPECT_NE(line.find(std::string("lc rgb '") + colour + "'"), std::string::npos) << line;
+      ++n;
+    }
+    EXPECT_EQ(n, 3u) << gp;  // y_0 above, command and y_measured_0 below
+  }
+  EXPECT_EQ(lines_with(gp, "(column('y_measured_0')) with lines lw 1.2 dt 2 lc rgb").size(), 2u)
       << gp;
 }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "outputs/gnuplot.h"
@@ -17,14 +18,71 @@ std::string lowpass_title(const FigureConfig& f, const std::string& run, const s
   return f.runs.size() > 1 ? run + ": " + t : t;
 }
 
+/// A reference signal ("reference", or "reference_<c>" of channel c): drawn once per panel.
+bool is_reference(const std::string& sig) {
+  return sig == "reference" || sig.rfind("reference_", 0) == 0;
+}
+
+/// The runs of a time figure in colour order: `runs`, then a lower panel's own runs.
+std::vector<std::string> colored_runs(const FigureConfig& f) {
+  std::vector<std::string> all = f.runs;
+  for (const auto& r : f.lower_runs)
+    if (std::find(all.begin(), all.end(), r) == all.end()) all.push_back(r);
+  return all;
+}
+
+/// The colour of a run in every panel of a time figure: its place in colored_runs().
+std::size_t run_color(const FigureConfig& f, const std::string& run) {
+  const auto all = colored_runs(f);
+  return static_cast<std::size_t>(std::find(all.begin(), all.end(), run) - all.begin());
+}
+
+/// The number of signals of `sigs` that are not references.
+std::size_t non_reference(const std::vector<std::string>& sigs) {
+  return static_cast<std::size_t>(std::count_if(
+      sigs.begin(), sigs.end(), [](const std::string& s) { return !is_reference(s); }));
+}
+
+/// One panel's plot command. With several runs, each run has its colour in every panel and its
+/// signals are told apart by the dash type; with one run, each signal has its colour. A
+/// reference signal is drawn once, in black, from the first run.
+std::string panel_plot(const FigureConfig& f, const std::vector<std::string>& runs,
+                       const std::vector<std::string>& sigs) {
+  const bool by_run = colored_runs(f).size() > 1;
+  std::string p = "plot ";
+  bool first = true;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    std::size_t j = 0;  // the signal's place among the panel's non-reference signals
+    for (const auto& sig : sigs) {
+      std::string style;
+      if (is_reference(sig)) {
+        if (r > 0) continue;
+        style = "lw 1.5 dt 2 lc rgb '#000000'";
+      } else {
+        const std::string dt = by_run && j > 0 ? fmt::format(" dt {}", j + 1) : "";
+        style = fmt::format("lw 1.2{} lc rgb '{}'", dt,
+                            gnuplot::color(by_run ? run_color(f, runs[r]) : j));
+        ++j;
+      }
+      if (!first) p += ", \\\n     ";
+      first = false;
+      p +=
+          fmt::format("{} using (column('t')):(column({})) with lines {} title {}",
+                      quoted(runs[r] + ".csv"), quoted(sig), style,
+                      quoted(f.runs.size() > 1 && !is_reference(sig) ? runs[r] + ": " + sig : sig));
+    }
+  }
+  return p;
+}
+
 /// The low-passed curves of the upper panel, continuing its plot command from colour `c`.
-std::string lowpass_curves(const FigureConfig& f, int c) {
+std::string lowpass_curves(const FigureConfig& f, std::size_t c) {
   const std::string data = quoted("figures/" + f.name + ".dat");
   std::string p;
   for (std::size_t r = 0; r < f.runs.size(); ++r)
     for (std::size_t j = 0; j < f.lowpass.size(); ++j, ++c)
       p += fmt::format(", \\\n     {} index {} using 1:{} with lines lw 2 lc rgb '{}' title {}",
-                       data, r, j + 2, gnuplot::color(static_cast<std::size_t>(c)),
+                       data, r, j + 2, gnuplot::color(c),
                        quoted(lowpass_title(f, f.runs[r], f.lowpass[j])));
   return p;
 }
@@ -64,30 +122,17 @@ std::string time_script(const FigureConfig& f) {
   s += lower ? "set format x ''\nunset xlabel\n" : "set xlabel 'time [s]'\n";
   if (!f.xrange.empty()) s += fmt::format("set xrange [{}:{}]\n", f.xrange[0], f.xrange[1]);
   if (!f.yrange.empty()) s += fmt::format("set yrange [{}:{}]\n", f.yrange[0], f.yrange[1]);
-  int c = 0;
-  auto plot = [&](const std::vector<std::string>& runs, const std::vector<std::string>& sigs) {
-    std::string p = "plot ";
-    c = 0;
-    for (std::size_t r = 0; r < runs.size(); ++r)
-      for (const auto& sig : sigs) {
-        const std::string title = f.runs.size() > 1 ? runs[r] + ": " + sig : sig;
-        if (c) p += ", \\\n     ";
-        p += fmt::format(
-            "{} using (column('t')):(column({})) with lines lw {} lc rgb '{}' title {}",
-            quoted(runs[r] + ".csv"), quoted(sig), sig == "reference" ? "1.5 dt 2" : "1.2",
-            gnuplot::color(static_cast<std::size_t>(c)), quoted(title));
-        ++c;
-      }
-    return p;
-  };
-  s += plot(f.runs, f.signals);
-  if (!f.lowpass.empty()) s += lowpass_curves(f, c);
+  s += panel_plot(f, f.runs, f.signals);
+  // The low-passed copies in colours after those of the runs (or of the one run's signals).
+  if (!f.lowpass.empty())
+    s += lowpass_curves(
+        f, colored_runs(f).size() > 1 ? colored_runs(f).size() : non_reference(f.signals));
   s += "\n";
   if (lower) {
     s += "unset title\nset origin 0,0\nset size 1,0.36\n"
          "set format x '%g'\nset xlabel 'time [s]'\nset autoscale y\n";
     s += fmt::format("set ylabel {}\n", quoted(f.lower_ylabel.empty() ? "value" : f.lower_ylabel));
-    s += plot(f.lower_runs, f.lower_signals) + "\n";
+    s += panel_plot(f, f.lower_runs, f.lower_signals) + "\n";
   }
   s += "unset multiplot\n";
   return s;
