@@ -23,6 +23,7 @@ add_library(vsclab_studies
   src/study/study.cpp
   src/study/study_file.cpp
   src/study/toml_reader.cpp
+  src/study/toml_text_edit.cpp
   # sweeps: [[sweep]] tables, their grid and random cases, their tables and statistics
   src/sweeps/sweep_cases.cpp
   src/sweeps/sweep_config.cpp

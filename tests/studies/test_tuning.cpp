@@ -71,6 +71,92 @@ TEST(Tuning, CmaesFindsTheKnownOptimum) {
   EXPECT_EQ(t.evaluations, 160u);
 }
 
+TEST(Tuning, TunedStudyEditsOnlyTheDesignAndFlagsAnActiveBound) {
+  // tune_msd.toml with the bound u0 <= 0.5 N below the optimum 1 N, and a run that extends the
+  // tuned base.
+  const auto dir = scratch("tuning", "tuned_text");
+  const auto file = variant(
+      "tune_msd.toml", dir,
+      {{"controller = { type = \"passive\", u0 = 2.5 }\n",
+        "controller = { type = \"passive\", u0 = 2.5 }\n\n[[run]]\nname = \"copy\"  # its own u0\n"
+        "extends = \"open_loop\"\n"},
+       {"max = 3.0 }]\nobjective = { metric = \"rms_error\"",
+        "max = 0.5 }]\nobjective = { metric = \"rms_error\""},
+       {"budget = 160", "budget = 16"},
+       {"budget = 160", "budget = 16"}});
+  vsclab::RunOptions opt;
+  opt.plots = false;
+  opt.quiet = true;
+  opt.threads = 2;
+  const auto o = vsclab::tune_study(file, vsclab::make_builtin_catalog(), {}, dir / "out", opt);
+  const auto& t = named(o, "u0");
+  ASSERT_EQ(t.best.size(), 1u);
+  EXPECT_EQ(t.best[0], 0.5);  // exactly the bound
+  const std::string tuned = slurp(t.tuned_file);
+  // The file as written, comments and layout kept, with the design's value edited in, shortest.
+  const std::string original = slurp(file);
+  EXPECT_NE(tuned.find(original.substr(0, original.find("[study]"))), std::string::npos) << tuned;
+  EXPECT_NE(tuned.find("controller = { type = \"passive\", u0 = 0.5 }\n"), std::string::npos)
+      << tuned;
+  EXPECT_NE(tuned.find("name = \"copy\"  # its own u0\n"), std::string::npos) << tuned;
+  // The run that extends the base keeps its own u0; only the base changes.
+  const auto ps = vsclab::load_study(t.tuned_file, vsclab::make_builtin_catalog());
+  for (const auto& rc : ps.study.runs) {
+    if (!rc.sweep.empty()) continue;
+    EXPECT_EQ(std::get<double>(rc.controller.effective.at("u0")), rc.name == "copy" ? 2.5 : 0.5)
+        << rc.name;
+  }
+  // The report flags the bound, and gives the chattering beside the objective.
+  const std::string md = slurp(dir / "out/tuning.md");
+  EXPECT_NE(md.find("| `controller.u0` | [0, 0.5] | linear | 0.5 | 0.5 | **max** |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("**Active bounds**: `controller.u0` = 0.5 (its max 0.5)."), std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("**Active bounds**", md.find("## Tune `constrained`")), std::string::npos)
+      << md;  // the constrained optimum, 0.8 N, is inside its bounds
+  EXPECT_NE(md.find("| scenarios chattering (chatter_frequency_hz found) | 0 | — | 0 | — |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| median command_tv_per_s [u]/s | 0 | — | 0 | — |"), std::string::npos)
+      << md;  // a constant command does not vary
+  EXPECT_NE(md.find("Chattering: no chatter frequency in the tuned design's 3 finished training "
+                    "scenarios"),
+            std::string::npos)
+      << md;
+}
+
+TEST(Tuning, TheReportSaysWhenTheTunedDesignChatters) {
+  // A relay on the mass-spring-damper's position: a sampled limit cycle (about 25 Hz) whatever
+  // its gain, which the objective, the band, does not see.
+  const auto dir = scratch("tuning", "chatter");
+  const auto file = dir / "relay.toml";
+  std::ofstream(file) << "[study]\nname = \"relay\"\nseed = 3\n[defaults]\nt_end_s = 2.0\n"
+                         "step_s = 1e-3\nreference = 0.005\nt_eval_start_s = 1.0\n"
+                         "plant = { type = \"mass_spring_damper\", damping_N_s_per_m = 20.0 }\n"
+                         "[[run]]\nname = \"relay\"\ncontroller = { type = \"smc1\", K = 1.0 }\n"
+                         "[[sweep]]\nname = \"masses\"\nbase = \"relay\"\nsignals = false\n"
+                         "grid = { \"plant.mass_kg\" = [0.5, 1.0, 2.0] }\n"
+                         "[[tune]]\nname = \"relay\"\ntraining = \"masses\"\n"
+                         "variables = [{ key = \"controller.K\", min = 0.6, max = 2.0 }]\n"
+                         "objective = { metric = \"max_abs_error\", statistic = \"max\" }\n"
+                         "budget = 8\nbatch = 8\n";
+  vsclab::RunOptions opt;
+  opt.plots = false;
+  opt.quiet = true;
+  opt.threads = 2;
+  vsclab::tune_study(file, vsclab::make_builtin_catalog(), {}, dir / "out", opt);
+  const std::string md = slurp(dir / "out/tuning.md");
+  EXPECT_NE(md.find("| scenarios chattering (chatter_frequency_hz found) | 3 | — | 3 | — |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("**Chattering**: the tuned design chatters in 3 of its 3 finished training "
+                    "scenarios (median chatter frequency "),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("constrain `command_tv_per_s` if it matters"), std::string::npos) << md;
+}
+
 TEST(Tuning, CmaesBeatsRandomSearchOnTheSameBudget) {
   const auto cma = tune("tune_msd.toml", scratch("tuning", "cma"), 2);
   // The baseline: the same file with optimizer = "random".

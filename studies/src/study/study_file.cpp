@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "study/dotted_key.h"
 #include "study/toml_reader.h"
@@ -12,13 +14,23 @@
 namespace vsclab::loader {
 namespace {
 
-toml::table parse_document(const std::string& source, const std::string* text) {
+/// The study file's text: `text` if given, else the file's bytes.
+std::string read_text(const std::string& source, const std::string* text) {
+  if (text) return *text;
+  if (!std::filesystem::exists(source))
+    throw ConfigError(fmt::format("{}: cannot open the study file (no such file)", source));
+  std::ifstream in(source, std::ios::binary);
+  if (!in) throw ConfigError(fmt::format("{}: cannot read the study file", source));
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+toml::table parse_document(const std::string& source, const std::string& text) {
   try {
-    return text ? toml::parse(*text, source) : toml::parse_file(source);
+    return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     const auto& b = e.source().begin;
-    if (!text && !std::filesystem::exists(source))
-      throw ConfigError(fmt::format("{}: cannot open the study file (no such file)", source));
     throw ConfigError(
         fmt::format("{}:{}:{}: malformed TOML: {}", source, b.line, b.column, e.description()));
   }
@@ -46,7 +58,8 @@ toml::table override_table(const std::vector<std::string>& key, const std::strin
 StudyFile::StudyFile(const std::string& source, const std::string* text,
                      const std::vector<std::string>& overrides)
     : source_(source),
-      doc_(parse_document(source, text)),
+      text_(read_text(source, text)),
+      doc_(parse_document(source, text_)),
       folder_(std::filesystem::path(source).parent_path().generic_string()),
       root_{&doc_, source_, true, folder_} {
   for (const auto& o : overrides) add_override(o);
@@ -92,8 +105,9 @@ void StudyFile::read_study_table(Study& st) const {
   if (const toml::node* sd = s->get("seed")) {
     if (!sd->as_integer() || sd->as_integer()->get() < 0)
       throw ConfigError(fmt::format(
-          "{}: [study]: seed = {} must be an integer >= 0 (the root of the sweeps' random draws)",
-          root_.where(*sd), node_text(*sd)));
+          "{}: [study]: seed = {} must be an integer >= 0 (the root of the sweeps' random "
+          "draws){}",
+          root_.where(*sd), node_text(*sd), integer_note(*sd)));
     st.seed = static_cast<std::uint64_t>(sd->as_integer()->get());
   }
   if (const toml::node* pl = s->get("plugins")) {

@@ -52,8 +52,11 @@ class StudyFile {
   const std::string& source() const { return source_; }
   /// The whole document as a layer (for the tables that are not run keys).
   const Layer& root() const { return root_; }
-  /// The parsed document (a tuning writes its tuned study file from a copy of it).
+  /// The parsed document; its nodes' source positions are in text().
   const toml::table& document() const { return doc_; }
+  /// The text of the file as it was read (a tuning writes its tuned study file as this text
+  /// with the design's values edited in, toml_text_edit.h).
+  const std::string& text() const { return text_; }
 
   /// Refuses an unknown top-level key.
   void check_top_level() const;
@@ -97,6 +100,7 @@ class StudyFile {
   void append_overrides(std::vector<Layer>& out, const std::string& head) const;
 
   std::string source_;
+  std::string text_;
   toml::table doc_;
   std::string folder_;  ///< the study file's folder: relative file paths in it start there
   Layer root_;

@@ -59,6 +59,13 @@ Evaluation evaluate_scenarios(const TuneConfig& tc, const std::vector<const RunR
   e.p95 = scenario_statistic(first, summary);
   summary.statistic = "max";
   e.worst = scenario_statistic(first, summary);
+  const std::vector<double> tv = values("command_tv_per_s"), hz = values("chatter_frequency_hz");
+  e.command_tv_worst = scenario_statistic(tv, summary);
+  summary.statistic = "median";
+  e.command_tv_median = scenario_statistic(tv, summary);
+  e.chatter_hz_median = scenario_statistic(hz, summary);  // NaN values (no line) left out
+  e.chattering = static_cast<std::size_t>(
+      std::count_if(hz.begin(), hz.end(), [](double x) { return !std::isnan(x); }));
   for (const Specification& spec : tc.specifications)
     e.specifications.push_back(tally_spec(spec, runs));
   if (std::isnan(e.objective) && e.violation == 0.0) e.violation = 1.0;

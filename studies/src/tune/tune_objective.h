@@ -26,6 +26,11 @@ struct Evaluation {
   std::vector<double> fitness;  ///< what the optimizer minimises (one value, or one per term)
   /// The first objective term's metric over the scenarios that finished: median, p95, worst.
   double median = 0.0, p95 = 0.0, worst = 0.0;
+  /// Chattering, shown beside the objective (a design can buy a small error with a switching
+  /// command): the finished scenarios with a chatter frequency (chatter_frequency_hz not null),
+  /// its median over them (NaN if none), and the median and worst of command_tv_per_s.
+  std::size_t chattering = 0;
+  double chatter_hz_median = 0.0, command_tv_median = 0.0, command_tv_worst = 0.0;
   /// Each of TuneConfig::specifications over the scenarios (failed ones violate).
   std::vector<SpecTally> specifications;
   bool feasible() const { return violation == 0.0; }

@@ -45,6 +45,9 @@ std::vector<double> TuningProblem::values(const std::vector<double>& unit) const
     const double u = std::clamp(unit.at(k), 0.0, 1.0);
     double x = v.log ? std::exp(std::log(v.min) + u * (std::log(v.max) - std::log(v.min)))
                      : v.min + u * (v.max - v.min);
+    // The cube's faces are the bounds themselves (exp(log(max)) may miss max by an ulp).
+    if (u == 0.0) x = v.min;
+    if (u == 1.0) x = v.max;
     if (v.integer) x = std::clamp(std::round(x), std::ceil(v.min), std::floor(v.max));
     out.push_back(std::clamp(x, v.min, v.max));
   }

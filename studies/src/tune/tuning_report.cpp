@@ -29,15 +29,43 @@ std::string summary_table(const TuningStudy& st, const std::vector<TuneRun>& run
   return r + "\n";
 }
 
+/// Where a tuned value lies against its variable's bounds: "min", "max" or "" (inside). A
+/// value within 1e-3 of the search range (on its scale) of a bound counts as at that bound: the
+/// optimizer pressed against it, and the best design may lie beyond.
+std::string active_bound(const DesignVariable& v, double x) {
+  const auto pos = [&](double y) { return v.log ? std::log(y) : y; };
+  const double u = (pos(x) - pos(v.min)) / (pos(v.max) - pos(v.min));
+  const double lo = v.integer ? std::ceil(v.min) : v.min,
+               hi = v.integer ? std::floor(v.max) : v.max;
+  if (x <= lo || u <= 1e-3) return "min";
+  if (x >= hi || u >= 1.0 - 1e-3) return "max";
+  return "";
+}
+
 std::string variables_table(const TuneConfig& tc, const TuneRun& run) {
-  std::string r = "| variable | bounds | scale | start | tuned |\n|---|---|---|---:|---:|\n";
+  std::string r =
+      "| variable | bounds | scale | start | tuned | at a bound |\n|---|---|---|---:|---:|---|\n";
+  std::string warnings;
   for (std::size_t k = 0; k < tc.variables.size(); ++k) {
     const DesignVariable& v = tc.variables[k];
-    r += fmt::format("| `{}` | [{}, {}] | {}{} | {} | {} |\n", v.key, v.min, v.max,
+    const double x = run.rows[run.best].values[k];
+    const std::string bound = active_bound(v, x);
+    r += fmt::format("| `{}` | [{}, {}] | {}{} | {} | {} | {} |\n", v.key, v.min, v.max,
                      v.log ? "log" : "linear", v.integer ? ", integer" : "",
-                     num(run.rows.front().values[k]), num(run.rows[run.best].values[k]));
+                     num(run.rows.front().values[k]), num(x),
+                     bound.empty() ? "" : "**" + bound + "**");
+    if (!bound.empty())
+      warnings += fmt::format("{}`{}` = {} (its {} {})", warnings.empty() ? "" : "; ", v.key,
+                              num(x), bound, bound == "min" ? v.min : v.max);
   }
-  return r + "\n";
+  r += "\n";
+  if (!warnings.empty())
+    r += fmt::format(
+        "**Active bounds**: {}. The tuned design is at the edge of the search box there, so the "
+        "best design may lie outside it: widen that bound and tune again, or keep the bound "
+        "if it is a limit of the hardware.\n\n",
+        warnings);
+  return r;
 }
 
 /// One row of the side-by-side table: a value of the four evaluations.
@@ -48,6 +76,26 @@ std::string side_row(const std::string& label, const TuneRun& run, F value) {
   const Evaluation* vb = run.validation_best ? &*run.validation_best : nullptr;
   return fmt::format("| {} | {} | {} | {} | {} |\n", label, value(*ts), vs ? value(*vs) : "—",
                      value(*tb), vb ? value(*vb) : "—");
+}
+
+/// The tuned design's chattering in words, on its training scenarios, against the start's.
+std::string chattering_note(const TuneRun& run) {
+  const Evaluation &s = run.rows.front().eval, &t = run.rows[run.best].eval;
+  const std::size_t finished = t.scenarios - t.failures;
+  const std::string tv =
+      fmt::format("the command's median total variation is {} [u]/s, worst {} (start: {} and {})",
+                  num(t.command_tv_median), num(t.command_tv_worst), num(s.command_tv_median),
+                  num(s.command_tv_worst));
+  if (t.chattering == 0)
+    return fmt::format(
+        "Chattering: no chatter frequency in the tuned design's {} finished training scenarios; "
+        "{}.\n\n",
+        finished, tv);
+  return fmt::format(
+      "**Chattering**: the tuned design chatters in {} of its {} finished training scenarios "
+      "(median chatter frequency {} Hz; the start: {} scenarios); {}. The objective does not "
+      "see chattering: constrain `command_tv_per_s` if it matters.\n\n",
+      t.chattering, finished, num(t.chatter_hz_median), s.chattering, tv);
 }
 
 std::string side_by_side(const TuneConfig& tc, const TuneRun& run) {
@@ -68,10 +116,18 @@ std::string side_by_side(const TuneConfig& tc, const TuneRun& run) {
     r += side_row(
         fmt::format("{} (≤ {})", statistic_label(tc.constraints[k]), tc.constraints[k].bound), run,
         [k](const Evaluation& e) { return num(e.constraints[k]); });
+  r += side_row("scenarios chattering (chatter_frequency_hz found)", run,
+                [](const Evaluation& e) { return fmt::format("{}", e.chattering); });
+  r += side_row("median chatter_frequency_hz [Hz]", run,
+                [](const Evaluation& e) { return num(e.chatter_hz_median); });
+  r += side_row("median command_tv_per_s [u]/s", run,
+                [](const Evaluation& e) { return num(e.command_tv_median); });
+  r += side_row("worst command_tv_per_s [u]/s", run,
+                [](const Evaluation& e) { return num(e.command_tv_worst); });
   r += side_row("failed scenarios", run,
                 [](const Evaluation& e) { return fmt::format("{}", e.failures); });
   r += side_row("feasible", run, [](const Evaluation& e) { return e.feasible() ? "yes" : "no"; });
-  return r + "\n";
+  return r + "\n" + chattering_note(run);
 }
 
 /// Each specification's certificate for the designs of the validation table.
