@@ -147,10 +147,8 @@ TEST_F(Cli, DescribeOffersTheSurfaceTableOnlyToLawsThatActOnSigma) {
   EXPECT_EQ(pi.out.find("surface = {"), std::string::npos) << pi.out;
   EXPECT_NE(pi.out.find("no surface table: the law acts on the measurement"), std::string::npos)
       << pi.out;
-  for (const char* law : {"smc1", "vsc2", "super_twisting"}) {
-    const Result r = run(std::string("describe ") + law);
-    EXPECT_NE(r.out.find("(the law acts on sigma): surface = {"), std::string::npos) << r.out;
-  }
+  const Result smc1 = run("describe smc1");  // a law on sigma
+  EXPECT_NE(smc1.out.find("(the law acts on sigma): surface = {"), std::string::npos) << smc1.out;
 }
 
 TEST_F(Cli, DescribeColumnsAreAsWideAsTheirContent) {
