@@ -150,8 +150,12 @@ TEST(Tuning, TheReportSaysWhenTheTunedDesignChatters) {
   EXPECT_NE(md.find("| scenarios chattering (chatter_frequency_hz found) | 3 | — | 3 | — |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("**Chattering**: the tuned design chatters in 3 of its 3 finished training "
-                    "scenarios (median chatter frequency "),
+  EXPECT_NE(md.find("**Chattering**: the tuned design's error has a spectral line "
+                    "(chatter_frequency_hz, median "),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find(" Hz) in 3 of its 3 finished training scenarios (the start's: 3), and the "
+                    "command's median total variation is "),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("constrain `command_tv_per_s` if it matters"), std::string::npos) << md;

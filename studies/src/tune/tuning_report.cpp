@@ -78,7 +78,9 @@ std::string side_row(const std::string& label, const TuneRun& run, F value) {
                      value(*tb), vb ? value(*vb) : "—");
 }
 
-/// The tuned design's chattering in words, on its training scenarios, against the start's.
+/// The tuned design's chattering in words, on its training scenarios, against the start's. A
+/// line in the error's spectrum (chatter_frequency_hz) with a command that does not vary is the
+/// plant's own excitation (the pantograph's span frequency), not the law's chattering.
 std::string chattering_note(const TuneRun& run) {
   const Evaluation &s = run.rows.front().eval, &t = run.rows[run.best].eval;
   const std::size_t finished = t.scenarios - t.failures;
@@ -91,11 +93,17 @@ std::string chattering_note(const TuneRun& run) {
         "Chattering: no chatter frequency in the tuned design's {} finished training scenarios; "
         "{}.\n\n",
         finished, tv);
+  if (t.command_tv_worst == 0.0)
+    return fmt::format(
+        "Chattering: none from the law, whose command is constant; the error has a spectral line "
+        "(median {} Hz) in {} of the {} finished training scenarios: the plant's own "
+        "excitation.\n\n",
+        num(t.chatter_hz_median), t.chattering, finished);
   return fmt::format(
-      "**Chattering**: the tuned design chatters in {} of its {} finished training scenarios "
-      "(median chatter frequency {} Hz; the start: {} scenarios); {}. The objective does not "
-      "see chattering: constrain `command_tv_per_s` if it matters.\n\n",
-      t.chattering, finished, num(t.chatter_hz_median), s.chattering, tv);
+      "**Chattering**: the tuned design's error has a spectral line (chatter_frequency_hz, median "
+      "{} Hz) in {} of its {} finished training scenarios (the start's: {}), and {}. The "
+      "objective does not see chattering: constrain `command_tv_per_s` if it matters.\n\n",
+      num(t.chatter_hz_median), t.chattering, finished, s.chattering, tv);
 }
 
 std::string side_by_side(const TuneConfig& tc, const TuneRun& run) {
