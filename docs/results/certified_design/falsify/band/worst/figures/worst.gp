@@ -11,8 +11,8 @@ set size 1,0.66
 set ylabel 'value'
 set format x ''
 unset xlabel
-plot 'vsc2.csv' using (column('t')):(column('reference')) with lines lw 1.5 dt 2 lc rgb '#1f77b4' title 'reference', \
-     'vsc2.csv' using (column('t')):(column('y')) with lines lw 1.2 lc rgb '#d62728' title 'y'
+plot 'vsc2.csv' using (column('t')):(column('reference')) with lines lw 1.5 dt 2 lc rgb '#000000' title 'reference', \
+     'vsc2.csv' using (column('t')):(column('y')) with lines lw 1.2 lc rgb '#1f77b4' title 'y'
 unset title
 set origin 0,0
 set size 1,0.36
