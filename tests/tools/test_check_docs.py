@@ -128,7 +128,10 @@ def main():
     expect(f"docs/study-files.md:{line + 2}: `studies/no_such_study.toml`: no such file" in out,
            "a missing study file fails", out)
 
-    # An option of the CLI that docs/cli.md no longer names.
+    # Two faults in one copy (one run of the check, for the test's time): an option of the CLI
+    # that docs/cli.md no longer names; and study-file keys the loader accepts that
+    # study-files.md leaves out, `tune` of the allowed top-level keys and `seed` of the [[sweep]]
+    # key table.
     d = tempfile.mkdtemp()
     copy_docs(root, d)
     cli = os.path.join(d, "docs", "cli.md")
@@ -136,15 +139,6 @@ def main():
         text = f.read()
     with open(cli, "w", encoding="utf-8") as f:
         f.write(text.replace("--no-ensemble", "--no-lanes"))
-    code, out = run_check(a.vsclab, root, d)
-    shutil.rmtree(d)
-    expect(code == 1 and "`--no-ensemble` of `vsclab run` (its --help) is not named" in out,
-           "an option missing from cli.md fails", out)
-
-    # A study-file key the loader accepts but study-files.md leaves out: `tune` dropped from the
-    # allowed top-level keys, `seed` from the [[sweep]] key table.
-    d = tempfile.mkdtemp()
-    copy_docs(root, d)
     page = os.path.join(d, "docs", "study-files.md")
     with open(page, encoding="utf-8") as f:
         text = f.read()
@@ -155,9 +149,11 @@ def main():
             "\n| `seed` | integer ≥ 0, default `[study] seed`", "\n| `sed` | integer ≥ 0, default"))
     code, out = run_check(a.vsclab, root, d)
     shutil.rmtree(d)
-    expect(code == 1 and "`tune`, a top-level key the loader accepts "
-           "(studies/src/study/study_file.cpp), is missing from its list of allowed top-level "
-           "keys" in out, "a top-level key missing from study-files.md fails", out)
+    expect(code == 1 and "`--no-ensemble` of `vsclab run` (its --help) is not named" in out,
+           "an option missing from cli.md fails", out)
+    expect("`tune`, a top-level key the loader accepts (studies/src/study/study_file.cpp), is "
+           "missing from its list of allowed top-level keys" in out,
+           "a top-level key missing from study-files.md fails", out)
     expect("`seed`, a sweep key the loader accepts (studies/src/sweeps/sweep_config.cpp), is "
            "missing from the [[sweep]] key table" in out, "a sweep key missing fails", out)
 
