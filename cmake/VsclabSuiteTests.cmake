@@ -10,14 +10,22 @@
 # and a suite's SetUpTestSuite runs once per process: the five accuracy tests ran the whole
 # accuracy study five times. One process per suite runs every test of the suite, once, with
 # the suite's setup once; the XML files give the count of tests that ran (.ci/run prints it).
+#
+# VSCLAB_SLOW_SUITES names the suites that take tens of seconds under the sanitizers; they get a
+# high CTest COST, so that `ctest -j2` starts them first and the short suites fill the other core
+# around them (in a fresh build CTest has no timing of its own, and starts tests in their order;
+# a long suite started last made the stage wait for it alone).
 set(VSCLAB_SUITE_LISTER ${CMAKE_CURRENT_LIST_DIR}/list_gtest_suites.cmake)
+set(VSCLAB_SLOW_SUITES Analyze analysisPredictions analysisPoincare Tuning Reliability)
 
 function(vsclab_suite_tests target)
+  string(REPLACE ";" "," slow "${VSCLAB_SLOW_SUITES}")
   set(tests_file ${CMAKE_CURRENT_BINARY_DIR}/${target}_suites.cmake)
   add_custom_command(TARGET ${target} POST_BUILD
     COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:${target}> -D NAME=${target}
             -D OUT=${tests_file} -D WORKDIR=${CMAKE_CURRENT_BINARY_DIR}
-            -D XML_DIR=${PROJECT_BINARY_DIR}/gtest-results -P ${VSCLAB_SUITE_LISTER}
+            -D XML_DIR=${PROJECT_BINARY_DIR}/gtest-results "-D SLOW=${slow}"
+            -P ${VSCLAB_SUITE_LISTER}
     BYPRODUCTS ${tests_file}
     VERBATIM)
   # As gtest_discover_tests() does: a target that was not built shows as a failing test.

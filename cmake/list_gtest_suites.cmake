@@ -1,5 +1,7 @@
-# cmake -D EXE=... -D NAME=... -D OUT=... -D WORKDIR=... -D XML_DIR=... -P list_gtest_suites.cmake
-# Writes OUT: one add_test() per GoogleTest suite of EXE (VsclabSuiteTests.cmake).
+# cmake -D EXE=... -D NAME=... -D OUT=... -D WORKDIR=... -D XML_DIR=... [-D SLOW=a,b] -P list_gtest_suites.cmake
+# Writes OUT: one add_test() per GoogleTest suite of EXE (VsclabSuiteTests.cmake); the suites
+# named in SLOW get COST 1000, so that CTest starts them first.
+string(REPLACE "," ";" slow "${SLOW}")
 execute_process(COMMAND ${EXE} --gtest_list_tests OUTPUT_VARIABLE listing RESULT_VARIABLE rc
                 TIMEOUT 60)
 if(NOT rc EQUAL 0)
@@ -17,6 +19,10 @@ foreach(line IN LISTS lines)
            "[=[--gtest_filter=${suite}.*]=] [=[--gtest_output=xml:${XML_DIR}/${file_name}.xml]=])\n"
            "set_tests_properties([=[${NAME}.${suite}]=] PROPERTIES WORKING_DIRECTORY "
            "[=[${WORKDIR}]=])\n")
+    list(FIND slow "${suite}" slow_at)
+    if(NOT slow_at EQUAL -1)
+      string(APPEND content "set_tests_properties([=[${NAME}.${suite}]=] PROPERTIES COST 1000)\n")
+    endif()
     math(EXPR count "${count} + 1")
   endif()
 endforeach()

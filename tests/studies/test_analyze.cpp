@@ -448,8 +448,43 @@ TEST_F(Analyze, AnOrbitPastTheSaturationIsMarked) {
 
 namespace {
 
-/// The committed study: it analyses, and its headline rows hold (docs/chattering.md §10).
-TEST_F(Analyze, TheChatteringStudy) {
+/// A short study with each kind of row the whole chattering study has: kept sampled orbits, a
+/// dropped degenerate orbit listed with its reason, and the cases of a sweep over an actuator key.
+TEST_F(Analyze, EveryKindOfRowInAShortStudy) {
+  const auto r = analyze(fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" /
+                         "analysis_features.toml");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(slurp(out() / "analysis.json"));
+  std::map<std::string, nlohmann::json> runs;
+  for (const auto& run : j["runs"]) runs[run["name"]] = run;
+  ASSERT_EQ(runs.size(), 5u);
+  for (const char* name : {"smc1_mid", "vsc2_mid", "omega_n_000"}) {
+    ASSERT_FALSE(runs.at(name)["sampled_orbits"].empty()) << name;
+    for (const auto& o : runs.at(name)["sampled_orbits"]) {
+      EXPECT_GT(o["amplitude"]["sigma"].get<double>(), 0.0) << name;
+      EXPECT_GE(o["half_period_samples"].get<int>(), 2) << name;
+    }
+  }
+  const auto& dropped = runs.at("vsc2_prefilter_slow_actuator")["dropped"];
+  ASSERT_EQ(dropped.size(), 1u) << dropped.dump();
+  EXPECT_EQ(dropped[0]["method"], "sampled_orbit");
+  EXPECT_EQ(dropped[0]["half_period_samples"], 1);
+  EXPECT_LT(dropped[0]["sigma_amplitude"].get<double>(), 1e-9);
+  EXPECT_EQ(dropped[0]["reason"].get<std::string>().rfind("degenerate", 0), 0u);
+  const std::string md = slurp(out() / "analysis.md");
+  const auto at = md.find("Found but not predictions");
+  ASSERT_NE(at, std::string::npos) << md;
+  EXPECT_NE(md.find("- `vsc2_prefilter_slow_actuator` (vsc2): sampled_orbit at ", at),
+            std::string::npos)
+      << md.substr(at);
+}
+
+/// The committed study: it analyses, and its headline rows hold (docs/chattering.md §10). Its own
+/// suite: CI's sanitizer stage leaves it out, as it leaves out the other full studies' numbers
+/// (docs/development.md, "What the sanitizer stage leaves out").
+class AnalyzeChatteringStudy : public Analyze {};
+
+TEST_F(AnalyzeChatteringStudy, TheChatteringStudy) {
   const fs::path f = fs::path(VSCLAB_SOURCE_DIR) / "studies" / "chattering.toml";
   const auto r = analyze(f);
   ASSERT_EQ(r.code, 0) << r.out;
