@@ -9,7 +9,7 @@
 namespace vsclab {
 
 StateSpace linearize(const ContinuousBlock& block, double t, std::vector<double> x,
-                     std::vector<double> u, double rel_step) {
+                     std::vector<double> u, double rel_step, Derivatives how) {
   const int nx = block.num_states(), nu = block.num_inputs(), ny = block.num_outputs();
   if (x.empty()) x.assign(nx, 0.0);
   if (u.empty()) u.assign(nu, 0.0);
@@ -17,6 +17,13 @@ StateSpace linearize(const ContinuousBlock& block, double t, std::vector<double>
     throw ConfigError(block.type_name() + ": linearize() got a state or input of the wrong size");
   StateSpace ss{Eigen::MatrixXd::Zero(nx, nx), Eigen::MatrixXd::Zero(nx, nu),
                 Eigen::MatrixXd::Zero(ny, nx), Eigen::MatrixXd::Zero(ny, nu)};
+  // Eigen's matrices are column-major, the layout of BlockJacobians.
+  const auto whole = [](Eigen::MatrixXd& m) {
+    return Span(m.data(), static_cast<std::size_t>(m.size()));
+  };
+  if (how == Derivatives::Exact &&
+      block.jacobians(t, x, u, {whole(ss.A), whole(ss.B), whole(ss.C), whole(ss.D)}))
+    return ss;
   std::vector<double> dp(nx), dm(nx), yp(ny), ym(ny);
   auto column = [&](std::vector<double>& v, int j, int col, Eigen::MatrixXd& F,
                     Eigen::MatrixXd& G) {

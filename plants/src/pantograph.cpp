@@ -7,8 +7,10 @@
 #include <numbers>
 
 #include "pantograph_calc.h"
+#include "vsclab/core/analysis/linear_part.h"
 #include "vsclab/core/catalog.h"
 #include "vsclab/core/coefficients.h"
+#include "vsclab/core/dual.h"
 
 namespace vsclab {
 
@@ -130,6 +132,9 @@ CatenaryPoint Pantograph::catenary(double s) const { return catenary_at(p_, wave
 // is here): FusedBlock's hooks, compiled here, inline it — the simulator's per-stage call.
 template void Pantograph::calc_t<double>(const Coefficients<double>&, double, const double*,
                                          const double*, double*, double*);
+// On dual numbers: the exact Jacobians (FusedBlock's jacobians(), frozen_model()).
+template void Pantograph::calc_t<Dual>(const Coefficients<Dual>&, double, const Dual*, const Dual*,
+                                       Dual*, Dual*);
 
 std::vector<double> Pantograph::equilibrium(double s, double fc) const {
   // Static balance of (2)–(4) in contact: K q = [0, f_c, F] for q = [x_c, x2, x3].
@@ -160,23 +165,29 @@ std::optional<std::string> Pantograph::do_operating_point_problem(double t, Cons
       lambda, position_m(t), t);
 }
 
+// The frozen model (5) is the Jacobian of the evaluation (2)–(4) itself (pantograph_calc.h), on
+// dual numbers (vsclab/core/dual.h): the train held at s (s0 = s and t = 0, so that the
+// catenary's coefficients are those at s), the contact bilateral. B's second column is the
+// derivative along the preload F0, the force on m3.
 PantographFrozenModel Pantograph::frozen_model(double s) const {
-  const CatenaryPoint c = catenary(s);
-  const double k1 = p_.k1_N_per_m, b1 = p_.b1_N_s_per_m, m2 = p_.m2_kg, k2 = p_.k2_N_per_m,
-               b2 = p_.b2_N_s_per_m;
-  const double m3 = p_.m3_kg, k3 = p_.k3_N_per_m, b3 = p_.b3_N_s_per_m, mc = c.m_c, bc = c.b_c,
-               kc = c.k_c;
+  Coefficients<Dual> c;
+  for (std::size_t i = 0; i < c.size(); ++i) c[i] = c_[i];
+  c[kS0] = s;
+  c[kUnilateral] = 0.0;
+  std::array<Dual, 6> z{}, dz{};
+  Dual fc, lambda;
   PantographFrozenModel f;
-  f.A << 0, 1, 0, 0, 0, 0,                                                   //
-      -(kc + k1) / mc, -(bc + b1) / mc, k1 / mc, b1 / mc, 0, 0,              //
-      0, 0, 0, 1, 0, 0,                                                      //
-      k1 / m2, b1 / m2, -(k1 + k2) / m2, -(b1 + b2) / m2, k2 / m2, b2 / m2,  //
-      0, 0, 0, 0, 0, 1,                                                      //
-      0, 0, k2 / m3, b2 / m3, -(k2 + k3) / m3, -(b2 + b3) / m3;
-  f.B.setZero();
-  f.B(3, 0) = 1.0 / m2;
-  f.B(5, 1) = 1.0 / m3;
-  f.C << -k1, -b1, k1, b1, 0, 0;
+  const auto column = [&](Dual& seed, auto&& a_col, auto&& c_entry) {
+    seed.d = 1.0;
+    calc_t<Dual>(c, 0.0, z.data(), &fc, &lambda, dz.data());
+    seed.d = 0.0;
+    for (int i = 0; i < 6; ++i) a_col(i) = dz[static_cast<std::size_t>(i)].d;
+    c_entry = lambda.d;
+  };
+  double unused = 0.0;
+  for (int j = 0; j < 6; ++j) column(z[static_cast<std::size_t>(j)], f.A.col(j), f.C(0, j));
+  column(fc, f.B.col(0), unused);
+  column(c[kPreload], f.B.col(1), unused);
   return f;
 }
 
@@ -186,18 +197,9 @@ double Pantograph::cab1(double s) const {
   return k1 / m2 - b1 * (b1 / c.m_c + (b1 + b2) / m2) / m2;
 }
 
-int Pantograph::relative_degree(double s, double tol) const {
+int Pantograph::relative_degree(double s) const {
   const PantographFrozenModel f = frozen_model(s);
-  Eigen::Matrix<double, 6, 1> v = f.B.col(0);
-  const double scale_a = f.A.norm();
-  double scale = f.C.norm() * v.norm();
-  for (int r = 1; r <= 6; ++r) {
-    const double markov = (f.C * v)(0);
-    if (std::fabs(markov) > tol * scale) return r;
-    v = f.A * v;
-    scale *= scale_a;
-  }
-  return 7;  // not reachable for this plant: λ does not depend on f_c
+  return analysis::relative_degree({f.A, f.B.col(0), f.C, Eigen::MatrixXd::Zero(1, 1)});
 }
 
 std::vector<PlantMetric> Pantograph::metrics() const {

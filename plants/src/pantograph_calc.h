@@ -27,7 +27,7 @@ void Pantograph::calc_t(const Coefficients<T>& c, double t, const T* z, const T*
     const T cruise = c[kS0] + 0.5 * c[kVmax] * c[kTramp] + c[kVmax] * (t - c[kTramp]);
     s = Ops::select(T(t) < c[kTramp], ramp, cruise);
   }
-  const T c1 = Ops::map(c[kWave] * s, [](double a) { return std::cos(a); });
+  const T c1 = Ops::cos(c[kWave] * s);
   const T c2 = 2.0 * c1 * c1 - 1.0;
   const T m_c = c[kMc0] + c[kMc1] * c1 + c[kMc2] * c2;
   const T b_c = c[kBc0] + c[kBc1] * c1 + c[kBc2] * c2;

@@ -10,6 +10,7 @@ vsclab_test(test_core
   test_csv_writer.cpp
   test_spectrum.cpp
   test_fused_block.cpp
+  test_jacobians.cpp
 )
 vsclab_precompile_headers(test_core GTEST)
 vsclab_test(test_simulator

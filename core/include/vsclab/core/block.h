@@ -27,6 +27,13 @@
 
 namespace vsclab {
 
+/// A block's Jacobians at a point, each column-major: A = ∂f/∂x (num_states × num_states),
+/// B = ∂f/∂u (num_states × num_inputs), C = ∂g/∂x (num_outputs × num_states) and
+/// D = ∂g/∂u (num_outputs × num_inputs).
+struct BlockJacobians {
+  Span A, B, C, D;
+};
+
 class ContinuousBlock {
  public:
   ContinuousBlock(const ContinuousBlock&) = delete;
@@ -72,6 +79,18 @@ class ContinuousBlock {
   bool lanes_compatible_with(const ContinuousBlock& other) const {
     return do_lanes_compatible(other);
   }
+  /// The exact Jacobians at (t, x, u) into `out` (spans of the sizes BlockJacobians gives), when
+  /// the block has them: a FusedBlock with calc_t<T> differentiates its evaluation on dual
+  /// numbers (dual.h). False, and `out` untouched, for a block without them: linearize() then
+  /// takes central differences.
+  bool jacobians(double t, ConstSpan x, ConstSpan u, const BlockJacobians& out) const {
+    assert(static_cast<int>(x.size()) == num_states_ && static_cast<int>(u.size()) == num_inputs_);
+    assert(out.A.size() == static_cast<std::size_t>(num_states_ * num_states_) &&
+           out.B.size() == static_cast<std::size_t>(num_states_ * num_inputs_) &&
+           out.C.size() == static_cast<std::size_t>(num_outputs_ * num_states_) &&
+           out.D.size() == static_cast<std::size_t>(num_outputs_ * num_inputs_));
+    return do_jacobians(t, x, u, out);
+  }
   /// The state at the start of a run; may depend on parameters (e.g. a static equilibrium).
   void initial_state(Span x0) const {
     assert(static_cast<int>(x0.size()) == num_states_);
@@ -98,6 +117,9 @@ class ContinuousBlock {
     return nullptr;
   }
   virtual void do_aux(double, ConstSpan, ConstSpan, Span) const {}
+  virtual bool do_jacobians(double, ConstSpan, ConstSpan, const BlockJacobians&) const {
+    return false;
+  }
   virtual bool do_lanes_compatible(const ContinuousBlock&) const { return true; }
 
   std::string type_name_;

@@ -40,6 +40,11 @@
 ///    is written as lane::Ops<T>::select; an optional `bool lanes_compatible(const Derived&)`
 ///    refuses lanes that cannot share a pass (a choice parameter that differs).
 ///
+///    The same template, evaluated on dual numbers (dual.h), gives the block's exact Jacobians
+///    (ContinuousBlock::jacobians(), what linearize() uses): one pass per state and per input.
+///    A block whose calc_t uses lane::Ops<T>::map, which has no derivative, declares
+///    `static constexpr bool kJacobian = false;` and is linearised by central differences.
+///
 /// The evaluation is called through the exact type Derived, so the compiler inlines it into each
 /// hook: the simulator's per-stage call (`evaluate`) costs one virtual call per block, and
 /// output() alone compiles to the output code alone. Plug-ins may use either way, or override
@@ -48,9 +53,30 @@
 #include <vector>
 
 #include "vsclab/core/block.h"
+#include "vsclab/core/dual.h"
 #include "vsclab/core/lanes.h"
 
 namespace vsclab {
+
+/// The Jacobians of B::calc_t at (t, x, u) over the coefficients `c`, exact: calc_t on dual
+/// numbers, seeded with one state or input at a time (a column of A and C, or of B and D).
+template <class B>
+void dual_jacobians(const typename B::template Coefficients<double>& c, double t, ConstSpan x,
+                    ConstSpan u, std::size_t ny, const BlockJacobians& out) {
+  typename B::template Coefficients<Dual> cd;
+  for (std::size_t i = 0; i < c.size(); ++i) cd[i] = Dual(c[i]);
+  const std::size_t nx = x.size(), nu = u.size();
+  std::vector<Dual> xd(x.begin(), x.end()), ud(u.begin(), u.end()), yd(ny), dxd(nx);
+  const auto column = [&](Dual& seed, Span F, Span G, std::size_t col) {
+    seed.d = 1.0;
+    B::calc_t(cd, t, xd.data(), ud.data(), yd.data(), nx ? dxd.data() : nullptr);
+    seed.d = 0.0;
+    for (std::size_t i = 0; i < nx; ++i) F[col * nx + i] = dxd[i].d;
+    for (std::size_t i = 0; i < ny; ++i) G[col * ny + i] = yd[i].d;
+  };
+  for (std::size_t j = 0; j < nx; ++j) column(xd[j], out.A, out.C, j);
+  for (std::size_t j = 0; j < nu; ++j) column(ud[j], out.B, out.D, j);
+}
 
 template <class Derived, class Interface>
 class FusedBlock : public Interface {
@@ -64,6 +90,12 @@ class FusedBlock : public Interface {
       return Derived::kLanes;
     else
       return false;
+  }
+  static constexpr bool has_jacobian() {
+    if constexpr (requires { Derived::kJacobian; })
+      return has_lanes() && Derived::kJacobian;
+    else
+      return has_lanes();
   }
   const Derived& self() const { return static_cast<const Derived&>(*this); }
   /// The one-case evaluation: calc_t<double> over the coefficients, or calc.
@@ -111,6 +143,13 @@ class FusedBlock : public Interface {
       if (arch == LaneArch::Avx512) return make_lane_block<Derived, LaneArch::Avx512>(all);
     }
     return nullptr;
+  }
+  bool do_jacobians(double t, ConstSpan x, ConstSpan u, const BlockJacobians& out) const final {
+    if constexpr (has_jacobian()) {
+      dual_jacobians<Derived>(self().coefficients(), t, x, u, n(this->num_outputs()), out);
+      return true;
+    }
+    return false;
   }
   bool do_lanes_compatible(const ContinuousBlock& other) const final {
     if constexpr (requires(const Derived& d) { self().lanes_compatible(d); }) {

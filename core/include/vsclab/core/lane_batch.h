@@ -43,6 +43,14 @@ struct Ops<xsimd::batch<double, A>> {
   static B select(const xsimd::batch_bool<double, A>& m, const B& a, const B& b) {
     return xsimd::select(m, a, b);
   }
+  // std's functions lane by lane, so that a lane gives the bits of the scalar path.
+  static B cos(const B& x) {
+    return map(x, [](double a) { return std::cos(a); });
+  }
+  static B sin(const B& x) {
+    return map(x, [](double a) { return std::sin(a); });
+  }
+  static B sqrt(const B& x) { return xsimd::sqrt(x); }  // correctly rounded, as std::sqrt
   template <class F>
   static B map(const B& x, F&& f) {
     alignas(B::arch_type::alignment()) std::array<double, B::size> v;

@@ -13,6 +13,7 @@
 /// lanes) over its coefficients; blocks without it (plug-ins, the transfer function) run in the
 /// scalar path.
 
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <span>
@@ -62,7 +63,13 @@ struct Ops;
 template <>
 struct Ops<double> {
   static double select(bool m, double a, double b) { return m ? a : b; }
-  /// f(x) for a function of one double (e.g. std::cos): per lane for a batch.
+  /// Elementary functions: std's, per lane for a batch (the same bits), with their derivatives
+  /// on dual numbers (dual.h).
+  static double cos(double x) { return std::cos(x); }
+  static double sin(double x) { return std::sin(x); }
+  static double sqrt(double x) { return std::sqrt(x); }
+  /// f(x) for a function of one double: per lane for a batch. It has no derivative: a block
+  /// that uses it has no exact Jacobians (dual.h).
   template <class F>
   static double map(double x, F&& f) {
     return f(x);

@@ -4,8 +4,10 @@
 ///
 ///   δẋ = A δx + B δu,   δy = C δx + D δu   around (t, x, u),
 ///
-/// by central differences of derivatives() and output() (exact up to rounding for linear
-/// blocks), and the SISO frequency response G(jω) = C (jωI − A)⁻¹ B + D.
+/// from the block's exact Jacobians where it has them (a block written as calc_t<T>: automatic
+/// differentiation on dual numbers, block.h and dual.h), otherwise by central differences of
+/// derivatives() and output() (exact up to rounding for linear blocks); and the SISO frequency
+/// response G(jω) = C (jωI − A)⁻¹ B + D.
 
 #include <Eigen/Core>
 #include <complex>
@@ -19,10 +21,17 @@ struct StateSpace {
   Eigen::MatrixXd A, B, C, D;
 };
 
+/// How linearize() takes the derivatives.
+enum class Derivatives {
+  Exact,               ///< the block's exact Jacobians when it has them, else central differences
+  CentralDifferences,  ///< central differences always (to compare against)
+};
+
 /// Linearises `block` around (t, x, u); empty x/u mean zeros. `rel_step` scales the
-/// perturbation: δ = rel_step · max(1, |value|).
+/// perturbation of the central differences: δ = rel_step · max(1, |value|).
 StateSpace linearize(const ContinuousBlock& block, double t = 0.0, std::vector<double> x = {},
-                     std::vector<double> u = {}, double rel_step = 1e-6);
+                     std::vector<double> u = {}, double rel_step = 1e-6,
+                     Derivatives how = Derivatives::Exact);
 
 /// Series connection: the output of `first` drives `second` (SISO or matching sizes).
 StateSpace series(const StateSpace& first, const StateSpace& second);

@@ -27,7 +27,7 @@
 
 #include "vsclab/core/catalog.h"
 
-#define VSCLAB_PLUGIN_API_VERSION 4
+#define VSCLAB_PLUGIN_API_VERSION 5
 
 #define VSCLAB_PLUGIN(register_function)                                                  \
   extern "C" __attribute__((visibility("default"))) int vsclab_plugin_api_version(void) { \

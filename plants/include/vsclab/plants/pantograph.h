@@ -88,7 +88,7 @@ class Pantograph final : public FusedBlock<Pantograph, Plant> {
   /// Static equilibrium at position s with constant wire force f_c (velocities 0).
   std::vector<double> equilibrium(double s_m, double wire_force_N) const;
 
-  /// Frozen model (5) at position s.
+  /// Frozen model (5) at position s: the exact Jacobians of (2)–(4) (automatic differentiation).
   PantographFrozenModel frozen_model(double s_m) const;
   /// C B1 = b1/m2 (Section I).
   double cb1() const { return p_.b1_N_s_per_m / p_.m2_kg; }
@@ -96,9 +96,9 @@ class Pantograph final : public FusedBlock<Pantograph, Plant> {
   double cab1(double s_m) const;
   /// C A B2 = b1 b2 / (m3 m2) (Section I).
   double cab2() const { return p_.b1_N_s_per_m * p_.b2_N_s_per_m / (p_.m3_kg * p_.m2_kg); }
-  /// Relative degree from the wire force f_c to λ of the frozen model at s: the smallest r with
-  /// |C A^(r−1) B1| > tol·‖C‖‖A‖^(r−1)‖B1‖ (1 when b1 ≠ 0, 2 when b1 = 0).
-  int relative_degree(double s_m, double tol = 1e-12) const;
+  /// Relative degree from the wire force f_c to λ of the frozen model at s, by the analysis's
+  /// rule (analysis::relative_degree, linear_part.h): 1 when b1 ≠ 0, 2 when b1 = 0.
+  int relative_degree(double s_m) const;
 
   std::vector<std::string> state_names() const override {
     return {"x_c", "xdot_c", "x2", "xdot2", "x3", "xdot3"};

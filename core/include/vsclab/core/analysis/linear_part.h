@@ -2,8 +2,8 @@
 /// \file linear_part.h
 /// The linear part W(s) of a closed loop (closed_loop.h), from the controller's output to the
 /// sliding variable σ: the filters, the actuator and the plant linearised at an operating
-/// point (linearize.h: central differences, exact up to rounding for linear blocks and for the
-/// pantograph frozen at a span position in contact), the surface's row, and the controller's
+/// point (linearize.h: each block's exact Jacobians by automatic differentiation, or central
+/// differences for a block without calc_t), the surface's row, and the controller's
 /// zero-order hold as the delay of half its period:
 ///
 ///   W(s) = c_σ G_y(s) e^{−sT/2},   G_y(s) = G_p(s) G_a(s) G_fn(s) … G_f1(s),
