@@ -13,6 +13,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -477,6 +478,24 @@ TEST_F(Analyze, EveryKindOfRowInAShortStudy) {
   EXPECT_NE(md.find("- `vsc2_prefilter_slow_actuator` (vsc2): sampled_orbit at ", at),
             std::string::npos)
       << md.substr(at);
+  // The 2-VSC commands the wire force's rate: W has the integrator, ρ(Φ) is 1 up to rounding,
+  // and its sampled orbits are neutral, never "stable" by the rounding of ρ; the relay's decay.
+  for (const auto& o : runs.at("vsc2_mid")["sampled_orbits"])
+    EXPECT_NEAR(o["spectral_radius"].get<double>(), 1.0, 1e-12);
+  for (const auto& o : runs.at("smc1_mid")["sampled_orbits"])
+    EXPECT_LT(o["spectral_radius"].get<double>(), 1.0 - 1e-6);
+  std::istringstream csv(slurp(out() / "predictions.csv"));
+  std::string line;
+  std::map<std::string, std::set<std::string>> stable_of;  // run → its sampled orbits' `stable`
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::istringstream fields(line);
+    for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+    if (f.size() > 8 && f[2] == "sampled_orbit") stable_of[f[0]].insert(f[8]);
+  }
+  EXPECT_EQ(stable_of["vsc2_mid"], std::set<std::string>{"0"});
+  EXPECT_EQ(stable_of["smc1_mid"], std::set<std::string>{"1"});
+  EXPECT_NE(md.find("(neutral: W has a pole on the imaginary axis)"), std::string::npos);
 }
 
 /// The committed study: it analyses, and its headline rows hold (docs/chattering.md §10). Its own

@@ -8,8 +8,8 @@ set key top left box opaque
 set xlabel 'Re'
 set ylabel 'Im'
 set zeroaxis lt -1 lw 0.5
-set xrange [-2.847265762565634:2.847265762565634]
-set yrange [-2.847265762565634:2.847265762565634]
+set xrange [-2.8472524758491176:2.8472524758491176]
+set yrange [-2.8472524758491176:2.8472524758491176]
 plot 'figures/nyquist_smc1_mid.dat' index 0 using 2:3 with lines lw 1.5 lc rgb '#1f77b4' title 'W(jw)', \
      'figures/nyquist_smc1_mid.dat' index 1 using 2:3 with lines lw 1.5 dt 2 lc rgb '#d62728' title '-1/N(a)', \
      'figures/nyquist_smc1_mid.dat' index 2 using 1:2 with points pt 7 ps 1.6 lc rgb '#000000' title 'harmonic balance', \

@@ -8,8 +8,8 @@ set key top left box opaque
 set xlabel 'Re'
 set ylabel 'Im'
 set zeroaxis lt -1 lw 0.5
-set xrange [-0.010532112391342786:0.010532112391342786]
-set yrange [-0.010532112391342786:0.010532112391342786]
+set xrange [-0.010532112391342788:0.010532112391342788]
+set yrange [-0.010532112391342788:0.010532112391342788]
 plot 'figures/nyquist_st_textbook.dat' index 0 using 2:3 with lines lw 1.5 lc rgb '#1f77b4' title 'W(jw)', \
      'figures/nyquist_st_textbook.dat' index 1 using 2:3 with lines lw 1.5 dt 2 lc rgb '#d62728' title '-1/N(a, w = 138.8 rad/s)', \
      'figures/nyquist_st_textbook.dat' index 2 using 1:2 with points pt 7 ps 1.6 lc rgb '#000000' title 'harmonic balance', \

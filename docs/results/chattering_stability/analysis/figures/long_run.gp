@@ -15,4 +15,4 @@ plot 'figures/long_run.dat' index 0 using 1:2 with lines lw 2 title 'relay_mid 0
      'figures/long_run.dat' index 5 using 1:2 with lines lw 2 title 'omega_n_001 0.8785 Hz, rho = 0.539776', \
      'figures/long_run.dat' index 6 using 1:2 with lines lw 2 title 'omega_n_001 11.49 Hz, rho = 1.000673', \
      'figures/long_run.dat' index 7 using 1:2 with lines lw 2 title 'omega_n_002 6.581 Hz, rho = 0.940882', \
-     'figures/long_run.dat' index 8 using 1:2 with lines lw 2 title 'omega_n_003 11.21 Hz, rho = 0.964569'
+     'figures/long_run.dat' index 8 using 1:2 with lines lw 2 title 'omega_n_003 11.21 Hz, rho = 0.964570'
