@@ -19,6 +19,13 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(VsclabComponents)
 include(VsclabPch)
+# Unity build (docs/development.md, "Build time"): each library's, program's and test
+# executable's sources compiled in batches, one compiler run per batch. Most of vsclab's units
+# are small, and most of their compile time was the headers (Eigen, fmt, Boost, the standard
+# library), parsed once per batch instead of once per file. Units with options of their own (the
+# lane units) stay apart. OFF suits edit-compile cycles on one file.
+option(VSCLAB_UNITY_BUILD "Compile each target's sources in batches (CMake's unity build)" ON)
+set(CMAKE_UNITY_BUILD ${VSCLAB_UNITY_BUILD})
 include(GNUInstallDirs)
 if(BUILD_SHARED_LIBS)
   # Installed libraries find each other, and bin/vsclab finds them: lib/ relative to their own folder.

@@ -63,7 +63,7 @@ void run_ensemble(benchmark::State& state, const std::vector<const Simulator*>& 
   state.counters["lanes"] = lane_width(arch);
 }
 
-void ratio(benchmark::State& state, LaneArch arch) {
+void lane_ratio(benchmark::State& state, LaneArch arch) {
   using Clock = std::chrono::steady_clock;
   const Simulator& sim = paper_simulator("test2");
   static const FusedTest2Config c = fused_config(sim);
@@ -123,7 +123,7 @@ void register_ensemble_cases() {
       run_ensemble(s, robust_cases(arch), arch);
     })->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("ratio_ensemble/test2/" + a).c_str(),
-                                 [arch](benchmark::State& s) { ratio(s, arch); })
+                                 [arch](benchmark::State& s) { lane_ratio(s, arch); })
         ->UseManualTime()
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("allocs_ensemble/test2/" + a).c_str(), [arch](

@@ -12,9 +12,9 @@
 namespace vsclab {
 namespace {
 
-class PerturbedIntegrator final : public Plant {
+class DriftingIntegrator final : public Plant {
  public:
-  explicit PerturbedIntegrator(double a) : Plant("integrator_plant", 1, 1, 1, false), a_(a) {}
+  explicit DriftingIntegrator(double a) : Plant("integrator_plant", 1, 1, 1, false), a_(a) {}
 
  private:
   // d(t) = a sin(2t) + 0.5 a: |ḋ| ≤ 2a, and a non-zero mean the integral term must take over.
@@ -29,7 +29,7 @@ class PerturbedIntegrator final : public Plant {
 double band_after(double h, double t_from, double* t_first_small = nullptr) {
   const double a = 1.0, C = 2.0 * a;
   ClosedLoop loop;
-  loop.plant = std::make_shared<PerturbedIntegrator>(a);
+  loop.plant = std::make_shared<DriftingIntegrator>(a);
   loop.actuator = std::make_shared<IdealGain>();
   SuperTwistingParams p;
   p.C = C;

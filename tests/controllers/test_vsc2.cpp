@@ -29,7 +29,7 @@ class PerturbedDoubleIntegrator final : public Plant {
   double phi_, e0_;
 };
 
-struct Trace : SignalSink {
+struct Vsc2Trace : SignalSink {
   std::vector<double> t, y;
   void begin(const std::vector<std::string>&) override {}
   void row(ConstSpan v) override {
@@ -38,7 +38,7 @@ struct Trace : SignalSink {
   void end() override {}
 };
 
-Trace simulate(double h, double t_end, double V, double beta, double phi) {
+Vsc2Trace simulate(double h, double t_end, double V, double beta, double phi) {
   ClosedLoop loop;
   loop.plant = std::make_shared<PerturbedDoubleIntegrator>(phi, 1.0);
   loop.actuator = std::make_shared<IdealGain>();
@@ -47,7 +47,7 @@ Trace simulate(double h, double t_end, double V, double beta, double phi) {
   rs.t_end_s = t_end;
   rs.step_s = h;
   rs.record_aux = false;
-  Trace tr;
+  Vsc2Trace tr;
   EXPECT_TRUE(Simulator(loop, rs).run(&tr).ok);
   return tr;
 }
@@ -56,7 +56,7 @@ Trace simulate(double h, double t_end, double V, double beta, double phi) {
 /// sampled law produces a minimum and, one or two samples later, a maximum higher by O(h²·V)
 /// (the switch waits for the first difference to change sign); such extrema closer than
 /// `merge` samples are one extremum of the continuous-time trajectory, and the larger is kept.
-std::vector<std::pair<double, double>> extrema(const Trace& tr, std::size_t merge = 10) {
+std::vector<std::pair<double, double>> extrema(const Vsc2Trace& tr, std::size_t merge = 10) {
   std::vector<std::pair<double, double>> out;
   std::size_t last = 0;
   for (std::size_t k = 1; k + 1 < tr.y.size(); ++k) {
@@ -113,7 +113,7 @@ TEST(Vsc2, ExtremumSurvivesAnExactlyZeroDifference) {
 TEST(Vsc2, FiniteTimeConvergenceWithShrinkingExtrema) {
   const double phi = 1.0, beta = 0.8;
   const double V = 2.0 * phi / (2 * beta - 1);  // twice the sufficient V > Φ/(γ(2β − 1))
-  const Trace tr = simulate(1e-4, 6.0, V, beta, phi);
+  const Vsc2Trace tr = simulate(1e-4, 6.0, V, beta, phi);
   const auto ex = extrema(tr);
   ASSERT_GT(ex.size(), 5u);
   // Extrema shrink monotonically while they are well above the sampling boundary layer.
@@ -132,7 +132,7 @@ TEST(Vsc2, BoundaryLayerIsSecondOrderInTheSamplingStep) {
   // Real second-order sliding: |σ| ≤ K0 τ² (eq. 13), so halving h divides the band by ~4.
   const double phi = 1.0, beta = 0.8, V = 2.0 * phi / (2 * beta - 1);
   auto band = [&](double h) {
-    const Trace tr = simulate(h, 6.0, V, beta, phi);
+    const Vsc2Trace tr = simulate(h, 6.0, V, beta, phi);
     double b = 0.0;
     for (std::size_t k = 0; k < tr.t.size(); ++k)
       if (tr.t[k] > 4.0) b = std::max(b, std::fabs(tr.y[k]));

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <vector>
 
+#include "../test_constants.h"
 #include "vsclab/core/actuators/ideal_gain.h"
 #include "vsclab/core/actuators/second_order.h"
 #include "vsclab/core/error.h"
@@ -15,7 +16,7 @@
 namespace vsclab {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using vsclab_test::kPi;
 
 TEST(coreIdealGain, OutputIsGainTimesInput) {
   const IdealGain g({.gain = -2.5});

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "../test_constants.h"
 #include "sim_support.h"
 #include "vsclab/core/analysis/harmonic_balance.h"
 #include "vsclab/core/error.h"
@@ -15,7 +16,7 @@ namespace vsclab {
 namespace {
 
 using analysis::LinearPart;
-constexpr double kPi = std::numbers::pi;
+using vsclab_test::kPi;
 
 /// A linear part from σ's state space alone (the plant input is the command, σ the output),
 /// with no hold's delay.

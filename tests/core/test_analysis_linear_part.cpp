@@ -10,6 +10,7 @@
 #include <memory>
 #include <numbers>
 
+#include "../test_constants.h"
 #include "analysis_support.h"
 #include "vsclab/controllers/first_order_smc.h"
 #include "vsclab/controllers/pi.h"
@@ -30,7 +31,7 @@ namespace {
 using analysis::linear_part;
 using analysis::LinearPart;
 using cd = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
+using vsclab_test::kPi;
 
 std::shared_ptr<const Controller> relay(double K = 1.0, double u0 = 0.0) {
   return std::make_shared<FirstOrderSmc>(FirstOrderSmcParams{.K = K, .phi = 0.0, .u0 = u0});

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "../test_constants.h"
 #include "vsclab/core/catalog.h"
 #include "vsclab/core/error.h"
 #include "vsclab/core/linearize.h"
@@ -61,8 +62,8 @@ const Catalog& catalog() {
   return c;
 }
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-const double kNaN = std::numeric_limits<double>::quiet_NaN();
+using vsclab_test::kInf;
+using vsclab_test::kNaN;
 
 // ---------------------------------------------------------------------------------------------
 // Enumeration

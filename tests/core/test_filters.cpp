@@ -8,6 +8,7 @@
 #include <numbers>
 #include <vector>
 
+#include "../test_constants.h"
 #include "vsclab/core/error.h"
 #include "vsclab/core/filters/first_order_lag.h"
 #include "vsclab/core/filters/integrator.h"
@@ -18,7 +19,7 @@ namespace vsclab {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
+using vsclab_test::kPi;
 
 /// Classical RK4 on block.derivatives() with constant input u, n steps of h from x.
 std::vector<double> rk4(const ContinuousBlock& b, std::vector<double> x, double u, double h,

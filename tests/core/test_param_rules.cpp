@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "../test_constants.h"
 #include "vsclab/core/catalog.h"
 #include "vsclab/core/error.h"
 #include "vsclab/studies/builtin.h"
@@ -28,7 +29,7 @@
 namespace vsclab {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using vsclab_test::kInf;
 
 /// An interval as the table writes it: "(0, inf)", "[0.5, 1)", "[-inf, inf]".
 struct Interval {

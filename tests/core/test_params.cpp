@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../test_constants.h"
 #include "vsclab/core/error.h"
 #include "vsclab/core/filters/first_order_lag.h"
 #include "vsclab/core/params.h"
@@ -16,8 +17,8 @@
 namespace vsclab {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-const double kNaN = std::numeric_limits<double>::quiet_NaN();
+using vsclab_test::kInf;
+using vsclab_test::kNaN;
 
 /// what() of the ConfigError thrown by f, or a failure if nothing (or something else) is thrown.
 template <class F>

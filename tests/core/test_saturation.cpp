@@ -6,13 +6,14 @@
 #include <limits>
 #include <vector>
 
+#include "../test_constants.h"
 #include "vsclab/core/error.h"
 #include "vsclab/core/saturation.h"
 
 namespace vsclab {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using vsclab_test::kInf;
 
 TEST(coreSaturation, ClampsEveryChannel) {
   const Saturation s({.lower = -1.0, .upper = 2.0});

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "../test_constants.h"
 #include "cli_support.h"
 #include "vsclab/studies/builtin.h"
 #include "vsclab/studies/falsify.h"
@@ -26,7 +27,7 @@ using vsclab_test::cli;
 using vsclab_test::scratch;
 using vsclab_test::slurp;
 
-const fs::path kData = fs::path(VSCLAB_SOURCE_DIR) / "tests/studies/data";
+using vsclab_test::kData;
 
 vsclab::FalsifyOutcome falsify(const fs::path& out, int threads) {
   vsclab::RunOptions opt;

@@ -47,7 +47,7 @@ double param(const ComponentConfig& c, const std::string& key) {
   return std::get<double>(c.params.at(key));
 }
 
-fs::path scratch(const std::string& what) { return vsclab_test::scratch("loop", what); }
+fs::path loop_scratch(const std::string& what) { return vsclab_test::scratch("loop", what); }
 
 RunOptions quiet_options() {
   RunOptions o;
@@ -137,7 +137,7 @@ TEST(LoopReference, AListHasOneSourcePerChannelAndNumbersAreConstants) {
   EXPECT_EQ(rc.reference[0].component.locations.at("value"), at(text, "0.5"));
   EXPECT_EQ(rc.reference[1].part, "reference[2]");
   EXPECT_EQ(param(rc.reference[1].component, "value"), -0.25);
-  const fs::path d = scratch("list");
+  const fs::path d = loop_scratch("list");
   ASSERT_TRUE(run_study(ps, d, quiet_options()).all_ok());
   for (double r : csv_column(d / "r.csv", "reference_0")) EXPECT_EQ(r, 0.5);
   for (double r : csv_column(d / "r.csv", "reference_1")) EXPECT_EQ(r, -0.25);
@@ -164,7 +164,7 @@ TEST(LoopReference, ASumIsBuiltFromItsTermsRecursively) {
   EXPECT_EQ(rc.reference[0].terms[1].part, "reference.terms[2]");
   ASSERT_EQ(rc.reference[0].terms[2].terms.size(), 1u);
   EXPECT_EQ(rc.reference[0].terms[2].terms[0].part, "reference.terms[3].terms[1]");
-  const fs::path d = scratch("sum");
+  const fs::path d = loop_scratch("sum");
   ASSERT_TRUE(run_study(ps, d, quiet_options()).all_ok());
   // One source for two channels: channel 1 follows its derivative (0 for constants).
   for (double r : csv_column(d / "r.csv", "reference_0")) EXPECT_EQ(r, 1.625);
@@ -197,7 +197,7 @@ TEST(LoopDisturbance, InputAndOutputAreLayeredSourcesNumbersIncluded) {
   EXPECT_EQ(param(rc.input_disturbance[0].component, "value"), 0.25);
   ASSERT_EQ(rc.output_disturbance.size(), 2u);
   EXPECT_EQ(rc.output_disturbance[1].part, "disturbance.output[2]");
-  const fs::path d = scratch("disturbance");
+  const fs::path d = loop_scratch("disturbance");
   ASSERT_TRUE(run_study(ps, d, quiet_options()).all_ok());
   for (double v : csv_column(d / "r.csv", "d_input")) EXPECT_EQ(v, 0.25);
   for (double v : csv_column(d / "r.csv", "d_output_1")) EXPECT_EQ(v, 0.125);
@@ -348,7 +348,7 @@ TEST(LoopPaths, AFileIsRelativeToTheStudyFileAndAnOverrideToTheWorkingDirectory)
 }
 
 TEST(LoopPaths, ATableSourceReadsItsFileNextToTheStudyWhereverVsclabRuns) {
-  const fs::path d = scratch("table");
+  const fs::path d = loop_scratch("table");
   fs::create_directories(d / "sub" / "data");
   std::ofstream(d / "sub" / "data" / "profile.csv") << "t,value\n0.0,0.0\n0.01,1.0\n";
   const std::string text =
@@ -442,7 +442,7 @@ TEST(LoopStudy, AVectorMeasurementStudyLoadsAndRuns) {
       "t_end_s = 4.0\nt_eval_start_s = 2.0\ndisturbance = { input = 0.3 }\n"
       "[report]\nmetrics = [\"max_abs_sigma\", \"max_abs_error\", \"reaching_time_s\"]\n");
   const PreparedStudy ps = load(text);
-  const fs::path d = scratch("di");
+  const fs::path d = loop_scratch("di");
   const StudyOutcome o = run_study(ps, d, quiet_options());
   ASSERT_TRUE(o.all_ok());
   const Metrics& m = o.runs[0].result.metrics;
@@ -510,7 +510,7 @@ TEST(LoopDefaults, ALawWithItsDefaultsRegulatesAMassSpringDamper) {
       "t_eval_start_s = 8.0\nreference = 0.005\nplant = { type = \"mass_spring_damper\" }\n"
       "controller = { type = \"smc1\" }\n";
   const PreparedStudy ps = load(text);
-  const fs::path d = scratch("msd_defaults");
+  const fs::path d = loop_scratch("msd_defaults");
   const StudyOutcome o = run_study(ps, d, quiet_options());
   ASSERT_TRUE(o.all_ok());
   EXPECT_LT(o.runs[0].result.metrics.max_abs_error, 1e-4);  // 2 % of r

@@ -24,10 +24,10 @@ namespace fs = std::filesystem;
 using vsclab_test::run_cli;
 using vsclab_test::slurp;
 
-fs::path scratch(const std::string& what) { return vsclab_test::scratch("rel", what); }
+fs::path rel_scratch(const std::string& what) { return vsclab_test::scratch("rel", what); }
 
 TEST(Reliability, SameStudyAndSeedGiveByteIdenticalFiles) {
-  const fs::path d = scratch("determinism");
+  const fs::path d = rel_scratch("determinism");
   const std::string study = std::string(VSCLAB_SOURCE_DIR) + "/studies/paper.toml";
   ASSERT_EQ(run_cli("run " + study + " --out " + (d / "a").string() + " --no-plots --quiet"), 0);
   ASSERT_EQ(run_cli("run " + study + " --out " + (d / "b").string() + " --no-plots --quiet"), 0);
@@ -45,7 +45,7 @@ TEST(Reliability, SameStudyAndSeedGiveByteIdenticalFiles) {
 }
 
 TEST(Reliability, SigintLeavesCompleteFilesOrNone) {
-  const fs::path d = scratch("sigint");
+  const fs::path d = rel_scratch("sigint");
   const fs::path out = d / "out", err = d / "stderr.txt";
   const std::string study = std::string(VSCLAB_SOURCE_DIR) + "/studies/paper.toml";
   const pid_t pid = fork();
@@ -101,7 +101,7 @@ class BadStudies : public ::testing::TestWithParam<BadStudy> {};
 
 TEST_P(BadStudies, RefusedWithExit2AndNoOutput) {
   const BadStudy& b = GetParam();
-  const fs::path d = scratch(std::string("bad_") + b.name);
+  const fs::path d = rel_scratch(std::string("bad_") + b.name);
   std::ofstream(d / "s.toml") << b.text << (b.add_run ? kRun : "");
   std::string out;
   EXPECT_EQ(run_cli("run " + (d / "s.toml").string() + " --out " + (d / "out").string() +

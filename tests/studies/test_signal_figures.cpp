@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "cli_support.h"
 #include "loader_support.h"
 #include "vsclab/studies/runner.h"
 
@@ -28,7 +29,7 @@ namespace fs = std::filesystem;
 
 /// A double integrator under smc1 on σ = x2 + 1.5 x1 whose reference is the sine sin(ω t),
 /// ω = 2 rad/s, recorded every step; `figure` is appended.
-std::string study(const std::string& figure) {
+std::string figure_study(const std::string& figure) {
   return "[study]\nname = \"s\"\n"
          "[defaults]\nt_end_s = 2.0\nstep_s = 1e-4\n"
          "plant = { type = \"double_integrator\", x0 = [1.0, -2.0] }\n"
@@ -40,45 +41,40 @@ std::string study(const std::string& figure) {
          figure;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using vsclab_test::slurp;
 
 TEST(PhaseFigure, KeysAreValidatedWhereTheyAre) {
   std::string t =
-      study("name = \"p\"\nkind = \"phase\"\nruns = [\"r\"]\nx = \"y_0\"\ny = \"y_2\"\n");
+      figure_study("name = \"p\"\nkind = \"phase\"\nruns = [\"r\"]\nx = \"y_0\"\ny = \"y_2\"\n");
   EXPECT_NE(
       error_of(t).find(at(t, "\"y_2\"") + ": figure \"p\": y: run \"r\" records no signal \"y_2\""),
       std::string::npos)
       << error_of(t);
-  t = study("name = \"p\"\nkind = \"phase\"\nruns = [\"r\"]\ny = \"y_1\"\n");
+  t = figure_study("name = \"p\"\nkind = \"phase\"\nruns = [\"r\"]\ny = \"y_1\"\n");
   EXPECT_NE(error_of(t).find("missing required key \"x\""), std::string::npos) << error_of(t);
-  t = study("name = \"p\"\nkind = \"phase\"\nruns = []\nx = \"y_0\"\ny = \"y_1\"\n");
+  t = figure_study("name = \"p\"\nkind = \"phase\"\nruns = []\nx = \"y_0\"\ny = \"y_1\"\n");
   EXPECT_EQ(error_of(t), at(t, "[]") + ": figure \"p\": runs must not be empty");
-  t = study(
+  t = figure_study(
       "name = \"p\"\nkind = \"phase\"\nruns = [\"r\"]\nx = \"y_0\"\ny = \"y_1\"\nline = -1.5\n");
   EXPECT_EQ(error_of(t), at(t, "-1.5\n") +
                              ": figure \"p\": line = -1.5 must be a table { slope = ..., "
                              "intercept = ..., title = ... }");
-  t = study(
+  t = figure_study(
       "name = \"p\"\nkind = \"phase\"\nruns = [\"r\"]\nx = \"y_0\"\ny = \"y_1\"\n"
       "line = { intercept = 0.5 }\n");
   EXPECT_NE(error_of(t).find("figure \"p\", line: missing required key \"slope\""),
             std::string::npos)
       << error_of(t);
-  t = study(
+  t = figure_study(
       "name = \"p\"\nkind = \"phase\"\nruns = [\"r\"]\nx = \"y_0\"\ny = \"y_1\"\n"
       "line = { slope = -1.5, slop = 1.0 }\n");
   EXPECT_NE(error_of(t).find(at(t, "slop = 1.0")), std::string::npos) << error_of(t);
   EXPECT_NE(error_of(t).find("did you mean \"slope\""), std::string::npos) << error_of(t);
-  t = study(
+  t = figure_study(
       "name = \"p\"\nkind = \"phase\"\nruns = [\"r\"]\nx = \"y_0\"\ny = \"y_1\"\n"
       "signals = [\"y_0\"]\n");
   EXPECT_NE(error_of(t).find(at(t, "signals = ")), std::string::npos) << error_of(t);
-  t = study("name = \"p\"\nkind = \"phse\"\nruns = [\"r\"]\n");
+  t = figure_study("name = \"p\"\nkind = \"phse\"\nruns = [\"r\"]\n");
   EXPECT_EQ(error_of(t), at(t, "\"phse\"") +
                              ": figure \"p\": kind = \"phse\" must be one of: time, phase, "
                              "bode, sweep_map, sweep_box");
@@ -86,27 +82,27 @@ TEST(PhaseFigure, KeysAreValidatedWhereTheyAre) {
 
 TEST(LowpassFigure, KeysAreValidatedWhereTheyAre) {
   const std::string head = "name = \"f\"\nruns = [\"r\"]\nsignals = [\"y_0\"]\n";
-  std::string t = study(head + "lowpass = [\"command\"]\n");
+  std::string t = figure_study(head + "lowpass = [\"command\"]\n");
   EXPECT_EQ(error_of(t), at(t, "[\"command\"]") +
                              ": figure \"f\": lowpass (the signals to filter) and lowpass_s (the "
                              "filter's time constant) go together; lowpass_s is missing");
-  t = study(head + "lowpass_s = 0.05\n");
+  t = figure_study(head + "lowpass_s = 0.05\n");
   EXPECT_EQ(error_of(t), at(t, "0.05") +
                              ": figure \"f\": lowpass (the signals to filter) and lowpass_s (the "
                              "filter's time constant) go together; lowpass is missing");
-  t = study(head + "lowpass = [\"comand\"]\nlowpass_s = 0.05\n");
+  t = figure_study(head + "lowpass = [\"comand\"]\nlowpass_s = 0.05\n");
   EXPECT_NE(error_of(t).find(at(t, "[\"comand\"]") +
                              ": figure \"f\": lowpass: run \"r\" records no signal \"comand\" "
                              "(did you mean \"command\"?)"),
             std::string::npos)
       << error_of(t);
-  t = study(head + "lowpass = [\"command\"]\nlowpass_s = 0.0\n");
+  t = figure_study(head + "lowpass = [\"command\"]\nlowpass_s = 0.0\n");
   EXPECT_NE(error_of(t).find(at(t, "0.0\n") + ": figure \"f\": lowpass_s = 0 must be > 0"),
             std::string::npos)
       << error_of(t);
-  t = study(head + "lowpass = []\nlowpass_s = 0.05\n");
+  t = figure_study(head + "lowpass = []\nlowpass_s = 0.05\n");
   EXPECT_EQ(error_of(t), at(t, "[]") + ": figure \"f\": lowpass must name at least one signal");
-  EXPECT_EQ(error_of(study(head + "lowpass = [\"command\"]\nlowpass_s = 0.05\n")), "");
+  EXPECT_EQ(error_of(figure_study(head + "lowpass = [\"command\"]\nlowpass_s = 0.05\n")), "");
 }
 
 class SignalFigureOutput : public ::testing::Test {
@@ -120,7 +116,7 @@ class SignalFigureOutput : public ::testing::Test {
 };
 
 TEST_F(SignalFigureOutput, PhaseScriptPlotsYAgainstXWithTheLine) {
-  const PreparedStudy ps = load(study(
+  const PreparedStudy ps = load(figure_study(
       "name = \"p\"\nkind = \"phase\"\nruns = [\"r\"]\nx = \"y_0\"\ny = \"y_1\"\nxlabel = \"x1\"\n"
       "line = { slope = -1.5, intercept = 0.25 }\n"));
   run_study(ps, out_, {.plots = false, .quiet = true});
@@ -141,9 +137,9 @@ TEST_F(SignalFigureOutput, LowpassOfTheSineReferenceIsTheFirstOrderResponse) {
   // y = (sin ω t − ωτ cos ω t + ωτ e^{−t/τ}) / (1 + ω²τ²). The data hold r over each step, an
   // O(h) = 1e-4 difference.
   const double tau = 0.1, w = 2.0;
-  const PreparedStudy ps =
-      load(study("name = \"f\"\nruns = [\"r\"]\nsignals = [\"y_0\"]\nlowpass = [\"reference_0\", "
-                 "\"command\"]\nlowpass_s = 0.1\n"));
+  const PreparedStudy ps = load(
+      figure_study("name = \"f\"\nruns = [\"r\"]\nsignals = [\"y_0\"]\nlowpass = [\"reference_0\", "
+                   "\"command\"]\nlowpass_s = 0.1\n"));
   run_study(ps, out_, {.plots = false, .quiet = true});
   std::ifstream in(out_ / "figures" / "f.dat");
   std::string line;
@@ -186,7 +182,7 @@ std::vector<std::string> lines_with(const std::string& text, const std::string& 
 
 TEST_F(SignalFigureOutput, ARunKeepsItsColourInEveryPanelAndTheReferenceIsDrawnOnce) {
   // Runs a (the file's run "r" renamed by the helper's text) and b, two signals per panel.
-  std::string text = study(
+  std::string text = figure_study(
       "name = \"f\"\nruns = [\"a\", \"b\"]\nsignals = [\"y_0\", \"reference_0\"]\n"
       "lower_signals = [\"command\", \"y_measured_0\"]\n"
       "[[run]]\nname = \"b\"\nt_end_s = 0.01\n");

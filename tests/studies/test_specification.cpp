@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "../test_constants.h"
 #include "cli_support.h"
 #include "vsclab/studies/builtin.h"
 #include "vsclab/studies/runner.h"
@@ -27,7 +28,7 @@ using vsclab_test::cli;
 using vsclab_test::scratch;
 using vsclab_test::slurp;
 
-const fs::path kData = fs::path(VSCLAB_SOURCE_DIR) / "tests/studies/data";
+using vsclab_test::kData;
 
 struct Expected {
   std::size_t n = 0, k = 0;

@@ -44,7 +44,7 @@ using namespace vsclab;
 using vsclab_test::run_cli;
 using vsclab_test::slurp;
 
-fs::path scratch(const std::string& what) { return vsclab_test::scratch("sweep", what); }
+fs::path sweep_scratch(const std::string& what) { return vsclab_test::scratch("sweep", what); }
 
 /// Two controllers on the pantograph, 3 speeds × 5 random catenaries each, Test 3's noise with
 /// a random seed: 30 cases of 0.3 s, plus the two base runs (which write signals).
@@ -83,7 +83,7 @@ void replace_once(std::string& text, const std::string& from, const std::string&
   text.replace(at, from.size(), to);
 }
 
-PreparedStudy load(const std::string& text, const std::vector<std::string>& sets = {}) {
+PreparedStudy load_mc(const std::string& text, const std::vector<std::string>& sets = {}) {
   return load_study_text(text, "mc.toml", builtin_catalog(), sets);
 }
 
@@ -264,7 +264,7 @@ TEST(SweepLoad, AnUntruncatedDrawThatIsInvalidFailsNamingTheCaseAndMinKeepsItVal
   replace_once(text, "\"plant.mc0_kg\" = { uniform_rel = 0.2 }",
                "\"plant.mc0_kg\" = { normal = [-100.0, 100.0] }");
   try {
-    load(text);
+    load_mc(text);
     ADD_FAILURE() << "a negative mass was accepted";
   } catch (const ConfigError& e) {
     const std::string m = e.what();
@@ -274,7 +274,7 @@ TEST(SweepLoad, AnUntruncatedDrawThatIsInvalidFailsNamingTheCaseAndMinKeepsItVal
   }
   // With min = 150 kg every draw is a valid catenary mass (mc0_kg > |mc1_kg| = 100 kg).
   replace_once(text, "normal = [-100.0, 100.0] }", "normal = [-100.0, 100.0], min = 150.0 }");
-  const PreparedStudy ps = load(text);
+  const PreparedStudy ps = load_mc(text);
   const SweepConfig& sc = ps.study.sweeps[0];
   const std::size_t k = static_cast<std::size_t>(
       std::find(sc.keys.begin(), sc.keys.end(), "plant.mc0_kg") - sc.keys.begin());
@@ -282,7 +282,7 @@ TEST(SweepLoad, AnUntruncatedDrawThatIsInvalidFailsNamingTheCaseAndMinKeepsItVal
   for (std::size_t c = 0; c < sc.runs.size(); ++c)
     EXPECT_GE(std::stod(sc.values[c][k]), 150.0) << "case " << c;
   // The bounds are in the sweep's table and in the report.
-  const fs::path d = scratch("truncated");
+  const fs::path d = sweep_scratch("truncated");
   run_study(ps, d, options(2));
   const auto j = nlohmann::json::parse(slurp(d / "sweep_robust.json"));
   bool found = false;
@@ -301,7 +301,7 @@ TEST(SweepLoad, AnUntruncatedDrawThatIsInvalidFailsNamingTheCaseAndMinKeepsItVal
 }
 
 TEST(SweepLoad, CasesAreBasesTimesGridTimesDrawsWithCommonRandomNumbers) {
-  const PreparedStudy ps = load(sweep_study());
+  const PreparedStudy ps = load_mc(sweep_study());
   ASSERT_EQ(ps.study.sweeps.size(), 1u);
   const SweepConfig& sc = ps.study.sweeps[0];
   ASSERT_EQ(sc.runs.size(), 2u * 3u * 5u);
@@ -339,16 +339,16 @@ TEST(SweepLoad, CasesAreBasesTimesGridTimesDrawsWithCommonRandomNumbers) {
   EXPECT_NE(sc.values[0][1], sc.values[1][1]);  // different draws differ
 
   // Without common random numbers every case has its own stream; another seed, other values.
-  const PreparedStudy independent = load(sweep_study(0.3, "common_random_numbers = false\n"));
+  const PreparedStudy independent = load_mc(sweep_study(0.3, "common_random_numbers = false\n"));
   const SweepConfig& si = independent.study.sweeps[0];
   EXPECT_EQ(si.values[0], sc.values[0]);  // case 0 is draw 0 either way
   EXPECT_NE(si.values[5][1], sc.values[5][1]);
   EXPECT_NE(si.values[15][1], sc.values[15][1]);
   std::string reseeded = sweep_study();
   reseeded.replace(reseeded.find("seed = 11"), 9, "seed = 12");
-  EXPECT_NE(load(reseeded).study.sweeps[0].values[0][1], sc.values[0][1]);
+  EXPECT_NE(load_mc(reseeded).study.sweeps[0].values[0][1], sc.values[0][1]);
   // Loading twice gives the same cases.
-  EXPECT_EQ(load(sweep_study()).study.sweeps[0].values, sc.values);
+  EXPECT_EQ(load_mc(sweep_study()).study.sweeps[0].values, sc.values);
 }
 
 TEST(SweepLoad, FilterKeysSetAParameterOfTheNthFilter) {
@@ -358,7 +358,7 @@ TEST(SweepLoad, FilterKeysSetAParameterOfTheNthFilter) {
   sub("\"plant.mc0_kg\" = { uniform_rel = 0.2 }",
       "\"filter1.initial_output\" = { uniform = [-1, 1] }");
   sub("bases = [\"vsc2\", \"smc1\"]", "base = \"vsc2\"");
-  const PreparedStudy ps = load(text);
+  const PreparedStudy ps = load_mc(text);
   const SweepConfig& sc = ps.study.sweeps[0];
   ASSERT_EQ(sc.runs.size(), 2u * 3u * 5u);
   for (std::size_t c = 0; c < sc.runs.size(); ++c) {
@@ -374,7 +374,7 @@ TEST(SweepLoad, FilterKeysSetAParameterOfTheNthFilter) {
   }
   sub("\"filter1.gain\"", "\"filter2.gain\"");
   try {
-    load(text);
+    load_mc(text);
     FAIL() << "accepted";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("key \"filter2.gain\": base run \"vsc2\" has 1 filter(s)"),
@@ -391,7 +391,7 @@ TEST(SweepLoad, AFilterKeyKeepsTheFiltersOtherParametersAndTheOtherFilters) {
       "{ type = \"transfer_function\", numerator = [2.0], denominator = [0.01, 1.0] }]");
   sub("[sweep.grid]\n", "[sweep.grid]\n\"filter1.tau_s\" = [0.01, 0.03]\n");
   sub("bases = [\"vsc2\", \"smc1\"]", "base = \"vsc2\"");
-  const PreparedStudy ps = load(text);
+  const PreparedStudy ps = load_mc(text);
   const SweepConfig& sc = ps.study.sweeps[0];
   ASSERT_EQ(sc.runs.size(), 2u * 3u * 5u);
   for (std::size_t c = 0; c < sc.runs.size(); ++c) {
@@ -411,8 +411,8 @@ TEST(SweepLoad, AFilterKeyKeepsTheFiltersOtherParametersAndTheOtherFilters) {
 }
 
 TEST(SweepRun, SameBytesWhateverTheThreadCount) {
-  const fs::path d = scratch("threads");
-  const PreparedStudy ps = load(sweep_study());
+  const fs::path d = sweep_scratch("threads");
+  const PreparedStudy ps = load_mc(sweep_study());
   const StudyOutcome one = run_study(ps, d / "one", options(1));
   const StudyOutcome three = run_study(ps, d / "three", options(3));
   ASSERT_TRUE(one.all_ok());
@@ -433,8 +433,8 @@ TEST(SweepRun, SameBytesWhateverTheThreadCount) {
 }
 
 TEST(SweepRun, InterruptedThenRerunCompletesTheSameFiles) {
-  const fs::path d = scratch("resume");
-  const PreparedStudy ps = load(sweep_study());
+  const fs::path d = sweep_scratch("resume");
+  const PreparedStudy ps = load_mc(sweep_study());
   ASSERT_TRUE(run_study(ps, d / "reference", options(2)).all_ok());
 
   const StudyOutcome cut = run_interrupted(ps, d / "out", 9, 2);
@@ -461,8 +461,8 @@ TEST(SweepRun, InterruptedThenRerunCompletesTheSameFiles) {
 }
 
 TEST(SweepRun, ResumeSkipsOnlyRunsWithTheSameConfigurationAndIgnoresACutLine) {
-  const fs::path d = scratch("resume_changed");
-  const PreparedStudy ps = load(sweep_study());
+  const fs::path d = sweep_scratch("resume_changed");
+  const PreparedStudy ps = load_mc(sweep_study());
   const StudyOutcome cut = run_interrupted(ps, d / "out", 6, 1, /*ensemble=*/false);
   ASSERT_TRUE(cut.interrupted);
   ASSERT_EQ(cut.computed, 6u);
@@ -477,7 +477,7 @@ TEST(SweepRun, ResumeSkipsOnlyRunsWithTheSameConfigurationAndIgnoresACutLine) {
   EXPECT_EQ(skipped, 1u);
 
   // The same study with another reference: no record matches its fingerprints.
-  const PreparedStudy changed = load(sweep_study(), {"all.reference=99.0"});
+  const PreparedStudy changed = load_mc(sweep_study(), {"all.reference=99.0"});
   const StudyOutcome fresh = run_study(changed, d / "out", options(2));
   EXPECT_EQ(fresh.resumed, 0u);
   EXPECT_EQ(fresh.computed, 32u);
@@ -493,7 +493,7 @@ TEST(SweepRun, ResumeSkipsOnlyRunsWithTheSameConfigurationAndIgnoresACutLine) {
 }
 
 TEST(SweepJournal, ARecordAppendedAfterACutLineIsKept) {
-  const fs::path d = scratch("journal");
+  const fs::path d = sweep_scratch("journal");
   {
     std::ofstream j(d / "runs-0.jsonl", std::ios::binary);
     j << "{\"index\": 3, \"run\": \"robust_0";  // a kill in the middle of a line
@@ -516,7 +516,7 @@ TEST(SweepJournal, ARecordAppendedAfterACutLineIsKept) {
 
 TEST(SweepLoad, SetOnABaseRunReachesItsCases) {
   const PreparedStudy ps =
-      load(sweep_study(), {"vsc2.controller.V=700", "smc1.plant.kc0_N_per_m=8000"});
+      load_mc(sweep_study(), {"vsc2.controller.V=700", "smc1.plant.kc0_N_per_m=8000"});
   const SweepConfig& sc = ps.study.sweeps[0];
   for (std::size_t c = 0; c < sc.runs.size(); ++c) {
     const RunConfig& rc = ps.study.runs[sc.runs[c]];
@@ -610,8 +610,8 @@ TEST(SweepStats, QuantilesInterpolateBetweenOrderStatistics) {
 }
 
 TEST(SweepStats, PerBaseStatisticsMatchTheTable) {
-  const fs::path d = scratch("stats");
-  const PreparedStudy ps = load(sweep_study());
+  const fs::path d = sweep_scratch("stats");
+  const PreparedStudy ps = load_mc(sweep_study());
   const StudyOutcome o = run_study(ps, d, options(2));
   const SweepConfig& sc = ps.study.sweeps[0];
   const auto stats = sweep_stats(ps, o, sc, {"max_abs_error"});
@@ -640,8 +640,8 @@ TEST(SweepStats, PerBaseStatisticsMatchTheTable) {
 }
 
 TEST(SweepStats, TheWorstCaseFollowsWhichWayTheMetricImproves) {
-  const fs::path d = scratch("worst");
-  const PreparedStudy ps = load(sweep_study());
+  const fs::path d = sweep_scratch("worst");
+  const PreparedStudy ps = load_mc(sweep_study());
   const StudyOutcome o = run_study(ps, d, options(2));
   const SweepConfig& sc = ps.study.sweeps[0];
   // rms_error: lower is better; the pantograph's min_force: higher; its mean_force: neither.
@@ -702,7 +702,7 @@ TEST_P(BadSweeps, RefusedWithAMessageNamingTheKey) {
   ASSERT_NE(at, std::string::npos) << b.from;
   text.replace(at, std::string(b.from).size(), b.to);
   try {
-    load(text);
+    load_mc(text);
     FAIL() << "accepted";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find(b.expect), std::string::npos) << e.what();
@@ -770,7 +770,7 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(SweepProgress, ALineWithCountRateAndEtaOnlyWhenEnabled) {
-  const fs::path d = scratch("progress");
+  const fs::path d = sweep_scratch("progress");
   {
     std::FILE* f = std::fopen((d / "on.txt").c_str(), "w");
     Progress p(true, "robust", 10, 2, f);
@@ -807,7 +807,7 @@ TEST(SweepCli, HelpNamesTheSweepOptions) {
 }
 
 TEST(SweepCli, SigintThenRerunGivesTheTableOfAnUninterruptedRun) {
-  const fs::path d = scratch("cli_sigint");
+  const fs::path d = sweep_scratch("cli_sigint");
   std::ofstream(d / "mc.toml") << sweep_study(2.0);
   ASSERT_EQ(run_cli("sweep " + (d / "mc.toml").string() + " --out " + (d / "reference").string() +
                     " --no-plots --quiet -j 2"),

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "../test_constants.h"
 #include "cli_support.h"
 #include "vsclab/studies/builtin.h"
 #include "vsclab/studies/runner.h"
@@ -24,7 +25,7 @@ using vsclab_test::cli;
 using vsclab_test::scratch;
 using vsclab_test::slurp;
 
-const std::filesystem::path kData = std::filesystem::path(VSCLAB_SOURCE_DIR) / "tests/studies/data";
+using vsclab_test::kData;
 
 vsclab::TuningOutcome tune(const std::string& file, const std::filesystem::path& out, int threads,
                            std::vector<std::string> sets = {},

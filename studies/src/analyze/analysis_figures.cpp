@@ -172,16 +172,16 @@ void write_nyquist(const fs::path& out, const RunAnalysis& r,
 }
 
 /// The predictions and simulation of one run of a sweep figure, at the swept value x.
-struct SweepPoint {
+struct PredictedPoint {
   double x = NAN;
   double hb_f = NAN, lprs_f = NAN, sim_f = NAN;
   double hb_a = NAN, lprs_a = NAN, sim_a = NAN;
   bool hb_believed = false;  ///< its filtering check passes, it is stable and within bounds
 };
 
-SweepPoint sweep_point(double x, const RunAnalysis& r) {
+PredictedPoint sweep_point(double x, const RunAnalysis& r) {
   const analysis::Predictions& p = *r.predictions;
-  SweepPoint s{.x = x};
+  PredictedPoint s{.x = x};
   const std::size_t i = nearest_solution(r);
   if (i < p.harmonic_balance.size()) {
     const analysis::Oscillation& o = p.harmonic_balance[i];
@@ -205,10 +205,10 @@ double swept_value(const RunConfig& rc, const std::string& key) {
 }
 
 /// Per base of `sc`, its analysed runs (the base and its cases) as points sorted by x.
-std::vector<std::vector<SweepPoint>> sweep_points(
+std::vector<std::vector<PredictedPoint>> sweep_points(
     const PreparedStudy& ps, const SweepConfig& sc,
     const std::map<std::string, const RunAnalysis*>& a) {
-  std::vector<std::vector<SweepPoint>> out(sc.bases.size());
+  std::vector<std::vector<PredictedPoint>> out(sc.bases.size());
   auto add = [&](std::size_t b, const RunConfig& rc) {
     const auto it = a.find(rc.name);
     const double x = swept_value(rc, sc.keys[0]);
@@ -221,30 +221,31 @@ std::vector<std::vector<SweepPoint>> sweep_points(
   for (std::size_t c = 0; c < sc.runs.size(); ++c) add(sc.case_base[c], ps.study.runs[sc.runs[c]]);
   for (auto& v : out)
     std::sort(v.begin(), v.end(),
-              [](const SweepPoint& l, const SweepPoint& r) { return l.x < r.x; });
+              [](const PredictedPoint& l, const PredictedPoint& r) { return l.x < r.x; });
   return out;
 }
 
 /// The plot command of one panel: per base, the predictions as lines and the simulation as
 /// points; `col` is the first column of the panel's three (HB, LPRS, simulated).
 std::string sweep_panel(const std::string& name, const SweepConfig& sc,
-                        const std::vector<std::vector<SweepPoint>>& pts, int col, bool frequency) {
+                        const std::vector<std::vector<PredictedPoint>>& pts, int col,
+                        bool frequency) {
   const std::string d = quoted("figures/" + name + ".dat");
   std::string p;
   auto clause = [&](const std::string& c) { p += (p.empty() ? "plot " : ", \\\n     ") + c; };
   for (std::size_t b = 0; b < sc.bases.size(); ++b) {
     const char* lc = gnuplot::color(b);
-    auto any = [&](double SweepPoint::*m) {
+    auto any = [&](double PredictedPoint::*m) {
       return std::any_of(pts[b].begin(), pts[b].end(),
-                         [m](const SweepPoint& s) { return std::isfinite(s.*m); });
+                         [m](const PredictedPoint& s) { return std::isfinite(s.*m); });
     };
     // Column 8: the harmonic balance is believed (filled marker) or a check fails (open).
-    if (any(frequency ? &SweepPoint::hb_f : &SweepPoint::hb_a))
+    if (any(frequency ? &PredictedPoint::hb_f : &PredictedPoint::hb_a))
       clause(
           fmt::format("{} index {} using 1:{}:(column(8) > 0 ? 7 : 6) with linespoints lw 1.5 "
                       "pt variable ps 0.9 lc rgb '{}' title {}",
                       d, b, col, lc, quoted(sc.bases[b])));
-    if (any(frequency ? &SweepPoint::lprs_f : &SweepPoint::lprs_a))
+    if (any(frequency ? &PredictedPoint::lprs_f : &PredictedPoint::lprs_a))
       clause(fmt::format("{} index {} using 1:{} with lines lw 1.5 dt 2 lc rgb '{}' notitle", d, b,
                          col + 1, lc));
     clause(fmt::format("{} index {} using 1:{} with points pt 13 ps 1.4 lc rgb '{}' notitle", d, b,

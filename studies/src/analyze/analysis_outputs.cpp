@@ -152,8 +152,6 @@ Json analysis_json(const std::string& study, const std::vector<RunAnalysis>& run
   return Json{{"study", study}, {"runs", list}};
 }
 
-using Row = PredictionRow;
-
 void write_csv(const fs::path& file, const std::vector<RunAnalysis>& runs) {
   std::ofstream out(file);
   out << "run,controller,method,index,half_period_samples,frequency_hz,sigma_amplitude,"
@@ -163,7 +161,7 @@ void write_csv(const fs::path& file, const std::vector<RunAnalysis>& runs) {
   for (const auto& r : runs) {
     if (!r.predictions) continue;
     const SimulatedChattering& s = r.simulated;
-    for (const Row& w : prediction_rows(*r.predictions))
+    for (const PredictionRow& w : prediction_rows(*r.predictions))
       out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.name, r.controller,
                          w.method, w.index, w.half_period, g(w.frequency_hz), g(w.sigma_amplitude),
                          g(w.command_amplitude), w.stable ? 1 : 0, g(w.filtering_ratio),
@@ -197,16 +195,17 @@ double sigma_frequency(const SimulatedChattering& s) {
 }
 
 /// Of the rows of `method`, the one the run reaches: the nearest the simulated σ's frequency.
-std::size_t reached(const std::vector<Row>& rows, const std::string& method, double f_sim) {
+std::size_t reached(const std::vector<PredictionRow>& rows, const std::string& method,
+                    double f_sim) {
   if (!std::isfinite(f_sim) || f_sim <= 0.0) return rows.size();
   return nearest_orbit(
-      rows, f_sim, [](const Row& w) { return w.frequency_hz; },
-      [&](const Row& w) { return w.method == method; });
+      rows, f_sim, [](const PredictionRow& w) { return w.frequency_hz; },
+      [&](const PredictionRow& w) { return w.method == method; });
 }
 
 /// The label of a row: its method, and whether the run reaches it (within kReachedRatio in
 /// frequency of σ's), is only the nearest to what it does, or is another coexisting orbit.
-std::string label(const Row& w, bool nearest, double f_sim, std::size_t of) {
+std::string label(const PredictionRow& w, bool nearest, double f_sim, std::size_t of) {
   constexpr double kReachedRatio = 0.10;
   std::string m = w.method == "harmonic_balance"  ? "harmonic balance"
                   : w.method == "lprs"            ? "LPRS"
@@ -221,14 +220,14 @@ std::string label(const Row& w, bool nearest, double f_sim, std::size_t of) {
 void table_rows(std::string& md, const RunAnalysis& r) {
   const SimulatedChattering& s = r.simulated;
   const double f_sim = sigma_frequency(s);
-  const std::vector<Row> rows = prediction_rows(*r.predictions);
+  const std::vector<PredictionRow> rows = prediction_rows(*r.predictions);
   std::size_t sampled = 0;
-  for (const Row& w : rows) sampled += w.method == "sampled_orbit" ? 1 : 0;
+  for (const PredictionRow& w : rows) sampled += w.method == "sampled_orbit" ? 1 : 0;
   const std::size_t near[] = {reached(rows, "harmonic_balance", f_sim),
                               reached(rows, "lprs", f_sim), reached(rows, "lprs_asymmetric", f_sim),
                               reached(rows, "sampled_orbit", f_sim)};
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Row& w = rows[i];
+    const PredictionRow& w = rows[i];
     const bool nearest = std::find(std::begin(near), std::end(near), i) != std::end(near);
     // Of the sampled orbits (often tens coexist, with one ρ(Φ)) only the one reached is shown.
     if (w.method == "sampled_orbit" && !nearest && std::isfinite(f_sim)) continue;
