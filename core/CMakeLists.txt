@@ -2,6 +2,7 @@ add_library(vsclab_core
   src/error.cpp
   src/params.cpp
   src/block.cpp
+  src/plant.cpp
   src/lanes.cpp
   src/source.cpp
   src/surface.cpp

@@ -49,6 +49,19 @@ void check_chain(const ClosedLoop& loop) {
        fmt::format("the plant ({})", loop.plant->type_name()));
 }
 
+/// Runs `check`, a check of a block against the plant's measured channels; a ParamError it
+/// throws gets the list of those channels (names, units) after its rule.
+template <class F>
+void check_against_outputs(const Plant& plant, F&& check) {
+  try {
+    check();
+  } catch (const ParamError& e) {
+    throw ParamError(e.component(), e.key(), e.value(),
+                     fmt::format("{}; the plant ({}) measures {}", e.rule(), plant.type_name(),
+                                 outputs_text(plant)));
+  }
+}
+
 /// What the controller reads: the first num_inputs() measured channels, or σ of the slot.
 void check_controller_input(const ClosedLoop& loop) {
   const Controller& c = *loop.controller;
@@ -68,7 +81,7 @@ void check_controller_input(const ClosedLoop& loop) {
     return;
   }
   const int ns = loop.surface ? loop.surface->num_outputs() : 1;
-  if (loop.surface) loop.surface->check_channels(ny);
+  if (loop.surface) check_against_outputs(*loop.plant, [&] { loop.surface->check_channels(ny); });
   if (c.num_inputs() != ns)
     throw ConfigError(
         fmt::format("closed loop: {} acts on {} sliding variable(s) but the surface "
@@ -122,7 +135,8 @@ void check_loop(const ClosedLoop& loop) {
                 "plant input");
   check_sources(loop.output_disturbance, loop.plant->num_outputs(), "the output disturbance",
                 "plant output");
-  loop.sensor.check_channels(loop.plant->num_outputs());
+  check_against_outputs(*loop.plant,
+                        [&] { loop.sensor.check_channels(loop.plant->num_outputs()); });
   check_plant_metrics(*loop.plant);
 }
 

@@ -20,7 +20,7 @@ const ParamSchema<MassSpringDamperParams>& MassSpringDamperParams::schema() {
   return s;
 }
 
-MassSpringDamper::MassSpringDamper(const Params& p) : Base(kName, 2, 1, 1, false), p_(p) {
+MassSpringDamper::MassSpringDamper(const Params& p) : Base(kName, 2, 1, 2, false), p_(p) {
   Params::schema().validate(p_);
   c_ = make_coefficients<kCoefficients>(
       at<kDisturbance>(p_.disturbance_N), at<kDamping>(p_.damping_N_s_per_m),

@@ -1,7 +1,7 @@
 """matplotlib figures of results (the CLI's own figures are gnuplot's and stay so).
 
 - ``plot_run(result, "y", "command")``: signals against time, one panel per signal ("reference"
-  joins the panel of "y");
+  joins the panel of "y", and "reference_<i>" that of "y_<i>" for a plant with several outputs);
 - ``plot_sweep_map(table, key, metric)``: a sweep's metric against a key, the median and the
   5-95 % band per base run (the CLI's ``sweep_map`` figure);
 - ``plot_sweep_box(table, metric)``: a box per base run at the 5, 25, 50, 75 and 95 %
@@ -22,11 +22,16 @@ def _pyplot():
 def plot_run(result, *signals, ax=None, title=None):
     """Plots signals of one run (a RunResult) against t; returns the list of axes."""
     signals = signals or ("y", "reference")
+
+    def reference_of(s):  # y -> reference, y_1 -> reference_1
+        return "reference" + s[1:] if s == "y" or s.startswith("y_") else None
+
+    joined = {reference_of(s) for s in signals} & set(signals)
     panels = []
     for s in signals:
-        if s == "reference" and "y" in signals:
+        if s in joined:
             continue
-        panels.append([s] + (["reference"] if s == "y" and "reference" in signals else []))
+        panels.append([s] + ([reference_of(s)] if reference_of(s) in joined else []))
     if ax is None:
         plt = _pyplot()
         _, axes = plt.subplots(len(panels), 1, sharex=True, squeeze=False,
@@ -39,7 +44,8 @@ def plot_run(result, *signals, ax=None, title=None):
     t = result.t
     for a, names in zip(axes, panels):
         for name in names:
-            a.plot(t, result[name], label=name, linestyle="--" if name == "reference" else "-")
+            a.plot(t, result[name], label=name,
+                   linestyle="--" if name.startswith("reference") else "-")
         a.set_ylabel(names[0])
         a.grid(True, alpha=0.3)
         if len(names) > 1:

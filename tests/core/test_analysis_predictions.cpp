@@ -137,8 +137,11 @@ TEST(analysisPredictions, RelayThroughALagAndAResonance) {
   EXPECT_LT(rel(l.omega_rad_s, s.omega_rad_s), 0.01);
   EXPECT_LT(rel(l.sigma_amplitude, s.amplitude), 0.02);
   EXPECT_EQ(l.command_amplitude, 1.0);
-  ASSERT_EQ(l.output_amplitudes.size(), 1u);
-  EXPECT_NEAR(l.output_amplitudes[0], l.sigma_amplitude, 1e-12);  // σ = y
+  ASSERT_EQ(l.output_amplitudes.size(), 2u);                      // the position and the velocity
+  EXPECT_NEAR(l.output_amplitudes[0], l.sigma_amplitude, 1e-12);  // σ = y_0
+  // The velocity's: about ω times the position's (within the orbit's distance from a sine).
+  EXPECT_NEAR(l.output_amplitudes[1], l.omega_rad_s * l.output_amplitudes[0],
+              0.5 * l.omega_rad_s * l.output_amplitudes[0]);
 }
 
 /// The relay with hysteresis b, u = −c h, h switching to +1 when σ rises above b and to −1 when

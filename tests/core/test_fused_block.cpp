@@ -96,12 +96,13 @@ void expect_hand_values(const ContinuousBlock& b, std::vector<double> x, std::ve
 
 TEST(coreFusedBlock, BuiltinBlocksGiveTheirEquationsByHand) {
   // Mass–spring–damper, m ẍ + c ẋ + k x = u + d, with m = 2, c = 3, k = 5, d = 0.5 at
-  // x = 0.2, ẋ = −0.4, u = 1.5:  ẍ = (1.5 + 0.5 − 3·(−0.4) − 5·0.2)/2 = (2 + 1.2 − 1)/2 = 1.1.
+  // x = 0.2, ẋ = −0.4, u = 1.5:  ẍ = (1.5 + 0.5 − 3·(−0.4) − 5·0.2)/2 = (2 + 1.2 − 1)/2 = 1.1;
+  // y = (x, ẋ).
   expect_hand_values(MassSpringDamper({.mass_kg = 2.0,
                                        .damping_N_s_per_m = 3.0,
                                        .stiffness_N_per_m = 5.0,
                                        .disturbance_N = 0.5}),
-                     {0.2, -0.4}, {1.5}, {0.2}, {-0.4, 1.1}, "mass_spring_damper");
+                     {0.2, -0.4}, {1.5}, {0.2, -0.4}, {-0.4, 1.1}, "mass_spring_damper");
   // Double integrator, ẋ1 = x2, ẋ2 = b u, y = (x1, x2), with b = 4 at x = (0.3, −0.7),
   // u = 0.25:  ẋ = (−0.7, 4·0.25) = (−0.7, 1).
   expect_hand_values(DoubleIntegrator({.gain = 4.0}), {0.3, -0.7}, {0.25}, {0.3, -0.7}, {-0.7, 1.0},

@@ -52,7 +52,7 @@ TEST(coreLinearize, MassSpringDamperMatrices) {
   const StateSpace ss = linearize(msd);
   ASSERT_EQ(ss.A.rows(), 2);
   ASSERT_EQ(ss.B.cols(), 1);
-  ASSERT_EQ(ss.C.rows(), 1);
+  ASSERT_EQ(ss.C.rows(), 2);  // y = (x, ẋ)
   // Linear plant: central differences are exact up to rounding.
   EXPECT_NEAR(ss.A(0, 0), 0.0, 1e-9);
   EXPECT_NEAR(ss.A(0, 1), 1.0, 1e-9);
@@ -62,11 +62,17 @@ TEST(coreLinearize, MassSpringDamperMatrices) {
   EXPECT_NEAR(ss.B(1, 0), 0.5, 1e-9);
   EXPECT_NEAR(ss.C(0, 0), 1.0, 1e-9);
   EXPECT_NEAR(ss.C(0, 1), 0.0, 1e-9);
+  EXPECT_NEAR(ss.C(1, 0), 0.0, 1e-9);
+  EXPECT_NEAR(ss.C(1, 1), 1.0, 1e-9);
   EXPECT_NEAR(ss.D(0, 0), 0.0, 1e-9);
-  // G(jω) = 1 / (k − m ω² + j c ω).
+  EXPECT_NEAR(ss.D(1, 0), 0.0, 1e-9);
+  // G(jω) = 1 / (k − m ω² + j c ω) to the position, jω G(jω) to the velocity.
   for (double w : {0.0, 1.0, 5.0, 10.0, 100.0}) {
     const cd expected = 1.0 / cd(50.0 - 2.0 * w * w, 3.0 * w);
     EXPECT_LT(std::abs(frequency_response(ss, w) - expected), 1e-9 * std::abs(expected)) << w;
+    EXPECT_LT(std::abs(frequency_response(ss, w, 1) - cd(0.0, w) * expected),
+              1e-9 * std::abs(expected) * std::max(1.0, w))
+        << w;
   }
 }
 

@@ -156,7 +156,7 @@ TEST(loopDisturbance, InputDisturbanceIsAddedAfterTheSaturation) {
   const MemorySink out = run_ok(Simulator(std::move(loop), settings(1.0, 1e-3)), &res);
   EXPECT_EQ(out.column("d_input").back(), 1.0);
   EXPECT_EQ(out.column("plant_input").back(), 2.0);
-  EXPECT_NEAR(out.column("y").back(), 3.0 / k, 1e-12);
+  EXPECT_NEAR(out.column("y_0").back(), 3.0 / k, 1e-12);
   EXPECT_EQ(res.metrics.effort_peak, 2.0);
 }
 
@@ -168,8 +168,8 @@ TEST(loopDisturbance, OutputDisturbanceIsMeasuredButNotInTheMetrics) {
   loop.output_disturbance = {std::make_shared<Parabola>(1.0)};
   RunResult res;
   const MemorySink out = run_ok(Simulator(std::move(loop), settings(1.0, 1e-3)), &res);
-  const auto t = out.column("t"), y = out.column("y"), ym = out.column("y_measured");
-  const auto d = out.column("d_output");
+  const auto t = out.column("t"), y = out.column("y_0"), ym = out.column("y_measured_0");
+  const auto d = out.column("d_output_0");
   for (std::size_t k = 0; k < t.size(); ++k) {
     EXPECT_EQ(d[k], t[k] * t[k]);
     EXPECT_EQ(ym[k], y[k] + d[k]);

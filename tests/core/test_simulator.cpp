@@ -63,8 +63,10 @@ std::shared_ptr<const Controller> passive(double u0) {
 
 TEST(simulatorMsd, SignalNames) {
   Simulator sim(msd_loop({}, passive(0.0)), settings(1.0, 1e-3));
-  EXPECT_EQ(sim.signal_names(), (std::vector<std::string>{"t", "reference", "y_measured", "y",
-                                                          "command", "actuator", "plant_input"}));
+  EXPECT_EQ(
+      sim.signal_names(),
+      (std::vector<std::string>{"t", "reference_0", "reference_1", "y_measured_0", "y_measured_1",
+                                "y_0", "y_1", "command", "actuator", "plant_input"}));
   EXPECT_EQ(sim.num_states(), 2);
   EXPECT_EQ(sim.num_steps(), 1000);
 
@@ -75,8 +77,9 @@ TEST(simulatorMsd, SignalNames) {
   Simulator with_states(std::move(loop), s);
   EXPECT_EQ(
       with_states.signal_names(),
-      (std::vector<std::string>{"t", "reference", "y_measured", "y", "command", "filter1",
-                                "actuator", "plant_input", "plant.x", "plant.v", "filter1.x0"}));
+      (std::vector<std::string>{"t", "reference_0", "reference_1", "y_measured_0", "y_measured_1",
+                                "y_0", "y_1", "command", "filter1", "actuator", "plant_input",
+                                "plant.x", "plant.v", "filter1.x0"}));
   EXPECT_EQ(with_states.num_states(), 3);
 }
 
@@ -89,7 +92,7 @@ TEST(simulatorRecording, RecordStatesAlsoRecordsTheControllerMemory) {
   s.record_states = true;
   const MemorySink out = run_ok(Simulator(msd_loop({}, std::make_shared<Pi>(pp)), s));
   ASSERT_EQ(out.columns.back(), "memory.integral");
-  const auto y_m = out.column("y_measured"), integral = out.column("memory.integral");
+  const auto y_m = out.column("y_measured_0"), integral = out.column("memory.integral");
   double expected = 0.0;
   for (std::size_t k = 0; k < y_m.size(); ++k) {
     expected += pp.ki * 1e-3 * (s.reference - y_m[k]);
@@ -109,7 +112,7 @@ TEST(simulatorMsd, FreeResponseMatchesClosedForm) {
   const MemorySink out = run_ok(Simulator(msd_loop(p, passive(0.0)), s));
   ASSERT_EQ(out.rows.size(), 2001u);
   const MsdExact ex{1.0, 2.0, 100.0, 0.0, 1.0, 0.0};
-  const auto t = out.column("t"), y = out.column("y"), v = out.column("plant.v");
+  const auto t = out.column("t"), y = out.column("y_0"), v = out.column("plant.v");
   double worst = 0.0;
   for (std::size_t k = 0; k < t.size(); ++k) {
     EXPECT_EQ(t[k], static_cast<double>(k) * 1e-3);
@@ -124,7 +127,7 @@ TEST(simulatorMsd, ForcedResponseMatchesClosedForm) {
   const double F = 5.0;  // static deflection F/k = 0.05 m
   const MemorySink out = run_ok(Simulator(msd_loop({}, passive(F)), settings(2.0, 1e-3)));
   const MsdExact ex{1.0, 2.0, 100.0, F, 0.0, 0.0};
-  const auto t = out.column("t"), y = out.column("y");
+  const auto t = out.column("t"), y = out.column("y_0");
   double worst = 0.0;
   for (std::size_t k = 0; k < t.size(); ++k) worst = std::max(worst, std::fabs(y[k] - ex.x(t[k])));
   // As above, scaled by the amplitude F/k = 0.05.
@@ -134,8 +137,8 @@ TEST(simulatorMsd, ForcedResponseMatchesClosedForm) {
     EXPECT_EQ(r[out.index("command")], F);
     EXPECT_EQ(r[out.index("actuator")], F);
     EXPECT_EQ(r[out.index("plant_input")], F);
-    EXPECT_EQ(r[out.index("y_measured")], r[out.index("y")]);
-    EXPECT_EQ(r[out.index("reference")], 0.0);
+    EXPECT_EQ(r[out.index("y_measured_0")], r[out.index("y_0")]);
+    EXPECT_EQ(r[out.index("reference_0")], 0.0);
   }
 }
 
@@ -144,7 +147,7 @@ TEST(simulatorMsd, DisturbanceAddsToTheInput) {
   const MemorySink a =
       run_ok(Simulator(msd_loop({.disturbance_N = 2.0}, passive(3.0)), settings(1.0, 1e-3)));
   const MsdExact ex{1.0, 2.0, 100.0, 5.0, 0.0, 0.0};
-  const auto t = a.column("t"), y = a.column("y");
+  const auto t = a.column("t"), y = a.column("y_0");
   for (std::size_t k = 0; k < t.size(); ++k) ASSERT_NEAR(y[k], ex.x(t[k]), 5e-10) << t[k];
   EXPECT_EQ(a.column("plant_input").back(),
             3.0);  // the disturbance is not part of the applied input
@@ -160,7 +163,7 @@ TEST(simulatorMsd, NonZeroStartTime) {
   EXPECT_DOUBLE_EQ(out.rows.back()[0], 1.5);
   // The plant is autonomous: the response is the one from t = 0, shifted.
   const MsdExact ex{1.0, 2.0, 100.0, 0.0, 1.0, 0.0};
-  EXPECT_NEAR(out.rows.back()[out.index("y")], ex.x(0.5), 1e-9);
+  EXPECT_NEAR(out.rows.back()[out.index("y_0")], ex.x(0.5), 1e-9);
 }
 
 TEST(simulatorMsd, FilterChainStepResponse) {
@@ -233,7 +236,7 @@ TEST(simulatorZoh, CommandIsHeldBetweenControllerSamples) {
   RunSettings s = settings(1.0, h);
   s.reference = r;
   const MemorySink out = run_ok(Simulator(std::move(loop), s));
-  const auto u = out.column("command"), ym = out.column("y_measured"), y = out.column("y");
+  const auto u = out.column("command"), ym = out.column("y_measured_0"), y = out.column("y_0");
   ASSERT_EQ(u.size(), 1001u);
   int changes_at_samples = 0;
   double integral = 0.0;
@@ -271,7 +274,7 @@ TEST(simulatorSensor, SamplePeriodHoldsTheMeasurement) {
   ClosedLoop loop = msd_loop({.x0_m = 1.0}, passive(0.0));
   loop.sensor = Sensor({.sample_period_s = {5 * h}});
   const MemorySink out = run_ok(Simulator(std::move(loop), settings(0.5, h)));
-  const auto ym = out.column("y_measured"), y = out.column("y");
+  const auto ym = out.column("y_measured_0"), y = out.column("y_0");
   for (std::size_t k = 0; k < y.size(); ++k) {
     ASSERT_EQ(ym[k], y[k - k % 5]) << "step " << k;
     if (k % 5 == 0 && k > 0) {
@@ -287,7 +290,7 @@ TEST(simulatorSensor, NoisePeriodHoldsTheNoise) {
   ClosedLoop loop = msd_loop({.x0_m = 1.0}, passive(0.0));
   loop.sensor = sensor;
   const MemorySink out = run_ok(Simulator(std::move(loop), settings(0.5, h)));
-  const auto ym = out.column("y_measured"), y = out.column("y");
+  const auto ym = out.column("y_measured_0"), y = out.column("y_0");
   for (std::size_t k = 0; k < y.size(); ++k) {
     const double expected = sensor.measure(0, k / 20, y[k]);  // noise j = floor(k h / (20 h))
     ASSERT_EQ(ym[k], expected) << "step " << k;
@@ -307,7 +310,7 @@ TEST(simulatorSensor, NoiseIndexFollowsTheMeasurementSamples) {
   ClosedLoop loop = msd_loop({.x0_m = 1.0}, passive(0.0));
   loop.sensor = sensor;
   const MemorySink out = run_ok(Simulator(std::move(loop), settings(0.2, h)));
-  const auto ym = out.column("y_measured"), y = out.column("y");
+  const auto ym = out.column("y_measured_0"), y = out.column("y_0");
   for (std::size_t k = 0; k < y.size(); ++k) {
     const std::size_t k0 = k - k % 5;
     const double expected = sensor.measure(0, k0 / 5, y[k0]);
@@ -334,16 +337,17 @@ TEST(simulatorPi, IntegralActionRemovesAConstantDisturbance) {
                        pi_settings(4.0, r)),
              &res);
   // Slowest closed-loop mode e^{−5t}: after 4 s the transient is ~ e^{−20} of the initial error.
-  EXPECT_LT(std::fabs(pi.column("y").back() - r), 1e-3 * r);
+  EXPECT_LT(std::fabs(pi.column("y_0").back() - r), 1e-3 * r);
   // The command settles at the force that balances spring and disturbance: k r − d.
   EXPECT_NEAR(pi.column("command").back(), 100.0 * r - 5.0, 1e-3);
 
   // Without integral action the steady-state error is (k r − d) / (k + kp) ≠ 0.
   const MemorySink p_only = run_ok(Simulator(
       msd_loop(p, std::make_shared<Pi>(PiParams{.kp = 100.0, .ki = 0.0})), pi_settings(4.0, r)));
-  EXPECT_NEAR(p_only.column("y").back() - r, (5.0 - 100.0 * r) / (100.0 + 100.0), 1e-6)
+  EXPECT_NEAR(p_only.column("y_0").back() - r, (5.0 - 100.0 * r) / (100.0 + 100.0), 1e-6)
       << "P-only steady state";
-  EXPECT_GT(std::fabs(p_only.column("y").back() - r), 100 * std::fabs(pi.column("y").back() - r));
+  EXPECT_GT(std::fabs(p_only.column("y_0").back() - r),
+            100 * std::fabs(pi.column("y_0").back() - r));
 }
 
 TEST(simulatorPi, ClampingAntiWindupLimitsOvershoot) {
@@ -361,9 +365,9 @@ TEST(simulatorPi, ClampingAntiWindupLimitsOvershoot) {
     EXPECT_LE(*std::max_element(u.begin(), u.end()), limit);
     EXPECT_GE(*std::min_element(u.begin(), u.end()), -limit);
     EXPECT_EQ(*std::max_element(u.begin(), u.end()), limit) << "the limit is reached";
-    EXPECT_LT(std::fabs(out->column("y").back() - r), 1e-3 * r);
+    EXPECT_LT(std::fabs(out->column("y_0").back() - r), 1e-3 * r);
   }
-  const auto yc = clamp.column("y"), yn = none.column("y");
+  const auto yc = clamp.column("y_0"), yn = none.column("y_0");
   const double over_clamp = *std::max_element(yc.begin(), yc.end()) - r;
   const double over_none = *std::max_element(yn.begin(), yn.end()) - r;
   ::testing::Test::RecordProperty("overshoot_clamping", fmt::format("{}", over_clamp));
@@ -384,7 +388,8 @@ TEST(simulatorSaturation, AppliedInputIsClamped) {
   EXPECT_EQ(res.metrics.saturation_fraction, 1.0);
   EXPECT_EQ(res.metrics.effort_peak, 0.5);
   EXPECT_EQ(res.metrics.command_peak, 1.0);
-  EXPECT_NEAR(out.column("y").back(), 0.5 / 100.0, 1e-4);  // static deflection of the clamped force
+  EXPECT_NEAR(out.column("y_0").back(), 0.5 / 100.0,
+              1e-4);  // static deflection of the clamped force
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -670,7 +675,7 @@ TEST(simulatorDeterminism, TwoRunsAreBitIdentical) {
   EXPECT_EQ(ra.metrics.rms_error, rb.metrics.rms_error);
   EXPECT_EQ(ra.metrics.command_tv_per_s, rb.metrics.command_tv_per_s);
   // The noise does reach the loop (otherwise this test would prove little).
-  const auto ym = a.column("y_measured"), y = a.column("y");
+  const auto ym = a.column("y_measured_0"), y = a.column("y_0");
   EXPECT_NE(ym[1234], y[1234]);
 }
 
@@ -734,7 +739,7 @@ TEST(simulatorMetrics, ReachingTimeIsTheLastEntryIntoTheBand) {
   s.reach_band = band;
   RunResult res;
   const MemorySink out = run_ok(Simulator(msd_loop({}, passive(F)), s), &res);
-  const auto t = out.column("t"), y = out.column("y");
+  const auto t = out.column("t"), y = out.column("y_0");
   std::size_t last_outside = 0;
   int entries = 0;
   for (std::size_t k = 0; k < y.size(); ++k) {
@@ -765,7 +770,7 @@ TEST(simulatorMetrics, WindowedMetricsMatchTheRecordedSignals) {
   loop.controller_slot.sample_period_s = 5e-3;
   RunResult res;
   const MemorySink out = run_ok(Simulator(std::move(loop), s), &res);
-  const auto t = out.column("t"), y = out.column("y"), u = out.column("command"),
+  const auto t = out.column("t"), y = out.column("y_0"), u = out.column("command"),
              pin = out.column("plant_input");
   double max_e = 0, t_max = 0, sum_e2 = 0, sum_u2 = 0, tv = 0, sum_y = 0, peak_u = 0;
   std::size_t n = 0;
@@ -801,7 +806,7 @@ TEST(simulatorMetrics, ExceedancesAndProfile) {
   s.profile_window_s = 0.5;
   RunResult res;
   const MemorySink out = run_ok(Simulator(msd_loop({.x0_m = 1.0}, passive(0.0)), s), &res);
-  const auto t = out.column("t"), y = out.column("y");
+  const auto t = out.column("t"), y = out.column("y_0");
   // Count the intervals from the signal.
   int intervals = 0, above = 0;
   for (std::size_t k = 0; k < y.size(); ++k) {

@@ -278,8 +278,8 @@ def test_plots(tmp_path):
     matplotlib.use("Agg")
     r = vsclab.simulate(plant="mass_spring_damper", controller="pi", t_end_s=0.2, step_s=1e-4,
                         reference=0.01)
-    axes = r.plot("y", "reference", "command")
-    assert len(axes) == 2 and axes[0].get_legend_handles_labels()[1] == ["y", "reference"]
+    axes = r.plot("y_0", "reference_0", "command")  # the mass-spring-damper measures x and v
+    assert len(axes) == 2 and axes[0].get_legend_handles_labels()[1] == ["y_0", "reference_0"]
     axes[0].figure.savefig(tmp_path / "run.png")
     table = sweep_study().run().sweeps["gain"]
     ax = table.plot_map("controller.kp", "max_abs_error")

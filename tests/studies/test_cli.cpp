@@ -102,6 +102,24 @@ TEST_F(Cli, DescribeListsTheControllerSlotKeysAndTheRules) {
   EXPECT_EQ(run("describe pantograph").out.find("slot keys"), std::string::npos);
 }
 
+TEST_F(Cli, DescribeListsThePlantsOutputs) {
+  const Result msd = run("describe mass_spring_damper");
+  ASSERT_EQ(msd.code, 0) << msd.out;
+  EXPECT_NE(msd.out.find("\n  outputs (the measured channels; a run's CSV: y_<channel>, "
+                         "y_measured_<channel>, reference_<channel>):\n"
+                         "    0  x  m    position of the mass\n"
+                         "    1  v  m/s  velocity of the mass x'\n"),
+            std::string::npos)
+      << msd.out;
+  const Result p = run("describe pantograph");
+  EXPECT_NE(p.out.find("\n  outputs (the measured channel; a run's CSV: y, y_measured, "
+                       "reference):\n    0  lambda  N  contact force, eq. (4)\n"),
+            std::string::npos)
+      << p.out;
+  EXPECT_NE(run("describe double_integrator").out.find("    1  x2  x1 unit/s  second state"),
+            std::string::npos);
+}
+
 TEST_F(Cli, ListAndDescribeShowSourcesAndSurfaces) {
   const Result all = run("list");
   ASSERT_EQ(all.code, 0) << all.out;
@@ -228,8 +246,9 @@ TEST_F(Cli, ValidStudyWritesCompleteResults) {
 TEST_F(Cli, RunAtRestWritesTheResultsKnownByHand) {
   // The mass–spring–damper ẍ = (u + d − c ẋ − k x)/m with its defaults (m = 1, c = 2, k = 100,
   // d = 0), started at x = 1 m, ẋ = 0 under the constant force u = 100 N: ẍ = (100 − 100)/1 = 0
-  // exactly, so x stays 1 at every RK4 stage, and y = x = 1. Against the reference 0.75 the error
-  // is 0.25 at every step: max |e| = RMS = 0.25, and the output's mean 1, spread 0, min = max = 1.
+  // exactly, so x stays 1 at every RK4 stage, and y = (x, ẋ) = (1, 0). Against the reference 0.75
+  // (0 on the velocity channel) the error is 0.25 at every step: max |e| = RMS = 0.25, and the
+  // output's mean 1, spread 0, min = max = 1.
   // The step 2⁻⁷ s over 0.5 s is 64 steps, recorded at k = 0, 8, …, 64: 9 rows, t = k/128, all
   // exact in binary and in the shortest decimal form.
   const fs::path f = dir_ / "rest.toml";
@@ -244,16 +263,17 @@ TEST_F(Cli, RunAtRestWritesTheResultsKnownByHand) {
   std::stringstream csv;
   csv << std::ifstream(out / "still.csv").rdbuf();
   EXPECT_EQ(csv.str(),
-            "t,reference,y_measured,y,command,actuator,plant_input\n"
-            "0,0.75,1,1,100,100,100\n"
-            "0.0625,0.75,1,1,100,100,100\n"
-            "0.125,0.75,1,1,100,100,100\n"
-            "0.1875,0.75,1,1,100,100,100\n"
-            "0.25,0.75,1,1,100,100,100\n"
-            "0.3125,0.75,1,1,100,100,100\n"
-            "0.375,0.75,1,1,100,100,100\n"
-            "0.4375,0.75,1,1,100,100,100\n"
-            "0.5,0.75,1,1,100,100,100\n");
+            "t,reference_0,reference_1,y_measured_0,y_measured_1,y_0,y_1,command,actuator,"
+            "plant_input\n"
+            "0,0.75,0,1,0,1,0,100,100,100\n"
+            "0.0625,0.75,0,1,0,1,0,100,100,100\n"
+            "0.125,0.75,0,1,0,1,0,100,100,100\n"
+            "0.1875,0.75,0,1,0,1,0,100,100,100\n"
+            "0.25,0.75,0,1,0,1,0,100,100,100\n"
+            "0.3125,0.75,0,1,0,1,0,100,100,100\n"
+            "0.375,0.75,0,1,0,1,0,100,100,100\n"
+            "0.4375,0.75,0,1,0,1,0,100,100,100\n"
+            "0.5,0.75,0,1,0,1,0,100,100,100\n");
   const auto j = nlohmann::json::parse(std::ifstream(out / "summary.json"));
   ASSERT_EQ(j["runs"].size(), 1u);
   const auto& m = j["runs"][0]["metrics"];

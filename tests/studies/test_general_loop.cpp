@@ -255,7 +255,9 @@ TEST(LoopSurface, ALengthThatIsNotTheMeasurementsIsRefusedAtItsKey) {
   EXPECT_EQ(error_of(text),
             at(text, "c = [1.5]") +
                 ": run \"r\", controller.surface (linear): c = [1.5] must have one coefficient per "
-                "measured channel: the plant has 2 output(s), c has 1");
+                "measured channel: the plant has 2 output(s), c has 1; the plant "
+                "(double_integrator) measures x1 [x1 unit] (first state), x2 [x1 unit/s] (second "
+                "state, x1')");
 }
 
 TEST(LoopSurface, OnALawThatActsOnTheMeasurementItIsRefusedAtTheSurface) {
@@ -295,7 +297,9 @@ TEST(LoopSensor, APerChannelListOfAnotherLengthIsRefusedAtItsKey) {
   EXPECT_EQ(error_of(text),
             at(text, "amplitude") +
                 ": run \"r\", sensor (sensor): amplitude = [0.001, 0.001, 0.001] must have 1 "
-                "value (every channel) or 2 (one per plant output); it has 3");
+                "value (every channel) or 2 (one per plant output); it has 3; the plant "
+                "(double_integrator) measures x1 [x1 unit] (first state), x2 [x1 unit/s] (second "
+                "state, x1')");
   // One value for every channel, or one per channel.
   EXPECT_EQ(error_of(di_study("sensor = { amplitude = 1e-3, quantization_step = [0.0, 1e-3] }\n")),
             "");
@@ -362,7 +366,7 @@ TEST(LoopPaths, ATableSourceReadsItsFileNextToTheStudyWhereverVsclabRuns) {
       std::get<std::string>(ps.study.runs[0].reference.at(0).component.params.at("file"));
   EXPECT_EQ(file, (d / "sub" / "data" / "profile.csv").lexically_normal().generic_string());
   ASSERT_TRUE(run_study(ps, d / "out", quiet_options()).all_ok());
-  const auto r = csv_column(d / "out" / "r.csv", "reference");
+  const auto r = csv_column(d / "out" / "r.csv", "reference_0");  // the position's
   ASSERT_EQ(r.size(), 21u);
   EXPECT_EQ(r[0], 0.0);
   EXPECT_NEAR(r[5], 0.5, 1e-12);  // piecewise linear between the file's points
@@ -459,6 +463,33 @@ TEST(LoopStudy, AVectorMeasurementStudyLoadsAndRuns) {
   EXPECT_TRUE(j["metric_units"].contains("max_abs_sigma"));
   EXPECT_FALSE(j["metric_units"].contains("mean_force"));  // no pantograph here
   EXPECT_EQ(j["metric_better"]["max_abs_sigma"], "lower");
+  fs::remove_all(d);
+}
+
+TEST(LoopStudy, TheMassSpringDamperMeasuresItsVelocity) {
+  // y = (x, ẋ): the CSV's y_1 is the velocity state, and σ = 10 (x − r) + (ẋ − 0) of a linear
+  // surface reads it (issue #23: it measured the position only).
+  const std::string text =
+      "[study]\nname = \"msd\"\n[[run]]\nname = \"r\"\nt_end_s = 0.05\nstep_s = 1e-4\n"
+      "reference = 0.01\nrecord_states = true\n"
+      "plant = { type = \"mass_spring_damper\", v0_m_s = 0.2 }\n"
+      "controller = { type = \"smc1\", K = 5.0, u0 = 0.0, surface = { type = \"linear\", "
+      "c = [10.0, 1.0] } }\n";
+  const PreparedStudy ps = load(text);
+  const fs::path d = scratch("msd_velocity");
+  ASSERT_TRUE(run_study(ps, d, quiet_options()).all_ok());
+  const auto x = csv_column(d / "r.csv", "y_0"), v = csv_column(d / "r.csv", "y_1");
+  const auto sx = csv_column(d / "r.csv", "plant.x"), sv = csv_column(d / "r.csv", "plant.v");
+  const auto sigma = csv_column(d / "r.csv", "sigma");
+  ASSERT_EQ(v.size(), sv.size());
+  ASSERT_GT(v.size(), 100u);
+  EXPECT_EQ(v.front(), 0.2);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    EXPECT_EQ(x[i], sx[i]) << i;
+    EXPECT_EQ(v[i], sv[i]) << i;
+  }
+  EXPECT_NEAR(sigma.front(), 10.0 * (0.0 - 0.01) + 0.2, 1e-15);
+  EXPECT_EQ(csv_column(d / "r.csv", "reference_1").front(), 0.0);
   fs::remove_all(d);
 }
 

@@ -147,8 +147,8 @@ const BadStudy kBad[] = {
     {"negative_step", "[study]\nname = \"s\"\n[defaults]\nstep_s = -1e-4\n",
      "step_s = -0.0001 must be > 0", true},
     {"bad_figure_signal",
-     "[study]\nname = \"s\"\n[[figure]]\nname = \"f\"\nruns = [\"r\"]\nsignals = [\"yy\"]\n",
-     "did you mean \"y\"", true},
+     "[study]\nname = \"s\"\n[[figure]]\nname = \"f\"\nruns = [\"r\"]\nsignals = [\"y_00\"]\n",
+     "did you mean \"y_0\"", true},
     {"bad_sweep_key",
      "[study]\nname = \"s\"\n[[sweep]]\nname = \"w\"\nbase = \"r\"\ngrid = { \"controller.kpp\" = "
      "[1.0] }\n",
@@ -186,6 +186,12 @@ const BadStudy kBad[] = {
      "controller = { type = \"smc1\", surface = { type = \"linear\", c = [1.5, 1.0, 0.5] } }\n",
      "s.toml:6:60: run \"r\", controller.surface (linear): c = [1.5, 1, 0.5] must have one "
      "coefficient per measured channel: the plant has 2 output(s), c has 3"},
+    {"surface_length_names_the_outputs",  // the mass-spring-damper measures x and v
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"mass_spring_damper\" }\n"
+     "controller = { type = \"smc1\", surface = { type = \"linear\", c = [1.0] } }\n",
+     "s.toml:6:60: run \"r\", controller.surface (linear): c = [1] must have one coefficient per "
+     "measured channel: the plant has 2 output(s), c has 1; the plant (mass_spring_damper) "
+     "measures x [m] (position of the mass), v [m/s] (velocity of the mass x')"},
     {"surface_on_measurement_law",
      "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"double_integrator\" }\n"
      "controller = { type = \"pi\", surface = { type = \"linear\", c = [1.5, 1.0] } }\n",

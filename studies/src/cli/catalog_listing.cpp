@@ -10,6 +10,7 @@
 #include "vsclab/core/closed_loop.h"
 #include "vsclab/core/controller.h"
 #include "vsclab/core/error.h"
+#include "vsclab/core/plant.h"
 #include "vsclab/core/run_settings.h"
 #include "vsclab/core/saturation.h"
 #include "vsclab/core/sensor.h"
@@ -155,6 +156,29 @@ std::vector<Block> controller_slot_blocks(const Catalog& c, const std::string& n
   return out;
 }
 
+/// The block `describe` adds after a plant's parameters: its outputs (the measured channels),
+/// each with its channel, name, unit and doc, as the plant built with its defaults declares them
+/// (a plant whose defaults do not build is listed without them).
+std::vector<Block> plant_output_blocks(const Catalog& c, const std::string& name) {
+  std::vector<PlantOutput> outs;
+  try {
+    outs = c.plants.create(name)->outputs();
+  } catch (const std::exception&) {
+    return {{"outputs: declared by the plant built from its parameters", nullptr, nullptr}};
+  }
+  std::string text = outs.size() == 1
+                         ? "outputs (the measured channel; a run's CSV: y, y_measured, reference):"
+                         : "outputs (the measured channels; a run's CSV: y_<channel>, "
+                           "y_measured_<channel>, reference_<channel>):";
+  std::size_t wn = 0, wu = 0;
+  for (const auto& o : outs) wn = std::max(wn, o.name.size()), wu = std::max(wu, o.unit.size());
+  for (std::size_t i = 0; i < outs.size(); ++i)
+    text += fmt::format("\n    {}  {:<{}}  {:<{}}  {}", i, outs[i].name, wn,
+                        outs[i].unit.empty() ? "-" : outs[i].unit, std::max<std::size_t>(wu, 1),
+                        outs[i].doc);
+  return {{text, nullptr, nullptr}};
+}
+
 }  // namespace
 
 std::string list_text(const Catalog& c, const std::string& kind) {
@@ -184,7 +208,7 @@ std::string describe_text(const Catalog& c, const std::string& name) {
     print_params(title, description, {std::move(b)}, out);
     found = true;
   };
-  entry(c.plants, "plant");
+  if (c.plants.contains(name)) entry(c.plants, "plant", plant_output_blocks(c, name));
   entry(c.actuators, "actuator");
   entry(c.filters, "filter");
   if (c.controllers.contains(name))

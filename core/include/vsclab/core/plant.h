@@ -18,9 +18,20 @@
 
 namespace vsclab {
 
+/// One output of a plant, i.e. one measured channel: in a run's CSV its columns are `y`,
+/// `y_measured` and `reference` (one output) or `y_i`, `y_measured_i`, `reference_i`.
+struct PlantOutput {
+  std::string name;  ///< what the plant calls it ("x", "lambda")
+  std::string unit;  ///< its SI unit ("" when the plant does not declare it)
+  std::string doc;   ///< one line ("position of the mass")
+};
+
 class Plant : public ContinuousBlock {
  public:
   using ContinuousBlock::ContinuousBlock;
+  /// The outputs, one per channel (size num_outputs()): `vsclab describe` lists them and the
+  /// messages about measured channels name them. Default: y_0, y_1, ... with no unit.
+  virtual std::vector<PlantOutput> outputs() const;
   /// The signals the plant's metrics are computed from (default: none).
   virtual std::vector<std::string> metric_signal_names() const { return {}; }
   /// The plant's own metrics, in output order after the generic ones (default: none).
@@ -43,5 +54,8 @@ class Plant : public ContinuousBlock {
     return std::nullopt;
   }
 };
+
+/// The outputs of `plant` in one line: "x [m] (position of the mass), v [m/s] (...)".
+std::string outputs_text(const Plant& plant);
 
 }  // namespace vsclab

@@ -31,6 +31,9 @@ class DoubleIntegrator final : public FusedBlock<DoubleIntegrator, Plant> {
   explicit DoubleIntegrator(const Params& p = {});
   const Params& params() const { return p_; }
   std::vector<std::string> state_names() const override { return {"x1", "x2"}; }
+  std::vector<PlantOutput> outputs() const override {
+    return {{"x1", "x1 unit", "first state"}, {"x2", "x1 unit/s", "second state, x1'"}};
+  }
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.
   static constexpr bool kLanes = true;
   enum : std::size_t { kGain, kCoefficients };

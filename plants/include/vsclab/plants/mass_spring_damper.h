@@ -2,10 +2,13 @@
 /// \file mass_spring_damper.h
 /// Mass–spring–damper driven by a force:
 ///
-///   m ẍ + c ẋ + k x = u + d,     states [x, ẋ] (m, m/s), input u (N), output x (m),
+///   m ẍ + c ẋ + k x = u + d,     states [x, ẋ] (m, m/s), input u (N), outputs y = (x, ẋ),
 ///
 /// with a constant disturbance force d. Natural frequency ω_n = √(k/m), damping ratio
-/// ζ = c / (2√(k m)), static gain 1/k. The framework's second, simple plant.
+/// ζ = c / (2√(k m)), static gain 1/k. The framework's second, simple plant. Both states are
+/// measured (position in m, velocity in m/s), as for the double integrator, so a linear surface
+/// σ = c1 (x − r) + (ẋ − ṙ) can be formed from the measurement (linear_surface.h); the generic
+/// metrics track channel 0, the position.
 
 #include <array>
 
@@ -32,16 +35,19 @@ class MassSpringDamper final : public FusedBlock<MassSpringDamper, Plant> {
   explicit MassSpringDamper(const Params& p = {});
   const Params& params() const { return p_; }
   std::vector<std::string> state_names() const override { return {"x", "v"}; }
+  std::vector<PlantOutput> outputs() const override {
+    return {{"x", "m", "position of the mass"}, {"v", "m/s", "velocity of the mass x'"}};
+  }
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.
   static constexpr bool kLanes = true;
   enum : std::size_t { kDisturbance, kDamping, kStiffness, kMass, kCoefficients };
   template <class T>
   using Coefficients = std::array<T, kCoefficients>;
   const Coefficients<double>& coefficients() const { return c_; }
-  /// y = x, m ẍ = u + d − c ẋ − k x (`y` or `dx` null when not wanted).
+  /// y = (x, ẋ), m ẍ = u + d − c ẋ − k x (`y` or `dx` null when not wanted).
   template <class T>
   static void calc_t(const Coefficients<T>& c, double, const T* x, const T* u, T* y, T* dx) {
-    if (y) y[0] = x[0];
+    if (y) y[0] = x[0], y[1] = x[1];
     if (!dx) return;
     dx[0] = x[1];
     dx[1] = (u[0] + c[kDisturbance] - c[kDamping] * x[1] - c[kStiffness] * x[0]) / c[kMass];

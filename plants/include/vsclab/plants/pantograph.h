@@ -77,6 +77,9 @@ class Pantograph final : public FusedBlock<Pantograph, Plant> {
   static constexpr const char* kName = "pantograph";
   explicit Pantograph(const Params& p = {});
   const Params& params() const { return p_; }
+  std::vector<PlantOutput> outputs() const override {
+    return {{"lambda", "N", "contact force, eq. (4)"}};
+  }
 
   double speed_m_s(double t) const;
   double position_m(double t) const;
