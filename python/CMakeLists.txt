@@ -29,7 +29,9 @@ pybind11_add_module(vsclab_python MODULE NO_EXTRAS
   src/bind_catalog.cpp
   src/bind_study.cpp
   src/bind_analysis.cpp
+  src/bind_controller.cpp
   src/interruptible.cpp
+  src/session_catalog.cpp
   src/study_handle.cpp)
 set_target_properties(vsclab_python PROPERTIES OUTPUT_NAME _vsclab
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/vsclab)
@@ -40,7 +42,7 @@ target_include_directories(vsclab_python PRIVATE ${PROJECT_SOURCE_DIR}/studies/s
 target_link_libraries(vsclab_python PRIVATE vsclab::studies fmt::fmt)
 
 # The pure-Python part, copied next to the extension when it changes.
-set(vsclab_py_sources __init__.py _toml.py results.py plotting.py)
+set(vsclab_py_sources __init__.py _toml.py results.py plotting.py controllers.py)
 set(vsclab_py_outputs "")
 foreach(f ${vsclab_py_sources})
   add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/python/vsclab/${f}

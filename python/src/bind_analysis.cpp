@@ -20,8 +20,8 @@
 #include "analyze/prediction_rows.h"
 #include "bindings.h"
 #include "interruptible.h"
+#include "session_catalog.h"
 #include "study_handle.h"
-#include "vsclab/studies/builtin.h"
 #include "vsclab/studies/tuning.h"
 
 namespace py = pybind11;
@@ -101,7 +101,7 @@ py::list analyze(const StudyHandle& h, const std::vector<std::string>& sets, con
         args.sets = h.sets;
         args.sets.insert(args.sets.end(), sets.begin(), sets.end());
         args.threads = jobs;
-        a.emplace(analyse_study(args, builtin_catalog()));
+        a.emplace(analyse_study(args, *session_catalog()));
         if (!out.empty()) write_study_analysis(*a, out, plots);
       },
       cancel);
@@ -174,7 +174,7 @@ py::dict tune(const StudyHandle& h, const std::vector<std::string>& sets, const 
         all.insert(all.end(), sets.begin(), sets.end());
         const std::filesystem::path dir =
             out.empty() ? tmp.path() / "out" : std::filesystem::path(out);
-        o.emplace(tune_study(study_file(h, tmp), builtin_catalog(), all, dir, opt));
+        o.emplace(tune_study(study_file(h, tmp), *session_catalog(), all, dir, opt));
       },
       cancel,
       [&] {

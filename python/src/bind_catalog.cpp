@@ -3,11 +3,12 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <memory>
 #include <string>
 
 #include "bindings.h"
 #include "cli/catalog_listing.h"
-#include "vsclab/studies/builtin.h"
+#include "session_catalog.h"
 
 namespace py = pybind11;
 
@@ -23,7 +24,8 @@ py::dict entries(const R& reg) {
 
 /// Every registry: {kind: {name: one-line description}}, in `vsclab list`'s order.
 py::dict components() {
-  const Catalog& c = builtin_catalog();
+  const std::shared_ptr<const Catalog> keep = session_catalog();
+  const Catalog& c = *keep;
   py::dict d;
   d["plants"] = entries(c.plants);
   d["actuators"] = entries(c.actuators);
@@ -39,11 +41,11 @@ py::dict components() {
 void bind_catalog(py::module_& m) {
   m.def("_components", &components);
   m.def(
-      "_list_text", [](const std::string& kind) { return list_text(builtin_catalog(), kind); },
+      "_list_text", [](const std::string& kind) { return list_text(*session_catalog(), kind); },
       py::arg("kind"));
   m.def(
       "_describe_text",
-      [](const std::string& name) { return describe_text(builtin_catalog(), name); },
+      [](const std::string& name) { return describe_text(*session_catalog(), name); },
       py::arg("name"));
 }
 

@@ -16,10 +16,10 @@
 #include "analyze/report_predictions.h"
 #include "bindings.h"
 #include "interruptible.h"
+#include "session_catalog.h"
 #include "study/metric_set.h"
 #include "study_handle.h"
 #include "table_sink.h"
-#include "vsclab/studies/builtin.h"
 #include "vsclab/studies/runner.h"
 #include "vsclab/studies/study.h"
 
@@ -32,14 +32,14 @@ std::shared_ptr<StudyHandle> load_file(const std::string& file,
                                        const std::vector<std::string>& sets) {
   py::gil_scoped_release release;
   return std::make_shared<StudyHandle>(
-      StudyHandle{load_study(file, builtin_catalog(), sets), file, "", "", sets});
+      StudyHandle{load_study(file, *session_catalog(), sets), file, "", "", sets});
 }
 
 std::shared_ptr<StudyHandle> load_text(const std::string& text, const std::string& source_name,
                                        const std::vector<std::string>& sets) {
   py::gil_scoped_release release;
   return std::make_shared<StudyHandle>(StudyHandle{
-      load_study_text(text, source_name, builtin_catalog(), sets), "", text, source_name, sets});
+      load_study_text(text, source_name, *session_catalog(), sets), "", text, source_name, sets});
 }
 
 /// A run's rows as a (rows × columns) array.
@@ -171,6 +171,7 @@ py::dict run(const StudyHandle& h, const std::string& out, int jobs, bool plots,
   d["out"] = out.empty() ? py::object(py::none()) : py::object(py::str(out));
   d["simulation_wall_time_s"] = o.simulation_wall_time_s;
   d["wall_time_s"] = o.wall_time_s;
+  d["in_lanes"] = o.in_lanes;
   return d;
 }
 

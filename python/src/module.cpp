@@ -15,4 +15,5 @@ PYBIND11_MODULE(_vsclab, m) {
   vsclab::python::bind_catalog(m);
   vsclab::python::bind_study(m);
   vsclab::python::bind_analysis(m);
+  vsclab::python::bind_controller(m);
 }

@@ -9,6 +9,7 @@
     results["test2"].plot("y", "command")
     r = vsclab.simulate(plant="mass_spring_damper", controller={"type": "pi", "kp": 300.0},
                         reference=0.01, t_end_s=2.0, step_s=1e-4)
+    vsclab.register_controller("my_law", MyLaw)  # a vsclab.Controller subclass, used by name
 
 Bad input raises vsclab.ConfigError (a ValueError) with the loader's message: where (file:line:col
 or the override), the key, the value and the rule. Ctrl-C interrupts a long run cleanly
@@ -22,11 +23,14 @@ from . import _vsclab
 from ._vsclab import ConfigError
 from . import _toml
 from .results import Results, RunResult, SweepTable
+from .controllers import (Controller, Param, register_controller, unregister_controller,
+                          registered_controllers)
 
 ConfigError.__module__ = "vsclab"  # shown as vsclab.ConfigError in tracebacks
 
 __all__ = ["ConfigError", "Study", "Results", "RunResult", "SweepTable", "list", "describe",
-           "simulate", "components"]
+           "simulate", "components", "Controller", "Param", "register_controller",
+           "unregister_controller", "registered_controllers"]
 
 KINDS = ("plants", "actuators", "filters", "controllers", "sources", "surfaces")
 

@@ -152,7 +152,8 @@ class SweepTable:
 class Results:
     """A study's results: ``results.runs`` (a dict name -> RunResult, in study order, sweep
     cases included), ``results["test2"]``, ``results.sweeps`` (name -> SweepTable),
-    ``results.metrics`` (name -> metrics dict), ``results.out`` (the output folder, or None)."""
+    ``results.metrics`` (name -> metrics dict), ``results.out`` (the output folder, or None),
+    ``results.in_lanes`` (how many runs were stepped in SIMD ensembles, the lane path)."""
 
     def __init__(self, d):
         self.study = d["study"]
@@ -162,6 +163,7 @@ class Results:
         self.out = d["out"]
         self.simulation_wall_time_s = d["simulation_wall_time_s"]
         self.wall_time_s = d["wall_time_s"]
+        self.in_lanes = d["in_lanes"]
 
     def __getitem__(self, name):
         return self.runs[name]

@@ -292,14 +292,27 @@ def test_plots(tmp_path):
 
 # --- Ctrl-C ----------------------------------------------------------------------------------
 
-def test_ctrl_c_interrupts_a_long_run_cleanly(tmp_path):
+# A law written in Python (docs/python.md, "Controllers in Python") holds the GIL only while it
+# is called: Ctrl-C stops its study as it stops a built-in one's.
+PYTHON_LAW = """
+class Law(vsclab.Controller):
+    def __init__(self):
+        super().__init__()
+    def sample(self, s, m, x, u):
+        u[0] = 300.0 * (s.reference[0] - s.measured[0])
+vsclab.register_controller("py_law", Law)
+"""
+
+
+@pytest.mark.parametrize("law", ["pi", "py_law"])
+def test_ctrl_c_interrupts_a_long_run_cleanly(tmp_path, law):
     out = tmp_path / "out"
     script = textwrap.dedent(f"""
         import sys, vsclab
         study = vsclab.Study.from_dict({{"study": {{"name": "long"}},
             "defaults": {{"t_end_s": 1000.0, "step_s": 1e-4, "reference": 0.01,
                           "plant": {{"type": "mass_spring_damper"}},
-                          "controller": {{"type": "pi"}}}},
+                          "controller": {{"type": {law!r}}}}},
             "run": [{{"name": "a"}}, {{"name": "b"}}]}})
         print("running", flush=True)
         try:
@@ -309,6 +322,8 @@ def test_ctrl_c_interrupts_a_long_run_cleanly(tmp_path):
             sys.exit(3)
         sys.exit(0)
     """)
+    if law == "py_law":
+        script = "import vsclab\n" + PYTHON_LAW + script
     p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True,
                          env=dict(os.environ))
     assert p.stdout.readline().strip() == "running"
