@@ -54,6 +54,7 @@ add_library(vsclab_studies
   src/tune/tune_objective.cpp
   src/tune/tuning_study.cpp
   src/tune/tuning_problem.cpp
+  src/tune/adversarial.cpp
   src/tune/tuning_batch.cpp
   src/tune/tuning_run.cpp
   src/tune/optimizer.cpp

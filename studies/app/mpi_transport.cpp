@@ -50,6 +50,16 @@ std::vector<std::string> MpiTransport::gather(const std::string& mine) {
   return out;
 }
 
+std::string MpiTransport::broadcast(const std::string& text) {
+  if (text.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::runtime_error("MPI: the text to broadcast exceeds 2 GiB");
+  int len = rank_ == 0 ? static_cast<int>(text.size()) : 0;
+  MPI_Bcast(&len, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  std::string out = rank_ == 0 ? text : std::string(static_cast<std::size_t>(len), '\0');
+  MPI_Bcast(out.data(), len, MPI_CHAR, 0, MPI_COMM_WORLD);
+  return out;
+}
+
 bool MpiTransport::any(bool v) {
   int x = v ? 1 : 0, y = 0;
   MPI_Allreduce(&x, &y, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);

@@ -1,7 +1,8 @@
 #pragma once
 /// \file mpi_transport.h
-/// CaseTransport over MPI (MPI_COMM_WORLD), for `mpirun -np N vsclab sweep study.toml`.
-/// Built only with VSCLAB_WITH_MPI. Construction calls MPI_Init, destruction MPI_Finalize.
+/// CaseTransport over MPI (MPI_COMM_WORLD), for `mpirun -np N vsclab sweep study.toml` (and `tune`,
+/// `falsify`). Built only with VSCLAB_WITH_MPI. Construction calls MPI_Init, destruction
+/// MPI_Finalize.
 
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@ class MpiTransport final : public CaseTransport {
   int size() const override { return size_; }
   void barrier() override;
   std::vector<std::string> gather(const std::string& mine) override;
+  std::string broadcast(const std::string& text) override;
   bool any(bool v) override;
   /// Processes of the job on this node (OMPI_COMM_WORLD_LOCAL_SIZE), 1 if unknown.
   int local_size() const override;

@@ -37,6 +37,17 @@ if(VSCLAB_WITH_MPI AND MPIEXEC_EXECUTABLE)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep.sh $<TARGET_FILE:vsclab> ${MPIEXEC_EXECUTABLE}
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/sweep_small.toml ${CMAKE_CURRENT_BINARY_DIR}/mpi_sweep)
   set_tests_properties(Mpi.TwoRanksGiveTheFilesOfTheThreadedRun PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+  # The same for `vsclab tune` (an adversarial tune: rounds of tuning and falsification) and
+  # `vsclab falsify` (search_command.h), on small budgets.
+  add_test(NAME Mpi.TwoRanksGiveTheTuningFilesOfTheThreadedRun
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_search.sh tune $<TARGET_FILE:vsclab> ${MPIEXEC_EXECUTABLE}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/tune_adversarial.toml ${CMAKE_CURRENT_BINARY_DIR}/mpi_tune)
+  add_test(NAME Mpi.TwoRanksGiveTheFalsificationFilesOfTheThreadedRun
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_search.sh falsify $<TARGET_FILE:vsclab> ${MPIEXEC_EXECUTABLE}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/falsify_msd.toml ${CMAKE_CURRENT_BINARY_DIR}/mpi_falsify)
+  set_tests_properties(Mpi.TwoRanksGiveTheTuningFilesOfTheThreadedRun
+                       Mpi.TwoRanksGiveTheFalsificationFilesOfTheThreadedRun
+                       PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 endif()
 
 # The result-folder comparison tool (tests/tools/compare_results.py) on small folders.

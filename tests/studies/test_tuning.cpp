@@ -1,7 +1,9 @@
 // `vsclab tune` (issue #15): a known optimum found, a constrained optimum reached from an
 // infeasible start, the same evaluations on 1 and 2 threads, a resumed tuning's table equal to an
 // uninterrupted one's, tuned.toml rerun to the reported objective, and bad [[tune]] sections
-// refused with exit 2 at file:line:col.
+// refused with exit 2 at file:line:col. Adversarial tuning (issue #22): each round's worst
+// scenario in the next round's training set, the stop rule, the same bytes again, and bad
+// `adversarial` tables refused.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -286,16 +288,120 @@ struct BadTune {
 
 class BadTuneSection : public ::testing::TestWithParam<BadTune> {};
 
-TEST_P(BadTuneSection, IsRefusedWithExit2AtItsLocation) {
-  const BadTune& b = GetParam();
-  const auto dir = scratch("tuning", std::string("bad_") + b.what);
-  const auto file = variant("tune_pantograph.toml", dir, {{b.from, b.to}});
+/// `vsclab tune` on `study` with the edit `b`: exit 2 with b's message at file:line:col; returns
+/// the output folder given.
+std::filesystem::path expect_refused(const std::string& study, const std::string& name,
+                                     const BadTune& b) {
+  const auto dir = scratch("tuning", name);
+  const auto file = variant(study, dir, {{b.from, b.to}});
   const auto r = cli("tune " + file.string() + " --out " + (dir / "out").string() + " -q");
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_TRUE(std::regex_search(r.out, std::regex(file.string() + ":[0-9]+:[0-9]+: "))) << r.out;
   EXPECT_NE(r.out.find(b.message), std::string::npos) << r.out;
-  EXPECT_FALSE(std::filesystem::exists(dir / "out/vsc2/evaluations.csv"));
+  return dir / "out";
 }
+
+TEST_P(BadTuneSection, IsRefusedWithExit2AtItsLocation) {
+  const BadTune& b = GetParam();
+  const auto out = expect_refused("tune_pantograph.toml", std::string("bad_") + b.what, b);
+  EXPECT_FALSE(std::filesystem::exists(out / "vsc2/evaluations.csv"));
+}
+
+/// The rows of a CSV file (its header first), each split at its commas.
+std::vector<std::vector<std::string>> csv_rows(const std::filesystem::path& file) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(slurp(file));
+  for (std::string line; std::getline(in, line);) {
+    rows.emplace_back();
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) rows.back().push_back(cell);
+  }
+  return rows;
+}
+
+TEST(Tuning, AdversarialRoundsTrainOnTheWorstScenarioFoundAndStopWithoutAViolation) {
+  const auto out = scratch("tuning", "adversarial");
+  const auto o = tune("tune_adversarial.toml", out / "a", 2);
+  const auto rounds = csv_rows(out / "a/minmax/rounds.csv");
+  ASSERT_GE(rounds.size(), 3u) << "at least two rounds";
+  const std::vector<std::string> header = {"round",       "controller.u0",
+                                           "training",    "objective",
+                                           "feasible",    "worst.plant.stiffness_N_per_m",
+                                           "robustness",  "violation",
+                                           "evaluations", "simulations"};
+  ASSERT_EQ(rounds[0], header);
+  const std::size_t n = rounds.size() - 1, cap = 4;
+  std::size_t simulations = 0;
+  for (std::size_t k = 1; k <= n; ++k) {
+    const auto& r = rounds[k];
+    ASSERT_EQ(r.size(), header.size());
+    EXPECT_EQ(r[0], std::to_string(k));
+    EXPECT_EQ(std::stoul(r[2]), 3 + k - 1) << "round " << k << ": one scenario more a round";
+    const auto training =
+        csv_rows(out / "a/minmax" / ("round" + std::to_string(k)) / "training.csv");
+    ASSERT_EQ(training.size(), 1 + 3 + k - 1);
+    // The violation column is the sign of the robustness.
+    EXPECT_EQ(r[7], std::stod(r[6]) < 0 ? "1" : "0");
+    simulations += std::stoul(r[9]);
+    EXPECT_EQ(std::stoul(r[9]), 64 * std::stoul(r[2]) + 16);
+    EXPECT_EQ(r[8], "64");
+    if (k == n) break;
+    // Every round but the last found a violation, and its worst scenario (the stiffness, as
+    // its case resolved it) is the last scenario of the next round's training set.
+    EXPECT_EQ(r[7], "1") << "round " << k;
+    const auto next =
+        csv_rows(out / "a/minmax" / ("round" + std::to_string(k + 1)) / "training.csv");
+    EXPECT_EQ(next.back(), (std::vector<std::string>{"added_" + std::to_string(k), r[5]}));
+    for (std::size_t s = 1; s < training.size(); ++s) EXPECT_EQ(next[s], training[s]);
+  }
+  // Here the min-max design of the box meets the specification: the rounds stop before the cap,
+  // at a round whose falsification found no violation.
+  EXPECT_LT(n, cap);
+  EXPECT_EQ(rounds[n][7], "0");
+  // That design is near the box's min-max u0 = 0.02/(1/70 + 1/130) = 0.91 N.
+  EXPECT_NEAR(std::stod(rounds[n][1]), 0.91, 0.03);
+  // Plain tuning at the same number of simulations, on the same fresh draws from the box: the
+  // adversarial design's worst case there is smaller.
+  const auto& adv = named(o, "minmax");
+  const auto& plain = named(o, "plain");
+  EXPECT_EQ(plain.evaluations * 3, simulations);
+  EXPECT_LT(adv.validation_objective, plain.validation_objective);
+  // The same seed, another thread count: the same bytes.
+  tune("tune_adversarial.toml", out / "b", 1);
+  for (const std::string f : {"rounds.csv", "evaluations.csv", "tuned.toml", "round1/training.csv",
+                              "round2/evaluations.csv"})
+    EXPECT_EQ(slurp(out / "a/minmax" / f), slurp(out / "b/minmax" / f)) << f;
+}
+
+class BadAdversarial : public ::testing::TestWithParam<BadTune> {};
+
+TEST_P(BadAdversarial, IsRefusedWithExit2AtItsLocationAndNothingWritten) {
+  const BadTune& b = GetParam();
+  EXPECT_FALSE(std::filesystem::exists(
+      expect_refused("tune_adversarial.toml", std::string("bad_adversarial_") + b.what, b)));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Tuning, BadAdversarial,
+    ::testing::Values(
+        BadTune{"unknown_key", "rounds = 4 }", "round = 4 }", "unknown key \"round\""},
+        BadTune{"no_rounds", "rounds = 4 }", "rounds = 0 }",
+                "rounds = 0 must be an integer in [1, 100]"},
+        BadTune{"no_budget", "rounds = 4 }", "rounds = 4, budget = 0 }",
+                "budget = 0 must be an integer in [1, 1000000]"},
+        BadTune{"not_a_table", "adversarial = { falsify = \"wide\", rounds = 4 }",
+                "adversarial = 4", "adversarial = 4 must be a table"},
+        BadTune{"no_such_falsify", "falsify = \"wide\", rounds", "falsify = \"wider\", rounds",
+                "falsify = \"wider\" must name a [[falsify]] of the study"},
+        BadTune{"a_metric", "specification = \"near_reference\"\noptimizer",
+                "maximize = \"rms_error\"\noptimizer", "maximises a metric"},
+        BadTune{"widened_without_validation",
+                "validation = \"wide_validation\"\nwidened_validation = true\nvariables",
+                "widened_validation = true\nvariables",
+                "widened_validation = true needs a validation sweep"},
+        BadTune{"other_distributions", "widened_validation = true\nvariables", "variables",
+                "draws its random keys from other distributions"}),
+    [](const auto& info) { return std::string(info.param.what); });
 
 INSTANTIATE_TEST_SUITE_P(
     Tuning, BadTuneSection,

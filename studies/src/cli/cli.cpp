@@ -215,9 +215,10 @@ int cli_main(int argc, char** argv, const CliOptions& options) {
     if (cmd.list->parsed()) list_components(catalog, a.kind);
     if (cmd.describe->parsed()) describe_component(catalog, a.name);
     if (cmd.run->parsed()) return run_command(a.run, catalog, options.transport, &argc, &argv);
-    if (cmd.tune->parsed()) return tune_command(a.tune, catalog);
+    if (cmd.tune->parsed()) return tune_command(a.tune, catalog, options.transport, &argc, &argv);
     if (cmd.analyze->parsed()) return analyze_command(a.analyze, catalog);
-    if (cmd.falsify->parsed()) return falsify_command(a.falsify, catalog);
+    if (cmd.falsify->parsed())
+      return falsify_command(a.falsify, catalog, options.transport, &argc, &argv);
     return 0;
   } catch (const ConfigError& e) {
     fmt::print(stderr, "vsclab: error: {}\n", e.what());

@@ -3,8 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cstdlib>
-#include <stdexcept>
 #include <thread>
 
 #include "cli/stop_signals.h"
@@ -12,21 +10,17 @@
 
 namespace vsclab {
 
-SearchSetup prepare_search(const RunArgs& a, std::string_view command,
-                           std::string_view out_suffix) {
-  // Every process of an MPI job would run the whole search into the same folder: refuse it.
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
-    if (const char* n = std::getenv(v); n && std::atoi(n) > 1)
-      throw std::runtime_error(
-          fmt::format("`vsclab {}` runs in one process (its threads share each batch): run it "
-                      "without mpirun",
-                      command));
+SearchSetup prepare_search(const RunArgs& a, std::string_view out_suffix,
+                           const TransportFactory& make_transport, int* argc, char*** argv) {
   SearchSetup s;
+  if (make_transport) s.transport = make_transport(argc, argv);
+  const int per_node = s.transport ? s.transport->local_size() : 1;
+  s.options.transport = s.transport.get();
   s.options.plots = !a.no_plots;
   s.options.quiet = true;
-  s.options.progress = !a.quiet && stderr_is_terminal();
+  s.options.progress = !a.quiet && stderr_is_terminal() && s.rank0();
   const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  s.options.threads = a.threads > 0 ? a.threads : hw;
+  s.options.threads = a.threads > 0 ? a.threads : std::max(1, hw / per_node);
   s.options.fresh = a.fresh;
   s.options.cancel = install_stop_signals();
   s.study = a.study_file;
@@ -36,11 +30,18 @@ SearchSetup prepare_search(const RunArgs& a, std::string_view command,
   return s;
 }
 
-int report_search_interrupted(const std::filesystem::path& out, std::string_view what) {
-  fmt::print(stderr,
-             "vsclab: interrupted: run the same command again to resume {} from the journals "
-             "in {}\n",
-             what, out.string());
+void fail_search_job(SearchSetup& s, const std::exception& e) {
+  if (!s.transport || s.transport->size() == 1) return;
+  fmt::print(stderr, "vsclab: error: {}\n", e.what());
+  s.transport->abort_job(1);
+}
+
+int report_search_interrupted(const SearchSetup& s, std::string_view what) {
+  if (s.rank0())
+    fmt::print(stderr,
+               "vsclab: interrupted: run the same command again to resume {} from the journals "
+               "in {}\n",
+               what, s.out.string());
   return 130;
 }
 

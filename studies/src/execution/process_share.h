@@ -25,4 +25,10 @@ std::vector<std::size_t> share_of(const std::vector<std::optional<CaseRecord>>& 
 void gather_records(CaseTransport& transport, const std::string& lines,
                     std::vector<std::optional<CaseRecord>>& records);
 
+/// Like gather_records, but every process receives every other process's records (rank 0
+/// gathers them and broadcasts them): a search's optimiser runs on every process and needs
+/// every result of a batch (search_command.h).
+void share_records(CaseTransport& transport, const std::string& lines,
+                   std::vector<std::optional<CaseRecord>>& records);
+
 }  // namespace vsclab

@@ -6,12 +6,14 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
 
 #include "falsify/falsify_outputs.h"
 #include "falsify/falsify_problem.h"
 #include "falsify/falsify_run.h"
 #include "vsclab/core/error.h"
 #include "vsclab/studies/output_files.h"
+#include "vsclab/studies/transport.h"
 
 namespace vsclab {
 namespace {
@@ -50,20 +52,33 @@ FalsifyOutcome falsify_study(const std::filesystem::path& path, const Catalog& c
   FalsifyOutcome outcome;
   std::string report = fmt::format("# Falsification: {}\n\n", st.prepared.study.name);
   if (!st.prepared.study.description.empty()) report += st.prepared.study.description + "\n\n";
+  SingleProcess single;
+  CaseTransport& tp = options.transport ? *options.transport : single;
+  const bool writer = tp.rank() == 0;  // under mpirun every process searches, rank 0 writes
+  // The report of an earlier search in this folder goes first: an interrupted one leaves none.
+  if (writer) std::filesystem::remove(out / "falsify.md");
   for (const FalsifyProblem& p : problems) {
     const std::filesystem::path dir = out / p.config().name;
-    if (options.fresh) std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
+    if (writer) {
+      if (options.fresh) std::filesystem::remove_all(dir);
+      std::filesystem::create_directories(dir);
+    }
+    tp.barrier();  // the folder is ready before any process writes a journal into it
     const FalsifyRun run = run_falsify(p, dir, options);
     if (run.interrupted) {
       outcome.interrupted = true;
       return outcome;
     }
-    const double rerun = write_falsify_files(st, p, run, dir, catalog, options);
-    report += falsify_section(p, run, rerun);
+    double rerun = std::nan("");
+    if (writer) {  // rank 0 alone reruns the worst scenario: one run
+      RunOptions alone = options;
+      alone.transport = nullptr;
+      rerun = write_falsify_files(st, p, run, dir, catalog, alone);
+      report += falsify_section(p, run, rerun);
+    }
     outcome.falsifies.push_back(result_of(p, run, rerun, dir));
   }
-  write_file_atomic(out / "falsify.md", report);
+  if (writer) write_file_atomic(out / "falsify.md", report);
   outcome.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return outcome;

@@ -8,20 +8,22 @@
 
 namespace vsclab {
 
-int falsify_command(const RunArgs& a, const Catalog& catalog) {
-  const SearchSetup s = prepare_search(a, "falsify", "falsify");
-  const FalsifyOutcome o = falsify_study(s.study, catalog, a.sets, s.out, s.options);
-  if (o.interrupted) return report_search_interrupted(s.out, "the search");
+int falsify_command(const RunArgs& a, const Catalog& catalog, const TransportFactory& transport,
+                    int* argc, char*** argv) {
+  SearchSetup s = prepare_search(a, "falsify", transport, argc, argv);
+  const FalsifyOutcome o =
+      run_search(s, [&] { return falsify_study(s.study, catalog, a.sets, s.out, s.options); });
+  if (o.interrupted) return report_search_interrupted(s, "the search");
   for (const auto& f : o.falsifies) {
-    if (a.quiet) continue;
+    if (a.quiet || !s.rank0()) continue;
     std::string searches;
-    for (std::size_t s = 0; s < f.searches.size(); ++s)
-      searches += fmt::format("{}{} {:.6g} ({} scenarios)", s ? ", " : "", f.searches[s],
-                              f.worst[s], f.evaluations[s]);
+    for (std::size_t k = 0; k < f.searches.size(); ++k)
+      searches += fmt::format("{}{} {:.6g} ({} scenarios)", k ? ", " : "", f.searches[k],
+                              f.worst[k], f.evaluations[k]);
     fmt::print("falsify {}: worst {}; at {} = {}; {}\n", f.name, searches, fmt::join(f.keys, ", "),
                fmt::join(f.worst_values, ", "), f.worst_file.string());
   }
-  if (!a.quiet)
+  if (!a.quiet && s.rank0())
     fmt::print("elapsed {:.1f} s; report: {}\n", o.wall_time_s, (s.out / "falsify.md").string());
   return 0;
 }

@@ -10,7 +10,8 @@ namespace vsclab {
 
 /// Runs the command (its options, parsed in cli.cpp, in `args`): 0, or 130 (interrupted: run again
 /// to resume). Throws ConfigError for a bad study or
-/// [[falsify]], std::runtime_error under mpirun (a search is one process).
-int falsify_command(const RunArgs& args, const Catalog& catalog);
+/// [[falsify]]. Under mpirun (`transport`) the processes share each batch (search_command.h).
+int falsify_command(const RunArgs& args, const Catalog& catalog, const TransportFactory& transport,
+                    int* argc, char*** argv);
 
 }  // namespace vsclab

@@ -28,8 +28,8 @@ FalsifyStudy load_falsify_study(const std::filesystem::path& path, const Catalog
 }
 
 FalsifyProblem::FalsifyProblem(const FalsifyStudy& study, const FalsifyConfig& falsify,
-                               const Catalog& catalog)
-    : study_(study), fc_(falsify), catalog_(catalog) {
+                               const Catalog& catalog, DesignLayer design)
+    : study_(study), fc_(falsify), catalog_(catalog), design_(std::move(design)) {
   for (std::size_t d = 0; d < dimension(); ++d)
     for (const double face : {0.0, 1.0}) {
       std::vector<double> u(dimension(), 0.5);
@@ -80,6 +80,7 @@ loader::CaseLayer FalsifyProblem::layer(const std::vector<double>& v) const {
 
 RunConfig FalsifyProblem::scenario(const std::vector<double>& unit, const std::string& name) const {
   loader::CaseLayer layer = this->layer(values(unit));
+  if (design_) design_(layer);
   const RunConfig& base = study_.prepared.study.runs.at(fc_.base_run);
   const bool filters = layer.sets_filters();
   toml::table chain = filters ? layer.filter_chain(base) : toml::table{};

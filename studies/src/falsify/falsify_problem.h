@@ -8,6 +8,7 @@
 /// the metric maximised, or the specification's violation −ρ; a failed run or NaN is +∞.
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,8 +35,14 @@ FalsifyStudy load_falsify_study(const std::filesystem::path& path, const Catalog
 
 class FalsifyProblem {
  public:
+  /// Sets a design's keys in a scenario's layer (adversarial tuning: the design under test is a
+  /// tune's current design in the base run).
+  using DesignLayer = std::function<void(loader::CaseLayer&)>;
+
   /// Checks that the box's faces are values the base run accepts: a ConfigError otherwise.
-  FalsifyProblem(const FalsifyStudy& study, const FalsifyConfig& falsify, const Catalog& catalog);
+  /// `design`, if given, adds its keys to every scenario's layer.
+  FalsifyProblem(const FalsifyStudy& study, const FalsifyConfig& falsify, const Catalog& catalog,
+                 DesignLayer design = nullptr);
 
   const FalsifyConfig& config() const { return fc_; }
   std::size_t dimension() const { return fc_.dimensions.size(); }
@@ -58,6 +65,7 @@ class FalsifyProblem {
   const FalsifyStudy& study_;
   const FalsifyConfig& fc_;
   const Catalog& catalog_;
+  DesignLayer design_;
 };
 
 }  // namespace vsclab

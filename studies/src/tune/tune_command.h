@@ -10,7 +10,8 @@ namespace vsclab {
 
 /// Runs the command (its options, parsed in cli.cpp, in `args`): 0 (every tune found a feasible
 /// design), 1 (one did not) or 130 (interrupted: run again to resume). Throws ConfigError for a bad
-/// study or [[tune]], std::runtime_error under mpirun (a tuning is one process).
-int tune_command(const RunArgs& args, const Catalog& catalog);
+/// study or [[tune]]. Under mpirun (`transport`) the processes share each batch (search_command.h).
+int tune_command(const RunArgs& args, const Catalog& catalog, const TransportFactory& transport,
+                 int* argc, char*** argv);
 
 }  // namespace vsclab

@@ -9,6 +9,7 @@
 #include <set>
 #include <variant>
 
+#include "falsify/falsify_config.h"
 #include "study/metric_set.h"
 #include "study/run_key.h"
 #include "study/study_file.h"
@@ -36,8 +37,10 @@ std::size_t sweep_index(const TableReader& get, std::string_view key, const std:
 }
 
 /// The validation sweep has the training sweep's definition: the same bases, keys and
-/// distributions, another seed and at least as many draws.
-void check_validation(const TableReader& get, const SweepConfig& tr, const SweepConfig& va) {
+/// distributions (`widened`: its own distributions, e.g. a widened box), another seed and at
+/// least as many draws.
+void check_validation(const TableReader& get, const SweepConfig& tr, const SweepConfig& va,
+                      bool widened) {
   std::string why;
   bool same_random = tr.random.size() == va.random.size();
   for (std::size_t i = 0; same_random && i < tr.random.size(); ++i) {
@@ -47,7 +50,7 @@ void check_validation(const TableReader& get, const SweepConfig& tr, const Sweep
   }
   if (tr.bases != va.bases || tr.keys != va.keys || tr.grid_keys != va.grid_keys)
     why = "has other bases or keys than the training sweep";
-  else if (!same_random || tr.common_random_numbers != va.common_random_numbers)
+  else if (!widened && (!same_random || tr.common_random_numbers != va.common_random_numbers))
     why = "draws its random keys from other distributions than the training sweep";
   else if (va.seed == tr.seed && !tr.random.empty())
     why = fmt::format("draws with the training sweep's seed ({}): give it its own `seed`", tr.seed);
@@ -57,7 +60,8 @@ void check_validation(const TableReader& get, const SweepConfig& tr, const Sweep
   if (!why.empty())
     throw ConfigError(
         fmt::format("{}: {}: validation = \"{}\" {} (the validation set is the "
-                    "training definition drawn with another seed)",
+                    "training definition drawn with another seed; widened_validation = true "
+                    "lets it draw the same keys from its own distributions)",
                     get.loc(get.node("validation")), get.context(), va.name, why));
 }
 
@@ -239,6 +243,64 @@ void read_optimizer(const TableReader& get, TuneConfig& tc, std::uint64_t study_
                     get.loc(get.node("objective")), get.context()));
 }
 
+/// `adversarial = { falsify = "...", rounds = N, budget = M }` (tune_config.h): a [[falsify]]
+/// with a specification, whose design under test is a base run of the tune and whose box keys
+/// are not design variables.
+void read_adversarial(const StudyFile& file, const TableReader& get, TuneConfig& tc,
+                      const PreparedStudy& ps) {
+  const toml::node* n = get.node("adversarial");
+  if (!n) return;
+  const Layer& root = file.root();
+  const std::string ctx = get.context() + ", adversarial";
+  const toml::table* t = n->as_table();
+  if (!t)
+    throw ConfigError(fmt::format(
+        "{}: {}: adversarial = {} must be a table such as {{ falsify = \"wide\", rounds = 4 }}",
+        get.loc(n), get.context(), node_text(*n)));
+  check_keys(root, *t, ctx, {"falsify", "rounds", "budget"});
+  const TableReader a(root, *t, ctx);
+  AdversarialConfig& ad = tc.adversarial;
+  ad.location = a.loc(nullptr);
+  const std::string name = a.str("falsify", true);
+  const std::vector<FalsifyConfig> falsifies = read_falsifies(file, ps);
+  std::vector<std::string> names;
+  for (const auto& f : falsifies) names.push_back(f.name);
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end())
+    throw ConfigError(fmt::format(
+        "{}: {}: falsify = \"{}\" must name a [[falsify]] of the study{}; falsify sections: {}",
+        a.loc(a.node("falsify")), ctx, name, did_you_mean(name, names),
+        names.empty() ? "(none)" : join(names)));
+  ad.falsify_index = static_cast<std::size_t>(it - names.begin());
+  const FalsifyConfig& fc = falsifies[ad.falsify_index];
+  const std::string why =
+      fc.specification < 0 ? "maximises a metric: adversarial tuning needs a specification (a "
+                             "round without a violation ends it)"
+      : std::find(tc.bases.begin(), tc.bases.end(), fc.base) == tc.bases.end()
+          ? fmt::format("tests the base run \"{}\", which is not a base of the tune ({})", fc.base,
+                        join(tc.bases))
+          : std::string();
+  if (!why.empty())
+    throw ConfigError(
+        fmt::format("{}: {}: falsify = \"{}\" {}", a.loc(a.node("falsify")), ctx, name, why));
+  for (const FalsifyKey& k : fc.keys)
+    for (const DesignVariable& v : tc.variables)
+      if (k.param.key == v.key)
+        throw ConfigError(fmt::format(
+            "{}: {}: falsify = \"{}\" searches the design variable \"{}\" (a key of its box, "
+            "sweep \"{}\"): the box's keys and the design's must differ",
+            a.loc(a.node("falsify")), ctx, name, v.key, fc.sweep));
+  if (tc.pareto())
+    throw ConfigError(fmt::format(
+        "{}: {}: optimizer = \"nsga2\" gives a front, not one design to falsify: adversarial "
+        "tuning needs a single-objective optimizer",
+        ad.location, ctx));
+  ad.falsify = name;
+  ad.rounds = static_cast<std::size_t>(a.whole("rounds", 4, 1, 100));
+  ad.budget =
+      static_cast<std::size_t>(a.whole("budget", static_cast<std::int64_t>(fc.budget), 1, 1000000));
+}
+
 /// The cases of `sc` whose base is one of `bases`.
 std::vector<std::size_t> cases_of(const SweepConfig& sc, const std::vector<std::string>& bases) {
   std::vector<std::size_t> out;
@@ -270,7 +332,8 @@ TuneConfig read_tune(const StudyFile& file, const toml::table& t, const Prepared
   const Layer& root = file.root();
   check_keys(root, t, "[[tune]]",
              {"name", "training", "validation", "bases", "variables", "compare", "objective",
-              "constraints", "penalty", "optimizer", "budget", "batch", "seed"});
+              "constraints", "penalty", "optimizer", "budget", "batch", "seed", "adversarial",
+              "widened_validation"});
   TableReader get(root, t, "[[tune]]");
   TuneConfig tc;
   tc.location = get.loc(nullptr);
@@ -286,9 +349,13 @@ TuneConfig read_tune(const StudyFile& file, const toml::table& t, const Prepared
   tc.training_sweep = sweep_index(get, "training", tc.training, st);
   const SweepConfig& train = st.sweeps[tc.training_sweep];
   tc.validation = get.str("validation", false);
+  tc.widened_validation = get.flag("widened_validation", false);
+  if (tc.widened_validation && tc.validation.empty())
+    throw ConfigError(fmt::format("{}: {}: widened_validation = true needs a validation sweep",
+                                  get.loc(get.node("widened_validation")), get.context()));
   if (!tc.validation.empty()) {
     tc.validation_sweep = sweep_index(get, "validation", tc.validation, st);
-    check_validation(get, train, st.sweeps[tc.validation_sweep]);
+    check_validation(get, train, st.sweeps[tc.validation_sweep], tc.widened_validation);
   }
   read_bases(get, tc, st);
   std::set<std::string> seen;
@@ -302,6 +369,7 @@ TuneConfig read_tune(const StudyFile& file, const toml::table& t, const Prepared
   read_terms(root, get, tc, MetricSet(ps, tc.training_runs));
   read_compare(root, get, tc);
   read_optimizer(get, tc, st.seed);
+  read_adversarial(file, get, tc, ps);
   for (const Specification& spec : st.specifications)
     if (!tc.validation.empty() &&
         std::find(spec.sweeps.begin(), spec.sweeps.end(), tc.validation) != spec.sweeps.end())

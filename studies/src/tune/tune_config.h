@@ -36,6 +36,19 @@ struct ScenarioStatistic {
   std::string location;  ///< where the term is, for messages
 };
 
+/// `adversarial = { falsify = "wide", rounds = 4, budget = 60 }`: min–max tuning. Each round
+/// tunes on the training set, then the [[falsify]] section `falsify` (its box, specification,
+/// optimizer and batch; its seed + round − 1; `budget` scenarios, default its own) searches for
+/// a violation of the round's design; the worst scenario found joins the training set. It stops
+/// at the first round without a violation, or after `rounds` rounds.
+struct AdversarialConfig {
+  std::string falsify;            ///< the [[falsify]] section's name ("" : plain tuning)
+  std::size_t falsify_index = 0;  ///< its index among the study's [[falsify]] sections
+  std::size_t rounds = 0;         ///< the cap on rounds (>= 1)
+  std::size_t budget = 0;         ///< scenarios per falsification (>= 1)
+  std::string location;
+};
+
 /// A design to compare with the tuned one on the validation set (e.g. a paper's gains).
 struct NamedDesign {
   std::string name;
@@ -44,7 +57,9 @@ struct NamedDesign {
 
 struct TuneConfig {
   std::string name, location;
-  std::string training, validation;                      ///< sweep names (validation "" : none)
+  std::string training, validation;  ///< sweep names (validation "" : none)
+  /// The validation sweep draws the training keys from its own distributions (a widened box).
+  bool widened_validation = false;
   std::size_t training_sweep = 0, validation_sweep = 0;  ///< indices into Study::sweeps
   /// The base runs of the training sweep the design is set in (`bases`; default: all of them):
   /// their cases are the scenarios (several bases: the design is the same in each).
@@ -63,6 +78,8 @@ struct TuneConfig {
   std::size_t budget = 100;         ///< evaluations (rounded up to whole batches)
   std::size_t batch = 8;            ///< designs per batch (the optimizer's population)
   std::uint64_t seed = 0;
+  AdversarialConfig adversarial;  ///< adversarial.falsify empty: plain tuning
+  bool is_adversarial() const { return !adversarial.falsify.empty(); }
   /// Several objectives (nsga2): a Pareto front instead of a single best design.
   bool pareto() const { return optimizer == "nsga2"; }
 };

@@ -7,13 +7,16 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 
+#include "falsify/falsify_problem.h"
 #include "tune/tuning_outputs.h"
 #include "tune/tuning_report.h"
 #include "tune/tuning_run.h"
 #include "tune/tuning_study.h"
 #include "vsclab/core/error.h"
 #include "vsclab/studies/output_files.h"
+#include "vsclab/studies/transport.h"
 
 namespace vsclab {
 namespace {
@@ -21,7 +24,7 @@ namespace {
 TuneResult result_of(const TuneConfig& tc, const TuneRun& run, const std::filesystem::path& dir) {
   TuneResult r;
   r.name = tc.name;
-  r.evaluations = run.rows.size();
+  r.evaluations = evaluations_of(run);
   for (const auto& v : tc.variables) r.keys.push_back(v.key);
   const Evaluation& e = run.rows[run.best].eval;
   r.best = run.rows[run.best].values;
@@ -44,23 +47,37 @@ TuningOutcome tune_study(const std::filesystem::path& path, const Catalog& catal
   if (st.tunes.empty())
     throw ConfigError(
         fmt::format("{}: the study has no [[tune]] section (docs/tuning.md)", path.string()));
+  SingleProcess single;
+  CaseTransport& tp = options.transport ? *options.transport : single;
+  const bool writer = tp.rank() == 0;  // under mpirun every process tunes, rank 0 writes
+  // Adversarial tunes falsify their designs: the study loaded for it, once.
+  std::unique_ptr<FalsifyStudy> falsify;
+  for (const TuneConfig& tc : st.tunes)
+    if (tc.is_adversarial() && !falsify)
+      falsify = std::make_unique<FalsifyStudy>(load_falsify_study(path, catalog, overrides));
   TuningOutcome outcome;
   std::vector<TuneRun> runs;
   std::vector<std::vector<std::string>> figures;
+  // The report of an earlier tuning in this folder goes first: an interrupted one leaves none.
+  if (writer) std::filesystem::remove(out / "tuning.md");
   for (const TuneConfig& tc : st.tunes) {
     const std::filesystem::path dir = out / tc.name;
-    if (options.fresh) std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    const TuningProblem problem(st, tc, catalog);
-    runs.push_back(run_tuning(problem, dir, options));
+    if (writer) {
+      if (options.fresh) std::filesystem::remove_all(dir);
+      std::filesystem::create_directories(dir);
+    }
+    tp.barrier();  // the folder is ready before any process writes a journal into it
+    TuningProblem problem(st, tc, catalog);
+    runs.push_back(run_tuning(problem, falsify.get(), catalog, dir, options));
     if (runs.back().interrupted) {
       outcome.interrupted = true;
       return outcome;
     }
-    figures.push_back(write_tuning_files(st, tc, runs.back(), dir, options.plots));
+    figures.push_back(writer ? write_tuning_files(st, tc, runs.back(), dir, options.plots)
+                             : std::vector<std::string>{});
     outcome.tunes.push_back(result_of(tc, runs.back(), dir));
   }
-  write_file_atomic(out / "tuning.md", tuning_report(st, runs, figures));
+  if (writer) write_file_atomic(out / "tuning.md", tuning_report(st, runs, figures));
   outcome.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return outcome;

@@ -61,11 +61,52 @@ std::string pareto_table(const TuneConfig& tc, const TuneRun& run) {
   return r;
 }
 
+std::string rounds_table(const TuneConfig& tc, const TuneRun& run) {
+  std::string r = "round";
+  for (const auto& v : tc.variables) r += "," + v.key;
+  r += ",training,objective,feasible";
+  for (const auto& k : run.box_keys) r += ",worst." + k;
+  r += ",robustness,violation,evaluations,simulations\n";
+  for (std::size_t i = 0; i < run.rounds.size(); ++i) {
+    const AdversarialRound& a = run.rounds[i];
+    const Evaluation& e = a.rows[a.best].eval;
+    r += fmt::format("{}", i + 1);
+    for (double x : a.rows[a.best].values) r += fmt::format(",{}", x);
+    r += fmt::format(",{},{},{}", a.training_values.size(), e.objective, e.feasible() ? 1 : 0);
+    for (double x : a.worst) r += fmt::format(",{}", x);
+    r += fmt::format(",{},{},{},{}\n", a.robustness, a.violation() ? 1 : 0, a.rows.size(),
+                     a.simulations());
+  }
+  return r;
+}
+
+/// An adversarial tune's files: rounds.csv, and per round its evaluations and training set.
+void write_round_files(const TuneConfig& tc, const TuneRun& run, const std::filesystem::path& dir) {
+  write_file_atomic(dir / "rounds.csv", rounds_table(tc, run));
+  for (std::size_t i = 0; i < run.rounds.size(); ++i) {
+    const AdversarialRound& a = run.rounds[i];
+    const std::filesystem::path round = dir / fmt::format("round{}", i + 1);
+    TuneRun one;
+    one.rows = a.rows;
+    write_file_atomic(round / "evaluations.csv", evaluation_table(tc, one));
+    std::string t = "scenario";
+    for (const auto& k : run.box_keys) t += "," + k;
+    t += "\n";
+    for (std::size_t s = 0; s < a.training_values.size(); ++s) {
+      t += a.training_names[s];
+      for (double x : a.training_values[s]) t += fmt::format(",{}", x);
+      t += "\n";
+    }
+    write_file_atomic(round / "training.csv", t);
+  }
+}
+
 std::vector<std::string> write_tuning_files(const TuningStudy& study, const TuneConfig& tc,
                                             const TuneRun& run, const std::filesystem::path& dir,
                                             bool plots) {
   write_file_atomic(dir / "evaluations.csv", evaluation_table(tc, run));
   write_file_atomic(dir / "tuned.toml", tuned_study_text(study, tc, run.rows[run.best].values));
+  if (!run.rounds.empty()) write_round_files(tc, run, dir);
   std::vector<std::string> figures;
   write_figure(dir, "convergence", convergence_script(tc, run), plots, figures);
   if (tc.pareto()) {

@@ -1,8 +1,8 @@
 #pragma once
 /// \file tuning_outputs.h
 /// The files of one tuning (private to vsclab_studies), in <out>/<tune>/: evaluations.csv (every
-/// design tried), tuned.toml, and the figure scripts (tuning_figures.h); and <out>/tuning.md,
-/// the report of every tune (tuning_report.h).
+/// design tried), tuned.toml, rounds.csv (adversarial tuning), and the figure scripts
+/// (tuning_figures.h); and <out>/tuning.md, the report of every tune (tuning_report.h).
 
 #include <filesystem>
 #include <string>
@@ -23,7 +23,14 @@ std::string evaluation_table(const TuneConfig& tune, const TuneRun& run);
 /// nsga2: the front's rows (the variables and terms), the knee marked.
 std::string pareto_table(const TuneConfig& tune, const TuneRun& run);
 
-/// Writes evaluations.csv, tuned.toml, the figures (pareto.csv for nsga2) into `dir`.
+/// Adversarial tuning: a row per round — round, the round's design, its training scenarios,
+/// objective and feasibility there, the worst scenario found (worst.<box key>), its robustness
+/// ρ, violation (ρ < 0), the round's evaluations and simulations.
+std::string rounds_table(const TuneConfig& tune, const TuneRun& run);
+
+/// Writes evaluations.csv, tuned.toml, the figures (pareto.csv for nsga2) into `dir`; for
+/// adversarial tuning (the last round's evaluations.csv) also rounds.csv, and per round
+/// round<k>/evaluations.csv and round<k>/training.csv (its scenarios' values of the box's keys).
 /// Returns the figures made (PNG paths relative to `dir`'s parent) when `plots`.
 std::vector<std::string> write_tuning_files(const TuningStudy& study, const TuneConfig& tune,
                                             const TuneRun& run, const std::filesystem::path& dir,

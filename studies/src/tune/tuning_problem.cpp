@@ -6,7 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <variant>
 
+#include "falsify/falsify_problem.h"
+#include "study/run_key.h"
 #include "study/run_resolver.h"
 #include "vsclab/core/error.h"
 #include "vsclab/studies/loop_builder.h"
@@ -82,10 +85,22 @@ void set_design(loader::CaseLayer& layer, const TuneConfig& tune,
   }
 }
 
+std::size_t TuningProblem::add_scenario(const FalsifyProblem& box, std::vector<double> values) {
+  added_.push_back({&box, std::move(values)});
+  return study_.prepared.study.runs.size() + added_.size() - 1;
+}
+
 RunConfig TuningProblem::design_case(const std::vector<double>& design, std::size_t run) const {
-  const RunConfig& scenario = study_.prepared.study.runs.at(run);
-  loader::CaseLayer layer(tune_.location, fmt::format("tune \"{}\"", tune_.name),
-                          "design variables", "the design");
+  const std::size_t n = study_.prepared.study.runs.size();
+  const AddedScenario* added = run >= n ? &added_.at(run - n) : nullptr;
+  const RunConfig& scenario =
+      study_.prepared.study.runs.at(added ? added->box->config().base_run : run);
+  // An added scenario: its keys and the design's in one layer above the base run, as the
+  // falsification that found it ran the design there.
+  loader::CaseLayer layer =
+      added ? added->box->layer(added->values)
+            : loader::CaseLayer(tune_.location, fmt::format("tune \"{}\"", tune_.name),
+                                "design variables", "the design");
   set_design(layer, tune_, design);
   // A filterN variable: the scenario's filter chain (as it resolved) with the design's values,
   // whole, since a layer's `filters` list replaces the lower ones.
@@ -93,10 +108,11 @@ RunConfig TuningProblem::design_case(const std::vector<double>& design, std::siz
   toml::table chain = filters ? layer.filter_chain(scenario) : toml::table{};
   toml::table table = layer.take();
   if (filters) table.insert("filters", std::move(*chain["filters"].as_array()));
-  const loader::Layer design_layer{&table,
-                                   fmt::format("{} (tune \"{}\", design {})", tune_.location,
-                                               tune_.name, fmt::join(design, ", ")),
-                                   false, ""};
+  const loader::Layer design_layer{
+      &table,
+      fmt::format("{} (tune \"{}\", design {}{})", tune_.location, tune_.name,
+                  fmt::join(design, ", "), added ? ", an added scenario" : ""),
+      false, ""};
   return loader::resolve_run(study_.file->run_source(scenario.name, &design_layer), catalog_);
 }
 
@@ -116,6 +132,25 @@ PreparedStudy TuningProblem::cases(const std::vector<std::vector<double>>& desig
       ps.study.runs.push_back(std::move(rc));
     }
   return ps;
+}
+
+std::vector<double> TuningProblem::scenario_values(std::size_t run,
+                                                   const std::vector<std::string>& keys) const {
+  const RunConfig rc = design_case(start(), run);
+  std::vector<double> out;
+  for (const auto& key : keys) {
+    const ParamValue* v = loader::effective_value(rc, key);
+    out.push_back(v && std::holds_alternative<double>(*v) ? std::get<double>(*v)
+                  : v && std::holds_alternative<std::int64_t>(*v)
+                      ? static_cast<double>(std::get<std::int64_t>(*v))
+                      : std::nan(""));
+  }
+  return out;
+}
+
+std::string TuningProblem::scenario_name(std::size_t run) const {
+  const std::size_t n = study_.prepared.study.runs.size();
+  return run < n ? study_.prepared.study.runs[run].name : fmt::format("added_{}", run - n + 1);
 }
 
 Evaluation TuningProblem::evaluate(const std::vector<CaseRecord>& records, std::size_t d,

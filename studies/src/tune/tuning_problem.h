@@ -17,6 +17,8 @@
 
 namespace vsclab {
 
+class FalsifyProblem;
+
 class TuningProblem {
  public:
   /// Checks that each variable's bounds are values its parameter accepts (the other variables
@@ -32,11 +34,21 @@ class TuningProblem {
   /// The variables' values of the base runs (clamped to the bounds): the starting design.
   std::vector<double> start() const;
 
+  /// Adds a scenario that is no run of the study: the base run of `box` (a falsification of
+  /// this tune's design, which outlives this) with the box's keys at `values` — a worst
+  /// scenario of adversarial tuning. Its index for cases() comes after the study's runs.
+  std::size_t add_scenario(const FalsifyProblem& box, std::vector<double> values);
+
   /// The runs of `designs` (variables' values) on the S scenarios `scenarios` (indices of
-  /// sweep cases in Study::runs): run d·S + s is design d on scenario s, named
-  /// <label>_<d>_<s>, writing no signals.
+  /// sweep cases in Study::runs, or of add_scenario()): run d·S + s is design d on scenario s,
+  /// named <label>_<d>_<s>, writing no signals.
   PreparedStudy cases(const std::vector<std::vector<double>>& designs,
                       const std::vector<std::size_t>& scenarios, const std::string& label) const;
+  /// The values at `keys` (real or integer run keys) of scenario `run`'s case, as it resolves
+  /// (with the starting design); NaN for a key it has no number at.
+  std::vector<double> scenario_values(std::size_t run, const std::vector<std::string>& keys) const;
+  /// The name of scenario `run`: its sweep case's, or "added_<k>" (k from 1) for add_scenario's.
+  std::string scenario_name(std::size_t run) const;
   /// The evaluation of design d of a batch of cases() on S scenarios, from its records.
   Evaluation evaluate(const std::vector<CaseRecord>& records, std::size_t d,
                       std::size_t scenarios) const;
@@ -44,10 +56,16 @@ class TuningProblem {
  private:
   RunConfig design_case(const std::vector<double>& design, std::size_t run) const;
 
+  struct AddedScenario {
+    const FalsifyProblem* box;
+    std::vector<double> values;
+  };
+
   const TuningStudy& study_;
   const TuneConfig& tune_;
   const Catalog& catalog_;
   std::vector<double> start_unit_;
+  std::vector<AddedScenario> added_;
 };
 
 /// Sets the design's values at the variables' keys of `layer` (an integer parameter as an

@@ -22,7 +22,7 @@ std::string summary_table(const TuningStudy& st, const std::vector<TuneRun>& run
     const Evaluation& e = runs[i].rows[runs[i].best].eval;
     const auto& v = runs[i].validation_best;
     r += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", tc.name, tc.optimizer,
-                     runs[i].rows.size(), num(e.objective), v ? num(v->objective) : "—",
+                     evaluations_of(runs[i]), num(e.objective), v ? num(v->objective) : "—",
                      v ? num(v->median) : "—", v ? num(v->p95) : "—", v ? num(v->worst) : "—",
                      v ? fmt::format("{}", v->failures) : "—", e.feasible() ? "yes" : "no");
   }
@@ -176,6 +176,44 @@ std::string validation_table(const TuneConfig& tc, const TuneRun& run) {
   return r + "\n" + validation_certificates(tc, run);
 }
 
+/// Adversarial tuning: the rounds, why they stopped, and the simulations they took.
+std::string rounds_section(const TuneConfig& tc, const TuneRun& run) {
+  if (run.rounds.empty()) return "";
+  const AdversarialConfig& ad = tc.adversarial;
+  std::string r = fmt::format(
+      "Adversarial tuning: after each round's tuning, falsify `{}` searches for a scenario of its "
+      "box that violates its specification for the round's design ({} scenarios, seed + round − "
+      "1); the worst one found joins the training set of the next round. At most {} rounds.\n\n"
+      "| round | design | training scenarios | objective | worst ρ found | violation | "
+      "evaluations | simulations |\n|---:|---|---:|---:|---:|---|---:|---:|\n",
+      ad.falsify, ad.budget, ad.rounds);
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < run.rounds.size(); ++i) {
+    const AdversarialRound& a = run.rounds[i];
+    std::string design;
+    for (std::size_t k = 0; k < tc.variables.size(); ++k)
+      design += fmt::format("{}{} = {}", k ? ", " : "", tc.variables[k].key,
+                            num(a.rows[a.best].values[k]));
+    total += a.simulations();
+    r +=
+        fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", i + 1, design,
+                    a.training_values.size(), num(a.rows[a.best].eval.objective), num(a.robustness),
+                    a.violation() ? "yes" : "no", a.rows.size(), a.simulations());
+  }
+  const AdversarialRound& last = run.rounds.back();
+  r += fmt::format(
+      "\nStopped after round {}: {}. The tuned design is that round's. Simulations in all: {} "
+      "(each round's evaluations × its training scenarios, and the scenarios falsified; the "
+      "validation apart). Every round: `{}/rounds.csv`, `{}/round<k>/evaluations.csv` and "
+      "`training.csv`.\n\n",
+      run.rounds.size(),
+      last.violation() ? "the cap on rounds, with a violation left (the last worst scenario was "
+                         "not trained on)"
+                       : "the falsifier found no violation within its budget",
+      total, tc.name, tc.name);
+  return r;
+}
+
 std::string setup(const TuneConfig& tc, const TuneRun& run) {
   std::string terms;
   for (const auto& t : tc.objective)
@@ -188,15 +226,21 @@ std::string setup(const TuneConfig& tc, const TuneRun& run) {
   for (const auto& r : run.rows) feasible += r.eval.feasible() ? 1 : 0;
   return fmt::format(
       "Optimizer `{}`, budget {} evaluations in batches of {} (seed {}); {} evaluations made, "
-      "{} feasible; wall time of this invocation {:.1f} s (runs in the batches' journals are not "
+      "{} feasible{}; wall time of this invocation {:.1f} s (runs in the batches' journals are not "
       "simulated again).\n\nTraining: sweep `{}` ({} scenarios); validation: {}.\n\n"
       "Objective{}: {}; constraints: {} and no failed scenario, as a penalty of {} per unit of "
       "violation and per failed scenario.\n\n",
-      tc.optimizer, tc.budget, tc.batch, tc.seed, run.rows.size(), feasible, run.wall_time_s,
-      tc.training, tc.training_runs.size(),
+      tc.optimizer, tc.budget, tc.batch, tc.seed, run.rows.size(), feasible,
+      run.rounds.empty() ? "" : " (in the last round)", run.wall_time_s, tc.training,
+      run.rounds.empty() ? fmt::format("{}", tc.training_runs.size())
+                         : fmt::format("{}, and {} added by the rounds before the last",
+                                       tc.training_runs.size(), run.rounds.size() - 1),
       tc.validation.empty()
           ? std::string("none")
-          : fmt::format("sweep `{}` ({} scenarios)", tc.validation, tc.validation_runs.size()),
+          : fmt::format("sweep `{}` ({} scenarios{})", tc.validation, tc.validation_runs.size(),
+                        tc.widened_validation
+                            ? ", drawn from its own distributions of the training keys"
+                            : ""),
       tc.pareto() ? "s (each term one objective of the front)" : "", terms,
       cons.empty() ? "none" : cons, tc.penalty);
 }
@@ -212,6 +256,7 @@ std::string tuning_report(const TuningStudy& st, const std::vector<TuneRun>& run
     const TuneConfig& tc = st.tunes[i];
     const TuneRun& run = runs[i];
     r += fmt::format("## Tune `{}`\n\n", tc.name) + setup(tc, run);
+    r += rounds_section(tc, run);
     r += variables_table(tc, run) + side_by_side(tc, run) + validation_table(tc, run);
     if (run.validation_best)
       r += fmt::format(

@@ -13,8 +13,6 @@
 namespace vsclab {
 namespace {
 
-struct Interrupted {};
-
 /// Whether row a dominates row b on the objective terms (all <=, one <).
 bool dominates(const EvaluationRow& a, const EvaluationRow& b) {
   bool less = false;
@@ -28,60 +26,82 @@ bool dominates(const EvaluationRow& a, const EvaluationRow& b) {
 /// Evaluates designs of the unit cube as one batch of cases in <dir>/batches/<k>.
 class BatchRunner {
  public:
-  BatchRunner(const TuningProblem& p, const std::filesystem::path& dir, const RunOptions& opt,
-              TuneRun& run, Progress& progress, std::size_t total)
-      : p_(p), dir_(dir), opt_(opt), run_(run), progress_(progress), total_(total) {}
+  BatchRunner(const TuningProblem& p, const std::vector<std::size_t>& scenarios,
+              const std::filesystem::path& dir, const RunOptions& opt,
+              std::vector<EvaluationRow>& rows, TuningProgress& progress)
+      : p_(p), scenarios_(scenarios), dir_(dir), opt_(opt), rows_(rows), progress_(progress) {}
 
   Designs operator()(const Designs& xs) {
     std::vector<std::vector<double>> designs;
     for (const auto& x : xs) designs.push_back(p_.values(x));
     const std::string label = fmt::format("b{:04}", batch_);
-    const std::vector<std::size_t>& scenarios = p_.tune().training_runs;
-    const PreparedStudy ps = p_.cases(designs, scenarios, label);
+    const PreparedStudy ps = p_.cases(designs, scenarios_, label);
     auto records = run_batch(ps, dir_ / "batches" / label, opt_);
-    if (!records) throw Interrupted{};
+    if (!records) throw SearchInterrupted{};
     Designs fitness;
     for (std::size_t d = 0; d < designs.size(); ++d) {
-      run_.rows.push_back({batch_, designs[d], p_.evaluate(*records, d, scenarios.size())});
-      fitness.push_back(run_.rows.back().eval.fitness);
+      rows_.push_back({batch_, designs[d], p_.evaluate(*records, d, scenarios_.size())});
+      fitness.push_back(rows_.back().eval.fitness);
     }
     ++batch_;
-    const EvaluationRow& best = run_.rows[best_row(run_.rows)];
-    progress_.set_note(fmt::format("best {:.6g}{}", best.eval.fitness.front(),
-                                   best.eval.feasible() ? "" : " (infeasible)"));
-    progress_.advance(xs.size());
+    const EvaluationRow& best = rows_[best_row(rows_)];
+    progress_.line.set_note(fmt::format("best {:.6g}{}", best.eval.fitness.front(),
+                                        best.eval.feasible() ? "" : " (infeasible)"));
+    progress_.line.advance(xs.size());
     if (opt_.on_tune_batch)
-      opt_.on_tune_batch(p_.tune().name, run_.rows.size(), total_, best.eval.fitness.front());
+      opt_.on_tune_batch(p_.tune().name, progress_.done + rows_.size(), progress_.total,
+                         best.eval.fitness.front());
     return fitness;
   }
 
  private:
   const TuningProblem& p_;
+  const std::vector<std::size_t>& scenarios_;
   const std::filesystem::path& dir_;
   const RunOptions& opt_;
-  TuneRun& run_;
-  Progress& progress_;
-  std::size_t total_;  // the evaluations planned
+  std::vector<EvaluationRow>& rows_;
+  TuningProgress& progress_;
   std::size_t batch_ = 0;
 };
 
-/// Designs start and best on the validation sweep (one batch in <dir>/validation).
-void validate(const TuningProblem& p, const std::filesystem::path& dir, const RunOptions& opt,
-              TuneRun& run) {
+}  // namespace
+
+void search_designs(const TuningProblem& p, const std::vector<std::size_t>& scenarios,
+                    const std::vector<double>& start, const std::filesystem::path& dir,
+                    const RunOptions& opt, TuningProgress& progress,
+                    std::vector<EvaluationRow>& rows) {
+  const TuneConfig& tc = p.tune();
+  const std::size_t budget = (tc.budget + tc.batch - 1) / tc.batch * tc.batch;
+  const OptimizerSpec spec{
+      tc.optimizer, tc.variables.size(), tc.pareto() ? tc.objective.size() : 1, tc.batch,
+      tc.seed,      p.unit(start)};
+  const std::unique_ptr<Optimizer> optimizer = make_optimizer(spec);
+  BatchRunner runner(p, scenarios, dir, opt, rows, progress);
+  while (rows.size() < budget && optimizer->step(std::ref(runner))) {
+  }
+}
+
+void validate_designs(const TuningProblem& p, const std::filesystem::path& dir,
+                      const RunOptions& opt, TuneRun& run) {
   const TuneConfig& tc = p.tune();
   if (tc.validation.empty()) return;
-  std::vector<std::vector<double>> designs = {run.rows.front().values, run.rows[run.best].values};
+  std::vector<std::vector<double>> designs = {p.start(), run.rows[run.best].values};
   for (const auto& d : tc.compare) designs.push_back(d.values);
   const PreparedStudy ps = p.cases(designs, tc.validation_runs, "val");
   auto records = run_batch(ps, dir / "validation", opt);
-  if (!records) throw Interrupted{};
+  if (!records) throw SearchInterrupted{};
   run.validation_start = p.evaluate(*records, 0, tc.validation_runs.size());
   run.validation_best = p.evaluate(*records, 1, tc.validation_runs.size());
   for (std::size_t d = 0; d < tc.compare.size(); ++d)
     run.validation_compare.push_back(p.evaluate(*records, 2 + d, tc.validation_runs.size()));
 }
 
-}  // namespace
+std::size_t evaluations_of(const TuneRun& run) {
+  if (run.rounds.empty()) return run.rows.size();
+  std::size_t n = 0;
+  for (const auto& r : run.rounds) n += r.rows.size();
+  return n;
+}
 
 std::size_t best_row(const std::vector<EvaluationRow>& rows) {
   std::size_t best = 0;
@@ -130,32 +150,32 @@ std::size_t knee_point(const std::vector<EvaluationRow>& rows,
   return knee;
 }
 
-TuneRun run_tuning(const TuningProblem& p, const std::filesystem::path& dir,
-                   const RunOptions& opt) {
+TuneRun run_tuning(TuningProblem& p, const FalsifyStudy* falsify, const Catalog& catalog,
+                   const std::filesystem::path& dir, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   const TuneConfig& tc = p.tune();
-  const std::size_t total = (tc.budget + tc.batch - 1) / tc.batch * tc.batch;
-  OptimizerSpec spec{
-      tc.optimizer, tc.variables.size(), tc.pareto() ? tc.objective.size() : 1, tc.batch,
-      tc.seed,      p.unit(p.start())};
-  const std::unique_ptr<Optimizer> optimizer = make_optimizer(spec);
+  const std::size_t rounds = tc.is_adversarial() ? tc.adversarial.rounds : 1;
+  const std::size_t total = (tc.budget + tc.batch - 1) / tc.batch * tc.batch * rounds;
   TuneRun run;
-  Progress progress(opt.progress, tc.name, total, 0);
-  progress.set_unit("evaluations");
-  BatchRunner runner(p, dir, opt, run, progress, total);
+  Progress line(opt.progress, tc.name, total, 0);
+  line.set_unit("evaluations");
+  TuningProgress progress{line, 0, total};
   try {
-    while (run.rows.size() < total && optimizer->step(std::ref(runner))) {
-    }
-    progress.finish();
-    if (tc.pareto()) {
-      run.front = pareto_front(run.rows);
-      run.best = knee_point(run.rows, run.front);
+    if (tc.is_adversarial()) {
+      run_adversarial(p, *falsify, catalog, dir, opt, progress, run);
     } else {
-      run.best = best_row(run.rows);
+      search_designs(p, tc.training_runs, p.start(), dir, opt, progress, run.rows);
+      if (tc.pareto()) {
+        run.front = pareto_front(run.rows);
+        run.best = knee_point(run.rows, run.front);
+      } else {
+        run.best = best_row(run.rows);
+      }
     }
-    validate(p, dir, opt, run);
-  } catch (const Interrupted&) {
-    progress.clear();
+    line.finish();
+    validate_designs(p, dir, opt, run);
+  } catch (const SearchInterrupted&) {
+    line.clear();
     run.interrupted = true;
   }
   run.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
