@@ -227,14 +227,15 @@ std::string setup(const TuneConfig& tc, const TuneRun& run) {
   return fmt::format(
       "Optimizer `{}`, budget {} evaluations in batches of {} (seed {}); {} evaluations made, "
       "{} feasible{}; wall time of this invocation {:.1f} s (runs in the batches' journals are not "
-      "simulated again).\n\nTraining: sweep `{}` ({} scenarios); validation: {}.\n\n"
+      "simulated again).\n\nTraining: sweep `{}` ({} scenarios{}); validation: {}.\n\n"
       "Objective{}: {}; constraints: {} and no failed scenario, as a penalty of {} per unit of "
       "violation and per failed scenario.\n\n",
       tc.optimizer, tc.budget, tc.batch, tc.seed, run.rows.size(), feasible,
       run.rounds.empty() ? "" : " (in the last round)", run.wall_time_s, tc.training,
-      run.rounds.empty() ? fmt::format("{}", tc.training_runs.size())
-                         : fmt::format("{}, and {} added by the rounds before the last",
-                                       tc.training_runs.size(), run.rounds.size() - 1),
+      tc.training_runs.size(),
+      run.rounds.empty()
+          ? std::string()
+          : fmt::format(", and {} added by the rounds before the last", run.rounds.size() - 1),
       tc.validation.empty()
           ? std::string("none")
           : fmt::format("sweep `{}` ({} scenarios{})", tc.validation, tc.validation_runs.size(),
