@@ -16,7 +16,8 @@
 # byte. The regenerated folder holds more than was committed (each run's CSV and JSON, journals,
 # figure data); those files are not compared, and their number is printed. Exceptions, each for
 # a reason:
-#   - robust_tuning/tuning.md: each tune's line "wall time of this invocation X s" is the
+#   - robust_tuning/tuning.md and certified_design/tuning/tuning.md: each tune's line "wall time
+#     of this invocation X s" is the
 #     elapsed time of that search, different at every run; the number is masked on both sides
 #     before the comparison, the rest of the file must be the same.
 #   - *.png, the Markdown reports (*.md) and summary.json with --no-plots: gnuplot is not called,
@@ -78,6 +79,8 @@ command_of() {
       "$vsclab" run studies/certified_design.toml --out "$out" --quiet "${plot_flag[@]}" \
         "${threads[@]}" &&
         "$vsclab" falsify studies/certified_design.toml --out "$out/falsify" --quiet \
+          "${plot_flag[@]}" "${threads[@]}" &&
+        "$vsclab" tune studies/certified_design.toml --out "$out/tuning" --quiet \
           "${plot_flag[@]}" "${threads[@]}" ;;
     robust_tuning)
       "$vsclab" tune studies/robust_tuning.toml --out "$out" --quiet "${plot_flag[@]}" \
@@ -126,7 +129,7 @@ for n in "${names[@]}"; do
     if [ ! -f "$new" ]; then
       echo "FAIL: docs/results/$n/$f: not regenerated" >&2; differ=$((differ + 1)); continue
     fi
-    if [ "$n/$f" = robust_tuning/tuning.md ]; then
+    if [ "$n/$f" = robust_tuning/tuning.md ] || [ "$n/$f" = certified_design/tuning/tuning.md ]; then
       cmp -s <(masked "$ref") <(masked "$new") || {
         echo "FAIL: docs/results/$n/$f differs (wall times masked)" >&2; differ=$((differ + 1)); }
     else
