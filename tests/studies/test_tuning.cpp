@@ -400,7 +400,10 @@ INSTANTIATE_TEST_SUITE_P(
                 "widened_validation = true\nvariables",
                 "widened_validation = true needs a validation sweep"},
         BadTune{"other_distributions", "widened_validation = true\nvariables", "variables",
-                "draws its random keys from other distributions"}),
+                "draws its random keys from other distributions"},
+        // The falsifier's box reaches a stiffness the plant refuses (its 4 draws do not).
+        BadTune{"box_outside_the_range", "uniform = [70.0, 130.0]", "uniform = [-1.0, 130.0]",
+                "reaches values the base run \"open_loop\" does not accept"}),
     [](const auto& info) { return std::string(info.param.what); });
 
 INSTANTIATE_TEST_SUITE_P(

@@ -52,9 +52,14 @@ TuningOutcome tune_study(const std::filesystem::path& path, const Catalog& catal
   const bool writer = tp.rank() == 0;  // under mpirun every process tunes, rank 0 writes
   // Adversarial tunes falsify their designs: the study loaded for it, once.
   std::unique_ptr<FalsifyStudy> falsify;
-  for (const TuneConfig& tc : st.tunes)
-    if (tc.is_adversarial() && !falsify)
+  for (const TuneConfig& tc : st.tunes) {
+    if (!tc.is_adversarial()) continue;
+    if (!falsify)
       falsify = std::make_unique<FalsifyStudy>(load_falsify_study(path, catalog, overrides));
+    // Its box's faces are values the base run accepts (a ConfigError), before anything runs.
+    const FalsifyProblem box(*falsify, falsify->falsifies.at(tc.adversarial.falsify_index),
+                             catalog);
+  }
   TuningOutcome outcome;
   std::vector<TuneRun> runs;
   std::vector<std::vector<std::string>> figures;
