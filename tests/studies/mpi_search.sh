@@ -3,7 +3,8 @@
 # (one thread each) must give byte-identical result folders: every file but the journals, which
 # differ in any two runs (each record holds its run's wall time, and under MPI each rank keeps
 # its own journal, journal/runs-<rank>.jsonl), and but the number in tuning.md's "wall time of
-# this invocation X s" (masked, as tests/tools/regenerate_reports.sh does).
+# this invocation X s" (masked, as tests/tools/regenerate_reports.sh does). Then the same
+# command under mpirun resumes the threaded run's folder without simulating anything.
 #   mpi_search.sh tune|falsify VSCLAB MPIEXEC STUDY WORKDIR
 set -euo pipefail
 cmd=$1 vsclab=$2 mpiexec=$3 study=$4 work=$5
@@ -19,6 +20,13 @@ export OMPI_MCA_btl=self,vader OMPI_MCA_rmaps_base_oversubscribe=1
 mv "$work/out" "$work/threads"
 "$mpiexec" --oversubscribe -np 2 "$vsclab" "$cmd" "$study" --out "$work/out" --no-plots --quiet
 mv "$work/out" "$work/mpi"
+# Resuming across MPI: `mpirun -np 2` into a copy of the threaded run's folder takes every run
+# from that run's journals (both ranks read them alike) and simulates none: no journal is
+# written to.
+cp -r "$work/threads" "$work/out"
+touch "$work/before-resume"
+"$mpiexec" --oversubscribe -np 2 "$vsclab" "$cmd" "$study" --out "$work/out" --no-plots --quiet
+mv "$work/out" "$work/resumed"
 status=0
 mask() { sed -E 's/wall time of this invocation [0-9.]+ s/wall time of this invocation (masked) s/' "$1"; }
 if diff -r -x journal -x tuning.md "$work/threads" "$work/mpi"; then
@@ -43,5 +51,17 @@ n0=$(find "$work/mpi" -path '*/batches/*/journal/runs-0.jsonl' | wc -l)
 n1=$(find "$work/mpi" -path '*/batches/*/journal/runs-1.jsonl' | wc -l)
 echo "$n0 batch journal(s) of rank 0, $n1 of rank 1"
 [ "$n0" -gt 0 ] && [ "$n0" -eq "$n1" ] || { echo "FAIL: rank 1 did not share every batch" >&2; status=1; }
+if diff -r -x journal -x tuning.md "$work/threads" "$work/resumed" &&
+  { [ ! -f "$work/threads/tuning.md" ] ||
+    diff <(mask "$work/threads/tuning.md") <(mask "$work/resumed/tuning.md"); }; then
+  echo "same: the run resumed under mpirun from the threaded run's journals"
+else
+  echo "FAIL: the run resumed under mpirun differs" >&2
+  status=1
+fi
+# (falsify reruns its worst scenario, worst/, as a study of its own: not from the journals.)
+fresh=$(find "$work/resumed" -path '*/journal/*.jsonl' -not -path '*/worst/*' \
+  -newer "$work/before-resume" -size +0 | wc -l)
+[ "$fresh" -eq 0 ] || { echo "FAIL: the resumed run simulated again ($fresh journal(s) grew)" >&2; status=1; }
 [ $status -eq 0 ] && rm -rf "$work"
 exit $status
