@@ -9,6 +9,8 @@
 // worst case cuts away the designs it defeats.
 #include <fmt/format.h>
 
+#include <memory>
+
 #include "falsify/falsify_problem.h"
 #include "falsify/falsify_run.h"
 #include "tune/tuning_run.h"
@@ -22,7 +24,7 @@ void run_adversarial(TuningProblem& p, const FalsifyStudy& fs, const Catalog& ca
   const AdversarialConfig& ad = tc.adversarial;
   const FalsifyConfig& box_config = fs.falsifies.at(ad.falsify_index);
   // The box without a design: the added scenarios' keys, under each design of later rounds.
-  const FalsifyProblem box(fs, box_config, catalog);
+  const auto box = std::make_shared<const FalsifyProblem>(fs, box_config, catalog);
   for (const FalsifyKey& k : box_config.keys) run.box_keys.push_back(k.param.key);
   std::vector<std::size_t> training = tc.training_runs;
   for (std::size_t round = 1; round <= ad.rounds; ++round) {
@@ -56,7 +58,7 @@ void run_adversarial(TuningProblem& p, const FalsifyStudy& fs, const Catalog& ca
     const bool last = !r.violation() || round == ad.rounds;
     run.rounds.push_back(std::move(r));
     if (last) break;
-    training.push_back(p.add_scenario(box, worst.values));
+    training.push_back(p.add_scenario(box, worst.values));  // box: shared with `p`
   }
   run.rows = run.rounds.back().rows;
   run.best = run.rounds.back().best;

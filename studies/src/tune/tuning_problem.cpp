@@ -85,8 +85,9 @@ void set_design(loader::CaseLayer& layer, const TuneConfig& tune,
   }
 }
 
-std::size_t TuningProblem::add_scenario(const FalsifyProblem& box, std::vector<double> values) {
-  added_.push_back({&box, std::move(values)});
+std::size_t TuningProblem::add_scenario(std::shared_ptr<const FalsifyProblem> box,
+                                        std::vector<double> values) {
+  added_.push_back({std::move(box), std::move(values)});
   return study_.prepared.study.runs.size() + added_.size() - 1;
 }
 

@@ -6,6 +6,7 @@
 /// results of those runs become the design's Evaluation (tune_objective.h). An evaluation is a
 /// function of the design, the scenario set and the study seed only.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -34,10 +35,10 @@ class TuningProblem {
   /// The variables' values of the base runs (clamped to the bounds): the starting design.
   std::vector<double> start() const;
 
-  /// Adds a scenario that is no run of the study: the base run of `box` (a falsification of
-  /// this tune's design, which outlives this) with the box's keys at `values` — a worst
+  /// Adds a scenario that is no run of the study: the base run of `box` (a falsification's box,
+  /// kept here; its study must outlive this) with the box's keys at `values` — a worst
   /// scenario of adversarial tuning. Its index for cases() comes after the study's runs.
-  std::size_t add_scenario(const FalsifyProblem& box, std::vector<double> values);
+  std::size_t add_scenario(std::shared_ptr<const FalsifyProblem> box, std::vector<double> values);
 
   /// The runs of `designs` (variables' values) on the S scenarios `scenarios` (indices of
   /// sweep cases in Study::runs, or of add_scenario()): run d·S + s is design d on scenario s,
@@ -57,7 +58,7 @@ class TuningProblem {
   RunConfig design_case(const std::vector<double>& design, std::size_t run) const;
 
   struct AddedScenario {
-    const FalsifyProblem* box;
+    std::shared_ptr<const FalsifyProblem> box;
     std::vector<double> values;
   };
 
