@@ -72,8 +72,9 @@ TEST(Jacobians, MassSpringDamperIsItsClosedForm) {
   const MassSpringDamper msd(
       {.mass_kg = m, .damping_N_s_per_m = c, .stiffness_N_per_m = k, .disturbance_N = 4.0});
   const StateSpace ss = linearize(msd, 0.3, {0.2, -1.0}, {7.0});
+  // It measures its position and its velocity: y = (x, ẋ).
   expect_state_space(ss, {rows(2, 2, {0, 1, -k / m, -c / m}), rows(2, 1, {0, 1 / m}),
-                          rows(1, 2, {1, 0}), rows(1, 1, {0})});
+                          rows(2, 2, {1, 0, 0, 1}), rows(2, 1, {0, 0})});
 }
 
 TEST(Jacobians, FirstOrderLagIsItsClosedForm) {
