@@ -19,7 +19,9 @@ function(vsclab_test name)
   if(VSCLAB_CTEST_PER_SUITE)
     vsclab_suite_tests(${name})
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+    # One CTest test per test, as gtest_discover_tests() names them; a suite whose set-up failed
+    # fails its tests instead of skipping them (cmake/list_gtest_suites.cmake).
+    vsclab_suite_tests(${name} PER_TEST)
   endif()
 endfunction()
 
