@@ -74,11 +74,17 @@ std::string worst_study_text(const FalsifyStudy& study, const FalsifyProblem& p,
       loader::merge_into(*t, values);
       if (filters) t->insert_or_assign("filters", std::move(*chain["filters"].as_array()));
     }
+  // Channel 0's reference and output: "reference" and "y", or "reference_0" and "y_0" where the
+  // plant measures more than one output (the mass–spring–damper: position and velocity).
+  const std::vector<std::string> names = study.prepared.simulators.at(fc.base_run).signal_names();
+  const auto channel_0 = [&](const std::string& s) {
+    return std::find(names.begin(), names.end(), s) != names.end() ? s : s + "_0";
+  };
   toml::table fig{{"name", "worst"},
                   {"kind", "time"},
                   {"title", fmt::format("falsify {}: the worst scenario found", fc.name)},
                   {"runs", toml::array{fc.base}},
-                  {"signals", toml::array{"reference", "y"}},
+                  {"signals", toml::array{channel_0("reference"), channel_0("y")}},
                   {"lower_signals", toml::array{"command"}}};
   doc.insert_or_assign("figure", toml::array{std::move(fig)});
   std::ostringstream os;
