@@ -476,7 +476,7 @@ TEST(LoopStudy, TheMassSpringDamperMeasuresItsVelocity) {
       "controller = { type = \"smc1\", K = 5.0, u0 = 0.0, surface = { type = \"linear\", "
       "c = [10.0, 1.0] } }\n";
   const PreparedStudy ps = load(text);
-  const fs::path d = scratch("msd_velocity");
+  const fs::path d = loop_scratch("msd_velocity");
   ASSERT_TRUE(run_study(ps, d, quiet_options()).all_ok());
   const auto x = csv_column(d / "r.csv", "y_0"), v = csv_column(d / "r.csv", "y_1");
   const auto sx = csv_column(d / "r.csv", "plant.x"), sv = csv_column(d / "r.csv", "plant.v");
