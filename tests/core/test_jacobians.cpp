@@ -62,6 +62,10 @@ TEST(Dual, RulesOfDifferentiation) {
   // A branch chosen on the value differentiates the branch taken.
   EXPECT_EQ(lane::Ops<Dual>::select(x < c, c, x * x).d, 6.0);
   EXPECT_EQ(lane::Ops<Dual>::select(x > c, c, x * x).d, 0.0);
+  // Masks combine as a batch's do (the pantograph's unilateral contact: both must hold).
+  EXPECT_EQ(lane::Ops<Dual>::select((x > c) & (x < 4.0), c * x, x).d, 2.0);
+  EXPECT_EQ(lane::Ops<Dual>::select((x > c) & (x > 4.0), c * x, x).d, 1.0);
+  EXPECT_EQ(lane::Ops<Dual>::select((x > 4.0) | !(x > 4.0), c * x, x).d, 2.0);
   // The value is the double evaluation's, to the bit.
   const double xv = 3.0, cv = 2.0;
   EXPECT_EQ((x / c - x * x / (c + x)).v, xv / cv - xv * xv / (cv + xv));

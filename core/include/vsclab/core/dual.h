@@ -19,6 +19,17 @@
 
 namespace vsclab {
 
+/// A comparison of Duals' values: a mask, as a comparison of SIMD batches gives one, combined with
+/// & and | and read by lane::Ops<Dual>::select (a plain bool & bool of two comparisons would be
+/// a bitwise operation on calls, which Clang warns of).
+struct DualMask {
+  bool value = false;
+  friend constexpr DualMask operator&(DualMask a, DualMask b) { return {a.value && b.value}; }
+  friend constexpr DualMask operator|(DualMask a, DualMask b) { return {a.value || b.value}; }
+  friend constexpr DualMask operator!(DualMask a) { return {!a.value}; }
+  constexpr explicit operator bool() const { return value; }
+};
+
 struct Dual {
   double v = 0.0;  ///< value
   double d = 0.0;  ///< derivative along the seeded direction
@@ -39,19 +50,19 @@ struct Dual {
   constexpr Dual& operator*=(Dual b) { return *this = *this * b; }
   constexpr Dual& operator/=(Dual b) { return *this = *this / b; }
   // Comparisons are of values: they choose a branch, as they do on double.
-  friend constexpr bool operator==(Dual a, Dual b) { return a.v == b.v; }
-  friend constexpr bool operator!=(Dual a, Dual b) { return a.v != b.v; }
-  friend constexpr bool operator<(Dual a, Dual b) { return a.v < b.v; }
-  friend constexpr bool operator<=(Dual a, Dual b) { return a.v <= b.v; }
-  friend constexpr bool operator>(Dual a, Dual b) { return a.v > b.v; }
-  friend constexpr bool operator>=(Dual a, Dual b) { return a.v >= b.v; }
+  friend constexpr DualMask operator==(Dual a, Dual b) { return {a.v == b.v}; }
+  friend constexpr DualMask operator!=(Dual a, Dual b) { return {a.v != b.v}; }
+  friend constexpr DualMask operator<(Dual a, Dual b) { return {a.v < b.v}; }
+  friend constexpr DualMask operator<=(Dual a, Dual b) { return {a.v <= b.v}; }
+  friend constexpr DualMask operator>(Dual a, Dual b) { return {a.v > b.v}; }
+  friend constexpr DualMask operator>=(Dual a, Dual b) { return {a.v >= b.v}; }
 };
 
 namespace lane {
 
 template <>
 struct Ops<Dual> {
-  static Dual select(bool m, Dual a, Dual b) { return m ? a : b; }
+  static Dual select(DualMask m, Dual a, Dual b) { return m.value ? a : b; }
   static Dual cos(Dual x) { return {std::cos(x.v), -std::sin(x.v) * x.d}; }
   static Dual sin(Dual x) { return {std::sin(x.v), std::cos(x.v) * x.d}; }
   static Dual sqrt(Dual x) {
