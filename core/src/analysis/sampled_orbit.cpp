@@ -170,12 +170,16 @@ std::vector<SampledOrbit> sampled_orbits(const LinearPart& lp, const Controller&
   const auto phi =
       detail::Propagator::over(lp.to_outputs.A, lp.to_outputs.B.col(0), lp.sample_period_s).E;
   const double rho = phi.rows() == 0 ? 0.0 : detail::eigenvalues(phi).cwiseAbs().maxCoeff();
+  const RadiusVerdict verdict = radius_verdict(rho);
   MatrixXd phi_n = MatrixXd::Identity(phi.rows(), phi.cols());
   std::vector<SampledOrbit> out;
   for (int n = 1; n <= o.max_half_period; ++n) {
     phi_n = phi * phi_n;
-    if (const auto d = loop.search(static_cast<std::size_t>(n), phi_n))
-      out.push_back(loop.orbit(*d, phi_n)), out.back().spectral_radius = rho;
+    if (const auto d = loop.search(static_cast<std::size_t>(n), phi_n)) {
+      out.push_back(loop.orbit(*d, phi_n));
+      out.back().spectral_radius = rho;
+      out.back().stable = verdict.stable, out.back().neutral = verdict.neutral;
+    }
   }
   return out;
 }

@@ -184,8 +184,8 @@ std::optional<SampledShooting> shoot_sampled_orbit(const LinearPart& lp, const C
   out.spectral_radius = out.multipliers.empty() ? 0.0 : std::abs(out.multipliers.front());
   out.growth_rate_per_s = std::log(out.spectral_radius) / (P * f.sample_period_s());
   out.second_radius = out.multipliers.size() > 1 ? std::abs(out.multipliers[1]) : 0.0;
-  out.stable = out.spectral_radius < 1.0 - SampledShooting::kNeutral;
-  out.neutral = std::fabs(out.spectral_radius - 1.0) <= SampledShooting::kNeutral;
+  const RadiusVerdict v = radius_verdict(out.spectral_radius);
+  out.stable = v.stable, out.neutral = v.neutral;
   return out;
 }
 

@@ -128,14 +128,11 @@ std::vector<PredictionRow> prediction_rows(const analysis::Predictions& p) {
     PredictionRow w =
         row("sampled_orbit", i++, o.frequency_hz, o.sigma_amplitude, o.command_amplitude);
     // ρ(Φ) = 1 (W has a pole on the imaginary axis, such as the integrator of a law that
-    // commands a rate): a perturbation neither decays nor grows. That is neutral, not stable,
-    // within the shooting's band (sampled_shooting.h), which is far wider than the rounding
-    // that puts ρ on one side of 1 or the other.
-    const bool neutral = std::fabs(o.spectral_radius - 1.0) <= analysis::SampledShooting::kNeutral;
+    // commands a rate): neutral, not stable (radius_verdict.h).
     w.stability =
         fmt::format("N = {}, rho(Phi) = {:.4f}{}", o.half_period_samples, o.spectral_radius,
-                    neutral ? " (neutral: W has a pole on the imaginary axis)" : "");
-    w.stable = o.spectral_radius < 1.0 - analysis::SampledShooting::kNeutral;
+                    o.neutral ? " (neutral: W has a pole on the imaginary axis)" : "");
+    w.stable = o.stable;
     w.spectral_radius = o.spectral_radius;
     w.half_period = o.half_period_samples;
     w.saturates = reaches_saturation(lp, o.plant_input_amplitude);

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "vsclab/core/analysis/linear_part.h"
+#include "vsclab/core/analysis/radius_verdict.h"
 #include "vsclab/core/controller.h"
 
 namespace vsclab::analysis {
@@ -54,6 +55,8 @@ struct SampledOrbit {
   /// evolves as Φ^k δx: it decays when ρ < 1; at ρ = 1 (an integrator in W) it persists, and the
   /// pattern slips now and then, a slow modulation of the orbit.
   double spectral_radius = 0.0;
+  bool stable = false;   ///< ρ < 1 − kNeutralBand (radius_verdict.h)
+  bool neutral = false;  ///< |ρ − 1| ≤ kNeutralBand: neutral, not stable
 };
 
 /// Every orbit with N ≤ max_half_period, in decreasing frequency. `law` is the loop's

@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "vsclab/core/analysis/linear_part.h"
+#include "vsclab/core/analysis/radius_verdict.h"
 #include "vsclab/core/controller.h"
 
 namespace vsclab::analysis {
@@ -58,13 +59,13 @@ struct SampledShooting {
   double sigma_amplitude = 0.0;  ///< half σ_k's peak-to-peak over the orbit (at the samples)
   Eigen::VectorXd state;         ///< z = (x, m) at the sample after an upward crossing of σ's mean
   Eigen::MatrixXd monodromy;     ///< M = ∂F^P/∂z
-  std::vector<std::complex<double>> multipliers;  ///< eigenvalues of M, decreasing |μ|
-  static constexpr double kNeutral = 1e-6;        ///< |ρ − 1| at most this: neutral
-  double spectral_radius = 0.0;                   ///< ρ = max |μ|
-  double second_radius = 0.0;                     ///< the second largest |μ|
-  double growth_rate_per_s = 0.0;                 ///< ln ρ / (P T) [1/s]
-  bool stable = false;                            ///< ρ < 1 − kNeutral
-  bool neutral = false;                           ///< |ρ − 1| ≤ kNeutral
+  std::vector<std::complex<double>> multipliers;    ///< eigenvalues of M, decreasing |μ|
+  static constexpr double kNeutral = kNeutralBand;  ///< |ρ − 1| at most this: neutral
+  double spectral_radius = 0.0;                     ///< ρ = max |μ|
+  double second_radius = 0.0;                       ///< the second largest |μ|
+  double growth_rate_per_s = 0.0;                   ///< ln ρ / (P T) [1/s]
+  bool stable = false;                              ///< ρ < 1 − kNeutral
+  bool neutral = false;                             ///< |ρ − 1| ≤ kNeutral
 };
 
 /// The sampled map F (see the file comment) of `lp` under `law` (a scalar law on σ without
