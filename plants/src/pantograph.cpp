@@ -166,28 +166,23 @@ std::optional<std::string> Pantograph::do_operating_point_problem(double t, Cons
 }
 
 // The frozen model (5) is the Jacobian of the evaluation (2)–(4) itself (pantograph_calc.h), on
-// dual numbers (vsclab/core/dual.h): the train held at s (s0 = s and t = 0, so that the
-// catenary's coefficients are those at s), the contact bilateral. B's second column is the
-// derivative along the preload F0, the force on m3.
+// dual numbers (dual_jacobians, fused_block.h): the train held at s (s0 = s and t = 0, so that
+// the catenary's coefficients are those at s), the contact bilateral. B's second column is the
+// derivative along the preload F0, the force on m3. Eigen's matrices are column-major, the
+// layout dual_jacobians writes: B's two columns are the input's and the preload's.
 PantographFrozenModel Pantograph::frozen_model(double s) const {
-  Coefficients<Dual> c;
-  for (std::size_t i = 0; i < c.size(); ++i) c[i] = c_[i];
-  c[kS0] = s;
-  c[kUnilateral] = 0.0;
-  std::array<Dual, 6> z{}, dz{};
-  Dual fc, lambda;
+  Coefficients<double> at_s = c_;
+  at_s[kS0] = s;
+  at_s[kUnilateral] = 0.0;
+  const std::array<double, 6> z{};
+  const double fc = 0.0;
+  const std::size_t preload = kPreload;
   PantographFrozenModel f;
-  const auto column = [&](Dual& seed, auto&& a_col, auto&& c_entry) {
-    seed.d = 1.0;
-    calc_t<Dual>(c, 0.0, z.data(), &fc, &lambda, dz.data());
-    seed.d = 0.0;
-    for (int i = 0; i < 6; ++i) a_col(i) = dz[static_cast<std::size_t>(i)].d;
-    c_entry = lambda.d;
-  };
-  double unused = 0.0;
-  for (int j = 0; j < 6; ++j) column(z[static_cast<std::size_t>(j)], f.A.col(j), f.C(0, j));
-  column(fc, f.B.col(0), unused);
-  column(c[kPreload], f.B.col(1), unused);
+  double d = 0.0, d_preload = 0.0;
+  const auto whole = [](auto& m) { return Span(m.data(), static_cast<std::size_t>(m.size())); };
+  dual_jacobians<Pantograph>(at_s, 0.0, z, ConstSpan(&fc, 1), 1,
+                             {whole(f.A), Span(f.B.data(), 6), whole(f.C), Span(&d, 1)},
+                             std::span(&preload, 1), Span(f.B.data() + 6, 6), Span(&d_preload, 1));
   return f;
 }
 

@@ -59,10 +59,13 @@
 namespace vsclab {
 
 /// The Jacobians of B::calc_t at (t, x, u) over the coefficients `c`, exact: calc_t on dual
-/// numbers, seeded with one state or input at a time (a column of A and C, or of B and D).
+/// numbers, seeded with one state or input at a time (a column of A and C, or of B and D). With
+/// `params`, indices of coefficients, also the derivatives along each of them, column-major:
+/// ∂f/∂c into `df_dc` (num_states × params.size()), ∂g/∂c into `dg_dc` (ny × params.size()).
 template <class B>
 void dual_jacobians(const typename B::template Coefficients<double>& c, double t, ConstSpan x,
-                    ConstSpan u, std::size_t ny, const BlockJacobians& out) {
+                    ConstSpan u, std::size_t ny, const BlockJacobians& out,
+                    std::span<const std::size_t> params = {}, Span df_dc = {}, Span dg_dc = {}) {
   typename B::template Coefficients<Dual> cd;
   for (std::size_t i = 0; i < c.size(); ++i) cd[i] = Dual(c[i]);
   const std::size_t nx = x.size(), nu = u.size();
@@ -76,6 +79,7 @@ void dual_jacobians(const typename B::template Coefficients<double>& c, double t
   };
   for (std::size_t j = 0; j < nx; ++j) column(xd[j], out.A, out.C, j);
   for (std::size_t j = 0; j < nu; ++j) column(ud[j], out.B, out.D, j);
+  for (std::size_t j = 0; j < params.size(); ++j) column(cd[params[j]], df_dc, dg_dc, j);
 }
 
 template <class Derived, class Interface>
