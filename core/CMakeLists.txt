@@ -7,6 +7,7 @@ add_library(vsclab_core
   src/source.cpp
   src/surface.cpp
   src/controller.cpp
+  src/gain_schedule.cpp
   src/signal_sink.cpp
   src/registry.cpp
   src/saturation.cpp

@@ -9,6 +9,7 @@ add_library(vsclab_studies
   # study files resolved into runs: the TOML layers, [defaults], extends, --set, the schemas
   src/study/builtin.cpp
   src/study/case_layer.cpp
+  src/study/schedule_config.cpp
   src/study/dotted_key.cpp
   src/study/figure_config.cpp
   src/study/key_location.cpp

@@ -36,7 +36,14 @@ void Suboptimal2Vsc::do_sample(const ControllerSample& s, Span m, ConstSpan, Spa
     m[2] = d;
   }
   m[0] = e;
-  u[0] = -p_.V * sgn(e - p_.beta * m[1]);  // eq. (16)
+  // V and beta: the law's own, or their scheduled values now (schedulable_parameters()).
+  const double V = s.gains.empty() ? p_.V : s.gains[0];
+  const double beta = s.gains.empty() ? p_.beta : s.gains[1];
+  u[0] = -V * sgn(e - beta * m[1]);  // eq. (16)
+}
+
+std::vector<SchedulableParameter> Suboptimal2Vsc::schedulable_parameters() const {
+  return {{"V", p_.V}, {"beta", p_.beta}};
 }
 
 std::optional<DescribingFunction> Suboptimal2Vsc::do_describing_function() const {

@@ -37,6 +37,7 @@ class CaseRun {
         w_, m.s.reference, m.recorder->columns().size(), m.recorder->num_aux(),
         static_cast<std::size_t>(m.loop.surface ? m.loop.surface->num_outputs() : 1),
         m.plant_signals);
+    if (!m.schedules.empty()) w_.gains = m.gains0;
   }
   CaseRun(const CaseRun&) = delete;
   CaseRun& operator=(const CaseRun&) = delete;

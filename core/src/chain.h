@@ -32,6 +32,7 @@ struct Link {
 struct Workspace {
   std::vector<double> cmd, ref, y_meas, y_true, y_sensed, fout, act_out, plant_in, memory, row, aux;
   std::vector<double> d_in, d_out, plant_drive, sigma, sigma_true, plant_signals;
+  std::vector<double> gains;  ///< the controller's scheduled parameters now (empty: none)
   std::vector<Link> links;
   const double* act_in = nullptr;   ///< the actuator's input (cmd or the last filter's output)
   const double* plant_u = nullptr;  ///< what the plant reads: plant_in, or plant_drive (+ d_in)

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -42,9 +43,19 @@ void Simulator::Impl::sample_controller(std::int64_t k, double t, double* x,
   // A law on the measurement reads its first num_inputs() channels; a law on σ sees them all.
   const auto n_read = static_cast<std::size_t>(
       controller.input() == ControllerInput::Measurement ? controller.num_inputs() : ny);
-  const ControllerSample cs{t, s.step_s * static_cast<double>(grid.ctrl_every),
-                            ConstSpan(w.y_meas).first(n_read), ConstSpan(w.ref).first(n_read),
-                            w.sigma};
+  for (const ScheduledGain& g : schedules) {  // gain_schedule.h: evaluated at the sample, held
+    const double on = g.signal == kTime ? t
+                      : g.signal == kReference
+                          ? w.ref[0]
+                          : loop.plant->scheduling_signal(static_cast<std::size_t>(g.signal), t);
+    w.gains[g.gain] = loop.controller_schedules[g.schedule].at(on);
+  }
+  const ControllerSample cs{t,
+                            s.step_s * static_cast<double>(grid.ctrl_every),
+                            ConstSpan(w.y_meas).first(n_read),
+                            ConstSpan(w.ref).first(n_read),
+                            w.sigma,
+                            w.gains};
   if (k == 0) controller.reset(cs, w.memory, Span(x + off_c, nc));
   controller.sample(cs, w.memory, ConstSpan(x + off_c, nc), w.cmd);
 }
@@ -104,6 +115,53 @@ void Simulator::Impl::fail_diverged(const double* x, double t, std::int64_t k,
   }
 }
 
+void Simulator::Impl::resolve_schedules() {
+  const Controller& law = *loop.controller;
+  const std::vector<SchedulableParameter> gains = law.schedulable_parameters();
+  const std::vector<PlantOutput> plant_signals = loop.plant->scheduling_signals();
+  const auto allowed_signals = [&] {
+    std::string out = fmt::format("{}, {}", kScheduleOnTime, kScheduleOnReference);
+    for (const PlantOutput& p : plant_signals)
+      out += fmt::format(", {} [{}] (the plant's {})", p.name, p.unit, p.doc);
+    return out;
+  };
+  const auto allowed_gains = [&] {
+    std::string out;
+    for (const SchedulableParameter& g : gains) out += (out.empty() ? "" : ", ") + g.name;
+    return out.empty() ? std::string("none") : out;
+  };
+  for (const SchedulableParameter& g : gains) gains0.push_back(g.value);
+  for (std::size_t i = 0; i < loop.controller_schedules.size(); ++i) {
+    const GainSchedule& sc = loop.controller_schedules[i];
+    const std::string what =
+        fmt::format("controller ({}): the schedule of {}", law.type_name(), sc.parameter);
+    if (const std::string p = sc.problem(); !p.empty())
+      throw ConfigError(fmt::format("{}: {}", what, p));
+    ScheduledGain r{i, 0, 0};
+    const auto g = std::find_if(gains.begin(), gains.end(), [&](const SchedulableParameter& x) {
+      return x.name == sc.parameter;
+    });
+    if (g == gains.end())
+      throw ConfigError(fmt::format("{}: this law's parameters that may follow a schedule: {}",
+                                    what, allowed_gains()));
+    r.gain = static_cast<std::size_t>(g - gains.begin());
+    for (const ScheduledGain& other : schedules)
+      if (other.gain == r.gain) throw ConfigError(fmt::format("{}: given twice", what));
+    const auto ps = std::find_if(plant_signals.begin(), plant_signals.end(),
+                                 [&](const PlantOutput& p) { return p.name == sc.signal; });
+    if (sc.signal == kScheduleOnTime)
+      r.signal = kTime;
+    else if (sc.signal == kScheduleOnReference)
+      r.signal = kReference;
+    else if (ps != plant_signals.end())
+      r.signal = static_cast<int>(ps - plant_signals.begin());
+    else
+      throw ConfigError(fmt::format("{}: unknown signal \"{}\"; the signals of this loop: {}", what,
+                                    sc.signal, allowed_signals()));
+    schedules.push_back(r);
+  }
+}
+
 double Simulator::Impl::default_reach_band() const {
   const double r0 =
       loop.reference.empty() ? s.reference : loop.reference[0]->evaluate(s.t0_s).value;
@@ -124,6 +182,7 @@ Simulator::Simulator(ClosedLoop loop, RunSettings settings) : impl_(std::make_un
   m.plant_signals = m.loop.plant->metric_signal_names().size();
   m.chain = std::make_unique<detail::Chain>(m.loop);
   m.recorder = std::make_unique<detail::Recorder>(m.loop, m.s);
+  m.resolve_schedules();
 }
 
 Simulator::~Simulator() = default;

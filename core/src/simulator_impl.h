@@ -27,6 +27,20 @@ struct Simulator::Impl {
   std::vector<PlantMetric> plant_metrics;
   std::size_t plant_signals = 0;
   int ny = 1;
+  /// A schedule of loop.controller_schedules resolved: the entry of the law's
+  /// schedulable_parameters() it sets, and its signal (kTime, kReference or the index of a
+  /// plant scheduling signal).
+  struct ScheduledGain {
+    std::size_t schedule, gain;
+    int signal;
+  };
+  static constexpr int kTime = -2, kReference = -1;
+  std::vector<ScheduledGain> schedules;
+  std::vector<double> gains0;  ///< the law's own values of its schedulable parameters
+
+  /// Resolves loop.controller_schedules; throws ConfigError for a schedule the law or the
+  /// loop cannot follow.
+  void resolve_schedules();
 
   RunResult run(SignalSink* sink, const std::atomic<bool>* cancel) const;
   /// r(t) of every measured channel, from the reference sources (closed_loop.h).

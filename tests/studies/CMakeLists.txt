@@ -13,7 +13,7 @@ add_executable(linked_twisting ${example_dir}/main.cpp ${example_dir}/twisting.c
 vsclab_warnings(linked_twisting)
 target_link_libraries(linked_twisting PRIVATE vsclab::studies)
 
-vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugins.cpp test_reliability.cpp test_accuracy.cpp
+vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugins.cpp test_reliability.cpp test_schedules.cpp test_accuracy.cpp
   test_sweeps.cpp test_study_loader.cpp test_linked_cli.cpp test_general_loop.cpp test_textbook.cpp
   test_signal_figures.cpp test_tuning.cpp test_ensemble.cpp test_certificate.cpp
   test_specification.cpp test_falsify.cpp test_report_features.cpp)

@@ -202,6 +202,44 @@ const BadStudy kBad[] = {
      "controller = { type = \"smc1\" }\nsensor = { std_dev = [1e-3, 1e-3, 1e-3] }\n",
      "s.toml:7:12: run \"r\", sensor (sensor): std_dev = [0.001, 0.001, 0.001] must have 1 value "
      "(every channel) or 2 (one per plant output); it has 3"},
+    // Gain schedules (gain_schedule.h, schedule_config.h).
+    {"schedule_on_an_unknown_signal",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"double_integrator\" }\n"
+     "controller = { type = \"vsc2\", V = { schedule = \"speed\", knots = [0.0, 1.0], values = "
+     "[1.0, 2.0] } }\n",
+     "s.toml:6:31: run \"r\", controller (vsc2): schedule = \"speed\" is not a signal of this "
+     "loop; "
+     "signals: time [s], reference (channel 0)"},
+    {"schedule_knots_not_increasing",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"double_integrator\" }\n"
+     "controller = { type = \"vsc2\", V = { schedule = \"time\", knots = [0.0, 1.0, 1.0], values "
+     "= [1.0, 2.0, 3.0] } }\n",
+     "s.toml:6:31: run \"r\", controller (vsc2): the schedule of V: knots must be strictly "
+     "increasing: knot 3 = 1 follows knot 2 = 1"},
+    {"schedule_value_out_of_range",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"double_integrator\" }\n"
+     "controller = { type = \"vsc2\", beta = { schedule = \"time\", knots = [0.0, 1.0], values = "
+     "[0.6, 1.2] } }\n",
+     "s.toml:6:94: run \"r\", controller (vsc2): beta.values[2] = 1.2 must be in (0.5, 1)"},
+    {"schedule_of_a_block_on_a_varying_signal",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"double_integrator\" }\n"
+     "controller = { type = \"vsc2\" }\nfilters = [{ type = \"first_order_lag\", tau_s = { "
+     "schedule = \"time\", knots = [0.0, 1.0], values = [0.1, 0.2] } }]\n",
+     "s.toml:7:40: run \"r\", filters[1] (first_order_lag): tau_s follows a schedule on time, "
+     "which varies during the run (0 at t = 0 s, 0.0001 at t = 0.0001 s); a block's parameter "
+     "may follow a schedule only on a signal constant over the run"},
+    {"schedule_of_a_law_that_has_none",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"double_integrator\" }\n"
+     "controller = { type = \"smc1\", K = { schedule = \"time\", knots = [0.0, 1.0], values = "
+     "[1.0, 2.0] } }\n",
+     "s.toml:6:31: run \"r\", controller (smc1): K cannot follow a schedule: the parameters of "
+     "this law that can: none"},
+    {"schedule_of_a_plant_parameter",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"double_integrator\", "
+     "gain = { schedule = \"time\", knots = [0.0, 1.0], values = [1.0, 2.0] } }\ncontroller = { "
+     "type = \"vsc2\" }\n",
+     "s.toml:5:39: run \"r\", plant (double_integrator): gain = {...} must be a number: only the "
+     "parameters of the controller, the filters and the actuator may follow a schedule"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Study, BadStudies, ::testing::ValuesIn(kBad),

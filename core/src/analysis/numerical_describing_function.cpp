@@ -29,7 +29,8 @@ std::complex<double> numerical_describing_function(const Controller& law, double
   auto sample_at = [&](std::int64_t k) {
     const double t = static_cast<double>(k) * T;
     sigma = a * std::sin(omega * t);
-    return ControllerSample{t, T, ConstSpan(&sigma, 1), ConstSpan(&zero, 1), ConstSpan(&sigma, 1)};
+    return ControllerSample{t, T, ConstSpan(&sigma, 1), ConstSpan(&zero, 1), ConstSpan(&sigma, 1),
+                            {}};
   };
   law.reset(sample_at(0), memory, Span());
   const std::int64_t first = static_cast<std::int64_t>(o.settle_periods) * o.samples_per_period;

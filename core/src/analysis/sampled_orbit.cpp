@@ -84,8 +84,12 @@ class SampledLoop {
     Pattern d(sigma.size());
     for (std::int64_t k = 0; k < first + p; ++k) {
       s = sigma[static_cast<std::size_t>(k % p)];
-      const ControllerSample cs{static_cast<double>(k) * T_, T_, ConstSpan(&s, 1),
-                                ConstSpan(&zero, 1), ConstSpan(&s, 1)};
+      const ControllerSample cs{static_cast<double>(k) * T_,
+                                T_,
+                                ConstSpan(&s, 1),
+                                ConstSpan(&zero, 1),
+                                ConstSpan(&s, 1),
+                                {}};
       if (k == 0) law_.reset(cs, memory_, Span());
       law_.sample(cs, memory_, ConstSpan(), Span(&u, 1));
       if (k >= first) d[static_cast<std::size_t>(k - first)] = u - offset_;

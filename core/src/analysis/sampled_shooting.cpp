@@ -30,8 +30,9 @@ SampledMap::SampledMap(const LinearPart& lp, const Controller& law, double offse
 double SampledMap::law(double sigma, VectorXd& memory, std::int64_t k) const {
   const double zero = 0.0;
   double u = 0.0;
-  const ControllerSample cs{static_cast<double>(k) * T_, T_, ConstSpan(&sigma, 1),
-                            ConstSpan(&zero, 1), ConstSpan(&sigma, 1)};
+  const ControllerSample cs{static_cast<double>(k) * T_, T_,
+                            ConstSpan(&sigma, 1),        ConstSpan(&zero, 1),
+                            ConstSpan(&sigma, 1),        {}};
   law_.sample(cs, Span(memory.data(), static_cast<std::size_t>(m_)), ConstSpan(), Span(&u, 1));
   return u - offset_;
 }
@@ -46,8 +47,8 @@ void SampledMap::step(const VectorXd& z, std::int64_t k, VectorXd& next) const {
   next.tail(m_) = z.tail(m_);  // the law updates its memory there in place
   const double zero = 0.0, s = sigma(z);
   double u = 0.0;
-  const ControllerSample cs{static_cast<double>(k) * T_, T_, ConstSpan(&s, 1), ConstSpan(&zero, 1),
-                            ConstSpan(&s, 1)};
+  const ControllerSample cs{
+      static_cast<double>(k) * T_, T_, ConstSpan(&s, 1), ConstSpan(&zero, 1), ConstSpan(&s, 1), {}};
   law_.sample(cs, Span(next.data() + n_, static_cast<std::size_t>(m_)), ConstSpan(), Span(&u, 1));
   next.head(n_).noalias() = phi_ * z.head(n_);
   next.head(n_) += gamma_ * (u - offset_);
@@ -86,7 +87,7 @@ VectorXd SampledMap::start(double a) const {
   VectorXd z = VectorXd::Zero(size());
   z.head(n_) = C_.transpose() * (a / C_.squaredNorm());
   const double zero = 0.0;
-  const ControllerSample cs{0.0, T_, ConstSpan(&a, 1), ConstSpan(&zero, 1), ConstSpan(&a, 1)};
+  const ControllerSample cs{0.0, T_, ConstSpan(&a, 1), ConstSpan(&zero, 1), ConstSpan(&a, 1), {}};
   VectorXd memory = VectorXd::Zero(m_);
   law_.reset(cs, Span(memory.data(), static_cast<std::size_t>(m_)), Span());
   z.tail(m_) = memory;

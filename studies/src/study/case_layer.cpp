@@ -26,14 +26,45 @@ void assign_param(toml::table& t, const std::string& key, const ParamValue& v) {
       v);
 }
 
+namespace {
+/// Whether `t` sets single entries of `a` by number from 1 ({ "2" = 750.0 }: a schedule's
+/// value set by the run key "controller.V.values.2", schedule_config.h).
+bool numbers_entries_of(const toml::table& t, const toml::array& a) {
+  for (auto&& [k, v] : t) {
+    const std::string s(k.str());
+    if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) return false;
+    const unsigned long i = std::stoul(s);
+    if (i < 1 || i > a.size()) return false;
+  }
+  return true;
+}
+}  // namespace
+
 void merge_into(toml::table& into, const toml::table& from) {
   for (auto&& [k, v] : from) {
     toml::table* sub = into.get_as<toml::table>(k.str());
-    if (sub && v.is_table())
+    toml::array* list = into.get_as<toml::array>(k.str());
+    if (sub && v.is_table()) {
       merge_into(*sub, *v.as_table());
-    else
+    } else if (list && v.is_table() && numbers_entries_of(*v.as_table(), *list)) {
+      for (auto&& [i, e] : *v.as_table())
+        list->replace(
+            list->begin() + static_cast<std::ptrdiff_t>(std::stoul(std::string(i.str())) - 1), e);
+    } else {
       into.insert_or_assign(k.str(), v);
+    }
   }
+}
+
+toml::table schedule_table(const GainSchedule& s) {
+  toml::array knots, values;
+  for (double x : s.knots) knots.push_back(x);
+  for (double x : s.values) values.push_back(x);
+  toml::table t;
+  t.insert("schedule", s.signal);
+  t.insert("knots", std::move(knots));
+  t.insert("values", std::move(values));
+  return t;
 }
 
 void CaseLayer::set(const std::string& key, const toml::node& value) {
@@ -57,8 +88,8 @@ toml::table CaseLayer::filter_chain(const RunConfig& run) const {
     toml::table t;
     t.insert("type", f.type);
     for (const auto& [k, v] : f.params) assign_param(t, k, v);
-    if (auto set = filters_.find(i + 1); set != filters_.end())
-      for (auto&& [k, v] : set->second) t.insert_or_assign(k, v);
+    for (const auto& [k, s] : f.schedules) t.insert_or_assign(k, schedule_table(s));
+    if (auto set = filters_.find(i + 1); set != filters_.end()) merge_into(t, set->second);
     chain.push_back(std::move(t));
   }
   toml::table out;

@@ -47,9 +47,13 @@ class CaseLayer {
   std::map<std::size_t, toml::table> filters_;  ///< per filter number, the keys set in it
 };
 
-/// Merges `from` into `into`: sub-tables key by key, any other value replacing the one there
+/// Merges `from` into `into`: sub-tables key by key, a table of numbered entries ({ "2" = x })
+/// into an array entry by entry (from 1), any other value replacing the one there
 /// (a generated layer written into a run's table: tuned.toml, a falsification's worst.toml).
 void merge_into(toml::table& into, const toml::table& from);
+
+/// A gain schedule as its table { schedule, knots, values } (schedule_config.h).
+toml::table schedule_table(const GainSchedule& s);
 
 /// Sets a parameter value at `key` of a TOML table (a list of reals as an array).
 void assign_param(toml::table& t, const std::string& key, const ParamValue& v);

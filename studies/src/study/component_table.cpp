@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "study/schedule_config.h"
 #include "study/toml_reader.h"
 #include "vsclab/core/error.h"
 
@@ -57,6 +58,18 @@ void read_keys(const Layer& l, const toml::table& t, const std::vector<SchemaPar
       for (const ParamSpec& s : *p.specs)
         if (!spec && s.name == key) part = &p, spec = &s;
     if (!spec) unknown_key(loc, context, key, allowed_keys(parts, skip));
+    if (const toml::table* st = node.as_table(); st && spec->type == ParamType::Real) {
+      if (!part->schedules)
+        throw ConfigError(fmt::format(
+            "{}: {}: {} = {} must be a number: only the parameters of the controller, the "
+            "filters and the actuator may follow a schedule",
+            loc, context, key, node_text(node)));
+      read_schedule(l, *st, *spec, part->component, context, part->into->schedules[key]);
+      part->into->params.erase(key);
+      part->into->locations[key] = loc;
+      continue;
+    }
+    part->into->schedules.erase(key);  // a number in a higher layer replaces a schedule
     const ParamValue raw = to_param(node, loc, context, key);
     try {
       ParamValue v = spec->coerce(raw, part->component);
@@ -117,7 +130,9 @@ ComponentConfig merge_component(const std::vector<LayerTable>& tables, const Cat
     const auto& specs = component_specs(catalog, kind.registry, type, type_loc, context);
     std::vector<SchemaPart> parts;
     if (slot) parts.push_back({&ControllerSlotParams::schema().specs(), slot, slot->type});
-    parts.push_back({&specs, &into, type});
+    const bool schedules = kind.registry == ComponentRegistry::Controller ||
+                           kind.registry == ComponentRegistry::Actuator;
+    parts.push_back({&specs, &into, type, schedules});
     for (const LayerTable* lt : group)
       read_keys(*lt->layer, *lt->table, parts, skipped, fmt::format("{} ({})", context, type));
     return specs;
@@ -150,6 +165,7 @@ ComponentConfig merge_component(const std::vector<LayerTable>& tables, const Cat
   const auto& specs = read_group(c);
   if (c.table_location.empty()) c.table_location = type_loc;
   c.effective = effective_params(specs, c.params);
+  finish_schedules(c, fmt::format("{} ({})", context, type));
   return c;
 }
 

@@ -26,6 +26,9 @@ struct SchemaPart {
   const std::vector<ParamSpec>* specs;
   ComponentConfig* into;
   std::string component;  ///< names the component in ParamSpec::coerce
+  /// Whether a real key may be a gain schedule (schedule_config.h): the controller's, the
+  /// filters' and the actuator's.
+  bool schedules = false;
 };
 
 /// Reads each key of `t` (except `skip`, read elsewhere) into the part whose schema has it; a

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+#include <optional>
 #include <utility>
 
 #include "study/key_location.h"
@@ -57,29 +60,124 @@ std::vector<std::shared_ptr<const Source>> build_sources(const RunConfig& rc,
   return out;
 }
 
+/// The signals a run's gain schedules may follow (gain_schedule.h), as functions of time: the
+/// time, the reference of channel 0 and the plant's scheduling signals.
+class ScheduleSignals {
+ public:
+  ScheduleSignals(const RunConfig& rc, const ClosedLoop& loop)
+      : rc_(rc), loop_(loop), plant_(loop.plant->scheduling_signals()) {}
+
+  /// The value of `signal` at t; a ConfigError at `loc` for a signal the loop does not know.
+  double at(const std::string& signal, double t, const std::string& loc,
+            const std::string& context) const {
+    if (signal == kScheduleOnTime) return t;
+    if (signal == kScheduleOnReference)
+      return loop_.reference.empty() ? rc_.settings.reference
+                                     : loop_.reference[0]->evaluate(t).value;
+    for (std::size_t i = 0; i < plant_.size(); ++i)
+      if (plant_[i].name == signal) return loop_.plant->scheduling_signal(i, t);
+    std::string known =
+        fmt::format("{} [s], {} (channel 0)", kScheduleOnTime, kScheduleOnReference);
+    for (const PlantOutput& p : plant_)
+      known += fmt::format(", {} [{}] ({} of the plant {})", p.name, p.unit, p.doc,
+                           loop_.plant->type_name());
+    throw ConfigError(
+        fmt::format("{}: {}: schedule = \"{}\" is not a signal of this loop; "
+                    "signals: {}",
+                    loc, context, signal, known));
+  }
+
+  /// Where `signal` first differs from its value at t0 on the run's step grid, or none.
+  std::optional<double> varies(const std::string& signal, const std::string& loc,
+                               const std::string& context) const {
+    const RunSettings& s = rc_.settings;
+    const double v0 = at(signal, s.t0_s, loc, context);
+    const auto steps = static_cast<std::int64_t>(std::llround((s.t_end_s - s.t0_s) / s.step_s));
+    for (std::int64_t k = 1; k <= steps; ++k) {
+      const double t = s.t0_s + static_cast<double>(k) * s.step_s;
+      if (at(signal, t, loc, context) != v0) return t;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  const RunConfig& rc_;
+  const ClosedLoop& loop_;
+  std::vector<PlantOutput> plant_;
+};
+
+/// `c`'s parameters with each scheduled key at its schedule's value at the start of the run.
+/// A block's (`block`) schedule must follow a signal constant over the run: its coefficients
+/// are fixed for a run.
+ParamMap scheduled_params(const RunConfig& rc, const ComponentConfig& c, std::string_view part,
+                          const ScheduleSignals& signals, bool block) {
+  ParamMap out = c.params;
+  const std::string context = part_context(rc, part, c.type);
+  for (const auto& [key, sc] : c.schedules) {
+    const std::string& loc = c.locations.at(key);
+    const double v0 = signals.at(sc.signal, rc.settings.t0_s, loc, context);
+    if (block)
+      if (const std::optional<double> t = signals.varies(sc.signal, loc, context))
+        throw ConfigError(fmt::format(
+            "{}: {}: {} follows a schedule on {}, which varies during the run ({} at t = {} s, "
+            "{} at t = {} s); a block's parameter may follow a schedule only on a signal "
+            "constant over the run (the controller's follow theirs at every sample)",
+            loc, context, key, sc.signal, v0, rc.settings.t0_s,
+            signals.at(sc.signal, *t, loc, context), *t));
+    out[key] = sc.at(v0);
+  }
+  return out;
+}
+
+/// The controller's schedules for the simulator, each refused at its key unless the law lets
+/// that parameter follow a schedule.
+std::vector<GainSchedule> controller_schedules(const RunConfig& rc, const Controller& law) {
+  std::vector<GainSchedule> out;
+  const std::vector<SchedulableParameter> allowed = law.schedulable_parameters();
+  for (const auto& [key, sc] : rc.controller.schedules) {
+    const bool ok = std::any_of(allowed.begin(), allowed.end(),
+                                [&](const SchedulableParameter& p) { return p.name == key; });
+    if (!ok) {
+      std::string names;
+      for (const SchedulableParameter& p : allowed) names += (names.empty() ? "" : ", ") + p.name;
+      throw ConfigError(fmt::format(
+          "{}: {}: {} cannot follow a schedule: the parameters of this law that can: {}",
+          rc.controller.locations.at(key), part_context(rc, "controller", rc.controller.type), key,
+          names.empty() ? "none" : names));
+    }
+    out.push_back(sc);
+  }
+  return out;
+}
+
 }  // namespace
 
 ClosedLoop build_loop(const RunConfig& rc, const Catalog& catalog) {
   ClosedLoop loop;
   loop.plant = build_part(rc, rc.plant, "plant", rc.plant.type,
                           [&] { return catalog.plants.create(rc.plant.type, rc.plant.params); });
-  loop.actuator = build_part(rc, rc.actuator, "actuator", rc.actuator.type, [&] {
-    return catalog.actuators.create(rc.actuator.type, rc.actuator.params);
-  });
+  loop.reference = build_sources(rc, rc.reference, catalog);
+  const ScheduleSignals signals(rc, loop);
+  // The schedules' errors name their keys: read outside build_part, which names the run.
+  const ParamMap actuator = scheduled_params(rc, rc.actuator, "actuator", signals, true);
+  loop.actuator = build_part(rc, rc.actuator, "actuator", rc.actuator.type,
+                             [&] { return catalog.actuators.create(rc.actuator.type, actuator); });
   for (std::size_t i = 0; i < rc.filters.size(); ++i) {
     const ComponentConfig& f = rc.filters[i];
-    loop.filters.push_back(build_part(rc, f, fmt::format("filters[{}]", i + 1), f.type,
-                                      [&] { return catalog.filters.create(f.type, f.params); }));
+    const std::string part = fmt::format("filters[{}]", i + 1);
+    const ParamMap params = scheduled_params(rc, f, part, signals, true);
+    loop.filters.push_back(
+        build_part(rc, f, part, f.type, [&] { return catalog.filters.create(f.type, params); }));
   }
-  loop.controller = build_part(rc, rc.controller, "controller", rc.controller.type, [&] {
-    return catalog.controllers.create(rc.controller.type, rc.controller.params);
-  });
+  const ParamMap law = scheduled_params(rc, rc.controller, "controller", signals, false);
+  loop.controller = build_part(rc, rc.controller, "controller", rc.controller.type,
+                               [&] { return catalog.controllers.create(rc.controller.type, law); });
+  loop.controller_schedules = controller_schedules(rc, *loop.controller);
   loop.controller_slot = rc.controller_slot;
   if (!rc.surface.type.empty())
     loop.surface = build_part(rc, rc.surface, "controller.surface", rc.surface.type, [&] {
       return catalog.surfaces.create(rc.surface.type, rc.surface.params);
     });
-  loop.reference = build_sources(rc, rc.reference, catalog);
   loop.input_disturbance = build_sources(rc, rc.input_disturbance, catalog);
   loop.output_disturbance = build_sources(rc, rc.output_disturbance, catalog);
   loop.saturation = build_part(rc, rc.saturation_config, "saturation", "saturation",

@@ -6,6 +6,7 @@
 
 #include "study/component_table.h"
 #include "study/key_location.h"
+#include "study/schedule_config.h"
 #include "study/source_resolver.h"
 #include "study/toml_reader.h"
 #include "vsclab/core/error.h"
@@ -86,8 +87,9 @@ ComponentConfig read_filter(const Layer& l, const toml::node& n, const std::stri
   c.type = TableReader(l, t, context).str("type", true);
   const auto& specs =
       component_specs(catalog, ComponentRegistry::Filter, c.type, l.where(t), context);
-  read_keys(l, t, {{&specs, &c, c.type}}, {"type"}, fmt::format("{} ({})", context, c.type));
+  read_keys(l, t, {{&specs, &c, c.type, true}}, {"type"}, fmt::format("{} ({})", context, c.type));
   c.effective = effective_params(specs, c.params);
+  finish_schedules(c, fmt::format("{} ({})", context, c.type));
   return c;
 }
 

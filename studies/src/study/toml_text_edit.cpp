@@ -137,6 +137,19 @@ void TomlTextEdit::set(const toml::table& table, const std::vector<std::string>&
           {offset(child->source().begin), offset(child->source().end), toml_text(value)});
       return;
     }
+    if (arr && i + 2 == path.size() && !path[i + 1].empty() &&
+        path[i + 1].find_first_not_of("0123456789") == std::string::npos) {
+      // An entry of an array by number from 1 (a schedule's value, "V.values.2").
+      const std::size_t n = std::stoul(path[i + 1]);
+      if (n < 1 || n > arr->size())
+        throw std::invalid_argument(
+            fmt::format("TomlTextEdit::set: \"{}\" has no entry {}", path[i], path[i + 1]));
+      const toml::node& entry = *arr->get(n - 1);
+      if (toml_text(entry) != toml_text(value))
+        edits_.push_back(
+            {offset(entry.source().begin), offset(entry.source().end), toml_text(value)});
+      return;
+    }
     if (!sub)
       throw std::invalid_argument(fmt::format("TomlTextEdit::set: \"{}\" is not a table", path[i]));
     from_section.push_back(path[i]);

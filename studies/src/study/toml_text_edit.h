@@ -32,6 +32,7 @@ class TomlTextEdit {
   /// inline table that holds the path's first missing part (`{ type = "vsc2", V = 2.5 }`), or a
   /// line `a.b = v` below the header of the standard table that does. An array of tables with
   /// headers ([[run.filters]]) set to an array of as many tables is set element by element.
+  /// A path that ends in an array and a number from 1 ("V", "values", "2") sets that entry.
   void set(const toml::table& table, const std::vector<std::string>& path, const toml::node& value);
 
   /// The text with every edit.

@@ -115,7 +115,7 @@ GeneratedRun make_case(const SweepTable& s, std::size_t c, BaseRuns& bases,
   for (std::size_t r = 0; r < sc.random.size(); ++r) {
     RandomParam p = sc.random[r];
     p.base_value = base_values[b][r];
-    const double v = draw_random(p, sc.seed, sc.name, sc.common_random_numbers ? d : c);
+    const double v = draw_random(p, sc.seed, sc.stream_name(), sc.common_random_numbers ? d : c);
     if (p.dist == "integers") {
       const auto i = static_cast<std::int64_t>(v);
       layer.set(p.key, toml::value<std::int64_t>(i));

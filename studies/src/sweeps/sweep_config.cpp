@@ -223,6 +223,12 @@ void read_header(const StudyFile& file, const toml::table& t, SweepConfig& sc) {
   sc.allow_failures = get.flag("allow_failures", sc.allow_failures);
   sc.signals = get.flag("signals", sc.signals);
   sc.common_random_numbers = get.flag("common_random_numbers", sc.common_random_numbers);
+  sc.streams = get.str("streams", false, sc.name);  // stream_name()
+  if (!safe_file_name(sc.streams))
+    throw ConfigError(fmt::format(
+        "{}: {}: streams = \"{}\" must be a sweep-like name: non-empty, without '/', '\\', '.' "
+        "or spaces",
+        get.loc(get.node("streams")), ctx, sc.streams));
   sc.stats = get.strs("stats", false);
   if (const toml::node* sd = t.get("seed")) {
     if (!sd->as_integer() || sd->as_integer()->get() < 0)
@@ -240,7 +246,7 @@ SweepTable read_sweep_table(const StudyFile& file, const toml::table& t) {
   const Layer& root = file.root();
   check_keys(root, t, "[[sweep]]",
              {"name", "base", "bases", "grid", "random", "draws", "common_random_numbers",
-              "signals", "select", "stats", "allow_failures", "seed"});
+              "streams", "signals", "select", "stats", "allow_failures", "seed"});
   SweepTable s;
   SweepConfig& sc = s.config;
   sc.name = TableReader(root, t, "[[sweep]]").str("name", true);

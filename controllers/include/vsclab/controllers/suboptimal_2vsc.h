@@ -46,6 +46,8 @@ class Suboptimal2Vsc final : public Controller {
   explicit Suboptimal2Vsc(const Params& p = {});
   const Params& params() const { return p_; }
   std::vector<std::string> memory_names() const override { return {"e_prev", "e_M", "last_sign"}; }
+  /// V and beta may follow a gain schedule (gain_schedule.h).
+  std::vector<SchedulableParameter> schedulable_parameters() const override;
 
  private:
   void do_reset(const ControllerSample& first, Span memory, Span x) const override;

@@ -9,6 +9,7 @@
 #include "vsclab/core/actuator.h"
 #include "vsclab/core/controller.h"
 #include "vsclab/core/filter.h"
+#include "vsclab/core/gain_schedule.h"
 #include "vsclab/core/params.h"
 #include "vsclab/core/plant.h"
 #include "vsclab/core/saturation.h"
@@ -44,6 +45,9 @@ struct ClosedLoop {
   std::vector<std::shared_ptr<const Filter>> filters;
   std::shared_ptr<const Controller> controller;
   ControllerSlotParams controller_slot;  ///< how the controller is sampled
+  /// Schedules of the controller's parameters (gain_schedule.h), each on one of its
+  /// schedulable_parameters(), at most one per parameter; none: the law's own values.
+  std::vector<GainSchedule> controller_schedules;
   /// The slot's sliding variable (surface.h); null: σ = y_m,0 − r_0. Only for a controller
   /// that acts on σ (ControllerInput::SlidingVariable).
   std::shared_ptr<const Surface> surface;

@@ -27,6 +27,16 @@ struct ControllerSample {
   ConstSpan measured;     ///< measured outputs (the sensor's), one per plant output
   ConstSpan reference;    ///< the reference, one entry per measured channel
   ConstSpan sigma;        ///< the slot's sliding variable σ = S(measured, reference) (surface.h)
+  /// The values now of the law's schedulable parameters (schedulable_parameters(), in that
+  /// order) when the loop schedules one of them (gain_schedule.h); empty otherwise: the law
+  /// then uses its own.
+  ConstSpan gains;
+};
+
+/// A parameter a law lets follow a gain schedule during a run, with the law's own value.
+struct SchedulableParameter {
+  std::string name;  ///< the parameter's key in the law's schema ("V")
+  double value;      ///< the value the law was built with
 };
 
 /// What a law reads: the measurement (its first num_inputs() channels, and the reference of
@@ -69,6 +79,10 @@ class Controller {
     assert(static_cast<int>(x.size()) == num_states_ && static_cast<int>(dx.size()) == num_states_);
     do_derivatives(t, x, measured, reference, u, dx);
   }
+  /// The parameters that may follow a gain schedule during a run (gain_schedule.h): the law
+  /// reads their current values from ControllerSample::gains when it is not empty. Default:
+  /// none (a schedule on such a law is refused).
+  virtual std::vector<SchedulableParameter> schedulable_parameters() const { return {}; }
   virtual std::vector<std::string> memory_names() const;
   virtual std::vector<std::string> state_names() const;
   /// The law's describing function N(a, ω) (describing_function.h), for the frequency-domain

@@ -32,6 +32,13 @@ class Plant : public ContinuousBlock {
   /// The outputs, one per channel (size num_outputs()): `vsclab describe` lists them and the
   /// messages about measured channels name them. Default: y_0, y_1, ... with no unit.
   virtual std::vector<PlantOutput> outputs() const;
+  /// The signals a gain schedule may follow (gain_schedule.h) besides the time and the
+  /// reference: exogenous signals of the plant, functions of time alone that it knows before
+  /// a run (the pantograph's train speed). Their `PlantOutput` names, units and docs. Default:
+  /// none.
+  virtual std::vector<PlantOutput> scheduling_signals() const { return {}; }
+  /// The value at time t of scheduling signal `i` (an index into scheduling_signals()).
+  virtual double scheduling_signal(std::size_t i, double t) const;
   /// The signals the plant's metrics are computed from (default: none).
   virtual std::vector<std::string> metric_signal_names() const { return {}; }
   /// The plant's own metrics, in output order after the generic ones (default: none).

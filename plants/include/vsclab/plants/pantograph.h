@@ -80,6 +80,13 @@ class Pantograph final : public FusedBlock<Pantograph, Plant> {
   std::vector<PlantOutput> outputs() const override {
     return {{"lambda", "N", "contact force, eq. (4)"}};
   }
+  /// The train speed, what a gain schedule may follow (gain_schedule.h).
+  std::vector<PlantOutput> scheduling_signals() const override {
+    return {{"speed", "m/s", "train speed (v_max_m_s after the ramp t_ramp_s)"}};
+  }
+  double scheduling_signal(std::size_t i, double t) const override {
+    return i == 0 ? speed_m_s(t) : Plant::scheduling_signal(i, t);
+  }
 
   double speed_m_s(double t) const;
   double position_m(double t) const;

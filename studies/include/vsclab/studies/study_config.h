@@ -25,7 +25,13 @@ namespace vsclab {
 struct ComponentConfig {
   std::string type;
   ParamMap params;  ///< only the keys given by the user
-  /// Every parameter with its effective value (defaults filled in), for the summary.
+  /// The real parameters given as a gain schedule (gain_schedule.h), by key: a table
+  /// { schedule = "<signal>", knots = [...], values = [...] } in place of a number. Their
+  /// `params` entry holds the schedule's value at the start of the run once the loop is built.
+  std::map<std::string, GainSchedule> schedules;
+  /// Every parameter with its effective value (defaults filled in), for the summary. A
+  /// scheduled key holds the schedule in words, and each of its values is "<key>.values.<i>"
+  /// (i from 1): the run key "controller.V.values.2" of a sweep or a design variable.
   ParamMap effective;
   /// Where each key was set ("file:line:col", "--set ..." or a sweep case), and the table
   /// itself, for messages.
@@ -160,6 +166,11 @@ struct SweepConfig {
   bool allow_failures = false;     ///< failed cases do not make the study fail (exit 0)
   bool signals = true;             ///< false: cases write no CSV (only the sweep table)
   bool common_random_numbers = true;
+  /// The name its random streams are keyed by: `streams`, by default the sweep's own name. Two
+  /// sweeps with the same streams, seed and random keys draw the same scenarios, whatever their
+  /// bases (two designs compared on the same plants).
+  std::string streams;
+  const std::string& stream_name() const { return streams.empty() ? name : streams; }
   /// The root of the sweep's random draws: its own `seed` key if it has one (own_seed), else
   /// [study] seed. A validation set is the training sweep's definition with another seed.
   std::uint64_t seed = 0;

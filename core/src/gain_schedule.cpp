@@ -1,0 +1,38 @@
+#include "vsclab/core/gain_schedule.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
+namespace vsclab {
+
+double GainSchedule::at(double s) const {
+  if (s <= knots.front()) return values.front();
+  if (s >= knots.back()) return values.back();
+  // The interval [s_i, s_{i+1}) holding s: upper_bound gives the first knot above s.
+  const auto hi = static_cast<std::size_t>(
+      std::distance(knots.begin(), std::upper_bound(knots.begin(), knots.end(), s)));
+  const std::size_t lo = hi - 1;
+  const double w = (s - knots[lo]) / (knots[hi] - knots[lo]);
+  return values[lo] + (values[hi] - values[lo]) * w;
+}
+
+std::string GainSchedule::problem() const {
+  if (knots.size() < 2)
+    return fmt::format("has {} knot(s); a schedule needs at least two", knots.size());
+  if (values.size() != knots.size())
+    return fmt::format("has {} knots and {} values; give one value per knot", knots.size(),
+                       values.size());
+  for (std::size_t i = 0; i < knots.size(); ++i) {
+    if (!std::isfinite(knots[i])) return fmt::format("knot {} is {}", i + 1, knots[i]);
+    if (!std::isfinite(values[i])) return fmt::format("value {} is {}", i + 1, values[i]);
+    if (i > 0 && !(knots[i] > knots[i - 1]))
+      return fmt::format("knots must be strictly increasing: knot {} = {} follows knot {} = {}",
+                         i + 1, knots[i], i, knots[i - 1]);
+  }
+  return "";
+}
+
+}  // namespace vsclab
