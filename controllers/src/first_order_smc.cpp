@@ -27,7 +27,12 @@ FirstOrderSmc::FirstOrderSmc(const Params& p)
 void FirstOrderSmc::do_sample(const ControllerSample& s, Span, ConstSpan, Span u) const {
   const double sigma = s.sigma[0];
   const double sw = p_.phi > 0.0 ? std::clamp(sigma / p_.phi, -1.0, 1.0) : sgn(sigma);
-  u[0] = p_.u0 - p_.K * sw;
+  const double K = s.gains.empty() ? p_.K : s.gains[0];  // or its scheduled value now
+  u[0] = p_.u0 - K * sw;
+}
+
+std::vector<SchedulableParameter> FirstOrderSmc::schedulable_parameters() const {
+  return {{"K", p_.K}};
 }
 
 std::optional<DescribingFunction> FirstOrderSmc::do_describing_function() const {

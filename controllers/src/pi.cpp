@@ -33,13 +33,20 @@ Pi::Pi(const Params& p) : Controller(kName, 1, 1, 1, 0), p_(p) {
 void Pi::do_reset(const ControllerSample&, Span m, Span) const { m[0] = 0.0; }
 
 void Pi::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
+  // kp and ki: the law's own, or their scheduled values now (schedulable_parameters()).
+  const double kp = s.gains.empty() ? p_.kp : s.gains[0];
+  const double ki = s.gains.empty() ? p_.ki : s.gains[1];
   const double err = s.reference[0] - s.measured[0];
-  const double raw = p_.u0 + p_.kp * err + m[0];
+  const double raw = p_.u0 + kp * err + m[0];
   const double out = std::clamp(raw, p_.u_min, p_.u_max);
   const bool pushing_further =
-      (raw > p_.u_max && p_.ki * err > 0.0) || (raw < p_.u_min && p_.ki * err < 0.0);
-  if (!(clamping_ && pushing_further)) m[0] += p_.ki * s.period_s * err;
+      (raw > p_.u_max && ki * err > 0.0) || (raw < p_.u_min && ki * err < 0.0);
+  if (!(clamping_ && pushing_further)) m[0] += ki * s.period_s * err;
   u[0] = out;
+}
+
+std::vector<SchedulableParameter> Pi::schedulable_parameters() const {
+  return {{"kp", p_.kp}, {"ki", p_.ki}};
 }
 
 namespace builtin {

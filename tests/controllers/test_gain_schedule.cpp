@@ -8,6 +8,7 @@
 
 #include "../core/sim_support.h"
 #include "vsclab/controllers/first_order_smc.h"
+#include "vsclab/controllers/passive.h"
 #include "vsclab/controllers/suboptimal_2vsc.h"
 #include "vsclab/core/actuators/ideal_gain.h"
 #include "vsclab/core/gain_schedule.h"
@@ -133,7 +134,10 @@ TEST(GainSchedule, TheSimulatorRefusesWhatTheLawOrTheLoopCannotFollow) {
   loop.controller_schedules = {table("V", "time", {1.0, 0.0}, {1.0, 2.0})};
   EXPECT_TRUE(has(config_error_message([&] { Simulator(loop, rs); }), "strictly increasing"));
   loop.controller = std::make_shared<FirstOrderSmc>(FirstOrderSmcParams{});
-  loop.controller_schedules = {table("K", "time", {0.0, 1.0}, {1.0, 2.0})};
+  loop.controller_schedules = {table("phi", "time", {0.0, 1.0}, {1.0, 2.0})};
+  EXPECT_TRUE(has(config_error_message([&] { Simulator(loop, rs); }), "may follow a schedule: K"));
+  loop.controller = std::make_shared<Passive>(PassiveParams{});
+  loop.controller_schedules = {table("u0", "time", {0.0, 1.0}, {1.0, 2.0})};
   EXPECT_TRUE(
       has(config_error_message([&] { Simulator(loop, rs); }), "may follow a schedule: none"));
 }

@@ -230,9 +230,9 @@ const BadStudy kBad[] = {
      "may follow a schedule only on a signal constant over the run"},
     {"schedule_of_a_law_that_has_none",
      "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"double_integrator\" }\n"
-     "controller = { type = \"smc1\", K = { schedule = \"time\", knots = [0.0, 1.0], values = "
+     "controller = { type = \"passive\", u0 = { schedule = \"time\", knots = [0.0, 1.0], values = "
      "[1.0, 2.0] } }\n",
-     "s.toml:6:31: run \"r\", controller (smc1): K cannot follow a schedule: the parameters of "
+     "s.toml:6:34: run \"r\", controller (passive): u0 cannot follow a schedule: the parameters of "
      "this law that can: none"},
     {"schedule_of_a_plant_parameter",
      "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"double_integrator\", "

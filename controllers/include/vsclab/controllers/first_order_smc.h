@@ -38,6 +38,8 @@ class FirstOrderSmc final : public Controller {
   static constexpr const char* kName = "smc1";
   explicit FirstOrderSmc(const Params& p = {});
   const Params& params() const { return p_; }
+  /// K may follow a gain schedule (gain_schedule.h).
+  std::vector<SchedulableParameter> schedulable_parameters() const override;
 
  private:
   void do_reset(const ControllerSample&, Span, Span) const override {}

@@ -33,6 +33,8 @@ class Pi final : public Controller {
   explicit Pi(const Params& p = {});
   const Params& params() const { return p_; }
   std::vector<std::string> memory_names() const override { return {"integral"}; }
+  /// kp and ki may follow a gain schedule (gain_schedule.h).
+  std::vector<SchedulableParameter> schedulable_parameters() const override;
 
  private:
   void do_reset(const ControllerSample& first, Span memory, Span x) const override;
