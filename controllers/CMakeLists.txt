@@ -7,6 +7,7 @@ target_include_directories(vsclab_controllers PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vsclab_controllers PUBLIC vsclab::core PRIVATE fmt::fmt)
 vsclab_precompile_headers(vsclab_controllers)
+vsclab_lane_units(vsclab_controllers src)
 
 # One line per controller: the file defines vsclab::builtin::register_<name>(Catalog&).
 vsclab_component(vsclab_controllers vsc2 src/suboptimal_2vsc.cpp)

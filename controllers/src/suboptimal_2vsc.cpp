@@ -19,6 +19,7 @@ const ParamSchema<Suboptimal2VscParams>& Suboptimal2VscParams::schema() {
 Suboptimal2Vsc::Suboptimal2Vsc(const Params& p)
     : Controller(kName, 1, 1, 3, 0, ControllerInput::SlidingVariable), p_(p) {
   Params::schema().validate(p_);
+  c_ = make_coefficients<kCoefficients>(at<kV>(p_.V), at<kBeta>(p_.beta));
 }
 
 void Suboptimal2Vsc::do_reset(const ControllerSample& first, Span m, Span) const {
@@ -29,17 +30,25 @@ void Suboptimal2Vsc::do_reset(const ControllerSample& first, Span m, Span) const
 }
 
 void Suboptimal2Vsc::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
-  const double e = s.sigma[0];
-  const double d = sgn(e - m[0]);
-  if (d != 0.0) {
-    if (m[2] != 0.0 && d != m[2]) m[1] = m[0];  // e_{k-1} was an extremum
-    m[2] = d;
+  sample_t<double>(c_, s.gains.empty() ? nullptr : s.gains.data(), s.sigma.data(), m.data(),
+                   u.data());
+}
+
+std::unique_ptr<const LaneController> Suboptimal2Vsc::do_make_lanes(
+    std::span<const Controller* const> lanes, LaneArch arch) const {
+  if constexpr (VSCLAB_HAVE_LANES) {
+    std::vector<const Suboptimal2Vsc*> typed;
+    for (const Controller* c : lanes) {
+      const auto* law = dynamic_cast<const Suboptimal2Vsc*>(c);
+      if (!law) return nullptr;
+      typed.push_back(law);
+    }
+    const std::span<const Suboptimal2Vsc* const> all(typed);
+    if (arch == LaneArch::Avx2) return make_lane_controller<Suboptimal2Vsc, LaneArch::Avx2>(all);
+    if (arch == LaneArch::Avx512)
+      return make_lane_controller<Suboptimal2Vsc, LaneArch::Avx512>(all);
   }
-  m[0] = e;
-  // V and beta: the law's own, or their scheduled values now (schedulable_parameters()).
-  const double V = s.gains.empty() ? p_.V : s.gains[0];
-  const double beta = s.gains.empty() ? p_.beta : s.gains[1];
-  u[0] = -V * sgn(e - beta * m[1]);  // eq. (16)
+  return nullptr;
 }
 
 std::vector<SchedulableParameter> Suboptimal2Vsc::schedulable_parameters() const {

@@ -49,6 +49,11 @@ class CaseRun {
   /// Step k at time t, with w.y_true the plant output at (t, x): the references, the output
   /// disturbance, the sensor's due channels and, when due, the controller's sample (w.cmd).
   void measure_and_sample(std::int64_t k, double t, double* x) {
+    if (measure(k, t)) m_.sample_controller(k, t, x, w_);
+  }
+  /// The output disturbance and the sensor's due channels of step k (the first part of
+  /// measure_and_sample()); true when the controller samples at this step.
+  bool measure(std::int64_t k, double t) {
     const bool sample_ctrl = to_ctrl_-- == 0;
     if (sample_ctrl) to_ctrl_ = m_.grid.ctrl_every - 1;
     if (d_out_) m_.sense(t, w_);
@@ -58,7 +63,7 @@ class CaseRun {
       if (clocks_[c].tick(k, j))
         w_.y_meas[c] = m_.loop.sensor.measure(static_cast<int>(c), j, sensed[c]);
     }
-    if (sample_ctrl) m_.sample_controller(k, t, x, w_);
+    return sample_ctrl;
   }
   /// The references at t (w.ref), first in each step.
   void fill_reference(double t) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "case_run.h"
 #include "chain.h"
 #include "ensemble_setup.h"
 #include "vsclab/core/closed_loop.h"
@@ -25,6 +26,25 @@ std::unique_ptr<const LaneBlock> lanes_of(const std::vector<const Simulator*>& c
   std::vector<const ContinuousBlock*> blocks;
   for (const Simulator* c : cases) blocks.push_back(get(c->loop()));
   return blocks[0]->make_lanes(blocks, arch);
+}
+
+/// The lane sample of the cases' laws (EnsembleSetup::controller), or null.
+std::unique_ptr<const LaneController> lane_law(const std::vector<const Simulator*>& cases,
+                                               LaneArch arch, int& n_gains) {
+  const Simulator& first = *cases[0];
+  const Controller& law = *first.loop().controller;
+  if (law.num_states() != 0 || law.input() != ControllerInput::SlidingVariable) return nullptr;
+  const bool scheduled = !detail::CaseRun::impl_of(first).schedules.empty();
+  std::vector<const Controller*> laws;
+  for (const Simulator* c : cases) {
+    if (c->loop().controller_slot.sample_period_s != first.loop().controller_slot.sample_period_s ||
+        c->loop().controller->type_name() != law.type_name() ||
+        detail::CaseRun::impl_of(*c).schedules.empty() == scheduled)
+      return nullptr;
+    laws.push_back(c->loop().controller.get());
+  }
+  n_gains = scheduled ? static_cast<int>(law.schedulable_parameters().size()) : 0;
+  return law.make_lanes(laws, arch);
 }
 
 }  // namespace
@@ -65,6 +85,9 @@ std::unique_ptr<const Ensemble> Ensemble::make(std::span<const Simulator* const>
   s.actuator = lanes_of(s.cases, arch, [](const ClosedLoop& l) { return l.actuator.get(); });
   s.plant = lanes_of(s.cases, arch, [](const ClosedLoop& l) { return l.plant.get(); });
   if (!s.actuator || !s.plant) return nullptr;
+  s.controller = lane_law(s.cases, arch, s.n_gains);
+  s.n_sigma = loop.controller->num_inputs();
+  s.n_memory = loop.controller->memory_size();
   const detail::Chain chain(loop);
   s.n_states = chain.num_states();
   s.off_actuator = chain.actuator_offset();

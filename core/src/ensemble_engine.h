@@ -6,7 +6,8 @@
 ///
 /// Each step does what Simulator::run does (simulator.cpp), in the same order, for W cases:
 /// the plant output on the lanes; per lane, the case's references, sensor and controller sample
-/// (LaneCase, baseline code); the step's first stage on the lanes; per lane, the metrics; then
+/// (LaneCase, baseline code; or one lane sample of the laws, LaneController, when their type has
+/// one); the step's first stage on the lanes; per lane, the metrics; then
 /// the stepper's remaining stages on the lanes. The steppers are the scalar path's
 /// (odeint_steppers.h: odeint's euler, midpoint and runge_kutta4) over the lane arrays with
 /// LaneAlgebra (lane_algebra.h), and the divergence check is the scalar path's
@@ -63,6 +64,7 @@ class LaneEnsemble final : public Ensemble {
     steppers::Midpoint<LaneState, Algebra> midpoint;
     steppers::Rk4<LaneState, Algebra> rk4;
     std::vector<double> cmd, fout, act, pin, pdrive, y;
+    std::vector<double> sigma, memory, gains;  ///< the lane sample's σ, memory and gains
     std::vector<double> xs;       ///< lane l's stacked state at [l * n, (l + 1) * n): what it reads
     std::vector<double> xc, dxc;  ///< one lane's controller states and their derivatives
     double* lane_state(std::size_t l, std::size_t n) { return xs.data() + l * n; }
@@ -79,6 +81,10 @@ class LaneEnsemble final : public Ensemble {
     for (std::size_t i = 0; i < n; ++i) xl[i] = r.x[i * W + l];
   }
   void check_divergence(double t, std::int64_t k, Run& r) const;
+  /// The references, sensor and controller sample of step k in every active lane: each lane's
+  /// own law, or one lane sample of them all (s_.controller) after the first step.
+  void begin_step(std::int64_t k, double t, Run& r) const;
+  void lane_sample(std::int64_t k, Run& r) const;
 
   EnsembleSetup s_;
   LaneArch arch_;
@@ -162,6 +168,52 @@ void LaneEnsemble<Batch>::check_divergence(double t, std::int64_t k, Run& r) con
 }
 
 template <class Batch>
+void LaneEnsemble<Batch>::begin_step(std::int64_t k, double t, Run& r) const {
+  const std::size_t n = z(s_.n_states), off_c = z(s_.off_controller), nc = z(s_.n_controller);
+  bool due = false;
+  for (std::size_t l = 0; l < W; ++l) {
+    if (!r.active[l]) continue;
+    LaneCase& c = *r.cases[l];
+    for (std::size_t i = 0; i < z(s_.n_y); ++i) c.y_true()[i] = r.y[i * W + l];
+    gather_state(r, l);
+    double* xl = r.lane_state(l, n);
+    if (!s_.controller) {
+      c.begin_step(k, t, xl);
+    } else if ((due = c.measure(k, t))) {
+      if (k == 0)
+        c.sample(k, t, xl);  // the law's reset from its first sample, then that sample
+      else
+        c.controller_inputs(t);
+    }
+    // The controller's first sample sets its states in the stacked state.
+    for (std::size_t i = 0; i < nc; ++i) r.x[(off_c + i) * W + l] = xl[off_c + i];
+    for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cmd[i * W + l] = c.cmd()[i];
+  }
+  if (due) lane_sample(k, r);  // every lane samples at the same steps (one period)
+}
+
+template <class Batch>
+void LaneEnsemble<Batch>::lane_sample(std::int64_t k, Run& r) const {
+  const std::size_t nm = z(s_.n_memory), ns = z(s_.n_sigma), ng = z(s_.n_gains);
+  for (std::size_t l = 0; l < W; ++l) {
+    if (!r.active[l]) continue;
+    LaneCase& c = *r.cases[l];
+    if (k == 0) {  // the memory each lane's law set at its first sample
+      for (std::size_t i = 0; i < nm; ++i) r.memory[i * W + l] = c.memory()[i];
+      continue;
+    }
+    for (std::size_t i = 0; i < ns; ++i) r.sigma[i * W + l] = c.sigma()[i];
+    for (std::size_t i = 0; i < ng; ++i) r.gains[i * W + l] = c.gains()[i];
+  }
+  if (k == 0) return;
+  s_.controller->sample(r.sigma.data(), r.memory.data(), ng > 0 ? r.gains.data() : nullptr,
+                        r.cmd.data());
+  for (std::size_t l = 0; l < W; ++l)
+    if (r.active[l])
+      for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cases[l]->command()[i] = r.cmd[i * W + l];
+}
+
+template <class Batch>
 std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel) const {
   const std::size_t n = z(s_.n_states);
   Run r;
@@ -175,6 +227,9 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
   r.y.assign(z(s_.n_y) * W, 0.0);
   r.xs.assign(n * W, 0.0);
   r.xc.assign(z(s_.n_controller), 0.0);
+  r.sigma.assign(z(s_.n_sigma) * W, 0.0);
+  r.memory.assign(z(s_.n_memory) * W, 0.0);
+  r.gains.assign(z(s_.n_gains) * W, 0.0);
   r.dxc.assign(z(s_.n_controller), 0.0);
   r.active.fill(true);
   for (std::size_t l = 0; l < W; ++l) {
@@ -182,22 +237,11 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
     r.cases[l]->initial_state(xl);
     for (std::size_t i = 0; i < n; ++i) r.x[i * W + l] = xl[i];
   }
-  const std::size_t off_c = z(s_.off_controller), nc = z(s_.n_controller);
   for (std::int64_t k = 0;; ++k) {
     const double t = s_.t0 + static_cast<double>(k) * s_.h;
     // The plant output (no direct feedthrough: the plant input is not read).
     s_.plant->evaluate(t, r.x.data(), r.pin.data(), r.y.data(), nullptr);
-    for (std::size_t l = 0; l < W; ++l) {
-      if (!r.active[l]) continue;
-      LaneCase& c = *r.cases[l];
-      for (std::size_t i = 0; i < z(s_.n_y); ++i) c.y_true()[i] = r.y[i * W + l];
-      gather_state(r, l);
-      double* xl = r.lane_state(l, n);
-      c.begin_step(k, t, xl);
-      // The controller's first sample sets its states in the stacked state.
-      for (std::size_t i = 0; i < nc; ++i) r.x[(off_c + i) * W + l] = xl[off_c + i];
-      for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cmd[i * W + l] = c.cmd()[i];
-    }
+    begin_step(k, t, r);
     derivatives(t, r.x.data(), r.k1.data(), r);  // the first stage, with the new commands
     bool any = false;
     for (std::size_t l = 0; l < W; ++l) {

@@ -20,6 +20,11 @@ struct EnsembleSetup {
   std::size_t real = 0;                 ///< how many are real
   std::vector<std::unique_ptr<const LaneBlock>> filters;
   std::unique_ptr<const LaneBlock> actuator, plant;
+  /// The laws' lane sample, or null: each lane's law sampled on its own. Only for laws without
+  /// continuous states, sampled with the same period in every lane; `n_gains` scheduled values
+  /// per lane (0: no lane has a schedule).
+  std::unique_ptr<const LaneController> controller;
+  int n_sigma = 0, n_memory = 0, n_gains = 0;
   // The layout (every case's Chain: [plant | actuator | filter 1 … n | controller]) and sizes.
   int n_states = 0, off_actuator = 0, off_controller = 0, n_controller = 0;
   std::vector<int> off_filters, filter_outputs;

@@ -20,6 +20,27 @@ void LaneCase::begin_step(std::int64_t k, double t, double* x) {
   run_->measure_and_sample(k, t, x);
 }
 
+bool LaneCase::measure(std::int64_t k, double t) {
+  run_->fill_reference(t);
+  return run_->measure(k, t);
+}
+
+void LaneCase::sample(std::int64_t k, double t, double* x) {
+  run_->simulator().sample_controller(k, t, x, run_->workspace());
+}
+
+void LaneCase::controller_inputs(double t) {
+  run_->simulator().controller_inputs(t, run_->workspace());
+}
+
+const double* LaneCase::sigma() const { return run_->workspace().sigma.data(); }
+const double* LaneCase::gains() const {
+  const auto& g = run_->workspace().gains;
+  return g.empty() ? nullptr : g.data();
+}
+double* LaneCase::memory() { return run_->workspace().memory.data(); }
+double* LaneCase::command() { return run_->workspace().cmd.data(); }
+
 void LaneCase::account(std::int64_t k, double t, const double* x) { run_->account(k, t, x); }
 
 void LaneCase::disturb_input(double t) {

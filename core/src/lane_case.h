@@ -38,6 +38,18 @@ class LaneCase {
   void initial_state(double* x) const;
   /// Step k at t with y_true() set: references, output disturbance, sensor, controller sample.
   void begin_step(std::int64_t k, double t, double* x);
+  /// begin_step() without the controller's sample: true when it is due at step k. Then either
+  /// sample() samples the case's own law, or controller_inputs() prepares what a lane sample
+  /// of the laws (LaneController) reads: sigma() and gains().
+  bool measure(std::int64_t k, double t);
+  void sample(std::int64_t k, double t, double* x);
+  void controller_inputs(double t);
+  const double* sigma() const;
+  /// The scheduled parameters' values now (null when the case has no schedule).
+  const double* gains() const;
+  /// The law's memory and held command, which a lane sample reads and writes back.
+  double* memory();
+  double* command();
   /// After the step's first stage: σ, the plant's metric signals, the metrics of step k.
   void account(std::int64_t k, double t, const double* x);
   /// plant_drive = plant_in + d_in(t) (the loop has an input disturbance).

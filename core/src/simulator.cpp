@@ -35,14 +35,8 @@ void Simulator::Impl::sense(double t, detail::Workspace& w) const {
   }
 }
 
-void Simulator::Impl::sample_controller(std::int64_t k, double t, double* x,
-                                        detail::Workspace& w) const {
-  const Controller& controller = *loop.controller;
-  const int nc = controller.num_states(), off_c = chain->controller_offset();
+void Simulator::Impl::controller_inputs(double t, detail::Workspace& w) const {
   sliding_variable(w.y_meas, w, w.sigma);
-  // A law on the measurement reads its first num_inputs() channels; a law on σ sees them all.
-  const auto n_read = static_cast<std::size_t>(
-      controller.input() == ControllerInput::Measurement ? controller.num_inputs() : ny);
   for (const ScheduledGain& g : schedules) {  // gain_schedule.h: evaluated at the sample, held
     const double on = g.signal == kTime ? t
                       : g.signal == kReference
@@ -50,6 +44,16 @@ void Simulator::Impl::sample_controller(std::int64_t k, double t, double* x,
                           : loop.plant->scheduling_signal(static_cast<std::size_t>(g.signal), t);
     w.gains[g.gain] = loop.controller_schedules[g.schedule].at(on);
   }
+}
+
+void Simulator::Impl::sample_controller(std::int64_t k, double t, double* x,
+                                        detail::Workspace& w) const {
+  const Controller& controller = *loop.controller;
+  const int nc = controller.num_states(), off_c = chain->controller_offset();
+  controller_inputs(t, w);
+  // A law on the measurement reads its first num_inputs() channels; a law on σ sees them all.
+  const auto n_read = static_cast<std::size_t>(
+      controller.input() == ControllerInput::Measurement ? controller.num_inputs() : ny);
   const ControllerSample cs{t,
                             s.step_s * static_cast<double>(grid.ctrl_every),
                             ConstSpan(w.y_meas).first(n_read),

@@ -54,7 +54,10 @@ struct Simulator::Impl {
     else
       sigma[0] = y[0] - w.ref[0];
   }
-  /// The controller's sample at step k of time t.
+  /// What the controller's sample at time t reads besides the measurement: σ (w.sigma) and
+  /// the scheduled parameters' values (w.gains).
+  void controller_inputs(double t, detail::Workspace& w) const;
+  /// The controller's sample at step k of time t (controller_inputs() first).
   void sample_controller(std::int64_t k, double t, double* x, detail::Workspace& w) const;
   /// The end of a run whose step from t produced a NaN or a state beyond divergence_limit.
   void fail_diverged(const double* x, double t, std::int64_t k, RunResult& res) const;

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -104,6 +106,82 @@ TEST(coreLanes, EveryLaneGivesItsBlocksOwnBits) {
     EXPECT_EQ(check_registry(cat.plants, arch), 3);     // pantograph, msd, double integrator
     EXPECT_EQ(check_registry(cat.actuators, arch), 2);  // ideal_gain, second_order
     EXPECT_EQ(check_registry(cat.filters, arch), 2);    // integrator, first_order_lag
+  }
+}
+
+/// The bits of a double (a NaN equals itself).
+std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+
+/// Samples W laws of every law of the catalog with a lane sample through it and one by one, over
+/// a sequence of sliding variables with exact repeats (zero differences), sign changes, a zero
+/// and a NaN, without and with scheduled gains (each lane's law's own values, scaled per step);
+/// returns how many laws had a lane sample.
+int check_laws(const Registry<Controller>& reg, LaneArch arch) {
+  const int W = lane_width(arch);
+  const auto w = static_cast<std::size_t>(W);
+  int with_lanes = 0;
+  for (const auto& [name, e] : reg.entries()) {
+    std::vector<std::unique_ptr<const Controller>> owned;
+    std::vector<const Controller*> laws;
+    for (int l = 0; l < W; ++l) {
+      owned.push_back(reg.create(name, lane_params(e.params, l)));
+      laws.push_back(owned.back().get());
+    }
+    const auto lc = laws[0]->make_lanes(laws, arch);
+    if (!lc) continue;
+    ++with_lanes;
+    const auto ni = static_cast<std::size_t>(laws[0]->num_inputs());
+    const auto nm = static_cast<std::size_t>(laws[0]->memory_size());
+    const auto no = static_cast<std::size_t>(laws[0]->num_outputs());
+    const std::size_t ng = laws[0]->schedulable_parameters().size();
+    for (const bool scheduled : {false, true}) {
+      std::vector<double> sigma(ni * w), memory(nm * w), gains(ng * w), u(no * w);
+      std::vector<std::vector<double>> own_memory(w, std::vector<double>(nm));
+      for (std::size_t l = 0; l < w; ++l) {  // each lane's memory from its law's reset
+        std::vector<double> s0(ni, 0.25 * static_cast<double>(l + 1)), zero(ni, 0.0);
+        const ControllerSample first{0.0, 1e-3, zero, zero, s0, {}};
+        std::vector<double> x;
+        laws[l]->reset(first, own_memory[l], x);
+        for (std::size_t i = 0; i < nm; ++i) memory[i * w + l] = own_memory[l][i];
+      }
+      const std::vector<double> noise = pseudo_random(64 * w, scheduled ? 11 : 5);
+      for (std::size_t k = 0; k < 64; ++k) {
+        for (std::size_t l = 0; l < w; ++l) {
+          double v = noise[k * w + l] * (k % 7 == 3 ? 0.0 : 1.0);
+          if (k % 5 == 2 && k > 0) v = sigma[l];  // an exact repeat: a zero difference
+          if (k == 40) v = std::nan("");
+          for (std::size_t i = 0; i < ni; ++i) sigma[i * w + l] = v;
+          const auto own = laws[l]->schedulable_parameters();
+          for (std::size_t i = 0; i < ng; ++i)
+            gains[i * w + l] = own[i].value * (1.0 + 0.01 * static_cast<double>(k % 3));
+        }
+        lc->sample(sigma.data(), memory.data(), scheduled ? gains.data() : nullptr, u.data());
+        for (std::size_t l = 0; l < w; ++l) {
+          std::vector<double> sl(ni), gl(ng), ul(no), zero(ni, 0.0), x;
+          for (std::size_t i = 0; i < ni; ++i) sl[i] = sigma[i * w + l];
+          for (std::size_t i = 0; i < ng; ++i) gl[i] = gains[i * w + l];
+          const ControllerSample cs{0.0,  1e-3, zero,
+                                    zero, sl,   scheduled ? ConstSpan(gl) : ConstSpan()};
+          laws[l]->sample(cs, own_memory[l], x, ul);
+          for (std::size_t i = 0; i < no; ++i)
+            EXPECT_EQ(bits(u[i * w + l]), bits(ul[i])) << name << " lane " << l << " step " << k;
+          for (std::size_t i = 0; i < nm; ++i)
+            EXPECT_EQ(bits(memory[i * w + l]), bits(own_memory[l][i]))
+                << name << " lane " << l << " step " << k << " memory " << i;
+        }
+      }
+    }
+  }
+  return with_lanes;
+}
+
+TEST(coreLanes, EveryLaneGivesItsLawsOwnSample) {
+  const Catalog cat = make_builtin_catalog();
+  const auto all = archs();
+  if (all.empty()) GTEST_SKIP() << "this CPU has no AVX2: every case runs in the scalar path";
+  for (LaneArch arch : all) {
+    SCOPED_TRACE(to_string(arch));
+    EXPECT_EQ(check_laws(cat.controllers, arch), 1);  // vsc2
   }
 }
 

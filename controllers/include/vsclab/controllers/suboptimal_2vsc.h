@@ -26,7 +26,14 @@
 ///   N(a) = (4V/(πa)) e^{jψ} = (4V/(πa)) (√(1 − β²) + jβ),
 /// independent of ω. With the sampled first-difference detection the extremum is seen one sample
 /// late, which delays the switching to −V by about one sample period.
+///
+/// The sample is written once, sample_t<T> over its coefficients (V, β), for one case (T =
+/// double) and for W lanes of the ensemble (T a SIMD batch, lanes.h), the branches of the
+/// extremum detection as selects.
 
+#include <array>
+
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/controller.h"
 #include "vsclab/core/params.h"
 
@@ -49,11 +56,38 @@ class Suboptimal2Vsc final : public Controller {
   /// V and beta may follow a gain schedule (gain_schedule.h).
   std::vector<SchedulableParameter> schedulable_parameters() const override;
 
+  // The lane path (lanes.h): one sample for one case and for W lanes.
+  static constexpr bool kLanes = true;
+  enum : std::size_t { kV, kBeta, kCoefficients };
+  template <class T>
+  using Coefficients = std::array<T, kCoefficients>;
+  const Coefficients<double>& coefficients() const { return c_; }
+  /// Eq. (16) with the first-difference extremum detection (above) on memory m = [e_prev, e_M,
+  /// last_sign]: `gains` (V, β now, when scheduled) or null for the coefficients'.
+  template <class T>
+  static void sample_t(const Coefficients<T>& c, const T* gains, const T* sigma, T* m, T* u) {
+    using Ops = lane::Ops<T>;
+    const T zero(0.0);
+    const T e = sigma[0];
+    const T d = Ops::sgn(e - m[0]);
+    const auto nonzero = d != zero;
+    // A non-zero difference of the other sign than the last one: e_{k-1} was an extremum.
+    m[1] = Ops::select(nonzero & (m[2] != zero) & (d != m[2]), m[0], m[1]);
+    m[2] = Ops::select(nonzero, d, m[2]);
+    m[0] = e;
+    const T V = gains ? gains[0] : c[kV];
+    const T beta = gains ? gains[1] : c[kBeta];
+    u[0] = -V * Ops::sgn(e - beta * m[1]);  // eq. (16)
+  }
+
  private:
+  std::unique_ptr<const LaneController> do_make_lanes(std::span<const Controller* const> lanes,
+                                                      LaneArch arch) const override;
   void do_reset(const ControllerSample& first, Span memory, Span x) const override;
   void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
   std::optional<DescribingFunction> do_describing_function() const override;
   Params p_;
+  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

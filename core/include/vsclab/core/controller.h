@@ -11,11 +11,14 @@
 ///    measurement and the command held, e.g. a high-gain observer.
 
 #include <cassert>
+#include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "vsclab/core/describing_function.h"
+#include "vsclab/core/lanes.h"
 #include "vsclab/core/span.h"
 
 namespace vsclab {
@@ -83,6 +86,13 @@ class Controller {
   /// reads their current values from ControllerSample::gains when it is not empty. Default:
   /// none (a schedule on such a law is refused).
   virtual std::vector<SchedulableParameter> schedulable_parameters() const { return {}; }
+  /// The sample of `lanes` — W laws of this one's type, this one among them — side by side for
+  /// the ensemble (lanes.h), or null when the type has no lane path for `arch` or the lanes
+  /// cannot share one. Default: null (each lane's law is sampled on its own).
+  std::unique_ptr<const LaneController> make_lanes(std::span<const Controller* const> lanes,
+                                                   LaneArch arch) const {
+    return do_make_lanes(lanes, arch);
+  }
   virtual std::vector<std::string> memory_names() const;
   virtual std::vector<std::string> state_names() const;
   /// The law's describing function N(a, ω) (describing_function.h), for the frequency-domain
@@ -100,6 +110,10 @@ class Controller {
   virtual void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const = 0;
   virtual void do_derivatives(double, ConstSpan, ConstSpan, ConstSpan, ConstSpan, Span dx) const;
   virtual std::optional<DescribingFunction> do_describing_function() const { return std::nullopt; }
+  virtual std::unique_ptr<const LaneController> do_make_lanes(std::span<const Controller* const>,
+                                                              LaneArch) const {
+    return nullptr;
+  }
 
   std::string type_name_;
   int num_inputs_, num_outputs_, memory_size_, num_states_;

@@ -51,6 +51,11 @@ struct Ops<xsimd::batch<double, A>> {
     return map(x, [](double a) { return std::sin(a); });
   }
   static B sqrt(const B& x) { return xsimd::sqrt(x); }  // correctly rounded, as std::sqrt
+  /// sgn of sign.h on each lane: 1, −1, or 0 (for 0 and NaN).
+  static B sgn(const B& v) {
+    const B zero(0.0);
+    return xsimd::select(v > zero, B(1.0), xsimd::select(v < zero, B(-1.0), zero));
+  }
   template <class F>
   static B map(const B& x, F&& f) {
     alignas(B::arch_type::alignment()) std::array<double, B::size> v;
@@ -106,6 +111,51 @@ class LaneBlockImpl final : public LaneBlock {
 template <class B, LaneArch Arch>
 std::unique_ptr<const LaneBlock> make_lane_block(std::span<const B* const> lanes) {
   return std::make_unique<LaneBlockImpl<B, typename LaneBatch<Arch>::type>>(lanes);
+}
+
+/// The lanes of a law type C (C::kLanes): its coefficients gathered into batches at
+/// construction; sample() loads the lane arrays, runs C::sample_t on them and stores the
+/// command and the memory.
+template <class C, class Batch>
+class LaneControllerImpl final : public LaneController {
+ public:
+  static constexpr std::size_t kMaxSignals = 16;
+  explicit LaneControllerImpl(std::span<const C* const> lanes)
+      : ni_(n(lanes[0]->num_inputs())),
+        nm_(n(lanes[0]->memory_size())),
+        no_(n(lanes[0]->num_outputs())),
+        ng_(lanes[0]->schedulable_parameters().size()) {
+    if (lanes.size() != Batch::size || ni_ > kMaxSignals || nm_ > kMaxSignals ||
+        no_ > kMaxSignals || ng_ > kMaxSignals)
+      throw std::logic_error("LaneControllerImpl: wrong lane count or too many signals");
+    for (std::size_t i = 0; i < c_.size(); ++i) {
+      alignas(Batch::arch_type::alignment()) std::array<double, Batch::size> v;
+      for (std::size_t l = 0; l < Batch::size; ++l) v[l] = lanes[l]->coefficients()[i];
+      c_[i] = Batch::load_aligned(v.data());
+    }
+  }
+
+  void sample(const double* sigma, double* memory, const double* gains, double* u) const override {
+    constexpr std::size_t W = Batch::size;
+    std::array<Batch, kMaxSignals> sb, mb, gb, ub;
+    for (std::size_t i = 0; i < ni_; ++i) sb[i] = Batch::load_unaligned(sigma + i * W);
+    for (std::size_t i = 0; i < nm_; ++i) mb[i] = Batch::load_unaligned(memory + i * W);
+    if (gains)
+      for (std::size_t i = 0; i < ng_; ++i) gb[i] = Batch::load_unaligned(gains + i * W);
+    C::sample_t(c_, gains ? gb.data() : nullptr, sb.data(), mb.data(), ub.data());
+    for (std::size_t i = 0; i < nm_; ++i) mb[i].store_unaligned(memory + i * W);
+    for (std::size_t i = 0; i < no_; ++i) ub[i].store_unaligned(u + i * W);
+  }
+
+ private:
+  static std::size_t n(int v) { return static_cast<std::size_t>(v); }
+  typename C::template Coefficients<Batch> c_;
+  std::size_t ni_, nm_, no_, ng_;
+};
+
+template <class C, LaneArch Arch>
+std::unique_ptr<const LaneController> make_lane_controller(std::span<const C* const> lanes) {
+  return std::make_unique<LaneControllerImpl<C, typename LaneBatch<Arch>::type>>(lanes);
 }
 
 }  // namespace vsclab

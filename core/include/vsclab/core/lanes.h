@@ -21,6 +21,7 @@
 namespace vsclab {
 
 class ContinuousBlock;
+class Controller;
 
 /// The instruction set of the lane path, chosen at run time.
 enum class LaneArch {
@@ -53,6 +54,24 @@ class LaneBlock {
 template <class B, LaneArch Arch>
 std::unique_ptr<const LaneBlock> make_lane_block(std::span<const B* const> lanes);
 
+/// The sample of one law for W lanes (a law on the sliding variable, ControllerInput::
+/// SlidingVariable): the same command and memory update as its sample(), lane by lane, to the
+/// bit. The ensemble samples the lanes' laws through it when every lane has one of that type
+/// (Controller::make_lanes); otherwise each lane's law is sampled on its own.
+class LaneController {
+ public:
+  virtual ~LaneController() = default;
+  /// sigma, memory, gains, u: lane arrays of num_inputs, memory_size, the law's schedulable
+  /// parameters (their values now; null when no lane has a schedule) and num_outputs values.
+  virtual void sample(const double* sigma, double* memory, const double* gains,
+                      double* u) const = 0;
+};
+
+/// The lane sample of `lanes` (W laws of type C, C::kLanes) for `arch`: defined in
+/// lane_batch.h and explicitly instantiated in the per-architecture unit of C's library.
+template <class C, LaneArch Arch>
+std::unique_ptr<const LaneController> make_lane_controller(std::span<const C* const> lanes);
+
 namespace lane {
 
 /// What a block's calc_t<T> needs beyond arithmetic, for T = double here; the per-architecture
@@ -63,6 +82,8 @@ struct Ops;
 template <>
 struct Ops<double> {
   static double select(bool m, double a, double b) { return m ? a : b; }
+  /// sgn of sign.h: 1, −1, or 0 (for 0 and NaN).
+  static double sgn(double v) { return static_cast<double>((v > 0.0) - (v < 0.0)); }
   /// Elementary functions: std's, per lane for a batch (the same bits), with their derivatives
   /// on dual numbers (dual.h).
   static double cos(double x) { return std::cos(x); }
