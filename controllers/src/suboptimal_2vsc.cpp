@@ -35,19 +35,19 @@ void Suboptimal2Vsc::do_sample(const ControllerSample& s, Span m, ConstSpan, Spa
 }
 
 std::unique_ptr<const LaneController> Suboptimal2Vsc::do_make_lanes(
-    std::span<const Controller* const> lanes, LaneArch arch) const {
-  if constexpr (VSCLAB_HAVE_LANES) {
-    std::vector<const Suboptimal2Vsc*> typed;
-    for (const Controller* c : lanes) {
-      const auto* law = dynamic_cast<const Suboptimal2Vsc*>(c);
-      if (!law) return nullptr;
-      typed.push_back(law);
-    }
-    const std::span<const Suboptimal2Vsc* const> all(typed);
-    if (arch == LaneArch::Avx2) return make_lane_controller<Suboptimal2Vsc, LaneArch::Avx2>(all);
-    if (arch == LaneArch::Avx512)
-      return make_lane_controller<Suboptimal2Vsc, LaneArch::Avx512>(all);
+    [[maybe_unused]] std::span<const Controller* const> lanes,
+    [[maybe_unused]] LaneArch arch) const {
+#if VSCLAB_HAVE_LANES  // the lane units are compiled only then (vsclab_lane_units)
+  std::vector<const Suboptimal2Vsc*> typed;
+  for (const Controller* c : lanes) {
+    const auto* law = dynamic_cast<const Suboptimal2Vsc*>(c);
+    if (!law) return nullptr;
+    typed.push_back(law);
   }
+  const std::span<const Suboptimal2Vsc* const> all(typed);
+  if (arch == LaneArch::Avx2) return make_lane_controller<Suboptimal2Vsc, LaneArch::Avx2>(all);
+  if (arch == LaneArch::Avx512) return make_lane_controller<Suboptimal2Vsc, LaneArch::Avx512>(all);
+#endif
   return nullptr;
 }
 
