@@ -134,6 +134,8 @@ foreach(dir core plants controllers studies)
   install(DIRECTORY ${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(FILES cmake/VsclabComponents.cmake DESTINATION ${VSCLAB_INSTALL_CMAKEDIR})
+# The build tree is a package too (export() below): the same functions beside its config.
+configure_file(cmake/VsclabComponents.cmake ${PROJECT_BINARY_DIR}/VsclabComponents.cmake COPYONLY)
 install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(EXPORT vsclabTargets NAMESPACE vsclab:: DESTINATION ${VSCLAB_INSTALL_CMAKEDIR})
 export(EXPORT vsclabTargets NAMESPACE vsclab:: FILE ${PROJECT_BINARY_DIR}/vsclabTargets.cmake)

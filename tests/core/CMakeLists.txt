@@ -41,6 +41,7 @@ vsclab_test(test_analysis
   ${PROJECT_SOURCE_DIR}/examples/custom_controller/twisting.cpp
 )
 vsclab_precompile_headers(test_analysis GTEST EIGEN)
+vsclab_lane_units(test_analysis ${PROJECT_SOURCE_DIR}/examples/custom_controller)
 # The first-return map's finite differences integrate the loop with the test's own RK4 on Eigen
 # vectors: that is where its time goes, so where the tests' code is built at -O0 (CI's
 # sanitizer build) this file is built at -O1, without the precompiled header (compiled at the

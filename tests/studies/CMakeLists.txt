@@ -12,6 +12,12 @@ set(example_dir ${PROJECT_SOURCE_DIR}/examples/custom_controller)
 add_executable(linked_twisting ${example_dir}/main.cpp ${example_dir}/twisting.cpp)
 vsclab_warnings(linked_twisting)
 target_link_libraries(linked_twisting PRIVATE vsclab::studies)
+vsclab_lane_units(linked_twisting ${example_dir})
+# The example's law as a plug-in with its lane sample (test_plugins.cpp: lanes and scalar give
+# the same bits).
+add_library(twisting_plugin MODULE ${example_dir}/twisting.cpp)
+target_link_libraries(twisting_plugin PRIVATE vsclab::core)
+vsclab_lane_units(twisting_plugin ${example_dir})
 
 vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugins.cpp test_reliability.cpp test_schedules.cpp test_accuracy.cpp
   test_sweeps.cpp test_study_loader.cpp test_linked_cli.cpp test_general_loop.cpp test_textbook.cpp
@@ -23,10 +29,11 @@ vsclab_precompile_headers(test_studies GTEST)
 vsclab_test(test_analyze test_analyze.cpp)
 target_link_libraries(test_analyze PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(test_analyze vsclab)
-add_dependencies(test_studies vsclab linked_twisting good_plugin clash_plugin old_version_plugin no_entry_library)
+add_dependencies(test_studies vsclab linked_twisting twisting_plugin good_plugin clash_plugin old_version_plugin no_entry_library)
 target_compile_definitions(test_studies PRIVATE
   LINKED_CLI="$<TARGET_FILE:linked_twisting>"
   GOOD_PLUGIN="$<TARGET_FILE:good_plugin>"
+  TWISTING_PLUGIN="$<TARGET_FILE:twisting_plugin>"
   CLASH_PLUGIN="$<TARGET_FILE:clash_plugin>"
   OLD_VERSION_PLUGIN="$<TARGET_FILE:old_version_plugin>"
   NO_ENTRY_LIBRARY="$<TARGET_FILE:no_entry_library>")

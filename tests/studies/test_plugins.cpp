@@ -9,10 +9,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cli_support.h"
+#include "vsclab/core/controller.h"
 #include "vsclab/core/error.h"
+#include "vsclab/core/lanes.h"
 #include "vsclab/core/plugin.h"
 #include "vsclab/studies/builtin.h"
 
@@ -70,6 +75,57 @@ TEST(Plugins, ValidPluginIsFirstClass) {
           " --no-plots --quiet");
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_TRUE(fs::exists(dir / "ob" / "summary.json"));
+  fs::remove_all(dir);
+}
+
+/// A sweep of `law` (a controller table's inline keys) on the mass-spring-damper over 8 random
+/// masses, without signals (so in lanes by default), through `plugin`: its sweep table.
+std::string sweep_table(const std::string& plugin, const std::string& law, const fs::path& dir,
+                        bool lanes) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "s.toml")
+      << "[study]\nname = \"s\"\nseed = 3\n[[run]]\nname = \"r\"\nt_end_s = 0.5\nstep_s = 1e-4\n"
+         "reference = 0.01\nplant = { type = \"mass_spring_damper\" }\nactuator = { type = "
+         "\"ideal_gain\" }\ncontroller = { "
+      << law
+      << " }\n[[sweep]]\nname = \"w\"\nbase = \"r\"\ndraws = 8\nsignals = false\n"
+         "[sweep.random]\n\"plant.mass_kg\" = { uniform_rel = 0.3 }\n";
+  const fs::path out = dir / (lanes ? "lanes" : "scalar");
+  const Result r = cli("--plugin " + plugin + " sweep " + (dir / "s.toml").string() + " --out " +
+                       out.string() + " --no-plots --quiet -j 1" + (lanes ? "" : " --no-ensemble"));
+  EXPECT_EQ(r.code, 0) << r.out;
+  return vsclab_test::slurp(out / "sweep_w.csv");
+}
+
+TEST(Plugins, APluginsLawRunsInLanesWithItsScalarBitsAndOneWithoutLanesInTheScalarPath) {
+  // The example's twisting law has a lane sample (examples/custom_controller/twisting.h);
+  // the good plug-in's constant law has none.
+  vsclab::Catalog c = vsclab::make_builtin_catalog();
+  vsclab::load_plugin(TWISTING_PLUGIN, c);
+  vsclab::load_plugin(GOOD_PLUGIN, c);
+  const vsclab::LaneArch arch = vsclab::best_lane_arch();
+  if (arch != vsclab::LaneArch::Scalar) {
+    for (const char* name : {"twisting", "test_constant"}) {
+      std::vector<std::unique_ptr<const vsclab::Controller>> owned;
+      std::vector<const vsclab::Controller*> laws;
+      for (int l = 0; l < vsclab::lane_width(arch); ++l) {
+        owned.push_back(c.controllers.create(name, {}));
+        laws.push_back(owned.back().get());
+      }
+      EXPECT_EQ(laws[0]->make_lanes(laws, arch) != nullptr, std::string(name) == "twisting")
+          << name;
+    }
+  }
+  const fs::path dir = vsclab_test::scratch("plugins", "lanes");
+  for (const auto& [plugin, law] :
+       {std::pair<std::string, std::string>{TWISTING_PLUGIN,
+                                            "type = \"twisting\", r1 = 40.0, r2 = 20.0"},
+        std::pair<std::string, std::string>{GOOD_PLUGIN, "type = \"test_constant\", u0 = 2.0"}}) {
+    SCOPED_TRACE(law);
+    const std::string lanes = sweep_table(plugin, law, dir, true);
+    EXPECT_NE(lanes.find("w_007"), std::string::npos) << lanes;
+    EXPECT_EQ(lanes, sweep_table(plugin, law, dir, false));
+  }
   fs::remove_all(dir);
 }
 

@@ -1,0 +1,87 @@
+#pragma once
+/// \file twisting.h
+/// An out-of-tree controller: the twisting algorithm (Levant), a second-order sliding mode,
+///   v = −r1 sgn(σ) − r2 sgn(σ̇),   r1 > r2 > 0,   σ the slot's sliding variable (default
+///   y_measured − y_ref),
+/// with σ̇ estimated by the first difference of the sampled σ. Like the 2-VSC it drives a
+/// chattering-avoidance integrator. The component is this header (the parameters, the law) and
+/// twisting.cpp (the parameters' units, ranges and rule, the registration; VSCLAB_PLUGIN makes it
+/// a run-time plug-in as well); lanes_avx2.cpp and lanes_avx512.cpp compile its lane sample for
+/// the ensemble (one CMake call, vsclab_lane_units, in CMakeLists.txt). Its name is written
+/// once, as kName.
+///
+/// The sample is written once, sample_t<T> over its coefficients (r1, r2): T = double for one
+/// case, a SIMD batch of W cases in the ensemble (vsclab/core/lanes.h), each lane with its
+/// scalar run's bits.
+///
+/// Describing function (vsclab/core/describing_function.h): for σ = a sin ωt, sgn σ̇ =
+/// sgn cos ωt = sgn sin(ωt + π/2), so v is the sum of a relay in phase with σ and one a quarter
+/// period ahead; their first harmonics give N(a) = (4/(πa)) (r1 + j r2), a phase lead of
+/// atan(r2/r1). The sampled σ̇ (a first difference) lags by half a sample period.
+
+#include <array>
+#include <complex>
+#include <memory>
+#include <numbers>
+#include <span>
+
+#include "vsclab/core/coefficients.h"
+#include "vsclab/core/controller.h"
+#include "vsclab/core/params.h"
+
+namespace example {
+
+struct TwistingParams {
+  double r1 = 3000.0;  ///< [command unit] (N/s before an integrator)
+  double r2 = 1500.0;  ///< [command unit], 0 < r2 < r1
+  static const vsclab::ParamSchema<TwistingParams>& schema();
+};
+
+class Twisting final : public vsclab::Controller {
+ public:
+  using Params = TwistingParams;
+  static constexpr const char* kName = "twisting";
+  explicit Twisting(const Params& p)
+      : Controller(kName, 1, 1, 1, 0, vsclab::ControllerInput::SlidingVariable), p_(p) {
+    Params::schema().validate(p_);  // every field's range and the rule r2 < r1
+    c_ = vsclab::make_coefficients<kCoefficients>(vsclab::at<kR1>(p_.r1), vsclab::at<kR2>(p_.r2));
+  }
+  std::vector<std::string> memory_names() const override { return {"sigma_prev"}; }
+
+  // The lane path: one sample for one case and for W lanes.
+  static constexpr bool kLanes = true;
+  enum : std::size_t { kR1, kR2, kCoefficients };
+  template <class T>
+  using Coefficients = std::array<T, kCoefficients>;
+  const Coefficients<double>& coefficients() const { return c_; }
+  /// v = −r1 sgn(σ) − r2 sgn(σ − σ_prev), memory m = [σ_prev]; no schedulable gains.
+  template <class T>
+  static void sample_t(const Coefficients<T>& c, const T*, const T* sigma, T* m, T* u) {
+    using Ops = vsclab::lane::Ops<T>;
+    const T s = sigma[0];
+    const T ds = s - m[0];  // only its sign is used
+    m[0] = s;
+    u[0] = -c[kR1] * Ops::sgn(s) - c[kR2] * Ops::sgn(ds);
+  }
+
+ private:
+  void do_reset(const vsclab::ControllerSample& first, vsclab::Span m,
+                vsclab::Span) const override {
+    m[0] = first.sigma[0];
+  }
+  void do_sample(const vsclab::ControllerSample& s, vsclab::Span m, vsclab::ConstSpan,
+                 vsclab::Span u) const override {
+    sample_t<double>(c_, nullptr, s.sigma.data(), m.data(), u.data());
+  }
+  std::unique_ptr<const vsclab::LaneController> do_make_lanes(
+      std::span<const vsclab::Controller* const> lanes, vsclab::LaneArch arch) const override;
+  std::optional<vsclab::DescribingFunction> do_describing_function() const override {
+    const std::complex<double> r(p_.r1, p_.r2);
+    return vsclab::DescribingFunction{
+        "twisting", [r](double a, double) { return 4.0 / (std::numbers::pi * a) * r; }, 0.0, 0.0};
+  }
+  Params p_;
+  Coefficients<double> c_;
+};
+
+}  // namespace example
