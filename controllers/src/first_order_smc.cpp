@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "vsclab/core/catalog.h"
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/sign.h"
 
 namespace vsclab {
@@ -22,13 +23,12 @@ const ParamSchema<FirstOrderSmcParams>& FirstOrderSmcParams::schema() {
 FirstOrderSmc::FirstOrderSmc(const Params& p)
     : Controller(kName, 1, 1, 0, 0, ControllerInput::SlidingVariable), p_(p) {
   Params::schema().validate(p_);
+  c_ = make_coefficients<kCoefficients>(at<kK>(p_.K), at<kPhi>(p_.phi), at<kU0>(p_.u0));
 }
 
 void FirstOrderSmc::do_sample(const ControllerSample& s, Span, ConstSpan, Span u) const {
-  const double sigma = s.sigma[0];
-  const double sw = p_.phi > 0.0 ? std::clamp(sigma / p_.phi, -1.0, 1.0) : sgn(sigma);
-  const double K = s.gains.empty() ? p_.K : s.gains[0];  // or its scheduled value now
-  u[0] = p_.u0 - K * sw;
+  sample_t<double>(c_, {s.sigma.data(), s.gains.empty() ? nullptr : s.gains.data(), s.period_s},
+                   nullptr, u.data());
 }
 
 std::vector<SchedulableParameter> FirstOrderSmc::schedulable_parameters() const {
@@ -38,6 +38,11 @@ std::vector<SchedulableParameter> FirstOrderSmc::schedulable_parameters() const 
 std::optional<DescribingFunction> FirstOrderSmc::do_describing_function() const {
   if (p_.phi > 0.0) return saturation_describing_function(p_.K, p_.phi, p_.u0);
   return relay_describing_function(p_.K, p_.u0);
+}
+
+std::unique_ptr<const LaneController> FirstOrderSmc::do_make_lanes(
+    std::span<const Controller* const> lanes, LaneArch arch) const {
+  return lane_sample_of<FirstOrderSmc>(lanes, arch);
 }
 
 namespace builtin {

@@ -3,7 +3,9 @@
 // (controllers/CMakeLists.txt). A law of this library with a lane path (kLanes) is one line here.
 #include "vsclab/core/lane_batch.h"
 // (lane_batch.h first: the laws' sample_t templates see its lane::Ops specialisations)
+#include "vsclab/controllers/first_order_smc.h"
 #include "vsclab/controllers/suboptimal_2vsc.h"
+#include "vsclab/controllers/super_twisting.h"
 
 namespace vsclab {
 
@@ -12,6 +14,8 @@ namespace vsclab {
       std::span<const C* const>);
 
 VSCLAB_LANE_CONTROLLER(Suboptimal2Vsc)
+VSCLAB_LANE_CONTROLLER(FirstOrderSmc)
+VSCLAB_LANE_CONTROLLER(SuperTwisting)
 
 #undef VSCLAB_LANE_CONTROLLER
 

@@ -30,25 +30,8 @@ void Suboptimal2Vsc::do_reset(const ControllerSample& first, Span m, Span) const
 }
 
 void Suboptimal2Vsc::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
-  sample_t<double>(c_, s.gains.empty() ? nullptr : s.gains.data(), s.sigma.data(), m.data(),
-                   u.data());
-}
-
-std::unique_ptr<const LaneController> Suboptimal2Vsc::do_make_lanes(
-    [[maybe_unused]] std::span<const Controller* const> lanes,
-    [[maybe_unused]] LaneArch arch) const {
-#if VSCLAB_HAVE_LANES  // the lane units are compiled only then (vsclab_lane_units)
-  std::vector<const Suboptimal2Vsc*> typed;
-  for (const Controller* c : lanes) {
-    const auto* law = dynamic_cast<const Suboptimal2Vsc*>(c);
-    if (!law) return nullptr;
-    typed.push_back(law);
-  }
-  const std::span<const Suboptimal2Vsc* const> all(typed);
-  if (arch == LaneArch::Avx2) return make_lane_controller<Suboptimal2Vsc, LaneArch::Avx2>(all);
-  if (arch == LaneArch::Avx512) return make_lane_controller<Suboptimal2Vsc, LaneArch::Avx512>(all);
-#endif
-  return nullptr;
+  sample_t<double>(c_, {s.sigma.data(), s.gains.empty() ? nullptr : s.gains.data(), s.period_s},
+                   m.data(), u.data());
 }
 
 std::vector<SchedulableParameter> Suboptimal2Vsc::schedulable_parameters() const {
@@ -59,6 +42,11 @@ std::optional<DescribingFunction> Suboptimal2Vsc::do_describing_function() const
   DescribingFunction df = phase_lead_relay_describing_function(p_.V, std::asin(p_.beta));
   df.name = "sub-optimal 2-VSC: relay with phase lead asin(beta)";
   return df;
+}
+
+std::unique_ptr<const LaneController> Suboptimal2Vsc::do_make_lanes(
+    std::span<const Controller* const> lanes, LaneArch arch) const {
+  return lane_sample_of<Suboptimal2Vsc>(lanes, arch);
 }
 
 namespace builtin {

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "vsclab/core/catalog.h"
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/sign.h"
 
 namespace vsclab {
@@ -26,13 +27,11 @@ SuperTwisting::SuperTwisting(const Params& p)
   const SuperTwistingGains gains = super_twisting_gains(p_.C, p_.lambda, p_.alpha);
   lambda_ = gains.lambda;
   alpha_ = gains.alpha;
+  c_ = make_coefficients<kCoefficients>(at<kU0>(p_.u0), at<kLambda>(lambda_), at<kAlpha>(alpha_));
 }
 
 void SuperTwisting::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
-  const double sigma = s.sigma[0];
-  const double sg = sgn(sigma);
-  u[0] = p_.u0 - lambda_ * std::sqrt(std::fabs(sigma)) * sg + m[0];
-  m[0] -= alpha_ * s.period_s * sg;
+  sample_t<double>(c_, {s.sigma.data(), nullptr, s.period_s}, m.data(), u.data());
 }
 
 std::optional<DescribingFunction> SuperTwisting::do_describing_function() const {
@@ -43,6 +42,11 @@ std::optional<DescribingFunction> SuperTwisting::do_describing_function() const 
                                 -4.0 * alpha / (std::numbers::pi * a * omega));
   };
   return DescribingFunction{"super-twisting", n, p_.u0, 0.0};
+}
+
+std::unique_ptr<const LaneController> SuperTwisting::do_make_lanes(
+    std::span<const Controller* const> lanes, LaneArch arch) const {
+  return lane_sample_of<SuperTwisting>(lanes, arch);
 }
 
 namespace builtin {

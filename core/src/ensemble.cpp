@@ -88,6 +88,8 @@ std::unique_ptr<const Ensemble> Ensemble::make(std::span<const Simulator* const>
   s.controller = lane_law(s.cases, arch, s.n_gains);
   s.n_sigma = loop.controller->num_inputs();
   s.n_memory = loop.controller->memory_size();
+  const auto& first = detail::CaseRun::impl_of(*cases[0]);
+  s.period_s = first.s.step_s * static_cast<double>(first.grid.ctrl_every);  // as ControllerSample
   const detail::Chain chain(loop);
   s.n_states = chain.num_states();
   s.off_actuator = chain.actuator_offset();

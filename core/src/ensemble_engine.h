@@ -206,8 +206,8 @@ void LaneEnsemble<Batch>::lane_sample(std::int64_t k, Run& r) const {
     for (std::size_t i = 0; i < ng; ++i) r.gains[i * W + l] = c.gains()[i];
   }
   if (k == 0) return;
-  s_.controller->sample(r.sigma.data(), r.memory.data(), ng > 0 ? r.gains.data() : nullptr,
-                        r.cmd.data());
+  s_.controller->sample(r.sigma.data(), ng > 0 ? r.gains.data() : nullptr, s_.period_s,
+                        r.memory.data(), r.cmd.data());
   for (std::size_t l = 0; l < W; ++l)
     if (r.active[l])
       for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cases[l]->command()[i] = r.cmd[i * W + l];

@@ -25,6 +25,7 @@ struct EnsembleSetup {
   /// per lane (0: no lane has a schedule).
   std::unique_ptr<const LaneController> controller;
   int n_sigma = 0, n_memory = 0, n_gains = 0;
+  double period_s = 0.0;  ///< the laws' sample period
   // The layout (every case's Chain: [plant | actuator | filter 1 … n | controller]) and sizes.
   int n_states = 0, off_actuator = 0, off_controller = 0, n_controller = 0;
   std::vector<int> off_filters, filter_outputs;

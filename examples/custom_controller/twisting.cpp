@@ -3,8 +3,6 @@
 
 #include "twisting.h"
 
-#include <vector>
-
 #include "vsclab/core/catalog.h"
 #include "vsclab/core/plugin.h"  // add_component and the plug-in entry point
 
@@ -21,22 +19,8 @@ const vsclab::ParamSchema<TwistingParams>& TwistingParams::schema() {
 }
 
 std::unique_ptr<const vsclab::LaneController> Twisting::do_make_lanes(
-    [[maybe_unused]] std::span<const vsclab::Controller* const> lanes,
-    [[maybe_unused]] vsclab::LaneArch arch) const {
-#if VSCLAB_HAVE_LANES  // lanes_avx2.cpp and lanes_avx512.cpp are compiled only then
-  std::vector<const Twisting*> typed;
-  for (const vsclab::Controller* c : lanes) {
-    const auto* law = dynamic_cast<const Twisting*>(c);
-    if (!law) return nullptr;
-    typed.push_back(law);
-  }
-  const std::span<const Twisting* const> all(typed);
-  if (arch == vsclab::LaneArch::Avx2)
-    return vsclab::make_lane_controller<Twisting, vsclab::LaneArch::Avx2>(all);
-  if (arch == vsclab::LaneArch::Avx512)
-    return vsclab::make_lane_controller<Twisting, vsclab::LaneArch::Avx512>(all);
-#endif
-  return nullptr;
+    std::span<const vsclab::Controller* const> lanes, vsclab::LaneArch arch) const {
+  return vsclab::lane_sample_of<Twisting>(lanes, arch);  // lanes_avx2.cpp, lanes_avx512.cpp
 }
 
 /// Adds the example's components to a catalog (called directly when linked, or by the plug-in

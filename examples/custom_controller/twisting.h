@@ -56,9 +56,9 @@ class Twisting final : public vsclab::Controller {
   const Coefficients<double>& coefficients() const { return c_; }
   /// v = −r1 sgn(σ) − r2 sgn(σ − σ_prev), memory m = [σ_prev]; no schedulable gains.
   template <class T>
-  static void sample_t(const Coefficients<T>& c, const T*, const T* sigma, T* m, T* u) {
+  static void sample_t(const Coefficients<T>& c, const vsclab::LawSample<T>& in, T* m, T* u) {
     using Ops = vsclab::lane::Ops<T>;
-    const T s = sigma[0];
+    const T s = in.sigma[0];
     const T ds = s - m[0];  // only its sign is used
     m[0] = s;
     u[0] = -c[kR1] * Ops::sgn(s) - c[kR2] * Ops::sgn(ds);
@@ -71,8 +71,10 @@ class Twisting final : public vsclab::Controller {
   }
   void do_sample(const vsclab::ControllerSample& s, vsclab::Span m, vsclab::ConstSpan,
                  vsclab::Span u) const override {
-    sample_t<double>(c_, nullptr, s.sigma.data(), m.data(), u.data());
+    sample_t<double>(c_, {s.sigma.data(), nullptr, s.period_s}, m.data(), u.data());
   }
+  // In twisting.cpp: the lane units, which include this header, instantiate one architecture
+  // each.
   std::unique_ptr<const vsclab::LaneController> do_make_lanes(
       std::span<const vsclab::Controller* const> lanes, vsclab::LaneArch arch) const override;
   std::optional<vsclab::DescribingFunction> do_describing_function() const override {

@@ -155,7 +155,7 @@ int check_laws(const Registry<Controller>& reg, LaneArch arch) {
           for (std::size_t i = 0; i < ng; ++i)
             gains[i * w + l] = own[i].value * (1.0 + 0.01 * static_cast<double>(k % 3));
         }
-        lc->sample(sigma.data(), memory.data(), scheduled ? gains.data() : nullptr, u.data());
+        lc->sample(sigma.data(), scheduled ? gains.data() : nullptr, 1e-3, memory.data(), u.data());
         for (std::size_t l = 0; l < w; ++l) {
           std::vector<double> sl(ni), gl(ng), ul(no), zero(ni, 0.0), x;
           for (std::size_t i = 0; i < ni; ++i) sl[i] = sigma[i * w + l];
@@ -181,7 +181,7 @@ TEST(coreLanes, EveryLaneGivesItsLawsOwnSample) {
   if (all.empty()) GTEST_SKIP() << "this CPU has no AVX2: every case runs in the scalar path";
   for (LaneArch arch : all) {
     SCOPED_TRACE(to_string(arch));
-    EXPECT_EQ(check_laws(cat.controllers, arch), 1);  // vsc2
+    EXPECT_EQ(check_laws(cat.controllers, arch), 3);  // vsc2, smc1, super_twisting
   }
 }
 

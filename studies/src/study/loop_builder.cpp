@@ -135,8 +135,9 @@ std::vector<GainSchedule> controller_schedules(const RunConfig& rc, const Contro
   std::vector<GainSchedule> out;
   const std::vector<SchedulableParameter> allowed = law.schedulable_parameters();
   for (const auto& [key, sc] : rc.controller.schedules) {
+    const std::string& name = key;  // (a structured binding is not captured before C++20's P1091)
     const bool ok = std::any_of(allowed.begin(), allowed.end(),
-                                [&](const SchedulableParameter& p) { return p.name == key; });
+                                [&](const SchedulableParameter& p) { return p.name == name; });
     if (!ok) {
       std::string names;
       for (const SchedulableParameter& p : allowed) names += (names.empty() ? "" : ", ") + p.name;

@@ -18,6 +18,8 @@
 /// saturation's for phi > 0 (K/phi inside the layer); offset u0. The relay is the law to which
 /// the LPRS applies (analysis/lprs.h).
 
+#include <array>
+
 #include "vsclab/core/controller.h"
 #include "vsclab/core/params.h"
 
@@ -41,11 +43,35 @@ class FirstOrderSmc final : public Controller {
   /// K may follow a gain schedule (gain_schedule.h).
   std::vector<SchedulableParameter> schedulable_parameters() const override;
 
+  // The lane path (lanes.h): one sample for one case and for W lanes.
+  static constexpr bool kLanes = true;
+  enum : std::size_t { kK, kPhi, kU0, kCoefficients };
+  template <class T>
+  using Coefficients = std::array<T, kCoefficients>;
+  const Coefficients<double>& coefficients() const { return c_; }
+  /// u = u0 − K sw, sw = clamp(σ/φ, −1, 1) for φ > 0 (std::clamp's comparisons), sgn(σ) for φ = 0;
+  /// K scheduled (in.gains) or the coefficient's.
+  template <class T>
+  static void sample_t(const Coefficients<T>& c, const LawSample<T>& in, T*, T* u) {
+    using Ops = lane::Ops<T>;
+    const T one(1.0), minus_one(-1.0);
+    const T sigma = in.sigma[0];
+    const T x = sigma / c[kPhi];  // not read where φ = 0
+    const T sat = Ops::select(x < minus_one, minus_one, Ops::select(one < x, one, x));
+    const T sw = Ops::select(c[kPhi] > T(0.0), sat, Ops::sgn(sigma));
+    const T K = in.gains ? in.gains[0] : c[kK];
+    u[0] = c[kU0] - K * sw;
+  }
+
  private:
+  // Out of line: the lane units, which include this header, instantiate one architecture each.
+  std::unique_ptr<const LaneController> do_make_lanes(std::span<const Controller* const> lanes,
+                                                      LaneArch arch) const override;
   void do_reset(const ControllerSample&, Span, Span) const override {}
   void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
   std::optional<DescribingFunction> do_describing_function() const override;
   Params p_;
+  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

@@ -63,24 +63,25 @@ class Suboptimal2Vsc final : public Controller {
   using Coefficients = std::array<T, kCoefficients>;
   const Coefficients<double>& coefficients() const { return c_; }
   /// Eq. (16) with the first-difference extremum detection (above) on memory m = [e_prev, e_M,
-  /// last_sign]: `gains` (V, β now, when scheduled) or null for the coefficients'.
+  /// last_sign], with V and β scheduled (in.gains) or the coefficients'.
   template <class T>
-  static void sample_t(const Coefficients<T>& c, const T* gains, const T* sigma, T* m, T* u) {
+  static void sample_t(const Coefficients<T>& c, const LawSample<T>& in, T* m, T* u) {
     using Ops = lane::Ops<T>;
     const T zero(0.0);
-    const T e = sigma[0];
+    const T e = in.sigma[0];
     const T d = Ops::sgn(e - m[0]);
     const auto nonzero = d != zero;
     // A non-zero difference of the other sign than the last one: e_{k-1} was an extremum.
     m[1] = Ops::select(nonzero & (m[2] != zero) & (d != m[2]), m[0], m[1]);
     m[2] = Ops::select(nonzero, d, m[2]);
     m[0] = e;
-    const T V = gains ? gains[0] : c[kV];
-    const T beta = gains ? gains[1] : c[kBeta];
+    const T V = in.gains ? in.gains[0] : c[kV];
+    const T beta = in.gains ? in.gains[1] : c[kBeta];
     u[0] = -V * Ops::sgn(e - beta * m[1]);  // eq. (16)
   }
 
  private:
+  // Out of line: the lane units, which include this header, instantiate one architecture each.
   std::unique_ptr<const LaneController> do_make_lanes(std::span<const Controller* const> lanes,
                                                       LaneArch arch) const override;
   void do_reset(const ControllerSample& first, Span memory, Span x) const override;

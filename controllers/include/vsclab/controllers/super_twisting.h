@@ -18,6 +18,8 @@
 /// amplitude- and frequency-dependent; offset u0. The sampled w (updated after u) lags by
 /// half a sample period.
 
+#include <array>
+
 #include "vsclab/core/controller.h"
 #include "vsclab/core/params.h"
 
@@ -62,12 +64,32 @@ class SuperTwisting final : public Controller {
   double alpha() const { return alpha_; }
   std::vector<std::string> memory_names() const override { return {"w"}; }
 
+  // The lane path (lanes.h): one sample for one case and for W lanes.
+  static constexpr bool kLanes = true;
+  enum : std::size_t { kU0, kLambda, kAlpha, kCoefficients };
+  template <class T>
+  using Coefficients = std::array<T, kCoefficients>;
+  const Coefficients<double>& coefficients() const { return c_; }
+  /// u = u0 − λ |σ|^½ sgn σ + w, then w ← w − α T sgn σ (memory m = [w]).
+  template <class T>
+  static void sample_t(const Coefficients<T>& c, const LawSample<T>& in, T* m, T* u) {
+    using Ops = lane::Ops<T>;
+    const T sigma = in.sigma[0];
+    const T sg = Ops::sgn(sigma);
+    u[0] = c[kU0] - c[kLambda] * Ops::sqrt(Ops::abs(sigma)) * sg + m[0];
+    m[0] -= c[kAlpha] * T(in.period_s) * sg;
+  }
+
  private:
+  // Out of line: the lane units, which include this header, instantiate one architecture each.
+  std::unique_ptr<const LaneController> do_make_lanes(std::span<const Controller* const> lanes,
+                                                      LaneArch arch) const override;
   void do_reset(const ControllerSample&, Span memory, Span) const override { memory[0] = 0.0; }
   void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
   std::optional<DescribingFunction> do_describing_function() const override;
   Params p_;
   double lambda_, alpha_;
+  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

@@ -120,4 +120,25 @@ class Controller {
   ControllerInput input_;
 };
 
+/// What a law type C with a lane sample (C::kLanes, C::sample_t; lanes.h) returns from
+/// do_make_lanes: the lane sample of `lanes` when every one is a C and this vsclab has the lane
+/// path, else null. The library that defines C compiles its lane units (vsclab_lane_units, where
+/// make_lane_controller<C, Arch> is instantiated).
+template <class C>
+std::unique_ptr<const LaneController> lane_sample_of(
+    [[maybe_unused]] std::span<const Controller* const> lanes, [[maybe_unused]] LaneArch arch) {
+#if VSCLAB_HAVE_LANES
+  std::vector<const C*> typed;
+  for (const Controller* c : lanes) {
+    const auto* law = dynamic_cast<const C*>(c);
+    if (!law) return nullptr;
+    typed.push_back(law);
+  }
+  const std::span<const C* const> all(typed);
+  if (arch == LaneArch::Avx2) return make_lane_controller<C, LaneArch::Avx2>(all);
+  if (arch == LaneArch::Avx512) return make_lane_controller<C, LaneArch::Avx512>(all);
+#endif
+  return nullptr;
+}
+
 }  // namespace vsclab

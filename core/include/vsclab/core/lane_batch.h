@@ -51,6 +51,7 @@ struct Ops<xsimd::batch<double, A>> {
     return map(x, [](double a) { return std::sin(a); });
   }
   static B sqrt(const B& x) { return xsimd::sqrt(x); }  // correctly rounded, as std::sqrt
+  static B abs(const B& x) { return xsimd::abs(x); }    // the sign bit cleared, as std::fabs
   /// sgn of sign.h on each lane: 1, −1, or 0 (for 0 and NaN).
   static B sgn(const B& v) {
     const B zero(0.0);
@@ -135,14 +136,16 @@ class LaneControllerImpl final : public LaneController {
     }
   }
 
-  void sample(const double* sigma, double* memory, const double* gains, double* u) const override {
+  void sample(const double* sigma, const double* gains, double period_s, double* memory,
+              double* u) const override {
     constexpr std::size_t W = Batch::size;
     std::array<Batch, kMaxSignals> sb, mb, gb, ub;
     for (std::size_t i = 0; i < ni_; ++i) sb[i] = Batch::load_unaligned(sigma + i * W);
     for (std::size_t i = 0; i < nm_; ++i) mb[i] = Batch::load_unaligned(memory + i * W);
     if (gains)
       for (std::size_t i = 0; i < ng_; ++i) gb[i] = Batch::load_unaligned(gains + i * W);
-    C::sample_t(c_, gains ? gb.data() : nullptr, sb.data(), mb.data(), ub.data());
+    C::sample_t(c_, LawSample<Batch>{sb.data(), gains ? gb.data() : nullptr, period_s}, mb.data(),
+                ub.data());
     for (std::size_t i = 0; i < nm_; ++i) mb[i].store_unaligned(memory + i * W);
     for (std::size_t i = 0; i < no_; ++i) ub[i].store_unaligned(u + i * W);
   }

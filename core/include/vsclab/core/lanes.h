@@ -61,10 +61,21 @@ std::unique_ptr<const LaneBlock> make_lane_block(std::span<const B* const> lanes
 class LaneController {
  public:
   virtual ~LaneController() = default;
-  /// sigma, memory, gains, u: lane arrays of num_inputs, memory_size, the law's schedulable
-  /// parameters (their values now; null when no lane has a schedule) and num_outputs values.
-  virtual void sample(const double* sigma, double* memory, const double* gains,
+  /// sigma, gains, memory, u: lane arrays of num_inputs, the law's schedulable parameters
+  /// (their values now; null when no lane has a schedule), memory_size and num_outputs values;
+  /// `period_s` the sample period, the same in every lane.
+  virtual void sample(const double* sigma, const double* gains, double period_s, double* memory,
                       double* u) const = 0;
+};
+
+/// What a law's sample_t<T> reads at a sample (T = double for one case, a batch for W lanes): σ
+/// (num_inputs values), the values now of its schedulable parameters (null: its coefficients')
+/// and the sample period.
+template <class T>
+struct LawSample {
+  const T* sigma;
+  const T* gains;
+  double period_s;
 };
 
 /// The lane sample of `lanes` (W laws of type C, C::kLanes) for `arch`: defined in
@@ -89,6 +100,7 @@ struct Ops<double> {
   static double cos(double x) { return std::cos(x); }
   static double sin(double x) { return std::sin(x); }
   static double sqrt(double x) { return std::sqrt(x); }
+  static double abs(double x) { return std::fabs(x); }
   /// f(x) for a function of one double: per lane for a batch. It has no derivative: a block
   /// that uses it has no exact Jacobians (dual.h).
   template <class F>
