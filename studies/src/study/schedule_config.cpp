@@ -72,9 +72,10 @@ void read_schedule(const Layer& l, const toml::table& t, const ParamSpec& spec,
     } else if (const toml::table* single = n->as_table()) {
       for (auto&& [k, e] : *single) {
         const std::string loc = l.where(e);
+        const std::string entry(k.str());  // strtoul's `end` points into it
         char* end = nullptr;
-        const unsigned long i = std::strtoul(std::string(k.str()).c_str(), &end, 10);
-        if (*end != '\0' || i < 1 || i > into.values.size())
+        const unsigned long i = std::strtoul(entry.c_str(), &end, 10);
+        if (entry.empty() || *end != '\0' || i < 1 || i > into.values.size())
           throw ConfigError(fmt::format(
               "{}: {}: {}.values.{}: the schedule has {} value(s), numbered from 1 (the run key "
               "is <component>.{}.values.<i>)",
