@@ -6,7 +6,24 @@
 #include <cmath>
 #include <iterator>
 
+#include "vsclab/core/plant.h"
+
 namespace vsclab {
+
+std::optional<int> schedule_signal(const Plant& plant, std::string_view signal) {
+  if (signal == kScheduleOnTime) return kScheduleTime;
+  if (signal == kScheduleOnReference) return kScheduleReference;
+  const std::vector<PlantOutput> own = plant.scheduling_signals();
+  for (std::size_t i = 0; i < own.size(); ++i)
+    if (own[i].name == signal) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+double schedule_signal_value(const Plant& plant, int index, double t, double reference) {
+  if (index == kScheduleTime) return t;
+  if (index == kScheduleReference) return reference;
+  return plant.scheduling_signal(static_cast<std::size_t>(index), t);
+}
 
 double GainSchedule::at(double s) const {
   if (s <= knots.front()) return values.front();

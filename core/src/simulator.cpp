@@ -38,10 +38,7 @@ void Simulator::Impl::sense(double t, detail::Workspace& w) const {
 void Simulator::Impl::controller_inputs(double t, detail::Workspace& w) const {
   sliding_variable(w.y_meas, w, w.sigma);
   for (const ScheduledGain& g : schedules) {  // gain_schedule.h: evaluated at the sample, held
-    const double on = g.signal == kTime ? t
-                      : g.signal == kReference
-                          ? w.ref[0]
-                          : loop.plant->scheduling_signal(static_cast<std::size_t>(g.signal), t);
+    const double on = schedule_signal_value(*loop.plant, g.signal, t, w.ref[0]);
     w.gains[g.gain] = loop.controller_schedules[g.schedule].at(on);
   }
 }
@@ -151,17 +148,11 @@ void Simulator::Impl::resolve_schedules() {
     r.gain = static_cast<std::size_t>(g - gains.begin());
     for (const ScheduledGain& other : schedules)
       if (other.gain == r.gain) throw ConfigError(fmt::format("{}: given twice", what));
-    const auto ps = std::find_if(plant_signals.begin(), plant_signals.end(),
-                                 [&](const PlantOutput& p) { return p.name == sc.signal; });
-    if (sc.signal == kScheduleOnTime)
-      r.signal = kTime;
-    else if (sc.signal == kScheduleOnReference)
-      r.signal = kReference;
-    else if (ps != plant_signals.end())
-      r.signal = static_cast<int>(ps - plant_signals.begin());
-    else
+    const std::optional<int> signal = schedule_signal(*loop.plant, sc.signal);
+    if (!signal)
       throw ConfigError(fmt::format("{}: unknown signal \"{}\"; the signals of this loop: {}", what,
                                     sc.signal, allowed_signals()));
+    r.signal = *signal;
     schedules.push_back(r);
   }
 }

@@ -28,13 +28,11 @@ struct Simulator::Impl {
   std::size_t plant_signals = 0;
   int ny = 1;
   /// A schedule of loop.controller_schedules resolved: the entry of the law's
-  /// schedulable_parameters() it sets, and its signal (kTime, kReference or the index of a
-  /// plant scheduling signal).
+  /// schedulable_parameters() it sets, and its signal (gain_schedule.h, schedule_signal()).
   struct ScheduledGain {
     std::size_t schedule, gain;
     int signal;
   };
-  static constexpr int kTime = -2, kReference = -1;
   std::vector<ScheduledGain> schedules;
   std::vector<double> gains0;  ///< the law's own values of its schedulable parameters
 

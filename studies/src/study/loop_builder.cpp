@@ -70,12 +70,12 @@ class ScheduleSignals {
   /// The value of `signal` at t; a ConfigError at `loc` for a signal the loop does not know.
   double at(const std::string& signal, double t, const std::string& loc,
             const std::string& context) const {
-    if (signal == kScheduleOnTime) return t;
-    if (signal == kScheduleOnReference)
-      return loop_.reference.empty() ? rc_.settings.reference
-                                     : loop_.reference[0]->evaluate(t).value;
-    for (std::size_t i = 0; i < plant_.size(); ++i)
-      if (plant_[i].name == signal) return loop_.plant->scheduling_signal(i, t);
+    if (const std::optional<int> index = schedule_signal(*loop_.plant, signal)) {
+      const double reference = *index != kScheduleReference ? 0.0
+                               : loop_.reference.empty()    ? rc_.settings.reference
+                                                            : loop_.reference[0]->evaluate(t).value;
+      return schedule_signal_value(*loop_.plant, *index, t, reference);
+    }
     std::string known =
         fmt::format("{} [s], {} (channel 0)", kScheduleOnTime, kScheduleOnReference);
     for (const PlantOutput& p : plant_)

@@ -11,14 +11,27 @@
 /// its schedule at every sample instant and is held between samples, like the command
 /// (Controller::schedulable_parameters()).
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace vsclab {
 
+class Plant;
+
 /// The signals a schedule may name besides the plant's own.
 inline constexpr const char* kScheduleOnTime = "time";            ///< t [s]
 inline constexpr const char* kScheduleOnReference = "reference";  ///< r_0(t), channel 0
+
+/// A schedule's signal resolved on a loop: kScheduleTime, kScheduleReference, or the index of
+/// one of the plant's scheduling_signals().
+inline constexpr int kScheduleTime = -2, kScheduleReference = -1;
+
+/// `signal` resolved on a loop with `plant` (the names above and the plant's), or none.
+std::optional<int> schedule_signal(const Plant& plant, std::string_view signal);
+/// The value at t of the resolved signal `index`; `reference` is channel 0's reference at t.
+double schedule_signal_value(const Plant& plant, int index, double t, double reference);
 
 struct GainSchedule {
   std::string parameter;       ///< the parameter it sets ("V")
