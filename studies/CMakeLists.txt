@@ -47,6 +47,7 @@ add_library(vsclab_studies
   src/outputs/figures.cpp
   src/outputs/gnuplot.cpp
   src/outputs/signal_figures.cpp
+  src/outputs/sweep_grid_figure.cpp
   src/outputs/report.cpp
   src/outputs/report_sweeps.cpp
   src/outputs/report_text.cpp

@@ -22,7 +22,7 @@ vsclab_lane_units(twisting_plugin ${example_dir})
 vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugins.cpp test_reliability.cpp test_schedules.cpp test_accuracy.cpp
   test_sweeps.cpp test_study_loader.cpp test_linked_cli.cpp test_general_loop.cpp test_textbook.cpp
   test_signal_figures.cpp test_tuning.cpp test_ensemble.cpp test_certificate.cpp
-  test_specification.cpp test_falsify.cpp test_report_features.cpp)
+  test_specification.cpp test_falsify.cpp test_report_features.cpp test_sweep_grid_figure.cpp)
 target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json)
 vsclab_precompile_headers(test_studies GTEST)
 # `vsclab analyze` (issue #16): its own executable.

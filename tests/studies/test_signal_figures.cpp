@@ -77,7 +77,7 @@ TEST(PhaseFigure, KeysAreValidatedWhereTheyAre) {
   t = figure_study("name = \"p\"\nkind = \"phse\"\nruns = [\"r\"]\n");
   EXPECT_EQ(error_of(t), at(t, "\"phse\"") +
                              ": figure \"p\": kind = \"phse\" must be one of: time, phase, "
-                             "bode, sweep_map, sweep_box");
+                             "bode, sweep_map, sweep_box, sweep_grid");
 }
 
 TEST(LowpassFigure, KeysAreValidatedWhereTheyAre) {

@@ -11,6 +11,7 @@
 
 #include "outputs/gnuplot.h"
 #include "outputs/signal_figures.h"
+#include "outputs/sweep_grid_figure.h"
 #include "study/metric_set.h"
 #include "vsclab/core/error.h"
 #include "vsclab/core/linearize.h"
@@ -231,13 +232,24 @@ std::vector<std::string> write_sweep_figures(const PreparedStudy& ps, const Stud
   const Study& st = ps.study;
   const bool have_gnuplot = plot && gnuplot::available();
   for (const auto& f : st.figures) {
-    if (f.kind != "sweep_map" && f.kind != "sweep_box") continue;
+    if (f.kind != "sweep_map" && f.kind != "sweep_box" && f.kind != "sweep_grid") continue;
     const SweepConfig* sc = nullptr;
     for (const auto& s : st.sweeps)
       if (s.name == f.sweep) sc = &s;
+    std::filesystem::create_directories(out / "figures");
+    if (f.kind == "sweep_grid") {
+      std::size_t nx = 0;
+      const std::vector<GridCell> cells = sweep_grid_cells(f, *sc, st, outcome, nx);
+      const GridFigureFiles files = sweep_grid_files(f, ps, cells, nx);
+      write_file_atomic(out / "figures" / (f.name + ".dat"), files.data);
+      gnuplot::write_script(out, f.name,
+                            gnuplot::script_preamble(f.name, "1000,760") + "set title " +
+                                quoted(f.title.empty() ? f.name : f.title) + "\n" + files.script,
+                            have_gnuplot, produced);
+      continue;
+    }
     const MetricSet known(ps, sc->runs);
     const MetricDescription& mi = *known.find(f.y);  // checked when loaded
-    std::filesystem::create_directories(out / "figures");
     const SweepGroups groups = gather_sweep_values(f, *sc, outcome);
     const GnuplotFiles files =
         f.kind == "sweep_map" ? sweep_map_files(f, *sc, groups) : sweep_box_files(f, *sc, groups);

@@ -180,33 +180,112 @@ void FigureReader::read_bode(const toml::table& t, const TableReader& g, FigureC
         fmt::format("{}: {}: omega_min_rad_s must be < omega_max_rad_s", g.loc(&t), g.context()));
 }
 
-/// x of a sweep_map: a key of the sweep whose every value is a number.
-void read_map_x(const TableReader& g, const SweepConfig& sc, FigureConfig& f) {
-  f.x = g.str("x", true);
-  const auto k = std::find(sc.keys.begin(), sc.keys.end(), f.x);
+/// The key of a sweep figure's axis `axis` ("x" or "y"): a key of the sweep whose every value is
+/// a number; a sweep_grid's axes must be grid keys, with at least two values each.
+std::string read_key_axis(const TableReader& g, const SweepConfig& sc, const char* axis,
+                          bool grid_only) {
+  const std::string key = g.str(axis, true);
+  const auto k = std::find(sc.keys.begin(), sc.keys.end(), key);
   if (k == sc.keys.end())
-    throw ConfigError(fmt::format("{}: {}: x = \"{}\" is not a key of sweep \"{}\"; its keys: {}",
-                                  g.loc(g.node("x")), g.context(), f.x, sc.name, join(sc.keys)));
+    throw ConfigError(fmt::format("{}: {}: {} = \"{}\" is not a key of sweep \"{}\"; its keys: {}",
+                                  g.loc(g.node(axis)), g.context(), axis, key, sc.name,
+                                  join(sc.keys)));
+  const auto ki = static_cast<std::size_t>(k - sc.keys.begin());
+  if (grid_only && ki >= sc.grid_keys) {
+    const std::vector<std::string> grid(
+        sc.keys.begin(), sc.keys.begin() + static_cast<std::ptrdiff_t>(sc.grid_keys));
+    throw ConfigError(
+        fmt::format("{}: {}: {} = \"{}\" is a random key of sweep \"{}\"; a sweep_grid's axes are "
+                    "grid keys: {}",
+                    g.loc(g.node(axis)), g.context(), axis, key, sc.name,
+                    grid.empty() ? "(none)" : join(grid)));
+  }
+  std::set<std::string> distinct;
   for (const auto& row : sc.values) {
-    const std::string& v = row[static_cast<std::size_t>(k - sc.keys.begin())];
+    const std::string& v = row[ki];
     char* end = nullptr;
     std::strtod(v.c_str(), &end);
     if (v.empty() || *end != '\0')
-      throw ConfigError(fmt::format("{}: {}: x = \"{}\" takes the value {}, which is not a number",
-                                    g.loc(g.node("x")), g.context(), f.x, v));
+      throw ConfigError(fmt::format("{}: {}: {} = \"{}\" takes the value {}, which is not a number",
+                                    g.loc(g.node(axis)), g.context(), axis, key, v));
+    distinct.insert(v);
+  }
+  if (grid_only && distinct.size() < 2)
+    throw ConfigError(
+        fmt::format("{}: {}: {} = \"{}\" takes {} value(s) in sweep \"{}\"; a sweep_grid's axis "
+                    "needs at least 2",
+                    g.loc(g.node(axis)), g.context(), axis, key, distinct.size(), sc.name));
+  return key;
+}
+
+/// The keys of a sweep_grid beyond those of every sweep figure: the axes, the base, the metric,
+/// the statistic and the specification whose pass/fail region is drawn.
+void read_grid_figure(const TableReader& g, const PreparedStudy& ps, const SweepConfig& sc,
+                      FigureConfig& f) {
+  f.x = read_key_axis(g, sc, "x", true);
+  f.y = read_key_axis(g, sc, "y", true);
+  if (f.x == f.y)
+    throw ConfigError(fmt::format("{}: {}: x and y are the same key \"{}\"; a sweep_grid needs two",
+                                  g.loc(g.node("y")), g.context(), f.y));
+  f.z = g.str("z", true);
+  require_metric(MetricSet(ps, sc.runs), f.z, g.loc(g.node("z")), g.context(), "z",
+                 fmt::format("the cases of sweep \"{}\"", sc.name));
+  f.base = g.str("base", sc.bases.size() > 1, sc.bases.front());
+  if (std::find(sc.bases.begin(), sc.bases.end(), f.base) == sc.bases.end())
+    throw ConfigError(
+        fmt::format("{}: {}: base = \"{}\" is not a base of sweep \"{}\"; its bases: {}",
+                    g.loc(g.node("base")), g.context(), f.base, sc.name, join(sc.bases)));
+  f.statistic = g.str("statistic", false, "max");
+  const std::vector<std::string> statistics{"max", "min", "median", "mean"};
+  if (std::find(statistics.begin(), statistics.end(), f.statistic) == statistics.end())
+    throw ConfigError(fmt::format("{}: {}: statistic = \"{}\" must be one of: {}",
+                                  g.loc(g.node("statistic")), g.context(), f.statistic,
+                                  join(statistics)));
+  f.specification = g.str("specification", false);
+  if (!f.specification.empty()) {
+    std::vector<std::string> names;
+    const Specification* spec = nullptr;
+    for (const auto& s : ps.study.specifications) {
+      names.push_back(s.name);
+      if (s.name == f.specification) spec = &s;
+    }
+    if (!spec)
+      throw ConfigError(fmt::format(
+          "{}: {}: specification = \"{}\" is not a [[specification]] of this study{}; "
+          "specifications: {}",
+          g.loc(g.node("specification")), g.context(), f.specification,
+          did_you_mean(f.specification, names), names.empty() ? "(none)" : join(names)));
+    if (std::find(spec->sweeps.begin(), spec->sweeps.end(), sc.name) == spec->sweeps.end())
+      throw ConfigError(fmt::format(
+          "{}: {}: specification \"{}\" is not checked on sweep \"{}\"; it is checked on: {}",
+          g.loc(g.node("specification")), g.context(), f.specification, sc.name,
+          join(spec->sweeps)));
   }
   f.x_scale = g.num("x_scale", 1.0, Range::positive());
+  f.y_scale = g.num("y_scale", 1.0, Range::positive());
   f.xlabel = g.str("xlabel", false, f.x);
+  f.ylabel = g.str("ylabel", false, f.y);
+  f.zlabel = g.str("zlabel", false);
+  f.logscale_z = g.flag("logscale_z", false);
+  f.zrange = g.pair("zrange");
+  if (f.logscale_z && !f.zrange.empty() && !(f.zrange[0] > 0.0))
+    throw ConfigError(fmt::format("{}: {}: zrange = [{}, {}] must be > 0 with logscale_z = true",
+                                  g.loc(g.node("zrange")), g.context(), f.zrange[0], f.zrange[1]));
 }
 
 void FigureReader::read_sweep_figure(const toml::table& t, const TableReader& g,
                                      FigureConfig& f) const {
   const bool map = f.kind == "sweep_map";
+  const bool grid = f.kind == "sweep_grid";
   check_keys(file_.root(), t, g.context(),
-             map ? std::vector<std::string>{"name", "kind", "title", "sweep", "x", "y", "x_scale",
-                                            "xlabel", "ylabel", "logscale_y"}
-                 : std::vector<std::string>{"name", "kind", "title", "sweep", "y", "ylabel",
-                                            "logscale_y"});
+             grid
+                 ? std::vector<std::string>{"name", "kind", "title", "sweep", "x", "y", "z", "base",
+                                            "statistic", "specification", "x_scale", "y_scale",
+                                            "xlabel", "ylabel", "zlabel", "logscale_z", "zrange"}
+             : map ? std::vector<std::string>{"name", "kind", "title", "sweep", "x", "y", "x_scale",
+                                              "xlabel", "ylabel", "logscale_y"}
+                   : std::vector<std::string>{"name", "kind", "title", "sweep", "y", "ylabel",
+                                              "logscale_y"});
   f.sweep = g.str("sweep", true);
   const SweepConfig* sc = nullptr;
   std::vector<std::string> sweep_names;
@@ -218,10 +297,18 @@ void FigureReader::read_sweep_figure(const toml::table& t, const TableReader& g,
     throw ConfigError(fmt::format("{}: {}: sweep = \"{}\" is not a sweep of this study; sweeps: {}",
                                   g.loc(g.node("sweep")), g.context(), f.sweep,
                                   sweep_names.empty() ? "(none)" : join(sweep_names)));
+  if (grid) {
+    read_grid_figure(g, ps_, *sc, f);
+    return;
+  }
   f.y = g.str("y", true);
   require_metric(MetricSet(ps_, sc->runs), f.y, g.loc(g.node("y")), g.context(), "y",
                  fmt::format("the cases of sweep \"{}\"", sc->name));
-  if (map) read_map_x(g, *sc, f);
+  if (map) {
+    f.x = read_key_axis(g, *sc, "x", false);
+    f.x_scale = g.num("x_scale", 1.0, Range::positive());
+    f.xlabel = g.str("xlabel", false, f.x);
+  }
   f.ylabel = g.str("ylabel", false);
   f.logscale_y = g.flag("logscale_y", f.logscale_y);
 }
@@ -245,12 +332,13 @@ FigureConfig FigureReader::read(const toml::table& t, std::set<std::string>& nam
     read_phase(t, g, f);
   else if (f.kind == "bode")
     read_bode(t, g, f);
-  else if (f.kind == "sweep_map" || f.kind == "sweep_box")
+  else if (f.kind == "sweep_map" || f.kind == "sweep_box" || f.kind == "sweep_grid")
     read_sweep_figure(t, g, f);
   else
-    throw ConfigError(
-        fmt::format("{}: {}: kind = \"{}\" must be one of: time, phase, bode, sweep_map, sweep_box",
-                    g.loc(g.node("kind")), g.context(), f.kind));
+    throw ConfigError(fmt::format(
+        "{}: {}: kind = \"{}\" must be one of: time, phase, bode, sweep_map, sweep_box, "
+        "sweep_grid",
+        g.loc(g.node("kind")), g.context(), f.kind));
   return f;
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 /// \file figure_config.h
 /// The `[[figure]]` tables read into FigureConfig: time plots of recorded signals (kind "time"),
-/// Bode plots of blocks of a run ("bode"), and a sweep's metric against a key ("sweep_map") or
-/// per base run ("sweep_box"). Runs, signals, blocks, sweeps and metrics are checked against
-/// the prepared runs.
+/// Bode plots of blocks of a run ("bode"), and a sweep's metric against a key ("sweep_map"), per
+/// base run ("sweep_box") or over two grid keys ("sweep_grid"). Runs, signals, blocks, sweeps,
+/// metrics and specifications are checked against the prepared runs.
 
 #include <vector>
 

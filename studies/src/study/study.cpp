@@ -60,9 +60,9 @@ PreparedStudy load_study_file(loader::StudyFile& file, const Catalog& catalog) {
   file.check_override_targets();
   prepare_runs(file, catalog, ps);
   loader::check_sweep_metrics(file, ps);
+  st.specifications = loader::read_specifications(file, ps);  // a sweep_grid figure names one
   st.figures = loader::read_figures(file, ps);
   st.report = loader::read_report(file, ps);
-  st.specifications = loader::read_specifications(file, ps);
   loader::read_tunes(file, ps);      // `run` refuses a bad [[tune]] too; `tune` reads them again
   loader::read_falsifies(file, ps);  // and a bad [[falsify]]
   return ps;

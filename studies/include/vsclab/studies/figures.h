@@ -8,7 +8,8 @@
 ///    straight line such as a sliding surface.
 ///  - kind "bode": magnitude (dB) and phase (deg) of blocks of a run in series, from their
 ///    linearisation (core/linearize.h).
-///  - kinds "sweep_map" and "sweep_box": statistics of a sweep's results (write_sweep_figures).
+///  - kinds "sweep_map", "sweep_box" and "sweep_grid": statistics of a sweep's results
+///    (write_sweep_figures).
 
 #include <filesystem>
 #include <string>
@@ -30,11 +31,14 @@ std::vector<std::string> write_convergence_figures(const PreparedStudy& study,
                                                    const StudyOutcome& outcome,
                                                    const std::filesystem::path& out, bool plot);
 
-/// Figures of sweep results (kinds sweep_map and sweep_box); returns the PNGs made.
+/// Figures of sweep results (kinds sweep_map, sweep_box and sweep_grid); returns the PNGs made.
 ///  - sweep_map: for each base run, the median of metric `y` against key `x` (scaled by
 ///    x_scale), with the 5–95 % band of the cases at each x value: e.g. the regulation band
 ///    against train speed per controller, a resonance map.
 ///  - sweep_box: one box per base run: 25–75 % box, 5–95 % whiskers, the median.
+///  - sweep_grid: a metric over two grid keys of one base as a colour map, each cell reduced
+///    over its cases by a statistic, with a specification's pass/fail region
+///    (outputs/sweep_grid_figure.h): a robustness map.
 std::vector<std::string> write_sweep_figures(const PreparedStudy& study,
                                              const StudyOutcome& outcome,
                                              const std::filesystem::path& out, bool plot);

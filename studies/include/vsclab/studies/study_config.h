@@ -82,7 +82,7 @@ struct FigureLine {
 };
 
 struct FigureConfig {
-  /// kind: "time" | "phase" | "bode" | "sweep_map" | "sweep_box"
+  /// kind: "time" | "phase" | "bode" | "sweep_map" | "sweep_box" | "sweep_grid"
   std::string name, kind, title;
   // time (and the runs of a phase portrait)
   std::vector<std::string> runs, signals, lower_signals;
@@ -103,6 +103,15 @@ struct FigureConfig {
   bool logscale_y = false;
   std::string ylabel, lower_ylabel;
   std::vector<double> yrange, xrange;
+  // sweep_grid (a robustness map): metric `z` over two grid keys of the sweep, `x` and `y`, one
+  // cell per pair of their values for the base `base`, reduced over the cell's cases (draws and
+  // the other grid keys) by `statistic`; with a `specification`, the cells where a case violates
+  // it are hatched and the border of the region where every case meets it is drawn
+  std::string z, base, specification, zlabel;
+  std::string statistic = "max";  ///< max | min | median | mean
+  double y_scale = 1.0;           ///< sweep_grid: y values are multiplied by this
+  bool logscale_z = false;
+  std::vector<double> zrange;  ///< sweep_grid: the colour range [min, max] (empty: the data's)
   // bode
   std::string run;
   std::vector<std::vector<std::string>> curves;  ///< blocks in series: "filter1", "actuator", ...
