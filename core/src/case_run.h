@@ -60,10 +60,17 @@ class CaseRun {
     const std::vector<double>& sensed = d_out_ ? w_.y_sensed : w_.y_true;
     for (std::size_t c = 0; c < clocks_.size(); ++c) {
       std::uint64_t j = 0;
-      if (clocks_[c].tick(k, j))
-        w_.y_meas[c] = m_.loop.sensor.measure(static_cast<int>(c), j, sensed[c]);
+      if (clocks_[c].tick(k, j)) w_.y_meas[c] = measurement(c, j, sensed[c]);
     }
     return sample_ctrl;
+  }
+  /// Sensor::measure(c, j, y), with the noise sample drawn once while it is held.
+  double measurement(std::size_t c, std::uint64_t j, double y) {
+    const Sensor& sensor = m_.loop.sensor;
+    if (sensor.exact()) return sensor.measure(static_cast<int>(c), j, y);
+    ChannelClock& clock = clocks_[c];
+    if (j != clock.drawn_j) clock.drawn_j = j, clock.drawn = sensor.noise(static_cast<int>(c), j);
+    return sensor.with_noise(static_cast<int>(c), y, clock.drawn);
   }
   /// The references at t (w.ref), first in each step.
   void fill_reference(double t) {

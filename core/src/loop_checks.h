@@ -6,6 +6,7 @@
 /// the sampled elements (every period an integer multiple of the step).
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "vsclab/core/closed_loop.h"
@@ -17,6 +18,10 @@ namespace vsclab::detail {
 struct ChannelClock {
   std::int64_t every = 1, noise_every = 0;
   std::int64_t to_sample = 0, to_noise = 0, noise_j = 0, sample_j = 0;
+  /// The last noise sample drawn for this channel, its number and value: a sample held over
+  /// several measurements (noise_period_s) is drawn once (Sensor::noise is a pure function).
+  std::uint64_t drawn_j = std::numeric_limits<std::uint64_t>::max();
+  double drawn = 0.0;
 
   /// Advances to step k (called at every k in order); true when the channel is measured at k,
   /// then `j` is its noise sample number (k / noise_every, or the measurement number).

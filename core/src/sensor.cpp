@@ -73,21 +73,26 @@ void Sensor::check_channels(int channels) const {
   check("quantization_step", p_.quantization_step);
 }
 
-double Sensor::measure_noisy(int channel, std::uint64_t j, double y) const {
+double Sensor::noise(int channel, std::uint64_t j) const {
   const auto seed = static_cast<std::uint64_t>(p_.seed);
   const auto c = static_cast<std::uint64_t>(channel);
-  double n = 0.0;
-  if (noise_ == Noise::Uniform) {
-    n = at(p_.amplitude, channel) * (2.0 * counter_uniform(seed, 2 * c, j) - 1.0);
-  } else if (noise_ == Noise::Gaussian) {
-    // Box–Muller on two independent counter streams.
-    n = at(p_.std_dev, channel) *
-        box_muller(counter_uniform(seed, 2 * c, j), counter_uniform(seed, 2 * c + 1, j));
-  }
+  if (noise_ == Noise::Uniform)
+    return at(p_.amplitude, channel) * (2.0 * counter_uniform(seed, 2 * c, j) - 1.0);
+  if (noise_ == Noise::Gaussian)  // Box–Muller on two independent counter streams
+    return at(p_.std_dev, channel) *
+           box_muller(counter_uniform(seed, 2 * c, j), counter_uniform(seed, 2 * c + 1, j));
+  return 0.0;
+}
+
+double Sensor::with_noise(int channel, double y, double n) const {
   double v = y + n;
   const double q = at(p_.quantization_step, channel);
   if (q > 0.0) v = q * std::round(v / q);
   return v;
+}
+
+double Sensor::measure_noisy(int channel, std::uint64_t j, double y) const {
+  return with_noise(channel, y, noise(channel, j));
 }
 
 }  // namespace vsclab

@@ -51,6 +51,14 @@ class Sensor {
     if (!exact_) return measure_noisy(c, j, y);
     return y + 0.0;
   }
+  /// Without noise and quantization (measure() is then y + 0).
+  bool exact() const { return exact_; }
+  /// The noise n_c,j of channel `c`'s sample `j` (0 without noise): a pure function of (seed,
+  /// c, j), so a caller that holds a noise sample over several measurements may draw it once.
+  double noise(int c, std::uint64_t j) const;
+  /// Q_c(y + n): the measurement of `y` with the noise value `n`; measure(c, j, y) is
+  /// with_noise(c, y, noise(c, j)) for a sensor that is not exact().
+  double with_noise(int c, double y, double n) const;
 
  private:
   static double at(const std::vector<double>& v, int c) {
