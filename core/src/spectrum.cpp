@@ -46,12 +46,10 @@ struct SpectrumWorkspace {
 /// kLineFactor times the band's median, or the magnitude averaged over kSmoothBins neighbouring
 /// bins reaches kBandFactor times the median somewhere: a broad chattering hump counts (a sampled
 /// relay's switching is not one line), white noise does not.
-bool clear_peak(SpectrumWorkspace& ws, std::size_t k0, std::size_t k_end, std::size_t best,
+/// `band` holds the magnitudes of bins [k0, k_end) and is reordered.
+bool clear_peak(std::vector<double>& band, std::size_t k0, std::size_t k_end, std::size_t best,
                 double best_mag) {
   if (best == k0 || best + 1 >= k_end) return false;
-  std::vector<double>& band = ws.scratch;  // reserved for the largest band: no allocation here
-  band.clear();
-  for (std::size_t k = k0; k < k_end; ++k) band.push_back(std::abs(ws.bins[k]));
   const std::size_t w = std::min(kSmoothBins, band.size());
   double sum = 0.0, best_avg = 0.0;
   for (std::size_t i = 0; i < band.size(); ++i) {
@@ -83,23 +81,28 @@ double dominant_frequency_hz(const std::vector<double>& x, double dt, double min
   const auto k_min = static_cast<std::size_t>(
       std::ceil(std::max(2.0 / (static_cast<double>(n) * dt), min_hz) / df));
   // The first bin of largest |a_k| below Nyquist, from k_min (at least two periods in the record).
+  // Each magnitude is computed once (std::abs of a complex: a hypot) and kept in `band`, which
+  // clear_peak reorders: the peak's neighbours are read first.
   const std::size_t k0 = std::max<std::size_t>(k_min, 1);
+  std::vector<double>& band = ws.scratch;  // reserved for the largest band: no allocation here
+  band.clear();
   std::size_t best = 0;
   double best_mag = 0.0;
   for (std::size_t k = k0; k < m / 2; ++k) {
     const double a = std::abs(ws.bins[k]);
+    band.push_back(a);
     if (a > best_mag) best_mag = a, best = k;
   }
   if (best == 0 || !(best_mag > 0.0) || !std::isfinite(best_mag)) return kNoPeak;
-  if (!clear_peak(ws, k0, m / 2, best, best_mag)) return kNoPeak;
+  const double mag_before = best > k0 ? band[best - 1 - k0] : 0.0;
+  const double mag_after = best + 1 < m / 2 ? band[best + 1 - k0] : 0.0;
+  if (!clear_peak(band, k0, m / 2, best, best_mag)) return kNoPeak;
   // Parabolic interpolation of the log-magnitude (relative to the peak, so the result does not
   // depend on the signal's scale), only between considered bins.
   double shift = 0.0;
   if (best + 1 < m / 2 && best > k_min) {
-    auto log_ratio = [&](std::size_t k) {
-      return std::log(std::max(std::abs(ws.bins[k]) / best_mag, 1e-300));
-    };
-    const double l = log_ratio(best - 1), r = log_ratio(best + 1);
+    auto log_ratio = [&](double mag) { return std::log(std::max(mag / best_mag, 1e-300)); };
+    const double l = log_ratio(mag_before), r = log_ratio(mag_after);
     const double den = l + r;  // l − 2c + r with c = log(1) = 0
     if (den < 0.0) shift = std::clamp(0.5 * (l - r) / den, -0.5, 0.5);
   }
