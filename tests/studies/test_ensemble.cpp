@@ -336,5 +336,27 @@ TEST(Ensemble, SweepsGiveTheSameFilesWithAndWithoutLanes) {
   fs::remove_all(base);
 }
 
+/// Cases whose evaluation windows differ (t_eval_start_s), side by side in one ensemble, give
+/// their scalar bits: nothing in the engine may assume the lanes share a window.
+TEST(Ensemble, CasesWithDifferentWindowsInOneEnsembleGiveTheirScalarBits) {
+  const std::vector<LaneArch> lane_archs = archs();
+  if (lane_archs.empty()) GTEST_SKIP() << "no lane path on this CPU or build";
+  std::string text = kSweepStudy;
+  const std::string from = "step_s = [1e-4, 5e-5]";
+  text.replace(text.find(from), from.size(), "t_eval_start_s = [0.2, 0.35]");
+  const PreparedStudy ps = load_study_text(text, "lanes.toml", builtin_catalog());
+  // Eight cases of base vsc2 (the first 12 cases), the two windows alternating.
+  std::vector<std::size_t> early, late, idx;
+  for (std::size_t i = 0; i < ps.study.runs.size(); ++i) {
+    if (ps.study.runs[i].name.rfind("robust_", 0) != 0 || early.size() + late.size() == 12)
+      continue;
+    (ps.simulators[i].settings().t_eval_start_s == 0.2 ? early : late).push_back(i);
+  }
+  ASSERT_GE(early.size(), 4u);
+  ASSERT_GE(late.size(), 4u);
+  for (std::size_t j = 0; j < 4; ++j) idx.push_back(early[j]), idx.push_back(late[j]);
+  for (const LaneArch arch : lane_archs) EXPECT_GT(check(ps, idx, arch), 0) << to_string(arch);
+}
+
 }  // namespace
 }  // namespace vsclab
