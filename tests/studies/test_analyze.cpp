@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "cli_support.h"
+#include "dat_support.h"
 
 namespace {
 
@@ -124,25 +125,7 @@ TEST_F(Analyze, PredictionsBesideTheSimulation) {
   EXPECT_FALSE(fs::exists(out() / "pi_W.csv"));
 }
 
-/// The rows of gnuplot index `index` of a .dat file (blocks separated by two blank lines),
-/// split at blanks; comment lines dropped.
-std::vector<std::vector<std::string>> dat_block(const std::string& text, int index) {
-  std::vector<std::vector<std::string>> rows;
-  int block = 0, blank = 0;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty()) {
-      if (++blank == 2) ++block;
-      continue;
-    }
-    blank = 0;
-    if (line[0] == '#' || block != index) continue;
-    std::istringstream fields(line);
-    rows.emplace_back();
-    for (std::string f; fields >> f;) rows.back().push_back(f);
-  }
-  return rows;
-}
+using vsclab_test::dat_block;
 
 TEST_F(Analyze, FiguresNyquistAndPredictedAgainstSimulated) {
   std::string text = kStudy;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "cli_support.h"
+#include "dat_support.h"
 #include "loader_support.h"
 #include "vsclab/studies/runner.h"
 
@@ -52,6 +53,8 @@ std::string grid_study(const std::string& figure) {
          "\"reference.amplitude\" = [0.5, 1.0, 2.0]\n"
          "[sweep.random]\n\"controller.phi\" = { uniform = [0.0, 0.3] }\n"
          "[[sweep]]\nname = \"other\"\nbase = \"fast\"\nsignals = false\n"
+         "[sweep.grid]\n\"controller.K\" = [1.0, 2.0]\n\"reference.amplitude\" = [1.0, 2.0]\n"
+         "[[sweep]]\nname = \"single\"\nbase = \"fast\"\nsignals = false\n"
          "[sweep.grid]\n\"controller.K\" = [1.0, 2.0]\n\"reference.amplitude\" = [1.0]\n"
          "[[specification]]\nname = \"tight\"\nsweeps = [\"grid\"]\n"
          "require = [{ metric = \"max_abs_error\", max = 0.2 }]\n"
@@ -103,7 +106,7 @@ TEST(SweepGridFigure, KeysAreValidatedWhereTheyAre) {
   t = with("specification = \"tight\"", "specification = \"tigth\"");
   EXPECT_EQ(error_of(t), at(t, "\"tigth\"") +
                              ": figure \"map\": specification = \"tigth\" is not a "
-                             "[[specification]] of this study (did you mean \"tight\"?); "
+                             "[[specification]] of the study (did you mean \"tight\"?); "
                              "specifications: tight");
   t = with("y_scale = 10.0", "y_scale = -1.0");
   EXPECT_NE(error_of(t).find(at(t, "-1.0")), std::string::npos) << error_of(t);
@@ -119,11 +122,16 @@ TEST(SweepGridFigure, KeysAreValidatedWhereTheyAre) {
   t = with("z = \"max_abs_error\"", "z = \"max_abs_error\"\nzrnage = [1.0, 2.0]");
   EXPECT_NE(error_of(t).find(at(t, "zrnage")), std::string::npos) << error_of(t);
   EXPECT_NE(error_of(t).find("did you mean \"zrange\""), std::string::npos) << error_of(t);
-  // The specification is checked on "grid" only, and "other" has a single amplitude.
-  t = with("sweep = \"grid\"\nbase = \"slow\"", "sweep = \"other\"");
+  // The specification is checked on "grid" only.
+  t = with("sweep = \"grid\"\nbase = \"slow\"", "sweep = \"other\"") + "zlabel = \"z\"\n";
+  EXPECT_EQ(error_of(t), at(t, "\"tight\"\nzlabel") +
+                             ": figure \"map\": specification \"tight\" is not checked on "
+                             "sweep \"other\" (its sweeps: grid)");
+  // "single" has a single amplitude.
+  t = with("sweep = \"grid\"\nbase = \"slow\"", "sweep = \"single\"");
   EXPECT_EQ(error_of(t), at(t, "\"reference.amplitude\"\ny_scale") +
                              ": figure \"map\": y = \"reference.amplitude\" takes 1 value(s) in "
-                             "sweep \"other\"; a sweep_grid's axis needs at least 2");
+                             "sweep \"single\"; a sweep_grid's axis needs at least 2");
 }
 
 /// The rows of a CSV file as maps from its header's names.
@@ -143,24 +151,12 @@ std::vector<std::map<std::string, std::string>> read_csv(const fs::path& file) {
   return rows;
 }
 
-/// The numeric rows of gnuplot block `index` of a data file ('#' lines are comments; blocks are
-/// separated by two blank lines).
+/// The numeric rows of gnuplot block `index` of a data file.
 std::vector<std::vector<double>> data_block(const std::string& text, int index) {
   std::vector<std::vector<double>> rows;
-  std::istringstream in(text);
-  std::string line;
-  int block = 0, blanks = 0;
-  while (std::getline(in, line)) {
-    if (line.empty()) {
-      if (++blanks == 2) ++block;
-      continue;
-    }
-    blanks = 0;
-    if (line[0] == '#' || block != index) continue;
-    std::istringstream r(line);
-    std::vector<double> v;
-    for (std::string w; r >> w;) v.push_back(std::strtod(w.c_str(), nullptr));
-    rows.push_back(v);
+  for (const auto& fields : vsclab_test::dat_block(text, index)) {
+    rows.emplace_back();
+    for (const auto& f : fields) rows.back().push_back(std::strtod(f.c_str(), nullptr));
   }
   return rows;
 }
@@ -200,14 +196,15 @@ TEST(SweepGridFigure, CellsBordersAndScriptFollowTheSweepTable) {
   const std::string dat = slurp(out / "figures" / "map.dat");
   const auto cells = data_block(dat, 0);
   ASSERT_EQ(cells.size(), 12u);
+  // The grid's values, and its cell edges: half-way between neighbours, as far again at the ends.
   const std::vector<double> ks{1.0, 2.0, 4.0, 8.0}, as{5.0, 10.0, 20.0};
+  const std::vector<double> kx{0.5, 1.5, 3.0, 6.0, 10.0}, ay{2.5, 7.5, 15.0, 25.0};
   for (std::size_t n = 0; n < cells.size(); ++n) {
     const auto& r = cells[n];
     ASSERT_EQ(r.size(), 10u);
-    // Row-major over y then x, each cell half-way to its neighbours and as far again at the ends.
+    // Row-major over y then x.
     EXPECT_EQ(r[0], ks[n % 4]);
     EXPECT_EQ(r[1], as[n / 4]);
-    const std::vector<double> kx{0.5, 1.5, 3.0, 6.0, 10.0}, ay{2.5, 7.5, 15.0, 25.0};
     EXPECT_DOUBLE_EQ(r[2], kx[n % 4]);
     EXPECT_DOUBLE_EQ(r[3], kx[n % 4 + 1]);
     EXPECT_DOUBLE_EQ(r[4], ay[n / 4]);
@@ -227,7 +224,6 @@ TEST(SweepGridFigure, CellsBordersAndScriptFollowTheSweepTable) {
   for (std::size_t j = 0; j < 3; ++j)
     for (std::size_t i = 0; i < 4; ++i) {
       const bool p = expected.at({ks[i], as[j]}).violations == 0;
-      const std::vector<double> kx{0.5, 1.5, 3.0, 6.0, 10.0}, ay{2.5, 7.5, 15.0, 25.0};
       if (i + 1 < 4 && p != (expected.at({ks[i + 1], as[j]}).violations == 0))
         border.insert({kx[i + 1], ay[j], 0.0, ay[j + 1] - ay[j]});
       if (j + 1 < 3 && p != (expected.at({ks[i], as[j + 1]}).violations == 0))

@@ -120,4 +120,26 @@ std::vector<Specification> read_specifications(const StudyFile& file, const Prep
   return out;
 }
 
+std::size_t read_specification_on(const TableReader& g, const PreparedStudy& ps,
+                                  const SweepConfig& sc) {
+  const std::string name = g.str("specification", true);
+  const auto& specs = ps.study.specifications;
+  std::vector<std::string> names;
+  for (const auto& s : specs) names.push_back(s.name);
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end())
+    throw ConfigError(
+        fmt::format("{}: {}: specification = \"{}\" is not a [[specification]] of the study{}; "
+                    "specifications: {}",
+                    g.loc(g.node("specification")), g.context(), name, did_you_mean(name, names),
+                    names.empty() ? "(none)" : join(names)));
+  const auto i = static_cast<std::size_t>(it - names.begin());
+  const auto& sweeps = specs[i].sweeps;
+  if (std::find(sweeps.begin(), sweeps.end(), sc.name) == sweeps.end())
+    throw ConfigError(
+        fmt::format("{}: {}: specification \"{}\" is not checked on sweep \"{}\" (its sweeps: {})",
+                    g.loc(g.node("specification")), g.context(), name, sc.name, join(sweeps)));
+  return i;
+}
+
 }  // namespace vsclab::loader

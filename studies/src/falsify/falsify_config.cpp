@@ -8,6 +8,7 @@
 #include <limits>
 #include <variant>
 
+#include "certify/specification_config.h"
 #include "study/metric_set.h"
 #include "study/run_key.h"
 #include "study/study_file.h"
@@ -92,23 +93,7 @@ void read_objective(const TableReader& get, const PreparedStudy& ps, const Sweep
                    "maximize", fmt::format("the cases of sweep \"{}\"", sc.name));
     return;
   }
-  const std::string name = get.str("specification", true);
-  std::vector<std::string> names;
-  for (std::size_t i = 0; i < ps.study.specifications.size(); ++i) {
-    names.push_back(ps.study.specifications[i].name);
-    if (names.back() == name) fc.specification = static_cast<int>(i);
-  }
-  if (fc.specification < 0)
-    throw ConfigError(
-        fmt::format("{}: {}: specification = \"{}\" is not a [[specification]] of the study{}; "
-                    "specifications: {}",
-                    get.loc(get.node("specification")), get.context(), name,
-                    did_you_mean(name, names), names.empty() ? "(none)" : join(names)));
-  const auto& sweeps = ps.study.specifications[static_cast<std::size_t>(fc.specification)].sweeps;
-  if (std::find(sweeps.begin(), sweeps.end(), sc.name) == sweeps.end())
-    throw ConfigError(fmt::format(
-        "{}: {}: specification \"{}\" is not checked on sweep \"{}\" (its sweeps: {})",
-        get.loc(get.node("specification")), get.context(), name, sc.name, join(sweeps)));
+  fc.specification = static_cast<int>(read_specification_on(get, ps, sc));
 }
 
 void read_search(const TableReader& get, FalsifyConfig& fc, std::uint64_t study_seed) {

@@ -238,9 +238,7 @@ std::vector<std::string> write_sweep_figures(const PreparedStudy& ps, const Stud
       if (s.name == f.sweep) sc = &s;
     std::filesystem::create_directories(out / "figures");
     if (f.kind == "sweep_grid") {
-      std::size_t nx = 0;
-      const std::vector<GridCell> cells = sweep_grid_cells(f, *sc, st, outcome, nx);
-      const GridFigureFiles files = sweep_grid_files(f, ps, cells, nx);
+      const GridFigureFiles files = sweep_grid_files(f, ps, *sc, outcome);
       write_file_atomic(out / "figures" / (f.name + ".dat"), files.data);
       gnuplot::write_script(out, f.name,
                             gnuplot::script_preamble(f.name, "1000,760") + "set title " +

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <limits>
 #include <numeric>
+#include <vector>
 
 #include "certify/specification.h"
 #include "outputs/gnuplot.h"
@@ -17,6 +18,16 @@ namespace vsclab {
 namespace {
 
 using gnuplot::quoted;
+
+/// One cell of a sweep_grid: the cases of the base at one (x, y) grid point.
+struct GridCell {
+  double x = 0.0, y = 0.0;               ///< the scaled key values at its centre
+  double x_low = 0.0, x_high = 0.0;      ///< its extent: half-way to the neighbouring values,
+  double y_low = 0.0, y_high = 0.0;      ///< and as far again at the ends
+  double z = 0.0;                        ///< the statistic of the finite values (NaN: none)
+  std::size_t finite = 0, failures = 0;  ///< cases with a finite value; cases that failed
+  std::size_t violations = 0;            ///< cases that violate the specification
+};
 
 /// The sorted distinct scaled values of grid key `key` over the cases of the base `base`.
 std::vector<double> axis_values(const SweepConfig& sc, std::size_t key, std::size_t base,
@@ -52,12 +63,6 @@ std::size_t key_index(const SweepConfig& sc, const std::string& key) {
   return static_cast<std::size_t>(std::find(sc.keys.begin(), sc.keys.end(), key) - sc.keys.begin());
 }
 
-const Specification* find_spec(const Study& st, const std::string& name) {
-  for (const auto& s : st.specifications)
-    if (s.name == name) return &s;
-  return nullptr;
-}
-
 std::string cell_row(const GridCell& c) {
   return fmt::format("{} {} {} {} {} {} {} {} {} {}\n", c.x, c.y, c.x_low, c.x_high, c.y_low,
                      c.y_high, c.z, c.finite, c.failures, c.violations);
@@ -76,11 +81,10 @@ std::string log_tics(double lo, double hi) {
   return t.empty() ? "" : "set cbtics (" + t + ")\n";
 }
 
-}  // namespace
-
-std::vector<GridCell> sweep_grid_cells(const FigureConfig& f, const SweepConfig& sc,
-                                       const Study& st, const StudyOutcome& outcome,
-                                       std::size_t& nx) {
+/// The cells of `f` on `sc`, row-major over y then x; `nx` receives the number of x values.
+std::vector<GridCell> grid_cells(const FigureConfig& f, const SweepConfig& sc,
+                                 const Specification* spec, const StudyOutcome& outcome,
+                                 std::size_t& nx) {
   const std::size_t base = static_cast<std::size_t>(
       std::find(sc.bases.begin(), sc.bases.end(), f.base) - sc.bases.begin());
   const std::size_t kx = key_index(sc, f.x), ky = key_index(sc, f.y);
@@ -100,7 +104,6 @@ std::vector<GridCell> sweep_grid_cells(const FigureConfig& f, const SweepConfig&
       c.y_low = ey[j];
       c.y_high = ey[j + 1];
     }
-  const Specification* spec = f.specification.empty() ? nullptr : find_spec(st, f.specification);
   for (std::size_t c = 0; c < sc.runs.size(); ++c) {
     if (sc.case_base[c] != base) continue;
     const double x = std::strtod(sc.values[c][kx].c_str(), nullptr) * f.x_scale;
@@ -124,21 +127,23 @@ std::vector<GridCell> sweep_grid_cells(const FigureConfig& f, const SweepConfig&
   return cells;
 }
 
+}  // namespace
+
 GridFigureFiles sweep_grid_files(const FigureConfig& f, const PreparedStudy& ps,
-                                 const std::vector<GridCell>& cells, std::size_t nx) {
-  const SweepConfig* sc = nullptr;
-  for (const auto& s : ps.study.sweeps)
-    if (s.name == f.sweep) sc = &s;
-  const MetricSet known(ps, sc->runs);
-  const MetricDescription& mi = *known.find(f.z);  // checked when loaded
-  const Specification* spec =
-      f.specification.empty() ? nullptr : find_spec(ps.study, f.specification);
+                                 const SweepConfig& sc, const StudyOutcome& outcome) {
+  const Specification* spec = nullptr;  // the name was checked when loaded
+  for (const auto& s : ps.study.specifications)
+    if (s.name == f.specification) spec = &s;
+  std::size_t nx = 0;
+  const std::vector<GridCell> cells = grid_cells(f, sc, spec, outcome, nx);
   const std::size_t ny = cells.size() / nx;
+  const MetricSet known(ps, sc.runs);
+  const MetricDescription& mi = *known.find(f.z);  // checked when loaded
 
   GridFigureFiles g;
   const std::string columns =
       "x y x_low x_high y_low y_high z cases_finite cases_failed cases_violating";
-  g.data = fmt::format("# sweep {}, base {}: {} of {} over each cell's cases\n", sc->name, f.base,
+  g.data = fmt::format("# sweep {}, base {}: {} of {} over each cell's cases\n", sc.name, f.base,
                        f.statistic, f.z);
   g.data += "# index 0, every cell: " + columns + "\n";
   std::string violating, border;

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <set>
 
+#include "certify/specification_config.h"
 #include "study/toml_reader.h"
 #include "vsclab/core/error.h"
 
@@ -241,26 +242,8 @@ void read_grid_figure(const TableReader& g, const PreparedStudy& ps, const Sweep
     throw ConfigError(fmt::format("{}: {}: statistic = \"{}\" must be one of: {}",
                                   g.loc(g.node("statistic")), g.context(), f.statistic,
                                   join(statistics)));
-  f.specification = g.str("specification", false);
-  if (!f.specification.empty()) {
-    std::vector<std::string> names;
-    const Specification* spec = nullptr;
-    for (const auto& s : ps.study.specifications) {
-      names.push_back(s.name);
-      if (s.name == f.specification) spec = &s;
-    }
-    if (!spec)
-      throw ConfigError(fmt::format(
-          "{}: {}: specification = \"{}\" is not a [[specification]] of this study{}; "
-          "specifications: {}",
-          g.loc(g.node("specification")), g.context(), f.specification,
-          did_you_mean(f.specification, names), names.empty() ? "(none)" : join(names)));
-    if (std::find(spec->sweeps.begin(), spec->sweeps.end(), sc.name) == spec->sweeps.end())
-      throw ConfigError(fmt::format(
-          "{}: {}: specification \"{}\" is not checked on sweep \"{}\"; it is checked on: {}",
-          g.loc(g.node("specification")), g.context(), f.specification, sc.name,
-          join(spec->sweeps)));
-  }
+  if (g.node("specification"))
+    f.specification = ps.study.specifications[read_specification_on(g, ps, sc)].name;
   f.x_scale = g.num("x_scale", 1.0, Range::positive());
   f.y_scale = g.num("y_scale", 1.0, Range::positive());
   f.xlabel = g.str("xlabel", false, f.x);
