@@ -23,11 +23,12 @@ const ParamSchema<FirstOrderSmcParams>& FirstOrderSmcParams::schema() {
 FirstOrderSmc::FirstOrderSmc(const Params& p)
     : Controller(kName, 1, 1, 0, 0, ControllerInput::SlidingVariable), p_(p) {
   Params::schema().validate(p_);
-  c_ = make_coefficients<kCoefficients>(at<kK>(p_.K), at<kPhi>(p_.phi), at<kU0>(p_.u0));
+  set_coefficients(at<kK>(p_.K), at<kPhi>(p_.phi), at<kU0>(p_.u0));
 }
 
 void FirstOrderSmc::do_sample(const ControllerSample& s, Span, ConstSpan, Span u) const {
-  sample_t<double>(c_, {s.sigma.data(), s.gains.empty() ? nullptr : s.gains.data(), s.period_s},
+  sample_t<double>(coefficients(),
+                   {s.sigma.data(), s.gains.empty() ? nullptr : s.gains.data(), s.period_s},
                    nullptr, u.data());
 }
 

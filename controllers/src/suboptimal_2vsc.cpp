@@ -19,7 +19,7 @@ const ParamSchema<Suboptimal2VscParams>& Suboptimal2VscParams::schema() {
 Suboptimal2Vsc::Suboptimal2Vsc(const Params& p)
     : Controller(kName, 1, 1, 3, 0, ControllerInput::SlidingVariable), p_(p) {
   Params::schema().validate(p_);
-  c_ = make_coefficients<kCoefficients>(at<kV>(p_.V), at<kBeta>(p_.beta));
+  set_coefficients(at<kV>(p_.V), at<kBeta>(p_.beta));
 }
 
 void Suboptimal2Vsc::do_reset(const ControllerSample& first, Span m, Span) const {
@@ -30,7 +30,8 @@ void Suboptimal2Vsc::do_reset(const ControllerSample& first, Span m, Span) const
 }
 
 void Suboptimal2Vsc::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
-  sample_t<double>(c_, {s.sigma.data(), s.gains.empty() ? nullptr : s.gains.data(), s.period_s},
+  sample_t<double>(coefficients(),
+                   {s.sigma.data(), s.gains.empty() ? nullptr : s.gains.data(), s.period_s},
                    m.data(), u.data());
 }
 

@@ -27,11 +27,11 @@ SuperTwisting::SuperTwisting(const Params& p)
   const SuperTwistingGains gains = super_twisting_gains(p_.C, p_.lambda, p_.alpha);
   lambda_ = gains.lambda;
   alpha_ = gains.alpha;
-  c_ = make_coefficients<kCoefficients>(at<kU0>(p_.u0), at<kLambda>(lambda_), at<kAlpha>(alpha_));
+  set_coefficients(at<kU0>(p_.u0), at<kLambda>(lambda_), at<kAlpha>(alpha_));
 }
 
 void SuperTwisting::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
-  sample_t<double>(c_, {s.sigma.data(), nullptr, s.period_s}, m.data(), u.data());
+  sample_t<double>(coefficients(), {s.sigma.data(), nullptr, s.period_s}, m.data(), u.data());
 }
 
 std::optional<DescribingFunction> SuperTwisting::do_describing_function() const {

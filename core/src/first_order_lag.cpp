@@ -17,7 +17,7 @@ const ParamSchema<FirstOrderLagParams>& FirstOrderLagParams::schema() {
 
 FirstOrderLag::FirstOrderLag(const Params& p) : Base(kName, 1, 1, 1, false), p_(p) {
   Params::schema().validate(p_);
-  c_ = make_coefficients<kCoefficients>(at<kGain>(p_.gain), at<kInvTau>(1.0 / p_.tau_s));
+  set_coefficients(at<kGain>(p_.gain), at<kInvTau>(1.0 / p_.tau_s));
 }
 
 namespace builtin {

@@ -14,7 +14,7 @@ const ParamSchema<IdealGainParams>& IdealGainParams::schema() {
 
 IdealGain::IdealGain(const Params& p) : Base(kName, 0, 1, 1, true), p_(p) {
   Params::schema().validate(p_);
-  c_ = make_coefficients<kCoefficients>(at<kGain>(p_.gain));
+  set_coefficients(at<kGain>(p_.gain));
 }
 
 namespace builtin {

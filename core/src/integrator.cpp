@@ -16,7 +16,7 @@ const ParamSchema<IntegratorParams>& IntegratorParams::schema() {
 
 Integrator::Integrator(const Params& p) : Base(kName, 1, 1, 1, false), p_(p) {
   Params::schema().validate(p_);
-  c_ = make_coefficients<kCoefficients>(at<kGain>(p_.gain));
+  set_coefficients(at<kGain>(p_.gain));
 }
 
 namespace builtin {

@@ -19,8 +19,7 @@ const ParamSchema<SecondOrderActuatorParams>& SecondOrderActuatorParams::schema(
 
 SecondOrderActuator::SecondOrderActuator(const Params& p) : Base(kName, 2, 1, 1, false), p_(p) {
   Params::schema().validate(p_);
-  c_ = make_coefficients<kCoefficients>(at<kOmega>(p_.omega_n_rad_s), at<kZeta>(p_.zeta),
-                                        at<kGain>(p_.gain));
+  set_coefficients(at<kOmega>(p_.omega_n_rad_s), at<kZeta>(p_.zeta), at<kGain>(p_.gain));
 }
 
 namespace builtin {

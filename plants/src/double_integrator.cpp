@@ -18,7 +18,7 @@ const ParamSchema<DoubleIntegratorParams>& DoubleIntegratorParams::schema() {
 
 DoubleIntegrator::DoubleIntegrator(const Params& p) : Base(kName, 2, 1, 2, false), p_(p) {
   Params::schema().validate(p_);
-  c_ = make_coefficients<kCoefficients>(at<kGain>(p_.gain));
+  set_coefficients(at<kGain>(p_.gain));
 }
 
 namespace builtin {

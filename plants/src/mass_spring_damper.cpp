@@ -22,9 +22,8 @@ const ParamSchema<MassSpringDamperParams>& MassSpringDamperParams::schema() {
 
 MassSpringDamper::MassSpringDamper(const Params& p) : Base(kName, 2, 1, 2, false), p_(p) {
   Params::schema().validate(p_);
-  c_ = make_coefficients<kCoefficients>(
-      at<kDisturbance>(p_.disturbance_N), at<kDamping>(p_.damping_N_s_per_m),
-      at<kStiffness>(p_.stiffness_N_per_m), at<kMass>(p_.mass_kg));
+  set_coefficients(at<kDisturbance>(p_.disturbance_N), at<kDamping>(p_.damping_N_s_per_m),
+                   at<kStiffness>(p_.stiffness_N_per_m), at<kMass>(p_.mass_kg));
 }
 
 namespace builtin {

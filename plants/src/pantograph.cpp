@@ -80,7 +80,7 @@ Pantograph::Pantograph(const Params& p) : Base(kName, 6, 1, 1, false), p_(p) {
   unilateral_ = p_.contact == "unilateral";
   accel_ = p_.t_ramp_s > 0.0 ? p_.v_max_m_s / p_.t_ramp_s : 0.0;
   wave_ = 2.0 * std::numbers::pi / p_.span_m;
-  c_ = make_coefficients<kCoefficients>(
+  set_coefficients(
       at<kK1>(p_.k1_N_per_m), at<kB1>(p_.b1_N_s_per_m), at<kM2>(p_.m2_kg), at<kK2>(p_.k2_N_per_m),
       at<kB2>(p_.b2_N_s_per_m), at<kM3>(p_.m3_kg), at<kK3>(p_.k3_N_per_m), at<kB3>(p_.b3_N_s_per_m),
       at<kPreload>(p_.preload_N), at<kMc0>(p_.mc0_kg), at<kMc1>(p_.mc1_kg), at<kMc2>(p_.mc2_kg),
@@ -171,7 +171,7 @@ std::optional<std::string> Pantograph::do_operating_point_problem(double t, Cons
 // derivative along the preload F0, the force on m3. Eigen's matrices are column-major, the
 // layout dual_jacobians writes: B's two columns are the input's and the preload's.
 PantographFrozenModel Pantograph::frozen_model(double s) const {
-  Coefficients<double> at_s = c_;
+  Coefficients<double> at_s = coefficients();
   at_s[kS0] = s;
   at_s[kUnilateral] = 0.0;
   const std::array<double, 6> z{};

@@ -18,8 +18,7 @@
 /// saturation's for phi > 0 (K/phi inside the layer); offset u0. The relay is the law to which
 /// the LPRS applies (analysis/lprs.h).
 
-#include <array>
-
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/controller.h"
 #include "vsclab/core/params.h"
 
@@ -34,7 +33,13 @@ struct FirstOrderSmcParams {
   static const ParamSchema<FirstOrderSmcParams>& schema();
 };
 
-class FirstOrderSmc final : public Controller {
+/// The names of FirstOrderSmc's coefficients (coefficients.h), the class's own through its base.
+struct FirstOrderSmcCoefficientNames {
+  enum : std::size_t { kK, kPhi, kU0, kCoefficients };
+};
+
+class FirstOrderSmc final : public Controller,
+                            public LaneCoefficients<FirstOrderSmcCoefficientNames> {
  public:
   using Params = FirstOrderSmcParams;
   static constexpr const char* kName = "smc1";
@@ -44,11 +49,6 @@ class FirstOrderSmc final : public Controller {
   std::vector<SchedulableParameter> schedulable_parameters() const override;
 
   // The lane path (lanes.h): one sample for one case and for W lanes.
-  static constexpr bool kLanes = true;
-  enum : std::size_t { kK, kPhi, kU0, kCoefficients };
-  template <class T>
-  using Coefficients = std::array<T, kCoefficients>;
-  const Coefficients<double>& coefficients() const { return c_; }
   /// u = u0 − K sw, sw = clamp(σ/φ, −1, 1) for φ > 0 (std::clamp's comparisons), sgn(σ) for φ = 0;
   /// K scheduled (in.gains) or the coefficient's.
   template <class T>
@@ -71,7 +71,6 @@ class FirstOrderSmc final : public Controller {
   void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
   std::optional<DescribingFunction> do_describing_function() const override;
   Params p_;
-  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

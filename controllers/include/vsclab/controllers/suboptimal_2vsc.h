@@ -31,8 +31,6 @@
 /// double) and for W lanes of the ensemble (T a SIMD batch, lanes.h), the branches of the
 /// extremum detection as selects.
 
-#include <array>
-
 #include "vsclab/core/coefficients.h"
 #include "vsclab/core/controller.h"
 #include "vsclab/core/params.h"
@@ -46,7 +44,13 @@ struct Suboptimal2VscParams {
   static const ParamSchema<Suboptimal2VscParams>& schema();
 };
 
-class Suboptimal2Vsc final : public Controller {
+/// The names of Suboptimal2Vsc's coefficients (coefficients.h), the class's own through its base.
+struct Suboptimal2VscCoefficientNames {
+  enum : std::size_t { kV, kBeta, kCoefficients };
+};
+
+class Suboptimal2Vsc final : public Controller,
+                             public LaneCoefficients<Suboptimal2VscCoefficientNames> {
  public:
   using Params = Suboptimal2VscParams;
   static constexpr const char* kName = "vsc2";
@@ -57,11 +61,6 @@ class Suboptimal2Vsc final : public Controller {
   std::vector<SchedulableParameter> schedulable_parameters() const override;
 
   // The lane path (lanes.h): one sample for one case and for W lanes.
-  static constexpr bool kLanes = true;
-  enum : std::size_t { kV, kBeta, kCoefficients };
-  template <class T>
-  using Coefficients = std::array<T, kCoefficients>;
-  const Coefficients<double>& coefficients() const { return c_; }
   /// Eq. (16) with the first-difference extremum detection (above) on memory m = [e_prev, e_M,
   /// last_sign], with V and β scheduled (in.gains) or the coefficients'.
   template <class T>
@@ -88,7 +87,6 @@ class Suboptimal2Vsc final : public Controller {
   void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
   std::optional<DescribingFunction> do_describing_function() const override;
   Params p_;
-  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

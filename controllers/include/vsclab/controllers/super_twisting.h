@@ -18,8 +18,7 @@
 /// amplitude- and frequency-dependent; offset u0. The sampled w (updated after u) lags by
 /// half a sample period.
 
-#include <array>
-
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/controller.h"
 #include "vsclab/core/params.h"
 
@@ -54,7 +53,13 @@ struct SuperTwistingParams {
   static const ParamSchema<SuperTwistingParams>& schema();
 };
 
-class SuperTwisting final : public Controller {
+/// The names of SuperTwisting's coefficients (coefficients.h), the class's own through its base.
+struct SuperTwistingCoefficientNames {
+  enum : std::size_t { kU0, kLambda, kAlpha, kCoefficients };
+};
+
+class SuperTwisting final : public Controller,
+                            public LaneCoefficients<SuperTwistingCoefficientNames> {
  public:
   using Params = SuperTwistingParams;
   static constexpr const char* kName = "super_twisting";
@@ -65,11 +70,6 @@ class SuperTwisting final : public Controller {
   std::vector<std::string> memory_names() const override { return {"w"}; }
 
   // The lane path (lanes.h): one sample for one case and for W lanes.
-  static constexpr bool kLanes = true;
-  enum : std::size_t { kU0, kLambda, kAlpha, kCoefficients };
-  template <class T>
-  using Coefficients = std::array<T, kCoefficients>;
-  const Coefficients<double>& coefficients() const { return c_; }
   /// u = u0 − λ |σ|^½ sgn σ + w, then w ← w − α T sgn σ (memory m = [w]).
   template <class T>
   static void sample_t(const Coefficients<T>& c, const LawSample<T>& in, T* m, T* u) {
@@ -89,7 +89,6 @@ class SuperTwisting final : public Controller {
   std::optional<DescribingFunction> do_describing_function() const override;
   Params p_;
   double lambda_, alpha_;
-  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

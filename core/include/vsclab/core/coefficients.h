@@ -1,12 +1,24 @@
 #pragma once
 /// \file coefficients.h
-/// A block's coefficient array (fused_block.h, the lane path) filled by name: each value is
-/// given with the enumerator it belongs to, and every enumerator must be given exactly once, or
-/// the block does not compile. A brace list matched to the enumeration by position, where a
-/// missing entry is silently zero, cannot be written this way.
+/// The coefficients of a component with a lane path (a block's calc_t, fused_block.h; a law's
+/// sample_t, lanes.h): the numbers its evaluation reads, one array with the same layout for one
+/// case (T = double), for W lanes (T a SIMD batch) and on dual numbers (dual.h).
+///
+/// A component derives from LaneCoefficients<Names>, where Names holds the enumeration of its
+/// coefficients, ending in kCoefficients, and fills them by name in its constructor: each value
+/// with the enumerator it belongs to, every enumerator exactly once, or the component does not
+/// compile. A brace list matched to the enumeration by position, where a missing entry is
+/// silently zero, cannot be written this way.
 /// \code
-///   enum : std::size_t { kGain, kInvTau, kCoefficients };
-///   c_ = make_coefficients<kCoefficients>(at<kGain>(p_.gain), at<kInvTau>(1.0 / p_.tau_s));
+///   struct LagCoefficientNames {
+///     enum : std::size_t { kGain, kInvTau, kCoefficients };
+///   };
+///   class FirstOrderLag final : public FusedBlock<FirstOrderLag, Filter>,
+///                               public LaneCoefficients<LagCoefficientNames> {
+///     ...  // calc_t reads c[kGain], c[kInvTau]: the enumerators are the class's names
+///   };
+///   // in the constructor:
+///   set_coefficients(at<kGain>(p_.gain), at<kInvTau>(1.0 / p_.tau_s));
 /// \endcode
 
 #include <array>
@@ -49,5 +61,30 @@ constexpr std::array<double, N> make_coefficients(CoefficientAt<I>... c) {
   ((out[I] = c.value), ...);
   return out;
 }
+
+/// What makes a component's lane path, written once: `kLanes`, the `Coefficients<T>` array, the
+/// one-case coefficients and their storage. `Names` is a struct with the unnamed enumeration of
+/// the coefficients (its last enumerator kCoefficients, their count); deriving from it makes the
+/// enumerators the component's own names.
+template <class Names>
+class LaneCoefficients : public Names {
+ public:
+  static constexpr bool kLanes = true;
+  template <class T>
+  using Coefficients = std::array<T, Names::kCoefficients>;
+  /// The coefficients of this case, as the evaluation reads them.
+  const Coefficients<double>& coefficients() const { return c_; }
+
+ protected:
+  LaneCoefficients() = default;
+  /// Every coefficient by name, each once (make_coefficients): call it in the constructor.
+  template <std::size_t... I>
+  void set_coefficients(CoefficientAt<I>... c) {
+    c_ = make_coefficients<Names::kCoefficients>(c...);
+  }
+
+ private:
+  Coefficients<double> c_{};
+};
 
 }  // namespace vsclab

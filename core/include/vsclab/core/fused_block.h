@@ -17,16 +17,17 @@
 /// \endcode
 /// 2. One case or W lanes (the ensemble path, lanes.h): a template on the scalar type T over the
 ///    block's coefficients — the numbers the evaluation reads, an array with the same layout for
-///    one case and for lanes — plus `kLanes = true`:
+///    one case and for lanes — from the base LaneCoefficients<Names> (coefficients.h), which
+///    gives `kLanes`, `Coefficients<T>` and `coefficients()`:
 /// \code
-///   class Integrator final : public FusedBlock<Integrator, Filter> {
-///    public:
-///     static constexpr bool kLanes = true;
+///   struct IntegratorCoefficientNames {
 ///     enum : std::size_t { kGain, kCoefficients };
-///     template <class T> using Coefficients = std::array<T, kCoefficients>;
-///     const Coefficients<double>& coefficients() const { return c_; }
-///     // in the constructor, by name (coefficients.h: a missing one does not compile):
-///     //   c_ = make_coefficients<kCoefficients>(at<kGain>(p_.gain));
+///   };
+///   class Integrator final : public FusedBlock<Integrator, Filter>,
+///                            public LaneCoefficients<IntegratorCoefficientNames> {
+///    public:
+///     // in the constructor, by name (a missing one does not compile):
+///     //   set_coefficients(at<kGain>(p_.gain));
 ///     template <class T>
 ///     static void calc_t(const Coefficients<T>& c, double t, const T* x, const T* u, T* y, T* dx)
 ///     {

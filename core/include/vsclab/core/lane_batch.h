@@ -71,6 +71,20 @@ struct Ops<xsimd::batch<double, A>> {
 
 }  // namespace lane
 
+/// The coefficients of Batch::size components of one type K (a block or a law, K::kLanes), lane
+/// l from lanes[l]: coefficient i in batch i.
+template <class Batch, class K>
+typename K::template Coefficients<Batch> gather_coefficients(std::span<const K* const> lanes) {
+  typename K::template Coefficients<Batch> c;
+  if (lanes.size() != Batch::size) throw std::logic_error("gather_coefficients: wrong lane count");
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    alignas(Batch::arch_type::alignment()) std::array<double, Batch::size> v;
+    for (std::size_t l = 0; l < Batch::size; ++l) v[l] = lanes[l]->coefficients()[i];
+    c[i] = Batch::load_aligned(v.data());
+  }
+  return c;
+}
+
 /// The lanes of a block type B (B::kLanes): the coefficients of every lane gathered into
 /// batches at construction; evaluate() loads the lane arrays into batches, runs B::calc_t on
 /// them and stores the results.
@@ -81,14 +95,10 @@ class LaneBlockImpl final : public LaneBlock {
   explicit LaneBlockImpl(std::span<const B* const> lanes)
       : ns_(n(lanes[0]->num_states())),
         ni_(n(lanes[0]->num_inputs())),
-        no_(n(lanes[0]->num_outputs())) {
+        no_(n(lanes[0]->num_outputs())),
+        c_(gather_coefficients<Batch>(lanes)) {
     if (lanes.size() != Batch::size || ns_ > kMaxSignals || ni_ > kMaxSignals || no_ > kMaxSignals)
       throw std::logic_error("LaneBlockImpl: wrong lane count or too many signals");
-    for (std::size_t i = 0; i < c_.size(); ++i) {
-      alignas(Batch::arch_type::alignment()) std::array<double, Batch::size> v;
-      for (std::size_t l = 0; l < Batch::size; ++l) v[l] = lanes[l]->coefficients()[i];
-      c_[i] = Batch::load_aligned(v.data());
-    }
   }
 
   void evaluate(double t, const double* x, const double* u, double* y, double* dx) const override {
@@ -105,8 +115,8 @@ class LaneBlockImpl final : public LaneBlock {
 
  private:
   static std::size_t n(int v) { return static_cast<std::size_t>(v); }
-  typename B::template Coefficients<Batch> c_;
   std::size_t ns_, ni_, no_;
+  typename B::template Coefficients<Batch> c_;
 };
 
 template <class B, LaneArch Arch>
@@ -125,15 +135,11 @@ class LaneControllerImpl final : public LaneController {
       : ni_(n(lanes[0]->num_inputs())),
         nm_(n(lanes[0]->memory_size())),
         no_(n(lanes[0]->num_outputs())),
-        ng_(lanes[0]->schedulable_parameters().size()) {
+        ng_(lanes[0]->schedulable_parameters().size()),
+        c_(gather_coefficients<Batch>(lanes)) {
     if (lanes.size() != Batch::size || ni_ > kMaxSignals || nm_ > kMaxSignals ||
         no_ > kMaxSignals || ng_ > kMaxSignals)
       throw std::logic_error("LaneControllerImpl: wrong lane count or too many signals");
-    for (std::size_t i = 0; i < c_.size(); ++i) {
-      alignas(Batch::arch_type::alignment()) std::array<double, Batch::size> v;
-      for (std::size_t l = 0; l < Batch::size; ++l) v[l] = lanes[l]->coefficients()[i];
-      c_[i] = Batch::load_aligned(v.data());
-    }
   }
 
   void sample(const double* sigma, const double* gains, double period_s, double* memory,
@@ -152,8 +158,8 @@ class LaneControllerImpl final : public LaneController {
 
  private:
   static std::size_t n(int v) { return static_cast<std::size_t>(v); }
-  typename C::template Coefficients<Batch> c_;
   std::size_t ni_, nm_, no_, ng_;
+  typename C::template Coefficients<Batch> c_;
 };
 
 template <class C, LaneArch Arch>

@@ -9,9 +9,9 @@
 /// disturbance, ẋ2 = b u + d for b = 1). Both states are measured, so a linear surface
 /// σ = c1 (x1 − r) + (x2 − ṙ) can be formed from the measurement (linear_surface.h).
 
-#include <array>
 #include <vector>
 
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
 #include "vsclab/core/plant.h"
@@ -24,7 +24,13 @@ struct DoubleIntegratorParams {
   static const ParamSchema<DoubleIntegratorParams>& schema();
 };
 
-class DoubleIntegrator final : public FusedBlock<DoubleIntegrator, Plant> {
+/// The names of DoubleIntegrator's coefficients (coefficients.h), the class's own through its base.
+struct DoubleIntegratorCoefficientNames {
+  enum : std::size_t { kGain, kCoefficients };
+};
+
+class DoubleIntegrator final : public FusedBlock<DoubleIntegrator, Plant>,
+                               public LaneCoefficients<DoubleIntegratorCoefficientNames> {
  public:
   using Params = DoubleIntegratorParams;
   static constexpr const char* kName = "double_integrator";
@@ -35,11 +41,6 @@ class DoubleIntegrator final : public FusedBlock<DoubleIntegrator, Plant> {
     return {{"x1", "x1 unit", "first state"}, {"x2", "x1 unit/s", "second state, x1'"}};
   }
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.
-  static constexpr bool kLanes = true;
-  enum : std::size_t { kGain, kCoefficients };
-  template <class T>
-  using Coefficients = std::array<T, kCoefficients>;
-  const Coefficients<double>& coefficients() const { return c_; }
   /// y = (x1, x2), ẋ = (x2, b u) (`y` or `dx` null when not wanted).
   template <class T>
   static void calc_t(const Coefficients<T>& c, double, const T* x, const T* u, T* y, T* dx) {
@@ -52,7 +53,6 @@ class DoubleIntegrator final : public FusedBlock<DoubleIntegrator, Plant> {
  private:
   void do_initial_state(Span x0) const override { x0[0] = p_.x0[0], x0[1] = p_.x0[1]; }
   Params p_;
-  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

@@ -10,8 +10,7 @@
 /// σ = c1 (x − r) + (ẋ − ṙ) can be formed from the measurement (linear_surface.h); the generic
 /// metrics track channel 0, the position.
 
-#include <array>
-
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
 #include "vsclab/core/plant.h"
@@ -28,7 +27,13 @@ struct MassSpringDamperParams {
   static const ParamSchema<MassSpringDamperParams>& schema();
 };
 
-class MassSpringDamper final : public FusedBlock<MassSpringDamper, Plant> {
+/// The names of MassSpringDamper's coefficients (coefficients.h), the class's own through its base.
+struct MassSpringDamperCoefficientNames {
+  enum : std::size_t { kDisturbance, kDamping, kStiffness, kMass, kCoefficients };
+};
+
+class MassSpringDamper final : public FusedBlock<MassSpringDamper, Plant>,
+                               public LaneCoefficients<MassSpringDamperCoefficientNames> {
  public:
   using Params = MassSpringDamperParams;
   static constexpr const char* kName = "mass_spring_damper";
@@ -39,11 +44,6 @@ class MassSpringDamper final : public FusedBlock<MassSpringDamper, Plant> {
     return {{"x", "m", "position of the mass"}, {"v", "m/s", "velocity of the mass x'"}};
   }
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.
-  static constexpr bool kLanes = true;
-  enum : std::size_t { kDisturbance, kDamping, kStiffness, kMass, kCoefficients };
-  template <class T>
-  using Coefficients = std::array<T, kCoefficients>;
-  const Coefficients<double>& coefficients() const { return c_; }
   /// y = (x, ẋ), m ẍ = u + d − c ẋ − k x (`y` or `dx` null when not wanted).
   template <class T>
   static void calc_t(const Coefficients<T>& c, double, const T* x, const T* u, T* y, T* dx) {
@@ -59,7 +59,6 @@ class MassSpringDamper final : public FusedBlock<MassSpringDamper, Plant> {
     x0[1] = p_.v0_m_s;
   }
   Params p_;
-  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

@@ -22,9 +22,9 @@
 /// f_c0 (default 0, so λ(0) = F + f_c0 when k3 = 0), at s0; or rest (z = 0); or a given z.
 
 #include <Eigen/Core>
-#include <array>
 #include <vector>
 
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
 #include "vsclab/core/plant.h"
@@ -71,7 +71,39 @@ struct PantographFrozenModel {
   Eigen::Matrix<double, 1, 6> C;
 };
 
-class Pantograph final : public FusedBlock<Pantograph, Plant> {
+/// The names of Pantograph's coefficients (coefficients.h), the class's own through its base.
+struct PantographCoefficientNames {
+  enum : std::size_t {
+    kK1,
+    kB1,
+    kM2,
+    kK2,
+    kB2,
+    kM3,
+    kK3,
+    kB3,
+    kPreload,
+    kMc0,
+    kMc1,
+    kMc2,
+    kBc0,
+    kBc1,
+    kBc2,
+    kKc0,
+    kKc1,
+    kKc2,
+    kWave,
+    kS0,
+    kVmax,
+    kTramp,
+    kAccel,
+    kUnilateral,
+    kCoefficients
+  };
+};
+
+class Pantograph final : public FusedBlock<Pantograph, Plant>,
+                         public LaneCoefficients<PantographCoefficientNames> {
  public:
   using Params = PantographParams;
   static constexpr const char* kName = "pantograph";
@@ -121,37 +153,6 @@ class Pantograph final : public FusedBlock<Pantograph, Plant> {
   /// and the contact losses (fraction of samples, onsets).
   std::vector<PlantMetric> metrics() const override;
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.
-  static constexpr bool kLanes = true;
-  enum : std::size_t {
-    kK1,
-    kB1,
-    kM2,
-    kK2,
-    kB2,
-    kM3,
-    kK3,
-    kB3,
-    kPreload,
-    kMc0,
-    kMc1,
-    kMc2,
-    kBc0,
-    kBc1,
-    kBc2,
-    kKc0,
-    kKc1,
-    kKc2,
-    kWave,
-    kS0,
-    kVmax,
-    kTramp,
-    kAccel,
-    kUnilateral,
-    kCoefficients
-  };
-  template <class T>
-  using Coefficients = std::array<T, kCoefficients>;
-  const Coefficients<double>& coefficients() const { return c_; }
   /// λ of (4) into `y` and ż of (2)–(3) into `dz` (either null when not wanted), for one case
   /// (T = double) or W lanes. Defined in plants/src/pantograph_calc.h.
   template <class T>
@@ -176,7 +177,6 @@ class Pantograph final : public FusedBlock<Pantograph, Plant> {
   bool unilateral_;
   double accel_;  ///< v_max / t_ramp
   double wave_;   ///< 2π / L
-  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

@@ -10,10 +10,10 @@
 /// pantograph's studies state. The defaults are neutral: ω_n = 1 rad/s and ζ = 1/√2 (the
 /// Butterworth damping: no resonance peak, |G(jω_n)| = 1/√2).
 
-#include <array>
 #include <numbers>
 
 #include "vsclab/core/actuator.h"
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
 
@@ -26,7 +26,14 @@ struct SecondOrderActuatorParams {
   static const ParamSchema<SecondOrderActuatorParams>& schema();
 };
 
-class SecondOrderActuator final : public FusedBlock<SecondOrderActuator, Actuator> {
+/// The names of SecondOrderActuator's coefficients (coefficients.h), the class's own through its
+/// base.
+struct SecondOrderActuatorCoefficientNames {
+  enum : std::size_t { kOmega, kZeta, kGain, kCoefficients };
+};
+
+class SecondOrderActuator final : public FusedBlock<SecondOrderActuator, Actuator>,
+                                  public LaneCoefficients<SecondOrderActuatorCoefficientNames> {
  public:
   using Params = SecondOrderActuatorParams;
   static constexpr const char* kName = "second_order";
@@ -34,11 +41,6 @@ class SecondOrderActuator final : public FusedBlock<SecondOrderActuator, Actuato
   const Params& params() const { return p_; }
   std::vector<std::string> state_names() const override { return {"f", "f_dot"}; }
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.
-  static constexpr bool kLanes = true;
-  enum : std::size_t { kOmega, kZeta, kGain, kCoefficients };
-  template <class T>
-  using Coefficients = std::array<T, kCoefficients>;
-  const Coefficients<double>& coefficients() const { return c_; }
   /// y = f, f̈ = ω_n² (K u − f) − 2 ζ ω_n ḟ (`y` or `dx` null when not wanted).
   template <class T>
   static void calc_t(const Coefficients<T>& c, double, const T* x, const T* u, T* y, T* dx) {
@@ -51,7 +53,6 @@ class SecondOrderActuator final : public FusedBlock<SecondOrderActuator, Actuato
 
  private:
   Params p_;
-  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

@@ -4,8 +4,7 @@
 /// Transfer function K/(τ s + 1): DC gain K, −3 dB (|G| = K/√2) and −45° at ω = 1/τ,
 /// −20 dB/decade above. The paper's pre-filter, eq. (19), is τ = 0.1 s, K = 1.
 
-#include <array>
-
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/filter.h"
 #include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
@@ -19,18 +18,19 @@ struct FirstOrderLagParams {
   static const ParamSchema<FirstOrderLagParams>& schema();
 };
 
-class FirstOrderLag final : public FusedBlock<FirstOrderLag, Filter> {
+/// The names of FirstOrderLag's coefficients (coefficients.h), the class's own through its base.
+struct FirstOrderLagCoefficientNames {
+  enum : std::size_t { kGain, kInvTau, kCoefficients };
+};
+
+class FirstOrderLag final : public FusedBlock<FirstOrderLag, Filter>,
+                            public LaneCoefficients<FirstOrderLagCoefficientNames> {
  public:
   using Params = FirstOrderLagParams;
   static constexpr const char* kName = "first_order_lag";
   explicit FirstOrderLag(const Params& p = {});
   const Params& params() const { return p_; }
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.
-  static constexpr bool kLanes = true;
-  enum : std::size_t { kGain, kInvTau, kCoefficients };
-  template <class T>
-  using Coefficients = std::array<T, kCoefficients>;
-  const Coefficients<double>& coefficients() const { return c_; }
   /// y = x, ẋ = (K u − x)/τ (`y` or `dx` null when not wanted).
   template <class T>
   static void calc_t(const Coefficients<T>& c, double, const T* x, const T* u, T* y, T* dx) {
@@ -41,7 +41,6 @@ class FirstOrderLag final : public FusedBlock<FirstOrderLag, Filter> {
  private:
   void do_initial_state(Span x0) const override { x0[0] = p_.initial_output; }
   Params p_;
-  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

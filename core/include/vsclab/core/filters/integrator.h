@@ -4,8 +4,7 @@
 /// The chattering-avoidance integrator of a second-order sliding-mode scheme: the
 /// discontinuous law acts on the derivative of the actuator command (paper, Section II.A).
 
-#include <array>
-
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/filter.h"
 #include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
@@ -18,18 +17,19 @@ struct IntegratorParams {
   static const ParamSchema<IntegratorParams>& schema();
 };
 
-class Integrator final : public FusedBlock<Integrator, Filter> {
+/// The names of Integrator's coefficients (coefficients.h), the class's own through its base.
+struct IntegratorCoefficientNames {
+  enum : std::size_t { kGain, kCoefficients };
+};
+
+class Integrator final : public FusedBlock<Integrator, Filter>,
+                         public LaneCoefficients<IntegratorCoefficientNames> {
  public:
   using Params = IntegratorParams;
   static constexpr const char* kName = "integrator";
   explicit Integrator(const Params& p = {});
   const Params& params() const { return p_; }
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.
-  static constexpr bool kLanes = true;
-  enum : std::size_t { kGain, kCoefficients };
-  template <class T>
-  using Coefficients = std::array<T, kCoefficients>;
-  const Coefficients<double>& coefficients() const { return c_; }
   /// y = x, ẋ = K u (`y` or `dx` null when not wanted).
   template <class T>
   static void calc_t(const Coefficients<T>& c, double, const T* x, const T* u, T* y, T* dx) {
@@ -40,7 +40,6 @@ class Integrator final : public FusedBlock<Integrator, Filter> {
  private:
   void do_initial_state(Span x0) const override { x0[0] = p_.initial_output; }
   Params p_;
-  Coefficients<double> c_;
 };
 
 }  // namespace vsclab
