@@ -41,25 +41,91 @@ ${calls}}
   target_sources(${target} PRIVATE "${out}")
 endfunction()
 
-# The lane path (core/include/vsclab/core/lanes.h): a library's per-architecture units.
+# The lane path (core/include/vsclab/core/lanes.h): a library's per-architecture units, compiled
+# for AVX2 (-mavx2) and AVX-512 (-mavx512f) on x86-64 with GCC or Clang, with no FMA contraction
+# (-ffp-contract=off; -mfma for AVX-512 only because Eigen requires it there), so the lanes
+# compute what the scalar path computes, to the bit, and with xsimd's headers. Elsewhere the lane
+# path is off (VSCLAB_HAVE_LANES is 0, every case runs in the scalar path) and both functions do
+# nothing.
 #
+#   vsclab_lane_components(<target> HEADERS <header>... [BLOCKS <type>...] [CONTROLLERS <type>...])
+#       the lane path of <target>'s blocks (calc_t, fused_block.h) and laws (sample_t, lanes.h),
+#       named by their C++ types (qualified: example::Twisting): writes the two units into the
+#       build tree and compiles them. Each includes lane_batch.h, then the HEADERS (where the
+#       templates are defined; relative to the current source directory), and instantiates
+#       make_lane_block<B, Arch> for each block and make_lane_controller<C, Arch> for each law.
 #   vsclab_lane_units(<target> <dir>)
-#       adds <dir>/lanes_avx2.cpp (compiled with -mavx2) and <dir>/lanes_avx512.cpp (-mavx512f)
-#       to <target> on x86-64 with GCC or Clang, with no FMA contraction (-ffp-contract=off;
-#       -mfma for AVX-512 only because Eigen requires it there): the lanes compute what
-#       the scalar path computes, to the bit), with xsimd's headers. Elsewhere the lane path is off
-#       (VSCLAB_HAVE_LANES is 0 and every case runs in the scalar path).
+#       the same for units written by hand: <dir>/lanes_avx2.cpp and <dir>/lanes_avx512.cpp
+#       (vsclab_core's, which also instantiate the ensemble engine).
+function(_vsclab_lane_unit target source arch)
+  if(arch STREQUAL "avx2")
+    set(flags "-mavx2;-mno-fma;-ffp-contract=off")
+  else()
+    set(flags "-mavx512f;-mfma;-ffp-contract=off")
+  endif()
+  target_sources(${target} PRIVATE ${source})
+  # Other target options than the rest of the target: no precompiled header (VsclabPch.cmake).
+  set_source_files_properties(${source} PROPERTIES
+    COMPILE_OPTIONS "${flags}" SKIP_PRECOMPILE_HEADERS ON)
+  # xsimd is header-only: its include directories, not its link interface (which names xtl).
+  target_include_directories(${target} PRIVATE
+    $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
+endfunction()
+
 function(vsclab_lane_units target dir)
   if(NOT VSCLAB_HAVE_LANES)
     return()
   endif()
-  target_sources(${target} PRIVATE ${dir}/lanes_avx2.cpp ${dir}/lanes_avx512.cpp)
-  # Other target options than the rest of the target: no precompiled header (VsclabPch.cmake).
-  set_source_files_properties(${dir}/lanes_avx2.cpp PROPERTIES
-    COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off" SKIP_PRECOMPILE_HEADERS ON)
-  set_source_files_properties(${dir}/lanes_avx512.cpp PROPERTIES
-    COMPILE_OPTIONS "-mavx512f;-mfma;-ffp-contract=off" SKIP_PRECOMPILE_HEADERS ON)
-  # xsimd is header-only: its include directories, not its link interface (which names xtl).
-  target_include_directories(${target} PRIVATE
-    $<TARGET_PROPERTY:xsimd,INTERFACE_INCLUDE_DIRECTORIES>)
+  _vsclab_lane_unit(${target} ${dir}/lanes_avx2.cpp avx2)
+  _vsclab_lane_unit(${target} ${dir}/lanes_avx512.cpp avx512)
+endfunction()
+
+function(vsclab_lane_components target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "HEADERS;BLOCKS;CONTROLLERS")
+  if(arg_UNPARSED_ARGUMENTS OR arg_KEYWORDS_MISSING_VALUES)
+    message(FATAL_ERROR "vsclab_lane_components(${target}): unexpected arguments "
+      "'${arg_UNPARSED_ARGUMENTS}${arg_KEYWORDS_MISSING_VALUES}' (allowed: HEADERS, BLOCKS, "
+      "CONTROLLERS, each followed by one or more values)")
+  endif()
+  if(NOT arg_HEADERS OR (NOT arg_BLOCKS AND NOT arg_CONTROLLERS))
+    message(FATAL_ERROR "vsclab_lane_components(${target}): give HEADERS and at least one "
+      "of BLOCKS or CONTROLLERS")
+  endif()
+  if(NOT VSCLAB_HAVE_LANES)
+    return()
+  endif()
+  set(includes "")
+  foreach(h IN LISTS arg_HEADERS)
+    cmake_path(ABSOLUTE_PATH h BASE_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}" NORMALIZE
+      OUTPUT_VARIABLE abs)
+    if(NOT EXISTS "${abs}")
+      message(FATAL_ERROR "vsclab_lane_components(${target}): HEADERS: no file ${abs}")
+    endif()
+    string(APPEND includes "#include \"${abs}\"\n")
+  endforeach()
+  foreach(arch IN ITEMS avx2 avx512)
+    if(arch STREQUAL "avx2")
+      set(a "vsclab::LaneArch::Avx2")
+    else()
+      set(a "vsclab::LaneArch::Avx512")
+    endif()
+    set(instances "")
+    foreach(b IN LISTS arg_BLOCKS)
+      string(APPEND instances "template std::unique_ptr<const vsclab::LaneBlock>\n"
+        "vsclab::make_lane_block<${b}, ${a}>(std::span<const ${b}* const>);\n")
+    endforeach()
+    foreach(c IN LISTS arg_CONTROLLERS)
+      string(APPEND instances "template std::unique_ptr<const vsclab::LaneController>\n"
+        "vsclab::make_lane_controller<${c}, ${a}>(std::span<const ${c}* const>);\n")
+    endforeach()
+    set(out "${CMAKE_CURRENT_BINARY_DIR}/vsclab_lanes/${target}/lanes_${arch}.cpp")
+    file(CONFIGURE OUTPUT "${out}" CONTENT
+"// Generated by vsclab_lane_components(${target}) in ${CMAKE_CURRENT_LIST_FILE}: the lane path
+// of ${target}'s components for ${a}. Do not edit.
+#include \"vsclab/core/lane_batch.h\"
+// (lane_batch.h first: the templates see its lane::Ops specialisations)
+${includes}
+${instances}" @ONLY)
+    _vsclab_lane_unit(${target} "${out}" ${arch})
+  endforeach()
 endfunction()

@@ -12,7 +12,7 @@
 # <variant> + <map> + <string> 0.5 s, against 2-3 s for a whole small unit at -O3;
 # docs/development.md has the figures). A target gets its own precompiled header (Clang refuses
 # one made with other definitions), so only targets with many units use one. The per-ISA lane
-# units are compiled with other target options and skip it (vsclab_lane_units()).
+# units are compiled with other target options and skip it (vsclab_lane_components(), vsclab_lane_units()).
 #
 # VSCLAB_PCH=OFF builds without them. No CI stage does: a unit that needs a standard header it
 # does not include compiles there; the installed headers are compiled without precompiled

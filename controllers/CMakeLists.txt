@@ -7,7 +7,11 @@ target_include_directories(vsclab_controllers PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vsclab_controllers PUBLIC vsclab::core PRIVATE fmt::fmt)
 vsclab_precompile_headers(vsclab_controllers)
-vsclab_lane_units(vsclab_controllers src)
+# The laws with a lane sample (sample_t): their header and type, for the ensemble's lanes.
+vsclab_lane_components(vsclab_controllers
+  HEADERS include/vsclab/controllers/suboptimal_2vsc.h include/vsclab/controllers/first_order_smc.h
+          include/vsclab/controllers/super_twisting.h
+  CONTROLLERS vsclab::Suboptimal2Vsc vsclab::FirstOrderSmc vsclab::SuperTwisting)
 
 # One line per controller: the file defines vsclab::builtin::register_<name>(Catalog&).
 vsclab_component(vsclab_controllers vsc2 src/suboptimal_2vsc.cpp)

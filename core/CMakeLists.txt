@@ -62,7 +62,13 @@ target_include_directories(vsclab_core PUBLIC
 target_compile_features(vsclab_core PUBLIC cxx_std_20)  # public headers use std::span
 target_link_libraries(vsclab_core PUBLIC Eigen3::Eigen PRIVATE Boost::headers fmt::fmt ${CMAKE_DL_LIBS})
 target_compile_definitions(vsclab_core PUBLIC VSCLAB_HAVE_LANES=$<BOOL:${VSCLAB_HAVE_LANES}>)
+# The ensemble engine for each instruction set (src/lanes_avx2.cpp, src/lanes_avx512.cpp), and the
+# blocks with a lane path (calc_t): their header and type.
 vsclab_lane_units(vsclab_core src)
+vsclab_lane_components(vsclab_core
+  HEADERS include/vsclab/core/filters/integrator.h include/vsclab/core/filters/first_order_lag.h
+          include/vsclab/core/actuators/ideal_gain.h include/vsclab/core/actuators/second_order.h
+  BLOCKS vsclab::Integrator vsclab::FirstOrderLag vsclab::IdealGain vsclab::SecondOrderActuator)
 vsclab_precompile_headers(vsclab_core EIGEN)
 
 # Generic blocks: one file and one line each.

@@ -12,5 +12,9 @@ vsclab_component(vsclab_plants pantograph src/pantograph.cpp)
 vsclab_component(vsclab_plants double_integrator src/double_integrator.cpp)
 vsclab_generate_registration(vsclab_plants register_plants)
 
-vsclab_lane_units(vsclab_plants src)
+# The plants with a lane path (calc_t): where it is defined and their type, for the ensemble.
+vsclab_lane_components(vsclab_plants
+  HEADERS src/pantograph_calc.h include/vsclab/plants/mass_spring_damper.h
+          include/vsclab/plants/double_integrator.h
+  BLOCKS vsclab::Pantograph vsclab::MassSpringDamper vsclab::DoubleIntegrator)
 vsclab_precompile_headers(vsclab_plants EIGEN)

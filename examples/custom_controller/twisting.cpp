@@ -20,7 +20,8 @@ const vsclab::ParamSchema<TwistingParams>& TwistingParams::schema() {
 
 std::unique_ptr<const vsclab::LaneController> Twisting::do_make_lanes(
     std::span<const vsclab::Controller* const> lanes, vsclab::LaneArch arch) const {
-  return vsclab::lane_sample_of<Twisting>(lanes, arch);  // lanes_avx2.cpp, lanes_avx512.cpp
+  // Instantiated for each instruction set by vsclab_lane_components (CMakeLists.txt).
+  return vsclab::lane_sample_of<Twisting>(lanes, arch);
 }
 
 /// Adds the example's components to a catalog (called directly when linked, or by the plug-in

@@ -6,9 +6,8 @@
 /// with σ̇ estimated by the first difference of the sampled σ. Like the 2-VSC it drives a
 /// chattering-avoidance integrator. The component is this header (the parameters, the law) and
 /// twisting.cpp (the parameters' units, ranges and rule, the registration; VSCLAB_PLUGIN makes it
-/// a run-time plug-in as well); lanes_avx2.cpp and lanes_avx512.cpp compile its lane sample for
-/// the ensemble (one CMake call, vsclab_lane_units, in CMakeLists.txt). Its name is written
-/// once, as kName.
+/// a run-time plug-in as well); one CMake call, vsclab_lane_components in CMakeLists.txt, writes
+/// and compiles its lane sample for the ensemble. Its name is written once, as kName.
 ///
 /// The sample is written once, sample_t<T> over its coefficients (r1, r2): T = double for one
 /// case, a SIMD batch of W cases in the ensemble (vsclab/core/lanes.h), each lane with its
@@ -19,7 +18,6 @@
 /// period ahead; their first harmonics give N(a) = (4/(πa)) (r1 + j r2), a phase lead of
 /// atan(r2/r1). The sampled σ̇ (a first difference) lags by half a sample period.
 
-#include <array>
 #include <complex>
 #include <memory>
 #include <numbers>
@@ -37,23 +35,24 @@ struct TwistingParams {
   static const vsclab::ParamSchema<TwistingParams>& schema();
 };
 
-class Twisting final : public vsclab::Controller {
+/// The names of Twisting's coefficients (coefficients.h), the class's own through its base.
+struct TwistingCoefficientNames {
+  enum : std::size_t { kR1, kR2, kCoefficients };
+};
+
+class Twisting final : public vsclab::Controller,
+                       public vsclab::LaneCoefficients<TwistingCoefficientNames> {
  public:
   using Params = TwistingParams;
   static constexpr const char* kName = "twisting";
   explicit Twisting(const Params& p)
       : Controller(kName, 1, 1, 1, 0, vsclab::ControllerInput::SlidingVariable), p_(p) {
     Params::schema().validate(p_);  // every field's range and the rule r2 < r1
-    c_ = vsclab::make_coefficients<kCoefficients>(vsclab::at<kR1>(p_.r1), vsclab::at<kR2>(p_.r2));
+    set_coefficients(vsclab::at<kR1>(p_.r1), vsclab::at<kR2>(p_.r2));
   }
   std::vector<std::string> memory_names() const override { return {"sigma_prev"}; }
 
   // The lane path: one sample for one case and for W lanes.
-  static constexpr bool kLanes = true;
-  enum : std::size_t { kR1, kR2, kCoefficients };
-  template <class T>
-  using Coefficients = std::array<T, kCoefficients>;
-  const Coefficients<double>& coefficients() const { return c_; }
   /// v = −r1 sgn(σ) − r2 sgn(σ − σ_prev), memory m = [σ_prev]; no schedulable gains.
   template <class T>
   static void sample_t(const Coefficients<T>& c, const vsclab::LawSample<T>& in, T* m, T* u) {
@@ -71,7 +70,7 @@ class Twisting final : public vsclab::Controller {
   }
   void do_sample(const vsclab::ControllerSample& s, vsclab::Span m, vsclab::ConstSpan,
                  vsclab::Span u) const override {
-    sample_t<double>(c_, {s.sigma.data(), nullptr, s.period_s}, m.data(), u.data());
+    sample_t<double>(coefficients(), {s.sigma.data(), nullptr, s.period_s}, m.data(), u.data());
   }
   // In twisting.cpp: the lane units, which include this header, instantiate one architecture
   // each.
@@ -83,7 +82,6 @@ class Twisting final : public vsclab::Controller {
         "twisting", [r](double a, double) { return 4.0 / (std::numbers::pi * a) * r; }, 0.0, 0.0};
   }
   Params p_;
-  Coefficients<double> c_;
 };
 
 }  // namespace example

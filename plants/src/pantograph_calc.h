@@ -1,7 +1,8 @@
 #pragma once
 /// \file pantograph_calc.h
 /// (internal) The pantograph's evaluation, eqs. (1)–(4), written once for one case (T = double,
-/// pantograph.cpp) and for W lanes (a SIMD batch, plants/src/lanes_*.cpp). The same operations
+/// pantograph.cpp) and for W lanes (a SIMD batch, the units of vsclab_lane_components in
+/// plants/CMakeLists.txt). The same operations
 /// in the same order as the scalar code always had: lanes give the scalar results to the bit.
 
 #include <cmath>

@@ -22,6 +22,9 @@ vsclab_test(test_loop
 vsclab_test(test_lanes
   test_lanes.cpp
 )
+# Two test blocks' lane units (decay_blocks.h), written by the function a component uses.
+vsclab_lane_components(test_lanes HEADERS decay_blocks.h
+  BLOCKS vsclab::test::NamedDecay vsclab::test::OwnDecay)
 vsclab_test(test_conformance
   test_conformance.cpp
   test_param_rules.cpp
@@ -41,7 +44,8 @@ vsclab_test(test_analysis
   ${PROJECT_SOURCE_DIR}/examples/custom_controller/twisting.cpp
 )
 vsclab_precompile_headers(test_analysis GTEST EIGEN)
-vsclab_lane_units(test_analysis ${PROJECT_SOURCE_DIR}/examples/custom_controller)
+vsclab_lane_components(test_analysis HEADERS ${PROJECT_SOURCE_DIR}/examples/custom_controller/twisting.h
+  CONTROLLERS example::Twisting)
 # The first-return map's finite differences integrate the loop with the test's own RK4 on Eigen
 # vectors: that is where its time goes, so where the tests' code is built at -O0 (CI's
 # sanitizer build) this file is built at -O1, without the precompiled header (compiled at the

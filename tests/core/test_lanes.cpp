@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -13,11 +14,18 @@
 #include <string>
 #include <vector>
 
+#include "decay_blocks.h"
 #include "vsclab/core/catalog.h"
 #include "vsclab/core/params.h"
 #include "vsclab/studies/builtin.h"
 
 namespace vsclab {
+
+test::NamedDecay::NamedDecay(double a, double b) : Base("named_decay", 1, 1, 1, false) {
+  set_coefficients(at<kB>(b), at<kA>(a));  // by name, in any order
+}
+test::OwnDecay::OwnDecay(double a, double b) : Base("own_decay", 1, 1, 1, false), c_{a, b} {}
+
 namespace {
 
 std::vector<double> pseudo_random(std::size_t n, std::uint64_t seed) {
@@ -206,6 +214,55 @@ TEST(coreLanes, LanesThatCannotSharePassGiveNone) {
   EXPECT_EQ(lane_width(LaneArch::Avx2), 4);
   EXPECT_EQ(lane_width(LaneArch::Avx512), 8);
   EXPECT_EQ(lane_width(LaneArch::Scalar), 1);
+}
+
+/// Each block of `owned` (W of one type, with different coefficients) through the lanes of
+/// `arch` and on its own: the same bits; and its exact Jacobians (the dual path).
+template <class B>
+void check_decay_blocks(const std::vector<std::unique_ptr<const B>>& owned, LaneArch arch) {
+  std::vector<const ContinuousBlock*> lanes;
+  for (const auto& b : owned) lanes.push_back(b.get());
+  const auto w = owned.size();
+  const auto lb = lanes[0]->make_lanes(lanes, arch);
+  ASSERT_NE(lb, nullptr) << "no lane path";
+  std::vector<double> x(w), u(w), y(w, -7.0), dx(w, -7.0);
+  for (std::size_t l = 0; l < w; ++l) x[l] = 0.1 * static_cast<double>(l + 1), u[l] = 0.4 - x[l];
+  lb->evaluate(0.0, x.data(), u.data(), y.data(), dx.data());
+  for (std::size_t l = 0; l < w; ++l) {
+    double yl = -1.0, dxl = -1.0;
+    lanes[l]->evaluate(0.0, &x[l], &u[l], &yl, &dxl);
+    EXPECT_EQ(y[l], yl) << "lane " << l;
+    EXPECT_EQ(dx[l], dxl) << "lane " << l;
+    const double a = 3.0 + static_cast<double>(l), b = 0.5 * static_cast<double>(l + 1);
+    EXPECT_EQ(dxl, a * u[l] - b * x[l]) << "lane " << l;  // its own coefficients
+    std::array<double, 1> A{}, Bm{}, C{}, D{-1.0};
+    ASSERT_TRUE(lanes[l]->jacobians(0.0, ConstSpan(&x[l], 1), ConstSpan(&u[l], 1), {A, Bm, C, D}));
+    EXPECT_EQ(A[0], -b);
+    EXPECT_EQ(Bm[0], a);
+    EXPECT_EQ(C[0], 1.0);
+    EXPECT_EQ(D[0], 0.0);
+  }
+}
+
+// A block whose coefficients come from LaneCoefficients, and the same block declaring kLanes, the
+// Coefficients alias and their storage itself: both have lanes with their scalar bits (through
+// the units that vsclab_lane_components writes) and exact Jacobians.
+TEST(coreLanes, ABlockWithLaneCoefficientsOrItsOwnDeclarationsHasLanesAndExactJacobians) {
+  const auto all = archs();
+  if (all.empty()) GTEST_SKIP() << "this CPU has no AVX2: every case runs in the scalar path";
+  for (LaneArch arch : all) {
+    SCOPED_TRACE(to_string(arch));
+    std::vector<std::unique_ptr<const test::NamedDecay>> named;
+    std::vector<std::unique_ptr<const test::OwnDecay>> own;
+    for (int l = 0; l < lane_width(arch); ++l) {
+      const double a = 3.0 + l, b = 0.5 * (l + 1);
+      named.push_back(std::make_unique<const test::NamedDecay>(a, b));
+      own.push_back(std::make_unique<const test::OwnDecay>(a, b));
+    }
+    EXPECT_EQ(named[1]->coefficients(), (std::array<double, 2>{4.0, 1.0}));
+    check_decay_blocks(named, arch);
+    check_decay_blocks(own, arch);
+  }
 }
 
 }  // namespace

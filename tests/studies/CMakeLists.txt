@@ -12,12 +12,12 @@ set(example_dir ${PROJECT_SOURCE_DIR}/examples/custom_controller)
 add_executable(linked_twisting ${example_dir}/main.cpp ${example_dir}/twisting.cpp)
 vsclab_warnings(linked_twisting)
 target_link_libraries(linked_twisting PRIVATE vsclab::studies)
-vsclab_lane_units(linked_twisting ${example_dir})
+vsclab_lane_components(linked_twisting HEADERS ${example_dir}/twisting.h CONTROLLERS example::Twisting)
 # The example's law as a plug-in with its lane sample (test_plugins.cpp: lanes and scalar give
 # the same bits).
 add_library(twisting_plugin MODULE ${example_dir}/twisting.cpp)
 target_link_libraries(twisting_plugin PRIVATE vsclab::core)
-vsclab_lane_units(twisting_plugin ${example_dir})
+vsclab_lane_components(twisting_plugin HEADERS ${example_dir}/twisting.h CONTROLLERS example::Twisting)
 
 vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugins.cpp test_reliability.cpp test_schedules.cpp test_accuracy.cpp
   test_sweeps.cpp test_study_loader.cpp test_linked_cli.cpp test_general_loop.cpp test_textbook.cpp

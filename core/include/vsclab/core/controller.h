@@ -122,8 +122,8 @@ class Controller {
 
 /// What a law type C with a lane sample (C::kLanes, C::sample_t; lanes.h) returns from
 /// do_make_lanes: the lane sample of `lanes` when every one is a C and this vsclab has the lane
-/// path, else null. The library that defines C compiles its lane units (vsclab_lane_units, where
-/// make_lane_controller<C, Arch> is instantiated).
+/// path, else null. The library that defines C compiles its lane units (vsclab_lane_components,
+/// where make_lane_controller<C, Arch> is instantiated).
 template <class C>
 std::unique_ptr<const LaneController> lane_sample_of(
     [[maybe_unused]] std::span<const Controller* const> lanes, [[maybe_unused]] LaneArch arch) {
