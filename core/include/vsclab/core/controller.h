@@ -33,7 +33,7 @@ struct ControllerSample {
   /// The values now of the law's schedulable parameters (schedulable_parameters(), in that
   /// order) when the loop schedules one of them (gain_schedule.h); empty otherwise: the law
   /// then uses its own.
-  ConstSpan gains;
+  ConstSpan gains{};
 };
 
 /// A parameter a law lets follow a gain schedule during a run, with the law's own value.

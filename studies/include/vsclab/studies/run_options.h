@@ -46,7 +46,7 @@ struct RunOptions {
   const std::atomic<bool>* cancel = nullptr;
   /// A section for the report (`vsclab run`: the predicted chattering of a study with an
   /// [analysis] table), "" for none.
-  std::string report_predictions;
+  std::string report_predictions{};
 };
 
 }  // namespace vsclab
