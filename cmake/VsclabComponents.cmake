@@ -63,6 +63,11 @@ function(_vsclab_lane_unit target source arch)
   else()
     set(flags "-mavx512f;-mfma;-ffp-contract=off")
   endif()
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # The lanes' copies of a few batches in and out of a block (lane_batch.h) stay loops of
+    # vector moves: GCC would otherwise call memmove for each.
+    list(APPEND flags "-fno-tree-loop-distribute-patterns")
+  endif()
   target_sources(${target} PRIVATE ${source})
   # Other target options than the rest of the target: no precompiled header (VsclabPch.cmake).
   set_source_files_properties(${source} PROPERTIES
