@@ -114,9 +114,10 @@ void LaneEnsemble<Batch>::derivatives(double t, const double* x, double* dx, Run
     for (std::size_t l = 0; l < W; ++l) {
       if (!r.active[l]) continue;
       LaneCase& c = *r.cases[l];
-      for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) c.plant_in()[i] = r.pin[i * W + l];
+      const LaneCase::Signals& sig = c.signals();
+      for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) sig.plant_in[i] = r.pin[i * W + l];
       c.disturb_input(t);
-      for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) r.pdrive[i * W + l] = c.plant_drive()[i];
+      for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) r.pdrive[i * W + l] = sig.plant_drive[i];
     }
     u = r.pdrive.data();
   }
@@ -174,7 +175,8 @@ void LaneEnsemble<Batch>::begin_step(std::int64_t k, double t, Run& r) const {
   for (std::size_t l = 0; l < W; ++l) {
     if (!r.active[l]) continue;
     LaneCase& c = *r.cases[l];
-    for (std::size_t i = 0; i < z(s_.n_y); ++i) c.y_true()[i] = r.y[i * W + l];
+    const LaneCase::Signals& sig = c.signals();
+    for (std::size_t i = 0; i < z(s_.n_y); ++i) sig.y_true[i] = r.y[i * W + l];
     gather_state(r, l);
     double* xl = r.lane_state(l, n);
     if (!s_.controller) {
@@ -187,7 +189,7 @@ void LaneEnsemble<Batch>::begin_step(std::int64_t k, double t, Run& r) const {
     }
     // The controller's first sample sets its states in the stacked state.
     for (std::size_t i = 0; i < nc; ++i) r.x[(off_c + i) * W + l] = xl[off_c + i];
-    for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cmd[i * W + l] = c.cmd()[i];
+    for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cmd[i * W + l] = sig.cmd[i];
   }
   if (due) lane_sample(k, r);  // every lane samples at the same steps (one period)
 }
@@ -197,20 +199,20 @@ void LaneEnsemble<Batch>::lane_sample(std::int64_t k, Run& r) const {
   const std::size_t nm = z(s_.n_memory), ns = z(s_.n_sigma), ng = z(s_.n_gains);
   for (std::size_t l = 0; l < W; ++l) {
     if (!r.active[l]) continue;
-    LaneCase& c = *r.cases[l];
+    const LaneCase::Signals& sig = r.cases[l]->signals();
     if (k == 0) {  // the memory each lane's law set at its first sample
-      for (std::size_t i = 0; i < nm; ++i) r.memory[i * W + l] = c.memory()[i];
+      for (std::size_t i = 0; i < nm; ++i) r.memory[i * W + l] = sig.memory[i];
       continue;
     }
-    for (std::size_t i = 0; i < ns; ++i) r.sigma[i * W + l] = c.sigma()[i];
-    for (std::size_t i = 0; i < ng; ++i) r.gains[i * W + l] = c.gains()[i];
+    for (std::size_t i = 0; i < ns; ++i) r.sigma[i * W + l] = sig.sigma[i];
+    for (std::size_t i = 0; i < ng; ++i) r.gains[i * W + l] = sig.gains[i];
   }
   if (k == 0) return;
   s_.controller->sample(r.sigma.data(), ng > 0 ? r.gains.data() : nullptr, s_.period_s,
                         r.memory.data(), r.cmd.data());
   for (std::size_t l = 0; l < W; ++l)
     if (r.active[l])
-      for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cases[l]->command()[i] = r.cmd[i * W + l];
+      for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cases[l]->signals().cmd[i] = r.cmd[i * W + l];
 }
 
 template <class Batch>
@@ -243,14 +245,17 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
     s_.plant->evaluate(t, r.x.data(), r.pin.data(), r.y.data(), nullptr);
     begin_step(k, t, r);
     derivatives(t, r.x.data(), r.k1.data(), r);  // the first stage, with the new commands
+    // The cancel flag, as the scalar run reads it: every 1024 steps, not at the last.
+    const bool check_cancel = cancel && k < s_.steps && (k & 1023) == 0;
     bool any = false;
     for (std::size_t l = 0; l < W; ++l) {
       if (!r.active[l]) continue;
       LaneCase& c = *r.cases[l];
-      for (std::size_t i = 0; i < z(s_.n_act_out); ++i) c.act_out()[i] = r.act[i * W + l];
-      for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) c.plant_in()[i] = r.pin[i * W + l];
+      const LaneCase::Signals& sig = c.signals();
+      for (std::size_t i = 0; i < z(s_.n_act_out); ++i) sig.act_out[i] = r.act[i * W + l];
+      for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) sig.plant_in[i] = r.pin[i * W + l];
       c.account(k, t, r.lane_state(l, n));
-      if (k < s_.steps && c.interrupted(k, t, cancel)) r.active[l] = false;
+      if (check_cancel && c.interrupted(k, t, cancel)) r.active[l] = false;
       any |= r.active[l];
     }
     if (k == s_.steps || !any) break;

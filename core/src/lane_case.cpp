@@ -4,14 +4,18 @@
 
 namespace vsclab::detail {
 
-LaneCase::LaneCase(const Simulator& sim) : run_(std::make_unique<CaseRun>(CaseRun::impl_of(sim))) {}
+LaneCase::LaneCase(const Simulator& sim) : run_(std::make_unique<CaseRun>(CaseRun::impl_of(sim))) {
+  Workspace& w = run_->workspace();
+  signals_ = {w.y_true.data(),
+              w.act_out.data(),
+              w.plant_in.data(),
+              w.plant_u,
+              w.cmd.data(),
+              w.sigma.data(),
+              w.gains.empty() ? nullptr : w.gains.data(),
+              w.memory.data()};
+}
 LaneCase::~LaneCase() = default;
-
-double* LaneCase::y_true() { return run_->workspace().y_true.data(); }
-double* LaneCase::act_out() { return run_->workspace().act_out.data(); }
-double* LaneCase::plant_in() { return run_->workspace().plant_in.data(); }
-const double* LaneCase::plant_drive() const { return run_->workspace().plant_u; }
-const double* LaneCase::cmd() const { return run_->workspace().cmd.data(); }
 
 void LaneCase::initial_state(double* x) const { run_->simulator().chain->initial_state(x); }
 
@@ -32,14 +36,6 @@ void LaneCase::sample(std::int64_t k, double t, double* x) {
 void LaneCase::controller_inputs(double t) {
   run_->simulator().controller_inputs(t, run_->workspace());
 }
-
-const double* LaneCase::sigma() const { return run_->workspace().sigma.data(); }
-const double* LaneCase::gains() const {
-  const auto& g = run_->workspace().gains;
-  return g.empty() ? nullptr : g.data();
-}
-double* LaneCase::memory() { return run_->workspace().memory.data(); }
-double* LaneCase::command() { return run_->workspace().cmd.data(); }
 
 void LaneCase::account(std::int64_t k, double t, const double* x) { run_->account(k, t, x); }
 

@@ -24,14 +24,23 @@ class LaneCase {
   LaneCase(const LaneCase&) = delete;
   LaneCase& operator=(const LaneCase&) = delete;
 
-  /// The case's signals (its Workspace): the engine writes the plant output y (before
-  /// begin_step), the actuator output, the plant input and, with an input disturbance, reads
-  /// the plant drive (after disturb_input); it reads the held command.
-  double* y_true();
-  double* act_out();
-  double* plant_in();
-  const double* plant_drive() const;
-  const double* cmd() const;
+  /// The case's signal buffers (its Workspace's, which keep their place for the run), taken
+  /// once so that the engine reads and writes them without a call per lane and step. The
+  /// engine writes the plant output y (before begin_step), the actuator output, the plant input
+  /// and, with an input disturbance, reads the plant drive (after disturb_input); it reads the
+  /// held command, and for a lane sample of the laws σ and the gains (after controller_inputs),
+  /// reads the memory the law's first sample set and writes back the command.
+  struct Signals {
+    double* y_true;
+    double* act_out;
+    double* plant_in;
+    const double* plant_drive;
+    double* cmd;          ///< the held command
+    const double* sigma;  ///< σ on the measurement (controller_inputs)
+    const double* gains;  ///< the scheduled parameters' values now (null: no schedule)
+    double* memory;       ///< the law's memory
+  };
+  const Signals& signals() const { return signals_; }
 
   /// The stacked state's initial value (its Chain's layout; the controller's states are set at
   /// its first sample).
@@ -44,19 +53,14 @@ class LaneCase {
   bool measure(std::int64_t k, double t);
   void sample(std::int64_t k, double t, double* x);
   void controller_inputs(double t);
-  const double* sigma() const;
-  /// The scheduled parameters' values now (null when the case has no schedule).
-  const double* gains() const;
-  /// The law's memory and held command, which a lane sample reads and writes back.
-  double* memory();
-  double* command();
   /// After the step's first stage: σ, the plant's metric signals, the metrics of step k.
   void account(std::int64_t k, double t, const double* x);
   /// plant_drive = plant_in + d_in(t) (the loop has an input disturbance).
   void disturb_input(double t);
   /// The controller's continuous states' derivatives (x, dx: its slices of the stacked state).
   void controller_derivatives(double t, const double* x, double* dx) const;
-  /// True when the cancel flag stops the run at step k (then the result says interrupted).
+  /// True when the cancel flag stops the run at step k (then the result says interrupted); it is
+  /// read every 1024 steps, so the engine calls this only then.
   bool interrupted(std::int64_t k, double t, const std::atomic<bool>* cancel);
   /// The end of the run whose step from t diverged (x: the state after it), as Simulator::run.
   void fail_diverged(const double* x, double t, std::int64_t k);
@@ -65,6 +69,7 @@ class LaneCase {
 
  private:
   std::unique_ptr<CaseRun> run_;
+  Signals signals_;
 };
 
 }  // namespace vsclab::detail
