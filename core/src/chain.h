@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "vsclab/core/closed_loop.h"
+#include "vsclab/core/lanes.h"
 
 namespace vsclab::detail {
 
@@ -110,9 +111,9 @@ class Chain {
   /// channel, without the aliasing checks of a general loop.
   void saturate(const double* __restrict in, double* __restrict out) const {
     if (nu_ == 1)
-      out[0] = std::clamp(in[0], sat_lo_, sat_hi_);
+      out[0] = lane::clamp(in[0], sat_lo_, sat_hi_);
     else
-      for (int i = 0; i < nu_; ++i) out[i] = std::clamp(in[i], sat_lo_, sat_hi_);
+      for (int i = 0; i < nu_; ++i) out[i] = lane::clamp(in[i], sat_lo_, sat_hi_);
   }
 
   // Raw views of the loop's blocks and their sizes: the per-stage path reads no shared_ptr, no

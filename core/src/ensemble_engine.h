@@ -103,12 +103,10 @@ void LaneEnsemble<Batch>::derivatives(double t, const double* x, double* dx, Run
   }
   const std::size_t off_a = z(s_.off_actuator) * W;
   s_.actuator->evaluate(t, x + off_a, in, r.act.data(), dx + off_a);
-  // The saturation, std::clamp's operations: v < lo ? lo : (hi < v ? hi : v).
+  // The saturation, as the scalar chain's (lane::clamp).
   const Batch lo = lanes_of(s_.sat_lower), hi = lanes_of(s_.sat_upper);
-  for (std::size_t i = 0; i < z(s_.n_plant_in) * W; i += W) {
-    const Batch v = Batch::load_unaligned(r.act.data() + i);
-    xsimd::select(v < lo, lo, xsimd::select(hi < v, hi, v)).store_unaligned(r.pin.data() + i);
-  }
+  for (std::size_t i = 0; i < z(s_.n_plant_in) * W; i += W)
+    lane::clamp(Batch::load_unaligned(r.act.data() + i), lo, hi).store_unaligned(r.pin.data() + i);
   const double* u = r.pin.data();
   if (s_.input_disturbance) {
     for (std::size_t l = 0; l < W; ++l) {

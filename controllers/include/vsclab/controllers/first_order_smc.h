@@ -57,7 +57,7 @@ class FirstOrderSmc final : public Controller,
     const T one(1.0), minus_one(-1.0);
     const T sigma = in.sigma[0];
     const T x = sigma / c[kPhi];  // not read where φ = 0
-    const T sat = Ops::select(x < minus_one, minus_one, Ops::select(one < x, one, x));
+    const T sat = lane::clamp(x, minus_one, one);
     const T sw = Ops::select(c[kPhi] > T(0.0), sat, Ops::sgn(sigma));
     const T K = in.gains ? in.gains[0] : c[kK];
     u[0] = c[kU0] - K * sw;

@@ -13,6 +13,7 @@
 /// lanes) over its coefficients; blocks without it (plug-ins, the transfer function) run in the
 /// scalar path.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <memory>
@@ -108,6 +109,16 @@ struct Ops<double> {
     return f(x);
   }
 };
+
+/// std::clamp's operations on T, v < lo ? lo : (hi < v ? hi : v), as selects: the saturation of
+/// the chain on one case and on W lanes, and a law's boundary layer.
+template <class T>
+T clamp(const T& v, const T& lo, const T& hi) {
+  return Ops<T>::select(v < lo, lo, Ops<T>::select(hi < v, hi, v));
+}
+/// On one case, std::clamp itself (the same comparisons): GCC compiles it to a max and a min,
+/// the selects above to a blend.
+inline double clamp(double v, double lo, double hi) { return std::clamp(v, lo, hi); }
 
 }  // namespace lane
 }  // namespace vsclab
