@@ -87,10 +87,13 @@ endfunction()
 
 function(vsclab_lane_components target)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "HEADERS;BLOCKS;CONTROLLERS")
-  if(arg_UNPARSED_ARGUMENTS OR arg_KEYWORDS_MISSING_VALUES)
+  if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "vsclab_lane_components(${target}): unexpected arguments "
-      "'${arg_UNPARSED_ARGUMENTS}${arg_KEYWORDS_MISSING_VALUES}' (allowed: HEADERS, BLOCKS, "
-      "CONTROLLERS, each followed by one or more values)")
+      "'${arg_UNPARSED_ARGUMENTS}' before HEADERS, BLOCKS or CONTROLLERS")
+  endif()
+  if(arg_KEYWORDS_MISSING_VALUES)
+    message(FATAL_ERROR "vsclab_lane_components(${target}): ${arg_KEYWORDS_MISSING_VALUES} "
+      "given without a value (each of HEADERS, BLOCKS and CONTROLLERS takes one or more)")
   endif()
   if(NOT arg_HEADERS OR (NOT arg_BLOCKS AND NOT arg_CONTROLLERS))
     message(FATAL_ERROR "vsclab_lane_components(${target}): give HEADERS and at least one "

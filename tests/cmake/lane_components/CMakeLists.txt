@@ -1,0 +1,16 @@
+# A project that calls vsclab_lane_components() wrongly, one way per CASE: configuring it must stop
+# with that call's message (tests/cmake/CMakeLists.txt checks the message).
+cmake_minimum_required(VERSION 3.20)
+project(lane_components_errors LANGUAGES NONE)
+set(VSCLAB_HAVE_LANES 1)
+include(${VSCLAB_COMPONENTS})
+add_custom_target(t)
+if(CASE STREQUAL "no_value")
+  vsclab_lane_components(t HEADERS)
+elseif(CASE STREQUAL "before_keyword")
+  vsclab_lane_components(t junk HEADERS CMakeLists.txt BLOCKS x::Y)
+elseif(CASE STREQUAL "no_types")
+  vsclab_lane_components(t HEADERS CMakeLists.txt)
+elseif(CASE STREQUAL "no_file")
+  vsclab_lane_components(t HEADERS missing.h BLOCKS x::Y)
+endif()
