@@ -72,7 +72,8 @@ struct Ops<xsimd::batch<double, A>> {
 }  // namespace lane
 
 /// The coefficients of Batch::size components of one type K (a block or a law, K::kLanes), lane
-/// l from lanes[l]: coefficient i in batch i.
+/// l from lanes[l]: coefficient i in batch i. The one check of the lane count of the lane
+/// evaluations below (it runs first among their members' initialisers that read every lane).
 template <class Batch, class K>
 typename K::template Coefficients<Batch> gather_coefficients(std::span<const K* const> lanes) {
   typename K::template Coefficients<Batch> c;
@@ -97,8 +98,8 @@ class LaneBlockImpl final : public LaneBlock {
         ni_(n(lanes[0]->num_inputs())),
         no_(n(lanes[0]->num_outputs())),
         c_(gather_coefficients<Batch>(lanes)) {
-    if (lanes.size() != Batch::size || ns_ > kMaxSignals || ni_ > kMaxSignals || no_ > kMaxSignals)
-      throw std::logic_error("LaneBlockImpl: wrong lane count or too many signals");
+    if (ns_ > kMaxSignals || ni_ > kMaxSignals || no_ > kMaxSignals)
+      throw std::logic_error("LaneBlockImpl: too many signals");
   }
 
   void evaluate(double t, const double* x, const double* u, double* y, double* dx) const override {
@@ -137,9 +138,8 @@ class LaneControllerImpl final : public LaneController {
         no_(n(lanes[0]->num_outputs())),
         ng_(lanes[0]->schedulable_parameters().size()),
         c_(gather_coefficients<Batch>(lanes)) {
-    if (lanes.size() != Batch::size || ni_ > kMaxSignals || nm_ > kMaxSignals ||
-        no_ > kMaxSignals || ng_ > kMaxSignals)
-      throw std::logic_error("LaneControllerImpl: wrong lane count or too many signals");
+    if (ni_ > kMaxSignals || nm_ > kMaxSignals || no_ > kMaxSignals || ng_ > kMaxSignals)
+      throw std::logic_error("LaneControllerImpl: too many signals");
   }
 
   void sample(const double* sigma, const double* gains, double period_s, double* memory,
