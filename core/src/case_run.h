@@ -93,7 +93,7 @@ class CaseRun {
                             m_.loop.saturation.active(w_.act_out[0]),
                             w_.plant_signals};
     if (acc_.add(sample)) {
-      plant.aux(t, plant_x, ConstSpan(w_.plant_u, w_.plant_in.size()), aux_values_);
+      plant.aux(t, plant_x, ConstSpan(w_.pass.plant_u, w_.plant_in.size()), aux_values_);
       acc_.store_aux(aux_values_);
     }
     res_.t_stop_s = t;

@@ -45,7 +45,6 @@ void Chain::init_workspace(Workspace& w, double reference, std::size_t row_size,
   w.plant_in.assign(plant_->num_inputs(), 0.0);
   w.plant_drive.assign(plant_->num_inputs(), 0.0);
   w.d_in.assign(plant_->num_inputs(), 0.0);
-  w.plant_u = d_in_.empty() ? w.plant_in.data() : w.plant_drive.data();
   w.memory.assign(controller_->memory_size(), 0.0);
   w.row.assign(row_size, 0.0);
   w.aux.assign(aux_size, 0.0);
@@ -54,14 +53,23 @@ void Chain::init_workspace(Workspace& w, double reference, std::size_t row_size,
   w.plant_signals.assign(plant_signals, 0.0);
   // Each filter reads the command or the previous filter's output; the buffers are not resized
   // after this, so the pointers hold for the run.
-  w.links.clear();
+  ChainPass<double, ContinuousBlock>& p = w.pass;
+  p.filters.clear();
   const double* in = w.cmd.data();
   for (std::size_t i = 0; i < loop_->filters.size(); ++i) {
     double* out = w.fout.data() + fout_off_[i];
-    w.links.push_back({loop_->filters[i].get(), off_f_[i], in, out});
+    p.filters.push_back({loop_->filters[i].get(), static_cast<std::size_t>(off_f_[i]), in, out});
     in = out;
   }
-  w.act_in = in;
+  p.actuator = {actuator_, static_cast<std::size_t>(off_a_), in, w.act_out.data()};
+  p.plant = plant_;
+  p.plant_in = w.plant_in.data();
+  p.plant_u = d_in_.empty() ? w.plant_in.data() : w.plant_drive.data();
+  p.nu = static_cast<std::size_t>(nu_);
+  p.lower = sat_lo_;
+  p.upper = sat_hi_;
+  p.disturbed = !d_in_.empty();
+  p.controller_states = nc_ > 0;
 }
 
 void Chain::initial_state(double* x) const {

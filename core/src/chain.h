@@ -6,37 +6,31 @@
 ///
 /// with the stacked state layout [plant | actuator | filter 1 … n | controller states], the
 /// per-run signal buffers (Workspace), the forward chain and the right-hand side of the stacked
-/// ODE. The input disturbance is evaluated at the time of each stage. A Chain is built once per
-/// Simulator and is immutable; a Workspace is local to one run.
+/// ODE: the pass of chain_pass.h on one case (the ensemble engine runs the same pass on W
+/// lanes). The input disturbance is evaluated at the time of each stage. A Chain is built once
+/// per Simulator and is immutable; a Workspace is local to one run.
 
 #include <algorithm>
 #include <string>
 #include <vector>
 
+#include "chain_pass.h"
 #include "vsclab/core/closed_loop.h"
 #include "vsclab/core/lanes.h"
 
 namespace vsclab::detail {
 
-/// One filter of the chain with its state slice and its input and output signals.
-struct Link {
-  const Filter* filter;
-  int x_off;
-  const double* in;
-  double* out;
-};
-
 /// The signals of one run: the held command and measurement, the reference, the blocks'
 /// outputs, the applied plant input and the disturbances, the sliding variable, the controller
 /// memory, a recording row and the plant's aux and metric signals. Sized once by
-/// Chain::init_workspace(); `links`, `act_in` and `plant_u` point into its own buffers.
+/// Chain::init_workspace(); the chain's pass (`pass`, chain_pass.h) points into its own buffers.
 struct Workspace {
   std::vector<double> cmd, ref, y_meas, y_true, y_sensed, fout, act_out, plant_in, memory, row, aux;
   std::vector<double> d_in, d_out, plant_drive, sigma, sigma_true, plant_signals;
   std::vector<double> gains;  ///< the controller's scheduled parameters now (empty: none)
-  std::vector<Link> links;
-  const double* act_in = nullptr;   ///< the actuator's input (cmd or the last filter's output)
-  const double* plant_u = nullptr;  ///< what the plant reads: plant_in, or plant_drive (+ d_in)
+  /// The chain's blocks with their inputs and outputs in these buffers; pass.plant_u is what
+  /// the plant reads: plant_in, or plant_drive (+ d_in).
+  ChainPass<double, ContinuousBlock> pass;
 
   Workspace() = default;
   Workspace(const Workspace&) = delete;  // links point into this object's buffers
@@ -64,33 +58,26 @@ class Chain {
   void initial_state(double* x) const;
 
   /// The forward chain with the held command: filter outputs, actuator output, saturation,
-  /// input disturbance.
+  /// input disturbance (ChainPass::forward).
   void forward(double t, const double* x, Workspace& w) const {
-    for (const Link& l : w.links) l.filter->evaluate(t, x + l.x_off, l.in, l.out, nullptr);
-    actuator_->evaluate(t, x + off_a_, w.act_in, w.act_out.data(), nullptr);
-    saturate(w.act_out.data(), w.plant_in.data());
-    if (!d_in_.empty()) disturb_input(t, w);
+    w.pass.forward<false>(t, x, nullptr, [this, &w](double ts) { disturb_input(ts, w); });
   }
 
-  /// ẋ of the stacked state with the held command and measurement. One pass along the chain:
-  /// each filter's output and derivative from the same input (the output of the block before
-  /// it), the actuator's likewise, the saturation, then the plant: one evaluate() call per
-  /// block, so the forward chain is not walked twice.
+  /// ẋ of the stacked state with the held command and measurement: one pass along the chain
+  /// (ChainPass::derivatives), then the controller's states.
   [[gnu::always_inline]] void derivatives(double t, const double* x, double* dx,
                                           Workspace& w) const {
-    for (const Link& l : w.links) l.filter->evaluate(t, x + l.x_off, l.in, l.out, dx + l.x_off);
-    actuator_->evaluate(t, x + off_a_, w.act_in, w.act_out.data(), dx + off_a_);
-    saturate(w.act_out.data(), w.plant_in.data());
-    if (!d_in_.empty()) disturb_input(t, w);
-    plant_->evaluate(t, x, w.plant_u, nullptr, dx);
-    if (nc_ > 0)
-      controller_->derivatives(t, ConstSpan(x + off_c_, nc_), w.y_meas, w.ref, w.cmd,
-                               Span(dx + off_c_, nc_));
+    w.pass.derivatives(
+        t, x, dx, [this, &w](double ts) { disturb_input(ts, w); },
+        [this, &w](double ts, const double* xs, double* dxs) {
+          controller_->derivatives(ts, ConstSpan(xs + off_c_, nc_), w.y_meas, w.ref, w.cmd,
+                                   Span(dxs + off_c_, nc_));
+        });
   }
 
   /// The plant's output y(t, x) with the plant input of `w`.
   void plant_output(double t, const double* x, Workspace& w) const {
-    plant_->evaluate(t, x, w.plant_u, w.y_true.data(), nullptr);
+    w.pass.plant_output(t, x, w.y_true.data());
   }
 
   /// plant_drive = plant_in + d_in(t), one source per channel or one for all (closed_loop.h).
@@ -107,15 +94,6 @@ class Chain {
   std::string describe_state(int i) const;
 
  private:
-  /// The saturation (saturation.h) of the actuator output into the plant input, one clamp per
-  /// channel, without the aliasing checks of a general loop.
-  void saturate(const double* __restrict in, double* __restrict out) const {
-    if (nu_ == 1)
-      out[0] = lane::clamp(in[0], sat_lo_, sat_hi_);
-    else
-      for (int i = 0; i < nu_; ++i) out[i] = lane::clamp(in[i], sat_lo_, sat_hi_);
-  }
-
   // Raw views of the loop's blocks and their sizes: the per-stage path reads no shared_ptr, no
   // vector of offsets and no virtual size getter.
   const ClosedLoop* loop_;

@@ -4,16 +4,17 @@
 /// signals as lane arrays (lanes.h: value i of lane l at [i * W + l]). Included only by the
 /// per-architecture units (lanes_instances.inc), after lane_batch.h.
 ///
-/// Each step does what Simulator::run does (simulator.cpp), in the same order, for W cases:
-/// the plant output on the lanes; per lane, the case's references, sensor and controller sample
+/// The step loop is Simulator::run's (step_loop.h), with the W lanes' steps (Steps below): the
+/// plant output on the lanes; per lane, the case's references, sensor and controller sample
 /// (LaneCase, baseline code; or one lane sample of the laws, LaneController, when their type has
-/// one); the step's first stage on the lanes; per lane, the metrics; then
-/// the stepper's remaining stages on the lanes. The steppers are the scalar path's
-/// (odeint_steppers.h: odeint's euler, midpoint and runge_kutta4) over the lane arrays with
-/// LaneAlgebra (lane_algebra.h), and the divergence check is the scalar path's
-/// (divergence.h) on batches, so each lane's trajectory is its scalar run's to the bit. A lane
-/// whose step diverges is reported by its case and no longer sampled or accounted (its
-/// arithmetic goes on, unread); the run ends when every lane has.
+/// one); the step's first stage on the lanes; per lane, the metrics; then the stepper's
+/// remaining stages on the lanes. The chain's pass is the scalar chain's (chain_pass.h) on
+/// batches of the lane blocks; the steppers are the scalar path's (odeint_steppers.h: odeint's
+/// euler, midpoint and runge_kutta4) over the lane arrays with LaneAlgebra (lane_algebra.h), and
+/// the divergence check is the scalar path's (divergence.h) on batches, so each lane's
+/// trajectory is its scalar run's to the bit. A lane whose step diverges is reported by its case
+/// and no longer sampled or accounted (its arithmetic goes on, unread); the run ends when every
+/// lane has.
 
 #include <array>
 #include <atomic>
@@ -23,10 +24,12 @@
 #include <utility>
 #include <vector>
 
+#include "chain_pass.h"
 #include "divergence.h"
 #include "ensemble_setup.h"
 #include "lane_algebra.h"
 #include "odeint_steppers.h"
+#include "step_loop.h"
 #include "vsclab/core/lane_batch.h"
 
 namespace vsclab::detail {
@@ -64,6 +67,7 @@ class LaneEnsemble final : public Ensemble {
     steppers::Midpoint<LaneState, Algebra> midpoint;
     steppers::Rk4<LaneState, Algebra> rk4;
     std::vector<double> cmd, fout, act, pin, pdrive, y;
+    ChainPass<Batch, LaneBlock> pass;          ///< the chain's lane blocks on these buffers
     std::vector<double> sigma, memory, gains;  ///< the lane sample's σ, memory and gains
     std::vector<double> xs;       ///< lane l's stacked state at [l * n, (l + 1) * n): what it reads
     std::vector<double> xc, dxc;  ///< one lane's controller states and their derivatives
@@ -85,6 +89,9 @@ class LaneEnsemble final : public Ensemble {
   /// own law, or one lane sample of them all (s_.controller) after the first step.
   void begin_step(std::int64_t k, double t, Run& r) const;
   void lane_sample(std::int64_t k, Run& r) const;
+  /// The chain's pass of run r (its links into r's buffers).
+  void make_pass(Run& r) const;
+  struct Steps;
 
   EnsembleSetup s_;
   LaneArch arch_;
@@ -94,39 +101,27 @@ class LaneEnsemble final : public Ensemble {
 
 template <class Batch>
 void LaneEnsemble<Batch>::derivatives(double t, const double* x, double* dx, Run& r) const {
-  const double* in = r.cmd.data();
-  for (std::size_t i = 0; i < s_.filters.size(); ++i) {
-    double* out = r.fout.data() + fout_off_[i] * W;
-    const std::size_t off = z(s_.off_filters[i]) * W;
-    s_.filters[i]->evaluate(t, x + off, in, out, dx + off);
-    in = out;
-  }
-  const std::size_t off_a = z(s_.off_actuator) * W;
-  s_.actuator->evaluate(t, x + off_a, in, r.act.data(), dx + off_a);
-  // The saturation, as the scalar chain's (lane::clamp).
-  const Batch lo = lanes_of(s_.sat_lower), hi = lanes_of(s_.sat_upper);
-  for (std::size_t i = 0; i < z(s_.n_plant_in) * W; i += W)
-    lane::clamp(Batch::load_unaligned(r.act.data() + i), lo, hi).store_unaligned(r.pin.data() + i);
-  const double* u = r.pin.data();
-  if (s_.input_disturbance) {
+  // The input disturbance: each active lane's plant input through its case's sources.
+  const auto disturb = [this, &r](double ts) {
     for (std::size_t l = 0; l < W; ++l) {
       if (!r.active[l]) continue;
       LaneCase& c = *r.cases[l];
       const LaneCase::Signals& sig = c.signals();
       for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) sig.plant_in[i] = r.pin[i * W + l];
-      c.disturb_input(t);
+      c.disturb_input(ts);
       for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) r.pdrive[i * W + l] = sig.plant_drive[i];
     }
-    u = r.pdrive.data();
-  }
-  s_.plant->evaluate(t, x, u, nullptr, dx);
-  if (s_.n_controller == 0) return;
-  const std::size_t nc = z(s_.n_controller), off_c = z(s_.off_controller);
-  for (std::size_t l = 0; l < W; ++l) {
-    for (std::size_t i = 0; i < nc; ++i) r.xc[i] = x[(off_c + i) * W + l];
-    if (r.active[l]) r.cases[l]->controller_derivatives(t, r.xc.data(), r.dxc.data());
-    for (std::size_t i = 0; i < nc; ++i) dx[(off_c + i) * W + l] = r.active[l] ? r.dxc[i] : 0.0;
-  }
+  };
+  // The controller's states: each lane's law with its case's held command and measurement.
+  const auto controller = [this, &r](double ts, const double* xs, double* dxs) {
+    const std::size_t nc = z(s_.n_controller), off_c = z(s_.off_controller);
+    for (std::size_t l = 0; l < W; ++l) {
+      for (std::size_t i = 0; i < nc; ++i) r.xc[i] = xs[(off_c + i) * W + l];
+      if (r.active[l]) r.cases[l]->controller_derivatives(ts, r.xc.data(), r.dxc.data());
+      for (std::size_t i = 0; i < nc; ++i) dxs[(off_c + i) * W + l] = r.active[l] ? r.dxc[i] : 0.0;
+    }
+  };
+  r.pass.derivatives(t, x, dx, disturb, controller);
 }
 
 template <class Batch>
@@ -214,6 +209,65 @@ void LaneEnsemble<Batch>::lane_sample(std::int64_t k, Run& r) const {
 }
 
 template <class Batch>
+void LaneEnsemble<Batch>::make_pass(Run& r) const {
+  ChainPass<Batch, LaneBlock>& p = r.pass;
+  const double* in = r.cmd.data();
+  for (std::size_t i = 0; i < s_.filters.size(); ++i) {
+    double* out = r.fout.data() + fout_off_[i] * W;
+    p.filters.push_back({s_.filters[i].get(), z(s_.off_filters[i]) * W, in, out});
+    in = out;
+  }
+  p.actuator = {s_.actuator.get(), z(s_.off_actuator) * W, in, r.act.data()};
+  p.plant = s_.plant.get();
+  p.plant_in = r.pin.data();
+  p.plant_u = s_.input_disturbance ? r.pdrive.data() : r.pin.data();
+  p.nu = z(s_.n_plant_in);
+  p.lower = lanes_of(s_.sat_lower);
+  p.upper = lanes_of(s_.sat_upper);
+  p.disturbed = s_.input_disturbance;
+  p.controller_states = s_.n_controller > 0;
+}
+
+/// The W lanes' steps for step_loop (step_loop.h).
+template <class Batch>
+struct LaneEnsemble<Batch>::Steps {
+  const LaneEnsemble& e;
+  Run& r;
+  const std::atomic<bool>* cancel;
+
+  void begin(std::int64_t k, double t) {
+    // The plant output (no direct feedthrough: the plant input is not read).
+    r.pass.plant_output(t, r.x.data(), r.y.data());
+    e.begin_step(k, t, r);
+  }
+  void first_stage(double t) { e.derivatives(t, r.x.data(), r.k1.data(), r); }
+  bool account(std::int64_t k, double t, bool last) {
+    const std::size_t n = z(e.s_.n_states);
+    // The cancel flag, as the scalar run reads it: every 1024 steps, not at the last.
+    const bool check_cancel = cancel && !last && (k & 1023) == 0;
+    bool any = false;
+    for (std::size_t l = 0; l < W; ++l) {
+      if (!r.active[l]) continue;
+      LaneCase& c = *r.cases[l];
+      const LaneCase::Signals& sig = c.signals();
+      for (std::size_t i = 0; i < z(e.s_.n_act_out); ++i) sig.act_out[i] = r.act[i * W + l];
+      for (std::size_t i = 0; i < z(e.s_.n_plant_in); ++i) sig.plant_in[i] = r.pin[i * W + l];
+      c.account(k, t, r.lane_state(l, n));
+      if (check_cancel && c.interrupted(k, t, cancel)) r.active[l] = false;
+      any |= r.active[l];
+    }
+    return any;
+  }
+  bool step(std::int64_t k, double t, double h) {
+    e.step(t, h, r);
+    e.check_divergence(t, k, r);
+    bool any = false;
+    for (const bool a : r.active) any |= a;
+    return any;
+  }
+};
+
+template <class Batch>
 std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel) const {
   const std::size_t n = z(s_.n_states);
   Run r;
@@ -237,32 +291,9 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
     r.cases[l]->initial_state(xl);
     for (std::size_t i = 0; i < n; ++i) r.x[i * W + l] = xl[i];
   }
-  for (std::int64_t k = 0;; ++k) {
-    const double t = s_.t0 + static_cast<double>(k) * s_.h;
-    // The plant output (no direct feedthrough: the plant input is not read).
-    s_.plant->evaluate(t, r.x.data(), r.pin.data(), r.y.data(), nullptr);
-    begin_step(k, t, r);
-    derivatives(t, r.x.data(), r.k1.data(), r);  // the first stage, with the new commands
-    // The cancel flag, as the scalar run reads it: every 1024 steps, not at the last.
-    const bool check_cancel = cancel && k < s_.steps && (k & 1023) == 0;
-    bool any = false;
-    for (std::size_t l = 0; l < W; ++l) {
-      if (!r.active[l]) continue;
-      LaneCase& c = *r.cases[l];
-      const LaneCase::Signals& sig = c.signals();
-      for (std::size_t i = 0; i < z(s_.n_act_out); ++i) sig.act_out[i] = r.act[i * W + l];
-      for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) sig.plant_in[i] = r.pin[i * W + l];
-      c.account(k, t, r.lane_state(l, n));
-      if (check_cancel && c.interrupted(k, t, cancel)) r.active[l] = false;
-      any |= r.active[l];
-    }
-    if (k == s_.steps || !any) break;
-    step(t, s_.h, r);
-    check_divergence(t, k, r);
-    any = false;
-    for (const bool a : r.active) any |= a;
-    if (!any) break;
-  }
+  make_pass(r);
+  Steps steps{*this, r, cancel};
+  step_loop(steps, s_.t0, s_.h, s_.steps);
   std::vector<RunResult> out;
   for (std::size_t l = 0; l < s_.real; ++l) out.push_back(r.cases[l]->finish());
   return out;

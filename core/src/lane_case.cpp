@@ -9,7 +9,7 @@ LaneCase::LaneCase(const Simulator& sim) : run_(std::make_unique<CaseRun>(CaseRu
   signals_ = {w.y_true.data(),
               w.act_out.data(),
               w.plant_in.data(),
-              w.plant_u,
+              w.pass.plant_u,
               w.cmd.data(),
               w.sigma.data(),
               w.gains.empty() ? nullptr : w.gains.data(),

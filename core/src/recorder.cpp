@@ -81,7 +81,7 @@ void Recorder::fill_row(double t, const double* x, Workspace& w) const {
   }
   if (num_aux_ > 0) {
     loop_->plant->aux(t, ConstSpan(x, static_cast<std::size_t>(loop_->plant->num_states())),
-                      ConstSpan(w.plant_u, w.plant_in.size()), w.aux);
+                      ConstSpan(w.pass.plant_u, w.plant_in.size()), w.aux);
     put(w.aux);
   }
 }

@@ -10,6 +10,7 @@
 #include "fixed_steppers.h"
 #include "recorder.h"
 #include "simulator_impl.h"
+#include "step_loop.h"
 #include "vsclab/core/error.h"
 #include "vsclab/core/metrics_accumulator.h"
 
@@ -61,38 +62,55 @@ void Simulator::Impl::sample_controller(std::int64_t k, double t, double* x,
   controller.sample(cs, w.memory, ConstSpan(x + off_c, nc), w.cmd);
 }
 
+/// One case's steps for step_loop (step_loop.h), with the scalar stepper.
+struct Simulator::Impl::Steps {
+  const Impl& m;
+  detail::CaseRun& c;
+  detail::Workspace& w;
+  detail::StateStepper& stepper;
+  double* x;
+  SignalSink* sink;
+  const std::atomic<bool>* cancel;
+  bool feedthrough;
+
+  void begin(std::int64_t k, double t) {
+    c.fill_reference(t);
+    // The output with the command held from the last sample: what the sensor measures now.
+    // Without feedthrough it does not read the plant input, which first_stage() sets.
+    if (feedthrough) m.chain->forward(t, x, w);
+    m.chain->plant_output(t, x, w);
+    c.measure_and_sample(k, t, x);
+  }
+  void first_stage(double t) {
+    stepper.prepare(t);                               // the chain with the new command
+    if (feedthrough) m.chain->plant_output(t, x, w);  // the output with the new command
+  }
+  bool account(std::int64_t k, double t, bool last) {
+    c.account(k, t, x);
+    if (sink && (k % m.grid.decimation == 0 || last)) {
+      m.recorder->fill_row(t, x, w);
+      sink->row(w.row);
+    }
+    return last || !c.interrupted(k, t, cancel);
+  }
+  bool step(std::int64_t k, double t, double h) {
+    if (stepper.step(t, h)) m.fail_diverged(x, t, k, c.result());
+    return c.result().ok;
+  }
+};
+
 RunResult Simulator::Impl::run(SignalSink* sink, const std::atomic<bool>* cancel) const {
   detail::CaseRun c(*this);
   detail::Workspace& w = c.workspace();
-  RunResult& res = c.result();
   const auto stepper_state = detail::make_state_stepper(stepper, *chain, w, s.divergence_limit);
   detail::StateStepper& step = *stepper_state;
   double* x = step.state();
   chain->initial_state(x);
   if (sink) sink->begin(recorder->columns());
-  const double h = s.step_s;
-  const bool feedthrough = loop.plant->direct_feedthrough();
-  for (std::int64_t k = 0;; ++k) {
-    const double t = s.t0_s + static_cast<double>(k) * h;
-    c.fill_reference(t);
-    // The output with the command held from the last sample: what the sensor measures now. Without
-    // feedthrough it does not read the plant input, which step.prepare() below sets.
-    if (feedthrough) chain->forward(t, x, w);
-    chain->plant_output(t, x, w);
-    c.measure_and_sample(k, t, x);
-    step.prepare(t);  // the first stage: the chain with the new command
-    if (feedthrough) chain->plant_output(t, x, w);  // the output with the new command
-    c.account(k, t, x);
-    if (sink && (k % grid.decimation == 0 || k == grid.steps)) {
-      recorder->fill_row(t, x, w);
-      sink->row(w.row);
-    }
-    if (k == grid.steps || c.interrupted(k, t, cancel)) break;
-    if (step.step(t, h)) fail_diverged(x, t, k, res);
-    if (!res.ok) break;
-  }
+  Steps steps{*this, c, w, step, x, sink, cancel, loop.plant->direct_feedthrough()};
+  detail::step_loop(steps, s.t0_s, s.step_s, grid.steps);
   if (sink) {
-    if (res.interrupted)
+    if (c.result().interrupted)
       sink->abort();
     else
       sink->end();

@@ -41,6 +41,7 @@ struct Simulator::Impl {
   void resolve_schedules();
 
   RunResult run(SignalSink* sink, const std::atomic<bool>* cancel) const;
+  struct Steps;  ///< one run's steps for step_loop (simulator.cpp)
   /// r(t) of every measured channel, from the reference sources (closed_loop.h).
   void fill_reference(double t, detail::Workspace& w) const;
   /// The plant output with the output disturbance: what the sensor measures.
