@@ -53,8 +53,11 @@ class LaneEnsemble final : public Ensemble {
   std::size_t size() const override { return s_.real; }
 
  private:
+  /// A lane array, its start aligned to a cache line: with W · 8 bytes per value, every batch
+  /// of it is then aligned too (no load or store across two lines, whatever the heap gives).
+  using LaneArray = std::vector<double, xsimd::aligned_allocator<double, 64>>;
   /// A stacked state of W lanes (value i of lane l at [i * W + l]), as odeint steps it.
-  using LaneState = std::vector<double>;
+  using LaneState = LaneArray;
   using Algebra = LaneAlgebra<Batch>;
 
   /// One run's lane arrays, cases and steppers (odeint's: each sizes its stages at its first
@@ -66,9 +69,9 @@ class LaneEnsemble final : public Ensemble {
     steppers::Euler<LaneState, Algebra> euler;
     steppers::Midpoint<LaneState, Algebra> midpoint;
     steppers::Rk4<LaneState, Algebra> rk4;
-    std::vector<double> cmd, fout, act, pin, pdrive, y;
-    ChainPass<Batch, LaneBlock> pass;          ///< the chain's lane blocks on these buffers
-    std::vector<double> sigma, memory, gains;  ///< the lane sample's σ, memory and gains
+    LaneArray cmd, fout, act, pin, pdrive, y;
+    ChainPass<Batch, LaneBlock> pass;  ///< the chain's lane blocks on these buffers
+    LaneArray sigma, memory, gains;    ///< the lane sample's σ, memory and gains
     std::vector<double> xs;       ///< lane l's stacked state at [l * n, (l + 1) * n): what it reads
     std::vector<double> xc, dxc;  ///< one lane's controller states and their derivatives
     double* lane_state(std::size_t l, std::size_t n) { return xs.data() + l * n; }
@@ -271,6 +274,7 @@ template <class Batch>
 std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel) const {
   const std::size_t n = z(s_.n_states);
   Run r;
+  r.pass.filters.reserve(s_.filters.size());
   for (const Simulator* sim : s_.cases) r.cases.push_back(std::make_unique<LaneCase>(*sim));
   for (auto* v : {&r.x, &r.k1}) v->assign(n * W, 0.0);
   r.cmd.assign(z(s_.n_cmd) * W, 0.0);
