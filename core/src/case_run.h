@@ -80,10 +80,7 @@ class CaseRun {
   /// After the step's first stage (w's chain signals at (t, x) with the new command): σ on the
   /// true output, the plant's metric signals and the metrics of step k.
   void account(std::int64_t k, double t, const double* x) {
-    const Plant& plant = *m_.loop.plant;
-    const ConstSpan plant_x(x, static_cast<std::size_t>(plant.num_states()));
-    m_.sliding_variable(w_.y_true, w_, w_.sigma_true);
-    if (m_.plant_signals > 0) plant.metric_signals(t, plant_x, w_.y_true, w_.plant_signals);
+    metric_signals(t, x);
     const StepSample sample{t,
                             w_.ref[0],
                             w_.y_true[0],
@@ -92,10 +89,24 @@ class CaseRun {
                             w_.plant_in[0],
                             m_.loop.saturation.active(w_.act_out[0]),
                             w_.plant_signals};
-    if (acc_.add(sample)) {
-      plant.aux(t, plant_x, ConstSpan(w_.pass.plant_u, w_.plant_in.size()), aux_values_);
-      acc_.store_aux(aux_values_);
-    }
+    if (acc_.add(sample)) acc_.store_aux(aux(t, x));
+    progress(k, t);
+  }
+  /// What the metrics read at (t, x) besides the chain's signals: σ on the true output
+  /// (w.sigma_true) and the plant's metric signals (w.plant_signals).
+  void metric_signals(double t, const double* x) {
+    m_.sliding_variable(w_.y_true, w_, w_.sigma_true);
+    if (m_.plant_signals > 0)
+      m_.loop.plant->metric_signals(t, plant_state(x), w_.y_true, w_.plant_signals);
+  }
+  /// The plant's aux signals at (t, x): what a metric records at a peak.
+  const std::vector<double>& aux(double t, const double* x) {
+    m_.loop.plant->aux(t, plant_state(x), ConstSpan(w_.pass.plant_u, w_.plant_in.size()),
+                       aux_values_);
+    return aux_values_;
+  }
+  /// The run has reached step k at t (RunResult::steps and t_stop_s).
+  void progress(std::int64_t k, double t) {
     res_.t_stop_s = t;
     res_.steps = k;
   }
@@ -118,13 +129,19 @@ class CaseRun {
     return true;
   }
 
-  /// The result with the metrics of what was simulated.
-  RunResult finish() {
-    res_.metrics = acc_.finish();
+  /// The result with the metrics of what was simulated: its own, or those accumulated for it
+  /// elsewhere (the ensemble's lanes).
+  RunResult finish() { return finish(acc_.finish()); }
+  RunResult finish(Metrics metrics) {
+    res_.metrics = std::move(metrics);
     return std::move(res_);
   }
 
  private:
+  ConstSpan plant_state(const double* x) const {
+    return ConstSpan(x, static_cast<std::size_t>(m_.loop.plant->num_states()));
+  }
+
   const Simulator::Impl& m_;
   Workspace w_;
   std::vector<ChannelClock> clocks_;

@@ -15,37 +15,11 @@
 /// ChainPass is made for one run: its links point into that run's signal buffers.
 
 #include <cstddef>
-#include <type_traits>
 #include <vector>
 
 #include "vsclab/core/lanes.h"
 
 namespace vsclab::detail {
-
-/// W of a scalar type: 1 for double, the batch's size for a SIMD batch.
-template <class T>
-constexpr std::size_t lane_count() {
-  if constexpr (std::is_same_v<T, double>)
-    return 1;
-  else
-    return T::size;
-}
-
-/// The W values of one signal at p, and back.
-template <class T>
-T load_lanes(const double* p) {
-  if constexpr (std::is_same_v<T, double>)
-    return *p;
-  else
-    return T::load_unaligned(p);
-}
-template <class T>
-void store_lanes(const T& v, double* p) {
-  if constexpr (std::is_same_v<T, double>)
-    *p = v;
-  else
-    v.store_unaligned(p);
-}
 
 /// One block of the chain: its state's offset in the stacked lane array (state index × W),
 /// what it reads and what it writes.
@@ -59,7 +33,7 @@ struct ChainLink {
 
 template <class T, class Block>
 struct ChainPass {
-  static constexpr std::size_t W = lane_count<T>();
+  static constexpr std::size_t W = lane::width<T>();
 
   std::vector<ChainLink<Block>> filters;  ///< in chain order; the first reads the held command
   ChainLink<Block> actuator;              ///< reads the last filter's output (or the command)
@@ -122,7 +96,7 @@ struct ChainPass {
       }
     }
     for (std::size_t i = 0; i < nu * W; i += W)
-      store_lanes(lane::clamp(load_lanes<T>(in + i), lower, upper), out + i);
+      lane::Ops<T>::store(lane::clamp(lane::Ops<T>::load(in + i), lower, upper), out + i);
   }
 };
 

@@ -19,6 +19,25 @@ bool same_block(const ContinuousBlock& a, const ContinuousBlock& b) {
          a.lanes_compatible_with(b);
 }
 
+/// Whether two cases' metrics may be accumulated on lanes (BasicMetricsAccumulator: the lanes
+/// share every setting that the accumulator reads but the reaching band, and the plant's
+/// metrics, signals and aux names).
+bool same_metrics(const Simulator& a, const Simulator& b) {
+  const RunSettings &sa = a.settings(), &sb = b.settings();
+  if (sa.t_eval_start_s != sb.t_eval_start_s || sa.t_end_s != sb.t_end_s ||
+      sa.reach_from_s != sb.reach_from_s || sa.exceed_band != sb.exceed_band ||
+      sa.profile_window_s != sb.profile_window_s || sa.chatter_min_hz != sb.chatter_min_hz)
+    return false;
+  const Plant &pa = *a.loop().plant, &pb = *b.loop().plant;
+  const std::vector<PlantMetric> ma = pa.metrics(), mb = pb.metrics();
+  const auto same = [](const PlantMetric& x, const PlantMetric& y) {
+    return x.name == y.name && x.signal == y.signal && x.statistic == y.statistic;
+  };
+  return std::equal(ma.begin(), ma.end(), mb.begin(), mb.end(), same) &&
+         pa.metric_signal_names().size() == pb.metric_signal_names().size() &&
+         pa.aux_names() == pb.aux_names();
+}
+
 /// The lane evaluation of block `get(case)` over every case, or null.
 template <class Get>
 std::unique_ptr<const LaneBlock> lanes_of(const std::vector<const Simulator*>& cases, LaneArch arch,
@@ -103,13 +122,17 @@ std::unique_ptr<const Ensemble> Ensemble::make(std::span<const Simulator* const>
   s.n_act_out = loop.actuator->num_outputs();
   s.n_plant_in = loop.plant->num_inputs();
   s.n_y = loop.plant->num_outputs();
+  s.n_plant_signals = static_cast<int>(loop.plant->metric_signal_names().size());
   s.input_disturbance = !loop.input_disturbance.empty();
   const RunSettings& rs = cases[0]->settings();
   s.stepper = detail::stepper_kind(rs.stepper);
   s.t0 = rs.t0_s;
   s.h = rs.step_s;
   s.steps = cases[0]->num_steps();
+  s.lane_metrics = true;
   for (const Simulator* c : s.cases) {
+    s.lane_metrics = s.lane_metrics && same_metrics(*cases[0], *c);
+    s.reach_band.push_back(c->reach_band());
     s.sat_lower.push_back(c->loop().saturation.lower());
     s.sat_upper.push_back(c->loop().saturation.upper());
     s.limit.push_back(std::min(c->settings().divergence_limit, std::numeric_limits<double>::max()));

@@ -21,6 +21,8 @@
 #include <cmath>
 #include <cstddef>
 #include <memory>
+#include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -28,6 +30,7 @@
 #include "divergence.h"
 #include "ensemble_setup.h"
 #include "lane_algebra.h"
+#include "metrics_accumulator_impl.h"
 #include "odeint_steppers.h"
 #include "step_loop.h"
 #include "vsclab/core/lane_batch.h"
@@ -72,6 +75,12 @@ class LaneEnsemble final : public Ensemble {
     LaneArray cmd, fout, act, pin, pdrive, y;
     ChainPass<Batch, LaneBlock> pass;  ///< the chain's lane blocks on these buffers
     LaneArray sigma, memory, gains;    ///< the lane sample's σ, memory and gains
+    // The metrics on the lanes (s_.lane_metrics): r_0, σ_0 and the plant's metric signals of
+    // each lane, the accumulator, and each lane's metrics once its run has ended.
+    LaneArray ref0, sigma0, psig;
+    std::vector<Batch> psig_b;
+    std::optional<BasicMetricsAccumulator<Batch>> acc;
+    std::array<Metrics, W> metrics;
     std::vector<double> xs;       ///< lane l's stacked state at [l * n, (l + 1) * n): what it reads
     std::vector<double> xc, dxc;  ///< one lane's controller states and their derivatives
     double* lane_state(std::size_t l, std::size_t n) { return xs.data() + l * n; }
@@ -94,6 +103,12 @@ class LaneEnsemble final : public Ensemble {
   void lane_sample(std::int64_t k, Run& r) const;
   /// The chain's pass of run r (its links into r's buffers).
   void make_pass(Run& r) const;
+  /// The metrics of step k on the lanes (s_.lane_metrics): each lane's σ and plant signals,
+  /// then one add() for all, then the aux values where a lane's metric wants them.
+  void account_lanes(std::int64_t k, double t, Run& r) const;
+  /// The end of lane l's run: no more steps, and its metrics when they are on the lanes. Its
+  /// case has its last step (LaneCase::progress) and its reason.
+  void end_lane(std::size_t l, Run& r) const;
   struct Steps;
 
   EnsembleSetup s_;
@@ -159,8 +174,9 @@ void LaneEnsemble<Batch>::check_divergence(double t, std::int64_t k, Run& r) con
     if (!r.active[l] || within[l] != 0.0) continue;
     if (!any_beyond(r.x.data() + l, n, W, s_.limit[l])) continue;
     gather_state(r, l);
+    r.cases[l]->progress(k, t);  // the last step accounted, as the scalar run's
     r.cases[l]->fail_diverged(r.lane_state(l, n), t, k);
-    if (!r.cases[l]->ok()) r.active[l] = false;
+    if (!r.cases[l]->ok()) end_lane(l, r);
   }
 }
 
@@ -231,12 +247,54 @@ void LaneEnsemble<Batch>::make_pass(Run& r) const {
   p.controller_states = s_.n_controller > 0;
 }
 
+template <class Batch>
+void LaneEnsemble<Batch>::account_lanes(std::int64_t k, double t, Run& r) const {
+  const std::size_t n = z(s_.n_states), np = z(s_.n_plant_signals);
+  for (std::size_t l = 0; l < W; ++l) {
+    if (!r.active[l]) continue;
+    LaneCase& c = *r.cases[l];
+    const LaneCase::Signals& sig = c.signals();
+    c.metric_signals(t, r.lane_state(l, n));
+    r.ref0[l] = sig.ref[0];
+    r.sigma0[l] = sig.sigma_true[0];
+    for (std::size_t i = 0; i < np; ++i) r.psig[i * W + l] = sig.plant_signals[i];
+  }
+  for (std::size_t i = 0; i < np; ++i) r.psig_b[i] = Batch::load_aligned(r.psig.data() + i * W);
+  // Channel 0 of the command, the actuator output and the plant input; Saturation::active.
+  const Batch act = Batch::load_aligned(r.act.data());
+  const BasicStepSample<Batch> sample{t,
+                                      Batch::load_aligned(r.ref0.data()),
+                                      Batch::load_aligned(r.y.data()),
+                                      Batch::load_aligned(r.sigma0.data()),
+                                      Batch::load_aligned(r.cmd.data()),
+                                      Batch::load_aligned(r.pin.data()),
+                                      act < r.pass.lower || act > r.pass.upper,
+                                      std::span<const Batch>(r.psig_b)};
+  const auto want = r.acc->add(sample);
+  if (!lane::Ops<Batch>::any(want)) return;
+  for (std::size_t l = 0; l < W; ++l) {
+    if (!r.active[l] || !lane::Ops<Batch>::get(want, l)) continue;
+    LaneCase& c = *r.cases[l];
+    const LaneCase::Signals& sig = c.signals();
+    for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) sig.plant_in[i] = r.pin[i * W + l];
+    r.acc->store_aux(c.aux(t, r.lane_state(l, n)), l);
+  }
+}
+
+template <class Batch>
+void LaneEnsemble<Batch>::end_lane(std::size_t l, Run& r) const {
+  r.active[l] = false;
+  if (s_.lane_metrics && l < s_.real) r.metrics[l] = r.acc->finish(l);
+}
+
 /// The W lanes' steps for step_loop (step_loop.h).
 template <class Batch>
 struct LaneEnsemble<Batch>::Steps {
   const LaneEnsemble& e;
   Run& r;
   const std::atomic<bool>* cancel;
+  std::int64_t k_last = 0;  ///< the last step accounted, at t_last
+  double t_last = 0.0;
 
   void begin(std::int64_t k, double t) {
     // The plant output (no direct feedthrough: the plant input is not read).
@@ -246,17 +304,24 @@ struct LaneEnsemble<Batch>::Steps {
   void first_stage(double t) { e.derivatives(t, r.x.data(), r.k1.data(), r); }
   bool account(std::int64_t k, double t, bool last) {
     const std::size_t n = z(e.s_.n_states);
+    k_last = k, t_last = t;
+    if (e.s_.lane_metrics) e.account_lanes(k, t, r);
     // The cancel flag, as the scalar run reads it: every 1024 steps, not at the last.
     const bool check_cancel = cancel && !last && (k & 1023) == 0;
     bool any = false;
     for (std::size_t l = 0; l < W; ++l) {
       if (!r.active[l]) continue;
       LaneCase& c = *r.cases[l];
-      const LaneCase::Signals& sig = c.signals();
-      for (std::size_t i = 0; i < z(e.s_.n_act_out); ++i) sig.act_out[i] = r.act[i * W + l];
-      for (std::size_t i = 0; i < z(e.s_.n_plant_in); ++i) sig.plant_in[i] = r.pin[i * W + l];
-      c.account(k, t, r.lane_state(l, n));
-      if (check_cancel && c.interrupted(k, t, cancel)) r.active[l] = false;
+      if (!e.s_.lane_metrics) {
+        const LaneCase::Signals& sig = c.signals();
+        for (std::size_t i = 0; i < z(e.s_.n_act_out); ++i) sig.act_out[i] = r.act[i * W + l];
+        for (std::size_t i = 0; i < z(e.s_.n_plant_in); ++i) sig.plant_in[i] = r.pin[i * W + l];
+        c.account(k, t, r.lane_state(l, n));
+      }
+      if (check_cancel) {
+        c.progress(k, t);  // the last step accounted, as the scalar run's
+        if (c.interrupted(k, t, cancel)) e.end_lane(l, r);
+      }
       any |= r.active[l];
     }
     return any;
@@ -289,6 +354,15 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
   r.memory.assign(z(s_.n_memory) * W, 0.0);
   r.gains.assign(z(s_.n_gains) * W, 0.0);
   r.dxc.assign(z(s_.n_controller), 0.0);
+  if (s_.lane_metrics) {
+    for (auto* v : {&r.ref0, &r.sigma0}) v->assign(W, 0.0);
+    r.psig.assign(z(s_.n_plant_signals) * W, 0.0);
+    r.psig_b.assign(z(s_.n_plant_signals), Batch(0.0));
+    const Simulator& first = *s_.cases[0];
+    const Plant& plant = *first.loop().plant;
+    r.acc.emplace(first.settings(), lanes_of(s_.reach_band), plant.aux_names(), plant.metrics(),
+                  z(s_.n_plant_signals));
+  }
   r.active.fill(true);
   for (std::size_t l = 0; l < W; ++l) {
     double* xl = r.lane_state(l, n);
@@ -299,7 +373,17 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
   Steps steps{*this, r, cancel};
   step_loop(steps, s_.t0, s_.h, s_.steps);
   std::vector<RunResult> out;
-  for (std::size_t l = 0; l < s_.real; ++l) out.push_back(r.cases[l]->finish());
+  for (std::size_t l = 0; l < s_.real; ++l) {
+    if (!s_.lane_metrics) {
+      out.push_back(r.cases[l]->finish());
+      continue;
+    }
+    if (r.active[l]) {
+      r.cases[l]->progress(steps.k_last, steps.t_last);
+      end_lane(l, r);
+    }
+    out.push_back(r.cases[l]->finish(std::move(r.metrics[l])));
+  }
   return out;
 }
 

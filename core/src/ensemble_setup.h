@@ -29,13 +29,17 @@ struct EnsembleSetup {
   // The layout (every case's Chain: [plant | actuator | filter 1 … n | controller]) and sizes.
   int n_states = 0, off_actuator = 0, off_controller = 0, n_controller = 0;
   std::vector<int> off_filters, filter_outputs;
-  int n_cmd = 0, n_act_out = 0, n_plant_in = 0, n_y = 0;
+  int n_cmd = 0, n_act_out = 0, n_plant_in = 0, n_y = 0, n_plant_signals = 0;
   bool input_disturbance = false;
   // The time grid and the stepper.
   StepperKind stepper = StepperKind::Rk4;
   double t0 = 0.0, h = 0.0;
   std::int64_t steps = 0;
   std::vector<double> sat_lower, sat_upper, limit;  ///< per lane: saturation, divergence limit
+  /// The metrics accumulated on the lanes (the cases' metric settings agree), with each lane's
+  /// reaching band; otherwise each case accumulates its own.
+  bool lane_metrics = false;
+  std::vector<double> reach_band;
 };
 
 /// The engine for `setup` on Arch: defined in ensemble_engine.h, instantiated per architecture

@@ -13,7 +13,10 @@ LaneCase::LaneCase(const Simulator& sim) : run_(std::make_unique<CaseRun>(CaseRu
               w.cmd.data(),
               w.sigma.data(),
               w.gains.empty() ? nullptr : w.gains.data(),
-              w.memory.data()};
+              w.memory.data(),
+              w.ref.data(),
+              w.sigma_true.data(),
+              w.plant_signals.data()};
 }
 LaneCase::~LaneCase() = default;
 
@@ -38,6 +41,9 @@ void LaneCase::controller_inputs(double t) {
 }
 
 void LaneCase::account(std::int64_t k, double t, const double* x) { run_->account(k, t, x); }
+void LaneCase::metric_signals(double t, const double* x) { run_->metric_signals(t, x); }
+const std::vector<double>& LaneCase::aux(double t, const double* x) { return run_->aux(t, x); }
+void LaneCase::progress(std::int64_t k, double t) { run_->progress(k, t); }
 
 void LaneCase::disturb_input(double t) {
   run_->simulator().chain->disturb_input(t, run_->workspace());
@@ -57,5 +63,6 @@ void LaneCase::fail_diverged(const double* x, double t, std::int64_t k) {
 
 bool LaneCase::ok() const { return run_->result().ok; }
 RunResult LaneCase::finish() { return run_->finish(); }
+RunResult LaneCase::finish(Metrics metrics) { return run_->finish(std::move(metrics)); }
 
 }  // namespace vsclab::detail

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "vsclab/core/simulator.h"
 
@@ -39,6 +40,11 @@ class LaneCase {
     const double* sigma;  ///< σ on the measurement (controller_inputs)
     const double* gains;  ///< the scheduled parameters' values now (null: no schedule)
     double* memory;       ///< the law's memory
+    // What lane metrics read after metric_signals(): r_0, σ_0 on the true output, the plant's
+    // metric signals.
+    const double* ref;
+    const double* sigma_true;
+    const double* plant_signals;
   };
   const Signals& signals() const { return signals_; }
 
@@ -53,8 +59,13 @@ class LaneCase {
   bool measure(std::int64_t k, double t);
   void sample(std::int64_t k, double t, double* x);
   void controller_inputs(double t);
-  /// After the step's first stage: σ, the plant's metric signals, the metrics of step k.
+  /// After the step's first stage: σ, the plant's metric signals, the metrics of step k (the
+  /// case's own metrics). For metrics accumulated on the lanes, the pieces: metric_signals(),
+  /// then aux() where a lane's metric wants them, progress(), and finish(Metrics) at the end.
   void account(std::int64_t k, double t, const double* x);
+  void metric_signals(double t, const double* x);
+  const std::vector<double>& aux(double t, const double* x);
+  void progress(std::int64_t k, double t);
   /// plant_drive = plant_in + d_in(t) (the loop has an input disturbance).
   void disturb_input(double t);
   /// The controller's continuous states' derivatives (x, dx: its slices of the stacked state).
@@ -66,6 +77,7 @@ class LaneCase {
   void fail_diverged(const double* x, double t, std::int64_t k);
   bool ok() const;
   RunResult finish();
+  RunResult finish(Metrics metrics);
 
  private:
   std::unique_ptr<CaseRun> run_;

@@ -160,6 +160,38 @@ TEST(Ensemble, RobustnessCasesGiveTheirScalarBits) {
     }
 }
 
+// Cases that share a pass but not their metric settings (here the exceedance band and the
+// profile windows) share lanes too: each then keeps its own metrics, not the lanes' accumulator
+// (BasicMetricsAccumulator<T> holds one setting for all lanes). Half the lanes from one setting,
+// half from the other, and every lane gives its scalar bits.
+TEST(Ensemble, CasesWithOtherMetricSettingsShareLanesWithTheirOwnMetrics) {
+  if (archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
+  const PreparedStudy a = load("robustness", "0.5", "0.5");
+  const PreparedStudy b = load("robustness", "0.3", "0.25");
+  std::vector<std::size_t> idx;
+  for (std::size_t i = 0; i < a.study.runs.size() && idx.size() < 8; ++i)
+    if (a.study.runs[i].sweep == "robust" && a.study.runs[i].controller.type == "vsc2")
+      idx.push_back(i);
+  ASSERT_EQ(idx.size(), 8u);
+  for (const LaneArch arch : archs()) {
+    const auto w = static_cast<std::size_t>(lane_width(arch));
+    std::vector<const Simulator*> group;
+    for (std::size_t j = 0; j < w; ++j) group.push_back(&(j % 2 == 0 ? a : b).simulators[idx[j]]);
+    EXPECT_NE(group[0]->settings().exceed_band, group[1]->settings().exceed_band);
+    const auto e = Ensemble::make(group, arch);
+    ASSERT_NE(e, nullptr);
+    const std::vector<RunResult> lanes = e->run();
+    ASSERT_EQ(lanes.size(), w);
+    for (std::size_t j = 0; j < w; ++j) {
+      const std::string what = std::string(to_string(arch)) + " lane " + std::to_string(j);
+      const RunResult alone = group[j]->run();
+      EXPECT_FALSE(alone.metrics.exceedances.empty()) << what;
+      EXPECT_FALSE(alone.metrics.profile.empty()) << what;
+      expect_same(*group[j], alone, lanes[j], what);
+    }
+  }
+}
+
 TEST(Ensemble, DivergingLanesFailAsTheirScalarRunsAndTheOthersGoOn) {
   if (archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
   const PreparedStudy ps = load("compare", "0.5", "0.5");

@@ -40,9 +40,17 @@ namespace lane {
 template <class A>
 struct Ops<xsimd::batch<double, A>> {
   using B = xsimd::batch<double, A>;
-  static B select(const xsimd::batch_bool<double, A>& m, const B& a, const B& b) {
-    return xsimd::select(m, a, b);
+  using M = xsimd::batch_bool<double, A>;
+  static B select(const M& m, const B& a, const B& b) { return xsimd::select(m, a, b); }
+  static double get(const B& v, std::size_t l) {
+    alignas(A::alignment()) std::array<double, B::size> a;
+    v.store_aligned(a.data());
+    return a[l];
   }
+  static bool get(const M& m, std::size_t l) { return get(select(m, B(1.0), B(0.0)), l) != 0.0; }
+  static bool any(const M& m) { return xsimd::any(m); }
+  static B load(const double* p) { return B::load_unaligned(p); }
+  static void store(const B& v, double* p) { v.store_unaligned(p); }
   // std's functions lane by lane, so that a lane gives the bits of the scalar path.
   static B cos(const B& x) {
     return map(x, [](double a) { return std::cos(a); });

@@ -18,6 +18,8 @@
 #include <cstddef>
 #include <memory>
 #include <span>
+#include <type_traits>
+#include <utility>
 
 namespace vsclab {
 
@@ -86,6 +88,19 @@ std::unique_ptr<const LaneController> make_lane_controller(std::span<const C* co
 
 namespace lane {
 
+/// W of a scalar type: 1 for double, the batch's size for a SIMD batch of W doubles.
+template <class T>
+constexpr std::size_t width() {
+  if constexpr (std::is_same_v<T, double>)
+    return 1;
+  else
+    return T::size;
+}
+
+/// The type of a comparison on T: bool for double, a mask of W lanes for a batch.
+template <class T>
+using Mask = decltype(std::declval<const T&>() < std::declval<const T&>());
+
 /// What a block's calc_t<T> needs beyond arithmetic, for T = double here; the per-architecture
 /// units specialise it for their SIMD batches.
 template <class T>
@@ -94,6 +109,12 @@ struct Ops;
 template <>
 struct Ops<double> {
   static double select(bool m, double a, double b) { return m ? a : b; }
+  /// Lane l of a value or a mask, whether a mask has a lane set, and the W values at p.
+  static double get(double v, std::size_t) { return v; }
+  static bool get(bool m, std::size_t) { return m; }
+  static bool any(bool m) { return m; }
+  static double load(const double* p) { return *p; }
+  static void store(double v, double* p) { *p = v; }
   /// sgn of sign.h: 1, −1, or 0 (for 0 and NaN).
   static double sgn(double v) { return static_cast<double>((v > 0.0) - (v < 0.0)); }
   /// Elementary functions: std's, per lane for a batch (the same bits), with their derivatives
@@ -119,6 +140,18 @@ T clamp(const T& v, const T& lo, const T& hi) {
 /// On one case, std::clamp itself (the same comparisons): GCC compiles it to a max and a min,
 /// the selects above to a blend.
 inline double clamp(double v, double lo, double hi) { return std::clamp(v, lo, hi); }
+
+/// std::max(a, b) and std::min(a, b) on T: a < b ? b : a and b < a ? b : a (NaN in b gives a).
+template <class T>
+T max(const T& a, const T& b) {
+  return Ops<T>::select(a < b, b, a);
+}
+template <class T>
+T min(const T& a, const T& b) {
+  return Ops<T>::select(b < a, b, a);
+}
+inline double max(double a, double b) { return std::max(a, b); }
+inline double min(double a, double b) { return std::min(a, b); }
 
 }  // namespace lane
 }  // namespace vsclab

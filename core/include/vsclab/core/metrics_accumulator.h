@@ -3,14 +3,23 @@
 /// The online computation of a run's metrics (metrics.h; definitions in docs/metrics.md), fed by
 /// the simulator at every integration step. Public so that a hand-written loop (the benchmark's
 /// fused Test 2 loop) computes the same metrics by the same code.
+///
+/// Written once over the scalar type T: double for one case (MetricsAccumulator), a SIMD batch of
+/// W doubles for W cases stepped side by side (the ensemble engine, which instantiates it in its
+/// per-architecture units). Each lane's arithmetic is the one case's, in the same order: a new
+/// maximum or a settled error is a select per lane, and what a metric records at a rare event
+/// (an exceedance interval, a profile window, the aux signals at a peak) is kept per lane. The
+/// lanes share the time grid and the settings, except for the reaching band.
 
-#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "vsclab/core/lanes.h"
 #include "vsclab/core/metrics.h"
 #include "vsclab/core/run_settings.h"
 #include "vsclab/core/span.h"
@@ -20,168 +29,211 @@ namespace vsclab {
 /// Online statistics of one signal over the window: what the tracked output's and the plant's
 /// metrics (Statistic) need. Welford's update for the mean and the variance. A signal read only
 /// as a flag (Fraction, Onsets) skips the moments (`flag_only`): one division less per step.
-struct SignalStats {
-  std::int64_t n = 0, set = 0, onsets = 0;
-  double mean = 0.0, m2 = 0.0, min = 0.0, max = 0.0, sum2 = 0.0, max_abs = 0.0;
-  bool was_set = false;
+template <class T>
+struct BasicSignalStats {
+  using Ops = lane::Ops<T>;
+  std::int64_t n = 0;
+  T set = T(0.0), onsets = T(0.0);  ///< counts (exact as doubles up to 2^53)
+  T mean = T(0.0), m2 = T(0.0), min = T(0.0), max = T(0.0), sum2 = T(0.0), max_abs = T(0.0);
+  lane::Mask<T> was_set = lane::Mask<T>(false);
   bool flag_only = false;
 
-  void add(double v) {
+  void add(const T& v) {
     ++n;
-    const bool on = v != 0.0;
-    if (on && !was_set) ++onsets;
-    if (on) ++set;
+    const lane::Mask<T> on = v != T(0.0);
+    onsets = onsets + Ops::select(on && !was_set, T(1.0), T(0.0));
+    set = set + Ops::select(on, T(1.0), T(0.0));
     was_set = on;
     if (flag_only) return;
-    const double d = v - mean;
-    mean += d / static_cast<double>(n);
-    m2 += d * (v - mean);
-    min = n == 1 ? v : std::min(min, v);
-    max = n == 1 ? v : std::max(max, v);
-    sum2 += v * v;
-    max_abs = std::max(max_abs, std::fabs(v));
+    const T d = v - mean;
+    mean = mean + d / T(static_cast<double>(n));
+    m2 = m2 + d * (v - mean);
+    min = n == 1 ? v : lane::min(min, v);
+    max = n == 1 ? v : lane::max(max, v);
+    sum2 = sum2 + v * v;
+    max_abs = lane::max(max_abs, Ops::abs(v));
   }
-  double std_dev() const { return std::sqrt(m2 / static_cast<double>(n)); }
-  double value(Statistic s) const;
+  /// The statistic of lane l.
+  double value(Statistic s, std::size_t l = 0) const;
 };
+using SignalStats = BasicSignalStats<double>;
 
 /// What the simulator hands the accumulator at every step (true output, not the measurement).
-struct StepSample {
+template <class T>
+struct BasicStepSample {
   double t = 0.0;
-  double r = 0.0;       ///< reference of the tracked channel
-  double y = 0.0;       ///< tracked output y_0
-  double sigma = 0.0;   ///< σ of the slot's surface on the true output
-  double cmd = 0.0;     ///< controller command, channel 0
-  double effort = 0.0;  ///< plant input after the saturation (without the disturbance), channel 0
-  bool saturated = false;
-  ConstSpan plant_signals;  ///< the plant's metric signals (Plant::metric_signals)
+  T r{};       ///< reference of the tracked channel
+  T y{};       ///< tracked output y_0
+  T sigma{};   ///< σ of the slot's surface on the true output
+  T cmd{};     ///< controller command, channel 0
+  T effort{};  ///< plant input after the saturation (without the disturbance), channel 0
+  lane::Mask<T> saturated{};
+  std::span<const T> plant_signals;  ///< the plant's metric signals (Plant::metric_signals)
 };
+using StepSample = BasicStepSample<double>;
 
 /// Online metrics over the evaluation window (metrics.h), one add() per integration step. add()
-/// is inline (it runs at every step); the rest is in metrics_accumulator.cpp.
-class MetricsAccumulator {
+/// is inline (it runs at every step); the rest is in metrics_accumulator_impl.h (core/src),
+/// instantiated for double in metrics_accumulator.cpp.
+template <class T>
+class BasicMetricsAccumulator {
  public:
-  MetricsAccumulator(const RunSettings& s, double reach_band, std::vector<std::string> aux_names,
-                     std::vector<PlantMetric> plant_metrics, std::size_t plant_signals);
+  using Ops = lane::Ops<T>;
+  using Mask = lane::Mask<T>;
+  static constexpr std::size_t W = lane::width<T>();
 
-  /// Returns true when the plant's aux signals at this sample are wanted (a new maximum of the
-  /// run, of a profile window or of an exceedance interval); the caller then calls store_aux().
-  bool add(const StepSample& k) {
-    const double e = k.y - k.r;
-    const double ae = std::fabs(e);
+  /// `reach_band`: per lane; the other settings are every lane's.
+  BasicMetricsAccumulator(const RunSettings& s, T reach_band, std::vector<std::string> aux_names,
+                          std::vector<PlantMetric> plant_metrics, std::size_t plant_signals);
+
+  /// Returns, per lane, whether the plant's aux signals at this sample are wanted (a new maximum
+  /// of the run, of a profile window or of an exceedance interval); the caller then calls
+  /// store_aux() for each such lane.
+  Mask add(const BasicStepSample<T>& k) {
+    const T e = k.y - k.r;
+    const T ae = Ops::abs(e);
     add_reaching(k.t, ae);
     last_t_ = k.t;
-    if (k.t < s_.t_eval_start_s - 1e-12 * std::max(1.0, std::fabs(k.t))) return false;
+    if (k.t < s_.t_eval_start_s - 1e-12 * std::max(1.0, std::fabs(k.t))) return Mask(false);
     if (n_ == 0) first_t_ = k.t;
     ++n_;
-    bool want = false;
-    if (n_ == 1 || ae > m_.max_abs_error) {
-      m_.max_abs_error = ae, m_.t_max_abs_error_s = k.t;
-      want = pending_max_ = true;
+    const Mask new_max = n_ == 1 ? Mask(true) : ae > max_abs_error_;
+    Mask want = new_max;
+    if (Ops::any(new_max)) {
+      max_abs_error_ = Ops::select(new_max, ae, max_abs_error_);
+      t_max_abs_error_ = Ops::select(new_max, T(k.t), t_max_abs_error_);
+      for (std::size_t l = 0; l < W; ++l)
+        if (Ops::get(new_max, l)) lanes_[l].pending_max = true;
     }
-    sum_e2_ += e * e;
-    block_sum_ += e;
+    sum_e2_ = sum_e2_ + e * e;
+    block_sum_ = block_sum_ + e;
     if (++block_n_ == block_)
-      errors_.push_back(block_sum_ / static_cast<double>(block_)), block_sum_ = 0.0, block_n_ = 0;
+      errors_.push_back(block_sum_ / T(static_cast<double>(block_))), block_sum_ = T(0.0),
+                                                                      block_n_ = 0;
     output_.add(k.y);
     for (std::size_t i = 0; i < plant_.size(); ++i) plant_[i].add(k.plant_signals[i]);
     add_sigma(k.sigma);
-    if (k.saturated) ++saturated_;
-    sum_cmd2_ += k.cmd * k.cmd;
-    m_.command_peak = std::max(m_.command_peak, std::fabs(k.cmd));
-    if (n_ > 1) tv_ += std::fabs(k.cmd - last_cmd_);
+    saturated_ = saturated_ + Ops::select(k.saturated, T(1.0), T(0.0));
+    sum_cmd2_ = sum_cmd2_ + k.cmd * k.cmd;
+    command_peak_ = lane::max(command_peak_, Ops::abs(k.cmd));
+    if (n_ > 1) tv_ = tv_ + Ops::abs(k.cmd - last_cmd_);
     last_cmd_ = k.cmd;
-    sum_in2_ += k.effort * k.effort;
-    m_.effort_peak = std::max(m_.effort_peak, std::fabs(k.effort));
-    if (s_.exceed_band > 0.0) want |= add_exceedance(k.t, ae);
-    if (s_.profile_window_s > 0.0) want |= add_profile(k.t, e, ae);
+    sum_in2_ = sum_in2_ + k.effort * k.effort;
+    effort_peak_ = lane::max(effort_peak_, Ops::abs(k.effort));
+    if (s_.exceed_band > 0.0) {
+      const Mask w = add_exceedance(k.t, ae);
+      want = want || w;
+    }
+    if (s_.profile_window_s > 0.0) {
+      const Mask w = add_profile(k.t, e, ae);
+      want = want || w;
+    }
     return want;
   }
 
-  /// Copies the aux values into the pending targets (no allocation once their sizes are set).
-  void store_aux(const std::vector<double>& values);
+  /// Copies lane l's aux values into its pending targets (no allocation once their sizes are
+  /// set).
+  void store_aux(const std::vector<double>& values, std::size_t l = 0);
 
-  /// The metrics of the window; called once, at the end (the records are handed over).
-  Metrics finish();
+  /// The metrics of lane l's window, once per lane (its records are handed over). A lane may be
+  /// finished before the others (its run ended); what is added after that is not read.
+  Metrics finish(std::size_t l = 0);
 
  private:
+  /// What is kept per lane: its records and their pending aux values.
+  struct Lane {
+    Metrics m;  ///< the exceedance intervals, the profile windows, the aux values at the max
+    std::vector<std::vector<double>> window_aux;  ///< the profile windows' aux storage
+    bool in_exceed = false, pending_max = false, pending_exceed = false, pending_window = false;
+    bool finished = false;
+  };
+
   /// Reaching: the last time |e| came inside the band, counted from reach_from_s.
-  void add_reaching(double t, double ae) {
+  void add_reaching(double t, const T& ae) {
     if (t < reach_start_) return;
-    if (ae > reach_band_)
-      ever_outside_ = true, settled_ = false;
-    else if (!settled_)
-      settled_ = true, settle_t_ = t;
+    const Mask outside = ae > reach_band_;
+    ever_outside_ = ever_outside_ || outside;
+    settle_t_ = Ops::select(!outside && !settled_, T(t), settle_t_);
+    settled_ = !outside;
   }
-  void add_sigma(double sigma) {
-    m_.max_abs_sigma = std::max(m_.max_abs_sigma, std::fabs(sigma));
-    sum_sigma2_ += sigma * sigma;
-    if (n_ > 1)
-      m_.max_abs_sigma_dot = std::max(m_.max_abs_sigma_dot, std::fabs(sigma - last_sigma_));
+  void add_sigma(const T& sigma) {
+    max_abs_sigma_ = lane::max(max_abs_sigma_, Ops::abs(sigma));
+    sum_sigma2_ = sum_sigma2_ + sigma * sigma;
+    if (n_ > 1) max_abs_sigma_dot_ = lane::max(max_abs_sigma_dot_, Ops::abs(sigma - last_sigma_));
     last_sigma_ = sigma;
   }
-  bool add_exceedance(double t, double ae) {
-    if (!(ae > s_.exceed_band)) {
-      in_exceed_ = false;
-      return false;
+  Mask add_exceedance(double t, const T& ae) {
+    const Mask over = ae > T(s_.exceed_band);
+    if (!Ops::any(over)) {
+      for (Lane& ln : lanes_) ln.in_exceed = false;
+      return Mask(false);
     }
-    ++exceed_;
-    bool want = false;
-    if (!in_exceed_) {
-      in_exceed_ = true;
-      m_.exceedances.push_back({t, t, t, ae, {}});
-      want = pending_exceed_ = true;
-    } else if (ae > m_.exceedances.back().peak_abs_error) {
-      m_.exceedances.back().peak_abs_error = ae;
-      m_.exceedances.back().t_peak_s = t;
-      want = pending_exceed_ = true;
-    }
-    m_.exceedances.back().t_end_s = t;
-    return want;
+    exceed_ = exceed_ + Ops::select(over, T(1.0), T(0.0));
+    std::array<double, W> want{};
+    for (std::size_t l = 0; l < W; ++l) want[l] = exceed_lane(lanes_[l], t, Ops::get(ae, l));
+    return Ops::load(want.data()) != T(0.0);
   }
-  bool add_profile(double t, double e, double ae) {
+  /// The exceedance record of one lane at |e| = ae; true when its aux values are wanted.
+  bool exceed_lane(Lane& ln, double t, double ae) const;
+  Mask add_profile(double t, const T& e, const T& ae) {
     // The window index floor((t − t_eval_start)/w + 1e-9) changes only at a window boundary:
     // it is evaluated at the first sample at or after window_check_t_, a time safely before
     // the next boundary (1e-6 w ahead), and holds in between. Same windows, no division and
     // no floor per step.
-    bool want = false, opened = false;
+    Mask want(false);
+    bool opened = false;
     if (!(t < window_check_t_)) [[unlikely]] {
       opened = check_window(t, ae);
-      want = opened;
+      want = Mask(opened);
     }
-    if (!opened && ae > m_.profile.back().max_abs_error) {
-      m_.profile.back().max_abs_error = ae, m_.profile.back().t_peak_s = t;
-      want = pending_window_ = true;
+    if (!opened) {
+      want = ae > window_max_;
+      if (Ops::any(want)) {
+        window_max_ = Ops::select(want, ae, window_max_);
+        window_t_peak_ = Ops::select(want, T(t), window_t_peak_);
+        for (std::size_t l = 0; l < W; ++l)
+          if (Ops::get(want, l)) lanes_[l].pending_window = true;
+      }
     }
-    window_e2_ += e * e;
+    window_e2_ = window_e2_ + e * e;
     ++window_n_;
     return want;
   }
   /// At a window boundary: the window index, and a new window if it changed (then true).
-  [[gnu::noinline]] bool check_window(double t, double ae);
-  void close_window();
+  [[gnu::noinline]] bool check_window(double t, const T& ae);
+  /// The open window's peak and RMS error into lane l's record.
+  void close_window(std::size_t l);
 
   const RunSettings& s_;
-  double reach_band_, reach_start_;
-  double window_e2_ = 0.0;
-  std::vector<double> errors_;
-  std::vector<std::vector<double>>
-      window_aux_;  ///< the profile windows' aux storage, sized up front
+  T reach_band_;
+  double reach_start_;
+  std::array<Lane, W> lanes_;
+  std::vector<T> errors_;  ///< block means of e, for the spectrum
   std::int64_t block_ = 1, block_n_ = 0;
-  double block_sum_ = 0.0;
+  T block_sum_ = T(0.0);
+  // The open profile window.
+  T window_e2_ = T(0.0), window_max_ = T(0.0), window_t_peak_ = T(0.0);
   std::int64_t window_n_ = 0;
+  std::size_t windows_ = 0;    ///< profile windows opened
+  double window_start_ = 0.0;  ///< the open window's start
   /// Re-evaluate the window index from here.
   double window_check_t_ = -std::numeric_limits<double>::infinity();
-  bool pending_max_ = false, pending_exceed_ = false, pending_window_ = false;
-  Metrics m_;
-  SignalStats output_;
-  std::vector<SignalStats> plant_;
+  BasicSignalStats<T> output_;
+  std::vector<BasicSignalStats<T>> plant_;
   std::vector<PlantMetric> plant_metrics_;
-  std::int64_t n_ = 0, saturated_ = 0, exceed_ = 0;
-  double sum_e2_ = 0, sum_cmd2_ = 0, sum_in2_ = 0, tv_ = 0, last_cmd_ = 0;
-  double sum_sigma2_ = 0, last_sigma_ = 0;
-  double first_t_ = 0, last_t_ = 0, settle_t_ = 0;
-  bool in_exceed_ = false, ever_outside_ = false, settled_ = false;
+  std::int64_t n_ = 0;
+  T max_abs_error_ = T(0.0), t_max_abs_error_ = T(0.0);
+  T max_abs_sigma_ = T(0.0), max_abs_sigma_dot_ = T(0.0), command_peak_ = T(0.0);
+  T effort_peak_ = T(0.0);
+  T saturated_ = T(0.0), exceed_ = T(0.0);
+  T sum_e2_ = T(0.0), sum_cmd2_ = T(0.0), sum_in2_ = T(0.0), tv_ = T(0.0), last_cmd_ = T(0.0);
+  T sum_sigma2_ = T(0.0), last_sigma_ = T(0.0), settle_t_ = T(0.0);
+  double first_t_ = 0, last_t_ = 0;
+  Mask ever_outside_ = Mask(false), settled_ = Mask(false);
 };
+
+using MetricsAccumulator = BasicMetricsAccumulator<double>;
+extern template struct BasicSignalStats<double>;
+extern template class BasicMetricsAccumulator<double>;
 
 }  // namespace vsclab
