@@ -72,8 +72,21 @@ double SummaryReporter::median(const std::string& bench, const std::string& name
 void SummaryReporter::Finalize() {
   display_->Finalize();
   if (cases_.empty()) return;
+  out_ << "\n== vsclab benchmark summary (medians) ==\n";
+  write_abstraction_cost();
+  write_allocations();
+  write_recorders();
+  write_scaling();
+  if (cases_.count("study/paper"))
+    out_ << fmt::format("study/paper: {} for {:g} runs without sink ({} / step)\n",
+                        si_time(median("study/paper", "real_time_s")),
+                        median("study/paper", "runs"),
+                        si_time(median("study/paper", "time_per_step")));
+  out_.flush();
+}
+
+void SummaryReporter::write_abstraction_cost() {
   auto& o = out_;
-  o << "\n== vsclab benchmark summary (medians) ==\n";
   const double fw = median("framework/test2", "time_per_step"),
                fu = median("fused/test2", "time_per_step");
   if (std::isfinite(fw) || std::isfinite(fu))
@@ -86,7 +99,10 @@ void SummaryReporter::Finalize() {
         "  interleaved (ratio/test2): ratio {:.3f}, framework {} / step, fused {} / step\n", r,
         si_time(median("ratio/test2", "framework_time_per_step")),
         si_time(median("ratio/test2", "fused_time_per_step")));
+}
 
+void SummaryReporter::write_allocations() {
+  auto& o = out_;
   int alloc_cases = 0;
   double worst = 0.0, worst_loop = 0.0, worst_off = 0.0;
   std::vector<std::string> nonzero;
@@ -110,7 +126,10 @@ void SummaryReporter::Finalize() {
         alloc_cases, worst, worst_loop, worst_off);
     for (const auto& line : nonzero) o << line << "\n";
   }
+}
 
+void SummaryReporter::write_recorders() {
+  auto& o = out_;
   for (const auto& name : order_)
     if (starts_with(name, "recorder/test2/"))
       o << fmt::format(
@@ -121,7 +140,10 @@ void SummaryReporter::Finalize() {
     o << fmt::format("recorder/csv_row: {} / row, {:.1f} MB/s\n",
                      si_time(median("recorder/csv_row", "real_time_s")),
                      median("recorder/csv_row", "bytes_per_second") / 1e6);
+}
 
+void SummaryReporter::write_scaling() {
+  auto& o = out_;
   // Scaling: the cost per simulated second c(h) = a + b / h, fitted by least squares: b is the
   // marginal cost of a step, a · run_s the fixed cost of a run (setup and the end-of-run spectrum).
   std::vector<double> inv_h, cost;
@@ -154,11 +176,6 @@ void SummaryReporter::Finalize() {
         "residual {:.1f} %\n",
         si_time(b), si_time(a * run_s), run_s, 100.0 * worst);
   }
-  if (cases_.count("study/paper"))
-    o << fmt::format("study/paper: {} for {:g} runs without sink ({} / step)\n",
-                     si_time(median("study/paper", "real_time_s")), median("study/paper", "runs"),
-                     si_time(median("study/paper", "time_per_step")));
-  o.flush();
 }
 
 std::unique_ptr<benchmark::BenchmarkReporter> make_display_reporter(const std::string& format,

@@ -31,6 +31,11 @@ class SummaryReporter final : public benchmark::BenchmarkReporter {
   };
   /// The median of counter `name` of case `bench` (NaN if absent).
   double median(const std::string& bench, const std::string& name) const;
+  // The summary's sections, in Finalize()'s order.
+  void write_abstraction_cost();
+  void write_allocations();
+  void write_recorders();
+  void write_scaling();
   std::unique_ptr<benchmark::BenchmarkReporter> display_;
   std::ostream& out_;
   std::map<std::string, Case> cases_;

@@ -161,6 +161,26 @@ std::vector<std::vector<double>> data_block(const std::string& text, int index) 
   return rows;
 }
 
+/// The oracle of a cell: the max_abs_error of its cases and how many exceed the bound.
+struct Cell {
+  std::vector<double> z;
+  int violations = 0;
+};
+
+/// Per (K, amplitude) of base "slow", its cell from the sweep table (all 12).
+void read_cells(const fs::path& table, std::map<std::pair<double, double>, Cell>& expected) {
+  for (const auto& row : read_csv(table)) {
+    if (row.at("base") != "slow") continue;
+    ASSERT_EQ(row.at("status"), "ok");
+    const double z = std::stod(row.at("max_abs_error"));
+    Cell& c = expected[{std::stod(row.at("controller.K")),
+                        10.0 * std::stod(row.at("reference.amplitude"))}];
+    c.z.push_back(z);
+    c.violations += z > kBound;
+  }
+  ASSERT_EQ(expected.size(), 12u);
+}
+
 TEST(SweepGridFigure, CellsBordersAndScriptFollowTheSweepTable) {
   const fs::path out =
       fs::temp_directory_path() / ("vsclab_sweep_grid_" + std::to_string(getpid()));
@@ -172,23 +192,8 @@ TEST(SweepGridFigure, CellsBordersAndScriptFollowTheSweepTable) {
   const PreparedStudy ps = vsclab_test::load(grid_study(kGood + "statistic = \"max\"\n"));
   run_study(ps, out, o);
 
-  // The oracle: per (K, amplitude) of base "slow", the largest max_abs_error of its two draws
-  // and how many exceed the bound, from the sweep table.
-  struct Cell {
-    std::vector<double> z;
-    int violations = 0;
-  };
   std::map<std::pair<double, double>, Cell> expected;
-  for (const auto& row : read_csv(out / "sweep_grid.csv")) {
-    if (row.at("base") != "slow") continue;
-    ASSERT_EQ(row.at("status"), "ok");
-    const double z = std::stod(row.at("max_abs_error"));
-    Cell& c = expected[{std::stod(row.at("controller.K")),
-                        10.0 * std::stod(row.at("reference.amplitude"))}];
-    c.z.push_back(z);
-    c.violations += z > kBound;
-  }
-  ASSERT_EQ(expected.size(), 12u);
+  ASSERT_NO_FATAL_FAILURE(read_cells(out / "sweep_grid.csv", expected));
   std::set<bool> passes;
   for (const auto& [k, c] : expected) passes.insert(c.violations == 0);
   ASSERT_EQ(passes.size(), 2u) << "the bound must split the cells for the test to mean anything";

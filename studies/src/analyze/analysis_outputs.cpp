@@ -31,6 +31,91 @@ Json amplitudes(double sigma, double command, double plant_input, const std::vec
               {"outputs", a}};
 }
 
+Json shooting_json(const std::optional<analysis::SampledShooting>& s) {
+  if (!s) return Json();
+  return Json{{"period_samples", s->period_samples},
+              {"oscillations", s->oscillations},
+              {"frequency_hz", s->frequency_hz},
+              {"sigma_sample_amplitude", s->sigma_amplitude},
+              {"spectral_radius", num(s->spectral_radius)},
+              {"growth_rate_per_s", num(s->growth_rate_per_s)},
+              {"second_radius", num(s->second_radius)},
+              {"stable", s->stable},
+              {"neutral", s->neutral}};
+}
+
+Json asymmetric_orbit_json(const std::optional<analysis::AsymmetricRelayOscillation>& a) {
+  if (!a) return Json();
+  return Json{{"high_s", a->high_s},
+              {"low_s", a->low_s},
+              {"frequency_hz", a->frequency_hz},
+              {"sigma_amplitude", a->sigma_amplitude},
+              {"sigma_mean", a->sigma_mean},
+              {"spectral_radius", num(a->spectral_radius)},
+              {"growth_rate_per_s", num(a->growth_rate_per_s)},
+              {"orbitally_stable", a->orbitally_stable}};
+}
+
+Json long_run_json(const std::optional<analysis::RelayLongRun>& r) {
+  if (!r) return Json();
+  return Json{{"duration_s", r->duration_s},
+              {"initial_deviation", r->initial_deviation},
+              {"final_deviation", num(r->final_deviation)},
+              {"largest_deviation", num(r->largest_deviation)},
+              {"left_after_s", num(r->left_after_s)},
+              {"stays", r->stays}};
+}
+
+Json harmonic_balance_json(const analysis::Predictions& p) {
+  const analysis::LinearPart& lp = p.linear;
+  Json hb = Json::array();
+  for (const auto& o : p.harmonic_balance)
+    hb.push_back({{"omega_rad_s", o.omega_rad_s},
+                  {"frequency_hz", o.frequency_hz},
+                  {"amplitude", amplitudes(o.sigma_amplitude, o.command_amplitude,
+                                           o.plant_input_amplitude, o.output_amplitudes)},
+                  {"loeb", num(o.loeb)},
+                  {"stable", o.stable},
+                  {"filtering_ratio", num(o.filtering.ratio)},
+                  {"filtering_passes", o.filtering.passes},
+                  {"reaches_saturation", reaches_saturation(lp, o.plant_input_amplitude)},
+                  {"shooting", shooting_json(o.shooting)}});
+  return hb;
+}
+
+Json lprs_json(const analysis::Predictions& p) {
+  const analysis::LinearPart& lp = p.linear;
+  Json lprs = Json::array();
+  for (const auto& o : p.lprs)
+    lprs.push_back({{"omega_rad_s", o.omega_rad_s},
+                    {"frequency_hz", o.frequency_hz},
+                    {"amplitude", amplitudes(o.sigma_amplitude, o.command_amplitude,
+                                             o.plant_input_amplitude, o.output_amplitudes)},
+                    {"spectral_radius", num(o.spectral_radius)},
+                    {"growth_rate_per_s", num(o.growth_rate_per_s)},
+                    {"orbitally_stable", o.orbitally_stable},
+                    {"asymmetric", asymmetric(lp, o.command_amplitude)},
+                    {"asymmetric_orbit", asymmetric_orbit_json(o.asymmetric)},
+                    {"long_run", long_run_json(o.long_run)},
+                    {"reaches_saturation", reaches_saturation(lp, o.plant_input_amplitude)}});
+  return lprs;
+}
+
+Json sampled_orbits_json(const analysis::Predictions& p) {
+  const analysis::LinearPart& lp = p.linear;
+  Json sampled = Json::array();
+  for (const auto& o : p.sampled)
+    sampled.push_back({{"half_period_samples", o.half_period_samples},
+                       {"omega_rad_s", o.omega_rad_s},
+                       {"frequency_hz", o.frequency_hz},
+                       {"amplitude", amplitudes(o.sigma_amplitude, o.command_amplitude,
+                                                o.plant_input_amplitude, o.output_amplitudes)},
+                       {"sigma_sample_amplitude", num(o.sigma_sample_amplitude)},
+                       {"spectral_radius", num(o.spectral_radius)},
+                       {"reaches_saturation", reaches_saturation(lp, o.plant_input_amplitude)}});
+  return sampled;
+}
+
 Json predictions_json(const analysis::Predictions& p) {
   const analysis::LinearPart& lp = p.linear;
   Json j{{"describing_function", p.describing_function.name},
@@ -44,74 +129,9 @@ Json predictions_json(const analysis::Predictions& p) {
            {"command_bias", num(lp.command_bias)},
            {"saturation_margin", num(lp.saturation_margin)},
            {"operating_time_s", lp.point.t_s}}}};
-  Json hb = Json::array(), lprs = Json::array(), sampled = Json::array();
-  auto shot = [](const std::optional<analysis::SampledShooting>& s) {
-    if (!s) return Json();
-    return Json{{"period_samples", s->period_samples},
-                {"oscillations", s->oscillations},
-                {"frequency_hz", s->frequency_hz},
-                {"sigma_sample_amplitude", s->sigma_amplitude},
-                {"spectral_radius", num(s->spectral_radius)},
-                {"growth_rate_per_s", num(s->growth_rate_per_s)},
-                {"second_radius", num(s->second_radius)},
-                {"stable", s->stable},
-                {"neutral", s->neutral}};
-  };
-  for (const auto& o : p.harmonic_balance)
-    hb.push_back({{"omega_rad_s", o.omega_rad_s},
-                  {"frequency_hz", o.frequency_hz},
-                  {"amplitude", amplitudes(o.sigma_amplitude, o.command_amplitude,
-                                           o.plant_input_amplitude, o.output_amplitudes)},
-                  {"loeb", num(o.loeb)},
-                  {"stable", o.stable},
-                  {"filtering_ratio", num(o.filtering.ratio)},
-                  {"filtering_passes", o.filtering.passes},
-                  {"reaches_saturation", reaches_saturation(lp, o.plant_input_amplitude)},
-                  {"shooting", shot(o.shooting)}});
-  auto asym = [](const std::optional<analysis::AsymmetricRelayOscillation>& a) {
-    if (!a) return Json();
-    return Json{{"high_s", a->high_s},
-                {"low_s", a->low_s},
-                {"frequency_hz", a->frequency_hz},
-                {"sigma_amplitude", a->sigma_amplitude},
-                {"sigma_mean", a->sigma_mean},
-                {"spectral_radius", num(a->spectral_radius)},
-                {"growth_rate_per_s", num(a->growth_rate_per_s)},
-                {"orbitally_stable", a->orbitally_stable}};
-  };
-  auto long_run = [](const std::optional<analysis::RelayLongRun>& r) {
-    if (!r) return Json();
-    return Json{{"duration_s", r->duration_s},
-                {"initial_deviation", r->initial_deviation},
-                {"final_deviation", num(r->final_deviation)},
-                {"largest_deviation", num(r->largest_deviation)},
-                {"left_after_s", num(r->left_after_s)},
-                {"stays", r->stays}};
-  };
-  for (const auto& o : p.lprs)
-    lprs.push_back({{"omega_rad_s", o.omega_rad_s},
-                    {"frequency_hz", o.frequency_hz},
-                    {"amplitude", amplitudes(o.sigma_amplitude, o.command_amplitude,
-                                             o.plant_input_amplitude, o.output_amplitudes)},
-                    {"spectral_radius", num(o.spectral_radius)},
-                    {"growth_rate_per_s", num(o.growth_rate_per_s)},
-                    {"orbitally_stable", o.orbitally_stable},
-                    {"asymmetric", asymmetric(lp, o.command_amplitude)},
-                    {"asymmetric_orbit", asym(o.asymmetric)},
-                    {"long_run", long_run(o.long_run)},
-                    {"reaches_saturation", reaches_saturation(lp, o.plant_input_amplitude)}});
-  for (const auto& o : p.sampled)
-    sampled.push_back({{"half_period_samples", o.half_period_samples},
-                       {"omega_rad_s", o.omega_rad_s},
-                       {"frequency_hz", o.frequency_hz},
-                       {"amplitude", amplitudes(o.sigma_amplitude, o.command_amplitude,
-                                                o.plant_input_amplitude, o.output_amplitudes)},
-                       {"sigma_sample_amplitude", num(o.sigma_sample_amplitude)},
-                       {"spectral_radius", num(o.spectral_radius)},
-                       {"reaches_saturation", reaches_saturation(lp, o.plant_input_amplitude)}});
-  j["harmonic_balance"] = hb;
-  j["lprs"] = lprs;
-  j["sampled_orbits"] = sampled;
+  j["harmonic_balance"] = harmonic_balance_json(p);
+  j["lprs"] = lprs_json(p);
+  j["sampled_orbits"] = sampled_orbits_json(p);
   Json dropped = Json::array();
   for (const auto& o : p.dropped)
     dropped.push_back({{"method", o.method},
