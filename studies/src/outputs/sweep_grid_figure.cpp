@@ -127,6 +127,28 @@ std::vector<GridCell> grid_cells(const FigureConfig& f, const SweepConfig& sc,
   return cells;
 }
 
+/// The border of the region meeting the specification, as "x y dx dy" lines: a unit segment
+/// wherever a cell that meets it touches one that does not (`count` of them).
+std::string border_segments(const std::vector<GridCell>& cells, std::size_t nx,
+                            std::size_t& count) {
+  const std::size_t ny = cells.size() / nx;
+  const auto pass = [&](std::size_t i, std::size_t j) { return cells[j * nx + i].violations == 0; };
+  std::string border;
+  for (std::size_t j = 0; j < ny; ++j)
+    for (std::size_t i = 0; i < nx; ++i) {
+      const GridCell& c = cells[j * nx + i];
+      if (i + 1 < nx && pass(i, j) != pass(i + 1, j)) {
+        border += fmt::format("{} {} 0 {}\n", c.x_high, c.y_low, c.y_high - c.y_low);
+        ++count;
+      }
+      if (j + 1 < ny && pass(i, j) != pass(i, j + 1)) {
+        border += fmt::format("{} {} {} 0\n", c.x_low, c.y_high, c.x_high - c.x_low);
+        ++count;
+      }
+    }
+  return border;
+}
+
 }  // namespace
 
 GridFigureFiles sweep_grid_files(const FigureConfig& f, const PreparedStudy& ps,
@@ -136,7 +158,6 @@ GridFigureFiles sweep_grid_files(const FigureConfig& f, const PreparedStudy& ps,
     if (s.name == f.specification) spec = &s;
   std::size_t nx = 0;
   const std::vector<GridCell> cells = grid_cells(f, sc, spec, outcome, nx);
-  const std::size_t ny = cells.size() / nx;
   const MetricSet known(ps, sc.runs);
   const MetricDescription& mi = *known.find(f.z);  // checked when loaded
 
@@ -156,24 +177,7 @@ GridFigureFiles sweep_grid_files(const FigureConfig& f, const PreparedStudy& ps,
     }
     if (c.failures) ++n_failed;
   }
-  if (spec) {
-    // A border segment wherever a cell that meets the specification touches one that does not.
-    const auto pass = [&](std::size_t i, std::size_t j) {
-      return cells[j * nx + i].violations == 0;
-    };
-    for (std::size_t j = 0; j < ny; ++j)
-      for (std::size_t i = 0; i < nx; ++i) {
-        const GridCell& c = cells[j * nx + i];
-        if (i + 1 < nx && pass(i, j) != pass(i + 1, j)) {
-          border += fmt::format("{} {} 0 {}\n", c.x_high, c.y_low, c.y_high - c.y_low);
-          ++n_border;
-        }
-        if (j + 1 < ny && pass(i, j) != pass(i, j + 1)) {
-          border += fmt::format("{} {} {} 0\n", c.x_low, c.y_high, c.x_high - c.x_low);
-          ++n_border;
-        }
-      }
-  }
+  if (spec) border = border_segments(cells, nx, n_border);
   g.data += "\n\n# index 1, the cells where a case violates the specification: " + columns + "\n" +
             violating;
   g.data +=
