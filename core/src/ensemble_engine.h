@@ -7,7 +7,8 @@
 /// The step loop is Simulator::run's (step_loop.h), with the W lanes' steps (Steps below): the
 /// plant output on the lanes; per lane, the case's references, sensor and controller sample
 /// (LaneCase, baseline code; or one lane sample of the laws, LaneController, when their type has
-/// one); the step's first stage on the lanes; per lane, the metrics; then the stepper's
+/// one); the step's first stage on the lanes; the metrics (on the lanes, BasicMetricsAccumulator
+/// on batches, when the cases' metric settings agree; otherwise per lane); then the stepper's
 /// remaining stages on the lanes. The chain's pass is the scalar chain's (chain_pass.h) on
 /// batches of the lane blocks; the steppers are the scalar path's (odeint_steppers.h: odeint's
 /// euler, midpoint and runge_kutta4) over the lane arrays with LaneAlgebra (lane_algebra.h), and
@@ -103,9 +104,9 @@ class LaneEnsemble final : public Ensemble {
   void lane_sample(std::int64_t k, Run& r) const;
   /// The chain's pass of run r (its links into r's buffers).
   void make_pass(Run& r) const;
-  /// The metrics of step k on the lanes (s_.lane_metrics): each lane's σ and plant signals,
+  /// The metrics of the step at t on the lanes (s_.lane_metrics): each lane's σ and plant signals,
   /// then one add() for all, then the aux values where a lane's metric wants them.
-  void account_lanes(std::int64_t k, double t, Run& r) const;
+  void account_lanes(double t, Run& r) const;
   /// The end of lane l's run: no more steps, and its metrics when they are on the lanes. Its
   /// case has its last step (LaneCase::progress) and its reason.
   void end_lane(std::size_t l, Run& r) const;
@@ -248,7 +249,7 @@ void LaneEnsemble<Batch>::make_pass(Run& r) const {
 }
 
 template <class Batch>
-void LaneEnsemble<Batch>::account_lanes(std::int64_t k, double t, Run& r) const {
+void LaneEnsemble<Batch>::account_lanes(double t, Run& r) const {
   const std::size_t n = z(s_.n_states), np = z(s_.n_plant_signals);
   for (std::size_t l = 0; l < W; ++l) {
     if (!r.active[l]) continue;
@@ -305,7 +306,7 @@ struct LaneEnsemble<Batch>::Steps {
   bool account(std::int64_t k, double t, bool last) {
     const std::size_t n = z(e.s_.n_states);
     k_last = k, t_last = t;
-    if (e.s_.lane_metrics) e.account_lanes(k, t, r);
+    if (e.s_.lane_metrics) e.account_lanes(t, r);
     // The cancel flag, as the scalar run reads it: every 1024 steps, not at the last.
     const bool check_cancel = cancel && !last && (k & 1023) == 0;
     bool any = false;
