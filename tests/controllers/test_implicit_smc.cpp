@@ -1,7 +1,8 @@
 // The implicit (backward-Euler) sliding-mode laws, smc1_implicit and super_twisting_implicit:
 // the one-step solutions against their derivation (implicit_first_order_smc.h,
 // implicit_super_twisting.h), then ladders of the sample period h (= the integration step)
-// against the explicit laws, each asserted with a bound derived in the comments.
+// against the explicit laws on the textbook loop, each asserted with a bound derived in the
+// comments (the ladders on the pantograph: test_implicit_smc_pantograph.cpp).
 //
 // Textbook loop (issue 13): ẋ1 = x2, ẋ2 = u + d, d(t) = sin 2t, σ = x2 + 1.5 x1, x(0) = (1, −2),
 // K = 2, window t ∈ [3, 6] s (well after reaching). σ̇ = u + p with the drift
@@ -36,6 +37,7 @@
 #include <vector>
 
 #include "../core/sim_support.h"
+#include "implicit_smc_test_support.h"
 #include "vsclab/controllers/first_order_smc.h"
 #include "vsclab/controllers/implicit_first_order_smc.h"
 #include "vsclab/controllers/implicit_super_twisting.h"
@@ -45,7 +47,6 @@
 #include "vsclab/core/sources/sine_source.h"
 #include "vsclab/core/surfaces/linear_surface.h"
 #include "vsclab/plants/double_integrator.h"
-#include "vsclab/plants/pantograph.h"
 
 namespace vsclab {
 namespace {
@@ -53,17 +54,6 @@ namespace {
 constexpr double kK = 2.0;                   // the switching gain of the textbook loop
 constexpr double kWindow = 3.0, kEnd = 6.0;  // the textbook window [s]
 const std::vector<double> kSteps{1e-2, 5e-3, 2.5e-3, 1.25e-3};
-
-/// The observed order between two rungs whose steps differ by 2.
-double order(double coarse, double fine) { return std::log2(coarse / fine); }
-
-std::shared_ptr<const Controller> smc1(double K, double u0) {
-  return std::make_shared<FirstOrderSmc>(FirstOrderSmcParams{.K = K, .phi = 0.0, .u0 = u0});
-}
-std::shared_ptr<const Controller> smc1_implicit(double K, double g, double u0) {
-  return std::make_shared<ImplicitFirstOrderSmc>(
-      ImplicitFirstOrderSmcParams{.K = K, .g = g, .u0 = u0});
-}
 
 /// The command of `c` for one σ sampled with period T.
 double command(const Controller& c, double sigma, double T, Span memory = {}) {
@@ -210,26 +200,6 @@ TEST(ImplicitSuperTwisting, SharesTheGainRuleAndRefusesBadParameters) {
 
 // ---------------------------------------------------------------------------------------------
 // Ladders
-
-/// The largest |σ_{k+1} − σ_k − T g (f_k − u0)| / (T g) from t_from on: the drift of σ over each
-/// sample, in command units (D above), from the recorded σ and plant input f.
-double drift_bound(const std::vector<double>& t, const std::vector<double>& sigma,
-                   const std::vector<double>& f, double T, double g, double u0, double t_from) {
-  double D = 0.0;
-  for (std::size_t k = 0; k + 1 < t.size(); ++k)
-    if (t[k] >= t_from - 1e-9)
-      D = std::max(D, std::fabs(sigma[k + 1] - sigma[k] - T * g * (f[k] - u0)) / (T * g));
-  return D;
-}
-
-/// The lower bound of a sampled relay's command_tv_per_s over N samples of period T (header):
-/// with σ > 0 the relay moves σ by −T g k_down, with σ < 0 by +T g k_up, plus a drift ≤ T g D;
-/// runs of one sign then last at most R± samples, and every sign change moves u by `jump`.
-double relay_tv_bound(double k_down, double k_up, double D, double jump, double N, double T) {
-  const double r_pos = std::floor((k_up + D) / (k_down - D)) + 1.0;
-  const double r_neg = std::floor((k_down + D) / (k_up - D)) + 1.0;
-  return jump * (2.0 * N / (r_pos + r_neg) - 2.0) / ((N - 1.0) * T);
-}
 
 /// One textbook run, reduced to what the bounds of the header need (over the window).
 struct Rung {
@@ -426,129 +396,6 @@ TEST(ImplicitSuperTwistingLadder, TextbookStaysInTheDiscreteSlidingSet) {
       im, [](const Rung& r) { return r.m.max_abs_sigma; }, 1.0, "implicit max|sigma|");
   expect_order(
       ex, [](const Rung& r) { return r.m.max_abs_sigma; }, 2.0, "explicit max|sigma|");
-}
-
-// ---------------------------------------------------------------------------------------------
-// Pantograph, Test 1's chain: smc1 → ideal actuator → saturation f_c ≤ 0 → pantograph, σ = λ − 100
-// N, K = 50 N, u0 = −40 N (the static wire force), g = C·B1 = b1/m2; 2 s (0 → 70 km/h), window
-// t ≥ 1 s. With σ > 0 the relay commands u0 − K = −90 N (f_c − u0 = −K); with σ < 0 it commands
-// u0 + K = +10 N, clipped to f_c = 0 (f_c − u0 = −u0 = 40 N).
-
-constexpr double kPantoK = 50.0, kPantoU0 = -40.0;
-
-struct PantoRung {
-  double T = 0.0;
-  Metrics m;
-  double D = 0.0;        ///< max drift of σ per sample [N of wire force] (drift_bound)
-  double N = 0.0;        ///< samples in the window
-  double mean_fc = 0.0;  ///< mean wire force f_c over the window [N]
-};
-
-PantoRung run_pantograph(std::shared_ptr<const Controller> c, double T) {
-  ClosedLoop loop;
-  loop.plant = std::make_shared<Pantograph>();
-  loop.actuator = std::make_shared<IdealGain>();
-  loop.controller = std::move(c);
-  loop.saturation = Saturation({.upper = 0.0});
-  RunSettings s = settings(2.0, T);
-  s.reference = 100.0;
-  s.t_eval_start_s = 1.0;
-  s.record_aux = false;
-  RunResult res;
-  const MemorySink out = run_ok(Simulator(std::move(loop), s), &res);
-  const auto t = out.column("t"), y = out.column("y"), f = out.column("plant_input");
-  std::vector<double> sigma(t.size());
-  for (std::size_t k = 0; k < t.size(); ++k) sigma[k] = y[k] - 100.0;
-  PantoRung r{.T = T, .m = res.metrics};
-  r.D = drift_bound(t, sigma, f, T, Pantograph().cb1(), kPantoU0, 1.0 - 1.5 * T);
-  for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] >= 1.0 - 1e-9) r.mean_fc += f[k], r.N += 1.0;
-  r.mean_fc /= r.N;
-  return r;
-}
-
-TEST(ImplicitSmcLadder, PantographTestOneChain) {
-  const double g = Pantograph().cb1();
-  std::vector<PantoRung> ex, im;
-  for (double T : {1e-4, 5e-5, 2.5e-5}) {
-    ex.push_back(run_pantograph(smc1(kPantoK, kPantoU0), T));
-    im.push_back(run_pantograph(smc1_implicit(kPantoK, g, kPantoU0), T));
-  }
-  fmt::print("pantograph, Test 1's chain, K = 50 N, g = C B1 = {:.2f} 1/s\n", g);
-  fmt::print("  {:>8} {:>12} {:>12} {:>11} {:>11} {:>8} {:>8} {:>9} {:>9} {:>8}\n", "T",
-             "ex max|s|", "im max|s|", "ex tv/s", "im tv/s", "ex sat", "im sat", "ex f_c", "im f_c",
-             "ex D");
-  for (std::size_t i = 0; i < ex.size(); ++i)
-    fmt::print(
-        "  {:>8.3g} {:>12.4g} {:>12.4g} {:>11.4g} {:>11.4g} {:>8.3f} {:>8.3f} {:>9.3f} "
-        "{:>9.3f} {:>8.3f}\n",
-        ex[i].T, ex[i].m.max_abs_sigma, im[i].m.max_abs_sigma, ex[i].m.command_tv_per_s,
-        im[i].m.command_tv_per_s, ex[i].m.saturation_fraction, im[i].m.saturation_fraction,
-        ex[i].mean_fc, im[i].mean_fc, ex[i].D);
-  for (std::size_t i = 0; i < ex.size(); ++i) {
-    const PantoRung &e = ex[i], &r = im[i];
-    const double T = r.T;
-    SCOPED_TRACE(fmt::format("T = {}", T));
-    // Implicit: never leaves its linear zone (no switching), never reaches the saturation.
-    EXPECT_LT(r.m.max_abs_sigma, T * g * kPantoK);
-    EXPECT_EQ(r.m.saturation_fraction, 0.0);
-    // Explicit: the relay's band and its switching (header, with k_down = K, k_up = −u0).
-    ASSERT_LT(e.D, -kPantoU0);
-    EXPECT_LE(e.m.max_abs_sigma, T * g * (kPantoK + e.D));
-    EXPECT_GE(e.m.command_tv_per_s, relay_tv_bound(kPantoK, -kPantoU0, e.D, 2 * kPantoK, e.N, T));
-    EXPECT_GT(e.m.saturation_fraction, 0.0);  // the +10 N half of the relay is clipped
-    // The relay's bound is 2K (2N/(R+ + R−) − 2)/((N − 1) T) ≈ 6.7e5 N/s at T = 1e-4 (R+ = 1,
-    // R− = 2) and grows as 1/T; the implicit law's is the variation of the equivalent control
-    // (a few N/s, converging below): four orders of magnitude at least.
-    EXPECT_GT(e.m.command_tv_per_s / r.m.command_tv_per_s, 1e4);
-  }
-  for (std::size_t i = 0; i + 1 < ex.size(); ++i) {
-    SCOPED_TRACE(fmt::format("T = {}", ex[i].T));
-    // Both bands are first order in T.
-    EXPECT_NEAR(order(ex[i].m.max_abs_sigma, ex[i + 1].m.max_abs_sigma), 1.0, 0.3);
-    EXPECT_NEAR(order(im[i].m.max_abs_sigma, im[i + 1].m.max_abs_sigma), 1.0, 0.3);
-    // The implicit command is the equivalent control one sample late: its variation converges
-    // as T → 0 (that of the wire force the plant needs), while the relay's grows as 1/T.
-    EXPECT_NEAR(im[i].m.command_tv_per_s / im[i + 1].m.command_tv_per_s, 1.0, 0.1);
-    EXPECT_NEAR(order(ex[i].m.command_tv_per_s, ex[i + 1].m.command_tv_per_s), -1.0, 0.3);
-    // The relay's mean wire force (its duty cycle) is the equivalent control that the implicit
-    // law outputs directly: the two means meet at first order in T.
-    EXPECT_NEAR(order(std::fabs(ex[i].mean_fc - im[i].mean_fc),
-                      std::fabs(ex[i + 1].mean_fc - im[i + 1].mean_fc)),
-                1.0, 0.3);
-  }
-}
-
-TEST(ImplicitSmcLadder, PantographWrongGain) {
-  // In its linear zone the law is u = u0 − σ/(T ĝ): ĝ = 2 g doubles the bias of σ up to O(T)
-  // (σ ≈ (ĝ/g) ∫ drift, header) and stays smooth; ĝ = g/2 puts the sampled loop at the stability
-  // limit (the eigenvalue 1 − g/ĝ = −1 of the textbook loop), where the plant's other modes
-  // decide: here the alternation grows, more so the smaller T, and the chattering returns.
-  const double g = Pantograph().cb1();
-  std::vector<double> bias_error;
-  double tv_half_prev = 0.0;
-  fmt::print(
-      "pantograph, Test 1's chain, smc1_implicit with a wrong g_hat\n  {:>8} {:>14} {:>14} "
-      "{:>12} {:>12} {:>12}\n",
-      "T", "max|s| g_hat=g", "max|s| g_hat=2g", "tv/s g_hat=g", "tv/s 2g", "tv/s g/2");
-  for (double T : {1e-4, 5e-5, 2.5e-5}) {
-    const PantoRung r = run_pantograph(smc1_implicit(kPantoK, g, kPantoU0), T);
-    const PantoRung twice = run_pantograph(smc1_implicit(kPantoK, 2 * g, kPantoU0), T);
-    const PantoRung half = run_pantograph(smc1_implicit(kPantoK, g / 2, kPantoU0), T);
-    fmt::print("  {:>8.3g} {:>14.4g} {:>14.4g} {:>12.4g} {:>12.4g} {:>12.4g}\n", T,
-               r.m.max_abs_sigma, twice.m.max_abs_sigma, r.m.command_tv_per_s,
-               twice.m.command_tv_per_s, half.m.command_tv_per_s);
-    SCOPED_TRACE(fmt::format("T = {}", T));
-    EXPECT_LT(twice.m.max_abs_sigma, T * 2 * g * kPantoK);                   // no switching
-    EXPECT_NEAR(twice.m.command_tv_per_s / r.m.command_tv_per_s, 1.0, 0.1);  // smooth
-    bias_error.push_back(2.0 - twice.m.max_abs_sigma / r.m.max_abs_sigma);
-    EXPECT_GT(half.m.command_tv_per_s, r.m.command_tv_per_s);
-    EXPECT_GT(half.m.command_tv_per_s, tv_half_prev);  // grows as T shrinks
-    tv_half_prev = half.m.command_tv_per_s;
-  }
-  // The bias factor tends to ĝ/g = 2 at first order in T.
-  for (std::size_t i = 0; i + 1 < bias_error.size(); ++i)
-    EXPECT_NEAR(order(bias_error[i], bias_error[i + 1]), 1.0, 0.3) << i;
 }
 
 }  // namespace

@@ -15,6 +15,8 @@ vsclab_test(test_core
 vsclab_precompile_headers(test_core GTEST)
 vsclab_test(test_simulator
   test_simulator.cpp
+  test_simulator_config.cpp
+  test_simulator_metrics.cpp
 )
 vsclab_test(test_loop
   test_loop.cpp
@@ -27,10 +29,12 @@ vsclab_lane_components(test_lanes HEADERS decay_blocks.h
   BLOCKS vsclab::test::NamedDecay vsclab::test::OwnDecay)
 vsclab_test(test_conformance
   test_conformance.cpp
+  test_conformance_params.cpp
   test_param_rules.cpp
 )
 vsclab_test(test_sources
   test_sources.cpp
+  test_sources_table_noise.cpp
 )
 # The chattering analysis (core/analysis): one executable; the twisting example's describing
 # function is tested from the example's own source.

@@ -1,5 +1,5 @@
 #pragma once
-// Helpers of the simulator tests (test_simulator.cpp, test_loop.cpp): a sink that keeps the rows,
+// Helpers of the simulator tests (test_simulator*.cpp, test_loop.cpp): a sink that keeps the rows,
 // run settings, a run that must succeed, and the message of a ConfigError.
 
 #include <gtest/gtest.h>

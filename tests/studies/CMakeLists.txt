@@ -20,13 +20,14 @@ target_link_libraries(twisting_plugin PRIVATE vsclab::core)
 vsclab_lane_components(twisting_plugin HEADERS ${example_dir}/twisting.h CONTROLLERS example::Twisting)
 
 vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugins.cpp test_reliability.cpp test_schedules.cpp test_accuracy.cpp
-  test_sweeps.cpp test_study_loader.cpp test_linked_cli.cpp test_general_loop.cpp test_textbook.cpp
+  test_sweeps.cpp test_sweep_runs.cpp test_study_loader.cpp test_linked_cli.cpp test_general_loop.cpp
+  test_general_loop_studies.cpp test_textbook.cpp
   test_signal_figures.cpp test_tuning.cpp test_ensemble.cpp test_certificate.cpp
   test_specification.cpp test_falsify.cpp test_report_features.cpp test_sweep_grid_figure.cpp)
 target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json)
 vsclab_precompile_headers(test_studies GTEST)
 # `vsclab analyze` (issue #16): its own executable.
-vsclab_test(test_analyze test_analyze.cpp)
+vsclab_test(test_analyze test_analyze.cpp test_analyze_orbits.cpp)
 target_link_libraries(test_analyze PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(test_analyze vsclab)
 add_dependencies(test_studies vsclab linked_twisting twisting_plugin good_plugin clash_plugin old_version_plugin no_entry_library)
