@@ -31,6 +31,17 @@ add_subdirectory(controllers)
 add_subdirectory(studies)
 add_subdirectory(bench)
 add_subdirectory(cmake)
+# No function that the lane units share with other code was compiled with their instruction set
+# (tests/tools/check_lane_isa.sh): every library whose lane units are compiled per architecture.
+if(VSCLAB_HAVE_LANES)
+  find_program(VSCLAB_OBJDUMP objdump)
+  if(VSCLAB_OBJDUMP)
+    foreach(lib vsclab_core vsclab_plants vsclab_controllers)
+      add_test(NAME LaneUnits.NoSharedFunctionHasTheirInstructions.${lib}
+        COMMAND bash ${PROJECT_SOURCE_DIR}/tests/tools/check_lane_isa.sh $<TARGET_FILE:${lib}>)
+    endforeach()
+  endif()
+endif()
 if(VSCLAB_PYTHON_BUILT)
   add_subdirectory(python)
 endif()

@@ -123,6 +123,8 @@ std::unique_ptr<const Ensemble> Ensemble::make(std::span<const Simulator* const>
   s.n_plant_in = loop.plant->num_inputs();
   s.n_y = loop.plant->num_outputs();
   s.n_plant_signals = static_cast<int>(loop.plant->metric_signal_names().size());
+  s.aux_names = loop.plant->aux_names();
+  s.plant_metrics = loop.plant->metrics();
   s.input_disturbance = !loop.input_disturbance.empty();
   const RunSettings& rs = cases[0]->settings();
   s.stepper = detail::stepper_kind(rs.stepper);

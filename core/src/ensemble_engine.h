@@ -38,6 +38,22 @@
 
 namespace vsclab::detail {
 
+/// xsimd's 64-byte aligned allocator, as a type of its own for each Batch. The lane units are
+/// compiled per instruction set, and the linker keeps one copy of an inline function for all
+/// its callers: with one allocator type for both, the AVX2 engine could call the vector
+/// functions of the AVX-512 unit (tests/tools/check_lane_isa.sh checks that no function without
+/// its instruction set in its name has AVX instructions).
+template <class T, class Batch>
+struct LaneAllocator : xsimd::aligned_allocator<T, 64> {
+  template <class U>
+  struct rebind {
+    using other = LaneAllocator<U, Batch>;
+  };
+  LaneAllocator() noexcept = default;
+  template <class U>
+  LaneAllocator(const LaneAllocator<U, Batch>&) noexcept {}  // NOLINT: an allocator converts
+};
+
 template <class Batch>
 class LaneEnsemble final : public Ensemble {
  public:
@@ -59,7 +75,7 @@ class LaneEnsemble final : public Ensemble {
  private:
   /// A lane array, its start aligned to a cache line: with W · 8 bytes per value, every batch
   /// of it is then aligned too (no load or store across two lines, whatever the heap gives).
-  using LaneArray = std::vector<double, xsimd::aligned_allocator<double, 64>>;
+  using LaneArray = std::vector<double, LaneAllocator<double, Batch>>;
   /// A stacked state of W lanes (value i of lane l at [i * W + l]), as odeint steps it.
   using LaneState = LaneArray;
   using Algebra = LaneAlgebra<Batch>;
@@ -359,9 +375,7 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
     for (auto* v : {&r.ref0, &r.sigma0}) v->assign(W, 0.0);
     r.psig.assign(z(s_.n_plant_signals) * W, 0.0);
     r.psig_b.assign(z(s_.n_plant_signals), Batch(0.0));
-    const Simulator& first = *s_.cases[0];
-    const Plant& plant = *first.loop().plant;
-    r.acc.emplace(first.settings(), lanes_of(s_.reach_band), plant.aux_names(), plant.metrics(),
+    r.acc.emplace(s_.cases[0]->settings(), lanes_of(s_.reach_band), s_.aux_names, s_.plant_metrics,
                   z(s_.n_plant_signals));
   }
   r.active.fill(true);

@@ -6,12 +6,14 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "fixed_steppers.h"
 #include "lane_case.h"
 #include "vsclab/core/ensemble.h"
 #include "vsclab/core/lanes.h"
+#include "vsclab/core/metrics.h"
 
 namespace vsclab::detail {
 
@@ -40,6 +42,10 @@ struct EnsembleSetup {
   /// reaching band; otherwise each case accumulates its own.
   bool lane_metrics = false;
   std::vector<double> reach_band;
+  /// The plant's aux names and metrics, read here (in baseline code: their virtual calls in a
+  /// lane unit would emit the inline defaults with its instruction set).
+  std::vector<std::string> aux_names;
+  std::vector<PlantMetric> plant_metrics;
 };
 
 /// The engine for `setup` on Arch: defined in ensemble_engine.h, instantiated per architecture
