@@ -14,6 +14,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "simulator_impl.h"
@@ -26,10 +27,11 @@ class CaseRun {
   /// The internals of `sim` (for the ensemble, which runs cases given as Simulators).
   static const Simulator::Impl& impl_of(const Simulator& sim) { return *sim.impl_; }
 
-  explicit CaseRun(const Simulator::Impl& m)
+  /// `own_metrics`: the case accumulates its metrics (account(), finish()); an ensemble whose
+  /// lanes accumulate them passes false, and the case then has no accumulator.
+  explicit CaseRun(const Simulator::Impl& m, bool own_metrics = true)
       : m_(m),
         clocks_(m.grid.sensor),
-        acc_(m.s, m.reach_band, m.loop.plant->aux_names(), m.plant_metrics, m.plant_signals),
         aux_values_(m.loop.plant->aux_names().size()),
         sources_(!m.loop.reference.empty()),
         d_out_(!m.loop.output_disturbance.empty()) {
@@ -38,6 +40,8 @@ class CaseRun {
         static_cast<std::size_t>(m.loop.surface ? m.loop.surface->num_outputs() : 1),
         m.plant_signals);
     if (!m.schedules.empty()) w_.gains = m.gains0;
+    if (own_metrics)
+      acc_.emplace(m.s, m.reach_band, m.loop.plant->aux_names(), m.plant_metrics, m.plant_signals);
   }
   CaseRun(const CaseRun&) = delete;
   CaseRun& operator=(const CaseRun&) = delete;
@@ -89,7 +93,7 @@ class CaseRun {
                             w_.plant_in[0],
                             m_.loop.saturation.active(w_.act_out[0]),
                             w_.plant_signals};
-    if (acc_.add(sample)) acc_.store_aux(aux(t, x));
+    if (acc_->add(sample)) acc_->store_aux(aux(t, x));
     progress(k, t);
   }
   /// What the metrics read at (t, x) besides the chain's signals: σ on the true output
@@ -131,7 +135,7 @@ class CaseRun {
 
   /// The result with the metrics of what was simulated: its own, or those accumulated for it
   /// elsewhere (the ensemble's lanes).
-  RunResult finish() { return finish(acc_.finish()); }
+  RunResult finish() { return finish(acc_->finish()); }
   RunResult finish(Metrics metrics) {
     res_.metrics = std::move(metrics);
     return std::move(res_);
@@ -145,7 +149,7 @@ class CaseRun {
   const Simulator::Impl& m_;
   Workspace w_;
   std::vector<ChannelClock> clocks_;
-  MetricsAccumulator acc_;
+  std::optional<MetricsAccumulator> acc_;  ///< its own metrics (not for an ensemble's lanes)
   std::vector<double> aux_values_;
   RunResult res_;
   std::int64_t to_ctrl_ = 0;  // countdown to the next controller sample

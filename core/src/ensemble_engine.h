@@ -357,7 +357,8 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
   const std::size_t n = z(s_.n_states);
   Run r;
   r.pass.filters.reserve(s_.filters.size());
-  for (const Simulator* sim : s_.cases) r.cases.push_back(std::make_unique<LaneCase>(*sim));
+  for (const Simulator* sim : s_.cases)
+    r.cases.push_back(std::make_unique<LaneCase>(*sim, !s_.lane_metrics));
   for (auto* v : {&r.x, &r.k1}) v->assign(n * W, 0.0);
   r.cmd.assign(z(s_.n_cmd) * W, 0.0);
   r.fout.assign(n_fout_ * W, 0.0);

@@ -4,7 +4,8 @@
 
 namespace vsclab::detail {
 
-LaneCase::LaneCase(const Simulator& sim) : run_(std::make_unique<CaseRun>(CaseRun::impl_of(sim))) {
+LaneCase::LaneCase(const Simulator& sim, bool own_metrics)
+    : run_(std::make_unique<CaseRun>(CaseRun::impl_of(sim), own_metrics)) {
   Workspace& w = run_->workspace();
   signals_ = {w.y_true.data(),
               w.act_out.data(),

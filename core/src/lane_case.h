@@ -20,7 +20,9 @@ class CaseRun;
 
 class LaneCase {
  public:
-  explicit LaneCase(const Simulator& sim);
+  /// `own_metrics`: the case accumulates its own metrics (account(), finish()); false when the
+  /// lanes accumulate them (then metric_signals(), aux(), progress(), finish(Metrics)).
+  LaneCase(const Simulator& sim, bool own_metrics);
   ~LaneCase();
   LaneCase(const LaneCase&) = delete;
   LaneCase& operator=(const LaneCase&) = delete;
