@@ -15,4 +15,6 @@ add_executable(vsclab_bench
 vsclab_warnings(vsclab_bench)
 vsclab_precompile_headers(vsclab_bench)
 target_link_libraries(vsclab_bench PRIVATE vsclab::studies benchmark::benchmark fmt::fmt)
+# piece/cos reaches the lanes' cos through core's internal header (libm_sincos_table.h).
+target_include_directories(vsclab_bench PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_compile_definitions(vsclab_bench PRIVATE VSCLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,6 +3,9 @@
 //   piece/plant_derivative/<plant>        one derivatives() call of every registered plant
 //   (defaults) piece/controller_sample/<controller>  one sample() of every registered controller
 //   (defaults) piece/spectrum/test2                  the chatter spectrum at the end of a test2 run
+//   piece/cos/<std|avx2|avx512>           cos of 4096 values spread as a tuning's lanes' ω s (0
+//                                         to 60 rad): std::cos each, or the lanes' cos on the
+//                                         batch (core/src/lane_cos.h); time_per_value
 //   (per run) recorder/csv_row                      CsvWriter::row alone, test2's rows: time per
 //   row, bytes/s recorder/test2/decimation:<n>         test2 streaming to a CSV file every n-th
 //   step; row_overhead
@@ -24,6 +27,7 @@
 
 #include "alloc_counter.h"
 #include "cases.h"
+#include "libm_sincos_table.h"
 #include "loops.h"
 #include "vsclab/core/csv_writer.h"
 #include "vsclab/core/spectrum.h"
@@ -59,6 +63,43 @@ void plant_derivative(benchmark::State& state, std::string name) {
     t = t < 10.0 ? t + h : 0.0;  // sweeps the speed profile, as a run does
   }
   set_alloc_counter(state, allocation_count() - a);
+}
+
+/// cos of 4096 values of ω s in [0, 60) rad (the pantograph's catenary over 8 lanes at their own
+/// speeds): std::cos each (arch Scalar) or the lanes' cos of `arch`.
+void cos_values(benchmark::State& state, LaneArch arch) {
+  std::vector<double> x(4096), y(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i)  // a fixed spread: 0 … 60 rad, shuffled by 1021
+    x[i] = 60.0 * static_cast<double>((i * 1021) % x.size()) / static_cast<double>(x.size());
+  auto run = [&] {
+    if (arch == LaneArch::Scalar) {
+      for (std::size_t i = 0; i < x.size(); ++i) y[i] = std::cos(x[i]);
+      return true;
+    }
+#if VSCLAB_HAVE_LANES
+    if (arch == LaneArch::Avx2)
+      return detail::lane_cos_values<LaneArch::Avx2>(x.data(), y.data(), x.size());
+    return detail::lane_cos_values<LaneArch::Avx512>(x.data(), y.data(), x.size());
+#else
+    return false;
+#endif
+  };
+  if (arch != LaneArch::Scalar && lane_width(best_lane_arch()) < lane_width(arch)) {
+    state.SkipWithError("this CPU or build has no such lane path");
+    return;
+  }
+  if (!run()) {
+    state.SkipWithError("the lanes' cos is not verified here: std::cos per lane");
+    return;
+  }
+  for (auto _ : state) {
+    run();
+    benchmark::DoNotOptimize(y.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["time_per_value"] = benchmark::Counter(
+      static_cast<double>(x.size()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void controller_sample(benchmark::State& state, std::string name) {
@@ -229,6 +270,10 @@ void register_piece_cases() {
     benchmark::RegisterBenchmark(("piece/controller_sample/" + name).c_str(), controller_sample,
                                  name);
   benchmark::RegisterBenchmark("piece/spectrum/test2", spectrum)->Unit(benchmark::kMillisecond);
+  for (const LaneArch a : {LaneArch::Scalar, LaneArch::Avx2, LaneArch::Avx512})
+    benchmark::RegisterBenchmark(
+        fmt::format("piece/cos/{}", a == LaneArch::Scalar ? "std" : to_string(a)).c_str(),
+        cos_values, a);
   benchmark::RegisterBenchmark("recorder/csv_row", csv_row);
   for (std::int64_t d : {1, 100})
     benchmark::RegisterBenchmark(fmt::format("recorder/test2/decimation:{}", d).c_str(),

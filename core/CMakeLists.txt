@@ -4,6 +4,7 @@ add_library(vsclab_core
   src/block.cpp
   src/plant.cpp
   src/lanes.cpp
+  src/libm_sincos_table.cpp
   src/source.cpp
   src/surface.cpp
   src/controller.cpp
@@ -65,6 +66,11 @@ target_compile_definitions(vsclab_core PUBLIC VSCLAB_HAVE_LANES=$<BOOL:${VSCLAB_
 # The ensemble engine for each instruction set (src/lanes_avx2.cpp, src/lanes_avx512.cpp), and the
 # blocks with a lane path (calc_t): their header and type.
 vsclab_lane_units(vsclab_core src)
+# The lanes' cos (src/lane_cos.h): fused multiply-adds written out, as libm's cos has them.
+if(VSCLAB_HAVE_LANES)
+  _vsclab_lane_unit(vsclab_core src/lane_cos_avx2.cpp avx2_fma)
+  _vsclab_lane_unit(vsclab_core src/lane_cos_avx512.cpp avx512)
+endif()
 vsclab_lane_components(vsclab_core
   HEADERS include/vsclab/core/filters/integrator.h include/vsclab/core/filters/first_order_lag.h
           include/vsclab/core/actuators/ideal_gain.h include/vsclab/core/actuators/second_order.h

@@ -33,7 +33,8 @@ LaneArch best_lane_arch() {
   LaneArch best = LaneArch::Scalar;
 #if defined(__x86_64__) && VSCLAB_HAVE_LANES  // 0 or 1 (core/CMakeLists.txt), never undefined
   __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx2")) best = LaneArch::Avx2;
+  // AVX2 with FMA: the lanes' cos uses fused multiply-adds (lane_cos.h).
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) best = LaneArch::Avx2;
   if (__builtin_cpu_supports("avx512f")) best = LaneArch::Avx512;
 #endif
   if (const char* asked = std::getenv("VSCLAB_LANES")) {

@@ -23,7 +23,10 @@ vsclab_test(test_loop
 )
 vsclab_test(test_lanes
   test_lanes.cpp
+  test_lane_cos.cpp
 )
+# The lanes' cos is tested through core's internal header (libm_sincos_table.h).
+target_include_directories(test_lanes PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 # Two test blocks' lane units (decay_blocks.h), written by the function a component uses.
 vsclab_lane_components(test_lanes HEADERS decay_blocks.h
   BLOCKS vsclab::test::NamedDecay vsclab::test::OwnDecay)

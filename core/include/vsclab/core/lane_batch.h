@@ -9,15 +9,17 @@
 ///
 /// Only IEEE-exact operations are used on the batches (+ − × ÷, comparisons, selects), and the
 /// units are compiled without FMA contraction: a lane computes what the scalar path computes,
-/// to the bit. Functions without an exact SIMD counterpart (std::cos) run per lane through
-/// Ops::map, once for all lanes when their arguments are equal (the usual case: the lanes of a
-/// sweep differ in the catenary's stiffness, not in the train's position).
+/// to the bit. Functions without an exact SIMD counterpart run per lane through Ops::map, once
+/// for all lanes when their arguments are equal. cos is computed on the batch with
+/// the loaded libm's own operations and table, where a check at first use shows that this
+/// gives std::cos's bits (lane::libm_cos_avx2, libm_cos_avx512); otherwise it too runs per lane.
 
 #include <array>
 #include <cstddef>
 #include <memory>
 #include <span>
 #include <stdexcept>
+#include <type_traits>
 #include <xsimd/xsimd.hpp>
 
 #include "vsclab/core/lanes.h"
@@ -37,6 +39,15 @@ struct LaneBatch<LaneArch::Avx512> {
 
 namespace lane {
 
+/// y = std::cos(x) on each lane, to the bit, computed on the batch with the operations of the
+/// loaded libm's cos (core/src/lane_cos.h), and true; false, with y untouched, where that is not
+/// verified (another libm or CPU, or VSCLAB_LANE_COS=std): then call std::cos per lane. In
+/// vsclab_core's units lane_cos_avx2.cpp and lane_cos_avx512.cpp.
+bool libm_cos_avx2(const xsimd::batch<double, xsimd::avx2>& x,
+                   xsimd::batch<double, xsimd::avx2>& y);
+bool libm_cos_avx512(const xsimd::batch<double, xsimd::avx512f>& x,
+                     xsimd::batch<double, xsimd::avx512f>& y);
+
 template <class A>
 struct Ops<xsimd::batch<double, A>> {
   using B = xsimd::batch<double, A>;
@@ -51,9 +62,21 @@ struct Ops<xsimd::batch<double, A>> {
   static bool any(const M& m) { return xsimd::any(m); }
   static B load(const double* p) { return B::load_unaligned(p); }
   static void store(const B& v, double* p) { v.store_unaligned(p); }
-  // std's functions lane by lane, so that a lane gives the bits of the scalar path.
+  // std's functions lane by lane, so that a lane gives the bits of the scalar path. cos: once
+  // when the lanes' arguments are equal (cheaper than the batch), else as the batch with libm's
+  // own operations where they are verified (libm_cos_avx2/avx512), else lane by lane.
   static B cos(const B& x) {
-    return map(x, [](double a) { return std::cos(a); });
+    alignas(A::alignment()) std::array<double, B::size> v;
+    x.store_aligned(v.data());
+    if (uniform(v)) return B(std::cos(v[0]));
+    B y;
+    if constexpr (std::is_same_v<A, xsimd::avx2>) {
+      if (libm_cos_avx2(x, y)) return y;
+    } else if constexpr (std::is_same_v<A, xsimd::avx512f>) {
+      if (libm_cos_avx512(x, y)) return y;
+    }
+    for (auto& e : v) e = std::cos(e);
+    return B::load_aligned(v.data());
   }
   static B sin(const B& x) {
     return map(x, [](double a) { return std::sin(a); });
@@ -69,11 +92,15 @@ struct Ops<xsimd::batch<double, A>> {
   static B map(const B& x, F&& f) {
     alignas(B::arch_type::alignment()) std::array<double, B::size> v;
     x.store_aligned(v.data());
-    bool uniform = true;
-    for (std::size_t l = 1; l < B::size; ++l) uniform &= v[l] == v[0];
-    if (uniform) return B(f(v[0]));
+    if (uniform(v)) return B(f(v[0]));
     for (auto& e : v) e = f(e);
     return B::load_aligned(v.data());
+  }
+  /// Whether the W values are equal (false when the first is NaN).
+  static bool uniform(const std::array<double, B::size>& v) {
+    bool same = true;
+    for (std::size_t l = 1; l < B::size; ++l) same &= v[l] == v[0];
+    return same;
   }
 };
 
