@@ -25,8 +25,12 @@ vsclab_test(test_lanes
   test_lanes.cpp
   test_lane_cos.cpp
 )
-# The lanes' cos is tested through core's internal header (libm_sincos_table.h).
+# The lanes' cos is tested through core's internal header (libm_sincos_table.h); with
+# VSCLAB_LANE_COS=std it must not be used.
 target_include_directories(test_lanes PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+add_test(NAME LaneCos.StdAsksForStdCosPerLane
+  COMMAND test_lanes --gtest_filter=LaneCos.GivesTheBitsOfStdCosOnEveryPathOn*)
+set_tests_properties(LaneCos.StdAsksForStdCosPerLane PROPERTIES ENVIRONMENT VSCLAB_LANE_COS=std)
 # Two test blocks' lane units (decay_blocks.h), written by the function a component uses.
 vsclab_lane_components(test_lanes HEADERS decay_blocks.h
   BLOCKS vsclab::test::NamedDecay vsclab::test::OwnDecay)

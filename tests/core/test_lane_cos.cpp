@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <limits>
 #include <random>
+#include <string_view>
 #include <vector>
 
 #include "libm_sincos_table.h"
@@ -62,12 +63,14 @@ void expect_std_cos_bits() {
   const std::vector<double> x = arguments();
   std::vector<double> y(x.size());
   const bool verified = vsclab::detail::lane_cos_values<Arch>(x.data(), y.data(), x.size());
-#if defined(__GLIBC__) && __GLIBC__ == 2 && __GLIBC_MINOR__ == 36
-  // The libm whose cos lane_cos.h follows: its table is found and the check at first use passes
-  // (unless VSCLAB_LANE_COS=std asks for std::cos per lane).
-  if (!std::getenv("VSCLAB_LANE_COS")) {
-    ASSERT_TRUE(verified);
+  const char* asked = std::getenv("VSCLAB_LANE_COS");
+  if (asked && std::string_view(asked) == "std") {  // CTest's LaneCos.StdAsksForStdCosPerLane
+    EXPECT_FALSE(verified) << "VSCLAB_LANE_COS=std asks for std::cos lane by lane";
+    return;
   }
+#if defined(__GLIBC__) && __GLIBC__ == 2 && __GLIBC_MINOR__ == 36
+  // The libm whose cos lane_cos.h follows: its table is found and the check at first use passes.
+  ASSERT_TRUE(verified);
 #endif
   if (!verified) {
     GTEST_SKIP() << "the lanes' cos is std::cos per lane in this process";

@@ -26,6 +26,12 @@ vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugi
   test_specification.cpp test_falsify.cpp test_report_features.cpp test_sweep_grid_figure.cpp)
 target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json)
 vsclab_precompile_headers(test_studies GTEST)
+# The ensemble's bit tests once more with the lanes' cos as std::cos lane by lane
+# (VSCLAB_LANE_COS=std): the fallback gives every case its scalar bits too.
+add_test(NAME LaneCos.EnsembleGivesScalarBitsWithStdCosPerLane
+  COMMAND test_studies --gtest_filter=Ensemble.*)
+set_tests_properties(LaneCos.EnsembleGivesScalarBitsWithStdCosPerLane
+  PROPERTIES ENVIRONMENT VSCLAB_LANE_COS=std)
 # `vsclab analyze` (issue #16): its own executable.
 vsclab_test(test_analyze test_analyze.cpp test_analyze_orbits.cpp)
 target_link_libraries(test_analyze PRIVATE nlohmann_json::nlohmann_json)
