@@ -21,9 +21,9 @@
 /// do_cos and do_sin round |x| to the nearest i/128 with `big` (1.5 · 2^45), take sin and cos of
 /// i/128 as two doubles each from libm's own table (libm_sincos_table(), read from the loaded
 /// libm itself), and correct them by short Taylor polynomials of the remainder. Whether this
-/// reproduces the loaded libm is not assumed: libm_cos_table<A>() compares it with std::cos on
-/// every path before the first use, and without a table or on one difference the lanes keep
-/// calling std::cos per lane.
+/// reproduces the loaded libm is not assumed: verified_libm_cos_table<A>() compares it with
+/// std::cos on every path before the first use, and without a table or on one difference the
+/// lanes keep calling std::cos per lane.
 
 #include <immintrin.h>
 
