@@ -104,7 +104,7 @@ TEST(LaneCos, TableHoldsSinAndCosAtEveryMultipleOfOneOver128) {
   for (int i = 0; i < 110; ++i) {
     EXPECT_EQ(t[4 * i], std::sin(i / 128.0)) << i;
     EXPECT_EQ(t[4 * i + 2], std::cos(i / 128.0)) << i;
-    // The corrections: sin and cos at i/128 to about twice the double's precision.
+    // The corrections: what long double's sin and cos (64-bit significands) add to the values.
     const long double s = std::sin(static_cast<long double>(i) / 128.0L);
     const long double c = std::cos(static_cast<long double>(i) / 128.0L);
     EXPECT_NEAR(static_cast<double>(s - t[4 * i]), t[4 * i + 1], 1e-19) << i;
