@@ -35,6 +35,7 @@
 #include <xsimd/xsimd.hpp>
 
 #include "libm_sincos_table.h"
+#include "vsclab/core/lane_batch.h"
 
 namespace vsclab::detail {
 
@@ -263,32 +264,36 @@ const double* verified_libm_cos_table() {
   return table;
 }
 
-/// lane::libm_cos_avx2 and libm_cos_avx512 (lane_batch.h) for the batches of A: the table is found
-/// and checked at the first call.
+}  // namespace vsclab::detail
+
+namespace vsclab {
+
+/// lane::libm_cos (lane_batch.h) for the batches of A: the table is found and checked at the
+/// first call. Instantiated in lane_cos_avx2.cpp and lane_cos_avx512.cpp.
 template <class A>
-bool libm_cos_on(const xsimd::batch<double, A>& x, xsimd::batch<double, A>& y) {
-  static const double* const table = verified_libm_cos_table<A>();
+bool lane::libm_cos(const xsimd::batch<double, A>& x, xsimd::batch<double, A>& y) {
+  static const double* const table = detail::verified_libm_cos_table<A>();
   if (!table) return false;
-  y = LibmCos<A>(table)(x);
+  y = detail::LibmCos<A>(table)(x);
   return true;
 }
 
-/// lane_cos_values (libm_sincos_table.h) for the batches of A.
-template <class A>
-bool libm_cos_values(const double* x, double* y, std::size_t n) {
-  using B = xsimd::batch<double, A>;
+/// detail::lane_cos_values (libm_sincos_table.h), W values at a time.
+template <LaneArch Arch>
+bool detail::lane_cos_values(const double* x, double* y, std::size_t n) {
+  using B = typename LaneBatch<Arch>::type;
   constexpr std::size_t W = B::size;
   B out;
-  if (!libm_cos_on<A>(B(0.0), out)) return false;
-  alignas(A::alignment()) std::array<double, W> in, res;
+  if (!lane::libm_cos(B(0.0), out)) return false;
+  alignas(B::arch_type::alignment()) std::array<double, W> in, res;
   for (std::size_t i = 0; i < n; i += W) {
     const std::size_t m = n - i < W ? n - i : W;
     for (std::size_t l = 0; l < W; ++l) in[l] = l < m ? x[i + l] : 0.0;
-    libm_cos_on<A>(B::load_aligned(in.data()), out);
+    lane::libm_cos(B::load_aligned(in.data()), out);
     out.store_aligned(res.data());
     for (std::size_t l = 0; l < m; ++l) y[i + l] = res[l];
   }
   return true;
 }
 
-}  // namespace vsclab::detail
+}  // namespace vsclab

@@ -5,15 +5,7 @@
 #include "lane_cos.h"
 
 namespace vsclab {
-
-bool lane::libm_cos_avx2(const xsimd::batch<double, xsimd::avx2>& x,
-                         xsimd::batch<double, xsimd::avx2>& y) {
-  return detail::libm_cos_on<xsimd::avx2>(x, y);
-}
-
-template <>
-bool detail::lane_cos_values<LaneArch::Avx2>(const double* x, double* y, std::size_t n) {
-  return detail::libm_cos_values<xsimd::avx2>(x, y, n);
-}
-
+template bool lane::libm_cos(const xsimd::batch<double, xsimd::avx2>&,
+                             xsimd::batch<double, xsimd::avx2>&);
+template bool detail::lane_cos_values<LaneArch::Avx2>(const double*, double*, std::size_t);
 }  // namespace vsclab

@@ -5,15 +5,7 @@
 #include "lane_cos.h"
 
 namespace vsclab {
-
-bool lane::libm_cos_avx512(const xsimd::batch<double, xsimd::avx512f>& x,
-                           xsimd::batch<double, xsimd::avx512f>& y) {
-  return detail::libm_cos_on<xsimd::avx512f>(x, y);
-}
-
-template <>
-bool detail::lane_cos_values<LaneArch::Avx512>(const double* x, double* y, std::size_t n) {
-  return detail::libm_cos_values<xsimd::avx512f>(x, y, n);
-}
-
+template bool lane::libm_cos(const xsimd::batch<double, xsimd::avx512f>&,
+                             xsimd::batch<double, xsimd::avx512f>&);
+template bool detail::lane_cos_values<LaneArch::Avx512>(const double*, double*, std::size_t);
 }  // namespace vsclab

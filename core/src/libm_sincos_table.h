@@ -15,9 +15,9 @@ namespace vsclab::detail {
 /// lane (libm_sincos_table.cpp). Found once; thread-safe.
 const double* libm_sincos_table();
 
-/// y[i] = std::cos(x[i]) for n values through the lanes' cos of `Arch` (lane::libm_cos_avx2 and
-/// libm_cos_avx512 in lane_batch.h), and true; false, with y untouched, where it is not verified.
-/// For tests and benchmarks; defined for LaneArch::Avx2 and LaneArch::Avx512 (lane_cos_avx2.cpp,
+/// y[i] = std::cos(x[i]) for n values through the lanes' cos of `Arch` (lane::libm_cos in
+/// lane_batch.h), and true; false, with y untouched, where it is not verified. For tests and
+/// benchmarks; instantiated for LaneArch::Avx2 and LaneArch::Avx512 (lane_cos_avx2.cpp,
 /// lane_cos_avx512.cpp).
 template <LaneArch Arch>
 bool lane_cos_values(const double* x, double* y, std::size_t n);

@@ -12,7 +12,7 @@
 /// to the bit. Functions without an exact SIMD counterpart run per lane through Ops::map, once
 /// for all lanes when their arguments are equal. cos is computed on the batch with
 /// the loaded libm's own operations and table, where a check at first use shows that this
-/// gives std::cos's bits (lane::libm_cos_avx2, libm_cos_avx512); otherwise it too runs per lane.
+/// gives std::cos's bits (lane::libm_cos); otherwise it too runs per lane.
 
 #include <array>
 #include <cstddef>
@@ -41,12 +41,11 @@ namespace lane {
 
 /// y = std::cos(x) on each lane, to the bit, computed on the batch with the operations of the
 /// loaded libm's cos (core/src/lane_cos.h), and true; false, with y untouched, where that is not
-/// verified (another libm or CPU, or VSCLAB_LANE_COS=std): then call std::cos per lane. In
-/// vsclab_core's units lane_cos_avx2.cpp and lane_cos_avx512.cpp.
-bool libm_cos_avx2(const xsimd::batch<double, xsimd::avx2>& x,
-                   xsimd::batch<double, xsimd::avx2>& y);
-bool libm_cos_avx512(const xsimd::batch<double, xsimd::avx512f>& x,
-                     xsimd::batch<double, xsimd::avx512f>& y);
+/// verified (another libm or CPU, or VSCLAB_LANE_COS=std): then call std::cos per lane. For
+/// xsimd::avx2 and xsimd::avx512f, instantiated in vsclab_core's lane_cos_avx2.cpp and
+/// lane_cos_avx512.cpp.
+template <class A>
+bool libm_cos(const xsimd::batch<double, A>& x, xsimd::batch<double, A>& y);
 
 template <class A>
 struct Ops<xsimd::batch<double, A>> {
@@ -64,16 +63,14 @@ struct Ops<xsimd::batch<double, A>> {
   static void store(const B& v, double* p) { v.store_unaligned(p); }
   // std's functions lane by lane, so that a lane gives the bits of the scalar path. cos: once
   // when the lanes' arguments are equal (cheaper than the batch), else as the batch with libm's
-  // own operations where they are verified (libm_cos_avx2/avx512), else lane by lane.
+  // own operations where they are verified (libm_cos), else lane by lane.
   static B cos(const B& x) {
     alignas(A::alignment()) std::array<double, B::size> v;
     x.store_aligned(v.data());
     if (uniform(v)) return B(std::cos(v[0]));
-    B y;
-    if constexpr (std::is_same_v<A, xsimd::avx2>) {
-      if (libm_cos_avx2(x, y)) return y;
-    } else if constexpr (std::is_same_v<A, xsimd::avx512f>) {
-      if (libm_cos_avx512(x, y)) return y;
+    if constexpr (std::is_same_v<A, xsimd::avx2> || std::is_same_v<A, xsimd::avx512f>) {
+      B y;
+      if (libm_cos(x, y)) return y;
     }
     for (auto& e : v) e = std::cos(e);
     return B::load_aligned(v.data());
