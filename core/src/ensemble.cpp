@@ -7,6 +7,7 @@
 #include "chain.h"
 #include "ensemble_setup.h"
 #include "vsclab/core/closed_loop.h"
+#include "vsclab/core/sources/constant_source.h"
 
 namespace vsclab {
 namespace {
@@ -64,6 +65,35 @@ std::unique_ptr<const LaneController> lane_law(const std::vector<const Simulator
   }
   n_gains = scheduled ? static_cast<int>(law.schedulable_parameters().size()) : 0;
   return law.make_lanes(laws, arch);
+}
+
+/// Whether every case's references are constant: none (RunSettings::reference) or constant
+/// sources.
+bool constant_references(const ClosedLoop& loop) {
+  return std::all_of(loop.reference.begin(), loop.reference.end(),
+                     [](const std::shared_ptr<const Source>& r) {
+                       return dynamic_cast<const ConstantSource*>(r.get()) != nullptr;
+                     });
+}
+
+/// EnsembleSetup::lane_measure and what it reads (noise_free, noise_every, ctrl_every), for s's
+/// cases with their lane sample, metrics and sizes set.
+void set_lane_measure(detail::EnsembleSetup& s) {
+  s.lane_measure = s.controller && s.n_gains == 0 && s.lane_metrics && s.n_sigma == 1;
+  s.noise_free = true;
+  const auto& first = detail::CaseRun::impl_of(*s.cases[0]);
+  s.ctrl_every = first.grid.ctrl_every;
+  s.noise_every = first.grid.sensor.at(0).noise_every;
+  for (const Simulator* c : s.cases) {
+    const auto& m = detail::CaseRun::impl_of(*c);
+    const ClosedLoop& loop = c->loop();
+    const detail::ChannelClock& clock = m.grid.sensor.at(0);
+    s.lane_measure = s.lane_measure && !loop.surface && loop.output_disturbance.empty() &&
+                     constant_references(loop) && m.grid.ctrl_every == s.ctrl_every &&
+                     clock.every == 1 && clock.noise_every == s.noise_every &&
+                     loop.sensor.params().quantization_step.at(0) == 0.0;
+    s.noise_free = s.noise_free && loop.sensor.params().noise == "none";
+  }
 }
 
 }  // namespace
@@ -139,6 +169,7 @@ std::unique_ptr<const Ensemble> Ensemble::make(std::span<const Simulator* const>
     s.sat_upper.push_back(c->loop().saturation.upper());
     s.limit.push_back(std::min(c->settings().divergence_limit, std::numeric_limits<double>::max()));
   }
+  set_lane_measure(s);
 #if VSCLAB_HAVE_LANES
   if (arch == LaneArch::Avx2) return detail::make_lane_ensemble<LaneArch::Avx2>(std::move(s));
   if (arch == LaneArch::Avx512) return detail::make_lane_ensemble<LaneArch::Avx512>(std::move(s));

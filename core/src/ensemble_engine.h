@@ -92,6 +92,10 @@ class LaneEnsemble final : public Ensemble {
     LaneArray cmd, fout, act, pin, pdrive, y;
     ChainPass<Batch, LaneBlock> pass;  ///< the chain's lane blocks on these buffers
     LaneArray sigma, memory, gains;    ///< the lane sample's σ, memory and gains
+    /// The measurement on the lanes (s_.lane_measure): each lane's noise on channel 0 and the
+    /// number of that sample (-1: none drawn).
+    LaneArray noise;
+    std::int64_t noise_j = -1;
     // The metrics on the lanes (s_.lane_metrics): r_0, σ_0 and the plant's metric signals of
     // each lane, the accumulator, and each lane's metrics once its run has ended.
     LaneArray ref0, sigma0, psig;
@@ -113,10 +117,19 @@ class LaneEnsemble final : public Ensemble {
     double* xl = r.lane_state(l, n);
     for (std::size_t i = 0; i < n; ++i) xl[i] = r.x[i * W + l];
   }
+  /// Lane l's plant output and stacked state into its case (what its per-lane work reads).
+  void to_case(Run& r, std::size_t l) const {
+    const LaneCase::Signals& sig = r.cases[l]->signals();
+    for (std::size_t i = 0; i < z(s_.n_y); ++i) sig.y_true[i] = r.y[i * W + l];
+    gather_state(r, l);
+  }
   void check_divergence(double t, std::int64_t k, Run& r) const;
   /// The references, sensor and controller sample of step k in every active lane: each lane's
   /// own law, or one lane sample of them all (s_.controller) after the first step.
   void begin_step(std::int64_t k, double t, Run& r) const;
+  /// begin_step() after the first step with s_.lane_measure: channel 0 measured, σ and the lane
+  /// sample on the lanes, each lane's noise drawn by its case when its sample number changes.
+  void measure_lanes(std::int64_t k, Run& r) const;
   void lane_sample(std::int64_t k, Run& r) const;
   /// The chain's pass of run r (its links into r's buffers).
   void make_pass(Run& r) const;
@@ -199,14 +212,14 @@ void LaneEnsemble<Batch>::check_divergence(double t, std::int64_t k, Run& r) con
 
 template <class Batch>
 void LaneEnsemble<Batch>::begin_step(std::int64_t k, double t, Run& r) const {
+  if (s_.lane_measure && k > 0) return measure_lanes(k, r);
   const std::size_t n = z(s_.n_states), off_c = z(s_.off_controller), nc = z(s_.n_controller);
   bool due = false;
   for (std::size_t l = 0; l < W; ++l) {
     if (!r.active[l]) continue;
     LaneCase& c = *r.cases[l];
     const LaneCase::Signals& sig = c.signals();
-    for (std::size_t i = 0; i < z(s_.n_y); ++i) sig.y_true[i] = r.y[i * W + l];
-    gather_state(r, l);
+    to_case(r, l);
     double* xl = r.lane_state(l, n);
     if (!s_.controller) {
       c.begin_step(k, t, xl);
@@ -219,8 +232,27 @@ void LaneEnsemble<Batch>::begin_step(std::int64_t k, double t, Run& r) const {
     // The controller's first sample sets its states in the stacked state.
     for (std::size_t i = 0; i < nc; ++i) r.x[(off_c + i) * W + l] = xl[off_c + i];
     for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cmd[i * W + l] = sig.cmd[i];
+    if (s_.lane_measure) r.ref0[l] = sig.ref[0];  // constant: the lanes read it from now on
   }
   if (due) lane_sample(k, r);  // every lane samples at the same steps (one period)
+}
+
+template <class Batch>
+void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, Run& r) const {
+  // The sample number j of the held noise at step k, as ChannelClock::tick counts it when the
+  // channel is measured at every step.
+  const std::int64_t j = s_.noise_every > 0 ? k / s_.noise_every : k;
+  if (!s_.noise_free && j != r.noise_j) {
+    r.noise_j = j;
+    for (std::size_t l = 0; l < W; ++l)
+      if (r.active[l]) r.noise[l] = r.cases[l]->noise(static_cast<std::uint64_t>(j));
+  }
+  if (k % s_.ctrl_every != 0) return;
+  // Sensor::with_noise without quantization (y + 0 for an exact sensor, whose noise is 0), then
+  // the default σ = y_m,0 − r_0 (Simulator::Impl::sliding_variable).
+  const Batch y_meas = Batch::load_aligned(r.y.data()) + Batch::load_aligned(r.noise.data());
+  (y_meas - Batch::load_aligned(r.ref0.data())).store_aligned(r.sigma.data());
+  s_.controller->sample(r.sigma.data(), nullptr, s_.period_s, r.memory.data(), r.cmd.data());
 }
 
 template <class Batch>
@@ -267,14 +299,24 @@ void LaneEnsemble<Batch>::make_pass(Run& r) const {
 template <class Batch>
 void LaneEnsemble<Batch>::account_lanes(double t, Run& r) const {
   const std::size_t n = z(s_.n_states), np = z(s_.n_plant_signals);
-  for (std::size_t l = 0; l < W; ++l) {
-    if (!r.active[l]) continue;
-    LaneCase& c = *r.cases[l];
-    const LaneCase::Signals& sig = c.signals();
-    c.metric_signals(t, r.lane_state(l, n));
-    r.ref0[l] = sig.ref[0];
-    r.sigma0[l] = sig.sigma_true[0];
-    for (std::size_t i = 0; i < np; ++i) r.psig[i * W + l] = sig.plant_signals[i];
+  // σ on the true output and the plant's metric signals: on the lanes with the measurement
+  // (the default σ = y_0 − r_0, constant references) when the plant's type has its signals on
+  // lanes; otherwise each lane's case computes them.
+  if (s_.lane_measure &&
+      (np == 0 || s_.plant->metric_signals(t, r.x.data(), r.y.data(), np, r.psig.data()))) {
+    (Batch::load_aligned(r.y.data()) - Batch::load_aligned(r.ref0.data()))
+        .store_aligned(r.sigma0.data());
+  } else {
+    for (std::size_t l = 0; l < W; ++l) {
+      if (!r.active[l]) continue;
+      LaneCase& c = *r.cases[l];
+      const LaneCase::Signals& sig = c.signals();
+      if (s_.lane_measure) to_case(r, l);  // not done at the step's start
+      c.metric_signals(t, r.lane_state(l, n));
+      r.ref0[l] = sig.ref[0];
+      r.sigma0[l] = sig.sigma_true[0];
+      for (std::size_t i = 0; i < np; ++i) r.psig[i * W + l] = sig.plant_signals[i];
+    }
   }
   for (std::size_t i = 0; i < np; ++i) r.psig_b[i] = Batch::load_aligned(r.psig.data() + i * W);
   // Channel 0 of the command, the actuator output and the plant input; Saturation::active.
@@ -294,6 +336,7 @@ void LaneEnsemble<Batch>::account_lanes(double t, Run& r) const {
     LaneCase& c = *r.cases[l];
     const LaneCase::Signals& sig = c.signals();
     for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) sig.plant_in[i] = r.pin[i * W + l];
+    gather_state(r, l);  // (the step's start gathers it only for per-lane work)
     r.acc->store_aux(c.aux(t, r.lane_state(l, n)), l);
   }
 }
@@ -371,6 +414,7 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
   r.sigma.assign(z(s_.n_sigma) * W, 0.0);
   r.memory.assign(z(s_.n_memory) * W, 0.0);
   r.gains.assign(z(s_.n_gains) * W, 0.0);
+  r.noise.assign(W, 0.0);
   r.dxc.assign(z(s_.n_controller), 0.0);
   if (s_.lane_metrics) {
     for (auto* v : {&r.ref0, &r.sigma0}) v->assign(W, 0.0);

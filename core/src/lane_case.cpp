@@ -41,6 +41,8 @@ void LaneCase::controller_inputs(double t) {
   run_->simulator().controller_inputs(t, run_->workspace());
 }
 
+double LaneCase::noise(std::uint64_t j) const { return run_->simulator().loop.sensor.noise(0, j); }
+
 void LaneCase::account(std::int64_t k, double t, const double* x) { run_->account(k, t, x); }
 void LaneCase::metric_signals(double t, const double* x) { run_->metric_signals(t, x); }
 const std::vector<double>& LaneCase::aux(double t, const double* x) { return run_->aux(t, x); }

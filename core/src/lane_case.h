@@ -61,6 +61,9 @@ class LaneCase {
   bool measure(std::int64_t k, double t);
   void sample(std::int64_t k, double t, double* x);
   void controller_inputs(double t);
+  /// The sensor's noise on channel 0 at its sample number j (Sensor::noise: 0 without noise),
+  /// for a measurement on the lanes (EnsembleSetup::lane_measure).
+  double noise(std::uint64_t j) const;
   /// After the step's first stage: σ, the plant's metric signals, the metrics of step k (the
   /// case's own metrics). For metrics accumulated on the lanes, the pieces: metric_signals(),
   /// then aux() where a lane's metric wants them, progress(), and finish(Metrics) at the end.

@@ -155,6 +155,10 @@ void Pantograph::do_initial_state(Span z0) const {
   std::copy(z.begin(), z.end(), z0.begin());
 }
 
+void Pantograph::do_metric_signals(double t, ConstSpan z, ConstSpan y, Span out) const {
+  metric_signals_t<double>(coefficients(), t, z.data(), y.data(), out.data());
+}
+
 std::optional<std::string> Pantograph::do_operating_point_problem(double t, ConstSpan z,
                                                                   ConstSpan) const {
   const double lambda = contact_force_raw(z);

@@ -44,4 +44,12 @@ void Pantograph::calc_t(const Coefficients<T>& c, double t, const T* z, const T*
           c[kM3];  // eq. (3)
 }
 
+template <class T>
+void Pantograph::metric_signals_t(const Coefficients<T>& c, double, const T* z, const T* y,
+                                  T* out) {
+  out[0] = y[0];
+  const T raw = c[kK1] * (z[2] - z[0]) + c[kB1] * (z[3] - z[1]);  // eq. (4) before its max
+  out[1] = lane::Ops<T>::select(raw <= 0.0, T(1.0), T(0.0));
+}
+
 }  // namespace vsclab

@@ -146,6 +146,22 @@ class LaneBlockImpl final : public LaneBlock {
       for (std::size_t i = 0; i < ns_; ++i) db[i].store_unaligned(dx + i * W);
   }
 
+  bool metric_signals(double t, const double* x, const double* y, std::size_t n,
+                      double* out) const override {
+    if constexpr (requires(const Batch* p, Batch* o) { B::metric_signals_t(c_, t, p, p, o); }) {
+      constexpr std::size_t W = Batch::size;
+      if (n > kMaxSignals) throw std::logic_error("LaneBlockImpl: too many metric signals");
+      std::array<Batch, kMaxSignals> xb, yb, ob;
+      for (std::size_t i = 0; i < ns_; ++i) xb[i] = Batch::load_unaligned(x + i * W);
+      for (std::size_t i = 0; i < no_; ++i) yb[i] = Batch::load_unaligned(y + i * W);
+      B::metric_signals_t(c_, t, xb.data(), yb.data(), ob.data());
+      for (std::size_t i = 0; i < n; ++i) ob[i].store_unaligned(out + i * W);
+      return true;
+    } else {
+      return false;
+    }
+  }
+
  private:
   static std::size_t n(int v) { return static_cast<std::size_t>(v); }
   std::size_t ns_, ni_, no_;

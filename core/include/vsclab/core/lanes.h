@@ -50,6 +50,11 @@ class LaneBlock {
   /// dx null when not wanted.
   virtual void evaluate(double t, const double* x, const double* u, double* y,
                         double* dx) const = 0;
+  /// A plant's metric signals (Plant::metric_signals) on the lanes: x and y lane arrays of its
+  /// states and outputs, `out` a lane array of its `n` signals. False, with `out` untouched,
+  /// when the block's type has no metric_signals_t (then each case computes its own).
+  virtual bool metric_signals(double t, const double* x, const double* y, std::size_t n,
+                              double* out) const = 0;
 };
 
 /// The lane evaluation of `lanes` (W blocks of type B, B::kLanes) for `arch`: defined and

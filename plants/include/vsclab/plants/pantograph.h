@@ -157,6 +157,10 @@ class Pantograph final : public FusedBlock<Pantograph, Plant>,
   /// (T = double) or W lanes. Defined in plants/src/pantograph_calc.h.
   template <class T>
   static void calc_t(const Coefficients<T>& c, double t, const T* z, const T* u, T* y, T* dz);
+  /// The metric signals [λ, contact lost (1) or not (0)] (do_metric_signals) from the state z and
+  /// the output y = λ, for one case or W lanes. Defined in plants/src/pantograph_calc.h.
+  template <class T>
+  static void metric_signals_t(const Coefficients<T>& c, double t, const T* z, const T* y, T* out);
   /// Lanes of one pass share the contact model (unilateral or bilateral).
   bool lanes_compatible(const Pantograph& other) const { return unilateral_ == other.unilateral_; }
 
@@ -168,10 +172,7 @@ class Pantograph final : public FusedBlock<Pantograph, Plant>,
   std::optional<std::string> do_operating_point_problem(double t, ConstSpan z,
                                                         ConstSpan u) const override;
   /// [λ, contact lost (1) or not (0)]: the signals of the plant's metrics (metrics()).
-  void do_metric_signals(double, ConstSpan z, ConstSpan y, Span out) const override {
-    out[0] = y[0];
-    out[1] = contact_force_raw(z) <= 0.0 ? 1.0 : 0.0;
-  }
+  void do_metric_signals(double t, ConstSpan z, ConstSpan y, Span out) const override;
 
   Params p_;
   bool unilateral_;
