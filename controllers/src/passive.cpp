@@ -13,6 +13,16 @@ const ParamSchema<PassiveParams>& PassiveParams::schema() {
 
 Passive::Passive(const Params& p) : Controller(kName, 1, 1, 0, 0), p_(p) {
   Params::schema().validate(p_);
+  set_coefficients(at<kU0>(p_.u0));
+}
+
+void Passive::do_sample(const ControllerSample& s, Span, ConstSpan, Span u) const {
+  sample_t<double>(coefficients(), {nullptr, nullptr, s.period_s}, nullptr, u.data());
+}
+
+std::unique_ptr<const LaneController> Passive::do_make_lanes(
+    std::span<const Controller* const> lanes, LaneArch arch) const {
+  return lane_sample_of<Passive>(lanes, arch);
 }
 
 namespace builtin {

@@ -27,22 +27,23 @@ const ParamSchema<PiParams>& PiParams::schema() {
 
 Pi::Pi(const Params& p) : Controller(kName, 1, 1, 1, 0), p_(p) {
   Params::schema().validate(p_);
-  clamping_ = p_.anti_windup == "clamping";
+  set_coefficients(at<kKp>(p_.kp), at<kKi>(p_.ki), at<kU0>(p_.u0), at<kUmin>(p_.u_min),
+                   at<kUmax>(p_.u_max), at<kClamping>(p_.anti_windup == "clamping" ? 1.0 : 0.0));
 }
 
 void Pi::do_reset(const ControllerSample&, Span m, Span) const { m[0] = 0.0; }
 
 void Pi::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
   // kp and ki: the law's own, or their scheduled values now (schedulable_parameters()).
-  const double kp = s.gains.empty() ? p_.kp : s.gains[0];
-  const double ki = s.gains.empty() ? p_.ki : s.gains[1];
-  const double err = s.reference[0] - s.measured[0];
-  const double raw = p_.u0 + kp * err + m[0];
-  const double out = std::clamp(raw, p_.u_min, p_.u_max);
-  const bool pushing_further =
-      (raw > p_.u_max && ki * err > 0.0) || (raw < p_.u_min && ki * err < 0.0);
-  if (!(clamping_ && pushing_further)) m[0] += ki * s.period_s * err;
-  u[0] = out;
+  sample_t<double>(coefficients(),
+                   {nullptr, s.gains.empty() ? nullptr : s.gains.data(), s.period_s,
+                    s.measured.data(), s.reference.data()},
+                   m.data(), u.data());
+}
+
+std::unique_ptr<const LaneController> Pi::do_make_lanes(std::span<const Controller* const> lanes,
+                                                        LaneArch arch) const {
+  return lane_sample_of<Pi>(lanes, arch);
 }
 
 std::vector<SchedulableParameter> Pi::schedulable_parameters() const {

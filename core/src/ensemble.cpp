@@ -53,7 +53,7 @@ std::unique_ptr<const LaneController> lane_law(const std::vector<const Simulator
                                                LaneArch arch, int& n_gains) {
   const Simulator& first = *cases[0];
   const Controller& law = *first.loop().controller;
-  if (law.num_states() != 0 || law.input() != ControllerInput::SlidingVariable) return nullptr;
+  if (law.num_states() != 0) return nullptr;
   const bool scheduled = !detail::CaseRun::impl_of(first).schedules.empty();
   std::vector<const Controller*> laws;
   for (const Simulator* c : cases) {
@@ -136,6 +136,7 @@ std::unique_ptr<const Ensemble> Ensemble::make(std::span<const Simulator* const>
   if (!s.actuator || !s.plant) return nullptr;
   s.controller = lane_law(s.cases, arch, s.n_gains);
   s.n_sigma = loop.controller->num_inputs();
+  s.on_measurement = loop.controller->input() == ControllerInput::Measurement;
   s.n_memory = loop.controller->memory_size();
   const auto& first = detail::CaseRun::impl_of(*cases[0]);
   s.period_s = first.s.step_s * static_cast<double>(first.grid.ctrl_every);  // as ControllerSample

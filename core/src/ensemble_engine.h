@@ -92,6 +92,7 @@ class LaneEnsemble final : public Ensemble {
     LaneArray cmd, fout, act, pin, pdrive, y;
     ChainPass<Batch, LaneBlock> pass;  ///< the chain's lane blocks on these buffers
     LaneArray sigma, memory, gains;    ///< the lane sample's σ, memory and gains
+    LaneArray meas, refs;  ///< a lane sample on the measurement: the measurement, the reference
     /// The measurement on the lanes (s_.lane_measure): each lane's noise on channel 0 and the
     /// number of that sample (-1: none drawn).
     LaneArray noise;
@@ -248,11 +249,20 @@ void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, Run& r) const {
       if (r.active[l]) r.noise[l] = r.cases[l]->noise(static_cast<std::uint64_t>(j));
   }
   if (k % s_.ctrl_every != 0) return;
-  // Sensor::with_noise without quantization (y + 0 for an exact sensor, whose noise is 0), then
-  // the default σ = y_m,0 − r_0 (Simulator::Impl::sliding_variable).
+  // Sensor::with_noise without quantization (y + 0 for an exact sensor, whose noise is 0); for a
+  // law on σ, the default σ = y_m,0 − r_0 (Simulator::Impl::sliding_variable).
   const Batch y_meas = Batch::load_aligned(r.y.data()) + Batch::load_aligned(r.noise.data());
-  (y_meas - Batch::load_aligned(r.ref0.data())).store_aligned(r.sigma.data());
-  s_.controller->sample(r.sigma.data(), nullptr, s_.period_s, r.memory.data(), r.cmd.data());
+  LaneSampleInputs in;
+  in.period_s = s_.period_s;
+  if (s_.on_measurement) {
+    y_meas.store_aligned(r.meas.data());
+    in.measured = r.meas.data();
+    in.reference = r.ref0.data();
+  } else {
+    (y_meas - Batch::load_aligned(r.ref0.data())).store_aligned(r.sigma.data());
+    in.sigma = r.sigma.data();
+  }
+  s_.controller->sample(in, r.memory.data(), r.cmd.data());
 }
 
 template <class Batch>
@@ -265,12 +275,24 @@ void LaneEnsemble<Batch>::lane_sample(std::int64_t k, Run& r) const {
       for (std::size_t i = 0; i < nm; ++i) r.memory[i * W + l] = sig.memory[i];
       continue;
     }
-    for (std::size_t i = 0; i < ns; ++i) r.sigma[i * W + l] = sig.sigma[i];
+    for (std::size_t i = 0; i < ns; ++i) {
+      if (s_.on_measurement) {
+        r.meas[i * W + l] = sig.y_meas[i];
+        r.refs[i * W + l] = sig.ref[i];
+      } else {
+        r.sigma[i * W + l] = sig.sigma[i];
+      }
+    }
     for (std::size_t i = 0; i < ng; ++i) r.gains[i * W + l] = sig.gains[i];
   }
   if (k == 0) return;
-  s_.controller->sample(r.sigma.data(), ng > 0 ? r.gains.data() : nullptr, s_.period_s,
-                        r.memory.data(), r.cmd.data());
+  LaneSampleInputs in;
+  in.sigma = r.sigma.data();
+  in.measured = r.meas.data();
+  in.reference = r.refs.data();
+  in.gains = ng > 0 ? r.gains.data() : nullptr;
+  in.period_s = s_.period_s;
+  s_.controller->sample(in, r.memory.data(), r.cmd.data());
   for (std::size_t l = 0; l < W; ++l)
     if (r.active[l])
       for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cases[l]->signals().cmd[i] = r.cmd[i * W + l];
@@ -415,6 +437,7 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
   r.memory.assign(z(s_.n_memory) * W, 0.0);
   r.gains.assign(z(s_.n_gains) * W, 0.0);
   r.noise.assign(W, 0.0);
+  for (auto* v : {&r.meas, &r.refs}) v->assign(z(s_.n_sigma) * W, 0.0);
   r.dxc.assign(z(s_.n_controller), 0.0);
   if (s_.lane_metrics) {
     for (auto* v : {&r.ref0, &r.sigma0}) v->assign(W, 0.0);

@@ -24,9 +24,11 @@ struct EnsembleSetup {
   std::unique_ptr<const LaneBlock> actuator, plant;
   /// The laws' lane sample, or null: each lane's law sampled on its own. Only for laws without
   /// continuous states, sampled with the same period in every lane; `n_gains` scheduled values
-  /// per lane (0: no lane has a schedule).
+  /// per lane (0: no lane has a schedule). `on_measurement`: laws on the measurement and the
+  /// reference (their first n_sigma channels), not on σ.
   std::unique_ptr<const LaneController> controller;
   int n_sigma = 0, n_memory = 0, n_gains = 0;
+  bool on_measurement = false;
   double period_s = 0.0;  ///< the laws' sample period
   // The layout (every case's Chain: [plant | actuator | filter 1 … n | controller]) and sizes.
   int n_states = 0, off_actuator = 0, off_controller = 0, n_controller = 0;
@@ -43,7 +45,8 @@ struct EnsembleSetup {
   bool lane_metrics = false;
   std::vector<double> reach_band;
   /// The measurement and σ on the lanes after the first step (no call per lane): a lane sample
-  /// of laws on σ = y_m,0 − r_0 (no surface, no schedule, one σ), metrics on the lanes,
+  /// of laws on σ = y_m,0 − r_0 (no surface) or on y_m,0 and r_0 (no schedule, one input),
+  /// metrics on the lanes,
   /// constant references, no output disturbance, and a sensor that measures channel 0 at every
   /// step without quantization, its noise held for `noise_every` steps in every lane (0: a new
   /// sample at every step). `noise_free`: no lane's sensor adds noise. `ctrl_every`: the laws'

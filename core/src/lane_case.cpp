@@ -7,17 +7,12 @@ namespace vsclab::detail {
 LaneCase::LaneCase(const Simulator& sim, bool own_metrics)
     : run_(std::make_unique<CaseRun>(CaseRun::impl_of(sim), own_metrics)) {
   Workspace& w = run_->workspace();
-  signals_ = {w.y_true.data(),
-              w.act_out.data(),
-              w.plant_in.data(),
-              w.pass.plant_u,
-              w.cmd.data(),
-              w.sigma.data(),
-              w.gains.empty() ? nullptr : w.gains.data(),
-              w.memory.data(),
-              w.ref.data(),
-              w.sigma_true.data(),
-              w.plant_signals.data()};
+  signals_ = {w.y_true.data(),     w.act_out.data(),
+              w.plant_in.data(),   w.pass.plant_u,
+              w.cmd.data(),        w.sigma.data(),
+              w.y_meas.data(),     w.gains.empty() ? nullptr : w.gains.data(),
+              w.memory.data(),     w.ref.data(),
+              w.sigma_true.data(), w.plant_signals.data()};
 }
 LaneCase::~LaneCase() = default;
 

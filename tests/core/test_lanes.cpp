@@ -121,7 +121,8 @@ TEST(coreLanes, EveryLaneGivesItsBlocksOwnBits) {
 std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
 /// Samples W laws of every law of the catalog with a lane sample through it and one by one, over
-/// a sequence of sliding variables with exact repeats (zero differences), sign changes, a zero
+/// a sequence of sliding variables (or measurements, for a law on the measurement, against a
+/// reference of each lane's own) with exact repeats (zero differences), sign changes, a zero
 /// and a NaN, without and with scheduled gains (each lane's law's own values, scaled per step);
 /// returns how many laws had a lane sample.
 int check_laws(const Registry<Controller>& reg, LaneArch arch) {
@@ -143,7 +144,8 @@ int check_laws(const Registry<Controller>& reg, LaneArch arch) {
     const auto no = static_cast<std::size_t>(laws[0]->num_outputs());
     const std::size_t ng = laws[0]->schedulable_parameters().size();
     for (const bool scheduled : {false, true}) {
-      std::vector<double> sigma(ni * w), memory(nm * w), gains(ng * w), u(no * w);
+      std::vector<double> sigma(ni * w), meas(ni * w), ref(ni * w), memory(nm * w), gains(ng * w),
+          u(no * w);
       std::vector<std::vector<double>> own_memory(w, std::vector<double>(nm));
       for (std::size_t l = 0; l < w; ++l) {  // each lane's memory from its law's reset
         std::vector<double> s0(ni, 0.25 * static_cast<double>(l + 1)), zero(ni, 0.0);
@@ -158,18 +160,28 @@ int check_laws(const Registry<Controller>& reg, LaneArch arch) {
           double v = noise[k * w + l] * (k % 7 == 3 ? 0.0 : 1.0);
           if (k % 5 == 2 && k > 0) v = sigma[l];  // an exact repeat: a zero difference
           if (k == 40) v = std::nan("");
-          for (std::size_t i = 0; i < ni; ++i) sigma[i * w + l] = v;
+          for (std::size_t i = 0; i < ni; ++i) {
+            sigma[i * w + l] = v;
+            meas[i * w + l] = 100.0 + 50.0 * v;
+            ref[i * w + l] = 100.0 + static_cast<double>(l);
+          }
           const auto own = laws[l]->schedulable_parameters();
           for (std::size_t i = 0; i < ng; ++i)
             gains[i * w + l] = own[i].value * (1.0 + 0.01 * static_cast<double>(k % 3));
         }
-        lc->sample(sigma.data(), scheduled ? gains.data() : nullptr, 1e-3, memory.data(), u.data());
+        LaneSampleInputs in;
+        in.sigma = sigma.data();
+        in.measured = meas.data();
+        in.reference = ref.data();
+        in.gains = scheduled ? gains.data() : nullptr;
+        in.period_s = 1e-3;
+        lc->sample(in, memory.data(), u.data());
         for (std::size_t l = 0; l < w; ++l) {
-          std::vector<double> sl(ni), gl(ng), ul(no), zero(ni, 0.0), x;
-          for (std::size_t i = 0; i < ni; ++i) sl[i] = sigma[i * w + l];
+          std::vector<double> sl(ni), ml(ni), rl(ni), gl(ng), ul(no), x;
+          for (std::size_t i = 0; i < ni; ++i)
+            sl[i] = sigma[i * w + l], ml[i] = meas[i * w + l], rl[i] = ref[i * w + l];
           for (std::size_t i = 0; i < ng; ++i) gl[i] = gains[i * w + l];
-          const ControllerSample cs{0.0,  1e-3, zero,
-                                    zero, sl,   scheduled ? ConstSpan(gl) : ConstSpan()};
+          const ControllerSample cs{0.0, 1e-3, ml, rl, sl, scheduled ? ConstSpan(gl) : ConstSpan()};
           laws[l]->sample(cs, own_memory[l], x, ul);
           for (std::size_t i = 0; i < no; ++i)
             EXPECT_EQ(bits(u[i * w + l]), bits(ul[i])) << name << " lane " << l << " step " << k;
@@ -189,7 +201,66 @@ TEST(coreLanes, EveryLaneGivesItsLawsOwnSample) {
   if (all.empty()) GTEST_SKIP() << "this CPU has no AVX2: every case runs in the scalar path";
   for (LaneArch arch : all) {
     SCOPED_TRACE(to_string(arch));
-    EXPECT_EQ(check_laws(cat.controllers, arch), 3);  // vsc2, smc1, super_twisting
+    EXPECT_EQ(check_laws(cat.controllers, arch), 5);  // vsc2, smc1, super_twisting, pi, passive
+  }
+}
+
+// The PI's lanes where its command saturates (u_max = 0, as the pantograph's studies set it),
+// with both anti-windup choices among the lanes and measurements far on both sides of the
+// reference: each lane's command and integral are its own law's, to the bit.
+TEST(coreLanes, PiLanesSaturateAndHoldTheirIntegralAsTheirOwnLaws) {
+  const Catalog cat = make_builtin_catalog();
+  const auto all = archs();
+  if (all.empty()) GTEST_SKIP() << "this CPU has no AVX2: every case runs in the scalar path";
+  for (LaneArch arch : all) {
+    SCOPED_TRACE(to_string(arch));
+    const auto w = static_cast<std::size_t>(lane_width(arch));
+    std::vector<std::unique_ptr<const Controller>> owned;
+    std::vector<const Controller*> laws;
+    for (std::size_t l = 0; l < w; ++l) {
+      const double d = static_cast<double>(l);
+      owned.push_back(cat.controllers.create(
+          "pi", {{"kp", 0.3 + 0.1 * d},
+                 {"ki", 100.0 + 10.0 * d},
+                 {"u0", -40.0},
+                 {"u_min", -80.0},
+                 {"u_max", 0.0},
+                 {"anti_windup", std::string(l % 2 == 0 ? "clamping" : "none")}}));
+      laws.push_back(owned.back().get());
+    }
+    const auto lc = laws[0]->make_lanes(laws, arch);
+    ASSERT_NE(lc, nullptr);
+    std::vector<double> meas(w), ref(w, 100.0), memory(w), u(w);
+    std::vector<std::vector<double>> own(w, std::vector<double>(1));
+    for (std::size_t l = 0; l < w; ++l) {
+      std::vector<double> x;
+      laws[l]->reset({0.0, 1e-3, ref, ref, {}, {}}, own[l], x);
+      memory[l] = own[l][0];
+    }
+    int high = 0, low = 0, held = 0;
+    for (int k = 0; k < 400; ++k) {
+      for (std::size_t l = 0; l < w; ++l)
+        meas[l] = 100.0 + 300.0 * std::sin(0.05 * k + static_cast<double>(l));
+      LaneSampleInputs in;
+      in.measured = meas.data();
+      in.reference = ref.data();
+      in.period_s = 1e-3;
+      lc->sample(in, memory.data(), u.data());
+      for (std::size_t l = 0; l < w; ++l) {
+        std::vector<double> ul(1), x, ml{meas[l]}, rl{ref[l]};
+        const double before = own[l][0];
+        laws[l]->sample({0.0, 1e-3, ml, rl, {}, {}}, own[l], x, ul);
+        EXPECT_EQ(bits(u[l]), bits(ul[0])) << "lane " << l << " step " << k;
+        EXPECT_EQ(bits(memory[l]), bits(own[l][0])) << "lane " << l << " step " << k;
+        high += ul[0] == 0.0;
+        low += ul[0] == -80.0;
+        held += own[l][0] == before && meas[l] != ref[l];
+      }
+    }
+    // The run went through both limits, and the clamping lanes held their integral there.
+    EXPECT_GT(high, 0);
+    EXPECT_GT(low, 0);
+    EXPECT_GT(held, 0);
   }
 }
 

@@ -3,6 +3,7 @@
 /// A constant command u = u0: the pantograph without control (a fixed wire force), or any
 /// open-loop experiment.
 
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/controller.h"
 #include "vsclab/core/params.h"
 
@@ -13,16 +14,31 @@ struct PassiveParams {
   static const ParamSchema<PassiveParams>& schema();
 };
 
-class Passive final : public Controller {
+/// The names of Passive's coefficients (coefficients.h), the class's own through its base.
+struct PassiveCoefficientNames {
+  enum : std::size_t { kU0, kCoefficients };
+};
+
+class Passive final : public Controller, public LaneCoefficients<PassiveCoefficientNames> {
  public:
   using Params = PassiveParams;
   static constexpr const char* kName = "passive";
   explicit Passive(const Params& p = {});
   const Params& params() const { return p_; }
 
+  // The lane path (lanes.h): one sample for one case and for W lanes.
+  /// u = u0.
+  template <class T>
+  static void sample_t(const Coefficients<T>& c, const LawSample<T>&, T*, T* u) {
+    u[0] = c[kU0];
+  }
+
  private:
+  // Out of line: the lane units, which include this header, instantiate one architecture each.
+  std::unique_ptr<const LaneController> do_make_lanes(std::span<const Controller* const> lanes,
+                                                      LaneArch arch) const override;
   void do_reset(const ControllerSample&, Span, Span) const override {}
-  void do_sample(const ControllerSample&, Span, ConstSpan, Span u) const override { u[0] = p_.u0; }
+  void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
   Params p_;
 };
 

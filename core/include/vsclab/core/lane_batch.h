@@ -22,6 +22,7 @@
 #include <type_traits>
 #include <xsimd/xsimd.hpp>
 
+#include "vsclab/core/controller.h"
 #include "vsclab/core/lanes.h"
 
 namespace vsclab {
@@ -181,7 +182,8 @@ class LaneControllerImpl final : public LaneController {
  public:
   static constexpr std::size_t kMaxSignals = 16;
   explicit LaneControllerImpl(std::span<const C* const> lanes)
-      : ni_(n(lanes[0]->num_inputs())),
+      : on_measurement_(lanes[0]->input() == ControllerInput::Measurement),
+        ni_(n(lanes[0]->num_inputs())),
         nm_(n(lanes[0]->memory_size())),
         no_(n(lanes[0]->num_outputs())),
         ng_(lanes[0]->schedulable_parameters().size()),
@@ -190,22 +192,31 @@ class LaneControllerImpl final : public LaneController {
       throw std::logic_error("LaneControllerImpl: too many signals");
   }
 
-  void sample(const double* sigma, const double* gains, double period_s, double* memory,
-              double* u) const override {
+  void sample(const LaneSampleInputs& in, double* memory, double* u) const override {
     constexpr std::size_t W = Batch::size;
-    std::array<Batch, kMaxSignals> sb, mb, gb, ub;
-    for (std::size_t i = 0; i < ni_; ++i) sb[i] = Batch::load_unaligned(sigma + i * W);
+    std::array<Batch, kMaxSignals> sb, yb, rb, mb, gb, ub;
+    for (std::size_t i = 0; i < ni_; ++i) {
+      if (on_measurement_) {
+        yb[i] = Batch::load_unaligned(in.measured + i * W);
+        rb[i] = Batch::load_unaligned(in.reference + i * W);
+      } else {
+        sb[i] = Batch::load_unaligned(in.sigma + i * W);
+      }
+    }
     for (std::size_t i = 0; i < nm_; ++i) mb[i] = Batch::load_unaligned(memory + i * W);
-    if (gains)
-      for (std::size_t i = 0; i < ng_; ++i) gb[i] = Batch::load_unaligned(gains + i * W);
-    C::sample_t(c_, LawSample<Batch>{sb.data(), gains ? gb.data() : nullptr, period_s}, mb.data(),
-                ub.data());
+    if (in.gains)
+      for (std::size_t i = 0; i < ng_; ++i) gb[i] = Batch::load_unaligned(in.gains + i * W);
+    const LawSample<Batch> s{on_measurement_ ? nullptr : sb.data(), in.gains ? gb.data() : nullptr,
+                             in.period_s, on_measurement_ ? yb.data() : nullptr,
+                             on_measurement_ ? rb.data() : nullptr};
+    C::sample_t(c_, s, mb.data(), ub.data());
     for (std::size_t i = 0; i < nm_; ++i) mb[i].store_unaligned(memory + i * W);
     for (std::size_t i = 0; i < no_; ++i) ub[i].store_unaligned(u + i * W);
   }
 
  private:
   static std::size_t n(int v) { return static_cast<std::size_t>(v); }
+  bool on_measurement_;  ///< a law on the measurement (and the reference), not on σ
   std::size_t ni_, nm_, no_, ng_;
   typename C::template Coefficients<Batch> c_;
 };

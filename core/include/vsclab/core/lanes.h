@@ -62,28 +62,41 @@ class LaneBlock {
 template <class B, LaneArch Arch>
 std::unique_ptr<const LaneBlock> make_lane_block(std::span<const B* const> lanes);
 
-/// The sample of one law for W lanes (a law on the sliding variable, ControllerInput::
-/// SlidingVariable): the same command and memory update as its sample(), lane by lane, to the
-/// bit. The ensemble samples the lanes' laws through it when every lane has one of that type
-/// (Controller::make_lanes); otherwise each lane's law is sampled on its own.
+/// What a lane sample reads, as lane arrays: for a law on the sliding variable σ
+/// (num_inputs values), for a law on the measurement the measurement and the reference
+/// (num_inputs values each; the other pointers may be null); the values now of the law's
+/// schedulable parameters (null when no lane has a schedule); and the sample period, the same
+/// in every lane.
+struct LaneSampleInputs {
+  const double* sigma = nullptr;
+  const double* measured = nullptr;
+  const double* reference = nullptr;
+  const double* gains = nullptr;
+  double period_s = 0.0;
+};
+
+/// The sample of one law for W lanes (a law without continuous states, on the sliding variable
+/// or on the measurement): the same command and memory update as its sample(), lane by lane, to
+/// the bit. The ensemble samples the lanes' laws through it when every lane has one of that
+/// type (Controller::make_lanes); otherwise each lane's law is sampled on its own.
 class LaneController {
  public:
   virtual ~LaneController() = default;
-  /// sigma, gains, memory, u: lane arrays of num_inputs, the law's schedulable parameters
-  /// (their values now; null when no lane has a schedule), memory_size and num_outputs values;
-  /// `period_s` the sample period, the same in every lane.
-  virtual void sample(const double* sigma, const double* gains, double period_s, double* memory,
-                      double* u) const = 0;
+  /// memory, u: lane arrays of memory_size and num_outputs values.
+  virtual void sample(const LaneSampleInputs& in, double* memory, double* u) const = 0;
 };
 
 /// What a law's sample_t<T> reads at a sample (T = double for one case, a batch for W lanes): σ
-/// (num_inputs values), the values now of its schedulable parameters (null: its coefficients')
-/// and the sample period.
+/// (num_inputs values) for a law on the sliding variable, the values now of its schedulable
+/// parameters (null: its coefficients'), the sample period, and for a law on the measurement
+/// the measurement and the reference (num_inputs values each).
 template <class T>
 struct LawSample {
   const T* sigma;
   const T* gains;
   double period_s;
+  const T* measured = nullptr;
+  const T* reference = nullptr;
 };
 
 /// The lane sample of `lanes` (W laws of type C, C::kLanes) for `arch`: defined in
