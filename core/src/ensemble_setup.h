@@ -45,12 +45,11 @@ struct EnsembleSetup {
   bool lane_metrics = false;
   std::vector<double> reach_band;
   /// The measurement and σ on the lanes after the first step (no call per lane): a lane sample
-  /// of laws on σ = y_m,0 − r_0 (no surface) or on y_m,0 and r_0 (no schedule, one input),
-  /// metrics on the lanes,
-  /// constant references, no output disturbance, and a sensor that measures channel 0 at every
-  /// step without quantization, its noise held for `noise_every` steps in every lane (0: a new
-  /// sample at every step). `noise_free`: no lane's sensor adds noise. `ctrl_every`: the laws'
-  /// sample period in steps.
+  /// of laws on σ = y_m,0 − r_0 or on y_m,0 and r_0 (no surface, no schedule, one input), the
+  /// metrics on the lanes, constant references, no output disturbance, and a sensor that
+  /// measures channel 0 at every step without quantization, its noise held for `noise_every`
+  /// steps in every lane (0: a new sample at every step). `noise_free`: no lane's sensor adds
+  /// noise. `ctrl_every`: the laws' sample period in steps.
   bool lane_measure = false, noise_free = false;
   std::int64_t noise_every = 0, ctrl_every = 1;
   /// The plant's aux names and metrics, read here (in baseline code: their virtual calls in a
