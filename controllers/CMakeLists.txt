@@ -11,9 +11,9 @@ vsclab_precompile_headers(vsclab_controllers)
 vsclab_lane_components(vsclab_controllers
   HEADERS include/vsclab/controllers/suboptimal_2vsc.h include/vsclab/controllers/first_order_smc.h
           include/vsclab/controllers/super_twisting.h include/vsclab/controllers/pi.h
-          include/vsclab/controllers/passive.h
+          include/vsclab/controllers/passive.h include/vsclab/controllers/hgo_vsc.h
   CONTROLLERS vsclab::Suboptimal2Vsc vsclab::FirstOrderSmc vsclab::SuperTwisting vsclab::Pi
-              vsclab::Passive)
+              vsclab::Passive vsclab::HgoVsc)
 
 # One line per controller: the file defines vsclab::builtin::register_<name>(Catalog&).
 vsclab_component(vsclab_controllers vsc2 src/suboptimal_2vsc.cpp)

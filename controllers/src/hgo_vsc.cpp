@@ -7,7 +7,6 @@
 #include <limits>
 
 #include "vsclab/core/catalog.h"
-#include "vsclab/core/sign.h"
 
 namespace vsclab {
 
@@ -76,6 +75,20 @@ HgoVsc::HgoVsc(const Params& p)
   bounds_ = p_.estimate_bounds.empty()
                 ? std::vector<double>(rho, std::numeric_limits<double>::infinity())
                 : p_.estimate_bounds;
+  const auto at_or_0 = [](const std::vector<double>& v, std::size_t i) {
+    return i < v.size() ? v[i] : 0.0;
+  };
+  const auto& l = l_;
+  const auto& cs = c_;
+  const auto& b = bounds_;
+  set_coefficients(at<kL0>(at_or_0(l, 0)), at<kL0 + 1>(at_or_0(l, 1)), at<kL0 + 2>(at_or_0(l, 2)),
+                   at<kL0 + 3>(at_or_0(l, 3)), at<kL0 + 4>(at_or_0(l, 4)),
+                   at<kL0 + 5>(at_or_0(l, 5)), at<kC0>(at_or_0(cs, 0)), at<kC0 + 1>(at_or_0(cs, 1)),
+                   at<kC0 + 2>(at_or_0(cs, 2)), at<kC0 + 3>(at_or_0(cs, 3)),
+                   at<kC0 + 4>(at_or_0(cs, 4)), at<kB0>(at_or_0(b, 0)), at<kB0 + 1>(at_or_0(b, 1)),
+                   at<kB0 + 2>(at_or_0(b, 2)), at<kB0 + 3>(at_or_0(b, 3)),
+                   at<kB0 + 4>(at_or_0(b, 4)), at<kB0 + 5>(at_or_0(b, 5)), at<kMu>(p_.mu),
+                   at<kU0>(p_.u0), at<kK>(p_.K), at<kOrder>(static_cast<double>(rho)));
 }
 
 std::vector<std::string> HgoVsc::state_names() const {
@@ -89,21 +102,20 @@ void HgoVsc::do_reset(const ControllerSample& first, Span, Span x) const {
   x[0] = first.measured[0] - first.reference[0];
 }
 
-void HgoVsc::do_sample(const ControllerSample&, Span, ConstSpan x, Span u) const {
-  const std::size_t rho = x.size();
-  auto clip = [&](std::size_t i) { return std::clamp(x[i], -bounds_[i], bounds_[i]); };
-  double sigma = clip(rho - 1);
-  for (std::size_t i = 0; i + 1 < rho; ++i) sigma += c_[i] * clip(i);
-  const double sw = p_.mu > 0.0 ? std::clamp(sigma / p_.mu, -1.0, 1.0) : sgn(sigma);
-  u[0] = p_.u0 - p_.K * sw;
+void HgoVsc::do_sample(const ControllerSample& s, Span, ConstSpan x, Span u) const {
+  sample_t<double>(coefficients(), {nullptr, nullptr, s.period_s, nullptr, nullptr, x.data()},
+                   nullptr, u.data());
 }
 
 void HgoVsc::do_derivatives(double, ConstSpan x, ConstSpan measured, ConstSpan reference, ConstSpan,
                             Span dx) const {
-  const std::size_t rho = x.size();
-  const double innovation = measured[0] - reference[0] - x[0];
-  for (std::size_t i = 0; i + 1 < rho; ++i) dx[i] = x[i + 1] + l_[i] * innovation;
-  dx[rho - 1] = l_[rho - 1] * innovation;
+  derivatives_t<double>(coefficients(), {nullptr, nullptr, 0.0, measured.data(), reference.data()},
+                        x.data(), dx.data());
+}
+
+std::unique_ptr<const LaneController> HgoVsc::do_make_lanes(
+    std::span<const Controller* const> lanes, LaneArch arch) const {
+  return lane_sample_of<HgoVsc>(lanes, arch);
 }
 
 namespace builtin {

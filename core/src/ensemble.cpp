@@ -53,7 +53,6 @@ std::unique_ptr<const LaneController> lane_law(const std::vector<const Simulator
                                                LaneArch arch, int& n_gains) {
   const Simulator& first = *cases[0];
   const Controller& law = *first.loop().controller;
-  if (law.num_states() != 0) return nullptr;
   const bool scheduled = !detail::CaseRun::impl_of(first).schedules.empty();
   std::vector<const Controller*> laws;
   for (const Simulator* c : cases) {
@@ -64,7 +63,10 @@ std::unique_ptr<const LaneController> lane_law(const std::vector<const Simulator
     laws.push_back(c->loop().controller.get());
   }
   n_gains = scheduled ? static_cast<int>(law.schedulable_parameters().size()) : 0;
-  return law.make_lanes(laws, arch);
+  auto lanes = law.make_lanes(laws, arch);
+  // A law with continuous states needs their derivatives on the lanes too.
+  if (lanes && law.num_states() != 0 && !lanes->integrates_states()) return nullptr;
+  return lanes;
 }
 
 /// Whether every case's references are constant: none (RunSettings::reference) or constant

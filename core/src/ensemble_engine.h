@@ -132,6 +132,13 @@ class LaneEnsemble final : public Ensemble {
   /// sample on the lanes, each lane's noise drawn by its case when its sample number changes.
   void measure_lanes(std::int64_t k, Run& r) const;
   void lane_sample(std::int64_t k, Run& r) const;
+  /// The lanes' held measurement and reference, for the laws' states (held_measurement()).
+  LaneSampleInputs held_inputs(const Run& r) const {
+    LaneSampleInputs in;
+    in.measured = r.meas.data();
+    in.reference = s_.lane_measure ? r.ref0.data() : r.refs.data();
+    return in;
+  }
   /// The chain's pass of run r (its links into r's buffers).
   void make_pass(Run& r) const;
   /// The metrics of the step at t on the lanes (s_.lane_metrics): each lane's σ and plant signals,
@@ -161,9 +168,14 @@ void LaneEnsemble<Batch>::derivatives(double t, const double* x, double* dx, Run
       for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) r.pdrive[i * W + l] = sig.plant_drive[i];
     }
   };
-  // The controller's states: each lane's law with its case's held command and measurement.
+  // The controller's states: the laws' lane derivatives with the lanes' held measurement and
+  // reference, or each lane's law with its case's held command and measurement.
   const auto controller = [this, &r](double ts, const double* xs, double* dxs) {
     const std::size_t nc = z(s_.n_controller), off_c = z(s_.off_controller);
+    if (s_.controller) {
+      s_.controller->derivatives(held_inputs(r), xs + off_c * W, dxs + off_c * W);
+      return;
+    }
     for (std::size_t l = 0; l < W; ++l) {
       for (std::size_t i = 0; i < nc; ++i) r.xc[i] = xs[(off_c + i) * W + l];
       if (r.active[l]) r.cases[l]->controller_derivatives(ts, r.xc.data(), r.dxc.data());
@@ -234,6 +246,12 @@ void LaneEnsemble<Batch>::begin_step(std::int64_t k, double t, Run& r) const {
     for (std::size_t i = 0; i < nc; ++i) r.x[(off_c + i) * W + l] = xl[off_c + i];
     for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cmd[i * W + l] = sig.cmd[i];
     if (s_.lane_measure) r.ref0[l] = sig.ref[0];  // constant: the lanes read it from now on
+    // A lane sample of laws with states: their observer reads the held measurement every step.
+    if (s_.controller && nc > 0)
+      for (std::size_t i = 0; i < z(s_.n_sigma); ++i) {
+        r.meas[i * W + l] = sig.y_meas[i];
+        r.refs[i * W + l] = sig.ref[i];
+      }
   }
   if (due) lane_sample(k, r);  // every lane samples at the same steps (one period)
 }
@@ -248,12 +266,16 @@ void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, Run& r) const {
     for (std::size_t l = 0; l < W; ++l)
       if (r.active[l]) r.noise[l] = r.cases[l]->noise(static_cast<std::uint64_t>(j));
   }
-  if (k % s_.ctrl_every != 0) return;
+  const bool states = s_.n_controller > 0;  // their observer reads the measurement every step
+  if (k % s_.ctrl_every != 0 && !states) return;
   // Sensor::with_noise without quantization (y + 0 for an exact sensor, whose noise is 0); for a
   // law on σ, the default σ = y_m,0 − r_0 (Simulator::Impl::sliding_variable).
   const Batch y_meas = Batch::load_aligned(r.y.data()) + Batch::load_aligned(r.noise.data());
+  if (states) y_meas.store_aligned(r.meas.data());
+  if (k % s_.ctrl_every != 0) return;
   LaneSampleInputs in;
   in.period_s = s_.period_s;
+  if (states) in.states = r.x.data() + z(s_.off_controller) * W;
   if (s_.on_measurement) {
     y_meas.store_aligned(r.meas.data());
     in.measured = r.meas.data();
@@ -291,6 +313,7 @@ void LaneEnsemble<Batch>::lane_sample(std::int64_t k, Run& r) const {
   in.measured = r.meas.data();
   in.reference = r.refs.data();
   in.gains = ng > 0 ? r.gains.data() : nullptr;
+  if (s_.n_controller > 0) in.states = r.x.data() + z(s_.off_controller) * W;
   in.period_s = s_.period_s;
   s_.controller->sample(in, r.memory.data(), r.cmd.data());
   for (std::size_t l = 0; l < W; ++l)

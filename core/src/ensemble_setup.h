@@ -22,8 +22,9 @@ struct EnsembleSetup {
   std::size_t real = 0;                 ///< how many are real
   std::vector<std::unique_ptr<const LaneBlock>> filters;
   std::unique_ptr<const LaneBlock> actuator, plant;
-  /// The laws' lane sample, or null: each lane's law sampled on its own. Only for laws without
-  /// continuous states, sampled with the same period in every lane; `n_gains` scheduled values
+  /// The laws' lane sample, or null: each lane's law sampled on its own. Only for laws whose
+  /// continuous states (if any) have their derivatives on the lanes, sampled with the same
+  /// period in every lane; `n_gains` scheduled values
   /// per lane (0: no lane has a schedule). `on_measurement`: laws on the measurement and the
   /// reference (their first n_sigma channels), not on σ.
   std::unique_ptr<const LaneController> controller;

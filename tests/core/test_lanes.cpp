@@ -120,11 +120,58 @@ TEST(coreLanes, EveryLaneGivesItsBlocksOwnBits) {
 /// The bits of a double (a NaN equals itself).
 std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
+/// The lane arrays of W laws' inputs, memory, states and outputs, for check_laws.
+struct LawLanes {
+  std::size_t w, ni, nm, ns, no, ng;
+  std::vector<double> sigma, meas, ref, memory, gains, x, u, dx;
+  LawLanes(const Controller& law, std::size_t lanes)
+      : w(lanes),
+        ni(static_cast<std::size_t>(law.num_inputs())),
+        nm(static_cast<std::size_t>(law.memory_size())),
+        ns(static_cast<std::size_t>(law.num_states())),
+        no(static_cast<std::size_t>(law.num_outputs())),
+        ng(law.schedulable_parameters().size()),
+        sigma(ni * w),
+        meas(ni * w),
+        ref(ni * w),
+        memory(nm * w),
+        gains(ng * w),
+        x(ns * w),
+        u(no * w),
+        dx(ns * w) {}
+  std::vector<double> lane(const std::vector<double>& v, std::size_t n, std::size_t l) const {
+    std::vector<double> out(n);
+    for (std::size_t i = 0; i < n; ++i) out[i] = v[i * w + l];
+    return out;
+  }
+};
+
+/// Lane l of `a` against `law` sampled on its own (with its own memory and states), and the
+/// derivatives of its states: the same bits.
+void expect_lane_is_law(const Controller& law, const LawLanes& a, std::size_t l, bool scheduled,
+                        std::vector<double>& own_memory, std::vector<double>& own_x,
+                        const std::string& where) {
+  const std::vector<double> sl = a.lane(a.sigma, a.ni, l), ml = a.lane(a.meas, a.ni, l),
+                            rl = a.lane(a.ref, a.ni, l), gl = a.lane(a.gains, a.ng, l);
+  std::vector<double> ul(a.no), dxl(a.ns);
+  const ControllerSample cs{0.0, 1e-3, ml, rl, sl, scheduled ? ConstSpan(gl) : ConstSpan()};
+  law.sample(cs, own_memory, own_x, ul);
+  for (std::size_t i = 0; i < a.no; ++i)
+    EXPECT_EQ(bits(a.u[i * a.w + l]), bits(ul[i])) << where << " lane " << l;
+  for (std::size_t i = 0; i < a.nm; ++i)
+    EXPECT_EQ(bits(a.memory[i * a.w + l]), bits(own_memory[i])) << where << " lane " << l;
+  if (a.ns == 0) return;
+  law.derivatives(0.0, own_x, ml, rl, ul, dxl);
+  for (std::size_t i = 0; i < a.ns; ++i)
+    EXPECT_EQ(bits(a.dx[i * a.w + l]), bits(dxl[i])) << where << " lane " << l << " state " << i;
+}
+
 /// Samples W laws of every law of the catalog with a lane sample through it and one by one, over
 /// a sequence of sliding variables (or measurements, for a law on the measurement, against a
 /// reference of each lane's own) with exact repeats (zero differences), sign changes, a zero
 /// and a NaN, without and with scheduled gains (each lane's law's own values, scaled per step);
-/// returns how many laws had a lane sample.
+/// for a law with states, they are set from the same sequence and their derivatives compared.
+/// Returns how many laws had a lane sample.
 int check_laws(const Registry<Controller>& reg, LaneArch arch) {
   const int W = lane_width(arch);
   const auto w = static_cast<std::size_t>(W);
@@ -139,56 +186,44 @@ int check_laws(const Registry<Controller>& reg, LaneArch arch) {
     const auto lc = laws[0]->make_lanes(laws, arch);
     if (!lc) continue;
     ++with_lanes;
-    const auto ni = static_cast<std::size_t>(laws[0]->num_inputs());
-    const auto nm = static_cast<std::size_t>(laws[0]->memory_size());
-    const auto no = static_cast<std::size_t>(laws[0]->num_outputs());
-    const std::size_t ng = laws[0]->schedulable_parameters().size();
     for (const bool scheduled : {false, true}) {
-      std::vector<double> sigma(ni * w), meas(ni * w), ref(ni * w), memory(nm * w), gains(ng * w),
-          u(no * w);
-      std::vector<std::vector<double>> own_memory(w, std::vector<double>(nm));
+      LawLanes a(*laws[0], w);
+      std::vector<std::vector<double>> own_memory(w, std::vector<double>(a.nm)),
+          own_x(w, std::vector<double>(a.ns));
       for (std::size_t l = 0; l < w; ++l) {  // each lane's memory from its law's reset
-        std::vector<double> s0(ni, 0.25 * static_cast<double>(l + 1)), zero(ni, 0.0);
-        const ControllerSample first{0.0, 1e-3, zero, zero, s0, {}};
-        std::vector<double> x;
-        laws[l]->reset(first, own_memory[l], x);
-        for (std::size_t i = 0; i < nm; ++i) memory[i * w + l] = own_memory[l][i];
+        std::vector<double> s0(a.ni, 0.25 * static_cast<double>(l + 1)), zero(a.ni, 0.0);
+        laws[l]->reset({0.0, 1e-3, zero, zero, s0, {}}, own_memory[l], own_x[l]);
+        for (std::size_t i = 0; i < a.nm; ++i) a.memory[i * w + l] = own_memory[l][i];
       }
       const std::vector<double> noise = pseudo_random(64 * w, scheduled ? 11 : 5);
       for (std::size_t k = 0; k < 64; ++k) {
         for (std::size_t l = 0; l < w; ++l) {
           double v = noise[k * w + l] * (k % 7 == 3 ? 0.0 : 1.0);
-          if (k % 5 == 2 && k > 0) v = sigma[l];  // an exact repeat: a zero difference
+          if (k % 5 == 2 && k > 0) v = a.sigma[l];  // an exact repeat: a zero difference
           if (k == 40) v = std::nan("");
-          for (std::size_t i = 0; i < ni; ++i) {
-            sigma[i * w + l] = v;
-            meas[i * w + l] = 100.0 + 50.0 * v;
-            ref[i * w + l] = 100.0 + static_cast<double>(l);
+          for (std::size_t i = 0; i < a.ni; ++i) {
+            a.sigma[i * w + l] = v;
+            a.meas[i * w + l] = 100.0 + 50.0 * v;
+            a.ref[i * w + l] = 100.0 + static_cast<double>(l);
           }
+          for (std::size_t i = 0; i < a.ns; ++i)
+            a.x[i * w + l] = own_x[l][i] = 3.0 * v * static_cast<double>(i + 1) - 0.5;
           const auto own = laws[l]->schedulable_parameters();
-          for (std::size_t i = 0; i < ng; ++i)
-            gains[i * w + l] = own[i].value * (1.0 + 0.01 * static_cast<double>(k % 3));
+          for (std::size_t i = 0; i < a.ng; ++i)
+            a.gains[i * w + l] = own[i].value * (1.0 + 0.01 * static_cast<double>(k % 3));
         }
         LaneSampleInputs in;
-        in.sigma = sigma.data();
-        in.measured = meas.data();
-        in.reference = ref.data();
-        in.gains = scheduled ? gains.data() : nullptr;
+        in.sigma = a.sigma.data();
+        in.measured = a.meas.data();
+        in.reference = a.ref.data();
+        in.gains = scheduled ? a.gains.data() : nullptr;
+        in.states = a.ns > 0 ? a.x.data() : nullptr;
         in.period_s = 1e-3;
-        lc->sample(in, memory.data(), u.data());
-        for (std::size_t l = 0; l < w; ++l) {
-          std::vector<double> sl(ni), ml(ni), rl(ni), gl(ng), ul(no), x;
-          for (std::size_t i = 0; i < ni; ++i)
-            sl[i] = sigma[i * w + l], ml[i] = meas[i * w + l], rl[i] = ref[i * w + l];
-          for (std::size_t i = 0; i < ng; ++i) gl[i] = gains[i * w + l];
-          const ControllerSample cs{0.0, 1e-3, ml, rl, sl, scheduled ? ConstSpan(gl) : ConstSpan()};
-          laws[l]->sample(cs, own_memory[l], x, ul);
-          for (std::size_t i = 0; i < no; ++i)
-            EXPECT_EQ(bits(u[i * w + l]), bits(ul[i])) << name << " lane " << l << " step " << k;
-          for (std::size_t i = 0; i < nm; ++i)
-            EXPECT_EQ(bits(memory[i * w + l]), bits(own_memory[l][i]))
-                << name << " lane " << l << " step " << k << " memory " << i;
-        }
+        lc->sample(in, a.memory.data(), a.u.data());
+        if (a.ns > 0) lc->derivatives(in, a.x.data(), a.dx.data());
+        for (std::size_t l = 0; l < w; ++l)
+          expect_lane_is_law(*laws[l], a, l, scheduled, own_memory[l], own_x[l],
+                             name + " step " + std::to_string(k));
       }
     }
   }
@@ -201,7 +236,8 @@ TEST(coreLanes, EveryLaneGivesItsLawsOwnSample) {
   if (all.empty()) GTEST_SKIP() << "this CPU has no AVX2: every case runs in the scalar path";
   for (LaneArch arch : all) {
     SCOPED_TRACE(to_string(arch));
-    EXPECT_EQ(check_laws(cat.controllers, arch), 5);  // vsc2, smc1, super_twisting, pi, passive
+    EXPECT_EQ(check_laws(cat.controllers, arch), 6);  // vsc2, smc1, super_twisting, pi, passive,
+                                                      // hgo_vsc
   }
 }
 
@@ -261,6 +297,62 @@ TEST(coreLanes, PiLanesSaturateAndHoldTheirIntegralAsTheirOwnLaws) {
     EXPECT_GT(high, 0);
     EXPECT_GT(low, 0);
     EXPECT_GT(held, 0);
+  }
+}
+
+// The high-gain observer's lanes with their estimates clipped and both switching forms (μ = 0
+// and μ > 0) among the lanes: each lane's command and observer derivatives are its own law's,
+// to the bit.
+TEST(coreLanes, HgoLanesClipTheirEstimatesAsTheirOwnLaws) {
+  const Catalog cat = make_builtin_catalog();
+  const auto all = archs();
+  if (all.empty()) GTEST_SKIP() << "this CPU has no AVX2: every case runs in the scalar path";
+  const std::vector<double> bounds{5.0, 500.0, 5e4};
+  for (LaneArch arch : all) {
+    SCOPED_TRACE(to_string(arch));
+    const auto w = static_cast<std::size_t>(lane_width(arch));
+    std::vector<std::unique_ptr<const Controller>> owned;
+    std::vector<const Controller*> laws;
+    for (std::size_t l = 0; l < w; ++l) {
+      const double d = static_cast<double>(l);
+      owned.push_back(cat.controllers.create(
+          "hgo_vsc", {{"order", std::int64_t{3}},
+                      {"sliding_poles", std::vector<double>{-60.0, -60.0 - d}},
+                      {"epsilon_s", 3e-4},
+                      {"K", 2.0 + d},
+                      {"u0", -40.0},
+                      {"mu", l % 2 == 0 ? 0.0 : 50.0},
+                      {"estimate_bounds", bounds}}));
+      laws.push_back(owned.back().get());
+    }
+    const auto lc = laws[0]->make_lanes(laws, arch);
+    ASSERT_NE(lc, nullptr);
+    LawLanes a(*laws[0], w);
+    std::vector<std::vector<double>> own_memory(w), own_x(w, std::vector<double>(3));
+    int clipped = 0;
+    for (int k = 0; k < 200; ++k) {
+      for (std::size_t l = 0; l < w; ++l) {
+        const double d = static_cast<double>(l);
+        a.meas[l] = 100.0 + 20.0 * std::sin(0.1 * k + d);
+        a.ref[l] = 100.0;
+        for (std::size_t i = 0; i < 3; ++i) {
+          const double v = 2.0 * bounds[i] * std::sin(0.07 * k * static_cast<double>(i + 1) + d);
+          a.x[i * w + l] = own_x[l][i] = v;
+          clipped += std::fabs(v) > bounds[i];
+        }
+      }
+      LaneSampleInputs in;
+      in.measured = a.meas.data();
+      in.reference = a.ref.data();
+      in.states = a.x.data();
+      in.period_s = 1e-4;
+      lc->sample(in, a.memory.data(), a.u.data());
+      lc->derivatives(in, a.x.data(), a.dx.data());
+      for (std::size_t l = 0; l < w; ++l)
+        expect_lane_is_law(*laws[l], a, l, false, own_memory[l], own_x[l],
+                           "step " + std::to_string(k));
+    }
+    EXPECT_GT(clipped, 0);
   }
 }
 

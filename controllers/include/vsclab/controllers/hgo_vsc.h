@@ -19,6 +19,7 @@
 
 #include <vector>
 
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/controller.h"
 #include "vsclab/core/params.h"
 
@@ -39,7 +40,25 @@ struct HgoVscParams {
   static const ParamSchema<HgoVscParams>& schema();
 };
 
-class HgoVsc final : public Controller {
+/// The names of HgoVsc's coefficients (coefficients.h), the class's own through its base: the
+/// observer gains α_i/ε^i (kL0 + i), the sliding coefficients c_i (kC0 + i), the estimates'
+/// bounds (kB0 + i), each for the largest order (6; the entries beyond ρ are 0 and not read),
+/// μ, u0, K, and ρ itself (a shape: the lanes of one pass have the same number of states).
+struct HgoVscCoefficientNames {
+  static constexpr std::size_t kMaxOrder = 6;
+  enum : std::size_t {
+    kL0,
+    kC0 = kL0 + kMaxOrder,
+    kB0 = kC0 + kMaxOrder - 1,
+    kMu = kB0 + kMaxOrder,
+    kU0,
+    kK,
+    kOrder,
+    kCoefficients
+  };
+};
+
+class HgoVsc final : public Controller, public LaneCoefficients<HgoVscCoefficientNames> {
  public:
   using Params = HgoVscParams;
   static constexpr const char* kName = "hgo_vsc";
@@ -51,7 +70,39 @@ class HgoVsc final : public Controller {
   const std::vector<double>& sliding_coefficients() const { return c_; }
   std::vector<std::string> state_names() const override;
 
+  // The lane path (lanes.h): one sample and one observer for one case and for W lanes.
+  /// σ̂ = clip(ê_ρ) + Σ c_i clip(ê_i) (each clip std::clamp's comparisons), u = u0 − K sat(σ̂/μ)
+  /// for μ > 0, u0 − K sgn(σ̂) for μ = 0.
+  template <class T>
+  static void sample_t(const Coefficients<T>& c, const LawSample<T>& in, T*, T* u) {
+    using Ops = lane::Ops<T>;
+    const std::size_t rho = order_of(c);
+    const auto clip = [&](std::size_t i) { return lane::clamp(in.x[i], -c[kB0 + i], c[kB0 + i]); };
+    T sigma = clip(rho - 1);
+    for (std::size_t i = 0; i + 1 < rho; ++i) sigma += c[kC0 + i] * clip(i);
+    const T sat = lane::clamp(sigma / c[kMu], T(-1.0), T(1.0));  // not read where μ = 0
+    const T sw = Ops::select(c[kMu] > T(0.0), sat, Ops::sgn(sigma));
+    u[0] = c[kU0] - c[kK] * sw;
+  }
+  /// The observer above: ê̇_i = ê_{i+1} + (α_i/ε^i)(e − ê_1), ê̇_ρ = (α_ρ/ε^ρ)(e − ê_1), with
+  /// e = y_measured − y_ref held.
+  template <class T>
+  static void derivatives_t(const Coefficients<T>& c, const LawSample<T>& in, const T* x, T* dx) {
+    const std::size_t rho = order_of(c);
+    const T innovation = in.measured[0] - in.reference[0] - x[0];
+    for (std::size_t i = 0; i + 1 < rho; ++i) dx[i] = x[i + 1] + c[kL0 + i] * innovation;
+    dx[rho - 1] = c[kL0 + rho - 1] * innovation;
+  }
+
  private:
+  /// ρ, the same in every lane (lane 0's).
+  template <class T>
+  static std::size_t order_of(const Coefficients<T>& c) {
+    return static_cast<std::size_t>(lane::Ops<T>::get(c[kOrder], 0));
+  }
+  // Out of line: the lane units, which include this header, instantiate one architecture each.
+  std::unique_ptr<const LaneController> do_make_lanes(std::span<const Controller* const> lanes,
+                                                      LaneArch arch) const override;
   void do_reset(const ControllerSample& first, Span memory, Span x) const override;
   void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
   void do_derivatives(double t, ConstSpan x, ConstSpan measured, ConstSpan reference, ConstSpan u,

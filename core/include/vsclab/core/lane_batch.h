@@ -185,16 +185,18 @@ class LaneControllerImpl final : public LaneController {
       : on_measurement_(lanes[0]->input() == ControllerInput::Measurement),
         ni_(n(lanes[0]->num_inputs())),
         nm_(n(lanes[0]->memory_size())),
+        ns_(n(lanes[0]->num_states())),
         no_(n(lanes[0]->num_outputs())),
         ng_(lanes[0]->schedulable_parameters().size()),
         c_(gather_coefficients<Batch>(lanes)) {
-    if (ni_ > kMaxSignals || nm_ > kMaxSignals || no_ > kMaxSignals || ng_ > kMaxSignals)
+    if (ni_ > kMaxSignals || nm_ > kMaxSignals || no_ > kMaxSignals || ng_ > kMaxSignals ||
+        ns_ > kMaxSignals)
       throw std::logic_error("LaneControllerImpl: too many signals");
   }
 
   void sample(const LaneSampleInputs& in, double* memory, double* u) const override {
     constexpr std::size_t W = Batch::size;
-    std::array<Batch, kMaxSignals> sb, yb, rb, mb, gb, ub;
+    std::array<Batch, kMaxSignals> sb, yb, rb, xb, mb, gb, ub;
     for (std::size_t i = 0; i < ni_; ++i) {
       if (on_measurement_) {
         yb[i] = Batch::load_unaligned(in.measured + i * W);
@@ -203,21 +205,49 @@ class LaneControllerImpl final : public LaneController {
         sb[i] = Batch::load_unaligned(in.sigma + i * W);
       }
     }
+    for (std::size_t i = 0; i < ns_; ++i) xb[i] = Batch::load_unaligned(in.states + i * W);
     for (std::size_t i = 0; i < nm_; ++i) mb[i] = Batch::load_unaligned(memory + i * W);
     if (in.gains)
       for (std::size_t i = 0; i < ng_; ++i) gb[i] = Batch::load_unaligned(in.gains + i * W);
-    const LawSample<Batch> s{on_measurement_ ? nullptr : sb.data(), in.gains ? gb.data() : nullptr,
-                             in.period_s, on_measurement_ ? yb.data() : nullptr,
-                             on_measurement_ ? rb.data() : nullptr};
+    const LawSample<Batch> s{on_measurement_ ? nullptr : sb.data(),
+                             in.gains ? gb.data() : nullptr,
+                             in.period_s,
+                             on_measurement_ ? yb.data() : nullptr,
+                             on_measurement_ ? rb.data() : nullptr,
+                             ns_ > 0 ? xb.data() : nullptr};
     C::sample_t(c_, s, mb.data(), ub.data());
     for (std::size_t i = 0; i < nm_; ++i) mb[i].store_unaligned(memory + i * W);
     for (std::size_t i = 0; i < no_; ++i) ub[i].store_unaligned(u + i * W);
   }
 
+  /// The law type's derivatives_t, when it has one.
+  static constexpr bool kIntegrates =
+      requires(const typename C::template Coefficients<Batch>& c, const LawSample<Batch>& s,
+               const Batch* x, Batch* dx) {
+    C::derivatives_t(c, s, x, dx);
+  };
+  bool integrates_states() const override { return kIntegrates; }
+  void derivatives(const LaneSampleInputs& in, const double* x, double* dx) const override {
+    if constexpr (kIntegrates) {
+      constexpr std::size_t W = Batch::size;
+      std::array<Batch, kMaxSignals> yb, rb, xb, db;
+      for (std::size_t i = 0; i < ni_; ++i) {
+        yb[i] = Batch::load_unaligned(in.measured + i * W);
+        rb[i] = Batch::load_unaligned(in.reference + i * W);
+      }
+      for (std::size_t i = 0; i < ns_; ++i) xb[i] = Batch::load_unaligned(x + i * W);
+      const LawSample<Batch> s{nullptr, nullptr, in.period_s, yb.data(), rb.data(), xb.data()};
+      C::derivatives_t(c_, s, xb.data(), db.data());
+      for (std::size_t i = 0; i < ns_; ++i) db[i].store_unaligned(dx + i * W);
+    } else {
+      throw std::logic_error("LaneControllerImpl: the law has no derivatives on the lanes");
+    }
+  }
+
  private:
   static std::size_t n(int v) { return static_cast<std::size_t>(v); }
   bool on_measurement_;  ///< a law on the measurement (and the reference), not on σ
-  std::size_t ni_, nm_, no_, ng_;
+  std::size_t ni_, nm_, ns_, no_, ng_;
   typename C::template Coefficients<Batch> c_;
 };
 

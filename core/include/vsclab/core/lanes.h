@@ -65,13 +65,14 @@ std::unique_ptr<const LaneBlock> make_lane_block(std::span<const B* const> lanes
 /// What a lane sample reads, as lane arrays: for a law on the sliding variable σ
 /// (num_inputs values), for a law on the measurement the measurement and the reference
 /// (num_inputs values each; the other pointers may be null); the values now of the law's
-/// schedulable parameters (null when no lane has a schedule); and the sample period, the same
-/// in every lane.
+/// schedulable parameters (null when no lane has a schedule); the law's continuous states
+/// (num_states values; null without); and the sample period, the same in every lane.
 struct LaneSampleInputs {
   const double* sigma = nullptr;
   const double* measured = nullptr;
   const double* reference = nullptr;
   const double* gains = nullptr;
+  const double* states = nullptr;
   double period_s = 0.0;
 };
 
@@ -84,12 +85,19 @@ class LaneController {
   virtual ~LaneController() = default;
   /// memory, u: lane arrays of memory_size and num_outputs values.
   virtual void sample(const LaneSampleInputs& in, double* memory, double* u) const = 0;
+  /// Whether the law's continuous states have their derivatives on the lanes (its type writes
+  /// derivatives_t); a law with states and without them has no lane sample.
+  virtual bool integrates_states() const = 0;
+  /// The derivatives dx of the law's continuous states x (lane arrays of num_states values)
+  /// with the held measurement and reference of `in`, as Controller::derivatives gives them.
+  virtual void derivatives(const LaneSampleInputs& in, const double* x, double* dx) const = 0;
 };
 
 /// What a law's sample_t<T> reads at a sample (T = double for one case, a batch for W lanes): σ
 /// (num_inputs values) for a law on the sliding variable, the values now of its schedulable
-/// parameters (null: its coefficients'), the sample period, and for a law on the measurement
-/// the measurement and the reference (num_inputs values each).
+/// parameters (null: its coefficients'), the sample period, for a law on the measurement the
+/// measurement and the reference (num_inputs values each), and the law's continuous states
+/// (num_states values). A law's derivatives_t<T> reads the held measurement and reference.
 template <class T>
 struct LawSample {
   const T* sigma;
@@ -97,6 +105,7 @@ struct LawSample {
   double period_s;
   const T* measured = nullptr;
   const T* reference = nullptr;
+  const T* x = nullptr;
 };
 
 /// The lane sample of `lanes` (W laws of type C, C::kLanes) for `arch`: defined in
