@@ -132,7 +132,7 @@ class LaneEnsemble final : public Ensemble {
   /// sample on the lanes, each lane's noise drawn by its case when its sample number changes.
   void measure_lanes(std::int64_t k, Run& r) const;
   void lane_sample(std::int64_t k, Run& r) const;
-  /// The lanes' held measurement and reference, for the laws' states (held_measurement()).
+  /// The lanes' held measurement and reference, which the laws' states' derivatives read.
   LaneSampleInputs held_inputs(const Run& r) const {
     LaneSampleInputs in;
     in.measured = r.meas.data();
