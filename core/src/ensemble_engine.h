@@ -134,10 +134,8 @@ class LaneEnsemble final : public Ensemble {
   void lane_sample(std::int64_t k, Run& r) const;
   /// The lanes' held measurement and reference, which the laws' states' derivatives read.
   LaneSampleInputs held_inputs(const Run& r) const {
-    LaneSampleInputs in;
-    in.measured = r.meas.data();
-    in.reference = s_.lane_measure ? r.ref0.data() : r.refs.data();
-    return in;
+    return {.measured = r.meas.data(),
+            .reference = s_.lane_measure ? r.ref0.data() : r.refs.data()};
   }
   /// The chain's pass of run r (its links into r's buffers).
   void make_pass(Run& r) const;
