@@ -265,17 +265,17 @@ void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, Run& r) const {
       if (r.active[l]) r.noise[l] = r.cases[l]->noise(static_cast<std::uint64_t>(j));
   }
   const bool states = s_.n_controller > 0;  // their observer reads the measurement every step
-  if (k % s_.ctrl_every != 0 && !states) return;
+  const bool due = k % s_.ctrl_every == 0;
+  if (!due && !states) return;
   // Sensor::with_noise without quantization (y + 0 for an exact sensor, whose noise is 0); for a
   // law on σ, the default σ = y_m,0 − r_0 (Simulator::Impl::sliding_variable).
   const Batch y_meas = Batch::load_aligned(r.y.data()) + Batch::load_aligned(r.noise.data());
-  if (states) y_meas.store_aligned(r.meas.data());
-  if (k % s_.ctrl_every != 0) return;
+  if (states || s_.on_measurement) y_meas.store_aligned(r.meas.data());
+  if (!due) return;
   LaneSampleInputs in;
   in.period_s = s_.period_s;
   if (states) in.states = r.x.data() + z(s_.off_controller) * W;
   if (s_.on_measurement) {
-    y_meas.store_aligned(r.meas.data());
     in.measured = r.meas.data();
     in.reference = r.ref0.data();
   } else {
@@ -296,11 +296,11 @@ void LaneEnsemble<Batch>::lane_sample(std::int64_t k, Run& r) const {
       continue;
     }
     for (std::size_t i = 0; i < ns; ++i) {
-      if (s_.on_measurement) {
+      if (!s_.on_measurement) {
+        r.sigma[i * W + l] = sig.sigma[i];
+      } else if (s_.n_controller == 0) {  // (with states, begin_step holds them every step)
         r.meas[i * W + l] = sig.y_meas[i];
         r.refs[i * W + l] = sig.ref[i];
-      } else {
-        r.sigma[i * W + l] = sig.sigma[i];
       }
     }
     for (std::size_t i = 0; i < ng; ++i) r.gains[i * W + l] = sig.gains[i];

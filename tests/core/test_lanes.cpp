@@ -120,6 +120,22 @@ TEST(coreLanes, EveryLaneGivesItsBlocksOwnBits) {
 /// The bits of a double (a NaN equals itself).
 std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
 
+/// W laws of one type, lane l's with the parameters params(l), owned, and their pointers.
+struct Laws {
+  std::vector<std::unique_ptr<const Controller>> owned;
+  std::vector<const Controller*> lanes;
+};
+template <class Params>
+Laws make_laws(const Registry<Controller>& reg, const std::string& name, std::size_t w,
+               Params params) {
+  Laws out;
+  for (std::size_t l = 0; l < w; ++l) {
+    out.owned.push_back(reg.create(name, params(l)));
+    out.lanes.push_back(out.owned.back().get());
+  }
+  return out;
+}
+
 /// The lane arrays of W laws' inputs, memory, states and outputs, for check_laws.
 struct LawLanes {
   std::size_t w, ni, nm, ns, no, ng;
@@ -177,12 +193,9 @@ int check_laws(const Registry<Controller>& reg, LaneArch arch) {
   const auto w = static_cast<std::size_t>(W);
   int with_lanes = 0;
   for (const auto& [name, e] : reg.entries()) {
-    std::vector<std::unique_ptr<const Controller>> owned;
-    std::vector<const Controller*> laws;
-    for (int l = 0; l < W; ++l) {
-      owned.push_back(reg.create(name, lane_params(e.params, l)));
-      laws.push_back(owned.back().get());
-    }
+    const Laws made = make_laws(
+        reg, name, w, [&e](std::size_t l) { return lane_params(e.params, static_cast<int>(l)); });
+    const std::vector<const Controller*>& laws = made.lanes;
     const auto lc = laws[0]->make_lanes(laws, arch);
     if (!lc) continue;
     ++with_lanes;
@@ -251,19 +264,14 @@ TEST(coreLanes, PiLanesSaturateAndHoldTheirIntegralAsTheirOwnLaws) {
   for (LaneArch arch : all) {
     SCOPED_TRACE(to_string(arch));
     const auto w = static_cast<std::size_t>(lane_width(arch));
-    std::vector<std::unique_ptr<const Controller>> owned;
-    std::vector<const Controller*> laws;
-    for (std::size_t l = 0; l < w; ++l) {
+    const Laws made = make_laws(cat.controllers, "pi", w, [](std::size_t l) {
       const double d = static_cast<double>(l);
-      owned.push_back(cat.controllers.create(
-          "pi", {{"kp", 0.3 + 0.1 * d},
-                 {"ki", 100.0 + 10.0 * d},
-                 {"u0", -40.0},
-                 {"u_min", -80.0},
-                 {"u_max", 0.0},
-                 {"anti_windup", std::string(l % 2 == 0 ? "clamping" : "none")}}));
-      laws.push_back(owned.back().get());
-    }
+      return ParamMap{
+          {"kp", 0.3 + 0.1 * d}, {"ki", 100.0 + 10.0 * d},
+          {"u0", -40.0},         {"u_min", -80.0},
+          {"u_max", 0.0},        {"anti_windup", std::string(l % 2 == 0 ? "clamping" : "none")}};
+    });
+    const std::vector<const Controller*>& laws = made.lanes;
     const auto lc = laws[0]->make_lanes(laws, arch);
     ASSERT_NE(lc, nullptr);
     std::vector<double> meas(w), ref(w, 100.0), memory(w), u(w);
@@ -311,20 +319,17 @@ TEST(coreLanes, HgoLanesClipTheirEstimatesAsTheirOwnLaws) {
   for (LaneArch arch : all) {
     SCOPED_TRACE(to_string(arch));
     const auto w = static_cast<std::size_t>(lane_width(arch));
-    std::vector<std::unique_ptr<const Controller>> owned;
-    std::vector<const Controller*> laws;
-    for (std::size_t l = 0; l < w; ++l) {
+    const Laws made = make_laws(cat.controllers, "hgo_vsc", w, [&bounds](std::size_t l) {
       const double d = static_cast<double>(l);
-      owned.push_back(cat.controllers.create(
-          "hgo_vsc", {{"order", std::int64_t{3}},
+      return ParamMap{{"order", std::int64_t{3}},
                       {"sliding_poles", std::vector<double>{-60.0, -60.0 - d}},
                       {"epsilon_s", 3e-4},
                       {"K", 2.0 + d},
                       {"u0", -40.0},
                       {"mu", l % 2 == 0 ? 0.0 : 50.0},
-                      {"estimate_bounds", bounds}}));
-      laws.push_back(owned.back().get());
-    }
+                      {"estimate_bounds", bounds}};
+    });
+    const std::vector<const Controller*>& laws = made.lanes;
     const auto lc = laws[0]->make_lanes(laws, arch);
     ASSERT_NE(lc, nullptr);
     LawLanes a(*laws[0], w);
