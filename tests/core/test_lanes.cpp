@@ -193,8 +193,9 @@ int check_laws(const Registry<Controller>& reg, LaneArch arch) {
   const auto w = static_cast<std::size_t>(W);
   int with_lanes = 0;
   for (const auto& [name, e] : reg.entries()) {
+    const std::vector<ParamSpec>& specs = e.params;  // (Clang 14 captures no structured binding)
     const Laws made = make_laws(
-        reg, name, w, [&e](std::size_t l) { return lane_params(e.params, static_cast<int>(l)); });
+        reg, name, w, [&specs](std::size_t l) { return lane_params(specs, static_cast<int>(l)); });
     const std::vector<const Controller*>& laws = made.lanes;
     const auto lc = laws[0]->make_lanes(laws, arch);
     if (!lc) continue;
