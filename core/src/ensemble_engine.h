@@ -14,8 +14,8 @@
 /// euler, midpoint and runge_kutta4) over the lane arrays with LaneAlgebra (lane_algebra.h), and
 /// the divergence check is the scalar path's (divergence.h) on batches, so each lane's
 /// trajectory is its scalar run's to the bit. A lane whose step diverges is reported by its case
-/// and no longer sampled or accounted (its arithmetic goes on, unread); the run ends when every
-/// lane has.
+/// and no longer sampled or accounted (its arithmetic goes on, unread). At the end, the lanes'
+/// spectra are transformed on the batches (lane_spectrum.h).
 
 #include <array>
 #include <atomic>
@@ -31,6 +31,7 @@
 #include "divergence.h"
 #include "ensemble_setup.h"
 #include "lane_algebra.h"
+#include "lane_spectrum.h"
 #include "metrics_accumulator_impl.h"
 #include "odeint_steppers.h"
 #include "step_loop.h"
@@ -93,10 +94,9 @@ class LaneEnsemble final : public Ensemble {
     ChainPass<Batch, LaneBlock> pass;  ///< the chain's lane blocks on these buffers
     LaneArray sigma, memory, gains;    ///< the lane sample's σ, memory and gains
     LaneArray meas, refs;  ///< a lane sample on the measurement: the measurement, the reference
-    /// The measurement on the lanes (s_.lane_measure): each lane's noise on channel 0 and the
-    /// number of that sample (-1: none drawn).
+    /// The measurement on the lanes (s_.lane_measure): each lane's noise on channel 0, sample j.
     LaneArray noise;
-    std::int64_t noise_j = -1;
+    std::int64_t noise_j = -1;  ///< -1: none drawn
     // The metrics on the lanes (s_.lane_metrics): r_0, σ_0 and the plant's metric signals of
     // each lane, the accumulator, and each lane's metrics once its run has ended.
     LaneArray ref0, sigma0, psig;
@@ -477,6 +477,7 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
   Steps steps{*this, r, cancel};
   step_loop(steps, s_.t0, s_.h, s_.steps);
   std::vector<RunResult> out;
+  if (s_.lane_metrics) r.acc->lane_spectra(r.active, s_.real);  // of the lanes that ran to t_end
   for (std::size_t l = 0; l < s_.real; ++l) {
     if (!s_.lane_metrics) {
       out.push_back(r.cases[l]->finish());

@@ -8,4 +8,29 @@
 
 namespace vsclab::detail {
 template std::unique_ptr<const Ensemble> make_lane_ensemble<VSCLAB_LANE_ARCH>(EnsembleSetup);
+
+template <>
+void lane_dominant_frequencies_of<VSCLAB_LANE_ARCH>(const double* x, std::size_t n, double dt_s,
+                                                    double min_hz, double* out) {
+  using B = LaneBatch<VSCLAB_LANE_ARCH>::type;
+  std::vector<B> v(n);
+  for (std::size_t i = 0; i < n; ++i) v[i] = B::load_unaligned(x + i * B::size);
+  std::array<bool, B::size> want;
+  want.fill(true);
+  std::array<double, B::size> f{};
+  lane_dominant_frequencies(v, dt_s, min_hz, want, f);
+  for (std::size_t l = 0; l < B::size; ++l) out[l] = f[l];
+}
+
+template <>
+void lane_half_spectrum_of<VSCLAB_LANE_ARCH>(const double* w, std::size_t m, double* re,
+                                             double* im) {
+  using B = LaneBatch<VSCLAB_LANE_ARCH>::type;
+  std::vector<B> v(m), r(m / 2 + 1), i(m / 2 + 1);
+  for (std::size_t k = 0; k < m; ++k) v[k] = B::load_unaligned(w + k * B::size);
+  const LaneHalfSpectrum<B> transform(half_spectrum_plan(m));
+  transform(v.data(), r.data(), i.data());
+  for (std::size_t k = 0; k <= m / 2; ++k)
+    r[k].store_unaligned(re + k * B::size), i[k].store_unaligned(im + k * B::size);
+}
 }  // namespace vsclab::detail

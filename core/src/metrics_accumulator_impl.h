@@ -6,6 +6,7 @@
 /// ensemble engine's per-architecture units (ensemble_engine.h).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string_view>
@@ -16,6 +17,15 @@
 #include "vsclab/core/spectrum.h"
 
 namespace vsclab {
+
+namespace detail {
+/// dominant_frequency_hz of each lane's signal (core/src/lane_spectrum.h, where the ensemble's
+/// units include it).
+template <class B>
+void lane_dominant_frequencies(const std::vector<B>& x, double dt_s, double min_hz,
+                               const std::array<bool, B::size>& want,
+                               std::array<double, B::size>& out);
+}  // namespace detail
 
 template <class T>
 double BasicSignalStats<T>::value(Statistic s, std::size_t l) const {
@@ -157,6 +167,19 @@ void BasicMetricsAccumulator<T>::store_aux(const std::vector<double>& values, st
 }
 
 template <class T>
+void BasicMetricsAccumulator<T>::lane_spectra(const std::array<bool, W>& active, std::size_t n) {
+  if constexpr (!std::is_same_v<T, double>) {
+    std::array<bool, W> want{};
+    for (std::size_t l = 0; l < W; ++l) want[l] = l < n && active[l] && !lanes_[l].finished;
+    std::array<double, W> f{};
+    detail::lane_dominant_frequencies(errors_, s_.step_s * static_cast<double>(block_),
+                                      s_.chatter_min_hz, want, f);
+    for (std::size_t l = 0; l < W; ++l)
+      if (want[l]) lanes_[l].chatter = f[l], lanes_[l].has_chatter = true;
+  }
+}
+
+template <class T>
 Metrics BasicMetricsAccumulator<T>::finish(std::size_t l) {
   close_window(l);
   Lane& ln = lanes_[l];
@@ -196,6 +219,8 @@ Metrics BasicMetricsAccumulator<T>::finish(std::size_t l) {
   const double block_s = s_.step_s * static_cast<double>(block_);
   if constexpr (std::is_same_v<T, double>) {
     m.chatter_frequency_hz = dominant_frequency_hz(errors_, block_s, s_.chatter_min_hz);
+  } else if (ln.has_chatter) {
+    m.chatter_frequency_hz = ln.chatter;
   } else {
     std::vector<double> e(errors_.size());
     for (std::size_t i = 0; i < e.size(); ++i) e[i] = get(errors_[i]);

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <unsupported/Eigen/FFT>
 
+#include "spectrum_parts.h"
+
 namespace vsclab {
 namespace {
 
@@ -18,14 +20,23 @@ constexpr double kBandFactor = 3.0;
 constexpr std::size_t kSmoothBins = 17;
 constexpr double kNoPeak = std::numeric_limits<double>::quiet_NaN();
 
+/// Eigen's kissfft with its plans in reach: the same plans and twiddles as the FFT's own back
+/// end makes for a size (both are kissfft_impl<double>), for the lanes' transform.
+struct PlanSource : Eigen::internal::kissfft_impl<double> {
+  using kissfft_impl::get_plan;
+  using kissfft_impl::real_twiddles;
+};
+
 /// One thread's transform and buffers, reused from call to call: Eigen's FFT keeps its plan
 /// (twiddles, factorisation) per size, and a study computes many spectra of one size. The Hann
 /// window is kept for the last length, whose cosines were most of the cost of a spectrum.
 struct SpectrumWorkspace {
   Eigen::FFT<double> fft;
   std::vector<double> hann, windowed;
-  std::vector<double> scratch;  ///< the magnitudes of the considered band (clear_peak)
-  std::vector<std::complex<double>> bins;
+  std::vector<double> scratch;  ///< the magnitudes of the considered band (peak_frequency_hz)
+  std::vector<std::complex<double>> bins, lane_bins;
+  PlanSource plans;
+  detail::HalfSpectrumPlan plan;  ///< the lanes' plan for the last length
 
   SpectrumWorkspace() { fft.SetFlag(Eigen::FFT<double>::HalfSpectrum); }
   const std::vector<double>& hann_of(std::size_t n) {
@@ -39,6 +50,8 @@ struct SpectrumWorkspace {
     return hann;
   }
 };
+
+thread_local SpectrumWorkspace ws;
 
 /// Whether the spectrum has an oscillation that stands clearly above its floor: the largest
 /// bin `best` of the band [k0, k_end) is not on an edge of the band (a spectrum that only falls or
@@ -64,19 +77,39 @@ bool clear_peak(std::vector<double>& band, std::size_t k0, std::size_t k_end, st
 
 }  // namespace
 
-double dominant_frequency_hz(const std::vector<double>& x, double dt, double min_hz) {
-  const std::size_t n = x.size();
-  if (n < 8) return kNoPeak;
-  double mean = 0.0;
-  for (double v : x) mean += v;
-  mean /= static_cast<double>(n);
+namespace detail {
+
+std::size_t padded_length(std::size_t n) {
   std::size_t m = 1;
   while (m < n) m <<= 1;
-  thread_local SpectrumWorkspace ws;
-  const std::vector<double>& hann = ws.hann_of(n);
-  ws.windowed.assign(m, 0.0);  // zero-padded to m
-  for (std::size_t i = 0; i < n; ++i) ws.windowed[i] = (x[i] - mean) * hann[i];
-  ws.fft.fwd(ws.bins, ws.windowed);  // bins 0 … m/2
+  return m;
+}
+
+const HalfSpectrumPlan& half_spectrum_plan(std::size_t m) {
+  if (ws.plan.m != m) {
+    const int ncfft = static_cast<int>(m / 2);
+    auto& pd = ws.plans.get_plan(ncfft, false);
+    ws.plan = {m,
+               pd.m_twiddles.data(),
+               pd.m_stageRadix.data(),
+               pd.m_stageRemainder.data(),
+               pd.m_stageRadix.size(),
+               ws.plans.real_twiddles(ncfft / 2)};
+  }
+  return ws.plan;
+}
+
+const double* hann_window(std::size_t n) { return ws.hann_of(n).data(); }
+
+std::complex<double>* bins_buffer(std::size_t count) {
+  if (ws.lane_bins.size() < count) ws.lane_bins.resize(count);
+  return ws.lane_bins.data();
+}
+
+double peak_frequency_hz(const std::complex<double>* bins, std::size_t n, double dt,
+                         double min_hz) {
+  const std::size_t m = padded_length(n);
+  if (ws.scratch.capacity() < n) ws.scratch.reserve(n);
   const double df = 1.0 / (static_cast<double>(m) * dt);
   const auto k_min = static_cast<std::size_t>(
       std::ceil(std::max(2.0 / (static_cast<double>(n) * dt), min_hz) / df));
@@ -89,7 +122,7 @@ double dominant_frequency_hz(const std::vector<double>& x, double dt, double min
   std::size_t best = 0;
   double best_mag = 0.0;
   for (std::size_t k = k0; k < m / 2; ++k) {
-    const double a = std::abs(ws.bins[k]);
+    const double a = std::abs(bins[k]);
     band.push_back(a);
     if (a > best_mag) best_mag = a, best = k;
   }
@@ -107,6 +140,22 @@ double dominant_frequency_hz(const std::vector<double>& x, double dt, double min
     if (den < 0.0) shift = std::clamp(0.5 * (l - r) / den, -0.5, 0.5);
   }
   return (static_cast<double>(best) + shift) * df;
+}
+
+}  // namespace detail
+
+double dominant_frequency_hz(const std::vector<double>& x, double dt, double min_hz) {
+  const std::size_t n = x.size();
+  if (n < 8) return kNoPeak;
+  double mean = 0.0;
+  for (double v : x) mean += v;
+  mean /= static_cast<double>(n);
+  const std::size_t m = detail::padded_length(n);
+  const std::vector<double>& hann = ws.hann_of(n);
+  ws.windowed.assign(m, 0.0);  // zero-padded to m
+  for (std::size_t i = 0; i < n; ++i) ws.windowed[i] = (x[i] - mean) * hann[i];
+  ws.fft.fwd(ws.bins, ws.windowed);  // bins 0 … m/2
+  return detail::peak_frequency_hz(ws.bins.data(), n, dt, min_hz);
 }
 
 }  // namespace vsclab

@@ -139,6 +139,11 @@ class BasicMetricsAccumulator {
   /// finished before the others (its run ended); what is added after that is not read.
   Metrics finish(std::size_t l = 0);
 
+  /// The chattering frequencies of the lanes l < n where active[l] and not yet finished, all on
+  /// the batches at once (core/src/lane_spectrum.h: the bits of each lane's own transform), for
+  /// their finish() to read: call it after the last add. For W lanes only.
+  void lane_spectra(const std::array<bool, W>& active, std::size_t n);
+
  private:
   /// What is kept per lane: its records and their pending aux values.
   struct Lane {
@@ -146,6 +151,8 @@ class BasicMetricsAccumulator {
     std::vector<std::vector<double>> window_aux;  ///< the profile windows' aux storage
     bool in_exceed = false, pending_max = false, pending_exceed = false, pending_window = false;
     bool finished = false;
+    bool has_chatter = false;  ///< chatter holds the lane's chattering frequency (lane_spectra)
+    double chatter = 0.0;
   };
 
   /// Reaching: the last time |e| came inside the band, counted from reach_from_s.

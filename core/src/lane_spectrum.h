@@ -1,0 +1,179 @@
+#pragma once
+/// \file lane_spectrum.h
+/// (internal) dominant_frequency_hz (spectrum.h) of W signals at once, one per lane of a SIMD
+/// batch: each lane gets the bits of dominant_frequency_hz on its own signal. Instantiated in
+/// the per-architecture units (lanes_instances.inc), for the ensemble's metrics at the end of a
+/// run (BasicMetricsAccumulator::lane_spectra), where each lane's spectrum used to be a
+/// transform of its own.
+///
+/// The mean, the window and the transform run on the batches; the transform is Eigen's kissfft
+/// (unsupported/Eigen/src/FFT/ei_kissfft_impl.h, the back end of dominant_frequency_hz's FFT)
+/// operation for operation, with its own plan and twiddles (half_spectrum_plan):
+///   - the real input of m points as a complex transform of m/2 points (`work`, the recursive
+///     decimation in time with the radix-4 and radix-2 butterflies `bfly4` and `bfly2`: the
+///     only radices of a power of two), then the recombination into the bins 0 … m/2 (`fwd`);
+///   - every complex product as the compiler writes std::complex<double>'s (C99 Annex G):
+///     (a·c − b·d, a·d + b·c), each product and sum rounded on its own (the units are compiled
+///     without FMA contraction, the baseline unit has no FMA), and Annex G's recomputation only
+///     when both parts are NaN, which finite inputs far from overflow never give. So a lane whose
+///     signal is not finite, or has a value above 1e250, takes dominant_frequency_hz itself.
+/// The peak search over each lane's bins is the scalar one (peak_frequency_hz).
+
+#include <array>
+#include <cmath>
+#include <complex>
+#include <cstddef>
+#include <vector>
+
+#include "spectrum_parts.h"
+#include "vsclab/core/lane_batch.h"
+#include "vsclab/core/spectrum.h"
+
+namespace vsclab::detail {
+
+template <class T>
+class LaneHalfSpectrum {
+ public:
+  explicit LaneHalfSpectrum(const HalfSpectrumPlan& p) : p_(p), ncfft_(p.m / 2) {}
+
+  /// The bins 0 … m/2 of the real signals w (m batches) into re and im (m/2 + 1 batches each).
+  void operator()(const T* w, T* re, T* im) const {
+    work(0, re, im, w, 0, 1);
+    const std::size_t n2 = ncfft_ / 2;
+    const std::complex<double>* rtw = p_.real_twiddles;
+    const T dc = re[0] + im[0], nyquist = re[0] - im[0];
+    for (std::size_t k = 1; k <= n2; ++k) {
+      const T pr = re[k], pi = im[k];                     // fpk
+      const T nr = re[ncfft_ - k], ni = -im[ncfft_ - k];  // fpnk = conj(dst[ncfft − k])
+      const T f1r = pr + nr, f1i = pi + ni, f2r = pr - nr, f2i = pi - ni;
+      T tr, ti;
+      mul(f2r, f2i, rtw[k - 1], tr, ti);
+      re[k] = (f1r + tr) * 0.5;
+      im[k] = (f1i + ti) * 0.5;
+      re[ncfft_ - k] = (f1r - tr) * 0.5;
+      im[ncfft_ - k] = -(f1i - ti) * 0.5;
+    }
+    re[0] = dc, im[0] = T(0.0);
+    re[ncfft_] = nyquist, im[ncfft_] = T(0.0);
+  }
+
+ private:
+  /// (ar + i ai)(b): std::complex<double>'s product, each operation rounded.
+  static void mul(const T& ar, const T& ai, const std::complex<double>& b, T& rr, T& ri) {
+    const double br = b.real(), bi = b.imag();
+    rr = ar * br - ai * bi;
+    ri = ar * bi + ai * br;
+  }
+
+  /// kiss_cpx_fft::work: the transform of the complex values xin = (w[2j], w[2j + 1]),
+  /// j = in, in + fstride, … into out[0 … p·m) at stage `stage`.
+  void work(std::size_t stage, T* ore, T* oim, const T* w, std::size_t in,
+            std::size_t fstride) const {
+    const auto p = static_cast<std::size_t>(p_.radix[stage]);
+    const auto m = static_cast<std::size_t>(p_.remainder[stage]);
+    if (m > 1) {
+      for (std::size_t q = 0; q < p; ++q, in += fstride)
+        work(stage + 1, ore + q * m, oim + q * m, w, in, fstride * p);
+    } else {
+      for (std::size_t q = 0; q < p; ++q, in += fstride) ore[q] = w[2 * in], oim[q] = w[2 * in + 1];
+    }
+    if (p == 2)
+      bfly2(ore, oim, fstride, m);
+    else
+      bfly4(ore, oim, fstride, m);
+  }
+
+  void bfly2(T* re, T* im, std::size_t fstride, std::size_t m) const {
+    for (std::size_t k = 0; k < m; ++k) {
+      T tr, ti;
+      mul(re[m + k], im[m + k], p_.twiddles[k * fstride], tr, ti);
+      re[m + k] = re[k] - tr, im[m + k] = im[k] - ti;
+      re[k] = re[k] + tr, im[k] = im[k] + ti;
+    }
+  }
+
+  void bfly4(T* re, T* im, std::size_t fstride, std::size_t m) const {
+    const std::complex<double>* tw = p_.twiddles;
+    for (std::size_t k = 0; k < m; ++k) {
+      T s0r, s0i, s1r, s1i, s2r, s2i;
+      mul(re[k + m], im[k + m], tw[k * fstride], s0r, s0i);
+      mul(re[k + 2 * m], im[k + 2 * m], tw[k * fstride * 2], s1r, s1i);
+      mul(re[k + 3 * m], im[k + 3 * m], tw[k * fstride * 3], s2r, s2i);
+      const T s5r = re[k] - s1r, s5i = im[k] - s1i;
+      re[k] = re[k] + s1r, im[k] = im[k] + s1i;
+      const T s3r = s0r + s2r, s3i = s0i + s2i;
+      // scratch[4] = s0 − s2, then (imag · 1, −real · 1): the forward transform's factor −i.
+      const T s4r = (s0i - s2i) * 1.0, s4i = -(s0r - s2r) * 1.0;
+      re[k + 2 * m] = re[k] - s3r, im[k + 2 * m] = im[k] - s3i;
+      re[k] = re[k] + s3r, im[k] = im[k] + s3i;
+      re[k + m] = s5r + s4r, im[k + m] = s5i + s4i;
+      re[k + 3 * m] = s5r - s4r, im[k + 3 * m] = s5i - s4i;
+    }
+  }
+
+  const HalfSpectrumPlan& p_;
+  std::size_t ncfft_;
+};
+
+/// dominant_frequency_hz(x_l, dt_s, min_hz) of the signals x_l held in the lanes of `x`
+/// (n batches), into out[l], for the lanes l where `want[l]`.
+template <class B>
+void lane_dominant_frequencies(const std::vector<B>& x, double dt_s, double min_hz,
+                               const std::array<bool, B::size>& want,
+                               std::array<double, B::size>& out) {
+  constexpr std::size_t W = B::size;
+  using Lanes = std::array<double, W>;
+  const std::size_t n = x.size();
+  // Lanes that take the scalar function: fewer than 8 samples, a value that is not finite or
+  // one above 1e250 (NaN is looked for on its own: the maximum skips it); all of them if the
+  // plan had another radix than 4 and 2 (a power of two's are those).
+  std::array<bool, W> scalar{};
+  const std::size_t m = padded_length(n), nb = m / 2 + 1;
+  const HalfSpectrumPlan* plan = n < 8 ? nullptr : &half_spectrum_plan(m);
+  bool radix_ok = plan != nullptr;
+  for (std::size_t s = 0; plan && s < plan->stages; ++s)
+    radix_ok = radix_ok && (plan->radix[s] == 2 || plan->radix[s] == 4);
+  if (!radix_ok) {
+    scalar.fill(true);
+  } else {
+    B big(0.0);
+    auto nan = xsimd::batch_bool<double, typename B::arch_type>(false);
+    for (const B& v : x) big = lane::max(big, xsimd::abs(v)), nan = nan | (v != v);
+    alignas(B::arch_type::alignment()) Lanes b, f;
+    big.store_aligned(b.data());
+    xsimd::select(nan, B(1.0), B(0.0)).store_aligned(f.data());
+    for (std::size_t l = 0; l < W; ++l) scalar[l] = !(b[l] <= 1e250) || f[l] != 0.0;
+  }
+  std::array<std::size_t, W> lanes{};  // the lanes transformed on the batches: lanes[0 … nl)
+  std::size_t nl = 0;
+  for (std::size_t l = 0; l < W; ++l) {
+    if (!want[l] || !scalar[l]) continue;
+    std::vector<double> v(n);
+    alignas(B::arch_type::alignment()) Lanes a;
+    for (std::size_t i = 0; i < n; ++i) x[i].store_aligned(a.data()), v[i] = a[l];
+    out[l] = dominant_frequency_hz(v, dt_s, min_hz);
+  }
+  for (std::size_t l = 0; l < W; ++l)
+    if (want[l] && !scalar[l]) lanes[nl++] = l;
+  if (nl == 0) return;
+  B mean(0.0);
+  for (const B& v : x) mean = mean + v;
+  mean = mean / static_cast<double>(n);
+  const double* hann = hann_window(n);
+  std::vector<B> w(m, B(0.0)), re(nb), im(nb);
+  for (std::size_t i = 0; i < n; ++i) w[i] = (x[i] - mean) * hann[i];
+  const LaneHalfSpectrum<B> transform(*plan);
+  transform(w.data(), re.data(), im.data());
+  // Each transformed lane's bins, side by side: lane j's at bins + j nb.
+  std::complex<double>* bins = bins_buffer(nl * nb);
+  alignas(B::arch_type::alignment()) Lanes a, b;
+  for (std::size_t k = 0; k < nb; ++k) {
+    re[k].store_aligned(a.data());
+    im[k].store_aligned(b.data());
+    for (std::size_t j = 0; j < nl; ++j) bins[j * nb + k] = {a[lanes[j]], b[lanes[j]]};
+  }
+  for (std::size_t j = 0; j < nl; ++j)
+    out[lanes[j]] = peak_frequency_hz(bins + j * nb, n, dt_s, min_hz);
+}
+
+}  // namespace vsclab::detail
