@@ -36,8 +36,10 @@ class LaneHalfSpectrum {
  public:
   explicit LaneHalfSpectrum(const HalfSpectrumPlan& p) : p_(p), ncfft_(p.m / 2) {}
 
-  /// The bins 0 … m/2 of the real signals w (m batches) into re and im (m/2 + 1 batches each).
-  void operator()(const T* w, T* re, T* im) const {
+  /// The bins 0 … m/2 of the real signals w(0), …, w(m − 1) (batches) into re and im (m/2 + 1
+  /// batches each). w(i) is read once for each i.
+  template <class Input>
+  void operator()(const Input& w, T* re, T* im) const {
     work(0, re, im, w, 0, 1);
     const std::size_t n2 = ncfft_ / 2;
     const std::complex<double>* rtw = p_.real_twiddles;
@@ -65,9 +67,10 @@ class LaneHalfSpectrum {
     ri = ar * bi + ai * br;
   }
 
-  /// kiss_cpx_fft::work: the transform of the complex values xin = (w[2j], w[2j + 1]),
+  /// kiss_cpx_fft::work: the transform of the complex values xin = (w(2j), w(2j + 1)),
   /// j = in, in + fstride, … into out[0 … p·m) at stage `stage`.
-  void work(std::size_t stage, T* ore, T* oim, const T* w, std::size_t in,
+  template <class Input>
+  void work(std::size_t stage, T* ore, T* oim, const Input& w, std::size_t in,
             std::size_t fstride) const {
     const auto p = static_cast<std::size_t>(p_.radix[stage]);
     const auto m = static_cast<std::size_t>(p_.remainder[stage]);
@@ -75,7 +78,7 @@ class LaneHalfSpectrum {
       for (std::size_t q = 0; q < p; ++q, in += fstride)
         work(stage + 1, ore + q * m, oim + q * m, w, in, fstride * p);
     } else {
-      for (std::size_t q = 0; q < p; ++q, in += fstride) ore[q] = w[2 * in], oim[q] = w[2 * in + 1];
+      for (std::size_t q = 0; q < p; ++q, in += fstride) ore[q] = w(2 * in), oim[q] = w(2 * in + 1);
     }
     if (p == 2)
       bfly2(ore, oim, fstride, m);
@@ -160,10 +163,14 @@ void lane_dominant_frequencies(const std::vector<B>& x, double dt_s, double min_
   for (const B& v : x) mean = mean + v;
   mean = mean / static_cast<double>(n);
   const double* hann = hann_window(n);
-  std::vector<B> w(m, B(0.0)), re(nb), im(nb);
-  for (std::size_t i = 0; i < n; ++i) w[i] = (x[i] - mean) * hann[i];
+  // The transform's output, kept by the thread from run to run (fresh pages at every run cost
+  // more than the transform saves); its input, the windowed and zero-padded signals, computed
+  // where the transform reads them.
+  thread_local std::vector<B> re, im;
+  if (re.size() < nb) re.resize(nb), im.resize(nb);
+  const auto windowed = [&](std::size_t i) { return i < n ? (x[i] - mean) * hann[i] : B(0.0); };
   const LaneHalfSpectrum<B> transform(*plan);
-  transform(w.data(), re.data(), im.data());
+  transform(windowed, re.data(), im.data());
   // Each transformed lane's bins, side by side: lane j's at bins + j nb.
   std::complex<double>* bins = bins_buffer(nl * nb);
   alignas(B::arch_type::alignment()) Lanes a, b;

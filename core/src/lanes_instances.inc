@@ -29,7 +29,7 @@ void lane_half_spectrum_of<VSCLAB_LANE_ARCH>(const double* w, std::size_t m, dou
   std::vector<B> v(m), r(m / 2 + 1), i(m / 2 + 1);
   for (std::size_t k = 0; k < m; ++k) v[k] = B::load_unaligned(w + k * B::size);
   const LaneHalfSpectrum<B> transform(half_spectrum_plan(m));
-  transform(v.data(), r.data(), i.data());
+  transform([&v](std::size_t k) { return v[k]; }, r.data(), i.data());
   for (std::size_t k = 0; k <= m / 2; ++k)
     r[k].store_unaligned(re + k * B::size), i[k].store_unaligned(im + k * B::size);
 }
