@@ -81,8 +81,7 @@ class LaneEnsemble final : public Ensemble {
   using LaneState = LaneArray;
   using Algebra = LaneAlgebra<Batch>;
 
-  /// One run's lane arrays, cases and steppers (odeint's: each sizes its stages at its first
-  /// step, so only the run's stepper holds any).
+  /// One run's lane arrays, cases and steppers (each odeint stepper sizes its stages when used).
   struct Run {
     std::vector<std::unique_ptr<LaneCase>> cases;
     std::array<bool, W> active{};
@@ -204,13 +203,14 @@ void LaneEnsemble<Batch>::step(double t, double h, Run& r) const {
 
 template <class Batch>
 void LaneEnsemble<Batch>::check_divergence(double t, std::int64_t k, Run& r) const {
-  // As the scalar stepper: the sum of magnitudes within the limit clears a lane; otherwise the
-  // states are compared one by one, and the case reports the first bad one.
+  // As the scalar stepper: the sum of magnitudes within the limit clears a lane (usually all at
+  // once); otherwise the states are compared one by one, and the case reports the first bad one.
   const std::size_t n = z(s_.n_states);
-  const Batch sum =
-      magnitude_sum<Batch>(n, [&r](std::size_t i) { return Batch::load_unaligned(&r.x[i * W]); });
+  const auto load = [&r](std::size_t i) { return Batch::load_unaligned(&r.x[i * W]); };
+  const auto clear = magnitude_sum<Batch>(n, load) <= lanes_of(s_.limit);
+  if (xsimd::all(clear)) return;
   alignas(64) std::array<double, W> within{};
-  xsimd::select(sum <= lanes_of(s_.limit), Batch(1.0), Batch(0.0)).store_unaligned(within.data());
+  xsimd::select(clear, Batch(1.0), Batch(0.0)).store_unaligned(within.data());
   for (std::size_t l = 0; l < W; ++l) {
     if (!r.active[l] || within[l] != 0.0) continue;
     if (!any_beyond(r.x.data() + l, n, W, s_.limit[l])) continue;
