@@ -3,6 +3,8 @@
 //   piece/plant_derivative/<plant>        one derivatives() call of every registered plant
 //   (defaults) piece/controller_sample/<controller>  one sample() of every registered controller
 //   (defaults) piece/spectrum/test2                  the chatter spectrum at the end of a test2 run
+//   piece/spectrum_lanes/test2/<arch>     W such spectra one by one and on the batches at once
+//                                         (core/src/lane_spectrum.h), alternating: ratio
 //   piece/cos/<std|avx2|avx512>           cos of 4096 values spread as a tuning's lanes' ω s (0
 //                                         to 60 rad): std::cos each, or the lanes' cos on the
 //                                         batch (core/src/lane_cos.h); time_per_value
@@ -23,12 +25,15 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "alloc_counter.h"
 #include "cases.h"
 #include "libm_sincos_table.h"
 #include "loops.h"
+#include "spectrum_parts.h"
 #include "vsclab/core/csv_writer.h"
 #include "vsclab/core/spectrum.h"
 #include "vsclab/studies/builtin.h"
@@ -129,26 +134,80 @@ void controller_sample(benchmark::State& state, std::string name) {
   set_alloc_counter(state, allocation_count() - a);
 }
 
-/// The chatter metric's spectrum at the end of a run (MetricsAccumulator::finish): test2's
-/// error over its evaluation window, block-averaged as the simulator does, then
-/// dominant_frequency_hz. A fixed cost per run, included in every run's time_per_step.
-void spectrum(benchmark::State& state) {
+/// Test2's error over its evaluation window, block-averaged as the simulator does (a 480 Hz
+/// chatter on a slow wave, phase-shifted by `phase`), and the block's duration.
+std::pair<std::vector<double>, double> test2_error(double phase = 0.0) {
   const RunSettings& s = paper_run("test2").settings;
   const double window_steps = (s.t_end_s - s.t_eval_start_s) / s.step_s + 1.0;
   const auto block =
       static_cast<std::int64_t>(std::ceil(window_steps / static_cast<double>(1 << 16)));
   std::vector<double> e(static_cast<std::size_t>(window_steps / static_cast<double>(block)));
-  for (std::size_t k = 0; k < e.size(); ++k)  // a 480 Hz chatter on a slow wave, as in Test 2
+  for (std::size_t k = 0; k < e.size(); ++k)
     e[k] = 0.3 * std::sin(2.0 * std::numbers::pi * 480.0 * s.step_s *
-                          static_cast<double>(block * static_cast<std::int64_t>(k))) +
+                              static_cast<double>(block * static_cast<std::int64_t>(k)) +
+                          phase) +
            std::sin(0.7 * s.step_s * static_cast<double>(k));
-  for (auto _ : state)
-    benchmark::DoNotOptimize(
-        dominant_frequency_hz(e, s.step_s * static_cast<double>(block), s.chatter_min_hz));
+  return {e, s.step_s * static_cast<double>(block)};
+}
+
+/// The chatter metric's spectrum at the end of a run (MetricsAccumulator::finish): test2's
+/// error, then dominant_frequency_hz. A fixed cost per run, included in every run's
+/// time_per_step.
+void spectrum(benchmark::State& state) {
+  const RunSettings& s = paper_run("test2").settings;
+  const auto [e, dt] = test2_error();
+  for (auto _ : state) benchmark::DoNotOptimize(dominant_frequency_hz(e, dt, s.chatter_min_hz));
   state.counters["samples"] = static_cast<double>(e.size());
   state.counters["per_step_of_test2"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * (s.t_end_s - s.t0_s) / s.step_s,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+/// The ensemble's spectra (core/src/lane_spectrum.h): W signals like test2's error (each its
+/// own phase) through dominant_frequency_hz one by one, then on the batches of `arch` at once,
+/// alternating in every iteration (manual time: the batches'). ratio = lanes / one by one.
+void spectrum_lanes(benchmark::State& state, LaneArch arch) {
+  using Clock = std::chrono::steady_clock;
+  const std::size_t w = static_cast<std::size_t>(lane_width(arch));
+  if (lane_width(best_lane_arch()) < lane_width(arch)) {
+    state.SkipWithError("this CPU or build has no such lane path");
+    return;
+  }
+  const double min_hz = paper_run("test2").settings.chatter_min_hz;
+  std::vector<std::vector<double>> e;
+  double dt = 0.0;
+  for (std::size_t l = 0; l < w; ++l) {
+    auto [signal, block_s] = test2_error(0.1 * static_cast<double>(l));
+    e.push_back(std::move(signal));
+    dt = block_s;
+  }
+  std::vector<double> x(e[0].size() * w), f(w);
+  for (std::size_t i = 0; i < e[0].size(); ++i)
+    for (std::size_t l = 0; l < w; ++l) x[i * w + l] = e[l][i];
+  double t_one = 0.0, t_lanes = 0.0;
+  for (auto _ : state) {
+    const auto a = Clock::now();
+    for (std::size_t l = 0; l < w; ++l) f[l] = dominant_frequency_hz(e[l], dt, min_hz);
+    benchmark::DoNotOptimize(f.data());
+    const auto b = Clock::now();
+#if VSCLAB_HAVE_LANES
+    if (arch == LaneArch::Avx2)
+      detail::lane_dominant_frequencies_of<LaneArch::Avx2>(x.data(), e[0].size(), dt, min_hz,
+                                                           f.data());
+    else
+      detail::lane_dominant_frequencies_of<LaneArch::Avx512>(x.data(), e[0].size(), dt, min_hz,
+                                                             f.data());
+#endif
+    benchmark::DoNotOptimize(f.data());
+    const auto c = Clock::now();
+    t_one += std::chrono::duration<double>(b - a).count();
+    t_lanes += std::chrono::duration<double>(c - b).count();
+    state.SetIterationTime(std::chrono::duration<double>(c - b).count());
+  }
+  const double n = static_cast<double>(state.iterations()) * static_cast<double>(w);
+  state.counters["one_by_one_per_signal"] = t_one / n;
+  state.counters["lanes_per_signal"] = t_lanes / n;
+  state.counters["ratio"] = t_lanes / t_one;
 }
 
 /// Keeps every row in memory.
@@ -270,6 +329,11 @@ void register_piece_cases() {
     benchmark::RegisterBenchmark(("piece/controller_sample/" + name).c_str(), controller_sample,
                                  name);
   benchmark::RegisterBenchmark("piece/spectrum/test2", spectrum)->Unit(benchmark::kMillisecond);
+  for (const LaneArch a : {LaneArch::Avx2, LaneArch::Avx512})
+    benchmark::RegisterBenchmark(
+        (std::string("piece/spectrum_lanes/test2/") + to_string(a)).c_str(), spectrum_lanes, a)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
   for (const LaneArch a : {LaneArch::Scalar, LaneArch::Avx2, LaneArch::Avx512})
     benchmark::RegisterBenchmark(
         fmt::format("piece/cos/{}", a == LaneArch::Scalar ? "std" : to_string(a)).c_str(),
