@@ -17,12 +17,17 @@
 ///     without FMA contraction, the baseline unit has no FMA), and Annex G's recomputation only
 ///     when both parts are NaN, which finite inputs far from overflow never give. So a lane whose
 ///     signal is not finite, or has a value above 1e250, takes dominant_frequency_hz itself.
-/// The peak search over each lane's bins is the scalar one (peak_frequency_hz).
+/// The peak search runs on the batches too (lane_peaks: the magnitudes with glibc's hypot
+/// written out, the first largest bin, the smoothed maximum), but for each lane's median and
+/// interpolation (peak_of_band, shared with the scalar path).
 
 #include <array>
+#include <bit>
 #include <cmath>
 #include <complex>
 #include <cstddef>
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "spectrum_parts.h"
@@ -118,6 +123,130 @@ class LaneHalfSpectrum {
   std::size_t ncfft_;
 };
 
+/// glibc's hypot on the batches, on its common path: |z| = hypot(re, im) as std::abs of a
+/// std::complex<double> computes it (glibc 2.36, sysdeps/ieee754/dbl-64/e_hypot.c, in the
+/// variant without FMA that Debian 12's libm.so.6 holds), operation for operation as its
+/// disassembly shows: ax ≥ ay the magnitudes; ax + ay when ay ≤ 2^-54 ax; otherwise
+/// h = √(ax² + ay²) corrected by (t1 + t2)/(2h), with t1, t2 of its two cases. `other` marks
+/// the lanes off that path (ax above 2^511, ay below 2^-459, not finite), which take std::abs.
+template <class B>
+B hypot_common_path(const B& re, const B& im, typename B::batch_bool_type& other) {
+  const B x = xsimd::abs(re), y = xsimd::abs(im);
+  const auto swap = y > x;
+  const B ax = xsimd::select(swap, y, x), ay = xsimd::select(swap, x, y);
+  other = (!(ax <= B(0x1.fffffffffffffp+1023))) | (ax > B(0x1p+511)) | (B(0x1p-459) > ay);
+  const auto sum = B(0x1p-54) * ax >= ay;
+  const B h = xsimd::sqrt(ax * ax + ay * ay), two_ay = ay + ay;
+  const auto near_ay = !(two_ay < h);  // h ≤ 2 ay
+  const B da = h - ay, gap = ax - ay;
+  const B ta = ((da + da) - ax) * ax + (da - (gap + gap)) * da;
+  const B dx = h - ax;
+  const B tb = (dx + dx) * (ax - two_ay) + ((B(4.0) * dx - ay) * ay + dx * dx);
+  const B r = h - xsimd::select(near_ay, ta, tb) / (h + h);
+  return xsimd::select(sum, ax + ay, r);
+}
+
+/// Whether hypot_common_path gives std::abs's bits here (another libm may compute otherwise):
+/// checked once, on a fixed sample of every path and of both sides of its bounds.
+template <class B>
+bool verified_hypot() {
+  static const bool ok = [] {
+    constexpr std::size_t W = B::size;
+    std::uint64_t state = 0x2545f4914f6cdd1dULL;
+    auto next = [&state] {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      return state >> 11;
+    };
+    alignas(B::arch_type::alignment()) std::array<double, W> xs, ys, rs;
+    for (int i = 0; i < 40000; ++i) {
+      for (std::size_t l = 0; l < W; ++l) {
+        const double u = static_cast<double>(next()) * 0x1p-53;
+        const double x = std::ldexp(1.0 + u, static_cast<int>(next() % 1040) - 520);
+        const double ratios[] = {std::ldexp(u, -static_cast<int>(next() % 70)),
+                                 1.0 / std::sqrt(3.0), 1.0, 0.5 + u * 1e-9};
+        const double y = x * ratios[next() % 4] * (1.0 + (u - 0.5) * 1e-12);
+        xs[l] = (next() & 1) ? -x : x;
+        ys[l] = (next() & 1) ? -y : y;
+        if (next() & 1) std::swap(xs[l], ys[l]);
+      }
+      typename B::batch_bool_type other;
+      hypot_common_path(B::load_aligned(xs.data()), B::load_aligned(ys.data()), other)
+          .store_aligned(rs.data());
+      alignas(B::arch_type::alignment()) std::array<double, W> o;
+      xsimd::select(other, B(1.0), B(0.0)).store_aligned(o.data());
+      for (std::size_t l = 0; l < W; ++l) {
+        const double want = std::abs(std::complex<double>(xs[l], ys[l]));
+        if (o[l] == 0.0 &&
+            std::bit_cast<std::uint64_t>(rs[l]) != std::bit_cast<std::uint64_t>(want))
+          return false;
+      }
+    }
+    return true;
+  }();
+  return ok;
+}
+
+/// std::abs(std::complex<double>(re, im)) on each lane, to the bit: hypot_common_path where
+/// `exact` (verified_hypot), std::abs itself on the other lanes.
+template <class B>
+B lane_abs(const B& re, const B& im, bool exact) {
+  typename B::batch_bool_type other(true);
+  const B mag = exact ? hypot_common_path(re, im, other) : B(0.0);
+  if (!xsimd::any(other)) return mag;
+  alignas(B::arch_type::alignment()) std::array<double, B::size> a, b, c, o;
+  mag.store_aligned(c.data());
+  re.store_aligned(a.data()), im.store_aligned(b.data());
+  xsimd::select(other, B(1.0), B(0.0)).store_aligned(o.data());
+  for (std::size_t l = 0; l < B::size; ++l)
+    if (o[l] != 0.0) c[l] = std::abs(std::complex<double>(a[l], b[l]));
+  return B::load_aligned(c.data());
+}
+
+/// The peak search of dominant_frequency_hz for the lanes lanes[0 … nl) from their bins (re,
+/// im: m/2 + 1 batches, m = padded_length(n)): the magnitudes, the first largest bin and the
+/// smoothed maximum on the batches, in the scalar order of each lane; then, lane by lane, the
+/// band's median and the interpolation (peak_of_band).
+template <class B>
+void lane_peaks(const B* re, const B* im, std::size_t n, double dt_s, double min_hz,
+                const std::array<std::size_t, B::size>& lanes, std::size_t nl,
+                std::array<double, B::size>& out) {
+  constexpr std::size_t W = B::size;
+  using Lanes = std::array<double, W>;
+  const BandStart bs = band_start(n, dt_s, min_hz);
+  thread_local std::vector<B> mags;  // kept from run to run, as the transform's output
+  if (mags.size() < bs.size) mags.resize(bs.size);
+  const bool exact = verified_hypot<B>();
+  B best(0.0), best_mag(0.0);
+  alignas(B::arch_type::alignment()) Lanes a, b, c;
+  for (std::size_t k = bs.k0; k < bs.m / 2; ++k) {
+    const B mag = lane_abs(re[k], im[k], exact);
+    mags[k - bs.k0] = mag;
+    const auto larger = mag > best_mag;
+    best_mag = xsimd::select(larger, mag, best_mag);
+    best = xsimd::select(larger, B(static_cast<double>(k)), best);
+  }
+  // smoothed_maximum on the batches.
+  const std::size_t w = std::min(kSmoothBins, bs.size);
+  B sum(0.0), best_avg(0.0);
+  for (std::size_t i = 0; i < bs.size; ++i) {
+    sum = sum + mags[i];
+    if (i >= w) sum = sum - mags[i - w];
+    if (i + 1 >= w) best_avg = lane::max(best_avg, sum / static_cast<double>(w));
+  }
+  // Each lane's band, side by side (lane j's at band + j size), for its median.
+  double* band = band_buffer(nl * bs.size);
+  for (std::size_t i = 0; i < bs.size; ++i) {
+    mags[i].store_aligned(a.data());
+    for (std::size_t j = 0; j < nl; ++j) band[j * bs.size + i] = a[lanes[j]];
+  }
+  best.store_aligned(a.data()), best_mag.store_aligned(b.data()), best_avg.store_aligned(c.data());
+  for (std::size_t j = 0; j < nl; ++j) {
+    const std::size_t l = lanes[j];
+    out[l] = peak_of_band(band + j * bs.size, n, dt_s, min_hz, static_cast<std::size_t>(a[l]), b[l],
+                          c[l]);
+  }
+}
+
 /// dominant_frequency_hz(x_l, dt_s, min_hz) of the signals x_l held in the lanes of `x`
 /// (n batches), into out[l], for the lanes l where `want[l]`.
 template <class B>
@@ -171,16 +300,7 @@ void lane_dominant_frequencies(const std::vector<B>& x, double dt_s, double min_
   const auto windowed = [&](std::size_t i) { return i < n ? (x[i] - mean) * hann[i] : B(0.0); };
   const LaneHalfSpectrum<B> transform(*plan);
   transform(windowed, re.data(), im.data());
-  // Each transformed lane's bins, side by side: lane j's at bins + j nb.
-  std::complex<double>* bins = bins_buffer(nl * nb);
-  alignas(B::arch_type::alignment()) Lanes a, b;
-  for (std::size_t k = 0; k < nb; ++k) {
-    re[k].store_aligned(a.data());
-    im[k].store_aligned(b.data());
-    for (std::size_t j = 0; j < nl; ++j) bins[j * nb + k] = {a[lanes[j]], b[lanes[j]]};
-  }
-  for (std::size_t j = 0; j < nl; ++j)
-    out[lanes[j]] = peak_frequency_hz(bins + j * nb, n, dt_s, min_hz);
+  lane_peaks(re.data(), im.data(), n, dt_s, min_hz, lanes, nl, out);
 }
 
 }  // namespace vsclab::detail

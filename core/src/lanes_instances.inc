@@ -23,6 +23,15 @@ void lane_dominant_frequencies_of<VSCLAB_LANE_ARCH>(const double* x, std::size_t
 }
 
 template <>
+bool lane_abs_of<VSCLAB_LANE_ARCH>(const double* re, const double* im, std::size_t n, double* out) {
+  using B = LaneBatch<VSCLAB_LANE_ARCH>::type;
+  const bool exact = verified_hypot<B>();
+  for (std::size_t i = 0; i + B::size <= n; i += B::size)
+    lane_abs(B::load_unaligned(re + i), B::load_unaligned(im + i), exact).store_unaligned(out + i);
+  return exact;
+}
+
+template <>
 void lane_half_spectrum_of<VSCLAB_LANE_ARCH>(const double* w, std::size_t m, double* re,
                                              double* im) {
   using B = LaneBatch<VSCLAB_LANE_ARCH>::type;

@@ -17,7 +17,6 @@ namespace {
 /// over kSmoothBins bins reaches kBandFactor times it (about 10 dB: a broad hump).
 constexpr double kLineFactor = 5.0;
 constexpr double kBandFactor = 3.0;
-constexpr std::size_t kSmoothBins = 17;
 constexpr double kNoPeak = std::numeric_limits<double>::quiet_NaN();
 
 /// Eigen's kissfft with its plans in reach: the same plans and twiddles as the FFT's own back
@@ -34,7 +33,8 @@ struct SpectrumWorkspace {
   Eigen::FFT<double> fft;
   std::vector<double> hann, windowed;
   std::vector<double> scratch;  ///< the magnitudes of the considered band (peak_frequency_hz)
-  std::vector<std::complex<double>> bins, lane_bins;
+  std::vector<std::complex<double>> bins;
+  std::vector<double> lane_band;  ///< the lanes' bands (band_buffer)
   PlanSource plans;
   detail::HalfSpectrumPlan plan;  ///< the lanes' plan for the last length
 
@@ -57,21 +57,15 @@ thread_local SpectrumWorkspace ws;
 /// bin `best` of the band [k0, k_end) is not on an edge of the band (a spectrum that only falls or
 /// rises with frequency, such as a transient's, has its maximum there), and it is a line
 /// kLineFactor times the band's median, or the magnitude averaged over kSmoothBins neighbouring
-/// bins reaches kBandFactor times the median somewhere: a broad chattering hump counts (a sampled
-/// relay's switching is not one line), white noise does not.
+/// bins reaches kBandFactor times the median somewhere (`best_avg`, smoothed_maximum): a broad
+/// chattering hump counts (a sampled relay's switching is not one line), white noise does not.
 /// `band` holds the magnitudes of bins [k0, k_end) and is reordered.
-bool clear_peak(std::vector<double>& band, std::size_t k0, std::size_t k_end, std::size_t best,
-                double best_mag) {
+bool clear_peak(double* band, std::size_t k0, std::size_t k_end, std::size_t best, double best_mag,
+                double best_avg) {
   if (best == k0 || best + 1 >= k_end) return false;
-  const std::size_t w = std::min(kSmoothBins, band.size());
-  double sum = 0.0, best_avg = 0.0;
-  for (std::size_t i = 0; i < band.size(); ++i) {
-    sum += band[i];
-    if (i >= w) sum -= band[i - w];
-    if (i + 1 >= w) best_avg = std::max(best_avg, sum / static_cast<double>(w));
-  }
-  std::nth_element(band.begin(), band.begin() + band.size() / 2, band.end());
-  const double median = band[band.size() / 2];
+  const std::size_t size = k_end - k0;
+  std::nth_element(band, band + size / 2, band + size);
+  const double median = band[size / 2];
   return best_mag >= kLineFactor * median || best_avg >= kBandFactor * median;
 }
 
@@ -101,35 +95,53 @@ const HalfSpectrumPlan& half_spectrum_plan(std::size_t m) {
 
 const double* hann_window(std::size_t n) { return ws.hann_of(n).data(); }
 
-std::complex<double>* bins_buffer(std::size_t count) {
-  if (ws.lane_bins.size() < count) ws.lane_bins.resize(count);
-  return ws.lane_bins.data();
+BandStart band_start(std::size_t n, double dt, double min_hz) {
+  const std::size_t m = padded_length(n);
+  const double df = 1.0 / (static_cast<double>(m) * dt);
+  const auto k_min = static_cast<std::size_t>(
+      std::ceil(std::max(2.0 / (static_cast<double>(n) * dt), min_hz) / df));
+  const std::size_t k0 = std::max<std::size_t>(k_min, 1);
+  return {m, df, k_min, k0, m / 2 > k0 ? m / 2 - k0 : 0};
+}
+
+double smoothed_maximum(const double* band, std::size_t size) {
+  const std::size_t w = std::min(kSmoothBins, size);
+  double sum = 0.0, best_avg = 0.0;
+  for (std::size_t i = 0; i < size; ++i) {
+    sum += band[i];
+    if (i >= w) sum -= band[i - w];
+    if (i + 1 >= w) best_avg = std::max(best_avg, sum / static_cast<double>(w));
+  }
+  return best_avg;
 }
 
 double peak_frequency_hz(const std::complex<double>* bins, std::size_t n, double dt,
                          double min_hz) {
-  const std::size_t m = padded_length(n);
+  const BandStart b = band_start(n, dt, min_hz);
   if (ws.scratch.capacity() < n) ws.scratch.reserve(n);
-  const double df = 1.0 / (static_cast<double>(m) * dt);
-  const auto k_min = static_cast<std::size_t>(
-      std::ceil(std::max(2.0 / (static_cast<double>(n) * dt), min_hz) / df));
   // The first bin of largest |a_k| below Nyquist, from k_min (at least two periods in the record).
   // Each magnitude is computed once (std::abs of a complex: a hypot) and kept in `band`, which
   // clear_peak reorders: the peak's neighbours are read first.
-  const std::size_t k0 = std::max<std::size_t>(k_min, 1);
   std::vector<double>& band = ws.scratch;  // reserved for the largest band: no allocation here
   band.clear();
   std::size_t best = 0;
   double best_mag = 0.0;
-  for (std::size_t k = k0; k < m / 2; ++k) {
+  for (std::size_t k = b.k0; k < b.m / 2; ++k) {
     const double a = std::abs(bins[k]);
     band.push_back(a);
     if (a > best_mag) best_mag = a, best = k;
   }
+  return peak_of_band(band.data(), n, dt, min_hz, best, best_mag,
+                      smoothed_maximum(band.data(), band.size()));
+}
+
+double peak_of_band(double* band, std::size_t n, double dt, double min_hz, std::size_t best,
+                    double best_mag, double best_avg) {
+  const auto [m, df, k_min, k0, size] = band_start(n, dt, min_hz);
   if (best == 0 || !(best_mag > 0.0) || !std::isfinite(best_mag)) return kNoPeak;
   const double mag_before = best > k0 ? band[best - 1 - k0] : 0.0;
   const double mag_after = best + 1 < m / 2 ? band[best + 1 - k0] : 0.0;
-  if (!clear_peak(band, k0, m / 2, best, best_mag)) return kNoPeak;
+  if (!clear_peak(band, k0, m / 2, best, best_mag, best_avg)) return kNoPeak;
   // Parabolic interpolation of the log-magnitude (relative to the peak, so the result does not
   // depend on the signal's scale), only between considered bins.
   double shift = 0.0;
@@ -140,6 +152,11 @@ double peak_frequency_hz(const std::complex<double>* bins, std::size_t n, double
     if (den < 0.0) shift = std::clamp(0.5 * (l - r) / den, -0.5, 0.5);
   }
   return (static_cast<double>(best) + shift) * df;
+}
+
+double* band_buffer(std::size_t count) {
+  if (ws.lane_band.size() < count) ws.lane_band.resize(count);
+  return ws.lane_band.data();
 }
 
 }  // namespace detail

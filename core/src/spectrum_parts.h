@@ -38,14 +38,37 @@ const double* hann_window(std::size_t n);
 /// The length of the zero-padded transform of n samples: the least power of two ≥ n.
 std::size_t padded_length(std::size_t n);
 
-/// A buffer of this thread for `count` bins, valid until the next call on this thread.
-std::complex<double>* bins_buffer(std::size_t count);
+/// The magnitudes averaged over kSmoothBins neighbouring bins: the peak's "broad hump" test.
+inline constexpr std::size_t kSmoothBins = 17;
+
+/// Where the peak search of n samples at dt (min_hz) looks: the transform's length m, its bin
+/// spacing df, the first bin of two periods in the record or min_hz (k_min), the band's first
+/// bin k0 ≥ 1 and its size (bins k0 … m/2 − 1).
+struct BandStart {
+  std::size_t m;
+  double df;
+  std::size_t k_min, k0, size;
+};
+BandStart band_start(std::size_t n, double dt_s, double min_hz);
 
 /// The result of dominant_frequency_hz for n samples (n ≥ 8) from the bins 0 … m/2 of its
-/// windowed, zero-padded transform of length m = padded_length(n): the peak search, its
-/// clearness test and the interpolation. Uses this thread's workspace.
+/// windowed, zero-padded transform of length m = padded_length(n): the band's magnitudes
+/// (std::abs of each bin), then peak_of_band. Uses this thread's workspace.
 double peak_frequency_hz(const std::complex<double>* bins, std::size_t n, double dt_s,
                          double min_hz);
+
+/// The largest of the band's magnitudes averaged over kSmoothBins neighbours (running sums, in
+/// the band's order).
+double smoothed_maximum(const double* band, std::size_t size);
+
+/// The end of the peak search, from the band's magnitudes (band_start's size values, reordered
+/// here), its first largest bin `best` (0: none) and magnitude, and its smoothed_maximum: the
+/// clearness test (the band's median) and the interpolation of the peak.
+double peak_of_band(double* band, std::size_t n, double dt_s, double min_hz, std::size_t best,
+                    double best_mag, double best_avg);
+
+/// A buffer of this thread for `count` magnitudes, valid until the next call on this thread.
+double* band_buffer(std::size_t count);
 
 /// lane_dominant_frequencies (lane_spectrum.h) on the batches of Arch, for the tests: out[l] for
 /// the W signals held side by side in x (n · W values, sample i of signal l at x[i · W + l]).
@@ -60,5 +83,11 @@ void lane_dominant_frequencies_of(const double* x, std::size_t n, double dt_s, d
 /// and im ((m/2 + 1) · W values each, bin k of signal l at [k · W + l]).
 template <LaneArch Arch>
 void lane_half_spectrum_of(const double* w, std::size_t m, double* re, double* im);
+
+/// std::abs of the complex numbers re[i] + i im[i] (n a multiple of W) on the batches of Arch
+/// (lane_spectrum.h's lane_abs), for the tests; true when glibc's hypot written out was
+/// verified here (otherwise each value took std::abs).
+template <LaneArch Arch>
+bool lane_abs_of(const double* re, const double* im, std::size_t n, double* out);
 
 }  // namespace vsclab::detail

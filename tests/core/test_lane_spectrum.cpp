@@ -78,6 +78,46 @@ void expect_bins_of_eigens_fft() {
   }
 }
 
+/// std::abs of complex numbers on the batches: glibc's hypot written out (verified at first use
+/// on this libm) on its common path, std::abs itself elsewhere; the bits of std::abs everywhere:
+/// zeros, subnormals, each bound of the common path and around it, the two cases of its
+/// correction (h ≤ 2 ay and above), huge and tiny parts, infinities and NaN.
+template <LaneArch Arch, std::size_t W>
+void expect_abs_of_complex() {
+  std::vector<double> re, im;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double special[] = {0.0,      -0.0,     5e-324,   1e-310,
+                            0x1p-459, 0x1p-460, 0x1p+511, 0x1p+512,
+                            1e308,    inf,      -inf,     std::numeric_limits<double>::quiet_NaN(),
+                            1.0,      3.0};
+  for (const double a : special)
+    for (const double b : special) re.push_back(a), im.push_back(b);
+  std::mt19937_64 g(11);
+  std::uniform_real_distribution<double> e(-480.0, 530.0), r(-25.0, 0.0), u(0.5, 2.0);
+  for (int i = 0; i < 400000; ++i) {
+    const double x = std::pow(2.0, e(g));
+    const double ratio = i % 3 == 0   ? std::pow(10.0, r(g))
+                         : i % 3 == 1 ? u(g) / std::sqrt(3.0)
+                                      : u(g);
+    re.push_back(i % 2 ? x : -x), im.push_back(x * ratio);
+  }
+  while (re.size() % W) re.push_back(1.0), im.push_back(2.0);
+  std::vector<double> out(re.size());
+  const bool verified =
+      vsclab::detail::lane_abs_of<Arch>(re.data(), im.data(), re.size(), out.data());
+#if defined(__GLIBC__) && __GLIBC__ == 2 && __GLIBC_MINOR__ == 36
+  EXPECT_TRUE(verified) << "glibc 2.36's hypot, which lane_spectrum.h writes out";
+#endif
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < re.size(); ++i) {
+    const double want = std::abs(std::complex<double>(re[i], im[i]));
+    if (!(std::isnan(want) ? std::isnan(out[i]) : same_bits(want, out[i])) && ++differ <= 3)
+      ADD_FAILURE() << std::hexfloat << "|" << re[i] << " + " << im[i] << " i|: lanes " << out[i]
+                    << ", std::abs " << want;
+  }
+  EXPECT_EQ(differ, 0u) << "of " << re.size() << (verified ? "" : " (not verified: std::abs)");
+}
+
 template <LaneArch Arch, std::size_t W>
 void expect_dominant_frequencies() {
   std::mt19937_64 g(7);
@@ -140,6 +180,12 @@ TEST(LaneSpectrum, GivesEigensFftBinsOnAvx2) {
 }
 TEST(LaneSpectrum, GivesEigensFftBinsOnAvx512) {
   VSCLAB_LANE_TEST(expect_bins_of_eigens_fft, LaneArch::Avx512, 8);
+}
+TEST(LaneSpectrum, GivesTheMagnitudesOfStdAbsOnAvx2) {
+  VSCLAB_LANE_TEST(expect_abs_of_complex, LaneArch::Avx2, 4);
+}
+TEST(LaneSpectrum, GivesTheMagnitudesOfStdAbsOnAvx512) {
+  VSCLAB_LANE_TEST(expect_abs_of_complex, LaneArch::Avx512, 8);
 }
 TEST(LaneSpectrum, GivesTheScalarDominantFrequencyOnAvx2) {
   VSCLAB_LANE_TEST(expect_dominant_frequencies, LaneArch::Avx2, 4);
