@@ -36,6 +36,8 @@
 
 namespace vsclab::detail {
 
+/// Eigen kissfft's forward transform of real input (kissfft_impl::fwd, m divisible by 4) on
+/// batches T, one signal per lane, with the plan of half_spectrum_plan(m).
 template <class T>
 class LaneHalfSpectrum {
  public:

@@ -170,28 +170,21 @@ void check(void (*f)()) {
 }
 
 #if VSCLAB_HAVE_LANES
-#define VSCLAB_LANE_TEST(fn, arch, w) check<arch, w>(&fn<arch, w>)
+#define VSCLAB_LANE_FN(fn, arch, w) &fn<arch, w>
 #else
-#define VSCLAB_LANE_TEST(fn, arch, w) check<arch, w>(nullptr)
+#define VSCLAB_LANE_FN(fn, arch, w) nullptr
 #endif
+/// The test `name` on AVX2 (W = 4) and on AVX-512 (W = 8).
+#define VSCLAB_LANE_TESTS(name, fn)                                      \
+  TEST(LaneSpectrum, name##OnAvx2) {                                     \
+    check<LaneArch::Avx2, 4>(VSCLAB_LANE_FN(fn, LaneArch::Avx2, 4));     \
+  }                                                                      \
+  TEST(LaneSpectrum, name##OnAvx512) {                                   \
+    check<LaneArch::Avx512, 8>(VSCLAB_LANE_FN(fn, LaneArch::Avx512, 8)); \
+  }
 
-TEST(LaneSpectrum, GivesEigensFftBinsOnAvx2) {
-  VSCLAB_LANE_TEST(expect_bins_of_eigens_fft, LaneArch::Avx2, 4);
-}
-TEST(LaneSpectrum, GivesEigensFftBinsOnAvx512) {
-  VSCLAB_LANE_TEST(expect_bins_of_eigens_fft, LaneArch::Avx512, 8);
-}
-TEST(LaneSpectrum, GivesTheMagnitudesOfStdAbsOnAvx2) {
-  VSCLAB_LANE_TEST(expect_abs_of_complex, LaneArch::Avx2, 4);
-}
-TEST(LaneSpectrum, GivesTheMagnitudesOfStdAbsOnAvx512) {
-  VSCLAB_LANE_TEST(expect_abs_of_complex, LaneArch::Avx512, 8);
-}
-TEST(LaneSpectrum, GivesTheScalarDominantFrequencyOnAvx2) {
-  VSCLAB_LANE_TEST(expect_dominant_frequencies, LaneArch::Avx2, 4);
-}
-TEST(LaneSpectrum, GivesTheScalarDominantFrequencyOnAvx512) {
-  VSCLAB_LANE_TEST(expect_dominant_frequencies, LaneArch::Avx512, 8);
-}
+VSCLAB_LANE_TESTS(GivesEigensFftBins, expect_bins_of_eigens_fft)
+VSCLAB_LANE_TESTS(GivesTheMagnitudesOfStdAbs, expect_abs_of_complex)
+VSCLAB_LANE_TESTS(GivesTheScalarDominantFrequency, expect_dominant_frequencies)
 
 }  // namespace
