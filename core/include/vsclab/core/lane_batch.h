@@ -136,15 +136,11 @@ class LaneBlockImpl final : public LaneBlock {
   }
 
   void evaluate(double t, const double* x, const double* u, double* y, double* dx) const override {
-    constexpr std::size_t W = Batch::size;
-    std::array<Batch, kMaxSignals> xb, ub, yb, db;
-    for (std::size_t i = 0; i < ns_; ++i) xb[i] = Batch::load_unaligned(x + i * W);
-    for (std::size_t i = 0; i < ni_; ++i) ub[i] = Batch::load_unaligned(u + i * W);
-    B::calc_t(c_, t, xb.data(), ub.data(), y ? yb.data() : nullptr, dx ? db.data() : nullptr);
-    if (y)
-      for (std::size_t i = 0; i < no_; ++i) yb[i].store_unaligned(y + i * W);
-    if (dx)
-      for (std::size_t i = 0; i < ns_; ++i) db[i].store_unaligned(dx + i * W);
+    // A block of one input and one output with one or two states (a filter, an actuator) has
+    // its sizes known to the compiler, which then keeps its batches in registers.
+    if (ni_ == 1 && no_ == 1 && ns_ == 1) return evaluate_n<1, 1, 1>(t, x, u, y, dx);
+    if (ni_ == 1 && no_ == 1 && ns_ == 2) return evaluate_n<2, 1, 1>(t, x, u, y, dx);
+    evaluate_n<kMaxSignals, kMaxSignals, kMaxSignals>(t, x, u, y, dx);
   }
 
   bool metric_signals(double t, const double* x, const double* y, std::size_t n,
@@ -164,6 +160,26 @@ class LaneBlockImpl final : public LaneBlock {
   }
 
  private:
+  /// The evaluation with NS states, NI inputs and NO outputs known to the compiler, or
+  /// (kMaxSignals) the block's sizes read at run time.
+  template <std::size_t NS, std::size_t NI, std::size_t NO>
+  void evaluate_n(double t, const double* x, const double* u, double* y, double* dx) const {
+    constexpr std::size_t W = Batch::size;
+    const std::size_t ns = NS < kMaxSignals ? NS : ns_, ni = NI < kMaxSignals ? NI : ni_,
+                      no = NO < kMaxSignals ? NO : no_;
+    std::array<Batch, kMaxSignals> xb, ub, yb, db;
+    if constexpr (NS < kMaxSignals) {  // (a block of other sizes compiles this path too)
+      xb.fill(Batch(0.0));
+      ub.fill(Batch(0.0));
+    }
+    for (std::size_t i = 0; i < ns; ++i) xb[i] = Batch::load_unaligned(x + i * W);
+    for (std::size_t i = 0; i < ni; ++i) ub[i] = Batch::load_unaligned(u + i * W);
+    B::calc_t(c_, t, xb.data(), ub.data(), y ? yb.data() : nullptr, dx ? db.data() : nullptr);
+    if (y)
+      for (std::size_t i = 0; i < no; ++i) yb[i].store_unaligned(y + i * W);
+    if (dx)
+      for (std::size_t i = 0; i < ns; ++i) db[i].store_unaligned(dx + i * W);
+  }
   static std::size_t n(int v) { return static_cast<std::size_t>(v); }
   std::size_t ns_, ni_, no_;
   typename B::template Coefficients<Batch> c_;
