@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "spectrum_parts.h"
+#include "vsclab/core/counter_random.h"
 #include "vsclab/core/lane_batch.h"
 #include "vsclab/core/spectrum.h"
 
@@ -167,22 +168,20 @@ template <class B>
 bool verified_hypot() {
   static const bool ok = [] {
     constexpr std::size_t W = B::size;
-    std::uint64_t state = 0x2545f4914f6cdd1dULL;
-    auto next = [&state] {
-      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-      return state >> 11;
-    };
+    std::uint64_t draw = 0;  // the sample: counter_uniform of a fixed seed, one index per draw
+    const auto uniform = [&draw] { return counter_uniform(0x2545f4914f6cdd1dULL, 0, draw++); };
+    const auto below = [&](int k) { return static_cast<int>(uniform() * k); };  // 0 … k − 1
     alignas(B::arch_type::alignment()) std::array<double, W> xs, ys, rs;
     for (int i = 0; i < 40000; ++i) {
       for (std::size_t l = 0; l < W; ++l) {
-        const double u = static_cast<double>(next()) * 0x1p-53;
-        const double x = std::ldexp(1.0 + u, static_cast<int>(next() % 1040) - 520);
-        const double ratios[] = {std::ldexp(u, -static_cast<int>(next() % 70)),
-                                 1.0 / std::sqrt(3.0), 1.0, 0.5 + u * 1e-9};
-        const double y = x * ratios[next() % 4] * (1.0 + (u - 0.5) * 1e-12);
-        xs[l] = (next() & 1) ? -x : x;
-        ys[l] = (next() & 1) ? -y : y;
-        if (next() & 1) std::swap(xs[l], ys[l]);
+        const double u = uniform();
+        const double x = std::ldexp(1.0 + u, below(1040) - 520);
+        const double ratios[] = {std::ldexp(u, -below(70)), 1.0 / std::sqrt(3.0), 1.0,
+                                 0.5 + u * 1e-9};
+        const double y = x * ratios[below(4)] * (1.0 + (u - 0.5) * 1e-12);
+        xs[l] = below(2) ? -x : x;
+        ys[l] = below(2) ? -y : y;
+        if (below(2)) std::swap(xs[l], ys[l]);
       }
       typename B::batch_bool_type other;
       hypot_common_path(B::load_aligned(xs.data()), B::load_aligned(ys.data()), other)
@@ -257,8 +256,7 @@ void lane_peaks(const B* re, const B* im, std::size_t n, double dt_s, double min
   best.store_aligned(a.data()), best_mag.store_aligned(b.data()), best_avg.store_aligned(c.data());
   for (std::size_t j = 0; j < nl; ++j) {
     const std::size_t l = lanes[j];
-    out[l] = peak_of_band(band + j * bs.size, n, dt_s, min_hz, static_cast<std::size_t>(a[l]), b[l],
-                          c[l]);
+    out[l] = peak_of_band(bs, band + j * bs.size, static_cast<std::size_t>(a[l]), b[l], c[l]);
   }
 }
 

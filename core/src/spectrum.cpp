@@ -40,8 +40,7 @@ struct SpectrumWorkspace {
 
   SpectrumWorkspace() { fft.SetFlag(Eigen::FFT<double>::HalfSpectrum); }
   const std::vector<double>& hann_of(std::size_t n) {
-    if (scratch.capacity() < n) scratch.reserve(n);  // the band of clear_peak: at most m/2 < n
-    if (hann.size() != n) {                          // 0.5 − 0.5 cos(2πi/(n − 1))
+    if (hann.size() != n) {  // 0.5 − 0.5 cos(2πi/(n − 1))
       hann.resize(n);
       const double step = 2.0 * std::numbers::pi / static_cast<double>(n - 1);
       for (std::size_t i = 0; i < n; ++i)
@@ -118,7 +117,7 @@ double smoothed_maximum(const double* band, std::size_t size) {
 double peak_frequency_hz(const std::complex<double>* bins, std::size_t n, double dt,
                          double min_hz) {
   const BandStart b = band_start(n, dt, min_hz);
-  if (ws.scratch.capacity() < n) ws.scratch.reserve(n);
+  if (ws.scratch.capacity() < n) ws.scratch.reserve(n);  // the band: at most m/2 < n values
   // The first bin of largest |a_k| below Nyquist, from k_min (at least two periods in the record).
   // Each magnitude is computed once (std::abs of a complex: a hypot) and kept in `band`, which
   // clear_peak reorders: the peak's neighbours are read first.
@@ -131,13 +130,12 @@ double peak_frequency_hz(const std::complex<double>* bins, std::size_t n, double
     band.push_back(a);
     if (a > best_mag) best_mag = a, best = k;
   }
-  return peak_of_band(band.data(), n, dt, min_hz, best, best_mag,
-                      smoothed_maximum(band.data(), band.size()));
+  return peak_of_band(b, band.data(), best, best_mag, smoothed_maximum(band.data(), band.size()));
 }
 
-double peak_of_band(double* band, std::size_t n, double dt, double min_hz, std::size_t best,
-                    double best_mag, double best_avg) {
-  const auto [m, df, k_min, k0, size] = band_start(n, dt, min_hz);
+double peak_of_band(const BandStart& b, double* band, std::size_t best, double best_mag,
+                    double best_avg) {
+  const auto [m, df, k_min, k0, size] = b;
   if (best == 0 || !(best_mag > 0.0) || !std::isfinite(best_mag)) return kNoPeak;
   const double mag_before = best > k0 ? band[best - 1 - k0] : 0.0;
   const double mag_after = best + 1 < m / 2 ? band[best + 1 - k0] : 0.0;

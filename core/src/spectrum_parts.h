@@ -61,11 +61,11 @@ double peak_frequency_hz(const std::complex<double>* bins, std::size_t n, double
 /// the band's order).
 double smoothed_maximum(const double* band, std::size_t size);
 
-/// The end of the peak search, from the band's magnitudes (band_start's size values, reordered
-/// here), its first largest bin `best` (0: none) and magnitude, and its smoothed_maximum: the
-/// clearness test (the band's median) and the interpolation of the peak.
-double peak_of_band(double* band, std::size_t n, double dt_s, double min_hz, std::size_t best,
-                    double best_mag, double best_avg);
+/// The end of the peak search over the band `b` (band_start), from its magnitudes (b.size values,
+/// reordered here), its first largest bin `best` (0: none) and magnitude, and its
+/// smoothed_maximum: the clearness test (the band's median) and the interpolation of the peak.
+double peak_of_band(const BandStart& b, double* band, std::size_t best, double best_mag,
+                    double best_avg);
 
 /// A buffer of this thread for `count` magnitudes, valid until the next call on this thread.
 double* band_buffer(std::size_t count);
