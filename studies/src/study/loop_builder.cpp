@@ -70,12 +70,35 @@ class ScheduleSignals {
   /// The value of `signal` at t; a ConfigError at `loc` for a signal the loop does not know.
   double at(const std::string& signal, double t, const std::string& loc,
             const std::string& context) const {
-    if (const std::optional<int> index = schedule_signal(*loop_.plant, signal)) {
-      const double reference = *index != kScheduleReference ? 0.0
-                               : loop_.reference.empty()    ? rc_.settings.reference
-                                                            : loop_.reference[0]->evaluate(t).value;
-      return schedule_signal_value(*loop_.plant, *index, t, reference);
+    return at(index(signal, loc, context), t);
+  }
+
+  /// Where `signal` first differs from its value at t0 on the run's step grid, or none.
+  std::optional<double> varies(const std::string& signal, const std::string& loc,
+                               const std::string& context) const {
+    const RunSettings& s = rc_.settings;
+    const int i = index(signal, loc, context);  // resolved once: the scan reads values only
+    const double v0 = at(i, s.t0_s);
+    const auto steps = static_cast<std::int64_t>(std::llround((s.t_end_s - s.t0_s) / s.step_s));
+    for (std::int64_t k = 1; k <= steps; ++k) {
+      const double t = s.t0_s + static_cast<double>(k) * s.step_s;
+      if (at(i, t) != v0) return t;
     }
+    return std::nullopt;
+  }
+
+ private:
+  /// The value at t of the resolved signal `index` (schedule_signal).
+  double at(int index, double t) const {
+    const double reference = index != kScheduleReference ? 0.0
+                             : loop_.reference.empty()   ? rc_.settings.reference
+                                                         : loop_.reference[0]->evaluate(t).value;
+    return schedule_signal_value(*loop_.plant, index, t, reference);
+  }
+
+  /// `signal` resolved on the loop; a ConfigError at `loc` for a signal the loop does not know.
+  int index(const std::string& signal, const std::string& loc, const std::string& context) const {
+    if (const std::optional<int> i = schedule_signal(*loop_.plant, signal)) return *i;
     std::string known =
         fmt::format("{} [s], {} (channel 0)", kScheduleOnTime, kScheduleOnReference);
     for (const PlantOutput& p : plant_)
@@ -87,20 +110,6 @@ class ScheduleSignals {
                     loc, context, signal, known));
   }
 
-  /// Where `signal` first differs from its value at t0 on the run's step grid, or none.
-  std::optional<double> varies(const std::string& signal, const std::string& loc,
-                               const std::string& context) const {
-    const RunSettings& s = rc_.settings;
-    const double v0 = at(signal, s.t0_s, loc, context);
-    const auto steps = static_cast<std::int64_t>(std::llround((s.t_end_s - s.t0_s) / s.step_s));
-    for (std::int64_t k = 1; k <= steps; ++k) {
-      const double t = s.t0_s + static_cast<double>(k) * s.step_s;
-      if (at(signal, t, loc, context) != v0) return t;
-    }
-    return std::nullopt;
-  }
-
- private:
   const RunConfig& rc_;
   const ClosedLoop& loop_;
   std::vector<PlantOutput> plant_;
