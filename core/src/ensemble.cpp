@@ -78,10 +78,52 @@ bool constant_references(const ClosedLoop& loop) {
                      });
 }
 
+/// EnsembleSetup::schedules and gains0 from s's cases (the laws' lane sample and n_gains set),
+/// or false when the lanes' schedules differ in their parameters, signals or numbers of knots,
+/// or follow a plant signal that the plant's lane evaluation does not give.
+bool lane_schedules(detail::EnsembleSetup& s) {
+  const std::size_t w = s.cases.size(), ng = static_cast<std::size_t>(s.n_gains);
+  const auto& first = detail::CaseRun::impl_of(*s.cases[0]).schedules;
+  s.gains0.assign(ng * w, 0.0);
+  for (std::size_t l = 0; l < w; ++l) {
+    const auto& m = detail::CaseRun::impl_of(*s.cases[l]);
+    if (m.schedules.size() != first.size() || m.gains0.size() != ng) return false;
+    for (std::size_t g = 0; g < ng; ++g) s.gains0[g * w + l] = m.gains0[g];
+  }
+  for (std::size_t j = 0; j < first.size(); ++j) {
+    detail::LaneSchedule e;
+    e.gain = first[j].gain;
+    e.signal = first[j].signal;
+    for (std::size_t l = 0; l < w; ++l) {
+      const auto& g = detail::CaseRun::impl_of(*s.cases[l]).schedules[j];
+      const GainSchedule& table = s.cases[l]->loop().controller_schedules.at(g.schedule);
+      if (l == 0) {
+        e.n = table.knots.size();
+        e.knots.assign(e.n * w, 0.0);
+        e.values.assign(e.n * w, 0.0);
+      }
+      if (g.gain != e.gain || g.signal != e.signal || table.knots.size() != e.n ||
+          table.values.size() != e.n)
+        return false;
+      for (std::size_t i = 0; i < e.n; ++i) {
+        e.knots[i * w + l] = table.knots[i];
+        e.values[i * w + l] = table.values[i];
+      }
+    }
+    std::vector<double> probe(w);
+    if (e.signal >= 0 &&
+        !s.plant->scheduling_signal(static_cast<std::size_t>(e.signal), s.t0, probe.data()))
+      return false;
+    s.schedules.push_back(std::move(e));
+  }
+  return true;
+}
+
 /// EnsembleSetup::lane_measure and what it reads (noise_free, noise_every, ctrl_every), for s's
 /// cases with their lane sample, metrics and sizes set.
 void set_lane_measure(detail::EnsembleSetup& s) {
-  s.lane_measure = s.controller && s.n_gains == 0 && s.lane_metrics && s.n_sigma == 1;
+  s.lane_measure =
+      s.controller && s.lane_metrics && s.n_sigma == 1 && (s.n_gains == 0 || lane_schedules(s));
   s.noise_free = true;
   const auto& first = detail::CaseRun::impl_of(*s.cases[0]);
   s.ctrl_every = first.grid.ctrl_every;

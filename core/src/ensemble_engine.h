@@ -5,17 +5,15 @@
 /// per-architecture units (lanes_instances.inc), after lane_batch.h.
 ///
 /// The step loop is Simulator::run's (step_loop.h), with the W lanes' steps (Steps below): the
-/// plant output on the lanes; per lane, the case's references, sensor and controller sample
-/// (LaneCase, baseline code; or one lane sample of the laws, LaneController, when their type has
-/// one); the step's first stage on the lanes; the metrics (on the lanes, BasicMetricsAccumulator
-/// on batches, when the cases' metric settings agree; otherwise per lane); then the stepper's
-/// remaining stages on the lanes. The chain's pass is the scalar chain's (chain_pass.h) on
-/// batches of the lane blocks; the steppers are the scalar path's (odeint_steppers.h: odeint's
-/// euler, midpoint and runge_kutta4) over the lane arrays with LaneAlgebra (lane_algebra.h), and
-/// the divergence check is the scalar path's (divergence.h) on batches, so each lane's
-/// trajectory is its scalar run's to the bit. A lane whose step diverges is reported by its case
-/// and no longer sampled or accounted (its arithmetic goes on, unread). At the end, the lanes'
-/// spectra are transformed on the batches (lane_spectrum.h).
+/// plant output; the sensor, σ, scheduled parameters and sample, on the lanes or per lane
+/// (LaneCase, baseline code); the first stage; the metrics, on the lanes or per lane; then the
+/// stepper's other stages. The chain's pass is the scalar chain's (chain_pass.h) on batches of
+/// the lane blocks; the steppers are the scalar path's (odeint_steppers.h: odeint's euler,
+/// midpoint and runge_kutta4) over the lane arrays with LaneAlgebra (lane_algebra.h), and the
+/// divergence check is the scalar path's (divergence.h) on batches, so each lane's trajectory is
+/// its scalar run's to the bit. A lane whose step diverges is reported by its case and no longer
+/// sampled or accounted (its arithmetic goes on, unread). At the end, the lanes' spectra are
+/// transformed on the batches (lane_spectrum.h).
 
 #include <array>
 #include <atomic>
@@ -31,6 +29,7 @@
 #include "divergence.h"
 #include "ensemble_setup.h"
 #include "lane_algebra.h"
+#include "lane_gains.h"
 #include "lane_spectrum.h"
 #include "metrics_accumulator_impl.h"
 #include "odeint_steppers.h"
@@ -72,6 +71,7 @@ class LaneEnsemble final : public Ensemble {
   std::vector<RunResult> run(const std::atomic<bool>* cancel) const override;
   LaneArch arch() const override { return arch_; }
   std::size_t size() const override { return s_.real; }
+  bool samples_on_lanes() const override { return s_.lane_measure; }
 
  private:
   /// A lane array, its start aligned to a cache line: with W · 8 bytes per value, every batch
@@ -127,9 +127,9 @@ class LaneEnsemble final : public Ensemble {
   /// The references, sensor and controller sample of step k in every active lane: each lane's
   /// own law, or one lane sample of them all (s_.controller) after the first step.
   void begin_step(std::int64_t k, double t, Run& r) const;
-  /// begin_step() after the first step with s_.lane_measure: channel 0 measured, σ and the lane
-  /// sample on the lanes, each lane's noise drawn by its case when its sample number changes.
-  void measure_lanes(std::int64_t k, Run& r) const;
+  /// begin_step() after the first step with s_.lane_measure: on the lanes, channel 0 measured, σ,
+  /// the scheduled parameters and the sample (each lane's noise drawn by its case when due).
+  void measure_lanes(std::int64_t k, double t, Run& r) const;
   void lane_sample(std::int64_t k, Run& r) const;
   /// The lanes' held measurement and reference, which the laws' states' derivatives read.
   LaneSampleInputs held_inputs(const Run& r) const {
@@ -223,7 +223,7 @@ void LaneEnsemble<Batch>::check_divergence(double t, std::int64_t k, Run& r) con
 
 template <class Batch>
 void LaneEnsemble<Batch>::begin_step(std::int64_t k, double t, Run& r) const {
-  if (s_.lane_measure && k > 0) return measure_lanes(k, r);
+  if (s_.lane_measure && k > 0) return measure_lanes(k, t, r);
   const std::size_t n = z(s_.n_states), off_c = z(s_.off_controller), nc = z(s_.n_controller);
   bool due = false;
   for (std::size_t l = 0; l < W; ++l) {
@@ -255,7 +255,7 @@ void LaneEnsemble<Batch>::begin_step(std::int64_t k, double t, Run& r) const {
 }
 
 template <class Batch>
-void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, Run& r) const {
+void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, double t, Run& r) const {
   // The sample number j of the held noise at step k, as ChannelClock::tick counts it when the
   // channel is measured at every step.
   const std::int64_t j = s_.noise_every > 0 ? k / s_.noise_every : k;
@@ -274,6 +274,8 @@ void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, Run& r) const {
   if (!due) return;
   LaneSampleInputs in;
   in.period_s = s_.period_s;
+  if (s_.n_gains > 0) lane_gains<Batch>(s_, t, r.ref0.data(), r.gains.data());
+  in.gains = s_.n_gains > 0 ? r.gains.data() : nullptr;
   if (states) in.states = r.x.data() + z(s_.off_controller) * W;
   if (s_.on_measurement) {
     in.measured = r.meas.data();
@@ -449,17 +451,14 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
   r.cmd.assign(z(s_.n_cmd) * W, 0.0);
   r.fout.assign(n_fout_ * W, 0.0);
   r.act.assign(z(s_.n_act_out) * W, 0.0);
-  r.pin.assign(z(s_.n_plant_in) * W, 0.0);
-  r.pdrive.assign(z(s_.n_plant_in) * W, 0.0);
+  for (auto* v : {&r.pin, &r.pdrive}) v->assign(z(s_.n_plant_in) * W, 0.0);
   r.y.assign(z(s_.n_y) * W, 0.0);
   r.xs.assign(n * W, 0.0);
-  r.xc.assign(z(s_.n_controller), 0.0);
-  r.sigma.assign(z(s_.n_sigma) * W, 0.0);
+  for (auto* v : {&r.xc, &r.dxc}) v->assign(z(s_.n_controller), 0.0);
   r.memory.assign(z(s_.n_memory) * W, 0.0);
   r.gains.assign(z(s_.n_gains) * W, 0.0);
   r.noise.assign(W, 0.0);
-  for (auto* v : {&r.meas, &r.refs}) v->assign(z(s_.n_sigma) * W, 0.0);
-  r.dxc.assign(z(s_.n_controller), 0.0);
+  for (auto* v : {&r.sigma, &r.meas, &r.refs}) v->assign(z(s_.n_sigma) * W, 0.0);
   if (s_.lane_metrics) {
     for (auto* v : {&r.ref0, &r.sigma0}) v->assign(W, 0.0);
     r.psig.assign(z(s_.n_plant_signals) * W, 0.0);

@@ -17,6 +17,16 @@
 
 namespace vsclab::detail {
 
+/// A law's scheduled parameter on the lanes (gain_schedule.h): entry `gain` of the laws'
+/// schedulable parameters follows `signal` (kScheduleTime, kScheduleReference or the index of
+/// the plant's scheduling signal) through each lane's table of `n` knots, its knots and values
+/// as lane arrays (knot i of lane l at [i * W + l]).
+struct LaneSchedule {
+  std::size_t gain = 0, n = 0;
+  int signal = 0;
+  std::vector<double> knots, values;
+};
+
 struct EnsembleSetup {
   std::vector<const Simulator*> cases;  ///< W of them: the real ones, then copies of the last
   std::size_t real = 0;                 ///< how many are real
@@ -46,13 +56,19 @@ struct EnsembleSetup {
   bool lane_metrics = false;
   std::vector<double> reach_band;
   /// The measurement and σ on the lanes after the first step (no call per lane): a lane sample
-  /// of laws on σ = y_m,0 − r_0 or on y_m,0 and r_0 (no surface, no schedule, one input), the
-  /// metrics on the lanes, constant references, no output disturbance, and a sensor that
+  /// of laws on σ = y_m,0 − r_0 or on y_m,0 and r_0 (no surface, one input; scheduled
+  /// parameters only through `schedules`), the metrics on the lanes, constant references, no
+  /// output disturbance, and a sensor that
   /// measures channel 0 at every step without quantization, its noise held for `noise_every`
   /// steps in every lane (0: a new sample at every step). `noise_free`: no lane's sensor adds
   /// noise. `ctrl_every`: the laws' sample period in steps.
   bool lane_measure = false, noise_free = false;
   std::int64_t noise_every = 0, ctrl_every = 1;
+  /// With lane_measure and n_gains > 0: the laws' scheduled parameters, in the order the
+  /// scalar run applies them, and `gains0`, each lane's law's own values of its schedulable
+  /// parameters (a lane array of n_gains values), which the unscheduled ones keep.
+  std::vector<LaneSchedule> schedules;
+  std::vector<double> gains0;
   /// The plant's aux names and metrics, read here (in baseline code: their virtual calls in a
   /// lane unit would emit the inline defaults with its instruction set).
   std::vector<std::string> aux_names;

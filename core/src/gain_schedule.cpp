@@ -2,10 +2,9 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
-#include <iterator>
 
+#include "schedule_value.h"
 #include "vsclab/core/plant.h"
 
 namespace vsclab {
@@ -26,14 +25,9 @@ double schedule_signal_value(const Plant& plant, int index, double t, double ref
 }
 
 double GainSchedule::at(double s) const {
-  if (s <= knots.front()) return values.front();
-  if (s >= knots.back()) return values.back();
-  // The interval [s_i, s_{i+1}) holding s: upper_bound gives the first knot above s.
-  const auto hi = static_cast<std::size_t>(
-      std::distance(knots.begin(), std::upper_bound(knots.begin(), knots.end(), s)));
-  const std::size_t lo = hi - 1;
-  const double w = (s - knots[lo]) / (knots[hi] - knots[lo]);
-  return values[lo] + (values[hi] - values[lo]) * w;
+  return detail::schedule_value(
+      knots.size(), [this](std::size_t i) { return knots[i]; },
+      [this](std::size_t i) { return values[i]; }, s);
 }
 
 std::string GainSchedule::problem() const {

@@ -99,10 +99,7 @@ Pantograph::Pantograph(const Params& p) : Base(kName, 6, 1, 1, false), p_(p) {
   }
 }
 
-double Pantograph::speed_m_s(double t) const {
-  if (t <= 0.0) return p_.t_ramp_s > 0.0 ? 0.0 : p_.v_max_m_s;
-  return t < p_.t_ramp_s ? accel_ * t : p_.v_max_m_s;
-}
+double Pantograph::speed_m_s(double t) const { return speed_t(coefficients(), t); }
 
 namespace {
 // The bodies of position_m() and catenary() (aux signals, operating-point checks, tests). The

@@ -45,6 +45,13 @@ void Pantograph::calc_t(const Coefficients<T>& c, double t, const T* z, const T*
 }
 
 template <class T>
+T Pantograph::speed_t(const Coefficients<T>& c, double t) {
+  using Ops = lane::Ops<T>;
+  if (t <= 0.0) return Ops::select(c[kTramp] > 0.0, T(0.0), c[kVmax]);
+  return Ops::select(T(t) < c[kTramp], c[kAccel] * t, c[kVmax]);
+}
+
+template <class T>
 void Pantograph::metric_signals_t(const Coefficients<T>& c, double, const T* z, const T* y,
                                   T* out) {
   out[0] = y[0];

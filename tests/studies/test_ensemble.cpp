@@ -3,9 +3,9 @@
 // profile entry by entry (both switched on and non-empty) — on the robustness study's cases
 // (random catenaries, speeds, Test 3's noise, its controllers), on compare.toml's HGO ε × h
 // sweep (lanes that diverge among lanes that do not), on every built-in controller with every
-// plant that has a lane path (ensemble_coverage.toml), with each of the three steppers, for AVX2
-// (4 lanes) and AVX-512 (8) where the CPU has them; and cases that cannot share a pass are
-// refused.
+// plant that has a lane path (ensemble_coverage.toml), with each of the three steppers, on laws
+// with gain schedules sampled on the lanes (ensemble_schedules.toml), for AVX2 (4 lanes) and
+// AVX-512 (8) where the CPU has them; and cases that cannot share a pass are refused.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -388,6 +388,52 @@ TEST(Ensemble, CasesWithDifferentWindowsInOneEnsembleGiveTheirScalarBits) {
   ASSERT_GE(late.size(), 4u);
   for (std::size_t j = 0; j < 4; ++j) idx.push_back(early[j]), idx.push_back(late[j]);
   for (const LaneArch arch : lane_archs) EXPECT_GT(check(ps, idx, arch), 0) << to_string(arch);
+}
+
+// Laws with scheduled parameters, on the train speed (through the pantograph's lane
+// evaluation), the time and the reference (tests/studies/data/ensemble_schedules.toml): the
+// schedules and the sample run on the lanes (samples_on_lanes), and every case gives its scalar
+// bits. Lanes whose schedules differ in their number of knots still share an ensemble, with the
+// sample per lane, and give their scalar bits too.
+TEST(Ensemble, ScheduledLawsSampleOnTheLanesAndGiveTheirScalarBits) {
+  if (archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
+  const fs::path file =
+      fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / "ensemble_schedules.toml";
+  const PreparedStudy ps = load_study(file, builtin_catalog());
+  for (const std::string sweep : {"speed", "time", "reference"}) {
+    std::vector<std::size_t> g;
+    for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
+      if (ps.study.runs[i].sweep == sweep) g.push_back(i);
+    ASSERT_EQ(g.size(), 8u) << sweep;
+    for (const LaneArch arch : archs()) {
+      std::vector<const Simulator*> lanes;
+      for (std::size_t j = 0; j < static_cast<std::size_t>(lane_width(arch)); ++j)
+        lanes.push_back(&ps.simulators[g[j]]);
+      const auto e = Ensemble::make(lanes, arch);
+      ASSERT_NE(e, nullptr) << sweep;
+      EXPECT_TRUE(e->samples_on_lanes()) << sweep << " " << to_string(arch);
+      EXPECT_EQ(check(ps, g, arch), 8 / lane_width(arch)) << sweep << " " << to_string(arch);
+    }
+  }
+  const PreparedStudy four =
+      load_study(file, builtin_catalog(),
+                 {"speed_vsc2.controller.V.knots=[10.0, 30.0, 45.0, 60.0]",
+                  "speed_vsc2.controller.V.values=[600.0, 1500.0, 1200.0, 900.0]"});
+  const auto base = [](const PreparedStudy& p) {
+    std::size_t i = 0;
+    while (p.study.runs.at(i).name != "speed_vsc2") ++i;
+    return &p.simulators[i];
+  };
+  const std::vector<const Simulator*> mixed{base(ps), base(four)};
+  for (const LaneArch arch : archs()) {
+    const auto e = Ensemble::make(mixed, arch);
+    ASSERT_NE(e, nullptr) << to_string(arch);
+    EXPECT_FALSE(e->samples_on_lanes()) << to_string(arch);
+    const std::vector<RunResult> r = e->run();
+    ASSERT_EQ(r.size(), 2u);
+    for (std::size_t j = 0; j < 2; ++j)
+      expect_same(*mixed[j], mixed[j]->run(), r[j], std::string(to_string(arch)) + " mixed");
+  }
 }
 
 }  // namespace

@@ -2,11 +2,12 @@
 /// \file ensemble.h
 /// Ensemble stepping: W cases (Simulators) of one chain stepped in lockstep, one SIMD lane per
 /// case (lanes.h; W = 4 on AVX2, 8 on AVX-512F, chosen at run time). The continuous chain —
-/// filters, actuator, saturation, plant — and the fixed-step integration run on the lanes; the
-/// sampled parts — the sensor (per-lane noise streams), the reference and disturbance sources,
-/// the surface, the controller (its memory and its continuous states) — and the metrics run per
-/// lane with each case's own objects, as in its scalar run. Every lane computes what its case's
-/// Simulator::run computes, with the same operations: results are bit-identical (tested).
+/// filters, actuator, saturation, plant — and the fixed-step integration run on the lanes. So do
+/// the sampled parts — the sensor, σ, the laws' scheduled parameters and sample — and the
+/// metrics, when every lane's law, sensor and references allow it (samples_on_lanes()); otherwise
+/// they run per lane with each case's own objects, as in its scalar run. Every lane computes what
+/// its case's Simulator::run computes, with the same operations: results are bit-identical
+/// (tested).
 ///
 /// Cases qualify together when they share the chain's shape and time grid. compatible() checks
 /// the stepper, the step, the start time and the number of steps; the chain's number of states;
@@ -48,6 +49,11 @@ class Ensemble {
   virtual std::vector<RunResult> run(const std::atomic<bool>* cancel = nullptr) const = 0;
   virtual LaneArch arch() const = 0;
   virtual std::size_t size() const = 0;  ///< the cases, without the padding
+  /// Whether, after the first step, the measurement, σ, the scheduled parameters and the laws'
+  /// sample run on the lanes (one lane sample of laws on σ or on channel 0, constant references,
+  /// no surface or output disturbance, a sensor without quantization measuring every step, and
+  /// schedules of one shape in every lane) rather than per lane.
+  virtual bool samples_on_lanes() const = 0;
 };
 
 }  // namespace vsclab

@@ -159,6 +159,15 @@ class LaneBlockImpl final : public LaneBlock {
     }
   }
 
+  bool scheduling_signal(std::size_t i, double t, double* out) const override {
+    if constexpr (requires { B::scheduling_signal_t(c_, i, t); }) {
+      B::scheduling_signal_t(c_, i, t).store_unaligned(out);
+      return true;
+    } else {
+      return false;
+    }
+  }
+
  private:
   /// The evaluation with NS states, NI inputs and NO outputs known to the compiler, or
   /// (kMaxSignals) the block's sizes read at run time.

@@ -55,6 +55,10 @@ class LaneBlock {
   /// when the block's type has no metric_signals_t (then each case computes its own).
   virtual bool metric_signals(double t, const double* x, const double* y, std::size_t n,
                               double* out) const = 0;
+  /// A plant's scheduling signal i (Plant::scheduling_signal, what a gain schedule follows) at
+  /// t into `out`, W values. False, with `out` untouched, when the block's type has no
+  /// scheduling_signal_t.
+  virtual bool scheduling_signal(std::size_t i, double t, double* out) const = 0;
 };
 
 /// The lane evaluation of `lanes` (W blocks of type B, B::kLanes) for `arch`: defined and

@@ -119,6 +119,12 @@ class Pantograph final : public FusedBlock<Pantograph, Plant>,
   double scheduling_signal(std::size_t i, double t) const override {
     return i == 0 ? speed_m_s(t) : Plant::scheduling_signal(i, t);
   }
+  /// Scheduling signal i (< scheduling_signals().size()) at t, for one case or W lanes (a gain
+  /// schedule in lanes, LaneBlock::scheduling_signal): the speed.
+  template <class T>
+  static T scheduling_signal_t(const Coefficients<T>& c, std::size_t, double t) {
+    return speed_t(c, t);
+  }
 
   double speed_m_s(double t) const;
   double position_m(double t) const;
@@ -161,6 +167,9 @@ class Pantograph final : public FusedBlock<Pantograph, Plant>,
   /// the output y = λ, for one case or W lanes. Defined in plants/src/pantograph_calc.h.
   template <class T>
   static void metric_signals_t(const Coefficients<T>& c, double t, const T* z, const T* y, T* out);
+  /// The train speed at t (speed_m_s), for one case or W lanes. Defined in pantograph_calc.h.
+  template <class T>
+  static T speed_t(const Coefficients<T>& c, double t);
   /// Lanes of one pass share the contact model (unilateral or bilateral).
   bool lanes_compatible(const Pantograph& other) const { return unilateral_ == other.unilateral_; }
 
