@@ -42,4 +42,15 @@ void lane_half_spectrum_of<VSCLAB_LANE_ARCH>(const double* w, std::size_t m, dou
   for (std::size_t k = 0; k <= m / 2; ++k)
     r[k].store_unaligned(re + k * B::size), i[k].store_unaligned(im + k * B::size);
 }
+
+template <>
+void lane_schedule_values_of<VSCLAB_LANE_ARCH>(std::size_t n, const double* knots,
+                                               const double* values, std::size_t m, const double* s,
+                                               double* out) {
+  using B = LaneBatch<VSCLAB_LANE_ARCH>::type;
+  const auto k = [knots](std::size_t i) { return B::load_unaligned(knots + i * B::size); };
+  const auto v = [values](std::size_t i) { return B::load_unaligned(values + i * B::size); };
+  for (std::size_t j = 0; j < m; ++j)
+    schedule_value(n, k, v, B::load_unaligned(s + j * B::size)).store_unaligned(out + j * B::size);
+}
 }  // namespace vsclab::detail

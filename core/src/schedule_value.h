@@ -30,4 +30,11 @@ T schedule_value(std::size_t n, Knot k, Value v, T s) {
   return Ops::select(s <= k(0), v(0), out);
 }
 
+/// schedule_value on the batches of Arch, for the tests: W schedules of n knots each, their
+/// knots and values as lane arrays (knot i of lane l at [i · W + l]), at m signal values per lane
+/// (s[j · W + l]) into out (the same layout). Defined in lanes_instances.inc.
+template <LaneArch Arch>
+void lane_schedule_values_of(std::size_t n, const double* knots, const double* values,
+                             std::size_t m, const double* s, double* out);
+
 }  // namespace vsclab::detail

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "lane_test_support.h"
 #include "libm_sincos_table.h"
 #include "vsclab/core/lanes.h"
 
@@ -48,16 +49,9 @@ std::vector<double> arguments() {
   return x;
 }
 
-/// Whether this CPU runs the lanes of `arch`.
-bool runs(LaneArch arch) {
-  __builtin_cpu_init();
-  return arch == LaneArch::Avx512 ? __builtin_cpu_supports("avx512f")
-                                  : __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-}
-
 template <LaneArch Arch>
 void expect_std_cos_bits() {
-  if (!runs(Arch)) {
+  if (!vsclab_test::runs_lanes(Arch)) {
     GTEST_SKIP() << "this CPU has no " << vsclab::to_string(Arch) << " lane path";
   }
   const std::vector<double> x = arguments();

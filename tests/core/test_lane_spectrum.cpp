@@ -13,6 +13,7 @@
 #include <unsupported/Eigen/FFT>
 #include <vector>
 
+#include "lane_test_support.h"
 #include "spectrum_parts.h"
 #include "vsclab/core/lanes.h"
 #include "vsclab/core/spectrum.h"
@@ -22,15 +23,7 @@ namespace {
 using vsclab::LaneArch;
 
 #if VSCLAB_HAVE_LANES
-bool same_bits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-
-bool cpu_has(LaneArch arch) {
-  __builtin_cpu_init();
-  return arch == LaneArch::Avx512 ? __builtin_cpu_supports("avx512f")
-                                  : __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-}
+using vsclab_test::same_bits;
 
 /// Signal l of W, n samples at dt: a line of its own frequency, a harmonic, a drift of 0.5 over the
 /// record and seeded noise; lane 1 is constant (no peak), lane 2 white noise only.
@@ -158,33 +151,8 @@ void expect_dominant_frequencies() {
 }
 #endif
 
-template <LaneArch Arch, std::size_t W>
-void check(void (*f)()) {
-#if VSCLAB_HAVE_LANES
-  if (!cpu_has(Arch)) GTEST_SKIP() << "this CPU has no " << vsclab::to_string(Arch) << " lane path";
-  f();
-#else
-  (void)f;
-  GTEST_SKIP() << "a build without the lane path";
-#endif
-}
-
-#if VSCLAB_HAVE_LANES
-#define VSCLAB_LANE_FN(fn, arch, w) &fn<arch, w>
-#else
-#define VSCLAB_LANE_FN(fn, arch, w) nullptr
-#endif
-/// The test `name` on AVX2 (W = 4) and on AVX-512 (W = 8).
-#define VSCLAB_LANE_TESTS(name, fn)                                      \
-  TEST(LaneSpectrum, name##OnAvx2) {                                     \
-    check<LaneArch::Avx2, 4>(VSCLAB_LANE_FN(fn, LaneArch::Avx2, 4));     \
-  }                                                                      \
-  TEST(LaneSpectrum, name##OnAvx512) {                                   \
-    check<LaneArch::Avx512, 8>(VSCLAB_LANE_FN(fn, LaneArch::Avx512, 8)); \
-  }
-
-VSCLAB_LANE_TESTS(GivesEigensFftBins, expect_bins_of_eigens_fft)
-VSCLAB_LANE_TESTS(GivesTheMagnitudesOfStdAbs, expect_abs_of_complex)
-VSCLAB_LANE_TESTS(GivesTheScalarDominantFrequency, expect_dominant_frequencies)
+VSCLAB_LANE_TESTS(LaneSpectrum, GivesEigensFftBins, expect_bins_of_eigens_fft)
+VSCLAB_LANE_TESTS(LaneSpectrum, GivesTheMagnitudesOfStdAbs, expect_abs_of_complex)
+VSCLAB_LANE_TESTS(LaneSpectrum, GivesTheScalarDominantFrequency, expect_dominant_frequencies)
 
 }  // namespace

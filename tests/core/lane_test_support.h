@@ -1,0 +1,58 @@
+#pragma once
+/// \file lane_test_support.h
+/// What the lane tests of test_lanes share: whether this CPU runs a lane path, bit equality, and
+/// VSCLAB_LANE_TESTS(suite, name, fn), which defines the tests suite.nameOnAvx2 (fn<Avx2, 4>) and
+/// suite.nameOnAvx512 (fn<Avx512, 8>), each skipped on a CPU or a build without that lane path.
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+
+#include "vsclab/core/lanes.h"
+
+namespace vsclab_test {
+
+inline bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+/// Whether this CPU runs the lanes of `arch` (AVX-512F; AVX2 with FMA, best_lane_arch()).
+inline bool runs_lanes(vsclab::LaneArch arch) {
+  __builtin_cpu_init();
+  return arch == vsclab::LaneArch::Avx512
+             ? __builtin_cpu_supports("avx512f")
+             : __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+}
+
+/// f() when this build and CPU run the lanes of Arch; otherwise the test is skipped.
+template <vsclab::LaneArch Arch>
+void run_on_lanes(void (*f)()) {
+#if VSCLAB_HAVE_LANES
+  if (!runs_lanes(Arch))
+    GTEST_SKIP() << "this CPU has no " << vsclab::to_string(Arch) << " lane path";
+  f();
+#else
+  (void)f;
+  GTEST_SKIP() << "a build without the lane path";
+#endif
+}
+
+}  // namespace vsclab_test
+
+#if VSCLAB_HAVE_LANES
+#define VSCLAB_LANE_FN(fn, arch, w) &fn<arch, w>
+#else
+#define VSCLAB_LANE_FN(fn, arch, w) nullptr
+#endif
+/// The test `name` of `suite` on AVX2 (W = 4) and on AVX-512 (W = 8): fn<Arch, W>.
+#define VSCLAB_LANE_TESTS(suite, name, fn)                \
+  TEST(suite, name##OnAvx2) {                             \
+    vsclab_test::run_on_lanes<vsclab::LaneArch::Avx2>(    \
+        VSCLAB_LANE_FN(fn, vsclab::LaneArch::Avx2, 4));   \
+  }                                                       \
+  TEST(suite, name##OnAvx512) {                           \
+    vsclab_test::run_on_lanes<vsclab::LaneArch::Avx512>(  \
+        VSCLAB_LANE_FN(fn, vsclab::LaneArch::Avx512, 8)); \
+  }
