@@ -16,7 +16,8 @@ const ParamSchema<DoubleIntegratorParams>& DoubleIntegratorParams::schema() {
   return s;
 }
 
-DoubleIntegrator::DoubleIntegrator(const Params& p) : Base(kName, 2, 1, 2, false), p_(p) {
+DoubleIntegrator::DoubleIntegrator(const Params& p)
+    : Base(kName, kStates, kInputs, kOutputs, false), p_(p) {
   Params::schema().validate(p_);
   set_coefficients(at<kGain>(p_.gain));
 }

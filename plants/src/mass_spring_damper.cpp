@@ -20,7 +20,8 @@ const ParamSchema<MassSpringDamperParams>& MassSpringDamperParams::schema() {
   return s;
 }
 
-MassSpringDamper::MassSpringDamper(const Params& p) : Base(kName, 2, 1, 2, false), p_(p) {
+MassSpringDamper::MassSpringDamper(const Params& p)
+    : Base(kName, kStates, kInputs, kOutputs, false), p_(p) {
   Params::schema().validate(p_);
   set_coefficients(at<kDisturbance>(p_.disturbance_N), at<kDamping>(p_.damping_N_s_per_m),
                    at<kStiffness>(p_.stiffness_N_per_m), at<kMass>(p_.mass_kg));

@@ -60,7 +60,7 @@ const ParamSchema<PantographParams>& PantographParams::schema() {
   return s;
 }
 
-Pantograph::Pantograph(const Params& p) : Base(kName, 6, 1, 1, false), p_(p) {
+Pantograph::Pantograph(const Params& p) : Base(kName, kStates, kInputs, kOutputs, false), p_(p) {
   Params::schema().validate(p_);
   // The equivalent parameters of eq. (1) must never vanish (the paper's assumption).
   auto check = [&](const char* key, double p0, double p1, double p2, bool strict,

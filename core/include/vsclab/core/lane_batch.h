@@ -133,14 +133,22 @@ class LaneBlockImpl final : public LaneBlock {
         c_(gather_coefficients<Batch>(lanes)) {
     if (ns_ > kMaxSignals || ni_ > kMaxSignals || no_ > kMaxSignals)
       throw std::logic_error("LaneBlockImpl: too many signals");
+    if constexpr (kDeclaresSizes)
+      if (ns_ != B::kStates || ni_ != B::kInputs || no_ != B::kOutputs)
+        throw std::logic_error("LaneBlockImpl: sizes other than the type declares");
   }
 
   void evaluate(double t, const double* x, const double* u, double* y, double* dx) const override {
-    // A block of one input and one output with one or two states (a filter, an actuator) has
-    // its sizes known to the compiler, which then keeps its batches in registers.
-    if (ni_ == 1 && no_ == 1 && ns_ == 1) return evaluate_n<1, 1, 1>(t, x, u, y, dx);
-    if (ni_ == 1 && no_ == 1 && ns_ == 2) return evaluate_n<2, 1, 1>(t, x, u, y, dx);
-    evaluate_n<kMaxSignals, kMaxSignals, kMaxSignals>(t, x, u, y, dx);
+    // A block type that declares its sizes (kStates, kInputs, kOutputs: the plants), and a block
+    // of one input and one output with one or two states (a filter, an actuator), has its sizes
+    // known to the compiler, which then keeps its batches in registers.
+    if constexpr (kDeclaresSizes) {
+      evaluate_n<B::kStates, B::kInputs, B::kOutputs>(t, x, u, y, dx);
+    } else {
+      if (ni_ == 1 && no_ == 1 && ns_ == 1) return evaluate_n<1, 1, 1>(t, x, u, y, dx);
+      if (ni_ == 1 && no_ == 1 && ns_ == 2) return evaluate_n<2, 1, 1>(t, x, u, y, dx);
+      evaluate_n<kMaxSignals, kMaxSignals, kMaxSignals>(t, x, u, y, dx);
+    }
   }
 
   bool metric_signals(double t, const double* x, const double* y, std::size_t n,
@@ -190,6 +198,14 @@ class LaneBlockImpl final : public LaneBlock {
       for (std::size_t i = 0; i < ns; ++i) db[i].store_unaligned(dx + i * W);
   }
   static std::size_t n(int v) { return static_cast<std::size_t>(v); }
+  /// Whether B declares its sizes (each below kMaxSignals).
+  static constexpr bool declares_sizes() {
+    if constexpr (requires { B::kStates + B::kInputs + B::kOutputs; })
+      return B::kStates < kMaxSignals && B::kInputs < kMaxSignals && B::kOutputs < kMaxSignals;
+    else
+      return false;
+  }
+  static constexpr bool kDeclaresSizes = declares_sizes();
   std::size_t ns_, ni_, no_;
   typename B::template Coefficients<Batch> c_;
 };

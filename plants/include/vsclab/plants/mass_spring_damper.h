@@ -37,6 +37,8 @@ class MassSpringDamper final : public FusedBlock<MassSpringDamper, Plant>,
  public:
   using Params = MassSpringDamperParams;
   static constexpr const char* kName = "mass_spring_damper";
+  /// The sizes: x = [x, v], u = F, y = [x, v] (the lanes evaluate with them known to the compiler).
+  static constexpr std::size_t kStates = 2, kInputs = 1, kOutputs = 2;
   explicit MassSpringDamper(const Params& p = {});
   const Params& params() const { return p_; }
   std::vector<std::string> state_names() const override { return {"x", "v"}; }

@@ -107,6 +107,9 @@ class Pantograph final : public FusedBlock<Pantograph, Plant>,
  public:
   using Params = PantographParams;
   static constexpr const char* kName = "pantograph";
+  /// The sizes: z = [x_c, ẋ_c, x_2, ẋ_2, x_3, ẋ_3], u = f_c, y = λ (the lanes evaluate with them
+  /// known to the compiler, lane_batch.h).
+  static constexpr std::size_t kStates = 6, kInputs = 1, kOutputs = 1;
   explicit Pantograph(const Params& p = {});
   const Params& params() const { return p_; }
   std::vector<PlantOutput> outputs() const override {
