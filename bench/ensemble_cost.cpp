@@ -3,6 +3,9 @@
 //   ensemble/test2/<arch>          W copies of paper.toml's test2      time_per_case_step
 //   ensemble/robust/<arch>         the first W cases of robustness.toml's vsc2 base (random
 //                                  catenaries and speeds: the lanes' cosines differ)
+//   ensemble/scheduled/<arch>      the first W cases of certified_design.toml's sweep of the
+//                                  speed-scheduled 2-VSC (gain schedules on the lanes)
+//   alone/scheduled                its first 8 cases one at a time: the scalar path's cost
 //   ratio_ensemble/test2/<arch>    the fused loop and the ensemble alternating within every
 //                                  iteration: ratio = ensemble per case-step / fused per step
 //   allocs_ensemble/test2/<arch>   allocations per step of the ensemble's loop: (allocs(2N) −
@@ -36,17 +39,42 @@ std::vector<const Simulator*> copies(const Simulator& sim, LaneArch arch) {
   return std::vector<const Simulator*>(static_cast<std::size_t>(lane_width(arch)), &sim);
 }
 
+/// The first n cases of `ps`'s sweep `sweep` whose law is vsc2.
+std::vector<const Simulator*> first_cases(const PreparedStudy& ps, const std::string& sweep,
+                                          std::size_t n) {
+  std::vector<const Simulator*> out;
+  for (std::size_t i = 0; i < ps.study.runs.size() && out.size() < n; ++i)
+    if (ps.study.runs[i].sweep == sweep && ps.study.runs[i].controller.type == "vsc2")
+      out.push_back(&ps.simulators[i]);
+  if (out.size() != n)
+    throw std::runtime_error("ensemble_cost: too few vsc2 cases in sweep " + sweep);
+  return out;
+}
+
 /// The first W cases of robustness.toml's sweep on the vsc2 base (loaded once).
 std::vector<const Simulator*> robust_cases(LaneArch arch) {
   static const PreparedStudy ps = load_study(study_file("robustness.toml"), builtin_catalog());
-  std::vector<const Simulator*> out;
-  for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
-    if (ps.study.runs[i].sweep == "robust" && ps.study.runs[i].controller.type == "vsc2" &&
-        out.size() < static_cast<std::size_t>(lane_width(arch)))
-      out.push_back(&ps.simulators[i]);
-  if (out.size() != static_cast<std::size_t>(lane_width(arch)))
-    throw std::runtime_error("ensemble_cost: robustness.toml has no vsc2 sweep cases");
-  return out;
+  return first_cases(ps, "robust", static_cast<std::size_t>(lane_width(arch)));
+}
+
+/// The first n cases of certified_design.toml's sweep of the speed-scheduled 2-VSC (loaded once).
+std::vector<const Simulator*> scheduled_cases(std::size_t n) {
+  static const PreparedStudy ps =
+      load_study(study_file("certified_design.toml"), builtin_catalog());
+  return first_cases(ps, "wide_validation_scheduled", n);
+}
+
+/// The same cases one at a time (Simulator::run): the scalar path's cost per case-step.
+void run_alone(benchmark::State& state, const std::vector<const Simulator*>& cases) {
+  double case_steps = 0.0;
+  for (auto _ : state)
+    for (const Simulator* c : cases) {
+      const RunResult r = c->run();
+      benchmark::DoNotOptimize(r.metrics.max_abs_error);
+      case_steps += static_cast<double>(r.steps);
+    }
+  state.counters["time_per_case_step"] =
+      benchmark::Counter(case_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void run_ensemble(benchmark::State& state, const std::vector<const Simulator*>& cases,
@@ -122,6 +150,9 @@ void register_ensemble_cases() {
     benchmark::RegisterBenchmark(("ensemble/robust/" + a).c_str(), [arch](benchmark::State& s) {
       run_ensemble(s, robust_cases(arch), arch);
     })->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("ensemble/scheduled/" + a).c_str(), [arch](benchmark::State& s) {
+      run_ensemble(s, scheduled_cases(static_cast<std::size_t>(lane_width(arch))), arch);
+    })->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("ratio_ensemble/test2/" + a).c_str(),
                                  [arch](benchmark::State& s) { lane_ratio(s, arch); })
         ->UseManualTime()
@@ -131,6 +162,9 @@ void register_ensemble_cases() {
       allocations(s, arch);
     })->Iterations(1);
   }
+  benchmark::RegisterBenchmark("alone/scheduled", [](benchmark::State& s) {
+    run_alone(s, scheduled_cases(8));
+  })->Unit(benchmark::kMillisecond);
 }
 
 }  // namespace vsclab::bench
