@@ -134,9 +134,11 @@ void set_lane_measure(detail::EnsembleSetup& s) {
     const detail::ChannelClock& clock = m.grid.sensor.at(0);
     s.lane_measure = s.lane_measure && !loop.surface && loop.output_disturbance.empty() &&
                      constant_references(loop) && m.grid.ctrl_every == s.ctrl_every &&
-                     clock.every == 1 && clock.noise_every == s.noise_every &&
-                     loop.sensor.params().quantization_step.at(0) == 0.0;
+                     clock.every == 1 && clock.noise_every == s.noise_every;
     s.noise_free = s.noise_free && loop.sensor.params().noise == "none";
+    s.sensor_exact.push_back(loop.sensor.exact() ? 1.0 : 0.0);
+    s.quant_step.push_back(loop.sensor.params().quantization_step.at(0));  // channel 0's
+    s.quantized = s.quantized || s.quant_step.back() > 0.0;
   }
 }
 

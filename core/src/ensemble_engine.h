@@ -30,6 +30,7 @@
 #include "ensemble_setup.h"
 #include "lane_algebra.h"
 #include "lane_gains.h"
+#include "lane_sensor.h"
 #include "lane_spectrum.h"
 #include "metrics_accumulator_impl.h"
 #include "odeint_steppers.h"
@@ -267,9 +268,9 @@ void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, double t, Run& r) const 
   const bool states = s_.n_controller > 0;  // their observer reads the measurement every step
   const bool due = k % s_.ctrl_every == 0;
   if (!due && !states) return;
-  // Sensor::with_noise without quantization (y + 0 for an exact sensor, whose noise is 0); for a
-  // law on σ, the default σ = y_m,0 − r_0 (Simulator::Impl::sliding_variable).
-  const Batch y_meas = Batch::load_aligned(r.y.data()) + Batch::load_aligned(r.noise.data());
+  // The sensor's reading (lane_sensor.h); for a law on σ, σ = y_m,0 − r_0 (sliding_variable).
+  const Batch y_meas =
+      lane_reading(s_, Batch::load_aligned(r.y.data()), Batch::load_aligned(r.noise.data()));
   if (states || s_.on_measurement) y_meas.store_aligned(r.meas.data());
   if (!due) return;
   LaneSampleInputs in;

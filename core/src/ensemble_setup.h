@@ -58,10 +58,9 @@ struct EnsembleSetup {
   /// The measurement and σ on the lanes after the first step (no call per lane): a lane sample
   /// of laws on σ = y_m,0 − r_0 or on y_m,0 and r_0 (no surface, one input; scheduled
   /// parameters only through `schedules`), the metrics on the lanes, constant references, no
-  /// output disturbance, and a sensor that measures channel 0 at every step without
-  /// quantization, its noise held for `noise_every` steps in every lane (0: a new sample at
-  /// every step). `noise_free`: no lane's sensor adds noise. `ctrl_every`: the laws' sample
-  /// period in steps.
+  /// output disturbance, and a sensor that measures channel 0 at every step, its noise held
+  /// for `noise_every` steps in every lane (0: a new sample at every step). `noise_free`: no lane's
+  /// sensor adds noise. `ctrl_every`: the laws' sample period in steps.
   bool lane_measure = false, noise_free = false;
   std::int64_t noise_every = 0, ctrl_every = 1;
   /// With lane_measure and n_gains > 0: the laws' scheduled parameters, in the order the
@@ -69,6 +68,11 @@ struct EnsembleSetup {
   /// parameters (a lane array of n_gains values), which the unscheduled ones keep.
   std::vector<LaneSchedule> schedules;
   std::vector<double> gains0;
+  /// With lane_measure, per lane: 1 where the sensor is exact (Sensor::exact(): its reading is
+  /// the output itself) and 0 elsewhere, and channel 0's quantization step (0: none);
+  /// `quantized`: some lane's step is positive.
+  std::vector<double> sensor_exact, quant_step;
+  bool quantized = false;
   /// The plant's aux names and metrics, read here (in baseline code: their virtual calls in a
   /// lane unit would emit the inline defaults with its instruction set).
   std::vector<std::string> aux_names;

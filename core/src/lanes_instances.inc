@@ -53,4 +53,11 @@ void lane_schedule_values_of<VSCLAB_LANE_ARCH>(std::size_t n, const double* knot
   for (std::size_t j = 0; j < m; ++j)
     schedule_value(n, k, v, B::load_unaligned(s + j * B::size)).store_unaligned(out + j * B::size);
 }
+
+template <>
+void lane_round_of<VSCLAB_LANE_ARCH>(const double* x, std::size_t n, double* out) {
+  using B = LaneBatch<VSCLAB_LANE_ARCH>::type;
+  for (std::size_t i = 0; i + B::size <= n; i += B::size)
+    round_half_away(B::load_unaligned(x + i)).store_unaligned(out + i);
+}
 }  // namespace vsclab::detail

@@ -4,7 +4,8 @@
 // (random catenaries, speeds, Test 3's noise, its controllers), on compare.toml's HGO ε × h
 // sweep (lanes that diverge among lanes that do not), on every built-in controller with every
 // plant that has a lane path (ensemble_coverage.toml), with each of the three steppers, on laws
-// with gain schedules sampled on the lanes (ensemble_schedules.toml), for AVX2 (4 lanes) and
+// with gain schedules sampled on the lanes (ensemble_schedules.toml), with quantized and exact
+// sensors measured on the lanes (ensemble_sensors.toml), for AVX2 (4 lanes) and
 // AVX-512 (8) where the CPU has them; and cases that cannot share a pass are refused.
 
 #include <gtest/gtest.h>
@@ -433,6 +434,38 @@ TEST(Ensemble, ScheduledLawsSampleOnTheLanesAndGiveTheirScalarBits) {
     ASSERT_EQ(r.size(), 2u);
     for (std::size_t j = 0; j < 2; ++j)
       expect_same(*mixed[j], mixed[j]->run(), r[j], std::string(to_string(arch)) + " mixed");
+  }
+}
+
+// The sensor's reading on the lanes (tests/studies/data/ensemble_sensors.toml): quantized sensors,
+// each lane with its own step (0: none), exact sensors beside quantized ones, with and without
+// noise: the measurement runs on the lanes (samples_on_lanes), and every case gives its scalar
+// bits.
+TEST(Ensemble, QuantizedSensorsMeasureOnTheLanesAndGiveTheirScalarBits) {
+  if (archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
+  const PreparedStudy ps = load_study(
+      fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / "ensemble_sensors.toml",
+      builtin_catalog());
+  for (const std::string sweep : {"exact", "noisy"}) {
+    std::vector<std::size_t> g;
+    for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
+      if (ps.study.runs[i].sweep == sweep) g.push_back(i);
+    ASSERT_EQ(g.size(), 8u) << sweep;
+    std::size_t quantized = 0;
+    for (const std::size_t i : g)
+      quantized += ps.simulators[i].loop().sensor.params().quantization_step.at(0) > 0.0;
+    EXPECT_GE(quantized, 4u) << sweep;  // quantized lanes, and (`exact`) unquantized beside them
+    for (const LaneArch arch : archs()) {
+      const auto w = static_cast<std::size_t>(lane_width(arch));
+      for (std::size_t start = 0; start < g.size(); start += w) {
+        std::vector<const Simulator*> lanes;
+        for (std::size_t j = start; j < start + w; ++j) lanes.push_back(&ps.simulators[g[j]]);
+        const auto e = Ensemble::make(lanes, arch);
+        ASSERT_NE(e, nullptr) << sweep;
+        EXPECT_TRUE(e->samples_on_lanes()) << sweep << " " << to_string(arch);
+      }
+      EXPECT_EQ(check(ps, g, arch), 8 / lane_width(arch)) << sweep << " " << to_string(arch);
+    }
   }
 }
 
