@@ -77,4 +77,17 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME Tools.DocsCheckFindsInjectedFaults
            COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/test_check_docs.py
                    --vsclab $<TARGET_FILE:vsclab> --root ${PROJECT_SOURCE_DIR})
+  # The size limits (tests/tools/check_sizes.py): no source file over 500 lines, no function over
+  # 80; and its self-test. C++ functions are found by Universal Ctags (.ci/install-deps).
+  find_program(VSCLAB_UNIVERSAL_CTAGS NAMES ctags-universal ctags)
+  if(VSCLAB_UNIVERSAL_CTAGS)
+    add_test(NAME Tools.SizeLimits
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/check_sizes.py
+                     --root ${PROJECT_SOURCE_DIR})
+    add_test(NAME Tools.SizeLimitsFindsInjectedFaults
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/tools/test_check_sizes.py
+                     --root ${PROJECT_SOURCE_DIR})
+  else()
+    message(STATUS "vsclab: no ctags found (Debian's universal-ctags): Tools.SizeLimits not added")
+  endif()
 endif()

@@ -46,26 +46,8 @@ def append(path, text):
     return n + 2
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--vsclab", required=True)
-    ap.add_argument("--root", default=os.path.normpath(os.path.join(HERE, "..", "..")))
-    a = ap.parse_args()
-    root = os.path.abspath(a.root)
-
-    code, out = run_check(a.vsclab, root, root)
-    expect(code == 0 and out.startswith("docs check: "), "the tree as it is passes", out)
-
-    def injected(page, text):
-        """A fresh copy of the docs with `text` appended to `page`: the check's exit code, its
-        output and the line of the injection."""
-        d = tempfile.mkdtemp()
-        copy_docs(root, d)
-        line = append(os.path.join(d, page), text)
-        code, out = run_check(a.vsclab, root, d)
-        shutil.rmtree(d)
-        return code, out, line
-
+def path_faults(injected):
+    """Stale paths, bare file names and file:line references; output paths allowed."""
     # A stale repository path, in a code span.
     code, out, line = injected("docs/architecture.md", "See `core/src/no_such_file.h`.\n")
     expect(code == 1, "a stale path fails", out)
@@ -88,6 +70,14 @@ def main():
                             "[the loop](core/src/chain.h#L1-L2).\n")
     expect(code == 0, "an existing line range passes", out)
 
+    # Output paths are not repository paths (the allow-rule).
+    code, out, _ = injected("docs/sweeps.md", "Written to `results/robustness/summary.json` and "
+                            "`/tmp/out/report.md`; built in `build/studies/vsclab`.\n")
+    expect(code == 0, "output and build paths are allowed", out)
+
+
+def link_faults(injected):
+    """Stale links and anchors, on another page and on the same page."""
     # A stale link, relative to the page.
     code, out, line = injected("docs/sweeps.md", "See [the old page](no_such_page.md).\n")
     expect(code == 1 and f"docs/sweeps.md:{line}: link `no_such_page.md`" in out,
@@ -102,11 +92,10 @@ def main():
            "a stale anchor on the same page fails", out)
     expect("sweeps.md#threads`" not in out, "an existing anchor passes", out)
 
-    # Output paths are not repository paths (the allow-rule).
-    code, out, _ = injected("docs/sweeps.md", "Written to `results/robustness/summary.json` and "
-                            "`/tmp/out/report.md`; built in `build/studies/vsclab`.\n")
-    expect(code == 0, "output and build paths are allowed", out)
 
+
+def command_faults(injected):
+    """Unknown options, another subcommand's option, an unknown subcommand, a missing study."""
     # An unknown option in a vsclab command of a code block.
     code, out, line = injected("docs/tuning.md", "```sh\nbuild/studies/vsclab run "
                                "studies/paper.toml --no-such-flag\n```\n")
@@ -128,10 +117,12 @@ def main():
     expect(f"docs/study-files.md:{line + 2}: `studies/no_such_study.toml`: no such file" in out,
            "a missing study file fails", out)
 
-    # Two faults in one copy (one run of the check, for the test's time): an option of the CLI
-    # that docs/cli.md no longer names; and study-file keys the loader accepts that
-    # study-files.md leaves out, `tune` of the allowed top-level keys and `seed` of the [[sweep]]
-    # key table.
+
+
+def coverage_faults(vsclab, root):
+    """Two faults in one copy (one run of the check, for the test's time): an option of the CLI
+    that docs/cli.md no longer names; and study-file keys the loader accepts that study-files.md
+    leaves out, `tune` of the allowed top-level keys and `seed` of the [[sweep]] key table."""
     d = tempfile.mkdtemp()
     copy_docs(root, d)
     cli = os.path.join(d, "docs", "cli.md")
@@ -147,7 +138,7 @@ def main():
     with open(page, "w", encoding="utf-8") as f:
         f.write(text.replace("`report`, `tune`,\n", "`report`,\n").replace(
             "\n| `seed` | integer ≥ 0, default `[study] seed`", "\n| `sed` | integer ≥ 0, default"))
-    code, out = run_check(a.vsclab, root, d)
+    code, out = run_check(vsclab, root, d)
     shutil.rmtree(d)
     expect(code == 1 and "`--no-ensemble` of `vsclab run` (its --help) is not named" in out,
            "an option missing from cli.md fails", out)
@@ -157,6 +148,31 @@ def main():
     expect("`seed`, a sweep key the loader accepts (studies/src/sweeps/sweep_config.cpp), is "
            "missing from the [[sweep]] key table" in out, "a sweep key missing fails", out)
 
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--vsclab", required=True)
+    ap.add_argument("--root", default=os.path.normpath(os.path.join(HERE, "..", "..")))
+    a = ap.parse_args()
+    root = os.path.abspath(a.root)
+
+    code, out = run_check(a.vsclab, root, root)
+    expect(code == 0 and out.startswith("docs check: "), "the tree as it is passes", out)
+
+    def injected(page, text):
+        """A fresh copy of the docs with `text` appended to `page`: the check's exit code, its
+        output and the line of the injection."""
+        d = tempfile.mkdtemp()
+        copy_docs(root, d)
+        line = append(os.path.join(d, page), text)
+        code, out = run_check(a.vsclab, root, d)
+        shutil.rmtree(d)
+        return code, out, line
+
+    path_faults(injected)
+    link_faults(injected)
+    command_faults(injected)
+    coverage_faults(a.vsclab, root)
     print("check_docs.py: every injected fault found, the tree as it is passes")
 
 
