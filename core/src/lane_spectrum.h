@@ -21,8 +21,6 @@
 /// written out, the first largest bin, the smoothed maximum), but for each lane's median and
 /// interpolation (peak_of_band, shared with the scalar path).
 
-#include <immintrin.h>
-
 #include <array>
 #include <bit>
 #include <cmath>
@@ -129,16 +127,6 @@ class LaneHalfSpectrum {
   std::size_t ncfft_;
 };
 
-/// √v on the batch, correctly rounded as std::sqrt. On AVX-512 the masked form with every lane
-/// set: GCC 12 warns of the plain one's undefined pass-through operand (avx512fintrin.h).
-template <class B>
-B lane_sqrt(const B& v) {
-  if constexpr (std::is_same_v<typename B::arch_type, xsimd::avx512f>)
-    return B(_mm512_mask_sqrt_pd(v, static_cast<__mmask8>(0xFF), v));
-  else
-    return xsimd::sqrt(v);
-}
-
 /// glibc's hypot on the batches, on its common path: |z| = hypot(re, im) as std::abs of a
 /// std::complex<double> computes it (glibc 2.36, sysdeps/ieee754/dbl-64/e_hypot.c, in the
 /// variant without FMA that Debian 12's libm.so.6 holds), operation for operation as its
@@ -152,7 +140,7 @@ B hypot_common_path(const B& re, const B& im, typename B::batch_bool_type& other
   const B ax = xsimd::select(swap, y, x), ay = xsimd::select(swap, x, y);
   other = (!(ax <= B(0x1.fffffffffffffp+1023))) | (ax > B(0x1p+511)) | (B(0x1p-459) > ay);
   const auto sum = B(0x1p-54) * ax >= ay;
-  const B h = lane_sqrt(ax * ax + ay * ay), two_ay = ay + ay;
+  const B h = lane::Ops<B>::sqrt(ax * ax + ay * ay), two_ay = ay + ay;
   const auto near_ay = !(two_ay < h);  // h ≤ 2 ay
   const B da = h - ay, gap = ax - ay;
   const B ta = ((da + da) - ax) * ax + (da - (gap + gap)) * da;

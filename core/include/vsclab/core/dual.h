@@ -65,6 +65,7 @@ struct Ops<Dual> {
   static Dual select(DualMask m, Dual a, Dual b) { return m.value ? a : b; }
   static Dual cos(Dual x) { return {std::cos(x.v), -std::sin(x.v) * x.d}; }
   static Dual sin(Dual x) { return {std::sin(x.v), std::cos(x.v) * x.d}; }
+  static Dual neg(Dual x) { return -x; }
   static Dual sqrt(Dual x) {
     const double r = std::sqrt(x.v);
     return {r, x.d / (2.0 * r)};

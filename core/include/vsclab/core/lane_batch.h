@@ -14,6 +14,8 @@
 /// the loaded libm's own operations and table, where a check at first use shows that this
 /// gives std::cos's bits (lane::libm_cos); otherwise it too runs per lane.
 
+#include <immintrin.h>
+
 #include <array>
 #include <cstddef>
 #include <memory>
@@ -79,8 +81,17 @@ struct Ops<xsimd::batch<double, A>> {
   static B sin(const B& x) {
     return map(x, [](double a) { return std::sin(a); });
   }
-  static B sqrt(const B& x) { return xsimd::sqrt(x); }  // correctly rounded, as std::sqrt
-  static B abs(const B& x) { return xsimd::abs(x); }    // the sign bit cleared, as std::fabs
+  /// Correctly rounded, as std::sqrt. On AVX-512 the masked form with every lane set: GCC 12
+  /// warns of the plain form's undefined pass-through operand (avx512fintrin.h).
+  static B sqrt(const B& x) {
+    if constexpr (std::is_same_v<typename B::arch_type, xsimd::avx512f>)
+      return B(_mm512_mask_sqrt_pd(x, static_cast<__mmask8>(0xFF), x));
+    else
+      return xsimd::sqrt(x);
+  }
+  static B abs(const B& x) { return xsimd::abs(x); }  // the sign bit cleared, as std::fabs
+  /// The sign bit flipped, as −x on a double (xsimd's unary minus is 0 − x on AVX-512F).
+  static B neg(const B& x) { return xsimd::bitwise_xor(x, B(-0.0)); }
   /// sgn of sign.h on each lane: 1, −1, or 0 (for 0 and NaN).
   static B sgn(const B& v) {
     const B zero(0.0);

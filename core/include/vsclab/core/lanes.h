@@ -154,6 +154,9 @@ struct Ops<double> {
   static double sin(double x) { return std::sin(x); }
   static double sqrt(double x) { return std::sqrt(x); }
   static double abs(double x) { return std::fabs(x); }
+  /// −x, the sign bit flipped (−(+0) = −0). Write it for a negation in a lane template: xsimd's
+  /// unary minus on an AVX-512 batch is 0 − x, which gives +0 for +0.
+  static double neg(double x) { return -x; }
   /// f(x) for a function of one double: per lane for a batch. It has no derivative: a block
   /// that uses it has no exact Jacobians (dual.h).
   template <class F>
