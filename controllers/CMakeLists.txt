@@ -12,8 +12,11 @@ vsclab_lane_components(vsclab_controllers
   HEADERS include/vsclab/controllers/suboptimal_2vsc.h include/vsclab/controllers/first_order_smc.h
           include/vsclab/controllers/super_twisting.h include/vsclab/controllers/pi.h
           include/vsclab/controllers/passive.h include/vsclab/controllers/hgo_vsc.h
+          include/vsclab/controllers/implicit_first_order_smc.h
+          include/vsclab/controllers/implicit_super_twisting.h
   CONTROLLERS vsclab::Suboptimal2Vsc vsclab::FirstOrderSmc vsclab::SuperTwisting vsclab::Pi
-              vsclab::Passive vsclab::HgoVsc)
+              vsclab::Passive vsclab::HgoVsc vsclab::ImplicitFirstOrderSmc
+              vsclab::ImplicitSuperTwisting)
 
 # One line per controller: the file defines vsclab::builtin::register_<name>(Catalog&).
 vsclab_component(vsclab_controllers vsc2 src/suboptimal_2vsc.cpp)

@@ -1,6 +1,5 @@
 #include "vsclab/controllers/implicit_first_order_smc.h"
 
-#include <algorithm>
 #include <cassert>
 
 #include "vsclab/core/catalog.h"
@@ -23,12 +22,17 @@ const ParamSchema<ImplicitFirstOrderSmcParams>& ImplicitFirstOrderSmcParams::sch
 ImplicitFirstOrderSmc::ImplicitFirstOrderSmc(const Params& p)
     : Controller(kName, 1, 1, 0, 0, ControllerInput::SlidingVariable), p_(p) {
   Params::schema().validate(p_);
+  set_coefficients(at<kK>(p_.K), at<kG>(p_.g), at<kU0>(p_.u0));
 }
 
 void ImplicitFirstOrderSmc::do_sample(const ControllerSample& s, Span, ConstSpan, Span u) const {
-  assert(s.period_s > 0.0);                       // the simulator samples with a positive period
-  const double width = s.period_s * p_.g * p_.K;  // T g K: the linear zone of σ_k
-  u[0] = p_.u0 - p_.K * std::clamp(s.sigma[0] / width, -1.0, 1.0);
+  assert(s.period_s > 0.0);  // the simulator samples with a positive period
+  sample_t<double>(coefficients(), {s.sigma.data(), nullptr, s.period_s}, nullptr, u.data());
+}
+
+std::unique_ptr<const LaneController> ImplicitFirstOrderSmc::do_make_lanes(
+    std::span<const Controller* const> lanes, LaneArch arch) const {
+  return lane_sample_of<ImplicitFirstOrderSmc>(lanes, arch);
 }
 
 namespace builtin {

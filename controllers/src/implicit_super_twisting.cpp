@@ -26,25 +26,17 @@ ImplicitSuperTwisting::ImplicitSuperTwisting(const Params& p)
   const SuperTwistingGains gains = super_twisting_gains(p_.C, p_.lambda, p_.alpha);
   lambda_ = gains.lambda;
   alpha_ = gains.alpha;
+  set_coefficients(at<kLambda>(lambda_), at<kAlpha>(alpha_), at<kG>(p_.g), at<kU0>(p_.u0));
 }
 
 void ImplicitSuperTwisting::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
   assert(s.period_s > 0.0);  // the simulator samples with a positive period
-  const double sigma = s.sigma[0], tg = s.period_s * p_.g;
-  // The generalized equation σ̃ + a|σ̃|^½ sgn σ̃ + b Sgn(σ̃) ∋ z (header).
-  const double z = sigma + tg * m[0];
-  const double a = tg * lambda_, b = tg * s.period_s * alpha_;
-  double v = 0.0;
-  if (std::fabs(z) <= b) {
-    v = -sigma / tg;  // σ̃ = 0: w_{k+1} = w_k − z/(T g), and v = w_{k+1}
-    m[0] = v;
-  } else {
-    const double excess = std::fabs(z) - b, sz = sgn(z);
-    const double r = 2.0 * excess / (a + std::sqrt(a * a + 4.0 * excess));  // |σ̃|^½, no cancel
-    m[0] -= alpha_ * s.period_s * sz;
-    v = -lambda_ * r * sz + m[0];
-  }
-  u[0] = p_.u0 + v;
+  sample_t<double>(coefficients(), {s.sigma.data(), nullptr, s.period_s}, m.data(), u.data());
+}
+
+std::unique_ptr<const LaneController> ImplicitSuperTwisting::do_make_lanes(
+    std::span<const Controller* const> lanes, LaneArch arch) const {
+  return lane_sample_of<ImplicitSuperTwisting>(lanes, arch);
 }
 
 namespace builtin {

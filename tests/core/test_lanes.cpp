@@ -250,8 +250,8 @@ TEST(coreLanes, EveryLaneGivesItsLawsOwnSample) {
   if (all.empty()) GTEST_SKIP() << "this CPU has no AVX2: every case runs in the scalar path";
   for (LaneArch arch : all) {
     SCOPED_TRACE(to_string(arch));
-    EXPECT_EQ(check_laws(cat.controllers, arch), 6);  // vsc2, smc1, super_twisting, pi, passive,
-                                                      // hgo_vsc
+    // vsc2, smc1, super_twisting, pi, passive, hgo_vsc, smc1_implicit, super_twisting_implicit
+    EXPECT_EQ(check_laws(cat.controllers, arch), 8);
   }
 }
 

@@ -22,7 +22,8 @@ vsclab_lane_components(twisting_plugin HEADERS ${example_dir}/twisting.h CONTROL
 vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugins.cpp test_reliability.cpp test_schedules.cpp test_accuracy.cpp
   test_sweeps.cpp test_sweep_runs.cpp test_study_loader.cpp test_linked_cli.cpp test_general_loop.cpp
   test_general_loop_studies.cpp test_textbook.cpp
-  test_signal_figures.cpp test_tuning.cpp test_ensemble.cpp test_certificate.cpp
+  test_signal_figures.cpp test_tuning.cpp test_ensemble.cpp ensemble_check.cpp
+  test_ensemble_laws.cpp test_certificate.cpp
   test_specification.cpp test_falsify.cpp test_report_features.cpp test_sweep_grid_figure.cpp)
 target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json)
 vsclab_precompile_headers(test_studies GTEST)

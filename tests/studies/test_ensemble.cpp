@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "ensemble_check.h"
 #include "vsclab/core/ensemble.h"
 #include "vsclab/studies/builtin.h"
 #include "vsclab/studies/runner.h"
@@ -29,107 +30,15 @@ namespace vsclab {
 namespace {
 
 namespace fs = std::filesystem;
+using test::archs;
+using test::check;
+using test::expect_same;
 
 /// The study `name` of studies/, with the exceedance list and the error profile switched on.
 PreparedStudy load(const std::string& name, const std::string& exceed_band,
                    const std::string& profile_window_s) {
   return load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / (name + ".toml"), builtin_catalog(),
                     {"all.exceed_band=" + exceed_band, "all.profile_window_s=" + profile_window_s});
-}
-
-std::vector<LaneArch> archs() {
-  std::vector<LaneArch> out;
-  const LaneArch best = best_lane_arch();
-  if (best == LaneArch::Avx2 || best == LaneArch::Avx512) out.push_back(LaneArch::Avx2);
-  if (best == LaneArch::Avx512) out.push_back(LaneArch::Avx512);
-  return out;
-}
-
-/// Every metric of `a` and `b` equal to the bit (NaN included), and the run's outcome.
-void expect_same(const Simulator& sim, const RunResult& a, const RunResult& b,
-                 const std::string& what) {
-  EXPECT_EQ(a.ok, b.ok) << what;
-  EXPECT_EQ(a.reason, b.reason) << what;
-  EXPECT_EQ(a.steps, b.steps) << what;
-  EXPECT_EQ(std::bit_cast<std::uint64_t>(a.t_stop_s), std::bit_cast<std::uint64_t>(b.t_stop_s))
-      << what;
-  for (const MetricDescription& m : sim.metric_descriptions())
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.metrics.value(m.name)),
-              std::bit_cast<std::uint64_t>(b.metrics.value(m.name)))
-        << what << ": " << m.name << " " << a.metrics.value(m.name) << " vs "
-        << b.metrics.value(m.name);
-  ASSERT_EQ(a.metrics.aux_at_max.size(), b.metrics.aux_at_max.size()) << what;
-  for (std::size_t i = 0; i < a.metrics.aux_at_max.size(); ++i)
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.metrics.aux_at_max[i]),
-              std::bit_cast<std::uint64_t>(b.metrics.aux_at_max[i]))
-        << what << ": aux " << a.metrics.aux_names[i];
-  const auto same = [&](double x, double y, const std::string& field) {
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(x), std::bit_cast<std::uint64_t>(y))
-        << what << ": " << field << " " << x << " vs " << y;
-  };
-  const auto same_aux = [&](const std::vector<double>& x, const std::vector<double>& y,
-                            const std::string& field) {
-    ASSERT_EQ(x.size(), y.size()) << what << ": " << field;
-    for (std::size_t i = 0; i < x.size(); ++i)
-      same(x[i], y[i], field + "." + a.metrics.aux_names.at(i));
-  };
-  // What an exceedance and a profile window both hold: their span, peak time and aux at the peak.
-  const auto same_window = [&](const auto& x, const auto& y, const std::string& at) {
-    same(x.t_start_s, y.t_start_s, at + " t_start_s");
-    same(x.t_end_s, y.t_end_s, at + " t_end_s");
-    same(x.t_peak_s, y.t_peak_s, at + " t_peak_s");
-    same_aux(x.aux_at_peak, y.aux_at_peak, at + " aux_at_peak");
-  };
-  ASSERT_EQ(a.metrics.exceedances.size(), b.metrics.exceedances.size()) << what;
-  for (std::size_t i = 0; i < a.metrics.exceedances.size(); ++i) {
-    const Exceedance &x = a.metrics.exceedances[i], &y = b.metrics.exceedances[i];
-    const std::string at = "exceedance " + std::to_string(i);
-    same_window(x, y, at);
-    same(x.peak_abs_error, y.peak_abs_error, at + " peak_abs_error");
-  }
-  ASSERT_EQ(a.metrics.profile.size(), b.metrics.profile.size()) << what;
-  for (std::size_t i = 0; i < a.metrics.profile.size(); ++i) {
-    const ProfileWindow &x = a.metrics.profile[i], &y = b.metrics.profile[i];
-    const std::string at = "profile window " + std::to_string(i);
-    same_window(x, y, at);
-    same(x.max_abs_error, y.max_abs_error, at + " max_abs_error");
-    same(x.rms_error, y.rms_error, at + " rms_error");
-  }
-}
-
-/// Runs `idx` (indices into the study's runs, compatible) as ensembles of at most W cases and
-/// one by one; returns how many ensembles ran.
-int check(const PreparedStudy& ps, const std::vector<std::size_t>& idx, LaneArch arch) {
-  const auto w = static_cast<std::size_t>(lane_width(arch));
-  int ensembles = 0;
-  for (std::size_t start = 0; start < idx.size(); start += w) {
-    std::vector<const Simulator*> group;
-    for (std::size_t j = start; j < std::min(idx.size(), start + w); ++j)
-      group.push_back(&ps.simulators[idx[j]]);
-    const auto e = Ensemble::make(group, arch);
-    if (!e) {
-      ADD_FAILURE() << "no ensemble for runs from " << ps.study.runs[idx[start]].name;
-      continue;
-    }
-    EXPECT_EQ(e->size(), group.size());
-    EXPECT_EQ(e->arch(), arch);
-    ++ensembles;
-    const std::vector<RunResult> lanes = e->run();
-    EXPECT_EQ(lanes.size(), group.size());
-    for (std::size_t j = 0; j < group.size() && j < lanes.size(); ++j) {
-      const std::string what =
-          std::string(to_string(arch)) + " " + ps.study.runs[idx[start + j]].name;
-      const RunResult alone = group[j]->run();
-      // The exceedance list and the error profile are switched on for every case checked, and
-      // each has entries: their comparison below is not vacuous.
-      if (alone.ok) {
-        EXPECT_FALSE(alone.metrics.exceedances.empty()) << what;
-        EXPECT_FALSE(alone.metrics.profile.empty()) << what;
-      }
-      expect_same(*group[j], alone, lanes[j], what);
-    }
-  }
-  return ensembles;
 }
 
 /// The runs whose name starts with `prefix`.
@@ -406,15 +315,9 @@ TEST(Ensemble, ScheduledLawsSampleOnTheLanesAndGiveTheirScalarBits) {
     for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
       if (ps.study.runs[i].sweep == sweep) g.push_back(i);
     ASSERT_EQ(g.size(), 8u) << sweep;
-    for (const LaneArch arch : archs()) {
-      std::vector<const Simulator*> lanes;
-      for (std::size_t j = 0; j < static_cast<std::size_t>(lane_width(arch)); ++j)
-        lanes.push_back(&ps.simulators[g[j]]);
-      const auto e = Ensemble::make(lanes, arch);
-      ASSERT_NE(e, nullptr) << sweep;
-      EXPECT_TRUE(e->samples_on_lanes()) << sweep << " " << to_string(arch);
-      EXPECT_EQ(check(ps, g, arch), 8 / lane_width(arch)) << sweep << " " << to_string(arch);
-    }
+    for (const LaneArch arch : archs())
+      EXPECT_EQ(test::check_on_lanes(ps, g, arch, sweep), 8 / lane_width(arch))
+          << sweep << " " << to_string(arch);
   }
   const PreparedStudy four =
       load_study(file, builtin_catalog(),
@@ -455,17 +358,9 @@ TEST(Ensemble, QuantizedSensorsMeasureOnTheLanesAndGiveTheirScalarBits) {
     for (const std::size_t i : g)
       quantized += ps.simulators[i].loop().sensor.params().quantization_step.at(0) > 0.0;
     EXPECT_GE(quantized, 4u) << sweep;  // quantized lanes, and (`exact`) unquantized beside them
-    for (const LaneArch arch : archs()) {
-      const auto w = static_cast<std::size_t>(lane_width(arch));
-      for (std::size_t start = 0; start < g.size(); start += w) {
-        std::vector<const Simulator*> lanes;
-        for (std::size_t j = start; j < start + w; ++j) lanes.push_back(&ps.simulators[g[j]]);
-        const auto e = Ensemble::make(lanes, arch);
-        ASSERT_NE(e, nullptr) << sweep;
-        EXPECT_TRUE(e->samples_on_lanes()) << sweep << " " << to_string(arch);
-      }
-      EXPECT_EQ(check(ps, g, arch), 8 / lane_width(arch)) << sweep << " " << to_string(arch);
-    }
+    for (const LaneArch arch : archs())
+      EXPECT_EQ(test::check_on_lanes(ps, g, arch, sweep), 8 / lane_width(arch))
+          << sweep << " " << to_string(arch);
   }
 }
 

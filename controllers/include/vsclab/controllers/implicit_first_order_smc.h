@@ -32,6 +32,7 @@
 /// is set by the sampling), so each law's schema lists only what it reads, and smc1 is untouched.
 /// No memory, no state; T is the controller's sample period (ControllerSample::period_s).
 
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/controller.h"
 #include "vsclab/core/params.h"
 
@@ -46,14 +47,31 @@ struct ImplicitFirstOrderSmcParams {
   static const ParamSchema<ImplicitFirstOrderSmcParams>& schema();
 };
 
-class ImplicitFirstOrderSmc final : public Controller {
+/// The names of ImplicitFirstOrderSmc's coefficients (coefficients.h).
+struct ImplicitFirstOrderSmcCoefficientNames {
+  enum : std::size_t { kK, kG, kU0, kCoefficients };
+};
+
+class ImplicitFirstOrderSmc final : public Controller,
+                                    public LaneCoefficients<ImplicitFirstOrderSmcCoefficientNames> {
  public:
   using Params = ImplicitFirstOrderSmcParams;
   static constexpr const char* kName = "smc1_implicit";
   explicit ImplicitFirstOrderSmc(const Params& p = {});
   const Params& params() const { return p_; }
 
+  // The lane path (lanes.h): one sample for one case and for W lanes.
+  /// u = u0 − K proj_[−1,1](σ / (T g K)), the projection as std::clamp compares.
+  template <class T>
+  static void sample_t(const Coefficients<T>& c, const LawSample<T>& in, T*, T* u) {
+    const T width = T(in.period_s) * c[kG] * c[kK];  // T g K: the linear zone of σ_k
+    u[0] = c[kU0] - c[kK] * lane::clamp(in.sigma[0] / width, T(-1.0), T(1.0));
+  }
+
  private:
+  // Out of line: the lane units, which include this header, instantiate one architecture each.
+  std::unique_ptr<const LaneController> do_make_lanes(std::span<const Controller* const> lanes,
+                                                      LaneArch arch) const override;
   void do_reset(const ControllerSample&, Span, Span) const override {}
   void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
   Params p_;

@@ -32,6 +32,7 @@
 ///
 /// Gains as super_twisting (λ = 1.5 √C, α = 1.1 C when 0). Memory: [w]; no state.
 
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/controller.h"
 #include "vsclab/core/params.h"
 
@@ -48,7 +49,13 @@ struct ImplicitSuperTwistingParams {
   static const ParamSchema<ImplicitSuperTwistingParams>& schema();
 };
 
-class ImplicitSuperTwisting final : public Controller {
+/// The names of ImplicitSuperTwisting's coefficients (coefficients.h).
+struct ImplicitSuperTwistingCoefficientNames {
+  enum : std::size_t { kLambda, kAlpha, kG, kU0, kCoefficients };
+};
+
+class ImplicitSuperTwisting final : public Controller,
+                                    public LaneCoefficients<ImplicitSuperTwistingCoefficientNames> {
  public:
   using Params = ImplicitSuperTwistingParams;
   static constexpr const char* kName = "super_twisting_implicit";
@@ -58,7 +65,32 @@ class ImplicitSuperTwisting final : public Controller {
   double alpha() const { return alpha_; }
   std::vector<std::string> memory_names() const override { return {"w"}; }
 
+  // The lane path (lanes.h): one sample for one case and for W lanes (memory m = [w]).
+  /// The generalized equation's solution (above), its two branches computed and selected on
+  /// |z| ≤ b: the second's root is NaN where the first is taken, and is not selected there.
+  template <class T>
+  static void sample_t(const Coefficients<T>& c, const LawSample<T>& in, T* m, T* u) {
+    using Ops = lane::Ops<T>;
+    const T period(in.period_s);
+    const T sigma = in.sigma[0], tg = period * c[kG];
+    const T z = sigma + tg * m[0];
+    const T a = tg * c[kLambda], b = tg * period * c[kAlpha];
+    const auto on_set = Ops::abs(z) <= b;
+    // |z| ≤ b: σ̃ = 0, w_{k+1} = v_k = −σ_k / (T g).
+    const T v_set = Ops::neg(sigma) / tg;
+    // |z| > b: σ̃ = sgn(z) r², w_{k+1} = w_k − T α sgn z, v_k = −λ r sgn z + w_{k+1}.
+    const T excess = Ops::abs(z) - b, sz = Ops::sgn(z);
+    const T r = T(2.0) * excess / (a + Ops::sqrt(a * a + T(4.0) * excess));  // |σ̃|^½, no cancel
+    const T w_off = m[0] - c[kAlpha] * period * sz;
+    const T v_off = Ops::neg(c[kLambda]) * r * sz + w_off;
+    m[0] = Ops::select(on_set, v_set, w_off);
+    u[0] = c[kU0] + Ops::select(on_set, v_set, v_off);
+  }
+
  private:
+  // Out of line: the lane units, which include this header, instantiate one architecture each.
+  std::unique_ptr<const LaneController> do_make_lanes(std::span<const Controller* const> lanes,
+                                                      LaneArch arch) const override;
   void do_reset(const ControllerSample&, Span memory, Span) const override { memory[0] = 0.0; }
   void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
   Params p_;

@@ -1,0 +1,121 @@
+#include "ensemble_check.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+
+#include "vsclab/core/ensemble.h"
+
+namespace vsclab::test {
+
+std::vector<LaneArch> archs() {
+  std::vector<LaneArch> out;
+  const LaneArch best = best_lane_arch();
+  if (best == LaneArch::Avx2 || best == LaneArch::Avx512) out.push_back(LaneArch::Avx2);
+  if (best == LaneArch::Avx512) out.push_back(LaneArch::Avx512);
+  return out;
+}
+
+void expect_same(const Simulator& sim, const RunResult& a, const RunResult& b,
+                 const std::string& what) {
+  EXPECT_EQ(a.ok, b.ok) << what;
+  EXPECT_EQ(a.reason, b.reason) << what;
+  EXPECT_EQ(a.steps, b.steps) << what;
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(a.t_stop_s), std::bit_cast<std::uint64_t>(b.t_stop_s))
+      << what;
+  for (const MetricDescription& m : sim.metric_descriptions())
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.metrics.value(m.name)),
+              std::bit_cast<std::uint64_t>(b.metrics.value(m.name)))
+        << what << ": " << m.name << " " << a.metrics.value(m.name) << " vs "
+        << b.metrics.value(m.name);
+  ASSERT_EQ(a.metrics.aux_at_max.size(), b.metrics.aux_at_max.size()) << what;
+  for (std::size_t i = 0; i < a.metrics.aux_at_max.size(); ++i)
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.metrics.aux_at_max[i]),
+              std::bit_cast<std::uint64_t>(b.metrics.aux_at_max[i]))
+        << what << ": aux " << a.metrics.aux_names[i];
+  const auto same = [&](double x, double y, const std::string& field) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(x), std::bit_cast<std::uint64_t>(y))
+        << what << ": " << field << " " << x << " vs " << y;
+  };
+  const auto same_aux = [&](const std::vector<double>& x, const std::vector<double>& y,
+                            const std::string& field) {
+    ASSERT_EQ(x.size(), y.size()) << what << ": " << field;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      same(x[i], y[i], field + "." + a.metrics.aux_names.at(i));
+  };
+  // What an exceedance and a profile window both hold: their span, peak time and aux at the peak.
+  const auto same_window = [&](const auto& x, const auto& y, const std::string& at) {
+    same(x.t_start_s, y.t_start_s, at + " t_start_s");
+    same(x.t_end_s, y.t_end_s, at + " t_end_s");
+    same(x.t_peak_s, y.t_peak_s, at + " t_peak_s");
+    same_aux(x.aux_at_peak, y.aux_at_peak, at + " aux_at_peak");
+  };
+  ASSERT_EQ(a.metrics.exceedances.size(), b.metrics.exceedances.size()) << what;
+  for (std::size_t i = 0; i < a.metrics.exceedances.size(); ++i) {
+    const Exceedance &x = a.metrics.exceedances[i], &y = b.metrics.exceedances[i];
+    const std::string at = "exceedance " + std::to_string(i);
+    same_window(x, y, at);
+    same(x.peak_abs_error, y.peak_abs_error, at + " peak_abs_error");
+  }
+  ASSERT_EQ(a.metrics.profile.size(), b.metrics.profile.size()) << what;
+  for (std::size_t i = 0; i < a.metrics.profile.size(); ++i) {
+    const ProfileWindow &x = a.metrics.profile[i], &y = b.metrics.profile[i];
+    const std::string at = "profile window " + std::to_string(i);
+    same_window(x, y, at);
+    same(x.max_abs_error, y.max_abs_error, at + " max_abs_error");
+    same(x.rms_error, y.rms_error, at + " rms_error");
+  }
+}
+
+int check(const PreparedStudy& ps, const std::vector<std::size_t>& idx, LaneArch arch) {
+  const auto w = static_cast<std::size_t>(lane_width(arch));
+  int ensembles = 0;
+  for (std::size_t start = 0; start < idx.size(); start += w) {
+    std::vector<const Simulator*> group;
+    for (std::size_t j = start; j < std::min(idx.size(), start + w); ++j)
+      group.push_back(&ps.simulators[idx[j]]);
+    const auto e = Ensemble::make(group, arch);
+    if (!e) {
+      ADD_FAILURE() << "no ensemble for runs from " << ps.study.runs[idx[start]].name;
+      continue;
+    }
+    EXPECT_EQ(e->size(), group.size());
+    EXPECT_EQ(e->arch(), arch);
+    ++ensembles;
+    const std::vector<RunResult> lanes = e->run();
+    EXPECT_EQ(lanes.size(), group.size());
+    for (std::size_t j = 0; j < group.size() && j < lanes.size(); ++j) {
+      const std::string what =
+          std::string(to_string(arch)) + " " + ps.study.runs[idx[start + j]].name;
+      const RunResult alone = group[j]->run();
+      // The exceedance list and the error profile are switched on for every case checked, and
+      // each has entries: their comparison below is not vacuous.
+      if (alone.ok) {
+        EXPECT_FALSE(alone.metrics.exceedances.empty()) << what;
+        EXPECT_FALSE(alone.metrics.profile.empty()) << what;
+      }
+      expect_same(*group[j], alone, lanes[j], what);
+    }
+  }
+  return ensembles;
+}
+
+int check_on_lanes(const PreparedStudy& ps, const std::vector<std::size_t>& idx, LaneArch arch,
+                   const std::string& what) {
+  const auto w = static_cast<std::size_t>(lane_width(arch));
+  for (std::size_t start = 0; start < idx.size(); start += w) {
+    std::vector<const Simulator*> lanes;
+    for (std::size_t j = start; j < std::min(idx.size(), start + w); ++j)
+      lanes.push_back(&ps.simulators[idx[j]]);
+    const auto e = Ensemble::make(lanes, arch);
+    EXPECT_NE(e, nullptr) << what << " " << to_string(arch);
+    if (e) {
+      EXPECT_TRUE(e->samples_on_lanes()) << what << " " << to_string(arch) << " from " << start;
+    }
+  }
+  return check(ps, idx, arch);
+}
+
+}  // namespace vsclab::test

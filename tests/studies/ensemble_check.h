@@ -1,0 +1,35 @@
+#pragma once
+/// \file ensemble_check.h
+/// What the ensemble tests share (test_ensemble.cpp, test_ensemble_laws.cpp): the lane widths
+/// this CPU and build run, bit equality of two runs' results, and a group of a study's runs
+/// stepped as ensembles and one by one.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "vsclab/core/lanes.h"
+#include "vsclab/core/simulator.h"
+#include "vsclab/studies/study.h"
+
+namespace vsclab::test {
+
+/// The lane widths best_lane_arch() offers: AVX2, and AVX-512 where the CPU has it; none
+/// without a lane path.
+std::vector<LaneArch> archs();
+
+/// Every metric of `a` and `b` equal to the bit (NaN included), the exceedance list and the
+/// error profile entry by entry, and the run's outcome.
+void expect_same(const Simulator& sim, const RunResult& a, const RunResult& b,
+                 const std::string& what);
+
+/// Runs `idx` (indices into the study's runs, compatible) as ensembles of at most W cases and
+/// one by one; returns how many ensembles ran.
+int check(const PreparedStudy& ps, const std::vector<std::size_t>& idx, LaneArch arch);
+
+/// check() of `idx`, with every ensemble of W of them sampling on the lanes
+/// (Ensemble::samples_on_lanes); `what` names the cases in a failure.
+int check_on_lanes(const PreparedStudy& ps, const std::vector<std::size_t>& idx, LaneArch arch,
+                   const std::string& what);
+
+}  // namespace vsclab::test
