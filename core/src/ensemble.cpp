@@ -119,8 +119,9 @@ bool lane_schedules(detail::EnsembleSetup& s) {
   return true;
 }
 
-/// EnsembleSetup::lane_measure and what it reads (noise_free, noise_every, ctrl_every), for s's
-/// cases with their lane sample, metrics and sizes set.
+/// EnsembleSetup::lane_measure and what it reads (noise_free, noise_every, ctrl_every,
+/// varying_refs, the sensors' settings), for s's cases with their lane sample, metrics and
+/// sizes set.
 void set_lane_measure(detail::EnsembleSetup& s) {
   s.lane_measure =
       s.controller && s.lane_metrics && s.n_sigma == 1 && (s.n_gains == 0 || lane_schedules(s));
@@ -133,8 +134,9 @@ void set_lane_measure(detail::EnsembleSetup& s) {
     const ClosedLoop& loop = c->loop();
     const detail::ChannelClock& clock = m.grid.sensor.at(0);
     s.lane_measure = s.lane_measure && !loop.surface && loop.output_disturbance.empty() &&
-                     constant_references(loop) && m.grid.ctrl_every == s.ctrl_every &&
-                     clock.every == 1 && clock.noise_every == s.noise_every;
+                     m.grid.ctrl_every == s.ctrl_every && clock.every == 1 &&
+                     clock.noise_every == s.noise_every;
+    s.varying_refs = s.varying_refs || !constant_references(loop);
     s.noise_free = s.noise_free && loop.sensor.params().noise == "none";
     s.sensor_exact.push_back(loop.sensor.exact() ? 1.0 : 0.0);
     s.quant_step.push_back(loop.sensor.params().quantization_step.at(0));  // channel 0's

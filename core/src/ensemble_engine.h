@@ -229,7 +229,7 @@ void LaneEnsemble<Batch>::begin_step(std::int64_t k, double t, Run& r) const {
     // The controller's first sample sets its states in the stacked state.
     for (std::size_t i = 0; i < nc; ++i) r.x[(off_c + i) * W + l] = xl[off_c + i];
     for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cmd[i * W + l] = sig.cmd[i];
-    if (s_.lane_measure) r.ref0[l] = sig.ref[0];  // constant: the lanes read it from now on
+    if (s_.lane_measure) r.ref0[l] = sig.ref[0];  // then measure_lanes() keeps it
     // A lane sample of laws with states: their observer reads the held measurement every step.
     if (s_.controller && nc > 0)
       for (std::size_t i = 0; i < z(s_.n_sigma); ++i) {
@@ -245,6 +245,9 @@ void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, double t, Run& r) const 
   // The sample number j of the held noise at step k, as ChannelClock::tick counts it when the
   // channel is measured at every step.
   const std::int64_t j = s_.noise_every > 0 ? k / s_.noise_every : k;
+  if (s_.varying_refs)  // r_0(t) of each lane, which σ and the metrics read
+    for (std::size_t l = 0; l < W; ++l)
+      if (r.active[l]) r.ref0[l] = r.cases[l]->reference0(t);
   if (!s_.noise_free && j != r.noise_j) {
     r.noise_j = j;
     for (std::size_t l = 0; l < W; ++l)
@@ -331,8 +334,8 @@ template <class Batch>
 void LaneEnsemble<Batch>::account_lanes(double t, Run& r) const {
   const std::size_t n = z(s_.n_states), np = z(s_.n_plant_signals);
   // σ on the true output and the plant's metric signals: on the lanes with the measurement
-  // (the default σ = y_0 − r_0, constant references) when the plant's type has its signals on
-  // lanes; otherwise each lane's case computes them.
+  // (the default σ = y_0 − r_0) when the plant's type has its signals on lanes; otherwise each
+  // lane's case computes them.
   if (s_.lane_measure &&
       (np == 0 || s_.plant->metric_signals(t, r.x.data(), r.y.data(), np, r.psig.data()))) {
     (Batch::load_aligned(r.y.data()) - Batch::load_aligned(r.ref0.data()))

@@ -36,6 +36,11 @@ void LaneCase::controller_inputs(double t) {
   run_->simulator().controller_inputs(t, run_->workspace());
 }
 
+double LaneCase::reference0(double t) {
+  run_->fill_reference(t);
+  return signals_.ref[0];
+}
+
 double LaneCase::noise(std::uint64_t j) const { return run_->simulator().loop.sensor.noise(0, j); }
 
 void LaneCase::account(std::int64_t k, double t, const double* x) { run_->account(k, t, x); }

@@ -63,6 +63,9 @@ class LaneCase {
   bool measure(std::int64_t k, double t);
   void sample(std::int64_t k, double t, double* x);
   void controller_inputs(double t);
+  /// The reference of channel 0 at t, as the scalar run's step at t fills it (fill_reference),
+  /// for a measurement on the lanes with references that vary.
+  double reference0(double t);
   /// The sensor's noise on channel 0 at its sample number j (Sensor::noise: 0 without noise),
   /// for a measurement on the lanes (EnsembleSetup::lane_measure).
   double noise(std::uint64_t j) const;

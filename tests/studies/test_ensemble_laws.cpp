@@ -1,11 +1,12 @@
-// The implicit laws in ensembles (tests/studies/data/ensemble_implicit.toml): Test 1's chain
-// with smc1_implicit and with super_twisting_implicit, 8 cases of each with gains of their own,
-// sample on the lanes (Ensemble::samples_on_lanes: the measurement, σ and the laws' lane sample)
-// and give every case the bits of its scalar run, for AVX2 and AVX-512 where the CPU has them.
+// Ensembles that sample on the lanes (Ensemble::samples_on_lanes: the measurement, σ, the laws'
+// lane sample and the metrics) and give every case the bits of its scalar run, for AVX2 and
+// AVX-512 where the CPU has them: the implicit laws (tests/studies/data/ensemble_implicit.toml),
+// and references that vary (ensemble_references.toml).
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,39 @@ TEST(Ensemble, ImplicitLawsSampleOnTheLanesAndGiveTheirScalarBits) {
     for (const LaneArch arch : test::archs())
       EXPECT_EQ(test::check_on_lanes(ps, g, arch, law), 8 / lane_width(arch))
           << law << " " << to_string(arch);
+  }
+}
+
+/// The runs of `ps`'s sweep `sweep`.
+std::vector<std::size_t> sweep_runs(const PreparedStudy& ps, const std::string& sweep) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
+    if (ps.study.runs[i].sweep == sweep) out.push_back(i);
+  return out;
+}
+
+// References of every kind of source, a lane's own in each lane (one ensemble holds a sine, a
+// step, a ramp and a square wave; another a table, a sum with a chirp, a constant source and a
+// number); a law on the measurement against sines of their own; a schedule on the reference
+// while the reference moves. Each lane's case gives its r_0(t) (LaneCase::reference0).
+TEST(Ensemble, VaryingReferencesMeasureOnTheLanesAndGiveTheirScalarBits) {
+  if (test::archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
+  const PreparedStudy ps = load_study(
+      fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / "ensemble_references.toml",
+      builtin_catalog());
+  std::set<std::string> kinds;
+  for (const std::size_t i : sweep_runs(ps, "kinds")) {
+    const auto& refs = ps.simulators[i].loop().reference;
+    kinds.insert(refs.empty() ? "number" : refs[0]->type_name());
+  }
+  EXPECT_EQ(kinds, (std::set<std::string>{"constant", "number", "ramp", "sine", "square", "step",
+                                          "sum", "table"}));
+  for (const std::string sweep : {"kinds", "pi", "scheduled"}) {
+    const std::vector<std::size_t> g = sweep_runs(ps, sweep);
+    ASSERT_EQ(g.size(), 8u) << sweep;
+    for (const LaneArch arch : test::archs())
+      EXPECT_EQ(test::check_on_lanes(ps, g, arch, sweep), 8 / lane_width(arch))
+          << sweep << " " << to_string(arch);
   }
 }
 
