@@ -79,8 +79,9 @@ class LaneEnsemble final : public Ensemble {
     ChainPass<Batch, LaneBlock> pass;  ///< the chain's lane blocks on these buffers
     LaneArray sigma, memory, gains;    ///< the lane sample's σ, memory and gains
     LaneArray meas, refs;  ///< a lane sample on the measurement: the measurement, the reference
-    /// The measurement on the lanes (s_.lane_measure): each lane's noise on channel 0, sample j.
-    LaneArray noise;
+    /// The measurement on the lanes (s_.lane_measure): each lane's noise on channel 0, sample j,
+    /// and its output disturbance d_0(t) (s_.output_disturbed).
+    LaneArray noise, dout;
     std::int64_t noise_j = -1;  ///< -1: none drawn
     // The metrics on the lanes (s_.lane_metrics): r_0, σ_0 and the plant's metric signals of
     // each lane, the accumulator, and each lane's metrics once its run has ended.
@@ -257,8 +258,13 @@ void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, double t, Run& r) const 
   const bool due = k % s_.ctrl_every == 0;
   if (!due && !states) return;
   // The sensor's reading (lane_sensor.h); for a law on σ, σ = y_m,0 − r_0 (sliding_variable).
-  const Batch y_meas =
-      lane_reading(s_, Batch::load_aligned(r.y.data()), Batch::load_aligned(r.noise.data()));
+  Batch y = Batch::load_aligned(r.y.data());
+  if (s_.output_disturbed) {  // y_0 + d_0(t) where a lane's loop has one (Simulator's sense)
+    for (std::size_t l = 0; l < W; ++l)
+      if (r.active[l] && s_.dout_lane[l] != 0.0) r.dout[l] = r.cases[l]->output_disturbance0(t);
+    y = xsimd::select(lanes_of(s_.dout_lane) != 0.0, y + Batch::load_aligned(r.dout.data()), y);
+  }
+  const Batch y_meas = lane_reading(s_, y, Batch::load_aligned(r.noise.data()));
   if (states || s_.on_measurement) y_meas.store_aligned(r.meas.data());
   if (!due) return;
   LaneSampleInputs in;
@@ -446,7 +452,7 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
   for (auto* v : {&r.xc, &r.dxc}) v->assign(z(s_.n_controller), 0.0);
   r.memory.assign(z(s_.n_memory) * W, 0.0);
   r.gains.assign(z(s_.n_gains) * W, 0.0);
-  r.noise.assign(W, 0.0);
+  for (auto* v : {&r.noise, &r.dout}) v->assign(W, 0.0);
   for (auto* v : {&r.sigma, &r.meas, &r.refs}) v->assign(z(s_.n_sigma) * W, 0.0);
   if (s_.lane_metrics) {
     for (auto* v : {&r.ref0, &r.sigma0}) v->assign(W, 0.0);

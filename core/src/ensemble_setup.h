@@ -57,8 +57,8 @@ struct EnsembleSetup {
   std::vector<double> reach_band;
   /// The measurement and σ on the lanes after the first step (no call per lane): a lane sample
   /// of laws on σ = y_m,0 − r_0 or on y_m,0 and r_0 (no surface, one input; scheduled
-  /// parameters only through `schedules`), the metrics on the lanes, no output disturbance, and
-  /// a sensor that measures channel 0 at every step, its noise held for `noise_every` steps in
+  /// parameters only through `schedules`), the metrics on the lanes, and a sensor that measures
+  /// channel 0 at every step, its noise held for `noise_every` steps in
   /// every lane (0: a new sample at every step). `noise_free`: no lane's sensor adds noise.
   /// `ctrl_every`: the laws' sample period in steps. `varying_refs`: some lane's reference is
   /// not constant, so each lane's case gives its r_0(t) at every step (LaneCase::reference0).
@@ -74,6 +74,11 @@ struct EnsembleSetup {
   /// `quantized`: some lane's step is positive.
   std::vector<double> sensor_exact, quant_step;
   bool quantized = false;
+  /// With lane_measure, per lane: 1 where the loop has an output disturbance (the sensor reads
+  /// y_0 + d_0(t), its case giving d_0(t): LaneCase::output_disturbance0), 0 elsewhere;
+  /// `output_disturbed`: some lane has one.
+  std::vector<double> dout_lane;
+  bool output_disturbed = false;
   /// The plant's aux names and metrics, read here (in baseline code: their virtual calls in a
   /// lane unit would emit the inline defaults with its instruction set).
   std::vector<std::string> aux_names;

@@ -41,6 +41,11 @@ double LaneCase::reference0(double t) {
   return signals_.ref[0];
 }
 
+double LaneCase::output_disturbance0(double t) {
+  run_->simulator().sense(t, run_->workspace());
+  return run_->workspace().d_out[0];
+}
+
 double LaneCase::noise(std::uint64_t j) const { return run_->simulator().loop.sensor.noise(0, j); }
 
 void LaneCase::account(std::int64_t k, double t, const double* x) { run_->account(k, t, x); }

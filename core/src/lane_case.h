@@ -66,6 +66,9 @@ class LaneCase {
   /// The reference of channel 0 at t, as the scalar run's step at t fills it (fill_reference),
   /// for a measurement on the lanes with references that vary.
   double reference0(double t);
+  /// The output disturbance of channel 0 at t (the loop has one), as the scalar run's sensing
+  /// at t adds it to y_0 (Simulator::Impl::sense).
+  double output_disturbance0(double t);
   /// The sensor's noise on channel 0 at its sample number j (Sensor::noise: 0 without noise),
   /// for a measurement on the lanes (EnsembleSetup::lane_measure).
   double noise(std::uint64_t j) const;

@@ -72,5 +72,24 @@ TEST(Ensemble, VaryingReferencesMeasureOnTheLanesAndGiveTheirScalarBits) {
   }
 }
 
+// Output disturbances (ensemble_references.toml, sweep `output`): in each ensemble, lanes whose
+// sensor reads y_0 + d_0(t) (a sine; a step, with an exact sensor) beside lanes without one.
+TEST(Ensemble, OutputDisturbancesMeasureOnTheLanesAndGiveTheirScalarBits) {
+  if (test::archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
+  const PreparedStudy ps = load_study(
+      fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / "ensemble_references.toml",
+      builtin_catalog());
+  const std::vector<std::size_t> g = sweep_runs(ps, "output");
+  ASSERT_EQ(g.size(), 8u);
+  for (std::size_t start = 0; start < g.size(); start += 4) {  // each group of 4 mixes them
+    std::size_t disturbed = 0;
+    for (std::size_t j = start; j < start + 4; ++j)
+      disturbed += !ps.simulators[g[j]].loop().output_disturbance.empty();
+    EXPECT_EQ(disturbed, 2u) << "cases from " << start;
+  }
+  for (const LaneArch arch : test::archs())
+    EXPECT_EQ(test::check_on_lanes(ps, g, arch, "output"), 8 / lane_width(arch)) << to_string(arch);
+}
+
 }  // namespace
 }  // namespace vsclab

@@ -50,9 +50,9 @@ class Ensemble {
   virtual LaneArch arch() const = 0;
   virtual std::size_t size() const = 0;  ///< the cases, without the padding
   /// Whether, after the first step, the measurement, σ, the scheduled parameters and the laws'
-  /// sample run on the lanes (one lane sample of laws on σ or on channel 0, no surface or output
-  /// disturbance, a sensor measuring channel 0 at every step, and schedules of one shape in
-  /// every lane) rather than per lane. A reference that varies is evaluated by each lane's case.
+  /// sample run on the lanes (one lane sample of laws on σ or on channel 0, no surface, a sensor
+  /// measuring channel 0 at every step, and schedules of one shape in every lane) rather than
+  /// per lane. A reference or an output disturbance is evaluated by each lane's case.
   virtual bool samples_on_lanes() const = 0;
 };
 
