@@ -119,9 +119,9 @@ bool lane_schedules(detail::EnsembleSetup& s) {
   return true;
 }
 
-/// EnsembleSetup::lane_measure and what it reads (noise_free, noise_every, ctrl_every,
-/// varying_refs, the sensors' settings, the output disturbances), for s's cases with their lane
-/// sample, metrics and sizes set.
+/// EnsembleSetup::lane_measure and what it reads (noise_free, noise_every, sensor_every,
+/// ctrl_every, varying_refs, the sensors' settings, the output disturbances), for s's cases with
+/// their lane sample, metrics and sizes set.
 void set_lane_measure(detail::EnsembleSetup& s) {
   s.lane_measure =
       s.controller && s.lane_metrics && s.n_sigma == 1 && (s.n_gains == 0 || lane_schedules(s));
@@ -129,12 +129,13 @@ void set_lane_measure(detail::EnsembleSetup& s) {
   const auto& first = detail::CaseRun::impl_of(*s.cases[0]);
   s.ctrl_every = first.grid.ctrl_every;
   s.noise_every = first.grid.sensor.at(0).noise_every;
+  s.sensor_every = first.grid.sensor.at(0).every;
   for (const Simulator* c : s.cases) {
     const auto& m = detail::CaseRun::impl_of(*c);
     const ClosedLoop& loop = c->loop();
     const detail::ChannelClock& clock = m.grid.sensor.at(0);
     s.lane_measure = s.lane_measure && !loop.surface && m.grid.ctrl_every == s.ctrl_every &&
-                     clock.every == 1 && clock.noise_every == s.noise_every;
+                     clock.every == s.sensor_every && clock.noise_every == s.noise_every;
     s.dout_lane.push_back(loop.output_disturbance.empty() ? 0.0 : 1.0);
     s.output_disturbed = s.output_disturbed || !loop.output_disturbance.empty();
     s.varying_refs = s.varying_refs || !constant_references(loop);

@@ -230,7 +230,10 @@ void LaneEnsemble<Batch>::begin_step(std::int64_t k, double t, Run& r) const {
     // The controller's first sample sets its states in the stacked state.
     for (std::size_t i = 0; i < nc; ++i) r.x[(off_c + i) * W + l] = xl[off_c + i];
     for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cmd[i * W + l] = sig.cmd[i];
-    if (s_.lane_measure) r.ref0[l] = sig.ref[0];  // then measure_lanes() keeps it
+    if (s_.lane_measure) {  // then measure_lanes() keeps them
+      r.ref0[l] = sig.ref[0];
+      r.meas[l] = sig.y_meas[0];
+    }
     // A lane sample of laws with states: their observer reads the held measurement every step.
     if (s_.controller && nc > 0)
       for (std::size_t i = 0; i < z(s_.n_sigma); ++i) {
@@ -243,29 +246,31 @@ void LaneEnsemble<Batch>::begin_step(std::int64_t k, double t, Run& r) const {
 
 template <class Batch>
 void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, double t, Run& r) const {
-  // The sample number j of the held noise at step k, as ChannelClock::tick counts it when the
-  // channel is measured at every step.
-  const std::int64_t j = s_.noise_every > 0 ? k / s_.noise_every : k;
+  // As ChannelClock::tick: channel 0 measured at every sensor_every-th step, its noise sample
+  // number j that of the held noise (k / noise_every) or of the measurement.
+  const bool measured = k % s_.sensor_every == 0;
+  const std::int64_t j = s_.noise_every > 0 ? k / s_.noise_every : k / s_.sensor_every;
   if (s_.varying_refs)  // r_0(t) of each lane, which σ and the metrics read
     for (std::size_t l = 0; l < W; ++l)
       if (r.active[l]) r.ref0[l] = r.cases[l]->reference0(t);
-  if (!s_.noise_free && j != r.noise_j) {
+  if (measured && !s_.noise_free && j != r.noise_j) {
     r.noise_j = j;
     for (std::size_t l = 0; l < W; ++l)
       if (r.active[l]) r.noise[l] = r.cases[l]->noise(static_cast<std::uint64_t>(j));
   }
   const bool states = s_.n_controller > 0;  // their observer reads the measurement every step
   const bool due = k % s_.ctrl_every == 0;
-  if (!due && !states) return;
-  // The sensor's reading (lane_sensor.h); for a law on σ, σ = y_m,0 − r_0 (sliding_variable).
-  Batch y = Batch::load_aligned(r.y.data());
-  if (s_.output_disturbed) {  // y_0 + d_0(t) where a lane's loop has one (Simulator's sense)
-    for (std::size_t l = 0; l < W; ++l)
-      if (r.active[l] && s_.dout_lane[l] != 0.0) r.dout[l] = r.cases[l]->output_disturbance0(t);
-    y = xsimd::select(lanes_of(s_.dout_lane) != 0.0, y + Batch::load_aligned(r.dout.data()), y);
+  // The sensor's reading (lane_sensor.h), held in r.meas: at a measured step that this sample
+  // or the observer reads, or that a later sample holds (a sensor slower than the step).
+  if (measured && (due || states || s_.sensor_every > 1)) {
+    Batch y = Batch::load_aligned(r.y.data());
+    if (s_.output_disturbed) {  // y_0 + d_0(t) where a lane's loop has one (Simulator's sense)
+      for (std::size_t l = 0; l < W; ++l)
+        if (r.active[l] && s_.dout_lane[l] != 0.0) r.dout[l] = r.cases[l]->output_disturbance0(t);
+      y = xsimd::select(lanes_of(s_.dout_lane) != 0.0, y + Batch::load_aligned(r.dout.data()), y);
+    }
+    lane_reading(s_, y, Batch::load_aligned(r.noise.data())).store_aligned(r.meas.data());
   }
-  const Batch y_meas = lane_reading(s_, y, Batch::load_aligned(r.noise.data()));
-  if (states || s_.on_measurement) y_meas.store_aligned(r.meas.data());
   if (!due) return;
   LaneSampleInputs in;
   in.period_s = s_.period_s;
@@ -275,8 +280,9 @@ void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, double t, Run& r) const 
   if (s_.on_measurement) {
     in.measured = r.meas.data();
     in.reference = r.ref0.data();
-  } else {
-    (y_meas - Batch::load_aligned(r.ref0.data())).store_aligned(r.sigma.data());
+  } else {  // σ = y_m,0 − r_0 (sliding_variable)
+    (Batch::load_aligned(r.meas.data()) - Batch::load_aligned(r.ref0.data()))
+        .store_aligned(r.sigma.data());
     in.sigma = r.sigma.data();
   }
   s_.controller->sample(in, r.memory.data(), r.cmd.data());

@@ -58,12 +58,13 @@ struct EnsembleSetup {
   /// The measurement and σ on the lanes after the first step (no call per lane): a lane sample
   /// of laws on σ = y_m,0 − r_0 or on y_m,0 and r_0 (no surface, one input; scheduled
   /// parameters only through `schedules`), the metrics on the lanes, and a sensor that measures
-  /// channel 0 at every step, its noise held for `noise_every` steps in
-  /// every lane (0: a new sample at every step). `noise_free`: no lane's sensor adds noise.
-  /// `ctrl_every`: the laws' sample period in steps. `varying_refs`: some lane's reference is
-  /// not constant, so each lane's case gives its r_0(t) at every step (LaneCase::reference0).
+  /// channel 0 every `sensor_every` steps, its noise held for `noise_every` steps (0: a new
+  /// sample at every measurement), both the same in every lane. `noise_free`: no lane's sensor
+  /// adds noise. `ctrl_every`: the laws' sample period in steps. `varying_refs`: some lane's
+  /// reference is not constant, so each lane's case gives its r_0(t) at every step
+  /// (LaneCase::reference0).
   bool lane_measure = false, noise_free = false, varying_refs = false;
-  std::int64_t noise_every = 0, ctrl_every = 1;
+  std::int64_t noise_every = 0, sensor_every = 1, ctrl_every = 1;
   /// With lane_measure and n_gains > 0: the laws' scheduled parameters, in the order the
   /// scalar run applies them, and `gains0`, each lane's law's own values of its schedulable
   /// parameters (a lane array of n_gains values), which the unscheduled ones keep.

@@ -91,5 +91,26 @@ TEST(Ensemble, OutputDisturbancesMeasureOnTheLanesAndGiveTheirScalarBits) {
     EXPECT_EQ(test::check_on_lanes(ps, g, arch, "output"), 8 / lane_width(arch)) << to_string(arch);
 }
 
+// Sensors slower than the step (ensemble_sensors.toml, sweeps `sampled*`): the lanes measure at
+// the sensor's steps and hold the reading between them, which σ, a PI sampled less often and
+// the high-gain observer's states read.
+TEST(Ensemble, SampledSensorsMeasureOnTheLanesAndGiveTheirScalarBits) {
+  if (test::archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
+  const PreparedStudy ps = load_study(
+      fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / "ensemble_sensors.toml",
+      builtin_catalog());
+  for (const std::string sweep : {"sampled", "sampled_hgo", "sampled_pi"}) {
+    const std::vector<std::size_t> g = sweep_runs(ps, sweep);
+    ASSERT_EQ(g.size(), 8u) << sweep;
+    const Sensor& sensor = ps.simulators[g[0]].loop().sensor;
+    EXPECT_GT(sensor.sample_period_s(0), 1.5e-4) << sweep;
+    // A new noise sample at each measurement in one sweep, one held over several in the others.
+    EXPECT_EQ(sensor.noise_period_s(0) == 0.0, sweep == "sampled_hgo") << sweep;
+    for (const LaneArch arch : test::archs())
+      EXPECT_EQ(test::check_on_lanes(ps, g, arch, sweep), 8 / lane_width(arch))
+          << sweep << " " << to_string(arch);
+  }
+}
+
 }  // namespace
 }  // namespace vsclab
