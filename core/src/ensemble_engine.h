@@ -246,22 +246,22 @@ void LaneEnsemble<Batch>::begin_step(std::int64_t k, double t, Run& r) const {
 
 template <class Batch>
 void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, double t, Run& r) const {
-  // As ChannelClock::tick: channel 0 measured at every sensor_every-th step, its noise sample
-  // number j that of the held noise (k / noise_every) or of the measurement.
-  const bool measured = k % s_.sensor_every == 0;
-  const std::int64_t j = s_.noise_every > 0 ? k / s_.noise_every : k / s_.sensor_every;
   if (s_.varying_refs)  // r_0(t) of each lane, which σ and the metrics read
     for (std::size_t l = 0; l < W; ++l)
       if (r.active[l]) r.ref0[l] = r.cases[l]->reference0(t);
-  if (measured && !s_.noise_free && j != r.noise_j) {
-    r.noise_j = j;
-    for (std::size_t l = 0; l < W; ++l)
+  // As ChannelClock::tick: channel 0 measured every sensor_every steps, its noise sample number
+  // j that of the held noise (k / noise_every) or of the measurement (no division when 1).
+  const bool measured = s_.sensor_every == 1 || k % s_.sensor_every == 0;
+  if (measured && !s_.noise_free) {
+    const std::int64_t j = s_.noise_every > 0 ? k / s_.noise_every : k / s_.sensor_every;
+    for (std::size_t l = 0; l < W && j != r.noise_j; ++l)
       if (r.active[l]) r.noise[l] = r.cases[l]->noise(static_cast<std::uint64_t>(j));
+    r.noise_j = j;
   }
   const bool states = s_.n_controller > 0;  // their observer reads the measurement every step
-  const bool due = k % s_.ctrl_every == 0;
-  // The sensor's reading (lane_sensor.h), held in r.meas: at a measured step that this sample
-  // or the observer reads, or that a later sample holds (a sensor slower than the step).
+  const bool due = s_.ctrl_every == 1 || k % s_.ctrl_every == 0;
+  // The reading (lane_sensor.h), held in r.meas for the steps that read it.
+  Batch y_meas;
   if (measured && (due || states || s_.sensor_every > 1)) {
     Batch y = Batch::load_aligned(r.y.data());
     if (s_.output_disturbed) {  // y_0 + d_0(t) where a lane's loop has one (Simulator's sense)
@@ -269,7 +269,10 @@ void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, double t, Run& r) const 
         if (r.active[l] && s_.dout_lane[l] != 0.0) r.dout[l] = r.cases[l]->output_disturbance0(t);
       y = xsimd::select(lanes_of(s_.dout_lane) != 0.0, y + Batch::load_aligned(r.dout.data()), y);
     }
-    lane_reading(s_, y, Batch::load_aligned(r.noise.data())).store_aligned(r.meas.data());
+    y_meas = lane_reading(s_, y, Batch::load_aligned(r.noise.data()));
+    y_meas.store_aligned(r.meas.data());
+  } else {
+    y_meas = Batch::load_aligned(r.meas.data());
   }
   if (!due) return;
   LaneSampleInputs in;
@@ -281,8 +284,7 @@ void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, double t, Run& r) const 
     in.measured = r.meas.data();
     in.reference = r.ref0.data();
   } else {  // σ = y_m,0 − r_0 (sliding_variable)
-    (Batch::load_aligned(r.meas.data()) - Batch::load_aligned(r.ref0.data()))
-        .store_aligned(r.sigma.data());
+    (y_meas - Batch::load_aligned(r.ref0.data())).store_aligned(r.sigma.data());
     in.sigma = r.sigma.data();
   }
   s_.controller->sample(in, r.memory.data(), r.cmd.data());
@@ -403,8 +405,7 @@ struct LaneEnsemble<Batch>::Steps {
   double t_last = 0.0;
 
   void begin(std::int64_t k, double t) {
-    // The plant output (no direct feedthrough: the plant input is not read).
-    r.pass.plant_output(t, r.x.data(), r.y.data());
+    r.pass.plant_output(t, r.x.data(), r.y.data());  // (no feedthrough: u is not read)
     e.begin_step(k, t, r);
   }
   void first_stage(double t) { e.derivatives(t, r.x.data(), r.k1.data(), r); }
@@ -458,10 +459,9 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
   for (auto* v : {&r.xc, &r.dxc}) v->assign(z(s_.n_controller), 0.0);
   r.memory.assign(z(s_.n_memory) * W, 0.0);
   r.gains.assign(z(s_.n_gains) * W, 0.0);
-  for (auto* v : {&r.noise, &r.dout}) v->assign(W, 0.0);
+  for (auto* v : {&r.noise, &r.dout, &r.ref0, &r.sigma0}) v->assign(W, 0.0);
   for (auto* v : {&r.sigma, &r.meas, &r.refs}) v->assign(z(s_.n_sigma) * W, 0.0);
   if (s_.lane_metrics) {
-    for (auto* v : {&r.ref0, &r.sigma0}) v->assign(W, 0.0);
     r.psig.assign(z(s_.n_plant_signals) * W, 0.0);
     r.psig_b.assign(z(s_.n_plant_signals), Batch(0.0));
     r.acc.emplace(s_.cases[0]->settings(), lanes_of(s_.reach_band), s_.aux_names, s_.plant_metrics,
