@@ -16,7 +16,7 @@ namespace vsclab::detail {
 
 /// The schedulable parameters of the W lanes at t into `gains` (a lane array of s.n_gains
 /// values): each lane's own values (s.gains0), then each schedule's value at its signal in the
-/// scalar run's order. `ref0`: the lanes' (constant) reference on channel 0.
+/// scalar run's order. `ref0`: the lanes' reference on channel 0 at t.
 template <class Batch>
 void lane_gains(const EnsembleSetup& s, double t, const double* ref0, double* gains) {
   constexpr std::size_t W = Batch::size;

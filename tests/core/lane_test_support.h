@@ -1,6 +1,7 @@
 #pragma once
 /// \file lane_test_support.h
-/// What the lane tests of test_lanes share: whether this CPU runs a lane path, bit equality, and
+/// What the lane tests share (test_lanes, and the ensemble tests of test_studies): whether this
+/// CPU runs a lane path, the lane widths it offers, bit equality, and
 /// VSCLAB_LANE_TESTS(suite, name, fn), which defines the tests suite.nameOnAvx2 (fn<Avx2, 4>) and
 /// suite.nameOnAvx512 (fn<Avx512, 8>), each skipped on a CPU or a build without that lane path.
 
@@ -9,6 +10,7 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "vsclab/core/lanes.h"
 
@@ -24,6 +26,17 @@ inline bool runs_lanes(vsclab::LaneArch arch) {
   return arch == vsclab::LaneArch::Avx512
              ? __builtin_cpu_supports("avx512f")
              : __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+}
+
+/// The lane widths best_lane_arch() offers (AVX2, and AVX-512 where the CPU has it; none without
+/// a lane path or with VSCLAB_LANES=scalar), for the tests that run the lanes through the API.
+inline std::vector<vsclab::LaneArch> lane_archs() {
+  std::vector<vsclab::LaneArch> out;
+  const vsclab::LaneArch best = vsclab::best_lane_arch();
+  if (best == vsclab::LaneArch::Avx2 || best == vsclab::LaneArch::Avx512)
+    out.push_back(vsclab::LaneArch::Avx2);
+  if (best == vsclab::LaneArch::Avx512) out.push_back(vsclab::LaneArch::Avx512);
+  return out;
 }
 
 /// f() when this build and CPU run the lanes of Arch; otherwise the test is skipped.

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "decay_blocks.h"
+#include "lane_test_support.h"
 #include "vsclab/core/catalog.h"
 #include "vsclab/core/params.h"
 #include "vsclab/studies/builtin.h"
@@ -50,13 +51,7 @@ ParamMap lane_params(const std::vector<ParamSpec>& specs, int lane) {
   return m;
 }
 
-std::vector<LaneArch> archs() {
-  std::vector<LaneArch> out;
-  const LaneArch best = best_lane_arch();
-  if (best == LaneArch::Avx2 || best == LaneArch::Avx512) out.push_back(LaneArch::Avx2);
-  if (best == LaneArch::Avx512) out.push_back(LaneArch::Avx512);
-  return out;
-}
+std::vector<LaneArch> archs() { return vsclab_test::lane_archs(); }
 
 /// Evaluates W blocks through their lane path and one by one; returns how many blocks of the
 /// registry had a lane path.

@@ -6,15 +6,17 @@
 #include <bit>
 #include <cstdint>
 
+#include "../core/lane_test_support.h"
 #include "vsclab/core/ensemble.h"
 
 namespace vsclab::test {
 
-std::vector<LaneArch> archs() {
-  std::vector<LaneArch> out;
-  const LaneArch best = best_lane_arch();
-  if (best == LaneArch::Avx2 || best == LaneArch::Avx512) out.push_back(LaneArch::Avx2);
-  if (best == LaneArch::Avx512) out.push_back(LaneArch::Avx512);
+std::vector<LaneArch> archs() { return vsclab_test::lane_archs(); }
+
+std::vector<std::size_t> sweep_runs(const PreparedStudy& ps, const std::string& sweep) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
+    if (ps.study.runs[i].sweep == sweep) out.push_back(i);
   return out;
 }
 

@@ -14,9 +14,11 @@
 
 namespace vsclab::test {
 
-/// The lane widths best_lane_arch() offers: AVX2, and AVX-512 where the CPU has it; none
-/// without a lane path.
+/// The lane widths best_lane_arch() offers (lane_test_support.h's lane_archs()).
 std::vector<LaneArch> archs();
+
+/// The runs of `ps`'s sweep `sweep`, in the study's order.
+std::vector<std::size_t> sweep_runs(const PreparedStudy& ps, const std::string& sweep);
 
 /// Every metric of `a` and `b` equal to the bit (NaN included), the exceedance list and the
 /// error profile entry by entry, and the run's outcome.

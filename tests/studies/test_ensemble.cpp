@@ -311,9 +311,7 @@ TEST(Ensemble, ScheduledLawsSampleOnTheLanesAndGiveTheirScalarBits) {
       fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / "ensemble_schedules.toml";
   const PreparedStudy ps = load_study(file, builtin_catalog());
   for (const std::string sweep : {"speed", "time", "reference"}) {
-    std::vector<std::size_t> g;
-    for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
-      if (ps.study.runs[i].sweep == sweep) g.push_back(i);
+    const std::vector<std::size_t> g = test::sweep_runs(ps, sweep);
     ASSERT_EQ(g.size(), 8u) << sweep;
     for (const LaneArch arch : archs())
       EXPECT_EQ(test::check_on_lanes(ps, g, arch, sweep), 8 / lane_width(arch))
@@ -350,9 +348,7 @@ TEST(Ensemble, QuantizedSensorsMeasureOnTheLanesAndGiveTheirScalarBits) {
       fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / "ensemble_sensors.toml",
       builtin_catalog());
   for (const std::string sweep : {"exact", "noisy"}) {
-    std::vector<std::size_t> g;
-    for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
-      if (ps.study.runs[i].sweep == sweep) g.push_back(i);
+    const std::vector<std::size_t> g = test::sweep_runs(ps, sweep);
     ASSERT_EQ(g.size(), 8u) << sweep;
     std::size_t quantized = 0;
     for (const std::size_t i : g)

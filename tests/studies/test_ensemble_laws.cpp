@@ -26,25 +26,13 @@ TEST(Ensemble, ImplicitLawsSampleOnTheLanesAndGiveTheirScalarBits) {
       fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / "ensemble_implicit.toml",
       builtin_catalog());
   for (const std::string law : {"smc1_implicit", "super_twisting_implicit"}) {
-    std::vector<std::size_t> g;
-    for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
-      if (ps.study.runs[i].sweep == law) {
-        g.push_back(i);
-        EXPECT_EQ(ps.simulators[i].loop().controller->type_name(), law);
-      }
+    const std::vector<std::size_t> g = test::sweep_runs(ps, law);
+    for (const std::size_t i : g) EXPECT_EQ(ps.simulators[i].loop().controller->type_name(), law);
     ASSERT_EQ(g.size(), 8u) << law;
     for (const LaneArch arch : test::archs())
       EXPECT_EQ(test::check_on_lanes(ps, g, arch, law), 8 / lane_width(arch))
           << law << " " << to_string(arch);
   }
-}
-
-/// The runs of `ps`'s sweep `sweep`.
-std::vector<std::size_t> sweep_runs(const PreparedStudy& ps, const std::string& sweep) {
-  std::vector<std::size_t> out;
-  for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
-    if (ps.study.runs[i].sweep == sweep) out.push_back(i);
-  return out;
 }
 
 // References of every kind of source, a lane's own in each lane (one ensemble holds a sine, a
@@ -57,14 +45,14 @@ TEST(Ensemble, VaryingReferencesMeasureOnTheLanesAndGiveTheirScalarBits) {
       fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / "ensemble_references.toml",
       builtin_catalog());
   std::set<std::string> kinds;
-  for (const std::size_t i : sweep_runs(ps, "kinds")) {
+  for (const std::size_t i : test::sweep_runs(ps, "kinds")) {
     const auto& refs = ps.simulators[i].loop().reference;
     kinds.insert(refs.empty() ? "number" : refs[0]->type_name());
   }
   EXPECT_EQ(kinds, (std::set<std::string>{"constant", "number", "ramp", "sine", "square", "step",
                                           "sum", "table"}));
   for (const std::string sweep : {"kinds", "pi", "scheduled"}) {
-    const std::vector<std::size_t> g = sweep_runs(ps, sweep);
+    const std::vector<std::size_t> g = test::sweep_runs(ps, sweep);
     ASSERT_EQ(g.size(), 8u) << sweep;
     for (const LaneArch arch : test::archs())
       EXPECT_EQ(test::check_on_lanes(ps, g, arch, sweep), 8 / lane_width(arch))
@@ -79,7 +67,7 @@ TEST(Ensemble, OutputDisturbancesMeasureOnTheLanesAndGiveTheirScalarBits) {
   const PreparedStudy ps = load_study(
       fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / "ensemble_references.toml",
       builtin_catalog());
-  const std::vector<std::size_t> g = sweep_runs(ps, "output");
+  const std::vector<std::size_t> g = test::sweep_runs(ps, "output");
   ASSERT_EQ(g.size(), 8u);
   for (std::size_t start = 0; start < g.size(); start += 4) {  // each group of 4 mixes them
     std::size_t disturbed = 0;
@@ -100,7 +88,7 @@ TEST(Ensemble, SampledSensorsMeasureOnTheLanesAndGiveTheirScalarBits) {
       fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / "ensemble_sensors.toml",
       builtin_catalog());
   for (const std::string sweep : {"sampled", "sampled_hgo", "sampled_pi"}) {
-    const std::vector<std::size_t> g = sweep_runs(ps, sweep);
+    const std::vector<std::size_t> g = test::sweep_runs(ps, sweep);
     ASSERT_EQ(g.size(), 8u) << sweep;
     const Sensor& sensor = ps.simulators[g[0]].loop().sensor;
     EXPECT_GT(sensor.sample_period_s(0), 1.5e-4) << sweep;
