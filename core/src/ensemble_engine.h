@@ -6,14 +6,14 @@
 ///
 /// The step loop is Simulator::run's (step_loop.h), with the W lanes' steps (Steps below): the
 /// plant output; the sensor, σ, scheduled parameters and sample, on the lanes or per lane
-/// (LaneCase, baseline code); the first stage; the metrics, on the lanes or per lane; then the
-/// stepper's other stages. The chain's pass is the scalar chain's (chain_pass.h) on batches of
-/// the lane blocks; the steppers are the scalar path's (odeint_steppers.h: odeint's euler,
-/// midpoint and runge_kutta4) over the lane arrays with LaneAlgebra (lane_algebra.h), and the
-/// divergence check is the scalar path's (divergence.h) on batches, so each lane's trajectory is
-/// its scalar run's to the bit. A lane whose step diverges is reported by its case and no longer
-/// sampled or accounted (its arithmetic goes on, unread). At the end, the lanes' spectra are
-/// transformed on the batches (lane_spectrum.h).
+/// (LaneCase, baseline code; ensemble_measure.h, included at the end); the first stage; the
+/// metrics, on the lanes or per lane; then the stepper's other stages. The chain's pass is the
+/// scalar chain's (chain_pass.h) on batches of the lane blocks; the steppers are the scalar path's
+/// (odeint_steppers.h: odeint's euler, midpoint and runge_kutta4) over the lane arrays with
+/// LaneAlgebra (lane_algebra.h), and the divergence check is the scalar path's (divergence.h) on
+/// batches, so each lane's trajectory is its scalar run's to the bit. A lane whose step diverges is
+/// reported by its case and no longer sampled or accounted (its arithmetic goes on, unread). At the
+/// end, the lanes' spectra are transformed on the batches (lane_spectrum.h).
 
 #include <array>
 #include <atomic>
@@ -30,8 +30,6 @@
 #include "ensemble_setup.h"
 #include "lane_algebra.h"
 #include "lane_allocator.h"
-#include "lane_gains.h"
-#include "lane_sensor.h"
 #include "lane_spectrum.h"
 #include "metrics_accumulator_impl.h"
 #include "odeint_steppers.h"
@@ -209,122 +207,6 @@ void LaneEnsemble<Batch>::check_divergence(double t, std::int64_t k, Run& r) con
 }
 
 template <class Batch>
-void LaneEnsemble<Batch>::begin_step(std::int64_t k, double t, Run& r) const {
-  if (s_.lane_measure && k > 0) return measure_lanes(k, t, r);
-  const std::size_t n = z(s_.n_states), off_c = z(s_.off_controller), nc = z(s_.n_controller);
-  bool due = false;
-  for (std::size_t l = 0; l < W; ++l) {
-    if (!r.active[l]) continue;
-    LaneCase& c = *r.cases[l];
-    const LaneCase::Signals& sig = c.signals();
-    to_case(r, l);
-    double* xl = r.lane_state(l, n);
-    if (!s_.controller) {
-      c.begin_step(k, t, xl);
-    } else if ((due = c.measure(k, t))) {
-      if (k == 0)
-        c.sample(k, t, xl);  // the law's reset from its first sample, then that sample
-      else
-        c.controller_inputs(t);
-    }
-    // The controller's first sample sets its states in the stacked state.
-    for (std::size_t i = 0; i < nc; ++i) r.x[(off_c + i) * W + l] = xl[off_c + i];
-    for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cmd[i * W + l] = sig.cmd[i];
-    if (s_.lane_measure) {  // then measure_lanes() keeps them
-      r.ref0[l] = sig.ref[0];
-      r.meas[l] = sig.y_meas[0];
-    }
-    // A lane sample of laws with states: their observer reads the held measurement every step.
-    if (s_.controller && nc > 0)
-      for (std::size_t i = 0; i < z(s_.n_sigma); ++i) {
-        r.meas[i * W + l] = sig.y_meas[i];
-        r.refs[i * W + l] = sig.ref[i];
-      }
-  }
-  if (due) lane_sample(k, r);  // every lane samples at the same steps (one period)
-}
-
-template <class Batch>
-void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, double t, Run& r) const {
-  if (s_.varying_refs)  // r_0(t) of each lane, which σ and the metrics read
-    for (std::size_t l = 0; l < W; ++l)
-      if (r.active[l]) r.ref0[l] = r.cases[l]->reference0(t);
-  // As ChannelClock::tick: channel 0 measured every sensor_every steps, its noise sample number
-  // j that of the held noise (k / noise_every) or of the measurement (no division when 1).
-  const bool measured = s_.sensor_every == 1 || k % s_.sensor_every == 0;
-  if (measured && !s_.noise_free) {
-    const std::int64_t j = s_.noise_every > 0 ? k / s_.noise_every : k / s_.sensor_every;
-    for (std::size_t l = 0; l < W && j != r.noise_j; ++l)
-      if (r.active[l]) r.noise[l] = r.cases[l]->noise(static_cast<std::uint64_t>(j));
-    r.noise_j = j;
-  }
-  const bool states = s_.n_controller > 0;  // their observer reads the measurement every step
-  const bool due = s_.ctrl_every == 1 || k % s_.ctrl_every == 0;
-  // The reading (lane_sensor.h), held in r.meas for the steps that read it.
-  Batch y_meas;
-  if (measured && (due || states || s_.sensor_every > 1)) {
-    Batch y = Batch::load_aligned(r.y.data());
-    if (s_.output_disturbed) {  // y_0 + d_0(t) where a lane's loop has one (Simulator's sense)
-      for (std::size_t l = 0; l < W; ++l)
-        if (r.active[l] && s_.dout_lane[l] != 0.0) r.dout[l] = r.cases[l]->output_disturbance0(t);
-      y = xsimd::select(lanes_of(s_.dout_lane) != 0.0, y + Batch::load_aligned(r.dout.data()), y);
-    }
-    y_meas = lane_reading(s_, y, Batch::load_aligned(r.noise.data()));
-    y_meas.store_aligned(r.meas.data());
-  } else {
-    y_meas = Batch::load_aligned(r.meas.data());
-  }
-  if (!due) return;
-  LaneSampleInputs in;
-  in.period_s = s_.period_s;
-  if (s_.n_gains > 0) lane_gains<Batch>(s_, t, r.ref0.data(), r.gains.data());
-  in.gains = s_.n_gains > 0 ? r.gains.data() : nullptr;
-  if (states) in.states = r.x.data() + z(s_.off_controller) * W;
-  if (s_.on_measurement) {
-    in.measured = r.meas.data();
-    in.reference = r.ref0.data();
-  } else {  // σ = y_m,0 − r_0 (sliding_variable)
-    (y_meas - Batch::load_aligned(r.ref0.data())).store_aligned(r.sigma.data());
-    in.sigma = r.sigma.data();
-  }
-  s_.controller->sample(in, r.memory.data(), r.cmd.data());
-}
-
-template <class Batch>
-void LaneEnsemble<Batch>::lane_sample(std::int64_t k, Run& r) const {
-  const std::size_t nm = z(s_.n_memory), ns = z(s_.n_sigma), ng = z(s_.n_gains);
-  for (std::size_t l = 0; l < W; ++l) {
-    if (!r.active[l]) continue;
-    const LaneCase::Signals& sig = r.cases[l]->signals();
-    if (k == 0) {  // the memory each lane's law set at its first sample
-      for (std::size_t i = 0; i < nm; ++i) r.memory[i * W + l] = sig.memory[i];
-      continue;
-    }
-    for (std::size_t i = 0; i < ns; ++i) {
-      if (!s_.on_measurement) {
-        r.sigma[i * W + l] = sig.sigma[i];
-      } else if (s_.n_controller == 0) {  // (with states, begin_step holds them every step)
-        r.meas[i * W + l] = sig.y_meas[i];
-        r.refs[i * W + l] = sig.ref[i];
-      }
-    }
-    for (std::size_t i = 0; i < ng; ++i) r.gains[i * W + l] = sig.gains[i];
-  }
-  if (k == 0) return;
-  LaneSampleInputs in;
-  in.sigma = r.sigma.data();
-  in.measured = r.meas.data();
-  in.reference = r.refs.data();
-  in.gains = ng > 0 ? r.gains.data() : nullptr;
-  if (s_.n_controller > 0) in.states = r.x.data() + z(s_.off_controller) * W;
-  in.period_s = s_.period_s;
-  s_.controller->sample(in, r.memory.data(), r.cmd.data());
-  for (std::size_t l = 0; l < W; ++l)
-    if (r.active[l])
-      for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cases[l]->signals().cmd[i] = r.cmd[i * W + l];
-}
-
-template <class Batch>
 void LaneEnsemble<Batch>::make_pass(Run& r) const {
   ChainPass<Batch, LaneBlock>& p = r.pass;
   const double* in = r.cmd.data();
@@ -498,3 +380,5 @@ std::unique_ptr<const Ensemble> make_lane_ensemble(EnsembleSetup setup) {
 }
 
 }  // namespace vsclab::detail
+
+#include "ensemble_measure.h"  // begin_step, measure_lanes, lane_sample
