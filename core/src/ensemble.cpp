@@ -21,13 +21,13 @@ bool same_block(const ContinuousBlock& a, const ContinuousBlock& b) {
 }
 
 /// Whether two cases' metrics may be accumulated on lanes (BasicMetricsAccumulator: the lanes
-/// share every setting that the accumulator reads but the reaching band, and the plant's
-/// metrics, signals and aux names).
+/// share every setting that the accumulator reads but the reaching and exceedance bands, and
+/// the plant's metrics, signals and aux names).
 bool same_metrics(const Simulator& a, const Simulator& b) {
   const RunSettings &sa = a.settings(), &sb = b.settings();
   if (sa.t_eval_start_s != sb.t_eval_start_s || sa.t_end_s != sb.t_end_s ||
-      sa.reach_from_s != sb.reach_from_s || sa.exceed_band != sb.exceed_band ||
-      sa.profile_window_s != sb.profile_window_s || sa.chatter_min_hz != sb.chatter_min_hz)
+      sa.reach_from_s != sb.reach_from_s || sa.profile_window_s != sb.profile_window_s ||
+      sa.chatter_min_hz != sb.chatter_min_hz)
     return false;
   const Plant &pa = *a.loop().plant, &pb = *b.loop().plant;
   const std::vector<PlantMetric> ma = pa.metrics(), mb = pb.metrics();
@@ -216,6 +216,7 @@ std::unique_ptr<const Ensemble> Ensemble::make(std::span<const Simulator* const>
   for (const Simulator* c : s.cases) {
     s.lane_metrics = s.lane_metrics && same_metrics(*cases[0], *c);
     s.reach_band.push_back(c->reach_band());
+    s.exceed_band.push_back(c->settings().exceed_band);
     s.sat_lower.push_back(c->loop().saturation.lower());
     s.sat_upper.push_back(c->loop().saturation.upper());
     s.limit.push_back(std::min(c->settings().divergence_limit, std::numeric_limits<double>::max()));

@@ -346,8 +346,8 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
   if (s_.lane_metrics) {
     r.psig.assign(z(s_.n_plant_signals) * W, 0.0);
     r.psig_b.assign(z(s_.n_plant_signals), Batch(0.0));
-    r.acc.emplace(s_.cases[0]->settings(), lanes_of(s_.reach_band), s_.aux_names, s_.plant_metrics,
-                  z(s_.n_plant_signals));
+    r.acc.emplace(s_.cases[0]->settings(), lanes_of(s_.reach_band), lanes_of(s_.exceed_band),
+                  s_.aux_names, s_.plant_metrics, z(s_.n_plant_signals));
   }
   r.active.fill(true);
   for (std::size_t l = 0; l < W; ++l) {

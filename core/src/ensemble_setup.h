@@ -52,9 +52,9 @@ struct EnsembleSetup {
   std::int64_t steps = 0;
   std::vector<double> sat_lower, sat_upper, limit;  ///< per lane: saturation, divergence limit
   /// The metrics accumulated on the lanes (the cases' metric settings agree), with each lane's
-  /// reaching band; otherwise each case accumulates its own.
+  /// reaching and exceedance bands; otherwise each case accumulates its own.
   bool lane_metrics = false;
-  std::vector<double> reach_band;
+  std::vector<double> reach_band, exceed_band;
   /// The measurement and σ on the lanes after the first step (no call per lane): a lane sample
   /// of laws on σ = y_m,0 − r_0 or on y_m,0 and r_0 (no surface, one input; scheduled
   /// parameters only through `schedules`), the metrics on the lanes, and a sensor that measures

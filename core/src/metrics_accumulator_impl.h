@@ -59,11 +59,15 @@ double BasicSignalStats<T>::value(Statistic s, std::size_t l) const {
 
 template <class T>
 BasicMetricsAccumulator<T>::BasicMetricsAccumulator(const RunSettings& s, T reach_band,
+                                                    T exceed_band,
                                                     std::vector<std::string> aux_names,
                                                     std::vector<PlantMetric> plant_metrics,
                                                     std::size_t plant_signals)
     : s_(s),
       reach_band_(reach_band),
+      exceed_band_(exceed_band),
+      exceed_on_(exceed_band > T(0.0)),
+      exceed_any_(Ops::any(exceed_on_)),
       reach_start_(std::max(s.t0_s, s.reach_from_s)),
       plant_(plant_signals),
       plant_metrics_(std::move(plant_metrics)) {
@@ -98,9 +102,10 @@ BasicMetricsAccumulator<T>::BasicMetricsAccumulator(const RunSettings& s, T reac
 }
 
 template <class T>
-bool BasicMetricsAccumulator<T>::exceed_lane(Lane& ln, double t, double ae) const {
+bool BasicMetricsAccumulator<T>::exceed_lane(Lane& ln, double t, double ae, std::size_t l) const {
   if (ln.finished) return false;
-  if (!(ae > s_.exceed_band)) {
+  const double band = Ops::get(exceed_band_, l);
+  if (!(band > 0.0 && ae > band)) {
     ln.in_exceed = false;
     return false;
   }

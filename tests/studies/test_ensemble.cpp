@@ -70,10 +70,11 @@ TEST(Ensemble, RobustnessCasesGiveTheirScalarBits) {
     }
 }
 
-// Cases that share a pass but not their metric settings (here the exceedance band and the
-// profile windows) share lanes too: each then keeps its own metrics, not the lanes' accumulator
-// (BasicMetricsAccumulator<T> holds one setting for all lanes). Half the lanes from one setting,
-// half from the other, and every lane gives its scalar bits.
+// Cases that share a pass but not their metric settings (here the profile windows, and the
+// exceedance band, which alone would not keep them apart) share lanes too: each then keeps its
+// own metrics, not the lanes' accumulator (BasicMetricsAccumulator<T> holds one window for all
+// lanes), and its own measurement. Half the lanes from one setting, half from the other, and
+// every lane gives its scalar bits.
 TEST(Ensemble, CasesWithOtherMetricSettingsShareLanesWithTheirOwnMetrics) {
   if (archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
   const PreparedStudy a = load("robustness", "0.5", "0.5");
@@ -90,6 +91,7 @@ TEST(Ensemble, CasesWithOtherMetricSettingsShareLanesWithTheirOwnMetrics) {
     EXPECT_NE(group[0]->settings().exceed_band, group[1]->settings().exceed_band);
     const auto e = Ensemble::make(group, arch);
     ASSERT_NE(e, nullptr);
+    EXPECT_FALSE(e->samples_on_lanes()) << to_string(arch);
     const std::vector<RunResult> lanes = e->run();
     ASSERT_EQ(lanes.size(), w);
     for (std::size_t j = 0; j < w; ++j) {
@@ -97,6 +99,39 @@ TEST(Ensemble, CasesWithOtherMetricSettingsShareLanesWithTheirOwnMetrics) {
       const RunResult alone = group[j]->run();
       EXPECT_FALSE(alone.metrics.exceedances.empty()) << what;
       EXPECT_FALSE(alone.metrics.profile.empty()) << what;
+      expect_same(*group[j], alone, lanes[j], what);
+    }
+  }
+}
+
+// Cases whose metric settings differ only in the exceedance band accumulate their metrics, and
+// measure, on the lanes: the accumulator holds each lane's band (BasicMetricsAccumulator<T>'s
+// exceed_band), and a lane whose band is 0 analyses no exceedance, as its scalar run. Three
+// bands in turn, 0 among them, and every lane gives its scalar bits.
+TEST(Ensemble, CasesWithOtherExceedanceBandsAccumulateOnTheLanes) {
+  if (archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
+  const char* bands[] = {"0.5", "0.3", "0"};
+  std::vector<PreparedStudy> studies;
+  for (const char* band : bands) studies.push_back(load("robustness", band, "0.5"));
+  std::vector<std::size_t> idx;
+  for (std::size_t i = 0; i < studies[0].study.runs.size() && idx.size() < 8; ++i)
+    if (studies[0].study.runs[i].sweep == "robust" &&
+        studies[0].study.runs[i].controller.type == "vsc2")
+      idx.push_back(i);
+  ASSERT_EQ(idx.size(), 8u);
+  for (const LaneArch arch : archs()) {
+    const auto w = static_cast<std::size_t>(lane_width(arch));
+    std::vector<const Simulator*> group;
+    for (std::size_t j = 0; j < w; ++j) group.push_back(&studies[j % 3].simulators[idx[j]]);
+    const auto e = Ensemble::make(group, arch);
+    ASSERT_NE(e, nullptr);
+    EXPECT_TRUE(e->samples_on_lanes()) << to_string(arch);
+    const std::vector<RunResult> lanes = e->run();
+    ASSERT_EQ(lanes.size(), w);
+    for (std::size_t j = 0; j < w; ++j) {
+      const std::string what = std::string(to_string(arch)) + " lane " + std::to_string(j);
+      const RunResult alone = group[j]->run();
+      EXPECT_EQ(alone.metrics.exceedances.empty(), j % 3 == 2) << what;
       expect_same(*group[j], alone, lanes[j], what);
     }
   }
@@ -180,10 +215,21 @@ void check_coverage(const std::vector<std::string>& overrides) {
     for (const std::string& controller : controllers)
       EXPECT_EQ(by_pair.count({plant, controller}), 1u) << plant << " with " << controller;
   EXPECT_EQ(by_pair.size(), lane_plants.size() * controllers.size());
+  // The cases of a pair differ in their exceedance bands, which the lanes' accumulator holds per
+  // lane: a pair without a surface measures and accumulates on the lanes. A surface (the double
+  // integrator's laws on sigma) keeps the measurement per lane. 19 pairs: the 8 laws on the
+  // pantograph and on the mass-spring-damper, hgo_vsc, passive and pi on the double integrator.
+  std::size_t on_lanes = 0;
+  for (const auto& [pair, g] : by_pair) on_lanes += ps.study.runs[g[0]].surface.type.empty();
+  EXPECT_EQ(on_lanes, 19u);
   for (const LaneArch arch : archs())
     for (const auto& [pair, g] : by_pair) {
       ASSERT_EQ(g.size(), 8u) << pair.first << " with " << pair.second;
-      EXPECT_EQ(check(ps, g, arch), 8 / lane_width(arch)) << pair.first << " with " << pair.second;
+      const std::string what = pair.first + " with " + pair.second;
+      const bool surface = !ps.study.runs[g[0]].surface.type.empty();
+      EXPECT_EQ(surface ? check(ps, g, arch) : test::check_on_lanes(ps, g, arch, what),
+                8 / lane_width(arch))
+          << what;
     }
 }
 

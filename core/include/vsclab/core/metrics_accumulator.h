@@ -9,7 +9,7 @@
 /// per-architecture units). Each lane's arithmetic is the one case's, in the same order: a new
 /// maximum or a settled error is a select per lane, and what a metric records at a rare event
 /// (an exceedance interval, a profile window, the aux signals at a peak) is kept per lane. The
-/// lanes share the time grid and the settings, except for the reaching band.
+/// lanes share the time grid and the settings, except for the reaching and exceedance bands.
 
 #include <array>
 #include <cmath>
@@ -17,6 +17,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vsclab/core/lanes.h"
@@ -82,8 +83,16 @@ class BasicMetricsAccumulator {
   using Mask = lane::Mask<T>;
   static constexpr std::size_t W = lane::width<T>();
 
-  /// `reach_band`: per lane; the other settings are every lane's.
+  /// `reach_band`: per lane; the other settings are every lane's, the exceedance band
+  /// s.exceed_band too.
   BasicMetricsAccumulator(const RunSettings& s, T reach_band, std::vector<std::string> aux_names,
+                          std::vector<PlantMetric> plant_metrics, std::size_t plant_signals)
+      : BasicMetricsAccumulator(s, reach_band, T(s.exceed_band), std::move(aux_names),
+                                std::move(plant_metrics), plant_signals) {}
+  /// `reach_band` and `exceed_band` per lane (a lane's exceedances are not analysed where its
+  /// band is 0, as RunSettings::exceed_band says); the other settings are every lane's.
+  BasicMetricsAccumulator(const RunSettings& s, T reach_band, T exceed_band,
+                          std::vector<std::string> aux_names,
                           std::vector<PlantMetric> plant_metrics, std::size_t plant_signals);
 
   /// Returns, per lane, whether the plant's aux signals at this sample are wanted (a new maximum
@@ -120,7 +129,7 @@ class BasicMetricsAccumulator {
     last_cmd_ = k.cmd;
     sum_in2_ = sum_in2_ + k.effort * k.effort;
     effort_peak_ = lane::max(effort_peak_, Ops::abs(k.effort));
-    if (s_.exceed_band > 0.0) {
+    if (exceed_any_) {
       const Mask w = add_exceedance(k.t, ae);
       want = want || w;
     }
@@ -170,18 +179,18 @@ class BasicMetricsAccumulator {
     last_sigma_ = sigma;
   }
   Mask add_exceedance(double t, const T& ae) {
-    const Mask over = ae > T(s_.exceed_band);
+    const Mask over = (ae > exceed_band_) && exceed_on_;
     if (!Ops::any(over)) {
       for (Lane& ln : lanes_) ln.in_exceed = false;
       return Mask(false);
     }
     exceed_ = exceed_ + Ops::select(over, T(1.0), T(0.0));
     std::array<double, W> want{};
-    for (std::size_t l = 0; l < W; ++l) want[l] = exceed_lane(lanes_[l], t, Ops::get(ae, l));
+    for (std::size_t l = 0; l < W; ++l) want[l] = exceed_lane(lanes_[l], t, Ops::get(ae, l), l);
     return Ops::load(want.data()) != T(0.0);
   }
-  /// The exceedance record of one lane at |e| = ae; true when its aux values are wanted.
-  bool exceed_lane(Lane& ln, double t, double ae) const;
+  /// The exceedance record of lane l at |e| = ae; true when its aux values are wanted.
+  bool exceed_lane(Lane& ln, double t, double ae, std::size_t l) const;
   Mask add_profile(double t, const T& e, const T& ae) {
     // The window index floor((t − t_eval_start)/w + 1e-9) changes only at a window boundary:
     // it is evaluated at the first sample at or after window_check_t_, a time safely before
@@ -213,6 +222,9 @@ class BasicMetricsAccumulator {
 
   const RunSettings& s_;
   T reach_band_;
+  T exceed_band_;
+  Mask exceed_on_;  ///< the lanes whose exceedances are analysed (their band > 0)
+  bool exceed_any_;
   double reach_start_;
   std::array<Lane, W> lanes_;
   std::vector<T> errors_;  ///< block means of e, for the spectrum
