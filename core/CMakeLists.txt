@@ -73,8 +73,10 @@ if(VSCLAB_HAVE_LANES)
 endif()
 vsclab_lane_components(vsclab_core
   HEADERS include/vsclab/core/filters/integrator.h include/vsclab/core/filters/first_order_lag.h
+          include/vsclab/core/filters/transfer_function.h
           include/vsclab/core/actuators/ideal_gain.h include/vsclab/core/actuators/second_order.h
-  BLOCKS vsclab::Integrator vsclab::FirstOrderLag vsclab::IdealGain vsclab::SecondOrderActuator)
+  BLOCKS vsclab::Integrator vsclab::FirstOrderLag vsclab::TransferFunction vsclab::IdealGain
+         vsclab::SecondOrderActuator)
 vsclab_precompile_headers(vsclab_core EIGEN)
 
 # Generic blocks: one file and one line each.

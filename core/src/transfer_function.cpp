@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "vsclab/core/catalog.h"
 
@@ -43,13 +44,15 @@ TransferFunction::TransferFunction(const Params& p)
   std::vector<double> b(n + 1, 0.0);  // padded numerator, normalised by a0
   for (std::size_t i = 0; i < p_.numerator.size(); ++i)
     b[n + 1 - p_.numerator.size() + i] = p_.numerator[i] / a0;
-  a_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) a_[i] = p_.denominator[i + 1] / a0;  // a1..an
-  d_ = b[0];
-  c_.resize(n);
-  // State x_i (i = 0..n-1) carries s^i of the canonical realisation; y = Σ (b_{n-i} − a_{n-i} b0)
-  // x_i + b0 u.
-  for (std::size_t i = 0; i < n; ++i) c_[i] = b[n - i] - a_[n - 1 - i] * d_;
+  std::vector<double> a(n);
+  for (std::size_t i = 0; i < n; ++i) a[i] = p_.denominator[i + 1] / a0;  // a1..an
+  // [b0, a1..an, c_0..c_{n-1}]: state x_i (i = 0..n-1) carries s^i of the canonical realisation;
+  // y = Σ (b_{n-i} − a_{n-i} b0) x_i + b0 u.
+  std::vector<double> c(2 * n + 1);
+  c[0] = b[0];
+  for (std::size_t i = 0; i < n; ++i) c[1 + i] = a[i];
+  for (std::size_t i = 0; i < n; ++i) c[1 + n + i] = b[n - i] - a[n - 1 - i] * b[0];
+  set_coefficients(std::move(c));
 }
 
 double TransferFunction::dc_gain() const {

@@ -28,6 +28,7 @@ vsclab_test(test_lanes
   test_lane_schedule.cpp
   test_lane_sensor.cpp
   test_lane_implicit_laws.cpp
+  test_lane_transfer_function.cpp
 )
 # The lanes' cos is tested through core's internal header (libm_sincos_table.h); with
 # VSCLAB_LANE_COS=std it must not be used.

@@ -1,7 +1,7 @@
 #pragma once
 /// \file lane_test_support.h
 /// What the lane tests share (test_lanes, and the ensemble tests of test_studies): whether this
-/// CPU runs a lane path, the lane widths it offers, bit equality, and
+/// CPU runs a lane path, the lane widths it offers, bit equality, pseudo-random values, and
 /// VSCLAB_LANE_TESTS(suite, name, fn), which defines the tests suite.nameOnAvx2 (fn<Avx2, 4>) and
 /// suite.nameOnAvx512 (fn<Avx512, 8>), each skipped on a CPU or a build without that lane path.
 
@@ -18,6 +18,17 @@ namespace vsclab_test {
 
 inline bool same_bits(double a, double b) {
   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+/// n values in [−0.5, 0.5) from `seed` (a linear congruential sequence): inputs and states that
+/// differ in every lane.
+inline std::vector<double> pseudo_random(std::size_t n, std::uint64_t seed) {
+  std::vector<double> v(n);
+  for (auto& x : v) {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    x = static_cast<double>(seed >> 11) * 0x1.0p-53 - 0.5;
+  }
+  return v;
 }
 
 /// Whether this CPU runs the lanes of `arch` (AVX-512F; AVX2 with FMA, best_lane_arch()).

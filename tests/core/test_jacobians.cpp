@@ -10,8 +10,10 @@
 
 #include "vsclab/core/actuators/second_order.h"
 #include "vsclab/core/dual.h"
+#include "vsclab/core/filter.h"
 #include "vsclab/core/filters/first_order_lag.h"
 #include "vsclab/core/filters/transfer_function.h"
+#include "vsclab/core/fused_block.h"
 #include "vsclab/core/linearize.h"
 #include "vsclab/plants/mass_spring_damper.h"
 #include "vsclab/plants/pantograph.h"
@@ -174,12 +176,38 @@ TEST(Jacobians, TheLostContactHasNoContactForce) {
   EXPECT_EQ(ss.A(3, 0), 0.0);  // the head no longer feels the wire
 }
 
+// G(s) = (2 s² + 3 s + 5) / (4 s³ + 8 s² + 12 s + 20): normalised a = (2, 3, 5), b = (0, 0.5,
+// 0.75, 1.25); the controllable canonical form (transfer_function.h): A the companion matrix,
+// B = e_n, C = (b_{n−i} − a_{n−i} b0) = (1.25, 0.75, 0.5), D = b0 = 0. A biproper one has
+// D = b0 ≠ 0 and C less a b0.
+TEST(Jacobians, TransferFunctionIsItsCanonicalForm) {
+  const TransferFunction tf({.numerator = {2.0, 3.0, 5.0}, .denominator = {4.0, 8.0, 12.0, 20.0}});
+  expect_state_space(linearize(tf, 0.0, {0.3, -0.2, 0.1}, {2.0}),
+                     {rows(3, 3, {0, 1, 0, 0, 0, 1, -5, -3, -2}), rows(3, 1, {0, 0, 1}),
+                      rows(1, 3, {1.25, 0.75, 0.5}), rows(1, 1, {0})});
+  // (s + 3) / (2 s + 8): a1 = 4, b = (0.5, 1.5), C = 1.5 − 4 · 0.5, D = 0.5.
+  const TransferFunction bi({.numerator = {1.0, 3.0}, .denominator = {2.0, 8.0}});
+  expect_state_space(linearize(bi, 0.0, {0.7}, {-1.0}),
+                     {rows(1, 1, {-4}), rows(1, 1, {1}), rows(1, 1, {-0.5}), rows(1, 1, {0.5})});
+}
+
+/// A block with calc() and no calc_t (a plug-in written the first way of fused_block.h):
+/// 2/(s + 4) as ẋ = u − 4x, y = 2x.
+class CalcOnlyLag final : public FusedBlock<CalcOnlyLag, Filter> {
+ public:
+  CalcOnlyLag() : Base("calc_only_lag", 1, 1, 1, false) {}
+  void calc(double, ConstSpan x, ConstSpan u, Span y, Span dx) const {
+    if (!y.empty()) y[0] = 2.0 * x[0];
+    if (!dx.empty()) dx[0] = u[0] - 4.0 * x[0];
+  }
+};
+
 TEST(Jacobians, ABlockWithoutTemplatesIsLinearisedByDifferences) {
-  const TransferFunction tf({.numerator = {2.0}, .denominator = {1.0, 4.0}});  // 2/(s + 4)
+  const CalcOnlyLag lag;
   std::vector<double> a(1), b(1), c(1), d(1);
-  EXPECT_FALSE(tf.jacobians(0.0, std::vector<double>{0.0}, std::vector<double>{0.0},
-                            {Span(a), Span(b), Span(c), Span(d)}));
-  const StateSpace ss = linearize(tf);
+  EXPECT_FALSE(lag.jacobians(0.0, std::vector<double>{0.0}, std::vector<double>{0.0},
+                             {Span(a), Span(b), Span(c), Span(d)}));
+  const StateSpace ss = linearize(lag);
   EXPECT_NEAR((ss.C * ss.B)(0, 0), 2.0, 1e-8);
   EXPECT_NEAR(ss.A(0, 0), -4.0, 1e-8);
 }

@@ -17,6 +17,8 @@
 #include "decay_blocks.h"
 #include "lane_test_support.h"
 #include "vsclab/core/catalog.h"
+#include "vsclab/core/filter.h"
+#include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
 #include "vsclab/studies/builtin.h"
 
@@ -29,14 +31,7 @@ test::OwnDecay::OwnDecay(double a, double b) : Base("own_decay", 1, 1, 1, false)
 
 namespace {
 
-std::vector<double> pseudo_random(std::size_t n, std::uint64_t seed) {
-  std::vector<double> v(n);
-  for (auto& x : v) {
-    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
-    x = static_cast<double>(seed >> 11) * 0x1.0p-53 - 0.5;
-  }
-  return v;
-}
+using vsclab_test::pseudo_random;
 
 /// The defaults of `specs`, every real parameter scaled by 1 + 0.1 (lane + 1) (lane 0: × 1.1):
 /// W blocks of one type that differ in every coefficient.
@@ -52,6 +47,17 @@ ParamMap lane_params(const std::vector<ParamSpec>& specs, int lane) {
 }
 
 std::vector<LaneArch> archs() { return vsclab_test::lane_archs(); }
+
+/// A block with calc() and no calc_t (a plug-in written the first way of fused_block.h): no lane
+/// path. ẋ = u − x, y = x.
+class CalcOnly final : public FusedBlock<CalcOnly, Filter> {
+ public:
+  CalcOnly() : Base("calc_only", 1, 1, 1, false) {}
+  void calc(double, ConstSpan x, ConstSpan u, Span y, Span dx) const {
+    if (!y.empty()) y[0] = x[0];
+    if (!dx.empty()) dx[0] = u[0] - x[0];
+  }
+};
 
 /// Evaluates W blocks through their lane path and one by one; returns how many blocks of the
 /// registry had a lane path.
@@ -108,7 +114,7 @@ TEST(coreLanes, EveryLaneGivesItsBlocksOwnBits) {
     SCOPED_TRACE(to_string(arch));
     EXPECT_EQ(check_registry(cat.plants, arch), 3);     // pantograph, msd, double integrator
     EXPECT_EQ(check_registry(cat.actuators, arch), 2);  // ideal_gain, second_order
-    EXPECT_EQ(check_registry(cat.filters, arch), 2);    // integrator, first_order_lag
+    EXPECT_EQ(check_registry(cat.filters, arch), 3);    // integrator, lag, transfer_function
   }
 }
 
@@ -372,9 +378,9 @@ TEST(coreLanes, LanesThatCannotSharePassGiveNone) {
   const auto msd = cat.plants.create("mass_spring_damper");
   lanes[2] = msd.get();
   EXPECT_EQ(lanes[0]->make_lanes(lanes, LaneArch::Avx2), nullptr);
-  const auto tf = cat.filters.create("transfer_function");
-  std::vector<const ContinuousBlock*> tfs(4, tf.get());
-  EXPECT_EQ(tf->make_lanes(tfs, LaneArch::Avx2), nullptr);
+  const CalcOnly calc_only;
+  std::vector<const ContinuousBlock*> calcs(4, &calc_only);
+  EXPECT_EQ(calc_only.make_lanes(calcs, LaneArch::Avx2), nullptr);
   EXPECT_EQ(lane_width(LaneArch::Avx2), 4);
   EXPECT_EQ(lane_width(LaneArch::Avx512), 8);
   EXPECT_EQ(lane_width(LaneArch::Scalar), 1);

@@ -1,7 +1,8 @@
 // Ensembles that sample on the lanes (Ensemble::samples_on_lanes: the measurement, σ, the laws'
 // lane sample and the metrics) and give every case the bits of its scalar run, for AVX2 and
 // AVX-512 where the CPU has them: the implicit laws (tests/studies/data/ensemble_implicit.toml),
-// and references that vary (ensemble_references.toml).
+// references that vary (ensemble_references.toml), sensors slower than the step
+// (ensemble_sensors.toml) and transfer functions in the chain (ensemble_transfer_function.toml).
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 
 #include "ensemble_check.h"
 #include "vsclab/core/ensemble.h"
+#include "vsclab/core/filter.h"
 #include "vsclab/studies/builtin.h"
 #include "vsclab/studies/study.h"
 
@@ -97,6 +99,35 @@ TEST(Ensemble, SampledSensorsMeasureOnTheLanesAndGiveTheirScalarBits) {
     for (const LaneArch arch : test::archs())
       EXPECT_EQ(test::check_on_lanes(ps, g, arch, sweep), 8 / lane_width(arch))
           << sweep << " " << to_string(arch);
+  }
+}
+
+// Transfer functions in the chain (ensemble_transfer_function.toml): eight runs with a
+// second-order one each (four low-pass, four biproper), and a sweep around a third-order one.
+// The lanes step them with TransferFunction's calc_t (its coefficients a vector per lane).
+TEST(Ensemble, TransferFunctionsRunOnTheLanesAndGiveTheirScalarBits) {
+  if (test::archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
+  const PreparedStudy ps = load_study(fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" /
+                                          "ensemble_transfer_function.toml",
+                                      builtin_catalog());
+  std::vector<std::size_t> tf2;
+  for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
+    if (ps.study.runs[i].name.rfind("tf2_", 0) == 0) tf2.push_back(i);
+  ASSERT_EQ(tf2.size(), 8u);
+  std::size_t biproper = 0;
+  for (const std::size_t i : tf2) {
+    const Filter& tf = *ps.simulators[i].loop().filters.at(1);
+    EXPECT_EQ(tf.type_name(), "transfer_function");
+    EXPECT_EQ(tf.num_states(), 2);
+    biproper += tf.direct_feedthrough();
+  }
+  EXPECT_EQ(biproper, 4u);
+  const std::vector<std::size_t> tf3 = test::sweep_runs(ps, "tf3");
+  ASSERT_EQ(tf3.size(), 8u);
+  EXPECT_EQ(ps.simulators[tf3[0]].loop().filters.at(1)->num_states(), 3);
+  for (const LaneArch arch : test::archs()) {
+    EXPECT_EQ(test::check_on_lanes(ps, tf2, arch, "tf2"), 8 / lane_width(arch)) << to_string(arch);
+    EXPECT_EQ(test::check_on_lanes(ps, tf3, arch, "tf3"), 8 / lane_width(arch)) << to_string(arch);
   }
 }
 

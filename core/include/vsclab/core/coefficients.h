@@ -20,9 +20,14 @@
 ///   // in the constructor:
 ///   set_coefficients(at<kGain>(p_.gain), at<kInvTau>(1.0 / p_.tau_s));
 /// \endcode
+/// A component whose number of coefficients is its own (a transfer function's, from its order)
+/// derives from LaneCoefficientVector instead: its coefficients are a std::vector, laid out by
+/// the component, and every lane of a pass has as many (the lanes share the block's sizes).
 
 #include <array>
 #include <cstddef>
+#include <utility>
+#include <vector>
 
 namespace vsclab {
 
@@ -62,6 +67,16 @@ constexpr std::array<double, N> make_coefficients(CoefficientAt<I>... c) {
   return out;
 }
 
+/// Coefficients of type C (std::array<U, N> or std::vector<U>) with as many as `like`, each
+/// U(): what the lanes (gathered into batches) and the dual numbers fill.
+template <class C, class Like>
+C coefficients_like(const Like& like) {
+  if constexpr (requires(C c) { c.resize(std::size_t{}); })
+    return C(like.size());
+  else
+    return C{};
+}
+
 /// What makes a component's lane path, written once: `kLanes`, the `Coefficients<T>` array, the
 /// one-case coefficients and their storage. `Names` is a struct with the unnamed enumeration of
 /// the coefficients (its last enumerator kCoefficients, their count); deriving from it makes the
@@ -85,6 +100,26 @@ class LaneCoefficients : public Names {
 
  private:
   Coefficients<double> c_{};
+};
+
+/// The lane path of a component with a number of coefficients of its own: `kLanes`,
+/// `Coefficients<T>` as a std::vector<T> (its layout the component's), the one-case
+/// coefficients and their storage.
+class LaneCoefficientVector {
+ public:
+  static constexpr bool kLanes = true;
+  template <class T>
+  using Coefficients = std::vector<T>;
+  /// The coefficients of this case, as the evaluation reads them.
+  const Coefficients<double>& coefficients() const { return c_; }
+
+ protected:
+  LaneCoefficientVector() = default;
+  /// All of them, in the component's layout: call it in the constructor.
+  void set_coefficients(std::vector<double> c) { c_ = std::move(c); }
+
+ private:
+  Coefficients<double> c_;
 };
 
 }  // namespace vsclab

@@ -17,8 +17,8 @@
 /// (e.g. the pantograph's contact model, Pantograph::lanes_compatible) are checked when make()
 /// builds its lane path, which is then null. Numeric parameters, seeds, windows, bands, sensors
 /// and the controller's and sensor's sample periods may differ per lane (each case keeps its own
-/// clocks, case_run.h). A block type without a lane path (a plug-in, the transfer function)
-/// makes its cases run in the scalar path. A lane that
+/// clocks, case_run.h). A block type without a lane path (a plug-in that writes `calc`, a
+/// transfer function of order above 16) makes its cases run in the scalar path. A lane that
 /// diverges is stopped and reported as that case's failure; the others go on. An ensemble runs
 /// without a signal sink (the cases of a sweep with `signals = false`).
 

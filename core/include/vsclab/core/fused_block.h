@@ -54,6 +54,7 @@
 #include <vector>
 
 #include "vsclab/core/block.h"
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/dual.h"
 #include "vsclab/core/lanes.h"
 
@@ -67,7 +68,7 @@ template <class B>
 void dual_jacobians(const typename B::template Coefficients<double>& c, double t, ConstSpan x,
                     ConstSpan u, std::size_t ny, const BlockJacobians& out,
                     std::span<const std::size_t> params = {}, Span df_dc = {}, Span dg_dc = {}) {
-  typename B::template Coefficients<Dual> cd;
+  auto cd = coefficients_like<typename B::template Coefficients<Dual>>(c);
   for (std::size_t i = 0; i < c.size(); ++i) cd[i] = Dual(c[i]);
   const std::size_t nx = x.size(), nu = u.size();
   std::vector<Dual> xd(x.begin(), x.end()), ud(u.begin(), u.end()), yd(ny), dxd(nx);

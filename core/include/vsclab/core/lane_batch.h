@@ -24,6 +24,7 @@
 #include <type_traits>
 #include <xsimd/xsimd.hpp>
 
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/controller.h"
 #include "vsclab/core/lanes.h"
 
@@ -120,8 +121,11 @@ struct Ops<xsimd::batch<double, A>> {
 /// evaluations below (it runs first among their members' initialisers that read every lane).
 template <class Batch, class K>
 typename K::template Coefficients<Batch> gather_coefficients(std::span<const K* const> lanes) {
-  typename K::template Coefficients<Batch> c;
   if (lanes.size() != Batch::size) throw std::logic_error("gather_coefficients: wrong lane count");
+  auto c = coefficients_like<typename K::template Coefficients<Batch>>(lanes[0]->coefficients());
+  for (const K* k : lanes)
+    if (k->coefficients().size() != c.size())
+      throw std::logic_error("gather_coefficients: lanes with other numbers of coefficients");
   for (std::size_t i = 0; i < c.size(); ++i) {
     alignas(Batch::arch_type::alignment()) std::array<double, Batch::size> v;
     for (std::size_t l = 0; l < Batch::size; ++l) v[l] = lanes[l]->coefficients()[i];

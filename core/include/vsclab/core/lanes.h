@@ -10,7 +10,7 @@
 ///
 /// A block author provides the lane path by writing its evaluation once as a template on the
 /// scalar type (fused_block.h: `calc_t<T>` with T = double for one case, a SIMD batch for W
-/// lanes) over its coefficients; blocks without it (plug-ins, the transfer function) run in the
+/// lanes) over its coefficients; blocks without it (plug-ins that write `calc`) run in the
 /// scalar path.
 
 #include <algorithm>

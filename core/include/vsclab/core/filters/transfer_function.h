@@ -10,8 +10,10 @@
 /// A numerator shorter than the denominator is padded with leading zeros; a longer one
 /// (improper) is refused. Zero initial state. Direct feedthrough when b0 ≠ 0.
 
+#include <cstddef>
 #include <vector>
 
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/filter.h"
 #include "vsclab/core/fused_block.h"
 #include "vsclab/core/params.h"
@@ -24,42 +26,48 @@ struct TransferFunctionParams {
   static const ParamSchema<TransferFunctionParams>& schema();
 };
 
-class TransferFunction final : public FusedBlock<TransferFunction, Filter> {
+/// The realisation's coefficients (LaneCoefficientVector, coefficients.h), for order n:
+/// [b0, a1 … an, c_0 … c_{n−1}] with a and b normalised by a0 and y = Σ c_i x_i + b0 u.
+class TransferFunction final : public FusedBlock<TransferFunction, Filter>,
+                               public LaneCoefficientVector {
  public:
   using Params = TransferFunctionParams;
   static constexpr const char* kName = "transfer_function";
+  /// The largest order with a lane path (the lanes' evaluation holds at most 16 states); a
+  /// higher one runs in the scalar path.
+  static constexpr int kMaxLaneOrder = 16;
   explicit TransferFunction(const Params& p = {});
   const Params& params() const { return p_; }
   /// G(0) as the limit s → 0: ±inf when poles at the origin remain after cancelling
   /// common factors s^k, 0 when zeros do.
   double dc_gain() const;
-  /// The controllable canonical realisation: y = c x + d u, ẋ_i = x_{i+1}, ẋ_{n−1} = u − Σ a x
-  /// (fused_block.h: `y` or `dx` is empty when not wanted).
-  void calc(double, ConstSpan x, ConstSpan u, Span y, Span dx) const {
-    if (!y.empty()) y[0] = output_of(x, u[0]);
-    if (!dx.empty()) derivatives_of(x, u[0], dx);
-  }
-
- private:
-  // Inline: the simulator's per-stage call (FusedBlock::do_evaluate) may be compiled in any
-  // unit that emits the vtable, and should inline these wherever it is.
-  double output_of(ConstSpan x, double u) const {
-    double v = d_ * u;
-    for (std::size_t i = 0; i < c_.size(); ++i) v += c_[i] * x[i];
-    return v;
-  }
-  void derivatives_of(ConstSpan x, double u, Span dx) const {
-    const std::size_t n = a_.size();
-    if (n == 0) return;
-    double last = u;
-    for (std::size_t i = 0; i < n; ++i) last -= a_[n - 1 - i] * x[i];
+  // The lane path (fused_block.h): one evaluation for one case, for W lanes and on dual numbers.
+  /// The controllable canonical realisation: y = c x + b0 u, ẋ_i = x_{i+1}, ẋ_{n−1} = u − Σ a x
+  /// (`y` or `dx` null when not wanted).
+  template <class T>
+  static void calc_t(const Coefficients<T>& c, double, const T* x, const T* u, T* y, T* dx) {
+    const std::size_t n = (c.size() - 1) / 2;
+    // On the lanes (lanes_compatible), the order is at most kMaxLaneOrder.
+    if constexpr (requires { T::size; })  // a SIMD batch
+      if (n > static_cast<std::size_t>(kMaxLaneOrder)) __builtin_unreachable();
+    if (y) {
+      T v = c[0] * u[0];
+      for (std::size_t i = 0; i < n; ++i) v = v + c[1 + n + i] * x[i];
+      y[0] = v;
+    }
+    if (!dx || n == 0) return;
+    T last = u[0];
+    for (std::size_t i = 0; i < n; ++i) last = last - c[n - i] * x[i];  // a_{n−i} x_i
     for (std::size_t i = 0; i + 1 < n; ++i) dx[i] = x[i + 1];
     dx[n - 1] = last;
   }
+  /// Lanes share a pass when their orders are equal and have a lane path.
+  bool lanes_compatible(const TransferFunction& other) const {
+    return num_states() <= kMaxLaneOrder && other.num_states() == num_states();
+  }
+
+ private:
   Params p_;
-  std::vector<double> a_;  ///< normalised a1..an
-  std::vector<double> c_;  ///< output row
-  double d_ = 0.0;
 };
 
 }  // namespace vsclab
