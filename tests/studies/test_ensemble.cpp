@@ -53,7 +53,8 @@ TEST(Ensemble, RobustnessCasesGiveTheirScalarBits) {
   if (archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
   const PreparedStudy ps = load("robustness", "0.5", "0.5");
   // Every base of the sweep (one controller each): its first 8 cases, which differ in the
-  // catenary's draw, the speed and the noise seed.
+  // catenary's draw, the speed and the noise seed. Each group measures, samples and accumulates
+  // on the lanes (check_on_lanes: the study's ensembles take the fast path).
   std::map<std::string, std::vector<std::size_t>> by_controller;
   for (std::size_t i = 0; i < ps.study.runs.size(); ++i) {
     const RunConfig& r = ps.study.runs[i];
@@ -66,7 +67,8 @@ TEST(Ensemble, RobustnessCasesGiveTheirScalarBits) {
   for (const LaneArch arch : archs())
     for (const auto& g : groups) {
       ASSERT_EQ(g.size(), 8u);
-      EXPECT_EQ(check(ps, g, arch), 8 / lane_width(arch));
+      const std::string what = "robust " + ps.study.runs[g[0]].controller.type;
+      EXPECT_EQ(test::check_on_lanes(ps, g, arch, what), 8 / lane_width(arch)) << what;
     }
 }
 
