@@ -119,7 +119,8 @@ TEST_F(coreCsvWriter, ValuesRoundTripExactly) {
   {
     CsvWriter w(p);
     std::vector<std::string> cols;
-    for (std::size_t i = 0; i < values.size(); ++i) cols.push_back("c" + std::to_string(i));
+    for (std::size_t i = 0; i < values.size(); ++i)
+      cols.push_back(std::string("c").append(std::to_string(i)));
     w.begin(cols);
     w.row(values);
     w.row(values);

@@ -120,7 +120,9 @@ TEST(Schedules, ADesignVariableOnAScheduleValueIsEditedWhereTheFileWritesIt) {
       EXPECT_EQ(std::get<double>(rc.controller.effective.at("V.values.2")), best[1]);
       EXPECT_EQ(rc.controller.schedules.at("V").values, best);
     }
-    if (rc.name == "fixed") EXPECT_EQ(std::get<double>(rc.controller.effective.at("V")), 2.0);
+    if (rc.name == "fixed") {
+      EXPECT_EQ(std::get<double>(rc.controller.effective.at("V")), 2.0);
+    }
   }
   fs::remove_all(d);
 }

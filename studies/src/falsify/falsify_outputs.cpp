@@ -48,7 +48,8 @@ std::string falsify_table(const FalsifyProblem& p, const FalsifyRun& run) {
     for (const FalsifyRow& row : s.rows) {
       worst = std::max(worst, row.badness);
       r += fmt::format("{},{},{}", n++, s.name, row.batch);
-      for (std::size_t k = 0; k < row.values.size(); ++k) r += "," + p.value_text(k, row.values[k]);
+      for (std::size_t k = 0; k < row.values.size(); ++k)
+        r.append(",").append(p.value_text(k, row.values[k]));
       r += fmt::format(",{},{},{}\n", number(shown(p, row.badness)), row.ok ? "ok" : "failed",
                        number(shown(p, worst)));
     }

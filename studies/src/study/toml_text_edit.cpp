@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace vsclab::loader {
 namespace {
@@ -23,7 +24,7 @@ std::string key_text(const std::string& k) {
 
 std::string dotted_text(const std::vector<std::string>& parts) {
   std::string out;
-  for (const auto& p : parts) out += (out.empty() ? "" : ".") + key_text(p);
+  for (const auto& p : parts) out.append(out.empty() ? "" : ".").append(key_text(p));
   return out;
 }
 
@@ -182,7 +183,9 @@ void TomlTextEdit::insert_into(const toml::table& holder, const toml::table& sec
   if (eol == std::string::npos) eol = text_.size();
   std::vector<std::string> key = section_path;
   key.insert(key.end(), rest.begin(), rest.end());
-  edits_.push_back({eol, eol, "\n" + dotted_text(key) + " = " + toml_text(value)});
+  std::string line = "\n";
+  line.append(dotted_text(key)).append(" = ").append(toml_text(value));
+  edits_.push_back({eol, eol, std::move(line)});
 }
 
 std::string TomlTextEdit::apply() const {

@@ -153,7 +153,7 @@ std::vector<std::string> write_sweep_tables(const PreparedStudy& ps, const Study
   const MetricSet known(ps, sc.runs);
   const std::vector<MetricDescription>& columns = known.metrics();
   std::string csv = "case,base,draw";
-  for (const auto& k : sc.keys) csv += "," + csv_field(k);
+  for (const auto& k : sc.keys) csv.append(",").append(csv_field(k));
   csv += ",status";
   for (const auto& m : columns) csv += fmt::format(",{}", m.name);
   csv += ",reason\n";
@@ -164,17 +164,17 @@ std::vector<std::string> write_sweep_tables(const PreparedStudy& ps, const Study
     csv += fmt::format("{},{},{}", st.runs[i].name, sc.bases[sc.case_base[c]], sc.case_draw[c]);
     json values = json::object();
     for (std::size_t k = 0; k < sc.keys.size(); ++k) {
-      csv += "," + csv_field(sc.values[c][k]);
+      csv.append(",").append(csv_field(sc.values[c][k]));
       values[sc.keys[k]] = sc.values[c][k];
     }
     csv += r.ok ? ",ok" : ",failed";
     json metrics = json::object();
     for (const auto& m : columns) {
       const std::optional<double> v = reported_value(r.metrics, m.name);
-      csv += "," + (v ? csv_num(*v) : std::string());
+      csv.append(",").append(v ? csv_num(*v) : std::string());
       metrics[m.name] = v ? json_num(*v) : json(nullptr);
     }
-    csv += "," + csv_field(r.reason) + "\n";
+    csv.append(",").append(csv_field(r.reason)).append("\n");
     cases.push_back({{"case", st.runs[i].name},
                      {"base", sc.bases[sc.case_base[c]]},
                      {"draw", sc.case_draw[c]},

@@ -18,10 +18,10 @@ std::string statistic_label(const ScenarioStatistic& s) {
 
 std::string evaluation_table(const TuneConfig& tc, const TuneRun& run) {
   std::string r = "evaluation,batch";
-  for (const auto& v : tc.variables) r += "," + v.key;
-  for (const auto& t : tc.objective) r += "," + statistic_label(t);
+  for (const auto& v : tc.variables) r.append(",").append(v.key);
+  for (const auto& t : tc.objective) r.append(",").append(statistic_label(t));
   r += ",objective";
-  for (const auto& c : tc.constraints) r += "," + statistic_label(c);
+  for (const auto& c : tc.constraints) r.append(",").append(statistic_label(c));
   r += ",failures,violation";
   for (std::size_t k = 0; k < run.rows.front().eval.fitness.size(); ++k)
     r += k ? fmt::format(",fitness{}", k + 1) : ",fitness";
@@ -45,8 +45,8 @@ std::string evaluation_table(const TuneConfig& tc, const TuneRun& run) {
 
 std::string pareto_table(const TuneConfig& tc, const TuneRun& run) {
   std::string r = "evaluation";
-  for (const auto& v : tc.variables) r += "," + v.key;
-  for (const auto& t : tc.objective) r += "," + statistic_label(t);
+  for (const auto& v : tc.variables) r.append(",").append(v.key);
+  for (const auto& t : tc.objective) r.append(",").append(statistic_label(t));
   r += ",knee\n";
   std::vector<std::size_t> front = run.front;
   std::sort(front.begin(), front.end(), [&](std::size_t a, std::size_t b) {
@@ -63,7 +63,7 @@ std::string pareto_table(const TuneConfig& tc, const TuneRun& run) {
 
 std::string rounds_table(const TuneConfig& tc, const TuneRun& run) {
   std::string r = "round";
-  for (const auto& v : tc.variables) r += "," + v.key;
+  for (const auto& v : tc.variables) r.append(",").append(v.key);
   r += ",training,objective,feasible";
   for (const auto& k : run.box_keys) r += ",worst." + k;
   r += ",robustness,violation,evaluations,simulations\n";
