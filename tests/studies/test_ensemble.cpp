@@ -72,6 +72,36 @@ TEST(Ensemble, RobustnessCasesGiveTheirScalarBits) {
     }
 }
 
+/// The robustness study's first 8 cases of vsc2, lane j of each ensemble from studies[j % n]
+/// (the same cases loaded with other settings), in lanes and alone: every lane its scalar bits,
+/// the ensemble sampling on the lanes or not as `on_lanes` says, and `check(alone, j, what)` for
+/// what each test asks of lane j's scalar run.
+template <class Check>
+void check_mixed_settings(const std::vector<PreparedStudy>& studies, bool on_lanes, Check check) {
+  std::vector<std::size_t> idx;
+  const std::vector<RunConfig>& runs = studies[0].study.runs;
+  for (std::size_t i = 0; i < runs.size() && idx.size() < 8; ++i)
+    if (runs[i].sweep == "robust" && runs[i].controller.type == "vsc2") idx.push_back(i);
+  ASSERT_EQ(idx.size(), 8u);
+  for (const LaneArch arch : archs()) {
+    const auto w = static_cast<std::size_t>(lane_width(arch));
+    std::vector<const Simulator*> group;
+    for (std::size_t j = 0; j < w; ++j)
+      group.push_back(&studies[j % studies.size()].simulators[idx[j]]);
+    const auto e = Ensemble::make(group, arch);
+    ASSERT_NE(e, nullptr);
+    EXPECT_EQ(e->samples_on_lanes(), on_lanes) << to_string(arch);
+    const std::vector<RunResult> lanes = e->run();
+    ASSERT_EQ(lanes.size(), w);
+    for (std::size_t j = 0; j < w; ++j) {
+      const std::string what = std::string(to_string(arch)) + " lane " + std::to_string(j);
+      const RunResult alone = group[j]->run();
+      check(alone, j, what);
+      expect_same(*group[j], alone, lanes[j], what);
+    }
+  }
+}
+
 // Cases that share a pass but not their metric settings (here the profile windows, and the
 // exceedance band, which alone would not keep them apart) share lanes too: each then keeps its
 // own metrics, not the lanes' accumulator (BasicMetricsAccumulator<T> holds one window for all
@@ -79,31 +109,18 @@ TEST(Ensemble, RobustnessCasesGiveTheirScalarBits) {
 // every lane gives its scalar bits.
 TEST(Ensemble, CasesWithOtherMetricSettingsShareLanesWithTheirOwnMetrics) {
   if (archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
-  const PreparedStudy a = load("robustness", "0.5", "0.5");
-  const PreparedStudy b = load("robustness", "0.3", "0.25");
-  std::vector<std::size_t> idx;
-  for (std::size_t i = 0; i < a.study.runs.size() && idx.size() < 8; ++i)
-    if (a.study.runs[i].sweep == "robust" && a.study.runs[i].controller.type == "vsc2")
-      idx.push_back(i);
-  ASSERT_EQ(idx.size(), 8u);
-  for (const LaneArch arch : archs()) {
-    const auto w = static_cast<std::size_t>(lane_width(arch));
-    std::vector<const Simulator*> group;
-    for (std::size_t j = 0; j < w; ++j) group.push_back(&(j % 2 == 0 ? a : b).simulators[idx[j]]);
-    EXPECT_NE(group[0]->settings().exceed_band, group[1]->settings().exceed_band);
-    const auto e = Ensemble::make(group, arch);
-    ASSERT_NE(e, nullptr);
-    EXPECT_FALSE(e->samples_on_lanes()) << to_string(arch);
-    const std::vector<RunResult> lanes = e->run();
-    ASSERT_EQ(lanes.size(), w);
-    for (std::size_t j = 0; j < w; ++j) {
-      const std::string what = std::string(to_string(arch)) + " lane " + std::to_string(j);
-      const RunResult alone = group[j]->run();
-      EXPECT_FALSE(alone.metrics.exceedances.empty()) << what;
-      EXPECT_FALSE(alone.metrics.profile.empty()) << what;
-      expect_same(*group[j], alone, lanes[j], what);
-    }
-  }
+  std::vector<PreparedStudy> studies;
+  studies.push_back(load("robustness", "0.5", "0.5"));
+  studies.push_back(load("robustness", "0.3", "0.25"));
+  const RunSettings &s0 = studies[0].simulators[0].settings(),
+                    &s1 = studies[1].simulators[0].settings();
+  EXPECT_NE(s0.exceed_band, s1.exceed_band);
+  EXPECT_NE(s0.profile_window_s, s1.profile_window_s);
+  check_mixed_settings(studies, false,
+                       [](const RunResult& alone, std::size_t, const std::string& what) {
+                         EXPECT_FALSE(alone.metrics.exceedances.empty()) << what;
+                         EXPECT_FALSE(alone.metrics.profile.empty()) << what;
+                       });
 }
 
 // Cases whose metric settings differ only in the exceedance band accumulate their metrics, and
@@ -112,31 +129,15 @@ TEST(Ensemble, CasesWithOtherMetricSettingsShareLanesWithTheirOwnMetrics) {
 // bands in turn, 0 among them, and every lane gives its scalar bits.
 TEST(Ensemble, CasesWithOtherExceedanceBandsAccumulateOnTheLanes) {
   if (archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
-  const char* bands[] = {"0.5", "0.3", "0"};
   std::vector<PreparedStudy> studies;
-  for (const char* band : bands) studies.push_back(load("robustness", band, "0.5"));
-  std::vector<std::size_t> idx;
-  for (std::size_t i = 0; i < studies[0].study.runs.size() && idx.size() < 8; ++i)
-    if (studies[0].study.runs[i].sweep == "robust" &&
-        studies[0].study.runs[i].controller.type == "vsc2")
-      idx.push_back(i);
-  ASSERT_EQ(idx.size(), 8u);
-  for (const LaneArch arch : archs()) {
-    const auto w = static_cast<std::size_t>(lane_width(arch));
-    std::vector<const Simulator*> group;
-    for (std::size_t j = 0; j < w; ++j) group.push_back(&studies[j % 3].simulators[idx[j]]);
-    const auto e = Ensemble::make(group, arch);
-    ASSERT_NE(e, nullptr);
-    EXPECT_TRUE(e->samples_on_lanes()) << to_string(arch);
-    const std::vector<RunResult> lanes = e->run();
-    ASSERT_EQ(lanes.size(), w);
-    for (std::size_t j = 0; j < w; ++j) {
-      const std::string what = std::string(to_string(arch)) + " lane " + std::to_string(j);
-      const RunResult alone = group[j]->run();
-      EXPECT_EQ(alone.metrics.exceedances.empty(), j % 3 == 2) << what;
-      expect_same(*group[j], alone, lanes[j], what);
-    }
-  }
+  for (const char* band : {"0.5", "0.3", "0"}) studies.push_back(load("robustness", band, "0.5"));
+  for (const PreparedStudy& ps : studies)  // the bands differ, the windows do not
+    EXPECT_EQ(ps.simulators[0].settings().profile_window_s, 0.5);
+  EXPECT_EQ(studies[2].simulators[0].settings().exceed_band, 0.0);
+  check_mixed_settings(studies, true,
+                       [](const RunResult& alone, std::size_t j, const std::string& what) {
+                         EXPECT_EQ(alone.metrics.exceedances.empty(), j % 3 == 2) << what;
+                       });
 }
 
 TEST(Ensemble, DivergingLanesFailAsTheirScalarRunsAndTheOthersGoOn) {
