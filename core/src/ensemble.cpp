@@ -119,30 +119,58 @@ bool lane_schedules(detail::EnsembleSetup& s) {
   return true;
 }
 
+/// The lanes' surface (EnsembleSetup::surface) when every case has one of the first's type with
+/// a lane path; null otherwise, and then `ok` is false when some case has a surface.
+std::unique_ptr<const LaneSurface> lane_surface(const detail::EnsembleSetup& s, LaneArch arch,
+                                                bool& ok) {
+  std::vector<const Surface*> surfaces;
+  for (const Simulator* c : s.cases) surfaces.push_back(c->loop().surface.get());
+  const auto none = [](const Surface* x) { return x == nullptr; };
+  ok = std::all_of(surfaces.begin(), surfaces.end(), none);
+  if (ok || std::any_of(surfaces.begin(), surfaces.end(), none)) return nullptr;
+  auto lanes = surfaces[0]->make_lanes(surfaces, s.n_y, arch);
+  ok = lanes != nullptr;
+  return lanes;
+}
+
 /// EnsembleSetup::lane_measure and what it reads (noise_free, noise_every, sensor_every,
-/// ctrl_every, varying_refs, the sensors' settings, the output disturbances), for s's cases with
-/// their lane sample, metrics and sizes set.
-void set_lane_measure(detail::EnsembleSetup& s) {
-  s.lane_measure =
-      s.controller && s.lane_metrics && s.n_sigma == 1 && (s.n_gains == 0 || lane_schedules(s));
+/// ctrl_every, varying_refs, n_meas, the surface, the sensors' settings, the output
+/// disturbances), for s's cases with their lane sample, metrics and sizes set.
+void set_lane_measure(detail::EnsembleSetup& s, LaneArch arch) {
+  bool surfaces_ok = false;
+  s.surface = lane_surface(s, arch, surfaces_ok);
+  // The channels measured on the lanes: a surface reads every output; a law on the default σ, or
+  // on the measurement, channel 0 (no built-in law reads more: a law on several channels keeps
+  // its measurement per lane).
+  s.n_meas = s.surface ? s.n_y : 1;
+  s.lane_measure = s.controller && s.lane_metrics && s.n_sigma == 1 && surfaces_ok &&
+                   s.n_meas <= s.n_y && (s.n_gains == 0 || lane_schedules(s));
   s.noise_free = true;
   const auto& first = detail::CaseRun::impl_of(*s.cases[0]);
   s.ctrl_every = first.grid.ctrl_every;
   s.noise_every = first.grid.sensor.at(0).noise_every;
   s.sensor_every = first.grid.sensor.at(0).every;
-  for (const Simulator* c : s.cases) {
+  const auto w = s.cases.size(), nm = static_cast<std::size_t>(std::max(s.n_meas, 1));
+  s.quant_step.assign(nm * w, 0.0);
+  for (std::size_t l = 0; l < w; ++l) {
+    const Simulator* c = s.cases[l];
     const auto& m = detail::CaseRun::impl_of(*c);
     const ClosedLoop& loop = c->loop();
-    const detail::ChannelClock& clock = m.grid.sensor.at(0);
-    s.lane_measure = s.lane_measure && !loop.surface && m.grid.ctrl_every == s.ctrl_every &&
-                     clock.every == s.sensor_every && clock.noise_every == s.noise_every;
+    s.lane_measure = s.lane_measure && m.grid.ctrl_every == s.ctrl_every;
+    // Every measured channel on channel 0's clock, in every lane.
+    for (std::size_t ch = 0; ch < nm && ch < m.grid.sensor.size(); ++ch) {
+      const detail::ChannelClock& clock = m.grid.sensor[ch];
+      s.lane_measure =
+          s.lane_measure && clock.every == s.sensor_every && clock.noise_every == s.noise_every;
+      const std::vector<double>& q = loop.sensor.params().quantization_step;
+      s.quant_step[ch * w + l] = q.size() == 1 ? q[0] : q.at(ch);
+      s.quantized = s.quantized || s.quant_step[ch * w + l] > 0.0;
+    }
     s.dout_lane.push_back(loop.output_disturbance.empty() ? 0.0 : 1.0);
     s.output_disturbed = s.output_disturbed || !loop.output_disturbance.empty();
     s.varying_refs = s.varying_refs || !constant_references(loop);
     s.noise_free = s.noise_free && loop.sensor.params().noise == "none";
     s.sensor_exact.push_back(loop.sensor.exact() ? 1.0 : 0.0);
-    s.quant_step.push_back(loop.sensor.params().quantization_step.at(0));  // channel 0's
-    s.quantized = s.quantized || s.quant_step.back() > 0.0;
   }
 }
 
@@ -221,7 +249,7 @@ std::unique_ptr<const Ensemble> Ensemble::make(std::span<const Simulator* const>
     s.sat_upper.push_back(c->loop().saturation.upper());
     s.limit.push_back(std::min(c->settings().divergence_limit, std::numeric_limits<double>::max()));
   }
-  set_lane_measure(s);
+  set_lane_measure(s, arch);
 #if VSCLAB_HAVE_LANES
   if (arch == LaneArch::Avx2) return detail::make_lane_ensemble<LaneArch::Avx2>(std::move(s));
   if (arch == LaneArch::Avx512) return detail::make_lane_ensemble<LaneArch::Avx512>(std::move(s));

@@ -77,13 +77,13 @@ class LaneEnsemble final : public Ensemble {
     ChainPass<Batch, LaneBlock> pass;  ///< the chain's lane blocks on these buffers
     LaneArray sigma, memory, gains;    ///< the lane sample's σ, memory and gains
     LaneArray meas, refs;  ///< a lane sample on the measurement: the measurement, the reference
-    /// The measurement on the lanes (s_.lane_measure): each lane's noise on channel 0, sample j,
-    /// and its output disturbance d_0(t) (s_.output_disturbed).
+    /// The measurement on the lanes (s_.lane_measure): each lane's noise on each measured
+    /// channel, sample j, and its output disturbances d(t) (s_.output_disturbed).
     LaneArray noise, dout;
     std::int64_t noise_j = -1;  ///< -1: none drawn
     // The metrics on the lanes (s_.lane_metrics): r_0, σ_0 and the plant's metric signals of
     // each lane, the accumulator, and each lane's metrics once its run has ended.
-    LaneArray ref0, sigma0, psig;
+    LaneArray ref0, sigma0, psig;  ///< ref0: r of each measured channel (channel 0 first)
     std::vector<Batch> psig_b;
     std::optional<BasicMetricsAccumulator<Batch>> acc;
     std::array<Metrics, W> metrics;
@@ -112,9 +112,12 @@ class LaneEnsemble final : public Ensemble {
   /// The references, sensor and controller sample of step k in every active lane: each lane's
   /// own law, or one lane sample of them all (s_.controller) after the first step.
   void begin_step(std::int64_t k, double t, Run& r) const;
-  /// begin_step() after the first step with s_.lane_measure: on the lanes, channel 0 measured, σ,
-  /// the scheduled parameters and the sample (each lane's noise drawn by its case when due).
+  /// begin_step() after the first step with s_.lane_measure: on the lanes, the channels measured,
+  /// σ, the scheduled parameters and the sample (each lane's noise drawn by its case when due).
   void measure_lanes(std::int64_t k, double t, Run& r) const;
+  /// measure_lanes() on NM channels (0: s_.n_meas, read at run time).
+  template <std::size_t NM>
+  void measure_lanes_n(std::int64_t k, double t, Run& r) const;
   void lane_sample(std::int64_t k, Run& r) const;
   /// The lanes' held measurement and reference, which the laws' states' derivatives read.
   LaneSampleInputs held_inputs(const Run& r) const {
@@ -234,8 +237,11 @@ void LaneEnsemble<Batch>::account_lanes(double t, Run& r) const {
   // lane's case computes them.
   if (s_.lane_measure &&
       (np == 0 || s_.plant->metric_signals(t, r.x.data(), r.y.data(), np, r.psig.data()))) {
-    (Batch::load_aligned(r.y.data()) - Batch::load_aligned(r.ref0.data()))
-        .store_aligned(r.sigma0.data());
+    if (s_.surface)  // the surface on the true output and the references (sliding_variable)
+      s_.surface->evaluate(r.y.data(), r.ref0.data(), r.sigma0.data());
+    else
+      (Batch::load_aligned(r.y.data()) - Batch::load_aligned(r.ref0.data()))
+          .store_aligned(r.sigma0.data());
   } else {
     for (std::size_t l = 0; l < W; ++l) {
       if (!r.active[l]) continue;
@@ -341,8 +347,10 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
   for (auto* v : {&r.xc, &r.dxc}) v->assign(z(s_.n_controller), 0.0);
   r.memory.assign(z(s_.n_memory) * W, 0.0);
   r.gains.assign(z(s_.n_gains) * W, 0.0);
-  for (auto* v : {&r.noise, &r.dout, &r.ref0, &r.sigma0}) v->assign(W, 0.0);
-  for (auto* v : {&r.sigma, &r.meas, &r.refs}) v->assign(z(s_.n_sigma) * W, 0.0);
+  for (auto* v : {&r.noise, &r.dout, &r.ref0}) v->assign(z(s_.n_meas) * W, 0.0);
+  r.sigma0.assign(W, 0.0);
+  for (auto* v : {&r.sigma, &r.refs}) v->assign(z(s_.n_sigma) * W, 0.0);
+  r.meas.assign(std::max(z(s_.n_sigma), z(s_.n_meas)) * W, 0.0);
   if (s_.lane_metrics) {
     r.psig.assign(z(s_.n_plant_signals) * W, 0.0);
     r.psig_b.assign(z(s_.n_plant_signals), Batch(0.0));

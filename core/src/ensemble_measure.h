@@ -36,10 +36,11 @@ void LaneEnsemble<Batch>::begin_step(std::int64_t k, double t, Run& r) const {
     // The controller's first sample sets its states in the stacked state.
     for (std::size_t i = 0; i < nc; ++i) r.x[(off_c + i) * W + l] = xl[off_c + i];
     for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cmd[i * W + l] = sig.cmd[i];
-    if (s_.lane_measure) {  // then measure_lanes() keeps them
-      r.ref0[l] = sig.ref[0];
-      r.meas[l] = sig.y_meas[0];
-    }
+    if (s_.lane_measure)  // then measure_lanes() keeps them
+      for (std::size_t c = 0; c < z(s_.n_meas); ++c) {
+        r.ref0[c * W + l] = sig.ref[c];
+        r.meas[c * W + l] = sig.y_meas[c];
+      }
     // A lane sample of laws with states: their observer reads the held measurement every step.
     if (s_.controller && nc > 0)
       for (std::size_t i = 0; i < z(s_.n_sigma); ++i) {
@@ -52,31 +53,54 @@ void LaneEnsemble<Batch>::begin_step(std::int64_t k, double t, Run& r) const {
 
 template <class Batch>
 void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, double t, Run& r) const {
-  if (s_.varying_refs)  // r_0(t) of each lane, which σ and the metrics read
-    for (std::size_t l = 0; l < W; ++l)
-      if (r.active[l]) r.ref0[l] = r.cases[l]->reference0(t);
-  // As ChannelClock::tick: channel 0 measured every sensor_every steps, its noise sample number
-  // j that of the held noise (k / noise_every) or of the measurement (no division when 1).
+  // One channel (no surface) with its count known to the compiler: the loops below fold away.
+  if (s_.n_meas == 1) return measure_lanes_n<1>(k, t, r);
+  measure_lanes_n<0>(k, t, r);
+}
+
+template <class Batch>
+template <std::size_t NM>
+void LaneEnsemble<Batch>::measure_lanes_n(std::int64_t k, double t, Run& r) const {
+  const std::size_t nm = NM > 0 ? NM : z(s_.n_meas);
+  if (s_.varying_refs)  // r(t) of each lane, which σ and the metrics read
+    for (std::size_t l = 0; l < W; ++l) {
+      if (!r.active[l]) continue;
+      const double* ref = r.cases[l]->references(t);
+      for (std::size_t c = 0; c < nm; ++c) r.ref0[c * W + l] = ref[c];
+    }
+  // As ChannelClock::tick: the channels measured every sensor_every steps, their noise sample
+  // number j that of the held noise (k / noise_every) or of the measurement (no division when
+  // 1).
   const bool measured = s_.sensor_every == 1 || k % s_.sensor_every == 0;
   if (measured && !s_.noise_free) {
     const std::int64_t j = s_.noise_every > 0 ? k / s_.noise_every : k / s_.sensor_every;
     for (std::size_t l = 0; l < W && j != r.noise_j; ++l)
-      if (r.active[l]) r.noise[l] = r.cases[l]->noise(static_cast<std::uint64_t>(j));
+      if (r.active[l])
+        for (std::size_t c = 0; c < nm; ++c)
+          r.noise[c * W + l] =
+              r.cases[l]->noise(static_cast<int>(c), static_cast<std::uint64_t>(j));
     r.noise_j = j;
   }
   const bool states = s_.n_controller > 0;  // their observer reads the measurement every step
   const bool due = s_.ctrl_every == 1 || k % s_.ctrl_every == 0;
-  // The reading (lane_sensor.h), held in r.meas for the steps that read it.
+  // The reading (lane_sensor.h), held in r.meas for the steps that read it; y_meas: channel 0's.
   Batch y_meas;
   if (measured && (due || states || s_.sensor_every > 1)) {
-    Batch y = Batch::load_aligned(r.y.data());
-    if (s_.output_disturbed) {  // y_0 + d_0(t) where a lane's loop has one (Simulator's sense)
-      for (std::size_t l = 0; l < W; ++l)
-        if (r.active[l] && s_.dout_lane[l] != 0.0) r.dout[l] = r.cases[l]->output_disturbance0(t);
-      y = xsimd::select(lanes_of(s_.dout_lane) != 0.0, y + Batch::load_aligned(r.dout.data()), y);
+    if (s_.output_disturbed)  // y + d(t) where a lane's loop has one (Simulator's sense)
+      for (std::size_t l = 0; l < W; ++l) {
+        if (!r.active[l] || s_.dout_lane[l] == 0.0) continue;
+        const double* d = r.cases[l]->output_disturbances(t);
+        for (std::size_t c = 0; c < nm; ++c) r.dout[c * W + l] = d[c];
+      }
+    for (std::size_t c = 0; c < nm; ++c) {
+      Batch y = Batch::load_aligned(r.y.data() + c * W);
+      if (s_.output_disturbed)
+        y = xsimd::select(lanes_of(s_.dout_lane) != 0.0,
+                          y + Batch::load_aligned(r.dout.data() + c * W), y);
+      const Batch m = lane_reading(s_, c, y, Batch::load_aligned(r.noise.data() + c * W));
+      m.store_aligned(r.meas.data() + c * W);
+      if (c == 0) y_meas = m;
     }
-    y_meas = lane_reading(s_, y, Batch::load_aligned(r.noise.data()));
-    y_meas.store_aligned(r.meas.data());
   } else {
     y_meas = Batch::load_aligned(r.meas.data());
   }
@@ -89,8 +113,11 @@ void LaneEnsemble<Batch>::measure_lanes(std::int64_t k, double t, Run& r) const 
   if (s_.on_measurement) {
     in.measured = r.meas.data();
     in.reference = r.ref0.data();
-  } else {  // σ = y_m,0 − r_0 (sliding_variable)
-    (y_meas - Batch::load_aligned(r.ref0.data())).store_aligned(r.sigma.data());
+  } else {  // σ: the surface's, or y_m,0 − r_0 (sliding_variable)
+    if (s_.surface)
+      s_.surface->evaluate(r.meas.data(), r.ref0.data(), r.sigma.data());
+    else
+      (y_meas - Batch::load_aligned(r.ref0.data())).store_aligned(r.sigma.data());
     in.sigma = r.sigma.data();
   }
   s_.controller->sample(in, r.memory.data(), r.cmd.data());

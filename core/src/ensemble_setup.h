@@ -56,13 +56,13 @@ struct EnsembleSetup {
   bool lane_metrics = false;
   std::vector<double> reach_band, exceed_band;
   /// The measurement and σ on the lanes after the first step (no call per lane): a lane sample
-  /// of laws on σ = y_m,0 − r_0 or on y_m,0 and r_0 (no surface, one input; scheduled
-  /// parameters only through `schedules`), the metrics on the lanes, and a sensor that measures
-  /// channel 0 every `sensor_every` steps, its noise held for `noise_every` steps (0: a new
-  /// sample at every measurement), both the same in every lane. `noise_free`: no lane's sensor
-  /// adds noise. `ctrl_every`: the laws' sample period in steps. `varying_refs`: some lane's
-  /// reference is not constant, so each lane's case gives its r_0(t) at every step
-  /// (LaneCase::reference0).
+  /// of laws on σ (y_m,0 − r_0, or the lanes' surface) or on the measurement and the references
+  /// (scheduled parameters only through `schedules`), the metrics on the lanes, and a sensor that
+  /// measures its channels every `sensor_every` steps, their noise held for `noise_every` steps
+  /// (0: a new sample at every measurement), both the same in every lane and measured channel.
+  /// `noise_free`: no lane's sensor adds noise. `ctrl_every`: the laws' sample period in steps.
+  /// `varying_refs`: some lane's reference is not constant, so each lane's case gives its r(t)
+  /// at every step (LaneCase::references).
   bool lane_measure = false, noise_free = false, varying_refs = false;
   std::int64_t noise_every = 0, sensor_every = 1, ctrl_every = 1;
   /// With lane_measure and n_gains > 0: the laws' scheduled parameters, in the order the
@@ -70,14 +70,19 @@ struct EnsembleSetup {
   /// parameters (a lane array of n_gains values), which the unscheduled ones keep.
   std::vector<LaneSchedule> schedules;
   std::vector<double> gains0;
+  /// With lane_measure: the channels measured on the lanes, `n_meas` (1, or with a surface the
+  /// plant's outputs), every one on channel 0's clock; the lanes' surface (null:
+  /// σ = y_m,0 − r_0).
+  int n_meas = 1;
+  std::unique_ptr<const LaneSurface> surface;
   /// With lane_measure, per lane: 1 where the sensor is exact (Sensor::exact(): its reading is
-  /// the output itself) and 0 elsewhere, and channel 0's quantization step (0: none);
-  /// `quantized`: some lane's step is positive.
+  /// the output itself) and 0 elsewhere; and a lane array of each measured channel's
+  /// quantization step (0: none); `quantized`: some lane's step is positive.
   std::vector<double> sensor_exact, quant_step;
   bool quantized = false;
-  /// With lane_measure, per lane: 1 where the loop has an output disturbance (the sensor reads
-  /// y_0 + d_0(t), its case giving d_0(t): LaneCase::output_disturbance0), 0 elsewhere;
-  /// `output_disturbed`: some lane has one.
+  /// With lane_measure, per lane: 1 where the loop has output disturbances (the sensor reads
+  /// y + d(t), its case giving d(t): LaneCase::output_disturbances), 0 elsewhere;
+  /// `output_disturbed`: some lane has them.
   std::vector<double> dout_lane;
   bool output_disturbed = false;
   /// The plant's aux names and metrics, read here (in baseline code: their virtual calls in a

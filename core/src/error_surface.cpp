@@ -19,6 +19,13 @@ ErrorSurface::ErrorSurface(const Params& p)
   Params::schema().validate(p_);
 }
 
+std::unique_ptr<const LaneSurface> ErrorSurface::do_make_lanes(
+    std::span<const Surface* const> lanes, int num_measured, LaneArch arch) const {
+  return lanes_of_type<ErrorSurface>(
+      lanes, num_measured, arch,
+      [](const ErrorSurface& a, const ErrorSurface& b) { return a.c_ == b.c_; });
+}
+
 void ErrorSurface::do_check_channels(int num_measured) const {
   if (p_.channel >= num_measured)
     throw ParamError(kName, "channel", fmt::format("{}", p_.channel),

@@ -36,17 +36,19 @@ void LaneCase::controller_inputs(double t) {
   run_->simulator().controller_inputs(t, run_->workspace());
 }
 
-double LaneCase::reference0(double t) {
+const double* LaneCase::references(double t) {
   run_->fill_reference(t);
-  return signals_.ref[0];
+  return signals_.ref;
 }
 
-double LaneCase::output_disturbance0(double t) {
+const double* LaneCase::output_disturbances(double t) {
   run_->simulator().sense(t, run_->workspace());
-  return run_->workspace().d_out[0];
+  return run_->workspace().d_out.data();
 }
 
-double LaneCase::noise(std::uint64_t j) const { return run_->simulator().loop.sensor.noise(0, j); }
+double LaneCase::noise(int c, std::uint64_t j) const {
+  return run_->simulator().loop.sensor.noise(c, j);
+}
 
 void LaneCase::account(std::int64_t k, double t, const double* x) { run_->account(k, t, x); }
 void LaneCase::metric_signals(double t, const double* x) { run_->metric_signals(t, x); }

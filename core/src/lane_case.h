@@ -63,15 +63,15 @@ class LaneCase {
   bool measure(std::int64_t k, double t);
   void sample(std::int64_t k, double t, double* x);
   void controller_inputs(double t);
-  /// The reference of channel 0 at t, as the scalar run's step at t fills it (fill_reference),
-  /// for a measurement on the lanes with references that vary.
-  double reference0(double t);
-  /// The output disturbance of channel 0 at t (the loop has one), as the scalar run's sensing
-  /// at t adds it to y_0 (Simulator::Impl::sense).
-  double output_disturbance0(double t);
-  /// The sensor's noise on channel 0 at its sample number j (Sensor::noise: 0 without noise),
+  /// The references at t (one per channel), as the scalar run's step at t fills them
+  /// (fill_reference), for a measurement on the lanes with references that vary.
+  const double* references(double t);
+  /// The output disturbances at t (one per channel; the loop has them), as the scalar run's
+  /// sensing at t adds them to y (Simulator::Impl::sense).
+  const double* output_disturbances(double t);
+  /// The sensor's noise on channel c at its sample number j (Sensor::noise: 0 without noise),
   /// for a measurement on the lanes (EnsembleSetup::lane_measure).
-  double noise(std::uint64_t j) const;
+  double noise(int c, std::uint64_t j) const;
   /// After the step's first stage: σ, the plant's metric signals, the metrics of step k (the
   /// case's own metrics). For metrics accumulated on the lanes, the pieces: metric_signals(),
   /// then aux() where a lane's metric wants them, progress(), and finish(Metrics) at the end.

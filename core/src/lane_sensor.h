@@ -1,6 +1,6 @@
 #pragma once
 /// \file lane_sensor.h
-/// (internal) The sensor's reading of channel 0 on the lanes (EnsembleSetup::lane_measure): what
+/// (internal) The sensor's reading of a channel on the lanes (EnsembleSetup::lane_measure): what
 /// CaseRun::measure gives one case (Sensor::measure, Sensor::with_noise), for W lanes, to the bit.
 /// Included by ensemble_engine.h, after lane_batch.h.
 
@@ -24,13 +24,14 @@ Batch round_half_away(Batch x) {
   return select(a < big, copysign(r, x), x);
 }
 
-/// The W lanes' reading of output y with their held noise n: an exact sensor's lane y itself;
-/// the others y + n, and q·round((y + n)/q) where their quantization step q is positive.
+/// The W lanes' reading of output y of channel c with their held noise n: an exact sensor's lane
+/// y itself; the others y + n, and q·round((y + n)/q) where their quantization step q of the
+/// channel is positive.
 template <class Batch>
-Batch lane_reading(const EnsembleSetup& s, Batch y, Batch n) {
+Batch lane_reading(const EnsembleSetup& s, std::size_t c, Batch y, Batch n) {
   Batch v = y + n;
   if (s.quantized) {
-    const Batch q = Batch::load_unaligned(s.quant_step.data());
+    const Batch q = Batch::load_unaligned(s.quant_step.data() + c * Batch::size);
     v = select(q > 0.0, q * round_half_away(v / q), v);
   }
   return select(Batch::load_unaligned(s.sensor_exact.data()) != 0.0, y, v);

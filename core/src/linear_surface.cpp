@@ -20,6 +20,15 @@ const ParamSchema<LinearSurfaceParams>& LinearSurfaceParams::schema() {
 
 LinearSurface::LinearSurface(const Params& p) : Surface(kName, 1), p_(p) {
   Params::schema().validate(p_);
+  set_coefficients(p_.c);
+}
+
+std::unique_ptr<const LaneSurface> LinearSurface::do_make_lanes(
+    std::span<const Surface* const> lanes, int num_measured, LaneArch arch) const {
+  return lanes_of_type<LinearSurface>(lanes, num_measured, arch,
+                                      [](const LinearSurface& a, const LinearSurface& b) {
+                                        return a.p_.c.size() == b.p_.c.size();
+                                      });
 }
 
 void LinearSurface::do_check_channels(int num_measured) const {

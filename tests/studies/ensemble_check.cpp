@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <filesystem>
 
 #include "../core/lane_test_support.h"
 #include "vsclab/core/ensemble.h"
+#include "vsclab/studies/builtin.h"
 
 namespace vsclab::test {
 
@@ -18,6 +20,19 @@ std::vector<std::size_t> sweep_runs(const PreparedStudy& ps, const std::string& 
   for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
     if (ps.study.runs[i].sweep == sweep) out.push_back(i);
   return out;
+}
+
+std::vector<std::size_t> runs_named(const PreparedStudy& ps, const std::string& prefix) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
+    if (ps.study.runs[i].name.rfind(prefix, 0) == 0) out.push_back(i);
+  return out;
+}
+
+PreparedStudy load_data(const std::string& name) {
+  return load_study(
+      std::filesystem::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / (name + ".toml"),
+      builtin_catalog());
 }
 
 void expect_same(const Simulator& sim, const RunResult& a, const RunResult& b,

@@ -19,6 +19,10 @@ std::vector<LaneArch> archs();
 
 /// The runs of `ps`'s sweep `sweep`, in the study's order.
 std::vector<std::size_t> sweep_runs(const PreparedStudy& ps, const std::string& sweep);
+/// The runs whose name starts with `prefix`, in the study's order.
+std::vector<std::size_t> runs_named(const PreparedStudy& ps, const std::string& prefix);
+/// The study tests/studies/data/<name>.toml with the built-in catalog.
+PreparedStudy load_data(const std::string& name);
 
 /// Every metric of `a` and `b` equal to the bit (NaN included), the exceedance list and the
 /// error profile entry by entry, and the run's outcome.

@@ -33,20 +33,13 @@ namespace fs = std::filesystem;
 using test::archs;
 using test::check;
 using test::expect_same;
+using test::runs_named;
 
 /// The study `name` of studies/, with the exceedance list and the error profile switched on.
 PreparedStudy load(const std::string& name, const std::string& exceed_band,
                    const std::string& profile_window_s) {
   return load_study(fs::path(VSCLAB_SOURCE_DIR) / "studies" / (name + ".toml"), builtin_catalog(),
                     {"all.exceed_band=" + exceed_band, "all.profile_window_s=" + profile_window_s});
-}
-
-/// The runs whose name starts with `prefix`.
-std::vector<std::size_t> runs_named(const PreparedStudy& ps, const std::string& prefix) {
-  std::vector<std::size_t> out;
-  for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
-    if (ps.study.runs[i].name.rfind(prefix, 0) == 0) out.push_back(i);
-  return out;
 }
 
 TEST(Ensemble, RobustnessCasesGiveTheirScalarBits) {
@@ -219,20 +212,17 @@ void check_coverage(const std::vector<std::string>& overrides) {
       EXPECT_EQ(by_pair.count({plant, controller}), 1u) << plant << " with " << controller;
   EXPECT_EQ(by_pair.size(), lane_plants.size() * controllers.size());
   // The cases of a pair differ in their exceedance bands, which the lanes' accumulator holds per
-  // lane: a pair without a surface measures and accumulates on the lanes. A surface (the double
-  // integrator's laws on sigma) keeps the measurement per lane. 19 pairs: the 8 laws on the
-  // pantograph and on the mass-spring-damper, hgo_vsc, passive and pi on the double integrator.
-  std::size_t on_lanes = 0;
-  for (const auto& [pair, g] : by_pair) on_lanes += ps.study.runs[g[0]].surface.type.empty();
-  EXPECT_EQ(on_lanes, 19u);
+  // lane, and every pair measures and accumulates on the lanes: the double integrator's laws on
+  // sigma through their surfaces too (5 pairs: a linear surface on both channels, or the error
+  // of channel 0), measured on both channels.
+  std::size_t with_surface = 0;
+  for (const auto& [pair, g] : by_pair) with_surface += !ps.study.runs[g[0]].surface.type.empty();
+  EXPECT_EQ(with_surface, 5u);
   for (const LaneArch arch : archs())
     for (const auto& [pair, g] : by_pair) {
       ASSERT_EQ(g.size(), 8u) << pair.first << " with " << pair.second;
       const std::string what = pair.first + " with " + pair.second;
-      const bool surface = !ps.study.runs[g[0]].surface.type.empty();
-      EXPECT_EQ(surface ? check(ps, g, arch) : test::check_on_lanes(ps, g, arch, what),
-                8 / lane_width(arch))
-          << what;
+      EXPECT_EQ(test::check_on_lanes(ps, g, arch, what), 8 / lane_width(arch)) << what;
     }
 }
 

@@ -2,7 +2,8 @@
 // lane sample and the metrics) and give every case the bits of its scalar run, for AVX2 and
 // AVX-512 where the CPU has them: the implicit laws (tests/studies/data/ensemble_implicit.toml),
 // references that vary (ensemble_references.toml), sensors slower than the step
-// (ensemble_sensors.toml) and transfer functions in the chain (ensemble_transfer_function.toml).
+// (ensemble_sensors.toml), transfer functions in the chain (ensemble_transfer_function.toml)
+// and surfaces on two measured channels (ensemble_surfaces.toml).
 
 #include <gtest/gtest.h>
 
@@ -107,12 +108,8 @@ TEST(Ensemble, SampledSensorsMeasureOnTheLanesAndGiveTheirScalarBits) {
 // The lanes step them with TransferFunction's calc_t (its coefficients a vector per lane).
 TEST(Ensemble, TransferFunctionsRunOnTheLanesAndGiveTheirScalarBits) {
   if (test::archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
-  const PreparedStudy ps = load_study(fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" /
-                                          "ensemble_transfer_function.toml",
-                                      builtin_catalog());
-  std::vector<std::size_t> tf2;
-  for (std::size_t i = 0; i < ps.study.runs.size(); ++i)
-    if (ps.study.runs[i].name.rfind("tf2_", 0) == 0) tf2.push_back(i);
+  const PreparedStudy ps = test::load_data("ensemble_transfer_function");
+  const std::vector<std::size_t> tf2 = test::runs_named(ps, "tf2_");
   ASSERT_EQ(tf2.size(), 8u);
   std::size_t biproper = 0;
   for (const std::size_t i : tf2) {
@@ -128,6 +125,35 @@ TEST(Ensemble, TransferFunctionsRunOnTheLanesAndGiveTheirScalarBits) {
   for (const LaneArch arch : test::archs()) {
     EXPECT_EQ(test::check_on_lanes(ps, tf2, arch, "tf2"), 8 / lane_width(arch)) << to_string(arch);
     EXPECT_EQ(test::check_on_lanes(ps, tf3, arch, "tf3"), 8 / lane_width(arch)) << to_string(arch);
+  }
+}
+
+// Surfaces (ensemble_surfaces.toml): eight runs with a linear surface each, of coefficients of
+// its own; a sweep with noise, quantization and output disturbances of each channel's own and a
+// sine reference (r and its derivative); a sweep on the error of channel 1. The lanes measure
+// both channels and compute sigma with the lanes' surface (LaneSurface).
+TEST(Ensemble, SurfacesMeasureBothChannelsOnTheLanesAndGiveTheirScalarBits) {
+  if (test::archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
+  const PreparedStudy ps = test::load_data("ensemble_surfaces");
+  const std::vector<std::size_t> lin = test::runs_named(ps, "lin_");
+  std::set<std::vector<double>> coefficients;
+  for (const std::size_t i : lin)
+    coefficients.insert(std::get<std::vector<double>>(ps.study.runs[i].surface.params.at("c")));
+  ASSERT_EQ(lin.size(), 8u);
+  EXPECT_EQ(coefficients.size(), 8u);  // every lane its own
+  const std::vector<std::size_t> noisy = test::sweep_runs(ps, "noisy");
+  const std::vector<std::size_t> error1 = test::sweep_runs(ps, "error1");
+  ASSERT_EQ(noisy.size(), 8u);
+  ASSERT_EQ(error1.size(), 8u);
+  const Simulator& n = ps.simulators[noisy[0]];
+  EXPECT_EQ(n.loop().output_disturbance.size(), 2u);
+  EXPECT_FALSE(n.loop().sensor.exact());
+  for (const LaneArch arch : test::archs()) {
+    EXPECT_EQ(test::check_on_lanes(ps, lin, arch, "lin"), 8 / lane_width(arch)) << to_string(arch);
+    EXPECT_EQ(test::check_on_lanes(ps, noisy, arch, "noisy"), 8 / lane_width(arch))
+        << to_string(arch);
+    EXPECT_EQ(test::check_on_lanes(ps, error1, arch, "error1"), 8 / lane_width(arch))
+        << to_string(arch);
   }
 }
 

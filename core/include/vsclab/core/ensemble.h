@@ -50,9 +50,10 @@ class Ensemble {
   virtual LaneArch arch() const = 0;
   virtual std::size_t size() const = 0;  ///< the cases, without the padding
   /// Whether, after the first step, the measurement, σ, the scheduled parameters and the laws'
-  /// sample run on the lanes (one lane sample of laws on σ or on channel 0, no surface, a sensor
-  /// measuring channel 0 with one period in every lane, and schedules of one shape in every lane)
-  /// rather than per lane. A reference or an output disturbance is evaluated by each lane's case.
+  /// sample run on the lanes (one lane sample of laws on σ or on one channel, no surface or
+  /// a built-in one in every lane, a sensor measuring its channels with one period in every lane,
+  /// and schedules of one shape in every lane) rather than per lane. A reference or an output
+  /// disturbance is evaluated by each lane's case.
   virtual bool samples_on_lanes() const = 0;
 };
 

@@ -312,4 +312,40 @@ std::unique_ptr<const LaneController> make_lane_controller(std::span<const C* co
   return std::make_unique<LaneControllerImpl<C, typename LaneBatch<Arch>::type>>(lanes);
 }
 
+/// The lanes of a surface type S (S::kLanes): its coefficients gathered into batches, its
+/// choices (an error surface's channel) the first lane's, which the others share
+/// (Surface::make_lanes checks it); evaluate() loads the measured channels and the references,
+/// runs the first lane's S::sigma_t on the batches and stores σ.
+template <class S, class Batch>
+class LaneSurfaceImpl final : public LaneSurface {
+ public:
+  static constexpr std::size_t kMaxSignals = 16;
+  LaneSurfaceImpl(std::span<const S* const> lanes, std::size_t measured)
+      : first_(lanes[0]), n_(measured), c_(gather_coefficients<Batch>(lanes)) {
+    if (n_ > kMaxSignals) throw std::logic_error("LaneSurfaceImpl: too many channels");
+  }
+  void evaluate(const double* measured, const double* reference, double* sigma) const override {
+    constexpr std::size_t W = Batch::size;
+    std::array<Batch, kMaxSignals> yb, rb;
+    for (std::size_t i = 0; i < n_; ++i) {
+      yb[i] = Batch::load_unaligned(measured + i * W);
+      rb[i] = Batch::load_unaligned(reference + i * W);
+    }
+    Batch s;
+    first_->sigma_t(c_, yb.data(), rb.data(), &s);
+    s.store_unaligned(sigma);
+  }
+
+ private:
+  const S* first_;
+  std::size_t n_;
+  typename S::template Coefficients<Batch> c_;
+};
+
+template <class S, LaneArch Arch>
+std::unique_ptr<const LaneSurface> make_lane_surface(std::span<const S* const> lanes,
+                                                     std::size_t measured) {
+  return std::make_unique<LaneSurfaceImpl<S, typename LaneBatch<Arch>::type>>(lanes, measured);
+}
+
 }  // namespace vsclab

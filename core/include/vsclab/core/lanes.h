@@ -117,6 +117,21 @@ struct LawSample {
 template <class C, LaneArch Arch>
 std::unique_ptr<const LaneController> make_lane_controller(std::span<const C* const> lanes);
 
+/// The sliding variable of W surfaces of one type (Surface::make_lanes), side by side: σ from
+/// the measurement and the references (lane arrays of the measured channels), one value per
+/// lane, as each lane's Surface::evaluate gives it, to the bit.
+class LaneSurface {
+ public:
+  virtual ~LaneSurface() = default;
+  virtual void evaluate(const double* measured, const double* reference, double* sigma) const = 0;
+};
+
+/// The lane σ of `lanes` (W surfaces of type S, which read `measured` channels) for `arch`:
+/// defined in lane_batch.h and explicitly instantiated in the per-architecture units of core.
+template <class S, LaneArch Arch>
+std::unique_ptr<const LaneSurface> make_lane_surface(std::span<const S* const> lanes,
+                                                     std::size_t measured);
+
 namespace lane {
 
 /// W of a scalar type: 1 for double, the batch's size for a SIMD batch of W doubles.

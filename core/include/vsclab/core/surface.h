@@ -11,8 +11,12 @@
 /// surface = { type = "linear", c = [1.5, 1.0] } }` for σ = 1.5 (x1 − r) + (x2 − ṙ).
 
 #include <cassert>
+#include <memory>
+#include <span>
 #include <string>
+#include <vector>
 
+#include "vsclab/core/lanes.h"
 #include "vsclab/core/span.h"
 
 namespace vsclab {
@@ -35,13 +39,47 @@ class Surface {
     assert(static_cast<int>(sigma.size()) == num_outputs_);
     do_evaluate(measured, reference, sigma);
   }
+  /// σ of `lanes` — W surfaces of this one's type, this one among them, on a measurement of
+  /// `num_measured` channels — side by side for the ensemble path (lanes.h), or null when the
+  /// type has no lane path for `arch` or the lanes differ in a choice (an error surface's
+  /// channel). Default: null.
+  std::unique_ptr<const LaneSurface> make_lanes(std::span<const Surface* const> lanes,
+                                                int num_measured, LaneArch arch) const {
+    return do_make_lanes(lanes, num_measured, arch);
+  }
 
  protected:
   Surface(std::string type_name, int num_outputs);
+  /// make_lanes() for a surface type S with a lane path (S::sigma_t over S's coefficients):
+  /// every lane an S that `same(first, lane)` accepts, or null.
+  template <class S, class Same>
+  static std::unique_ptr<const LaneSurface> lanes_of_type(std::span<const Surface* const> lanes,
+                                                          int num_measured, LaneArch arch,
+                                                          Same same) {
+    std::vector<const S*> typed;
+    for (const Surface* s : lanes) {
+      const auto* t = dynamic_cast<const S*>(s);
+      if (!t || !same(*dynamic_cast<const S*>(lanes[0]), *t)) return nullptr;
+      typed.push_back(t);
+    }
+    const std::span<const S* const> all(typed);
+    const auto n = static_cast<std::size_t>(num_measured);
+#if VSCLAB_HAVE_LANES
+    if (arch == LaneArch::Avx2) return make_lane_surface<S, LaneArch::Avx2>(all, n);
+    if (arch == LaneArch::Avx512) return make_lane_surface<S, LaneArch::Avx512>(all, n);
+#else
+    (void)all, (void)n, (void)arch;
+#endif
+    return nullptr;
+  }
 
  private:
   virtual void do_check_channels(int num_measured) const = 0;
   virtual void do_evaluate(ConstSpan measured, ConstSpan reference, Span sigma) const = 0;
+  virtual std::unique_ptr<const LaneSurface> do_make_lanes(std::span<const Surface* const>, int,
+                                                           LaneArch) const {
+    return nullptr;
+  }
   std::string type_name_;
   int num_outputs_;
 };

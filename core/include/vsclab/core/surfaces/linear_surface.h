@@ -8,8 +8,10 @@
 /// derivatives give r_1 = ṙ, closed_loop.h), c = [λ, 1] is the textbook surface
 /// σ = ė + λ e, e = x − r: on σ = 0 the error decays as e^{−λ t}.
 
+#include <cstddef>
 #include <vector>
 
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/params.h"
 #include "vsclab/core/surface.h"
 
@@ -20,20 +22,28 @@ struct LinearSurfaceParams {
   static const ParamSchema<LinearSurfaceParams>& schema();
 };
 
-class LinearSurface final : public Surface {
+/// Its coefficients (LaneCoefficientVector, coefficients.h) are c, one per measured channel.
+class LinearSurface final : public Surface, public LaneCoefficientVector {
  public:
   using Params = LinearSurfaceParams;
   static constexpr const char* kName = "linear";
   explicit LinearSurface(const Params& p = {});
   const Params& params() const { return p_; }
+  /// σ = Σ c_i (y_i − r_i) on T (double for one case, a batch for W lanes; lane_batch.h).
+  template <class T>
+  void sigma_t(const Coefficients<T>& c, const T* y, const T* r, T* sigma) const {
+    T s(0.0);
+    for (std::size_t i = 0; i < c.size(); ++i) s = s + c[i] * (y[i] - r[i]);
+    sigma[0] = s;
+  }
 
  private:
   void do_check_channels(int num_measured) const override;
   void do_evaluate(ConstSpan measured, ConstSpan reference, Span sigma) const override {
-    double s = 0.0;
-    for (std::size_t i = 0; i < p_.c.size(); ++i) s += p_.c[i] * (measured[i] - reference[i]);
-    sigma[0] = s;
+    sigma_t(coefficients(), measured.data(), reference.data(), sigma.data());
   }
+  std::unique_ptr<const LaneSurface> do_make_lanes(std::span<const Surface* const> lanes,
+                                                   int num_measured, LaneArch arch) const override;
   Params p_;
 };
 
