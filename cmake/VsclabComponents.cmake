@@ -48,12 +48,15 @@ endfunction()
 # path is off (VSCLAB_HAVE_LANES is 0, every case runs in the scalar path) and both functions do
 # nothing.
 #
-#   vsclab_lane_components(<target> HEADERS <header>... [BLOCKS <type>...] [CONTROLLERS <type>...])
-#       the lane path of <target>'s blocks (calc_t, fused_block.h) and laws (sample_t, lanes.h),
+#   vsclab_lane_components(<target> HEADERS <header>... [BLOCKS <type>...] [CONTROLLERS <type>...]
+#                          [SURFACES <type>...])
+#       the lane path of <target>'s blocks (calc_t, fused_block.h), laws (sample_t, lanes.h) and
+#       surfaces (sigma_t, surface.h),
 #       named by their C++ types (qualified: example::Twisting): writes the two units into the
 #       build tree and compiles them. Each includes lane_batch.h, then the HEADERS (where the
 #       templates are defined; relative to the current source directory), and instantiates
-#       make_lane_block<B, Arch> for each block and make_lane_controller<C, Arch> for each law.
+#       make_lane_block<B, Arch> for each block, make_lane_controller<C, Arch> for each law and
+#       make_lane_surface<S, Arch> for each surface.
 #   vsclab_lane_units(<target> <dir>)
 #       the same for units written by hand: <dir>/lanes_avx2.cpp and <dir>/lanes_avx512.cpp
 #       (vsclab_core's, which also instantiate the ensemble engine).
@@ -88,18 +91,19 @@ function(vsclab_lane_units target dir)
 endfunction()
 
 function(vsclab_lane_components target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "HEADERS;BLOCKS;CONTROLLERS")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "HEADERS;BLOCKS;CONTROLLERS;SURFACES")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "vsclab_lane_components(${target}): unexpected arguments "
-      "'${arg_UNPARSED_ARGUMENTS}' before HEADERS, BLOCKS or CONTROLLERS")
+      "'${arg_UNPARSED_ARGUMENTS}' before HEADERS, BLOCKS, CONTROLLERS or SURFACES")
   endif()
   if(arg_KEYWORDS_MISSING_VALUES)
     message(FATAL_ERROR "vsclab_lane_components(${target}): ${arg_KEYWORDS_MISSING_VALUES} "
-      "given without a value (each of HEADERS, BLOCKS and CONTROLLERS takes one or more)")
+      "given without a value (each of HEADERS, BLOCKS, CONTROLLERS and SURFACES takes one or "
+      "more)")
   endif()
-  if(NOT arg_HEADERS OR (NOT arg_BLOCKS AND NOT arg_CONTROLLERS))
+  if(NOT arg_HEADERS OR (NOT arg_BLOCKS AND NOT arg_CONTROLLERS AND NOT arg_SURFACES))
     message(FATAL_ERROR "vsclab_lane_components(${target}): give HEADERS and at least one "
-      "of BLOCKS or CONTROLLERS")
+      "of BLOCKS, CONTROLLERS or SURFACES")
   endif()
   if(NOT VSCLAB_HAVE_LANES)
     return()
@@ -127,6 +131,10 @@ function(vsclab_lane_components target)
     foreach(c IN LISTS arg_CONTROLLERS)
       string(APPEND instances "template std::unique_ptr<const vsclab::LaneController>\n"
         "vsclab::make_lane_controller<${c}, ${a}>(std::span<const ${c}* const>);\n")
+    endforeach()
+    foreach(sf IN LISTS arg_SURFACES)
+      string(APPEND instances "template std::unique_ptr<const vsclab::LaneSurface>\n"
+        "vsclab::make_lane_surface<${sf}, ${a}>(std::span<const ${sf}* const>, std::size_t);\n")
     endforeach()
     set(out "${CMAKE_CURRENT_BINARY_DIR}/vsclab_lanes/${target}/lanes_${arch}.cpp")
     file(CONFIGURE OUTPUT "${out}" CONTENT

@@ -64,7 +64,7 @@ target_compile_features(vsclab_core PUBLIC cxx_std_20)  # public headers use std
 target_link_libraries(vsclab_core PUBLIC Eigen3::Eigen PRIVATE Boost::headers fmt::fmt ${CMAKE_DL_LIBS})
 target_compile_definitions(vsclab_core PUBLIC VSCLAB_HAVE_LANES=$<BOOL:${VSCLAB_HAVE_LANES}>)
 # The ensemble engine for each instruction set (src/lanes_avx2.cpp, src/lanes_avx512.cpp), and the
-# blocks with a lane path (calc_t): their header and type.
+# blocks and surfaces with a lane path (calc_t, sigma_t): their header and type.
 vsclab_lane_units(vsclab_core src)
 # The lanes' cos (src/lane_cos.h): fused multiply-adds written out, as libm's cos has them.
 if(VSCLAB_HAVE_LANES)
@@ -75,8 +75,10 @@ vsclab_lane_components(vsclab_core
   HEADERS include/vsclab/core/filters/integrator.h include/vsclab/core/filters/first_order_lag.h
           include/vsclab/core/filters/transfer_function.h
           include/vsclab/core/actuators/ideal_gain.h include/vsclab/core/actuators/second_order.h
+          include/vsclab/core/surfaces/error_surface.h include/vsclab/core/surfaces/linear_surface.h
   BLOCKS vsclab::Integrator vsclab::FirstOrderLag vsclab::TransferFunction vsclab::IdealGain
-         vsclab::SecondOrderActuator)
+         vsclab::SecondOrderActuator
+  SURFACES vsclab::ErrorSurface vsclab::LinearSurface)
 vsclab_precompile_headers(vsclab_core EIGEN)
 
 # Generic blocks: one file and one line each.

@@ -144,13 +144,13 @@ void set_lane_measure(detail::EnsembleSetup& s, LaneArch arch) {
   // its measurement per lane).
   s.n_meas = s.surface ? s.n_y : 1;
   s.lane_measure = s.controller && s.lane_metrics && s.n_sigma == 1 && surfaces_ok &&
-                   s.n_meas <= s.n_y && (s.n_gains == 0 || lane_schedules(s));
+                   (s.n_gains == 0 || lane_schedules(s));
   s.noise_free = true;
   const auto& first = detail::CaseRun::impl_of(*s.cases[0]);
   s.ctrl_every = first.grid.ctrl_every;
   s.noise_every = first.grid.sensor.at(0).noise_every;
   s.sensor_every = first.grid.sensor.at(0).every;
-  const auto w = s.cases.size(), nm = static_cast<std::size_t>(std::max(s.n_meas, 1));
+  const auto w = s.cases.size(), nm = static_cast<std::size_t>(s.n_meas);
   s.quant_step.assign(nm * w, 0.0);
   for (std::size_t l = 0; l < w; ++l) {
     const Simulator* c = s.cases[l];
@@ -158,8 +158,8 @@ void set_lane_measure(detail::EnsembleSetup& s, LaneArch arch) {
     const ClosedLoop& loop = c->loop();
     s.lane_measure = s.lane_measure && m.grid.ctrl_every == s.ctrl_every;
     // Every measured channel on channel 0's clock, in every lane.
-    for (std::size_t ch = 0; ch < nm && ch < m.grid.sensor.size(); ++ch) {
-      const detail::ChannelClock& clock = m.grid.sensor[ch];
+    for (std::size_t ch = 0; ch < nm; ++ch) {
+      const detail::ChannelClock& clock = m.grid.sensor.at(ch);
       s.lane_measure =
           s.lane_measure && clock.every == s.sensor_every && clock.noise_every == s.noise_every;
       const std::vector<double>& q = loop.sensor.params().quantization_step;

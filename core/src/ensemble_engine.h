@@ -83,7 +83,7 @@ class LaneEnsemble final : public Ensemble {
     std::int64_t noise_j = -1;  ///< -1: none drawn
     // The metrics on the lanes (s_.lane_metrics): r_0, σ_0 and the plant's metric signals of
     // each lane, the accumulator, and each lane's metrics once its run has ended.
-    LaneArray ref0, sigma0, psig;  ///< ref0: r of each measured channel (channel 0 first)
+    LaneArray mref, sigma0, psig;  ///< mref: r of each measured channel (channel 0 first)
     std::vector<Batch> psig_b;
     std::optional<BasicMetricsAccumulator<Batch>> acc;
     std::array<Metrics, W> metrics;
@@ -122,7 +122,7 @@ class LaneEnsemble final : public Ensemble {
   /// The lanes' held measurement and reference, which the laws' states' derivatives read.
   LaneSampleInputs held_inputs(const Run& r) const {
     return {.measured = r.meas.data(),
-            .reference = s_.lane_measure ? r.ref0.data() : r.refs.data()};
+            .reference = s_.lane_measure ? r.mref.data() : r.refs.data()};
   }
   /// The chain's pass of run r (its links into r's buffers).
   void make_pass(Run& r) const;
@@ -238,9 +238,9 @@ void LaneEnsemble<Batch>::account_lanes(double t, Run& r) const {
   if (s_.lane_measure &&
       (np == 0 || s_.plant->metric_signals(t, r.x.data(), r.y.data(), np, r.psig.data()))) {
     if (s_.surface)  // the surface on the true output and the references (sliding_variable)
-      s_.surface->evaluate(r.y.data(), r.ref0.data(), r.sigma0.data());
+      s_.surface->evaluate(r.y.data(), r.mref.data(), r.sigma0.data());
     else
-      (Batch::load_aligned(r.y.data()) - Batch::load_aligned(r.ref0.data()))
+      (Batch::load_aligned(r.y.data()) - Batch::load_aligned(r.mref.data()))
           .store_aligned(r.sigma0.data());
   } else {
     for (std::size_t l = 0; l < W; ++l) {
@@ -249,7 +249,7 @@ void LaneEnsemble<Batch>::account_lanes(double t, Run& r) const {
       const LaneCase::Signals& sig = c.signals();
       if (s_.lane_measure) to_case(r, l);  // not done at the step's start
       c.metric_signals(t, r.lane_state(l, n));
-      r.ref0[l] = sig.ref[0];
+      r.mref[l] = sig.ref[0];
       r.sigma0[l] = sig.sigma_true[0];
       for (std::size_t i = 0; i < np; ++i) r.psig[i * W + l] = sig.plant_signals[i];
     }
@@ -258,7 +258,7 @@ void LaneEnsemble<Batch>::account_lanes(double t, Run& r) const {
   // Channel 0 of the command, the actuator output and the plant input; Saturation::active.
   const Batch act = Batch::load_aligned(r.act.data());
   const BasicStepSample<Batch> sample{t,
-                                      Batch::load_aligned(r.ref0.data()),
+                                      Batch::load_aligned(r.mref.data()),
                                       Batch::load_aligned(r.y.data()),
                                       Batch::load_aligned(r.sigma0.data()),
                                       Batch::load_aligned(r.cmd.data()),
@@ -347,7 +347,7 @@ std::vector<RunResult> LaneEnsemble<Batch>::run(const std::atomic<bool>* cancel)
   for (auto* v : {&r.xc, &r.dxc}) v->assign(z(s_.n_controller), 0.0);
   r.memory.assign(z(s_.n_memory) * W, 0.0);
   r.gains.assign(z(s_.n_gains) * W, 0.0);
-  for (auto* v : {&r.noise, &r.dout, &r.ref0}) v->assign(z(s_.n_meas) * W, 0.0);
+  for (auto* v : {&r.noise, &r.dout, &r.mref}) v->assign(z(s_.n_meas) * W, 0.0);
   r.sigma0.assign(W, 0.0);
   for (auto* v : {&r.sigma, &r.refs}) v->assign(z(s_.n_sigma) * W, 0.0);
   r.meas.assign(std::max(z(s_.n_sigma), z(s_.n_meas)) * W, 0.0);

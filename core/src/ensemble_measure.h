@@ -38,7 +38,7 @@ void LaneEnsemble<Batch>::begin_step(std::int64_t k, double t, Run& r) const {
     for (std::size_t i = 0; i < z(s_.n_cmd); ++i) r.cmd[i * W + l] = sig.cmd[i];
     if (s_.lane_measure)  // then measure_lanes() keeps them
       for (std::size_t c = 0; c < z(s_.n_meas); ++c) {
-        r.ref0[c * W + l] = sig.ref[c];
+        r.mref[c * W + l] = sig.ref[c];
         r.meas[c * W + l] = sig.y_meas[c];
       }
     // A lane sample of laws with states: their observer reads the held measurement every step.
@@ -66,7 +66,7 @@ void LaneEnsemble<Batch>::measure_lanes_n(std::int64_t k, double t, Run& r) cons
     for (std::size_t l = 0; l < W; ++l) {
       if (!r.active[l]) continue;
       const double* ref = r.cases[l]->references(t);
-      for (std::size_t c = 0; c < nm; ++c) r.ref0[c * W + l] = ref[c];
+      for (std::size_t c = 0; c < nm; ++c) r.mref[c * W + l] = ref[c];
     }
   // As ChannelClock::tick: the channels measured every sensor_every steps, their noise sample
   // number j that of the held noise (k / noise_every) or of the measurement (no division when
@@ -92,11 +92,11 @@ void LaneEnsemble<Batch>::measure_lanes_n(std::int64_t k, double t, Run& r) cons
         const double* d = r.cases[l]->output_disturbances(t);
         for (std::size_t c = 0; c < nm; ++c) r.dout[c * W + l] = d[c];
       }
+    const auto disturbed = lanes_of(s_.dout_lane) != 0.0;
     for (std::size_t c = 0; c < nm; ++c) {
       Batch y = Batch::load_aligned(r.y.data() + c * W);
       if (s_.output_disturbed)
-        y = xsimd::select(lanes_of(s_.dout_lane) != 0.0,
-                          y + Batch::load_aligned(r.dout.data() + c * W), y);
+        y = xsimd::select(disturbed, y + Batch::load_aligned(r.dout.data() + c * W), y);
       const Batch m = lane_reading(s_, c, y, Batch::load_aligned(r.noise.data() + c * W));
       m.store_aligned(r.meas.data() + c * W);
       if (c == 0) y_meas = m;
@@ -107,17 +107,17 @@ void LaneEnsemble<Batch>::measure_lanes_n(std::int64_t k, double t, Run& r) cons
   if (!due) return;
   LaneSampleInputs in;
   in.period_s = s_.period_s;
-  if (s_.n_gains > 0) lane_gains<Batch>(s_, t, r.ref0.data(), r.gains.data());
+  if (s_.n_gains > 0) lane_gains<Batch>(s_, t, r.mref.data(), r.gains.data());
   in.gains = s_.n_gains > 0 ? r.gains.data() : nullptr;
   if (states) in.states = r.x.data() + z(s_.off_controller) * W;
   if (s_.on_measurement) {
     in.measured = r.meas.data();
-    in.reference = r.ref0.data();
+    in.reference = r.mref.data();
   } else {  // σ: the surface's, or y_m,0 − r_0 (sliding_variable)
     if (s_.surface)
-      s_.surface->evaluate(r.meas.data(), r.ref0.data(), r.sigma.data());
+      s_.surface->evaluate(r.meas.data(), r.mref.data(), r.sigma.data());
     else
-      (y_meas - Batch::load_aligned(r.ref0.data())).store_aligned(r.sigma.data());
+      (y_meas - Batch::load_aligned(r.mref.data())).store_aligned(r.sigma.data());
     in.sigma = r.sigma.data();
   }
   s_.controller->sample(in, r.memory.data(), r.cmd.data());

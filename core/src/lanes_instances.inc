@@ -5,15 +5,6 @@
 #include "vsclab/core/lane_batch.h"
 // (lane_batch.h first: the engine's templates see its lane::Ops specialisations)
 #include "ensemble_engine.h"
-#include "vsclab/core/surfaces/error_surface.h"
-#include "vsclab/core/surfaces/linear_surface.h"
-
-namespace vsclab {  // the built-in surfaces' lane σ
-template std::unique_ptr<const LaneSurface> make_lane_surface<ErrorSurface, VSCLAB_LANE_ARCH>(
-    std::span<const ErrorSurface* const>, std::size_t);
-template std::unique_ptr<const LaneSurface> make_lane_surface<LinearSurface, VSCLAB_LANE_ARCH>(
-    std::span<const LinearSurface* const>, std::size_t);
-}  // namespace vsclab
 
 namespace vsclab::detail {
 template std::unique_ptr<const Ensemble> make_lane_ensemble<VSCLAB_LANE_ARCH>(EnsembleSetup);

@@ -1,9 +1,10 @@
 # vsclab_lane_components() (cmake/VsclabComponents.cmake) refuses a wrong call with a message that
-# says what is wrong: each case configures tests/cmake/lane_components with one wrong call.
+# says what is wrong: each case configures tests/cmake/lane_components with one wrong call (CMake
+# wraps a long message: `.*` spans the line break).
 set(cases
   "no_value|HEADERS given without a value"
   "before_keyword|unexpected arguments 'junk' before HEADERS"
-  "no_types|give HEADERS and at least one of BLOCKS or"
+  "no_types|give HEADERS and at least one of BLOCKS,.*CONTROLLERS or SURFACES"
   "no_file|HEADERS: no file.*missing[.]h")
 foreach(c IN LISTS cases)
   string(REPLACE "|" ";" parts "${c}")

@@ -62,28 +62,30 @@ void expect_same(const Simulator& sim, const RunResult& a, const RunResult& b,
     for (std::size_t i = 0; i < x.size(); ++i)
       same(x[i], y[i], field + "." + a.metrics.aux_names.at(i));
   };
-  // What an exceedance and a profile window both hold: their span, peak time and aux at the peak.
-  const auto same_window = [&](const auto& x, const auto& y, const std::string& at) {
-    same(x.t_start_s, y.t_start_s, at + " t_start_s");
-    same(x.t_end_s, y.t_end_s, at + " t_end_s");
-    same(x.t_peak_s, y.t_peak_s, at + " t_peak_s");
-    same_aux(x.aux_at_peak, y.aux_at_peak, at + " aux_at_peak");
+  // Two lists of exceedances or profile windows, entry by entry: what both hold (their span,
+  // peak time and aux at the peak), then `own(x, y, at)`, what each kind holds besides.
+  const auto same_windows = [&](const auto& xs, const auto& ys, const std::string& kind,
+                                const auto& own) {
+    ASSERT_EQ(xs.size(), ys.size()) << what << ": " << kind << "s";
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      const auto &x = xs[i], &y = ys[i];
+      const std::string at = kind + " " + std::to_string(i);
+      same(x.t_start_s, y.t_start_s, at + " t_start_s");
+      same(x.t_end_s, y.t_end_s, at + " t_end_s");
+      same(x.t_peak_s, y.t_peak_s, at + " t_peak_s");
+      same_aux(x.aux_at_peak, y.aux_at_peak, at + " aux_at_peak");
+      own(x, y, at);
+    }
   };
-  ASSERT_EQ(a.metrics.exceedances.size(), b.metrics.exceedances.size()) << what;
-  for (std::size_t i = 0; i < a.metrics.exceedances.size(); ++i) {
-    const Exceedance &x = a.metrics.exceedances[i], &y = b.metrics.exceedances[i];
-    const std::string at = "exceedance " + std::to_string(i);
-    same_window(x, y, at);
-    same(x.peak_abs_error, y.peak_abs_error, at + " peak_abs_error");
-  }
-  ASSERT_EQ(a.metrics.profile.size(), b.metrics.profile.size()) << what;
-  for (std::size_t i = 0; i < a.metrics.profile.size(); ++i) {
-    const ProfileWindow &x = a.metrics.profile[i], &y = b.metrics.profile[i];
-    const std::string at = "profile window " + std::to_string(i);
-    same_window(x, y, at);
-    same(x.max_abs_error, y.max_abs_error, at + " max_abs_error");
-    same(x.rms_error, y.rms_error, at + " rms_error");
-  }
+  same_windows(a.metrics.exceedances, b.metrics.exceedances, "exceedance",
+               [&](const Exceedance& x, const Exceedance& y, const std::string& at) {
+                 same(x.peak_abs_error, y.peak_abs_error, at + " peak_abs_error");
+               });
+  same_windows(a.metrics.profile, b.metrics.profile, "profile window",
+               [&](const ProfileWindow& x, const ProfileWindow& y, const std::string& at) {
+                 same(x.max_abs_error, y.max_abs_error, at + " max_abs_error");
+                 same(x.rms_error, y.rms_error, at + " rms_error");
+               });
 }
 
 int check(const PreparedStudy& ps, const std::vector<std::size_t>& idx, LaneArch arch) {
@@ -133,6 +135,15 @@ int check_on_lanes(const PreparedStudy& ps, const std::vector<std::size_t>& idx,
     }
   }
   return check(ps, idx, arch);
+}
+
+void expect_on_lanes(const PreparedStudy& ps, const std::vector<std::size_t>& idx,
+                     const std::string& what) {
+  for (const LaneArch arch : archs()) {
+    const auto w = static_cast<std::size_t>(lane_width(arch));
+    EXPECT_EQ(check_on_lanes(ps, idx, arch, what), static_cast<int>((idx.size() + w - 1) / w))
+        << what << " " << to_string(arch);
+  }
 }
 
 }  // namespace vsclab::test

@@ -38,4 +38,9 @@ int check(const PreparedStudy& ps, const std::vector<std::size_t>& idx, LaneArch
 int check_on_lanes(const PreparedStudy& ps, const std::vector<std::size_t>& idx, LaneArch arch,
                    const std::string& what);
 
+/// check_on_lanes() of `idx` on every lane width of archs(), each giving ⌈idx.size() / W⌉
+/// ensembles.
+void expect_on_lanes(const PreparedStudy& ps, const std::vector<std::size_t>& idx,
+                     const std::string& what);
+
 }  // namespace vsclab::test

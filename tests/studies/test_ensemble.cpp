@@ -57,12 +57,10 @@ TEST(Ensemble, RobustnessCasesGiveTheirScalarBits) {
   std::vector<std::vector<std::size_t>> groups;
   for (const auto& [type, g] : by_controller) groups.push_back(g);
   ASSERT_GE(groups.size(), 6u);
-  for (const LaneArch arch : archs())
-    for (const auto& g : groups) {
-      ASSERT_EQ(g.size(), 8u);
-      const std::string what = "robust " + ps.study.runs[g[0]].controller.type;
-      EXPECT_EQ(test::check_on_lanes(ps, g, arch, what), 8 / lane_width(arch)) << what;
-    }
+  for (const auto& g : groups) {
+    ASSERT_EQ(g.size(), 8u);
+    test::expect_on_lanes(ps, g, "robust " + ps.study.runs[g[0]].controller.type);
+  }
 }
 
 /// The robustness study's first 8 cases of vsc2, lane j of each ensemble from studies[j % n]
@@ -218,12 +216,10 @@ void check_coverage(const std::vector<std::string>& overrides) {
   std::size_t with_surface = 0;
   for (const auto& [pair, g] : by_pair) with_surface += !ps.study.runs[g[0]].surface.type.empty();
   EXPECT_EQ(with_surface, 5u);
-  for (const LaneArch arch : archs())
-    for (const auto& [pair, g] : by_pair) {
-      ASSERT_EQ(g.size(), 8u) << pair.first << " with " << pair.second;
-      const std::string what = pair.first + " with " + pair.second;
-      EXPECT_EQ(test::check_on_lanes(ps, g, arch, what), 8 / lane_width(arch)) << what;
-    }
+  for (const auto& [pair, g] : by_pair) {
+    ASSERT_EQ(g.size(), 8u) << pair.first << " with " << pair.second;
+    test::expect_on_lanes(ps, g, pair.first + " with " + pair.second);
+  }
 }
 
 TEST(Ensemble, EveryControllerOnEveryLanePlantGivesItsScalarBits) {
@@ -352,9 +348,7 @@ TEST(Ensemble, ScheduledLawsSampleOnTheLanesAndGiveTheirScalarBits) {
   for (const std::string sweep : {"speed", "time", "reference"}) {
     const std::vector<std::size_t> g = test::sweep_runs(ps, sweep);
     ASSERT_EQ(g.size(), 8u) << sweep;
-    for (const LaneArch arch : archs())
-      EXPECT_EQ(test::check_on_lanes(ps, g, arch, sweep), 8 / lane_width(arch))
-          << sweep << " " << to_string(arch);
+    test::expect_on_lanes(ps, g, sweep);
   }
   const PreparedStudy four =
       load_study(file, builtin_catalog(),
@@ -393,9 +387,7 @@ TEST(Ensemble, QuantizedSensorsMeasureOnTheLanesAndGiveTheirScalarBits) {
     for (const std::size_t i : g)
       quantized += ps.simulators[i].loop().sensor.params().quantization_step.at(0) > 0.0;
     EXPECT_GE(quantized, 4u) << sweep;  // quantized lanes, and (`exact`) unquantized beside them
-    for (const LaneArch arch : archs())
-      EXPECT_EQ(test::check_on_lanes(ps, g, arch, sweep), 8 / lane_width(arch))
-          << sweep << " " << to_string(arch);
+    test::expect_on_lanes(ps, g, sweep);
   }
 }
 

@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <set>
 #include <string>
 #include <vector>
@@ -15,26 +14,19 @@
 #include "ensemble_check.h"
 #include "vsclab/core/ensemble.h"
 #include "vsclab/core/filter.h"
-#include "vsclab/studies/builtin.h"
 #include "vsclab/studies/study.h"
 
 namespace vsclab {
 namespace {
 
-namespace fs = std::filesystem;
-
 TEST(Ensemble, ImplicitLawsSampleOnTheLanesAndGiveTheirScalarBits) {
   if (test::archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
-  const PreparedStudy ps = load_study(
-      fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / "ensemble_implicit.toml",
-      builtin_catalog());
+  const PreparedStudy ps = test::load_data("ensemble_implicit");
   for (const std::string law : {"smc1_implicit", "super_twisting_implicit"}) {
     const std::vector<std::size_t> g = test::sweep_runs(ps, law);
     for (const std::size_t i : g) EXPECT_EQ(ps.simulators[i].loop().controller->type_name(), law);
     ASSERT_EQ(g.size(), 8u) << law;
-    for (const LaneArch arch : test::archs())
-      EXPECT_EQ(test::check_on_lanes(ps, g, arch, law), 8 / lane_width(arch))
-          << law << " " << to_string(arch);
+    test::expect_on_lanes(ps, g, law);
   }
 }
 
@@ -44,9 +36,7 @@ TEST(Ensemble, ImplicitLawsSampleOnTheLanesAndGiveTheirScalarBits) {
 // while the reference moves. Each lane's case gives its r_0(t) (LaneCase::reference0).
 TEST(Ensemble, VaryingReferencesMeasureOnTheLanesAndGiveTheirScalarBits) {
   if (test::archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
-  const PreparedStudy ps = load_study(
-      fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / "ensemble_references.toml",
-      builtin_catalog());
+  const PreparedStudy ps = test::load_data("ensemble_references");
   std::set<std::string> kinds;
   for (const std::size_t i : test::sweep_runs(ps, "kinds")) {
     const auto& refs = ps.simulators[i].loop().reference;
@@ -57,9 +47,7 @@ TEST(Ensemble, VaryingReferencesMeasureOnTheLanesAndGiveTheirScalarBits) {
   for (const std::string sweep : {"kinds", "pi", "scheduled"}) {
     const std::vector<std::size_t> g = test::sweep_runs(ps, sweep);
     ASSERT_EQ(g.size(), 8u) << sweep;
-    for (const LaneArch arch : test::archs())
-      EXPECT_EQ(test::check_on_lanes(ps, g, arch, sweep), 8 / lane_width(arch))
-          << sweep << " " << to_string(arch);
+    test::expect_on_lanes(ps, g, sweep);
   }
 }
 
@@ -67,9 +55,7 @@ TEST(Ensemble, VaryingReferencesMeasureOnTheLanesAndGiveTheirScalarBits) {
 // sensor reads y_0 + d_0(t) (a sine; a step, with an exact sensor) beside lanes without one.
 TEST(Ensemble, OutputDisturbancesMeasureOnTheLanesAndGiveTheirScalarBits) {
   if (test::archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
-  const PreparedStudy ps = load_study(
-      fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / "ensemble_references.toml",
-      builtin_catalog());
+  const PreparedStudy ps = test::load_data("ensemble_references");
   const std::vector<std::size_t> g = test::sweep_runs(ps, "output");
   ASSERT_EQ(g.size(), 8u);
   for (std::size_t start = 0; start < g.size(); start += 4) {  // each group of 4 mixes them
@@ -78,8 +64,7 @@ TEST(Ensemble, OutputDisturbancesMeasureOnTheLanesAndGiveTheirScalarBits) {
       disturbed += !ps.simulators[g[j]].loop().output_disturbance.empty();
     EXPECT_EQ(disturbed, 2u) << "cases from " << start;
   }
-  for (const LaneArch arch : test::archs())
-    EXPECT_EQ(test::check_on_lanes(ps, g, arch, "output"), 8 / lane_width(arch)) << to_string(arch);
+  test::expect_on_lanes(ps, g, "output");
 }
 
 // Sensors slower than the step (ensemble_sensors.toml, sweeps `sampled*`): the lanes measure at
@@ -87,9 +72,7 @@ TEST(Ensemble, OutputDisturbancesMeasureOnTheLanesAndGiveTheirScalarBits) {
 // the high-gain observer's states read.
 TEST(Ensemble, SampledSensorsMeasureOnTheLanesAndGiveTheirScalarBits) {
   if (test::archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
-  const PreparedStudy ps = load_study(
-      fs::path(VSCLAB_SOURCE_DIR) / "tests" / "studies" / "data" / "ensemble_sensors.toml",
-      builtin_catalog());
+  const PreparedStudy ps = test::load_data("ensemble_sensors");
   for (const std::string sweep : {"sampled", "sampled_hgo", "sampled_pi"}) {
     const std::vector<std::size_t> g = test::sweep_runs(ps, sweep);
     ASSERT_EQ(g.size(), 8u) << sweep;
@@ -97,9 +80,7 @@ TEST(Ensemble, SampledSensorsMeasureOnTheLanesAndGiveTheirScalarBits) {
     EXPECT_GT(sensor.sample_period_s(0), 1.5e-4) << sweep;
     // A new noise sample at each measurement in one sweep, one held over several in the others.
     EXPECT_EQ(sensor.noise_period_s(0) == 0.0, sweep == "sampled_hgo") << sweep;
-    for (const LaneArch arch : test::archs())
-      EXPECT_EQ(test::check_on_lanes(ps, g, arch, sweep), 8 / lane_width(arch))
-          << sweep << " " << to_string(arch);
+    test::expect_on_lanes(ps, g, sweep);
   }
 }
 
@@ -122,10 +103,8 @@ TEST(Ensemble, TransferFunctionsRunOnTheLanesAndGiveTheirScalarBits) {
   const std::vector<std::size_t> tf3 = test::sweep_runs(ps, "tf3");
   ASSERT_EQ(tf3.size(), 8u);
   EXPECT_EQ(ps.simulators[tf3[0]].loop().filters.at(1)->num_states(), 3);
-  for (const LaneArch arch : test::archs()) {
-    EXPECT_EQ(test::check_on_lanes(ps, tf2, arch, "tf2"), 8 / lane_width(arch)) << to_string(arch);
-    EXPECT_EQ(test::check_on_lanes(ps, tf3, arch, "tf3"), 8 / lane_width(arch)) << to_string(arch);
-  }
+  test::expect_on_lanes(ps, tf2, "tf2");
+  test::expect_on_lanes(ps, tf3, "tf3");
 }
 
 // Surfaces (ensemble_surfaces.toml): eight runs with a linear surface each, of coefficients of
@@ -148,13 +127,9 @@ TEST(Ensemble, SurfacesMeasureBothChannelsOnTheLanesAndGiveTheirScalarBits) {
   const Simulator& n = ps.simulators[noisy[0]];
   EXPECT_EQ(n.loop().output_disturbance.size(), 2u);
   EXPECT_FALSE(n.loop().sensor.exact());
-  for (const LaneArch arch : test::archs()) {
-    EXPECT_EQ(test::check_on_lanes(ps, lin, arch, "lin"), 8 / lane_width(arch)) << to_string(arch);
-    EXPECT_EQ(test::check_on_lanes(ps, noisy, arch, "noisy"), 8 / lane_width(arch))
-        << to_string(arch);
-    EXPECT_EQ(test::check_on_lanes(ps, error1, arch, "error1"), 8 / lane_width(arch))
-        << to_string(arch);
-  }
+  test::expect_on_lanes(ps, lin, "lin");
+  test::expect_on_lanes(ps, noisy, "noisy");
+  test::expect_on_lanes(ps, error1, "error1");
 }
 
 }  // namespace

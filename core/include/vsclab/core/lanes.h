@@ -127,7 +127,8 @@ class LaneSurface {
 };
 
 /// The lane σ of `lanes` (W surfaces of type S, which read `measured` channels) for `arch`:
-/// defined in lane_batch.h and explicitly instantiated in the per-architecture units of core.
+/// defined in lane_batch.h and explicitly instantiated in the per-architecture units of S's
+/// library (vsclab_lane_components, SURFACES).
 template <class S, LaneArch Arch>
 std::unique_ptr<const LaneSurface> make_lane_surface(std::span<const S* const> lanes,
                                                      std::size_t measured);

@@ -56,10 +56,11 @@ class Surface {
   static std::unique_ptr<const LaneSurface> lanes_of_type(std::span<const Surface* const> lanes,
                                                           int num_measured, LaneArch arch,
                                                           Same same) {
+    const auto* first = dynamic_cast<const S*>(lanes[0]);
     std::vector<const S*> typed;
     for (const Surface* s : lanes) {
       const auto* t = dynamic_cast<const S*>(s);
-      if (!t || !same(*dynamic_cast<const S*>(lanes[0]), *t)) return nullptr;
+      if (!first || !t || !same(*first, *t)) return nullptr;
       typed.push_back(t);
     }
     const std::span<const S* const> all(typed);
