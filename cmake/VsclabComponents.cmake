@@ -91,19 +91,21 @@ function(vsclab_lane_units target dir)
 endfunction()
 
 function(vsclab_lane_components target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "HEADERS;BLOCKS;CONTROLLERS;SURFACES")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "HEADERS;BLOCKS;CONTROLLERS;SURFACES;SIGNAL_SOURCES")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "vsclab_lane_components(${target}): unexpected arguments "
-      "'${arg_UNPARSED_ARGUMENTS}' before HEADERS, BLOCKS, CONTROLLERS or SURFACES")
+      "'${arg_UNPARSED_ARGUMENTS}' before HEADERS, BLOCKS, CONTROLLERS, SURFACES or "
+      "SIGNAL_SOURCES")
   endif()
   if(arg_KEYWORDS_MISSING_VALUES)
     message(FATAL_ERROR "vsclab_lane_components(${target}): ${arg_KEYWORDS_MISSING_VALUES} "
-      "given without a value (each of HEADERS, BLOCKS, CONTROLLERS and SURFACES takes one or "
-      "more)")
+      "given without a value (each of HEADERS, BLOCKS, CONTROLLERS, SURFACES and "
+      "SIGNAL_SOURCES takes one or more)")
   endif()
-  if(NOT arg_HEADERS OR (NOT arg_BLOCKS AND NOT arg_CONTROLLERS AND NOT arg_SURFACES))
+  if(NOT arg_HEADERS OR (NOT arg_BLOCKS AND NOT arg_CONTROLLERS AND NOT arg_SURFACES AND
+      NOT arg_SIGNAL_SOURCES))
     message(FATAL_ERROR "vsclab_lane_components(${target}): give HEADERS and at least one "
-      "of BLOCKS, CONTROLLERS or SURFACES")
+      "of BLOCKS, CONTROLLERS, SURFACES or SIGNAL_SOURCES")
   endif()
   if(NOT VSCLAB_HAVE_LANES)
     return()
@@ -135,6 +137,10 @@ function(vsclab_lane_components target)
     foreach(sf IN LISTS arg_SURFACES)
       string(APPEND instances "template std::unique_ptr<const vsclab::LaneSurface>\n"
         "vsclab::make_lane_surface<${sf}, ${a}>(std::span<const ${sf}* const>, std::size_t);\n")
+    endforeach()
+    foreach(so IN LISTS arg_SIGNAL_SOURCES)
+      string(APPEND instances "template std::unique_ptr<const vsclab::LaneSource>\n"
+        "vsclab::make_lane_source<${so}, ${a}>(std::span<const ${so}* const>);\n")
     endforeach()
     set(out "${CMAKE_CURRENT_BINARY_DIR}/vsclab_lanes/${target}/lanes_${arch}.cpp")
     file(CONFIGURE OUTPUT "${out}" CONTENT

@@ -76,9 +76,14 @@ vsclab_lane_components(vsclab_core
           include/vsclab/core/filters/transfer_function.h
           include/vsclab/core/actuators/ideal_gain.h include/vsclab/core/actuators/second_order.h
           include/vsclab/core/surfaces/error_surface.h include/vsclab/core/surfaces/linear_surface.h
+          include/vsclab/core/sources/constant_source.h include/vsclab/core/sources/step_source.h
+          include/vsclab/core/sources/ramp_source.h include/vsclab/core/sources/sine_source.h
+          include/vsclab/core/sources/square_source.h include/vsclab/core/sources/chirp_source.h
   BLOCKS vsclab::Integrator vsclab::FirstOrderLag vsclab::TransferFunction vsclab::IdealGain
          vsclab::SecondOrderActuator
-  SURFACES vsclab::ErrorSurface vsclab::LinearSurface)
+  SURFACES vsclab::ErrorSurface vsclab::LinearSurface
+  SIGNAL_SOURCES vsclab::ConstantSource vsclab::StepSource vsclab::RampSource vsclab::SineSource
+                 vsclab::SquareSource vsclab::ChirpSource)
 vsclab_precompile_headers(vsclab_core EIGEN)
 
 # Generic blocks: one file and one line each.

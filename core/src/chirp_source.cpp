@@ -1,8 +1,5 @@
 #include "vsclab/core/sources/chirp_source.h"
 
-#include <cmath>
-#include <numbers>
-
 #include "vsclab/core/catalog.h"
 
 namespace vsclab {
@@ -21,27 +18,11 @@ const ParamSchema<ChirpSourceParams>& ChirpSourceParams::schema() {
   return s;
 }
 
-ChirpSource::ChirpSource(const Params& p) : Source(kName, 2), p_(p) {
+ChirpSource::ChirpSource(const Params& p) : FusedSource(kName, 2), p_(p) {
   Params::schema().validate(p_);
-  rate_hz_per_s_ = (p_.f1_hz - p_.f0_hz) / p_.t1_s;
-}
-
-SourceValue ChirpSource::do_evaluate(double t) const {
-  // Cycles elapsed since t = 0 (∫ f), the frequency f and its rate ḟ, on the three pieces.
-  double cycles, f, f_dot = 0.0;
-  if (t < 0.0) {
-    cycles = p_.f0_hz * t, f = p_.f0_hz;
-  } else if (t < p_.t1_s) {
-    cycles = t * (p_.f0_hz + 0.5 * rate_hz_per_s_ * t);
-    f = p_.f0_hz + rate_hz_per_s_ * t, f_dot = rate_hz_per_s_;
-  } else {
-    cycles = 0.5 * (p_.f0_hz + p_.f1_hz) * p_.t1_s + p_.f1_hz * (t - p_.t1_s), f = p_.f1_hz;
-  }
-  constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  const double theta = p_.phase_rad + kTwoPi * cycles;
-  const double theta_dot = kTwoPi * f, theta_ddot = kTwoPi * f_dot;
-  const double s = std::sin(theta), c = std::cos(theta), a = p_.amplitude;
-  return {p_.offset + a * s, a * theta_dot * c, a * (theta_ddot * c - theta_dot * theta_dot * s)};
+  set_coefficients(at<kAmplitude>(p_.amplitude), at<kF0>(p_.f0_hz), at<kF1>(p_.f1_hz),
+                   at<kT1>(p_.t1_s), at<kPhase>(p_.phase_rad), at<kOffset>(p_.offset),
+                   at<kRate>((p_.f1_hz - p_.f0_hz) / p_.t1_s));
 }
 
 namespace builtin {

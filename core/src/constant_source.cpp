@@ -11,8 +11,9 @@ const ParamSchema<ConstantSourceParams>& ConstantSourceParams::schema() {
   return s;
 }
 
-ConstantSource::ConstantSource(const Params& p) : Source(kName, 2), p_(p) {
+ConstantSource::ConstantSource(const Params& p) : FusedSource(kName, 2), p_(p) {
   Params::schema().validate(p_);
+  set_coefficients(at<kValue>(p_.value));
 }
 
 namespace builtin {

@@ -133,6 +133,56 @@ std::unique_ptr<const LaneSurface> lane_surface(const detail::EnsembleSetup& s, 
   return lanes;
 }
 
+/// The W cases' sources of one slot (`pick`: a case's loop's source there, null where it has
+/// none) as one lane evaluation, or null where a lane has none or they have no lane path of
+/// one type.
+template <class Pick>
+std::unique_ptr<const LaneSource> lane_source(const detail::EnsembleSetup& s, LaneArch arch,
+                                              Pick pick) {
+  std::vector<const Source*> sources;
+  for (const Simulator* c : s.cases) {
+    const Source* src = pick(c->loop());
+    if (!src) return nullptr;
+    sources.push_back(src);
+  }
+  return sources[0]->make_lanes(sources, arch);
+}
+
+/// One lane evaluation per channel i < n of the cases' source lists `list(loop)` (one source
+/// for every channel, or one per channel: closed_loop.h), or none when a channel has none.
+template <class List>
+std::vector<std::unique_ptr<const LaneSource>> lane_sources(const detail::EnsembleSetup& s,
+                                                            LaneArch arch, std::size_t n,
+                                                            List list) {
+  std::vector<std::unique_ptr<const LaneSource>> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    auto lanes = lane_source(s, arch, [&list, i](const ClosedLoop& loop) -> const Source* {
+      const std::vector<std::shared_ptr<const Source>>& v = list(loop);
+      return v.empty() ? nullptr : v[v.size() == 1 ? 0 : i].get();
+    });
+    if (!lanes) return {};
+    out.push_back(std::move(lanes));
+  }
+  return out;
+}
+
+/// EnsembleSetup::refs and refs_derivatives (lane_measure and n_meas set): the lanes' reference
+/// sources, where every lane has one source (its r, ṙ, r̈ on channels 0, 1, 2, as
+/// Simulator::Impl::fill_reference) or one per output.
+void set_lane_references(detail::EnsembleSetup& s, LaneArch arch) {
+  const auto each_has = [&s](std::size_t n) {
+    return std::all_of(s.cases.begin(), s.cases.end(),
+                       [n](const Simulator* c) { return c->loop().reference.size() == n; });
+  };
+  const auto refs = [](const ClosedLoop& loop) -> const auto& { return loop.reference; };
+  if (each_has(1)) {
+    s.refs = lane_sources(s, arch, 1, refs);
+    s.refs_derivatives = true;
+  } else if (each_has(static_cast<std::size_t>(s.n_y))) {
+    s.refs = lane_sources(s, arch, static_cast<std::size_t>(s.n_meas), refs);
+  }
+}
+
 /// EnsembleSetup::lane_measure and what it reads (noise_free, noise_every, sensor_every,
 /// ctrl_every, varying_refs, n_meas, the surface, the sensors' settings, the output
 /// disturbances), for s's cases with their lane sample, metrics and sizes set.
@@ -172,6 +222,10 @@ void set_lane_measure(detail::EnsembleSetup& s, LaneArch arch) {
     s.noise_free = s.noise_free && loop.sensor.params().noise == "none";
     s.sensor_exact.push_back(loop.sensor.exact() ? 1.0 : 0.0);
   }
+  if (!s.lane_measure) return;
+  if (s.varying_refs) set_lane_references(s, arch);
+  s.d_out = lane_sources(
+      s, arch, nm, [](const ClosedLoop& loop) -> const auto& { return loop.output_disturbance; });
 }
 
 }  // namespace
@@ -235,6 +289,10 @@ std::unique_ptr<const Ensemble> Ensemble::make(std::span<const Simulator* const>
   s.aux_names = loop.plant->aux_names();
   s.plant_metrics = loop.plant->metrics();
   s.input_disturbance = !loop.input_disturbance.empty();
+  if (s.input_disturbance)
+    s.d_in = lane_sources(
+        s, arch, static_cast<std::size_t>(s.n_plant_in),
+        [](const ClosedLoop& l) -> const auto& { return l.input_disturbance; });
   const RunSettings& rs = cases[0]->settings();
   s.stepper = detail::stepper_kind(rs.stepper);
   s.t0 = rs.t0_s;

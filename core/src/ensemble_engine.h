@@ -56,6 +56,10 @@ class LaneEnsemble final : public Ensemble {
   LaneArch arch() const override { return arch_; }
   std::size_t size() const override { return s_.real; }
   bool samples_on_lanes() const override { return s_.lane_measure; }
+  bool sources_on_lanes() const override {
+    return (!s_.input_disturbance || !s_.d_in.empty()) && (!s_.varying_refs || !s_.refs.empty()) &&
+           (!s_.output_disturbed || !s_.d_out.empty());
+  }
 
  private:
   /// A lane array, its start aligned to a cache line: with W · 8 bytes per value, every batch
@@ -108,6 +112,14 @@ class LaneEnsemble final : public Ensemble {
     for (std::size_t i = 0; i < z(s_.n_y); ++i) sig.y_true[i] = r.y[i * W + l];
     gather_state(r, l);
   }
+  /// Lane l's plant input into its case, and its plant drive where the lanes evaluate the
+  /// input disturbance (what the case's metrics and aux signals read).
+  void to_case_input(Run& r, std::size_t l) const {
+    const LaneCase::Signals& sig = r.cases[l]->signals();
+    for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) sig.plant_in[i] = r.pin[i * W + l];
+    if (!s_.d_in.empty())
+      for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) sig.plant_drive[i] = r.pdrive[i * W + l];
+  }
   void check_divergence(double t, std::int64_t k, Run& r) const;
   /// The references, sensor and controller sample of step k in every active lane: each lane's
   /// own law, or one lane sample of them all (s_.controller) after the first step.
@@ -142,8 +154,18 @@ class LaneEnsemble final : public Ensemble {
 
 template <class Batch>
 void LaneEnsemble<Batch>::derivatives(double t, const double* x, double* dx, Run& r) const {
-  // The input disturbance: each active lane's plant input through its case's sources.
+  // The input disturbance: on the lanes (s_.d_in), or each active lane's plant input through
+  // its case's sources.
   const auto disturb = [this, &r](double ts) {
+    if (!s_.d_in.empty()) {
+      for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) {
+        double* drive = r.pdrive.data() + i * W;
+        s_.d_in[i]->evaluate(ts, drive, nullptr, nullptr);  // d_in(t), then plant_in + d_in(t)
+        (Batch::load_aligned(r.pin.data() + i * W) + Batch::load_aligned(drive))
+            .store_aligned(drive);
+      }
+      return;
+    }
     for (std::size_t l = 0; l < W; ++l) {
       if (!r.active[l]) continue;
       LaneCase& c = *r.cases[l];
@@ -248,6 +270,8 @@ void LaneEnsemble<Batch>::account_lanes(double t, Run& r) const {
       LaneCase& c = *r.cases[l];
       const LaneCase::Signals& sig = c.signals();
       if (s_.lane_measure) to_case(r, l);  // not done at the step's start
+      if (!s_.refs.empty())  // r(t) from the lanes (LaneCase::references is not called)
+        for (std::size_t i = 0; i < z(s_.n_meas); ++i) sig.ref[i] = r.mref[i * W + l];
       c.metric_signals(t, r.lane_state(l, n));
       r.mref[l] = sig.ref[0];
       r.sigma0[l] = sig.sigma_true[0];
@@ -270,8 +294,7 @@ void LaneEnsemble<Batch>::account_lanes(double t, Run& r) const {
   for (std::size_t l = 0; l < W; ++l) {
     if (!r.active[l] || !lane::Ops<Batch>::get(want, l)) continue;
     LaneCase& c = *r.cases[l];
-    const LaneCase::Signals& sig = c.signals();
-    for (std::size_t i = 0; i < z(s_.n_plant_in); ++i) sig.plant_in[i] = r.pin[i * W + l];
+    to_case_input(r, l);
     gather_state(r, l);  // (the step's start gathers it only for per-lane work)
     r.acc->store_aux(c.aux(t, r.lane_state(l, n)), l);
   }
@@ -310,7 +333,7 @@ struct LaneEnsemble<Batch>::Steps {
       if (!e.s_.lane_metrics) {
         const LaneCase::Signals& sig = c.signals();
         for (std::size_t i = 0; i < z(e.s_.n_act_out); ++i) sig.act_out[i] = r.act[i * W + l];
-        for (std::size_t i = 0; i < z(e.s_.n_plant_in); ++i) sig.plant_in[i] = r.pin[i * W + l];
+        e.to_case_input(r, l);
         c.account(k, t, r.lane_state(l, n));
       }
       if (check_cancel) {

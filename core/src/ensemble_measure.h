@@ -62,12 +62,19 @@ template <class Batch>
 template <std::size_t NM>
 void LaneEnsemble<Batch>::measure_lanes_n(std::int64_t k, double t, Run& r) const {
   const std::size_t nm = NM > 0 ? NM : z(s_.n_meas);
-  if (s_.varying_refs)  // r(t) of each lane, which σ and the metrics read
+  if (s_.varying_refs && !s_.refs.empty()) {  // r(t) on the lanes (fill_reference's channels)
+    double* mref = r.mref.data();
+    if (s_.refs_derivatives)
+      s_.refs[0]->evaluate(t, mref, nm > 1 ? mref + W : nullptr, nm > 2 ? mref + 2 * W : nullptr);
+    else
+      for (std::size_t c = 0; c < nm; ++c) s_.refs[c]->evaluate(t, mref + c * W, nullptr, nullptr);
+  } else if (s_.varying_refs) {  // r(t) of each lane, which σ and the metrics read
     for (std::size_t l = 0; l < W; ++l) {
       if (!r.active[l]) continue;
       const double* ref = r.cases[l]->references(t);
       for (std::size_t c = 0; c < nm; ++c) r.mref[c * W + l] = ref[c];
     }
+  }
   // As ChannelClock::tick: the channels measured every sensor_every steps, their noise sample
   // number j that of the held noise (k / noise_every) or of the measurement (no division when
   // 1).
@@ -86,7 +93,10 @@ void LaneEnsemble<Batch>::measure_lanes_n(std::int64_t k, double t, Run& r) cons
   // The reading (lane_sensor.h), held in r.meas for the steps that read it; y_meas: channel 0's.
   Batch y_meas;
   if (measured && (due || states || s_.sensor_every > 1)) {
-    if (s_.output_disturbed)  // y + d(t) where a lane's loop has one (Simulator's sense)
+    if (!s_.d_out.empty())  // d(t) on the lanes (every lane has them)
+      for (std::size_t c = 0; c < nm; ++c)
+        s_.d_out[c]->evaluate(t, r.dout.data() + c * W, nullptr, nullptr);
+    else if (s_.output_disturbed)  // y + d(t) where a lane's loop has one (Simulator's sense)
       for (std::size_t l = 0; l < W; ++l) {
         if (!r.active[l] || s_.dout_lane[l] == 0.0) continue;
         const double* d = r.cases[l]->output_disturbances(t);

@@ -85,6 +85,15 @@ struct EnsembleSetup {
   /// `output_disturbed`: some lane has them.
   std::vector<double> dout_lane;
   bool output_disturbed = false;
+  /// The sources evaluated on the lanes (Source::make_lanes), once for all W lanes instead of
+  /// by each lane's case: `d_in`, one per plant input, when every lane's input disturbance has a
+  /// lane path on every input (empty: LaneCase::disturb_input in each lane); with lane_measure,
+  /// `d_out`, one per measured channel, when every lane's output disturbances have one (empty:
+  /// LaneCase::output_disturbances), and `refs`, where some lane's reference varies and every
+  /// lane's references have one (empty: LaneCase::references): one source whose r, ṙ and r̈ are
+  /// channels 0, 1 and 2 (`refs_derivatives`, closed_loop.h), or one per measured channel.
+  std::vector<std::unique_ptr<const LaneSource>> d_in, d_out, refs;
+  bool refs_derivatives = false;
   /// The plant's aux names and metrics, read here (in baseline code: their virtual calls in a
   /// lane unit would emit the inline defaults with its instruction set).
   std::vector<std::string> aux_names;

@@ -8,7 +8,7 @@ LaneCase::LaneCase(const Simulator& sim, bool own_metrics)
     : run_(std::make_unique<CaseRun>(CaseRun::impl_of(sim), own_metrics)) {
   Workspace& w = run_->workspace();
   signals_ = {w.y_true.data(),     w.act_out.data(),
-              w.plant_in.data(),   w.pass.plant_u,
+              w.plant_in.data(),   w.plant_drive.data(),
               w.cmd.data(),        w.sigma.data(),
               w.y_meas.data(),     w.gains.empty() ? nullptr : w.gains.data(),
               w.memory.data(),     w.ref.data(),

@@ -30,7 +30,8 @@ class LaneCase {
   /// The case's signal buffers (its Workspace's, which keep their place for the run), taken
   /// once so that the engine reads and writes them without a call per lane and step. The
   /// engine writes the plant output y (before begin_step), the actuator output, the plant input
-  /// and, with an input disturbance, reads the plant drive (after disturb_input); it reads the
+  /// and, with an input disturbance, reads the plant drive (after disturb_input) or writes it
+  /// (the lanes' own d_in, for what the case's metrics read); it reads the
   /// held command, and for a lane sample of the laws σ (or the measurement and the reference)
   /// and the gains (after controller_inputs),
   /// reads the memory the law's first sample set and writes back the command.
@@ -38,15 +39,16 @@ class LaneCase {
     double* y_true;
     double* act_out;
     double* plant_in;
-    const double* plant_drive;
-    double* cmd;           ///< the held command
+    double*
+        plant_drive;  ///< plant_in + d_in(t): the engine writes it where the lanes evaluate d_in
+    double* cmd;      ///< the held command
     const double* sigma;   ///< σ on the measurement (controller_inputs)
     const double* y_meas;  ///< the measurement (a law on it reads its first channels)
     const double* gains;   ///< the scheduled parameters' values now (null: no schedule)
     double* memory;        ///< the law's memory
     // What lane metrics read after metric_signals(): r_0, σ_0 on the true output, the plant's
     // metric signals.
-    const double* ref;
+    double* ref;  ///< the engine writes it where the lanes evaluate the references
     const double* sigma_true;
     const double* plant_signals;
   };

@@ -16,7 +16,11 @@ const ParamSchema<RampSourceParams>& RampSourceParams::schema() {
   return s;
 }
 
-RampSource::RampSource(const Params& p) : Source(kName, 2), p_(p) { Params::schema().validate(p_); }
+RampSource::RampSource(const Params& p) : FusedSource(kName, 2), p_(p) {
+  Params::schema().validate(p_);
+  set_coefficients(at<kInitial>(p_.initial_value), at<kSlope>(p_.slope_per_s),
+                   at<kTStart>(p_.t_start_s));
+}
 
 namespace builtin {
 void register_ramp_source(Catalog& c) {

@@ -1,6 +1,5 @@
 #include "vsclab/core/sources/sine_source.h"
 
-#include <cmath>
 #include <numbers>
 
 #include "vsclab/core/catalog.h"
@@ -17,16 +16,11 @@ const ParamSchema<SineSourceParams>& SineSourceParams::schema() {
   return s;
 }
 
-SineSource::SineSource(const Params& p)
-    : Source(kName, 2), p_(p), omega_(2.0 * std::numbers::pi * p.frequency_hz) {
+SineSource::SineSource(const Params& p) : FusedSource(kName, 2), p_(p) {
   Params::schema().validate(p_);
-}
-
-SourceValue SineSource::do_evaluate(double t) const {
-  const double theta = omega_ * t + p_.phase_rad;
-  const double s = std::sin(theta), c = std::cos(theta);
-  return {p_.offset + p_.amplitude * s, p_.amplitude * omega_ * c,
-          -p_.amplitude * omega_ * omega_ * s};
+  set_coefficients(at<kAmplitude>(p_.amplitude),
+                   at<kOmega>(2.0 * std::numbers::pi * p_.frequency_hz), at<kPhase>(p_.phase_rad),
+                   at<kOffset>(p_.offset));
 }
 
 namespace builtin {

@@ -1,6 +1,5 @@
 #include "vsclab/core/sources/square_source.h"
 
-#include <cmath>
 #include <numbers>
 
 #include "vsclab/core/catalog.h"
@@ -20,15 +19,11 @@ const ParamSchema<SquareSourceParams>& SquareSourceParams::schema() {
   return s;
 }
 
-SquareSource::SquareSource(const Params& p) : Source(kName, 2), p_(p) {
+SquareSource::SquareSource(const Params& p) : FusedSource(kName, 2), p_(p) {
   Params::schema().validate(p_);
-}
-
-SourceValue SquareSource::do_evaluate(double t) const {
-  const double periods = p_.frequency_hz * t + p_.phase_rad / (2.0 * std::numbers::pi);
-  const double position = periods - std::floor(periods);
-  const double level = position < p_.duty ? p_.amplitude : -p_.amplitude;
-  return {p_.offset + level, 0.0, 0.0};
+  set_coefficients(at<kAmplitude>(p_.amplitude), at<kFrequency>(p_.frequency_hz),
+                   at<kDuty>(p_.duty), at<kPhaseCycles>(p_.phase_rad / (2.0 * std::numbers::pi)),
+                   at<kOffset>(p_.offset));
 }
 
 namespace builtin {

@@ -15,7 +15,11 @@ const ParamSchema<StepSourceParams>& StepSourceParams::schema() {
   return s;
 }
 
-StepSource::StepSource(const Params& p) : Source(kName, 2), p_(p) { Params::schema().validate(p_); }
+StepSource::StepSource(const Params& p) : FusedSource(kName, 2), p_(p) {
+  Params::schema().validate(p_);
+  set_coefficients(at<kInitial>(p_.initial_value), at<kFinal>(p_.final_value),
+                   at<kTStep>(p_.t_step_s));
+}
 
 namespace builtin {
 void register_step_source(Catalog& c) {

@@ -4,7 +4,7 @@
 set(cases
   "no_value|HEADERS given without a value"
   "before_keyword|unexpected arguments 'junk' before HEADERS"
-  "no_types|give HEADERS and at least one of BLOCKS,.*CONTROLLERS or SURFACES"
+  "no_types|give HEADERS and at least one of BLOCKS,.*CONTROLLERS,.*SURFACES or.*SIGNAL_SOURCES"
   "no_file|HEADERS: no file.*missing[.]h")
 foreach(c IN LISTS cases)
   string(REPLACE "|" ";" parts "${c}")

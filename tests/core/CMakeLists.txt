@@ -30,6 +30,7 @@ vsclab_test(test_lanes
   test_lane_implicit_laws.cpp
   test_lane_transfer_function.cpp
   test_lane_surfaces.cpp
+  test_lane_sources.cpp
 )
 # The lanes' cos is tested through core's internal header (libm_sincos_table.h); with
 # VSCLAB_LANE_COS=std it must not be used.

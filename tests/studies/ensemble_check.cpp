@@ -122,7 +122,7 @@ int check(const PreparedStudy& ps, const std::vector<std::size_t>& idx, LaneArch
 }
 
 int check_on_lanes(const PreparedStudy& ps, const std::vector<std::size_t>& idx, LaneArch arch,
-                   const std::string& what) {
+                   const std::string& what, bool sources) {
   const auto w = static_cast<std::size_t>(lane_width(arch));
   for (std::size_t start = 0; start < idx.size(); start += w) {
     std::vector<const Simulator*> lanes;
@@ -132,16 +132,20 @@ int check_on_lanes(const PreparedStudy& ps, const std::vector<std::size_t>& idx,
     EXPECT_NE(e, nullptr) << what << " " << to_string(arch);
     if (e) {
       EXPECT_TRUE(e->samples_on_lanes()) << what << " " << to_string(arch) << " from " << start;
+      if (sources) {
+        EXPECT_TRUE(e->sources_on_lanes()) << what << " " << to_string(arch) << " from " << start;
+      }
     }
   }
   return check(ps, idx, arch);
 }
 
 void expect_on_lanes(const PreparedStudy& ps, const std::vector<std::size_t>& idx,
-                     const std::string& what) {
+                     const std::string& what, bool sources) {
   for (const LaneArch arch : archs()) {
     const auto w = static_cast<std::size_t>(lane_width(arch));
-    EXPECT_EQ(check_on_lanes(ps, idx, arch, what), static_cast<int>((idx.size() + w - 1) / w))
+    EXPECT_EQ(check_on_lanes(ps, idx, arch, what, sources),
+              static_cast<int>((idx.size() + w - 1) / w))
         << what << " " << to_string(arch);
   }
 }

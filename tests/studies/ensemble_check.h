@@ -34,13 +34,14 @@ void expect_same(const Simulator& sim, const RunResult& a, const RunResult& b,
 int check(const PreparedStudy& ps, const std::vector<std::size_t>& idx, LaneArch arch);
 
 /// check() of `idx`, with every ensemble of W of them sampling on the lanes
-/// (Ensemble::samples_on_lanes); `what` names the cases in a failure.
+/// (Ensemble::samples_on_lanes) and, with `sources`, evaluating its sources on them
+/// (Ensemble::sources_on_lanes); `what` names the cases in a failure.
 int check_on_lanes(const PreparedStudy& ps, const std::vector<std::size_t>& idx, LaneArch arch,
-                   const std::string& what);
+                   const std::string& what, bool sources = false);
 
 /// check_on_lanes() of `idx` on every lane width of archs(), each giving ⌈idx.size() / W⌉
 /// ensembles.
 void expect_on_lanes(const PreparedStudy& ps, const std::vector<std::size_t>& idx,
-                     const std::string& what);
+                     const std::string& what, bool sources = false);
 
 }  // namespace vsclab::test

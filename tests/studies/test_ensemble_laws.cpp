@@ -3,7 +3,8 @@
 // AVX-512 where the CPU has them: the implicit laws (tests/studies/data/ensemble_implicit.toml),
 // references that vary (ensemble_references.toml), sensors slower than the step
 // (ensemble_sensors.toml), transfer functions in the chain (ensemble_transfer_function.toml)
-// and surfaces on two measured channels (ensemble_surfaces.toml).
+// surfaces on two measured channels (ensemble_surfaces.toml), and sources evaluated on the lanes
+// (ensemble_sources.toml).
 
 #include <gtest/gtest.h>
 
@@ -44,10 +45,21 @@ TEST(Ensemble, VaryingReferencesMeasureOnTheLanesAndGiveTheirScalarBits) {
   }
   EXPECT_EQ(kinds, (std::set<std::string>{"constant", "number", "ramp", "sine", "square", "step",
                                           "sum", "table"}));
+  // `kinds` mixes types in every ensemble: each lane's case evaluates its reference. The sines
+  // of `pi` and `scheduled` are evaluated on the lanes.
   for (const std::string sweep : {"kinds", "pi", "scheduled"}) {
     const std::vector<std::size_t> g = test::sweep_runs(ps, sweep);
     ASSERT_EQ(g.size(), 8u) << sweep;
-    test::expect_on_lanes(ps, g, sweep);
+    test::expect_on_lanes(ps, g, sweep, sweep != "kinds");
+  }
+  for (const LaneArch arch : test::archs()) {
+    const std::vector<std::size_t> g = test::sweep_runs(ps, "kinds");
+    std::vector<const Simulator*> lanes;
+    for (std::size_t j = 0; j < static_cast<std::size_t>(lane_width(arch)); ++j)
+      lanes.push_back(&ps.simulators[g[j]]);
+    const auto e = Ensemble::make(lanes, arch);
+    ASSERT_NE(e, nullptr);
+    EXPECT_FALSE(e->sources_on_lanes()) << to_string(arch);
   }
 }
 
@@ -130,6 +142,31 @@ TEST(Ensemble, SurfacesMeasureBothChannelsOnTheLanesAndGiveTheirScalarBits) {
   test::expect_on_lanes(ps, lin, "lin");
   test::expect_on_lanes(ps, noisy, "noisy");
   test::expect_on_lanes(ps, error1, "error1");
+}
+
+// Sources on the lanes (ensemble_sources.toml): input disturbances, references and output
+// disturbances with parameters drawn per case (sines; a chirp whose sweep ends inside the run in
+// some lanes, a ramp and a step at times of each lane's own; square waves, and a reference and an
+// output disturbance per channel). Every ensemble evaluates them on the lanes (LaneSource).
+TEST(Ensemble, SourcesRunOnTheLanesAndGiveTheirScalarBits) {
+  if (test::archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
+  const PreparedStudy ps = test::load_data("ensemble_sources");
+  for (const std::string sweep : {"sine", "chirp", "square"}) {
+    const std::vector<std::size_t> g = test::sweep_runs(ps, sweep);
+    ASSERT_EQ(g.size(), 8u) << sweep;
+    std::set<std::vector<double>> drawn;  // the input disturbance at 50 instants: each its own
+    for (const std::size_t i : g) {
+      std::vector<double> d;
+      for (int j = 0; j < 50; ++j)
+        d.push_back(ps.simulators[i].loop().input_disturbance.at(0)->evaluate(0.01 * j).value);
+      drawn.insert(d);
+    }
+    EXPECT_EQ(drawn.size(), 8u) << sweep;
+    test::expect_on_lanes(ps, g, sweep, true);
+  }
+  const ClosedLoop& square = ps.simulators[test::sweep_runs(ps, "square")[0]].loop();
+  EXPECT_EQ(square.reference.size(), 2u);
+  EXPECT_EQ(square.output_disturbance.size(), 2u);
 }
 
 }  // namespace

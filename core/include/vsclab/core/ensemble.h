@@ -52,9 +52,13 @@ class Ensemble {
   /// Whether, after the first step, the measurement, σ, the scheduled parameters and the laws'
   /// sample run on the lanes (one lane sample of laws on σ or on one channel, no surface or
   /// a built-in one in every lane, a sensor measuring its channels with one period in every lane,
-  /// and schedules of one shape in every lane) rather than per lane. A reference or an output
-  /// disturbance is evaluated by each lane's case.
+  /// and schedules of one shape in every lane) rather than per lane.
   virtual bool samples_on_lanes() const = 0;
+  /// Whether every source read inside a step is evaluated on the lanes (Source::make_lanes: every
+  /// lane's source of a slot of one built-in type but table, sum and noise) rather than by each
+  /// lane's case: the input disturbance, and with samples_on_lanes() the references that vary
+  /// and the output disturbances. True for a loop without such sources.
+  virtual bool sources_on_lanes() const = 0;
 };
 
 }  // namespace vsclab

@@ -27,6 +27,7 @@
 #include "vsclab/core/coefficients.h"
 #include "vsclab/core/controller.h"
 #include "vsclab/core/lanes.h"
+#include "vsclab/core/source.h"
 
 namespace vsclab {
 
@@ -89,6 +90,13 @@ struct Ops<xsimd::batch<double, A>> {
       return B(_mm512_mask_sqrt_pd(x, static_cast<__mmask8>(0xFF), x));
     else
       return xsimd::sqrt(x);
+  }
+  /// Exact, as std::floor; on AVX-512 the masked form, as sqrt.
+  static B floor(const B& x) {
+    if constexpr (std::is_same_v<typename B::arch_type, xsimd::avx512f>)
+      return B(_mm512_mask_roundscale_pd(x, static_cast<__mmask8>(0xFF), x, _MM_FROUND_TO_NEG_INF));
+    else
+      return xsimd::floor(x);
   }
   static B abs(const B& x) { return xsimd::abs(x); }  // the sign bit cleared, as std::fabs
   /// The sign bit flipped, as −x on a double (xsimd's unary minus is 0 − x on AVX-512F).
@@ -346,6 +354,29 @@ template <class S, LaneArch Arch>
 std::unique_ptr<const LaneSurface> make_lane_surface(std::span<const S* const> lanes,
                                                      std::size_t measured) {
   return std::make_unique<LaneSurfaceImpl<S, typename LaneBatch<Arch>::type>>(lanes, measured);
+}
+
+/// The lanes of a source type S (S::kLanes): its coefficients gathered into batches;
+/// evaluate() runs S::value_t on them at t and stores r, ṙ and r̈.
+template <class S, class Batch>
+class LaneSourceImpl final : public LaneSource {
+ public:
+  explicit LaneSourceImpl(std::span<const S* const> lanes)
+      : c_(gather_coefficients<Batch>(lanes)) {}
+  void evaluate(double t, double* value, double* d1, double* d2) const override {
+    const BasicSourceValue<Batch> v = S::value_t(c_, t);
+    v.value.store_unaligned(value);
+    if (d1) v.d1.store_unaligned(d1);
+    if (d2) v.d2.store_unaligned(d2);
+  }
+
+ private:
+  typename S::template Coefficients<Batch> c_;
+};
+
+template <class S, LaneArch Arch>
+std::unique_ptr<const LaneSource> make_lane_source(std::span<const S* const> lanes) {
+  return std::make_unique<LaneSourceImpl<S, typename LaneBatch<Arch>::type>>(lanes);
 }
 
 }  // namespace vsclab

@@ -133,6 +133,22 @@ template <class S, LaneArch Arch>
 std::unique_ptr<const LaneSurface> make_lane_surface(std::span<const S* const> lanes,
                                                      std::size_t measured);
 
+/// r(t), ṙ(t) and r̈(t) of W sources of one type (Source::make_lanes), side by side, as each
+/// lane's Source::evaluate gives them, to the bit.
+class LaneSource {
+ public:
+  virtual ~LaneSource() = default;
+  /// r(t) of every lane into `value` (W values), and ṙ(t) and r̈(t) into d1 and d2 where they
+  /// are not null.
+  virtual void evaluate(double t, double* value, double* d1, double* d2) const = 0;
+};
+
+/// The lane evaluation of `lanes` (W sources of type S, S::kLanes) for `arch`: defined in
+/// lane_batch.h and explicitly instantiated in the per-architecture units of S's library
+/// (vsclab_lane_components, SIGNAL_SOURCES).
+template <class S, LaneArch Arch>
+std::unique_ptr<const LaneSource> make_lane_source(std::span<const S* const> lanes);
+
 namespace lane {
 
 /// W of a scalar type: 1 for double, the batch's size for a SIMD batch of W doubles.
@@ -169,6 +185,7 @@ struct Ops<double> {
   static double cos(double x) { return std::cos(x); }
   static double sin(double x) { return std::sin(x); }
   static double sqrt(double x) { return std::sqrt(x); }
+  static double floor(double x) { return std::floor(x); }
   static double abs(double x) { return std::fabs(x); }
   /// −x, the sign bit flipped (−(+0) = −0). Write it for a negation in a lane template: xsimd's
   /// unary minus on an AVX-512 batch is 0 − x, which gives +0 for +0.

@@ -9,16 +9,24 @@
 /// Registered like every component (catalog.h: `Catalog::sources`) with a parameter schema;
 /// `vsclab describe sine` lists the parameters.
 
+#include <memory>
+#include <span>
 #include <string>
+#include <vector>
+
+#include "vsclab/core/lanes.h"
 
 namespace vsclab {
 
-/// r(t), ṙ(t) and r̈(t). Derivatives beyond Source::derivative_order() are 0 (not given).
-struct SourceValue {
-  double value = 0.0;
-  double d1 = 0.0;  ///< ṙ [unit/s]
-  double d2 = 0.0;  ///< r̈ [unit/s²]
+/// r(t), ṙ(t) and r̈(t) on T (double for one case, a SIMD batch for W lanes: fused_source.h).
+/// Derivatives beyond Source::derivative_order() are 0 (not given).
+template <class T>
+struct BasicSourceValue {
+  T value = T(0.0);
+  T d1 = T(0.0);  ///< ṙ [unit/s]
+  T d2 = T(0.0);  ///< r̈ [unit/s²]
 };
+using SourceValue = BasicSourceValue<double>;
 
 class Source {
  public:
@@ -33,12 +41,43 @@ class Source {
   int derivative_order() const { return derivative_order_; }
   /// r, ṙ and r̈ at t (s).
   SourceValue evaluate(double t) const { return do_evaluate(t); }
+  /// r, ṙ and r̈ of `lanes` — W sources of this one's type, this one among them — side by side
+  /// for the ensemble path (lanes.h), or null when the type has no lane path for `arch`
+  /// (fused_source.h gives a source one). Default: null.
+  std::unique_ptr<const LaneSource> make_lanes(std::span<const Source* const> lanes,
+                                               LaneArch arch) const {
+    return do_make_lanes(lanes, arch);
+  }
 
  protected:
   Source(std::string type_name, int derivative_order);
+  /// make_lanes() for a source type S with a lane path (S::value_t over S's coefficients):
+  /// every lane an S, or null.
+  template <class S>
+  static std::unique_ptr<const LaneSource> lanes_of_type(std::span<const Source* const> lanes,
+                                                         LaneArch arch) {
+    std::vector<const S*> typed;
+    for (const Source* s : lanes) {
+      const auto* t = dynamic_cast<const S*>(s);
+      if (!t) return nullptr;
+      typed.push_back(t);
+    }
+    const std::span<const S* const> all(typed);
+#if VSCLAB_HAVE_LANES
+    if (arch == LaneArch::Avx2) return make_lane_source<S, LaneArch::Avx2>(all);
+    if (arch == LaneArch::Avx512) return make_lane_source<S, LaneArch::Avx512>(all);
+#else
+    (void)all, (void)arch;
+#endif
+    return nullptr;
+  }
 
  private:
   virtual SourceValue do_evaluate(double t) const = 0;
+  virtual std::unique_ptr<const LaneSource> do_make_lanes(std::span<const Source* const>,
+                                                          LaneArch) const {
+    return nullptr;
+  }
   std::string type_name_;
   int derivative_order_;
 };

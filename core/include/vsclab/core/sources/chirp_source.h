@@ -13,8 +13,11 @@
 /// everywhere; r̈ jumps at t = 0 and t = t1 (θ̈ switches on and off). derivative_order() is 2
 /// with those two instants left out (the right-hand value of r̈ is given there).
 
+#include <numbers>
+
+#include "vsclab/core/coefficients.h"
+#include "vsclab/core/fused_source.h"
 #include "vsclab/core/params.h"
-#include "vsclab/core/source.h"
 
 namespace vsclab {
 
@@ -28,17 +31,41 @@ struct ChirpSourceParams {
   static const ParamSchema<ChirpSourceParams>& schema();
 };
 
-class ChirpSource final : public Source {
+struct ChirpSourceCoefficientNames {
+  enum : std::size_t { kAmplitude, kF0, kF1, kT1, kPhase, kOffset, kRate, kCoefficients };
+};
+
+class ChirpSource final : public FusedSource<ChirpSource>,
+                          public LaneCoefficients<ChirpSourceCoefficientNames> {
  public:
   using Params = ChirpSourceParams;
   static constexpr const char* kName = "chirp";
   explicit ChirpSource(const Params& p = {});
   const Params& params() const { return p_; }
+  /// kRate is (f1 − f0) / t1 [Hz/s]. The cycles elapsed since t = 0 (∫ f), the frequency f and
+  /// its rate ḟ on the three pieces: before 0 (the same in every lane), on the sweep and after
+  /// it (a select where the lanes' t1 differ).
+  template <class T>
+  static BasicSourceValue<T> value_t(const Coefficients<T>& c, double t) {
+    using Ops = lane::Ops<T>;
+    T cycles = c[kF0] * t, f = c[kF0], f_dot(0.0);
+    if (!(t < 0.0)) {
+      const auto sweeping = T(t) < c[kT1];
+      cycles = Ops::select(sweeping, T(t) * (c[kF0] + 0.5 * c[kRate] * t),
+                           0.5 * (c[kF0] + c[kF1]) * c[kT1] + c[kF1] * (T(t) - c[kT1]));
+      f = Ops::select(sweeping, c[kF0] + c[kRate] * t, c[kF1]);
+      f_dot = Ops::select(sweeping, c[kRate], T(0.0));
+    }
+    constexpr double kTwoPi = 2.0 * std::numbers::pi;
+    const T theta = c[kPhase] + kTwoPi * cycles;
+    const T theta_dot = kTwoPi * f, theta_ddot = kTwoPi * f_dot;
+    const T s = Ops::sin(theta), co = Ops::cos(theta), a = c[kAmplitude];
+    return {c[kOffset] + a * s, a * theta_dot * co,
+            a * (theta_ddot * co - theta_dot * theta_dot * s)};
+  }
 
  private:
-  SourceValue do_evaluate(double t) const override;
   Params p_;
-  double rate_hz_per_s_;  ///< (f1 − f0) / t1
 };
 
 }  // namespace vsclab

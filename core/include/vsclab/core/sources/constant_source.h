@@ -2,8 +2,9 @@
 /// \file constant_source.h
 /// r(t) = value, ṙ = r̈ = 0.
 
+#include "vsclab/core/coefficients.h"
+#include "vsclab/core/fused_source.h"
 #include "vsclab/core/params.h"
-#include "vsclab/core/source.h"
 
 namespace vsclab {
 
@@ -12,15 +13,23 @@ struct ConstantSourceParams {
   static const ParamSchema<ConstantSourceParams>& schema();
 };
 
-class ConstantSource final : public Source {
+struct ConstantSourceCoefficientNames {
+  enum : std::size_t { kValue, kCoefficients };
+};
+
+class ConstantSource final : public FusedSource<ConstantSource>,
+                             public LaneCoefficients<ConstantSourceCoefficientNames> {
  public:
   using Params = ConstantSourceParams;
   static constexpr const char* kName = "constant";
   explicit ConstantSource(const Params& p = {});
   const Params& params() const { return p_; }
+  template <class T>
+  static BasicSourceValue<T> value_t(const Coefficients<T>& c, double) {
+    return {c[kValue], T(0.0), T(0.0)};
+  }
 
  private:
-  SourceValue do_evaluate(double) const override { return {p_.value, 0.0, 0.0}; }
   Params p_;
 };
 

@@ -8,8 +8,9 @@
 /// derivative_order() is 2 with the kink left out: at t_start_s ṙ jumps (the right-hand value
 /// is given) and the impulse of r̈ there is not.
 
+#include "vsclab/core/coefficients.h"
+#include "vsclab/core/fused_source.h"
 #include "vsclab/core/params.h"
-#include "vsclab/core/source.h"
 
 namespace vsclab {
 
@@ -20,18 +21,26 @@ struct RampSourceParams {
   static const ParamSchema<RampSourceParams>& schema();
 };
 
-class RampSource final : public Source {
+struct RampSourceCoefficientNames {
+  enum : std::size_t { kInitial, kSlope, kTStart, kCoefficients };
+};
+
+class RampSource final : public FusedSource<RampSource>,
+                         public LaneCoefficients<RampSourceCoefficientNames> {
  public:
   using Params = RampSourceParams;
   static constexpr const char* kName = "ramp";
   explicit RampSource(const Params& p = {});
   const Params& params() const { return p_; }
+  template <class T>
+  static BasicSourceValue<T> value_t(const Coefficients<T>& c, double t) {
+    using Ops = lane::Ops<T>;
+    const auto before = T(t) < c[kTStart];
+    return {Ops::select(before, c[kInitial], c[kInitial] + c[kSlope] * (T(t) - c[kTStart])),
+            Ops::select(before, T(0.0), c[kSlope]), T(0.0)};
+  }
 
  private:
-  SourceValue do_evaluate(double t) const override {
-    if (t < p_.t_start_s) return {p_.initial_value, 0.0, 0.0};
-    return {p_.initial_value + p_.slope_per_s * (t - p_.t_start_s), p_.slope_per_s, 0.0};
-  }
   Params p_;
 };
 

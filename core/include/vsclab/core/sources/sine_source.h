@@ -9,8 +9,9 @@
 /// derivative_order() is 2. The textbook tracking reference r(t) = sin t is amplitude = 1,
 /// frequency_hz = 1/(2π).
 
+#include "vsclab/core/coefficients.h"
+#include "vsclab/core/fused_source.h"
 #include "vsclab/core/params.h"
-#include "vsclab/core/source.h"
 
 namespace vsclab {
 
@@ -22,17 +23,29 @@ struct SineSourceParams {
   static const ParamSchema<SineSourceParams>& schema();
 };
 
-class SineSource final : public Source {
+struct SineSourceCoefficientNames {
+  enum : std::size_t { kAmplitude, kOmega, kPhase, kOffset, kCoefficients };
+};
+
+class SineSource final : public FusedSource<SineSource>,
+                         public LaneCoefficients<SineSourceCoefficientNames> {
  public:
   using Params = SineSourceParams;
   static constexpr const char* kName = "sine";
   explicit SineSource(const Params& p = {});
   const Params& params() const { return p_; }
+  /// kOmega is ω = 2π frequency_hz [rad/s].
+  template <class T>
+  static BasicSourceValue<T> value_t(const Coefficients<T>& c, double t) {
+    using Ops = lane::Ops<T>;
+    const T a = c[kAmplitude], omega = c[kOmega];
+    const T theta = omega * t + c[kPhase];
+    const T s = Ops::sin(theta), co = Ops::cos(theta);
+    return {c[kOffset] + a * s, a * omega * co, Ops::neg(a) * omega * omega * s};
+  }
 
  private:
-  SourceValue do_evaluate(double t) const override;
   Params p_;
-  double omega_;  ///< 2π frequency_hz [rad/s]
 };
 
 }  // namespace vsclab

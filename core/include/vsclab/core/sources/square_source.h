@@ -10,8 +10,9 @@
 /// Right-continuous: at a switching instant the new level is given. derivative_order() is 2
 /// with the jumps left out, as for the step.
 
+#include "vsclab/core/coefficients.h"
+#include "vsclab/core/fused_source.h"
 #include "vsclab/core/params.h"
-#include "vsclab/core/source.h"
 
 namespace vsclab {
 
@@ -24,15 +25,28 @@ struct SquareSourceParams {
   static const ParamSchema<SquareSourceParams>& schema();
 };
 
-class SquareSource final : public Source {
+struct SquareSourceCoefficientNames {
+  enum : std::size_t { kAmplitude, kFrequency, kDuty, kPhaseCycles, kOffset, kCoefficients };
+};
+
+class SquareSource final : public FusedSource<SquareSource>,
+                           public LaneCoefficients<SquareSourceCoefficientNames> {
  public:
   using Params = SquareSourceParams;
   static constexpr const char* kName = "square";
   explicit SquareSource(const Params& p = {});
   const Params& params() const { return p_; }
+  /// kPhaseCycles is φ / (2π), the phase in periods.
+  template <class T>
+  static BasicSourceValue<T> value_t(const Coefficients<T>& c, double t) {
+    using Ops = lane::Ops<T>;
+    const T periods = c[kFrequency] * t + c[kPhaseCycles];
+    const T position = periods - Ops::floor(periods);
+    const T level = Ops::select(position < c[kDuty], c[kAmplitude], Ops::neg(c[kAmplitude]));
+    return {c[kOffset] + level, T(0.0), T(0.0)};
+  }
 
  private:
-  SourceValue do_evaluate(double t) const override;
   Params p_;
 };
 

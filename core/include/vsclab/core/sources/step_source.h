@@ -9,8 +9,9 @@
 /// derivative_order() is 2 with the jump left out: ṙ and r̈ are 0 on both pieces, and the Dirac
 /// impulse of ṙ at t_step_s is not given (a tracking surface sees the jump through r only).
 
+#include "vsclab/core/coefficients.h"
+#include "vsclab/core/fused_source.h"
 #include "vsclab/core/params.h"
-#include "vsclab/core/source.h"
 
 namespace vsclab {
 
@@ -21,17 +22,23 @@ struct StepSourceParams {
   static const ParamSchema<StepSourceParams>& schema();
 };
 
-class StepSource final : public Source {
+struct StepSourceCoefficientNames {
+  enum : std::size_t { kInitial, kFinal, kTStep, kCoefficients };
+};
+
+class StepSource final : public FusedSource<StepSource>,
+                         public LaneCoefficients<StepSourceCoefficientNames> {
  public:
   using Params = StepSourceParams;
   static constexpr const char* kName = "step";
   explicit StepSource(const Params& p = {});
   const Params& params() const { return p_; }
+  template <class T>
+  static BasicSourceValue<T> value_t(const Coefficients<T>& c, double t) {
+    return {lane::Ops<T>::select(T(t) < c[kTStep], c[kInitial], c[kFinal]), T(0.0), T(0.0)};
+  }
 
  private:
-  SourceValue do_evaluate(double t) const override {
-    return {t < p_.t_step_s ? p_.initial_value : p_.final_value, 0.0, 0.0};
-  }
   Params p_;
 };
 
