@@ -8,6 +8,7 @@
 //   piece/cos/<std|avx2|avx512>           cos of 4096 values spread as a tuning's lanes' ω s (0
 //                                         to 60 rad): std::cos each, or the lanes' cos on the
 //                                         batch (core/src/lane_cos.h); time_per_value
+//   piece/sin/<std|avx2|avx512>           the same for sin (a sine source's lanes)
 //   (per run) recorder/csv_row                      CsvWriter::row alone, test2's rows: time per
 //   row, bytes/s recorder/test2/decimation:<n>         test2 streaming to a CSV file every n-th
 //   step; row_overhead
@@ -72,19 +73,21 @@ void plant_derivative(benchmark::State& state, std::string name) {
 
 /// cos of 4096 values of ω s in [0, 60) rad (the pantograph's catenary over 8 lanes at their own
 /// speeds): std::cos each (arch Scalar) or the lanes' cos of `arch`.
-void cos_values(benchmark::State& state, LaneArch arch) {
+void trig_values(benchmark::State& state, LaneArch arch, bool sine) {
   std::vector<double> x(4096), y(x.size());
   for (std::size_t i = 0; i < x.size(); ++i)  // a fixed spread: 0 … 60 rad, shuffled by 1021
     x[i] = 60.0 * static_cast<double>((i * 1021) % x.size()) / static_cast<double>(x.size());
   auto run = [&] {
     if (arch == LaneArch::Scalar) {
-      for (std::size_t i = 0; i < x.size(); ++i) y[i] = std::cos(x[i]);
+      for (std::size_t i = 0; i < x.size(); ++i) y[i] = sine ? std::sin(x[i]) : std::cos(x[i]);
       return true;
     }
 #if VSCLAB_HAVE_LANES
     if (arch == LaneArch::Avx2)
-      return detail::lane_cos_values<LaneArch::Avx2>(x.data(), y.data(), x.size());
-    return detail::lane_cos_values<LaneArch::Avx512>(x.data(), y.data(), x.size());
+      return sine ? detail::lane_sin_values<LaneArch::Avx2>(x.data(), y.data(), x.size())
+                  : detail::lane_cos_values<LaneArch::Avx2>(x.data(), y.data(), x.size());
+    return sine ? detail::lane_sin_values<LaneArch::Avx512>(x.data(), y.data(), x.size())
+                : detail::lane_cos_values<LaneArch::Avx512>(x.data(), y.data(), x.size());
 #else
     return false;
 #endif
@@ -94,7 +97,7 @@ void cos_values(benchmark::State& state, LaneArch arch) {
     return;
   }
   if (!run()) {
-    state.SkipWithError("the lanes' cos is not verified here: std::cos per lane");
+    state.SkipWithError("the lanes' cos or sin is not verified here: std's per lane");
     return;
   }
   for (auto _ : state) {
@@ -334,10 +337,12 @@ void register_piece_cases() {
         (std::string("piece/spectrum_lanes/test2/") + to_string(a)).c_str(), spectrum_lanes, a)
         ->UseManualTime()
         ->Unit(benchmark::kMillisecond);
-  for (const LaneArch a : {LaneArch::Scalar, LaneArch::Avx2, LaneArch::Avx512})
-    benchmark::RegisterBenchmark(
-        fmt::format("piece/cos/{}", a == LaneArch::Scalar ? "std" : to_string(a)).c_str(),
-        cos_values, a);
+  for (const bool sine : {false, true})
+    for (const LaneArch a : {LaneArch::Scalar, LaneArch::Avx2, LaneArch::Avx512})
+      benchmark::RegisterBenchmark(fmt::format("piece/{}/{}", sine ? "sin" : "cos",
+                                               a == LaneArch::Scalar ? "std" : to_string(a))
+                                       .c_str(),
+                                   trig_values, a, sine);
   benchmark::RegisterBenchmark("recorder/csv_row", csv_row);
   for (std::int64_t d : {1, 100})
     benchmark::RegisterBenchmark(fmt::format("recorder/test2/decimation:{}", d).c_str(),

@@ -84,8 +84,30 @@ class LibmCos {
     B r(1.0);
     if (xsimd::any(p1)) r = xsimd::select(p1, sin_or_cos(on(p1, x, 0.0), B(0.0), every(true)), r);
     if (xsimd::any(p2)) r = xsimd::select(p2, around_half_pi(on(p2, x, 1.0)), r);
-    if (xsimd::any(p3)) r = xsimd::select(p3, reduce(on(p3, x, 0.0)), r);
-    if (!xsimd::all(reduced)) r = per_lane(x, r, reduced);
+    if (xsimd::any(p3)) r = xsimd::select(p3, reduce(on(p3, x, 0.0), true), r);
+    if (!xsimd::all(reduced)) r = per_lane(x, r, reduced, [](double v) { return std::cos(v); });
+    return r;
+  }
+
+  /// sin x, glibc's `__sin` on the same pieces: x itself below 2^-26, do_sin(x, 0) below
+  /// 0.855469, ±do_cos(π/2 − |x|) below 2.426265 (the sign of x), and after the reduction
+  /// x − n π/2 = b + db do_sin or do_cos(b, db) by n mod 4, negated for n mod 4 in {2, 3}.
+  B sin(const B& x) const {
+    const B ax = xsimd::abs(x);
+    const auto tiny = ax < word(0x3e500000);
+    const auto near = ax < word(0x3feb6000);
+    const auto mid = ax < word(0x400368fd);
+    const auto reduced = ax < word(0x419921fb);  // false for NaN
+    const auto p1 = near & ~tiny, p2 = mid & ~near, p3 = reduced & ~mid;
+    B r = x;
+    if (xsimd::any(p1)) r = xsimd::select(p1, sin_or_cos(on(p1, x, 0.0), B(0.0), every(false)), r);
+    if (xsimd::any(p2)) {
+      const B x2 = on(p2, x, 1.0);
+      const B t = bits(0x3ff921fb54442d18) - xsimd::abs(x2);
+      r = xsimd::select(p2, copysign(sin_or_cos(t, bits(0x3c91a62633145c07), every(true)), x2), r);
+    }
+    if (xsimd::any(p3)) r = xsimd::select(p3, reduce(on(p3, x, 0.0), false), r);
+    if (!xsimd::all(reduced)) r = per_lane(x, r, reduced, [](double v) { return std::sin(v); });
     return r;
   }
 
@@ -191,8 +213,9 @@ class LibmCos {
     return sin_or_cos(a, da, every(false));  // do_sin
   }
 
-  /// 2.426265 ≤ |x| < 105414350: x = n π/2 + b + db, cos x = ±cos or ±sin(b + db).
-  B reduce(const B& x) const {
+  /// 2.426265 ≤ |x| < 105414350: x = n π/2 + b + db, cos x (`cosine`) or sin x = ±cos or
+  /// ±sin(b + db).
+  B reduce(const B& x, bool cosine) const {
     const B toint = bits(0x4338000000000000);
     const B t = F::fma(x, bits(0x3fe45f306dc9c883), toint);
     const B xn = t - toint;
@@ -207,48 +230,50 @@ class LibmCos {
     const B four = bits(0x4358000000000000);
     const B r4 = t - ((t + four) - four);
     const auto two = xsimd::abs(r4) == B(2.0);
-    const auto cos_lanes = (r4 == B(0.0)) | two;  // (n + 1) & 1: n even
-    const auto negate = (r4 == B(1.0)) | two;     // (n + 1) & 2: n is 1 or 2
+    const auto even = (r4 == B(0.0)) | two;
+    // cos: do_sincos(b, db, n + 1): do_cos where (n + 1) & 1 (n even), negated where
+    // (n + 1) & 2 (n mod 4 is 1 or 2); sin: do_sincos(b, db, n), do_cos where n is odd,
+    // negated where n & 2 (n mod 4 is 2 or 3, r4 is 2, −2 or −1).
+    const auto cos_lanes = cosine ? even : ~even;
+    const auto negate = cosine ? (r4 == B(1.0)) | two : (r4 == B(-1.0)) | two;
     const B r = sin_or_cos(b, db, cos_lanes);
     return xsimd::select(negate, neg(r), r);
   }
 
-  /// std::cos on the lanes outside `done`.
-  static B per_lane(const B& x, const B& r, const xsimd::batch_bool<double, A>& done) {
+  /// f (std::cos or std::sin) on the lanes outside `done`.
+  template <class F>
+  static B per_lane(const B& x, const B& r, const xsimd::batch_bool<double, A>& done, F f) {
     alignas(A::alignment()) std::array<double, W> xs, rs, ds;
     x.store_aligned(xs.data());
     r.store_aligned(rs.data());
     xsimd::select(done, B(1.0), B(0.0)).store_aligned(ds.data());
     for (std::size_t l = 0; l < W; ++l)
-      if (ds[l] == 0.0) rs[l] = std::cos(xs[l]);
+      if (ds[l] == 0.0) rs[l] = f(xs[l]);
     return B::load_aligned(rs.data());
   }
 
   const double* t_;
 };
 
-/// libm's table if LibmCos<A> gives std::cos's bits on a sample of every path and of both
-/// sides of its bounds (and of the table's entries), nullptr otherwise. Run once.
-template <class A>
-const double* verified_libm_cos_table() {
-  const double* table = libm_sincos_table();
-  if (!table) return nullptr;
+/// Whether `lanes` (the batch function under test) gives `scalar`'s bits on a sample of every
+/// path of libm's function, both sides of its bounds `bound` and of the table's entries. A fixed
+/// sample: the same check every run.
+template <class A, class Lanes, class Scalar>
+bool gives_libm_bits(const Lanes& lanes, const Scalar& scalar, const std::array<double, 4>& bound) {
   using B = xsimd::batch<double, A>;
   constexpr std::size_t W = B::size;
-  const LibmCos<A> cos(table);
-  std::uint64_t state = 0x9e3779b97f4a7c15ULL;  // a fixed sample: the same check every run
+  std::uint64_t state = 0x9e3779b97f4a7c15ULL;
   auto next = [&state] {
     state = state * 6364136223846793005ULL + 1442695040888963407ULL;
     return state >> 11;
   };
   alignas(A::alignment()) std::array<double, W> xs, ys;
-  const double bounds[] = {std::ldexp(1.0, -27), 0.85546875, 2.426265, 105414350.0};
   for (int i = 0; i < 40000; ++i) {
     for (std::size_t l = 0; l < W; ++l) {
       const double u = static_cast<double>(next()) * 0x1p-53;  // [0, 1)
       double x;
       if (i % 4 == 0) {  // near a bound
-        x = bounds[next() % 4] * (1.0 + (u - 0.5) * 1e-6);
+        x = bound[next() % 4] * (1.0 + (u - 0.5) * 1e-6);
       } else if (i % 4 == 1) {  // on and near the table's points
         x = static_cast<double>(next() % 110) / 128.0 + (u - 0.5) * 1e-9;
       } else {  // log-uniform from 1e-10 to 1e9
@@ -256,12 +281,37 @@ const double* verified_libm_cos_table() {
       }
       xs[l] = (next() & 1) ? -x : x;
     }
-    cos(B::load_aligned(xs.data())).store_aligned(ys.data());
+    lanes(B::load_aligned(xs.data())).store_aligned(ys.data());
     for (std::size_t l = 0; l < W; ++l)
-      if (std::bit_cast<std::uint64_t>(ys[l]) != std::bit_cast<std::uint64_t>(std::cos(xs[l])))
-        return nullptr;
+      if (std::bit_cast<std::uint64_t>(ys[l]) != std::bit_cast<std::uint64_t>(scalar(xs[l])))
+        return false;
   }
-  return table;
+  return true;
+}
+
+/// libm's table if LibmCos<A> gives std::cos's bits (gives_libm_bits), nullptr otherwise. Run
+/// once.
+template <class A>
+const double* verified_libm_cos_table() {
+  const double* table = libm_sincos_table();
+  if (!table) return nullptr;
+  const LibmCos<A> f(table);
+  const bool same =
+      gives_libm_bits<A>([&f](const auto& x) { return f(x); }, [](double x) { return std::cos(x); },
+                         {std::ldexp(1.0, -27), 0.85546875, 2.426265, 105414350.0});
+  return same ? table : nullptr;
+}
+
+/// libm's table if LibmCos<A>::sin gives std::sin's bits, nullptr otherwise. Run once.
+template <class A>
+const double* verified_libm_sin_table() {
+  const double* table = libm_sincos_table();
+  if (!table) return nullptr;
+  const LibmCos<A> f(table);
+  const bool same = gives_libm_bits<A>([&f](const auto& x) { return f.sin(x); },
+                                       [](double x) { return std::sin(x); },
+                                       {std::ldexp(1.0, -26), 0.85546875, 2.426265, 105414350.0});
+  return same ? table : nullptr;
 }
 
 }  // namespace vsclab::detail
@@ -278,22 +328,45 @@ bool lane::libm_cos(const xsimd::batch<double, A>& x, xsimd::batch<double, A>& y
   return true;
 }
 
-/// detail::lane_cos_values (libm_sincos_table.h), W values at a time.
-template <LaneArch Arch>
-bool detail::lane_cos_values(const double* x, double* y, std::size_t n) {
-  using B = typename LaneBatch<Arch>::type;
+/// lane::libm_sin (lane_batch.h) for the batches of A: as libm_cos, with its own check.
+template <class A>
+bool lane::libm_sin(const xsimd::batch<double, A>& x, xsimd::batch<double, A>& y) {
+  static const double* const table = detail::verified_libm_sin_table<A>();
+  if (!table) return false;
+  y = detail::LibmCos<A>(table).sin(x);
+  return true;
+}
+
+namespace detail {
+/// y[i] = f(x[i]) for n values, W at a time, through f = lane::libm_cos or lane::libm_sin of A;
+/// false, with y untouched, where f is not verified.
+template <class B, class F>
+bool lane_values(F f, const double* x, double* y, std::size_t n) {
   constexpr std::size_t W = B::size;
   B out;
-  if (!lane::libm_cos(B(0.0), out)) return false;
+  if (!f(B(0.0), out)) return false;
   alignas(B::arch_type::alignment()) std::array<double, W> in, res;
   for (std::size_t i = 0; i < n; i += W) {
     const std::size_t m = n - i < W ? n - i : W;
     for (std::size_t l = 0; l < W; ++l) in[l] = l < m ? x[i + l] : 0.0;
-    lane::libm_cos(B::load_aligned(in.data()), out);
+    f(B::load_aligned(in.data()), out);
     out.store_aligned(res.data());
     for (std::size_t l = 0; l < m; ++l) y[i + l] = res[l];
   }
   return true;
+}
+}  // namespace detail
+
+/// detail::lane_cos_values and lane_sin_values (libm_sincos_table.h).
+template <LaneArch Arch>
+bool detail::lane_cos_values(const double* x, double* y, std::size_t n) {
+  using B = typename LaneBatch<Arch>::type;
+  return lane_values<B>([](const B& v, B& out) { return lane::libm_cos(v, out); }, x, y, n);
+}
+template <LaneArch Arch>
+bool detail::lane_sin_values(const double* x, double* y, std::size_t n) {
+  using B = typename LaneBatch<Arch>::type;
+  return lane_values<B>([](const B& v, B& out) { return lane::libm_sin(v, out); }, x, y, n);
 }
 
 }  // namespace vsclab

@@ -7,5 +7,8 @@
 namespace vsclab {
 template bool lane::libm_cos(const xsimd::batch<double, xsimd::avx512f>&,
                              xsimd::batch<double, xsimd::avx512f>&);
+template bool lane::libm_sin(const xsimd::batch<double, xsimd::avx512f>&,
+                             xsimd::batch<double, xsimd::avx512f>&);
 template bool detail::lane_cos_values<LaneArch::Avx512>(const double*, double*, std::size_t);
+template bool detail::lane_sin_values<LaneArch::Avx512>(const double*, double*, std::size_t);
 }  // namespace vsclab

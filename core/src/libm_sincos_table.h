@@ -21,5 +21,8 @@ const double* libm_sincos_table();
 /// lane_cos_avx512.cpp).
 template <LaneArch Arch>
 bool lane_cos_values(const double* x, double* y, std::size_t n);
+/// The same for std::sin (lane::libm_sin).
+template <LaneArch Arch>
+bool lane_sin_values(const double* x, double* y, std::size_t n);
 
 }  // namespace vsclab::detail

@@ -36,7 +36,7 @@ vsclab_test(test_lanes
 # VSCLAB_LANE_COS=std it must not be used.
 target_include_directories(test_lanes PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 add_test(NAME LaneCos.StdAsksForStdCosPerLane
-  COMMAND test_lanes --gtest_filter=LaneCos.GivesTheBitsOfStdCosOnEveryPathOn*)
+  COMMAND test_lanes --gtest_filter=LaneCos.GivesTheBitsOfStd*OnEveryPathOn*)
 set_tests_properties(LaneCos.StdAsksForStdCosPerLane PROPERTIES ENVIRONMENT VSCLAB_LANE_COS=std)
 # Two test blocks' lane units (decay_blocks.h), written by the function a component uses.
 vsclab_lane_components(test_lanes HEADERS decay_blocks.h

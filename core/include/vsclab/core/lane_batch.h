@@ -10,9 +10,10 @@
 /// Only IEEE-exact operations are used on the batches (+ − × ÷, comparisons, selects), and the
 /// units are compiled without FMA contraction: a lane computes what the scalar path computes,
 /// to the bit. Functions without an exact SIMD counterpart run per lane through Ops::map, once
-/// for all lanes when their arguments are equal. cos is computed on the batch with
+/// for all lanes when their arguments are equal. cos and sin are computed on the batch with
 /// the loaded libm's own operations and table, where a check at first use shows that this
-/// gives std::cos's bits (lane::libm_cos); otherwise it too runs per lane.
+/// gives std::cos's and std::sin's bits (lane::libm_cos, lane::libm_sin); otherwise they too
+/// run per lane.
 
 #include <immintrin.h>
 
@@ -51,6 +52,9 @@ namespace lane {
 /// lane_cos_avx512.cpp.
 template <class A>
 bool libm_cos(const xsimd::batch<double, A>& x, xsimd::batch<double, A>& y);
+/// The same for std::sin (glibc's `__sin` in its FMA variant, on the same table).
+template <class A>
+bool libm_sin(const xsimd::batch<double, A>& x, xsimd::batch<double, A>& y);
 
 template <class A>
 struct Ops<xsimd::batch<double, A>> {
@@ -66,22 +70,16 @@ struct Ops<xsimd::batch<double, A>> {
   static bool any(const M& m) { return xsimd::any(m); }
   static B load(const double* p) { return B::load_unaligned(p); }
   static void store(const B& v, double* p) { v.store_unaligned(p); }
-  // std's functions lane by lane, so that a lane gives the bits of the scalar path. cos: once
-  // when the lanes' arguments are equal (cheaper than the batch), else as the batch with libm's
-  // own operations where they are verified (libm_cos), else lane by lane.
+  // std's functions lane by lane, so that a lane gives the bits of the scalar path. cos and
+  // sin: once when the lanes' arguments are equal (cheaper than the batch), else as the batch
+  // with libm's own operations where they are verified (libm_cos, libm_sin), else lane by lane.
   static B cos(const B& x) {
-    alignas(A::alignment()) std::array<double, B::size> v;
-    x.store_aligned(v.data());
-    if (uniform(v)) return B(std::cos(v[0]));
-    if constexpr (std::is_same_v<A, xsimd::avx2> || std::is_same_v<A, xsimd::avx512f>) {
-      B y;
-      if (libm_cos(x, y)) return y;
-    }
-    for (auto& e : v) e = std::cos(e);
-    return B::load_aligned(v.data());
+    return libm_or_map(
+        x, [](const B& v, B& y) { return libm_cos(v, y); }, [](double a) { return std::cos(a); });
   }
   static B sin(const B& x) {
-    return map(x, [](double a) { return std::sin(a); });
+    return libm_or_map(
+        x, [](const B& v, B& y) { return libm_sin(v, y); }, [](double a) { return std::sin(a); });
   }
   /// Correctly rounded, as std::sqrt. On AVX-512 the masked form with every lane set: GCC 12
   /// warns of the plain form's undefined pass-through operand (avx512fintrin.h).
@@ -111,6 +109,20 @@ struct Ops<xsimd::batch<double, A>> {
     alignas(B::arch_type::alignment()) std::array<double, B::size> v;
     x.store_aligned(v.data());
     if (uniform(v)) return B(f(v[0]));
+    for (auto& e : v) e = f(e);
+    return B::load_aligned(v.data());
+  }
+  /// f's value once when the lanes' arguments are equal, else libm's batch function where it is
+  /// verified (it returns true), else f lane by lane.
+  template <class Libm, class F>
+  static B libm_or_map(const B& x, Libm libm, F f) {
+    alignas(A::alignment()) std::array<double, B::size> v;
+    x.store_aligned(v.data());
+    if (uniform(v)) return B(f(v[0]));
+    if constexpr (std::is_same_v<A, xsimd::avx2> || std::is_same_v<A, xsimd::avx512f>) {
+      B y;
+      if (libm(x, y)) return y;
+    }
     for (auto& e : v) e = f(e);
     return B::load_aligned(v.data());
   }
