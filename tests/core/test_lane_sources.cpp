@@ -1,8 +1,9 @@
 // The sources' lane evaluation (Source::make_lanes, lane_batch.h's LaneSourceImpl): W sources of
 // one built-in type with parameters of their own, evaluated side by side, give, lane by lane, the
 // bits of each one's evaluate() — r, ṙ and r̈ — at times before, on and after each lane's own
-// switching instants (AVX2, 4 lanes, and AVX-512, 8 lanes, where the CPU has them). Another type
-// among the lanes, or a type without a lane path (table, sum, noise), gives none.
+// switching instants (AVX2, 4 lanes, and AVX-512, 8 lanes, where the CPU has them); so do sums
+// of such sources. Another type among the lanes, a type without a lane path (table, noise), a
+// sum with such a term or sums of other shapes give none.
 
 #include <gtest/gtest.h>
 
@@ -100,6 +101,13 @@ TEST(LaneSources, EveryLaneGivesItsSourcesOwnBits) {
                                                                .phase_rad = 6.0 * u[1],
                                                                .offset = u[2]});
     });
+    expect_type(arch, "sum", [](std::size_t l, const std::vector<double>& u) {
+      return std::make_shared<SumSource>(std::vector<std::shared_ptr<const Source>>{
+          std::make_shared<ConstantSource>(ConstantSourceParams{.value = u[0]}),
+          std::make_shared<RampSource>(
+              RampSourceParams{.slope_per_s = u[1], .t_start_s = instant(l)}),
+          std::make_shared<SineSource>(SineSourceParams{.amplitude = u[2], .frequency_hz = 2.0})});
+    });
     expect_type(arch, "chirp", [](std::size_t l, const std::vector<double>& u) {
       const double t1 = instant(l) > 0.0 ? instant(l) : 0.75 + u[0];
       return std::make_shared<ChirpSource>(ChirpSourceParams{.amplitude = 1.0 + u[0],
@@ -125,9 +133,23 @@ TEST(LaneSources, OtherTypesOrTypesWithoutLanesGiveNoLanes) {
   EXPECT_EQ(lanes[0]->make_lanes(lanes, arch), nullptr);  // another type
   const TableSource table(TableSourceParams{.times_s = {0.0, 1.0}, .values = {0.0, 2.0}});
   const NoiseSource noise;
-  const SumSource sum({std::make_shared<SineSource>(), std::make_shared<StepSource>()});
-  for (const Source* s : std::vector<const Source*>{&table, &noise, &sum})
+  const SumSource with_table(
+      {std::make_shared<SineSource>(), std::make_shared<TableSource>(table.params())});
+  for (const Source* s : std::vector<const Source*>{&table, &noise, &with_table})
     EXPECT_EQ(s->make_lanes(std::vector<const Source*>(w, s), arch), nullptr) << s->type_name();
+  // Sums: the same number of terms, each term's lanes of one type.
+  const SumSource sum({std::make_shared<SineSource>(), std::make_shared<StepSource>()});
+  const SumSource three({std::make_shared<SineSource>(), std::make_shared<StepSource>(),
+                         std::make_shared<StepSource>()});
+  const SumSource swapped({std::make_shared<StepSource>(), std::make_shared<SineSource>()});
+  std::vector<const Source*> sums(w, &sum);
+  EXPECT_NE(sum.make_lanes(sums, arch), nullptr);
+  sums[1] = &three;
+  EXPECT_EQ(sum.make_lanes(sums, arch), nullptr);
+  sums[1] = &swapped;
+  EXPECT_EQ(sum.make_lanes(sums, arch), nullptr);
+  sums[1] = &sine;
+  EXPECT_EQ(sum.make_lanes(sums, arch), nullptr);
 }
 
 }  // namespace

@@ -147,11 +147,12 @@ TEST(Ensemble, SurfacesMeasureBothChannelsOnTheLanesAndGiveTheirScalarBits) {
 // Sources on the lanes (ensemble_sources.toml): input disturbances, references and output
 // disturbances with parameters drawn per case (sines; a chirp whose sweep ends inside the run in
 // some lanes, a ramp and a step at times of each lane's own; square waves, and a reference and an
-// output disturbance per channel). Every ensemble evaluates them on the lanes (LaneSource).
+// output disturbance per channel; a sum as the reference). Every ensemble evaluates them on the
+// lanes (LaneSource).
 TEST(Ensemble, SourcesRunOnTheLanesAndGiveTheirScalarBits) {
   if (test::archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
   const PreparedStudy ps = test::load_data("ensemble_sources");
-  for (const std::string sweep : {"sine", "chirp", "square"}) {
+  for (const std::string sweep : {"sine", "chirp", "square", "sum"}) {
     const std::vector<std::size_t> g = test::sweep_runs(ps, sweep);
     ASSERT_EQ(g.size(), 8u) << sweep;
     std::set<std::vector<double>> drawn;  // the input disturbance at 50 instants: each its own

@@ -6,6 +6,8 @@
 ///                                        { type = "sine", amplitude = 0.1, frequency_hz = 2.0 }] }
 /// The terms are built first (by the study loader, or by a program), so `sum` has no parameter
 /// schema of its own; its registry entry describes it and refuses to be built from parameters.
+/// W sums evaluate on the lanes (make_lanes) when they have as many terms and each term's W
+/// sources do: the terms' lane values added in the scalar sum's order.
 
 #include <memory>
 #include <vector>
@@ -23,6 +25,8 @@ class SumSource final : public Source {
 
  private:
   SourceValue do_evaluate(double t) const override;
+  std::unique_ptr<const LaneSource> do_make_lanes(std::span<const Source* const> lanes,
+                                                  LaneArch arch) const override;
   std::vector<std::shared_ptr<const Source>> terms_;
 };
 
