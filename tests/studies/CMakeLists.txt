@@ -23,10 +23,12 @@ vsclab_test(test_studies test_cli.cpp test_paper.cpp test_compare.cpp test_plugi
   test_sweeps.cpp test_sweep_runs.cpp test_study_loader.cpp test_linked_cli.cpp test_general_loop.cpp
   test_general_loop_studies.cpp test_textbook.cpp
   test_signal_figures.cpp test_tuning.cpp test_ensemble.cpp ensemble_check.cpp
-  test_ensemble_laws.cpp test_certificate.cpp
+  test_ensemble_laws.cpp driven_plant.cpp test_certificate.cpp
   test_specification.cpp test_falsify.cpp test_report_features.cpp test_sweep_grid_figure.cpp)
 target_link_libraries(test_studies PRIVATE nlohmann_json::nlohmann_json)
 vsclab_precompile_headers(test_studies GTEST)
+# A test plant whose aux signal reads its input (driven_plant.h), with its lane units.
+vsclab_lane_components(test_studies HEADERS driven_plant.h BLOCKS vsclab::test::DrivenPlant)
 # The ensemble's bit tests once more with the lanes' cos as std::cos lane by lane
 # (VSCLAB_LANE_COS=std): the fallback gives every case its scalar bits too.
 add_test(NAME LaneCos.EnsembleGivesScalarBitsWithStdCosPerLane

@@ -12,9 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "driven_plant.h"
 #include "ensemble_check.h"
+#include "vsclab/controllers/passive.h"
+#include "vsclab/core/actuators/ideal_gain.h"
 #include "vsclab/core/ensemble.h"
 #include "vsclab/core/filter.h"
+#include "vsclab/core/sources/sine_source.h"
 #include "vsclab/studies/study.h"
 
 namespace vsclab {
@@ -168,6 +172,49 @@ TEST(Ensemble, SourcesRunOnTheLanesAndGiveTheirScalarBits) {
   const ClosedLoop& square = ps.simulators[test::sweep_runs(ps, "square")[0]].loop();
   EXPECT_EQ(square.reference.size(), 2u);
   EXPECT_EQ(square.output_disturbance.size(), 2u);
+}
+
+// A plant whose aux signal reads its input (driven_plant.h; no built-in one does), with a sine
+// input disturbance and a sine reference of each case's own on the lanes: each case's aux at its
+// largest error is its own drive u + d(t), as in its scalar run (the lanes hand it to the case:
+// to_case_input), and its metric signals, computed by the case (the plant has no lane path for
+// them), read its own r(t).
+TEST(Ensemble, LaneSourcesReachTheCasesAuxAndMetricSignals) {
+  if (test::archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
+  std::vector<Simulator> sims;
+  for (int l = 0; l < 8; ++l) {
+    ClosedLoop loop;
+    loop.plant = std::make_shared<test::DrivenPlant>(1.0 + 0.1 * l);
+    loop.actuator = std::make_shared<IdealGain>();
+    loop.controller = std::make_shared<Passive>(PassiveParams{.u0 = 0.2 * l});
+    loop.input_disturbance = {std::make_shared<SineSource>(
+        SineSourceParams{.amplitude = 1.0 + 0.3 * l, .frequency_hz = 2.0 + 0.25 * l})};
+    loop.reference = {std::make_shared<SineSource>(
+        SineSourceParams{.amplitude = 0.5, .frequency_hz = 1.0 + 0.1 * l})};
+    RunSettings s;
+    s.t_end_s = 0.5;
+    s.step_s = 1e-3;
+    sims.emplace_back(std::move(loop), s);
+  }
+  for (const LaneArch arch : test::archs()) {
+    const auto w = static_cast<std::size_t>(lane_width(arch));
+    for (std::size_t start = 0; start < sims.size(); start += w) {
+      std::vector<const Simulator*> lanes;
+      for (std::size_t j = start; j < start + w; ++j) lanes.push_back(&sims[j]);
+      const auto e = Ensemble::make(lanes, arch);
+      ASSERT_NE(e, nullptr) << to_string(arch);
+      EXPECT_TRUE(e->sources_on_lanes()) << to_string(arch);
+      EXPECT_TRUE(e->samples_on_lanes()) << to_string(arch);
+      const std::vector<RunResult> got = e->run();
+      for (std::size_t j = 0; j < w; ++j) {
+        const RunResult want = lanes[j]->run(nullptr);
+        ASSERT_EQ(want.metrics.aux_at_max.size(), 1u);
+        EXPECT_NE(want.metrics.aux_at_max[0], 0.0);
+        test::expect_same(*lanes[j], got[j], want,
+                          std::string(to_string(arch)) + " case " + std::to_string(start + j));
+      }
+    }
+  }
 }
 
 }  // namespace

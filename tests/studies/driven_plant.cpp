@@ -1,0 +1,9 @@
+#include "driven_plant.h"
+
+namespace vsclab::test {
+
+DrivenPlant::DrivenPlant(double gain) : Base("driven", kStates, kInputs, kOutputs, false) {
+  set_coefficients(at<kGain>(gain));
+}
+
+}  // namespace vsclab::test
