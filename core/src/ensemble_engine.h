@@ -125,7 +125,7 @@ class LaneEnsemble final : public Ensemble {
   /// own law, or one lane sample of them all (s_.controller) after the first step.
   void begin_step(std::int64_t k, double t, Run& r) const;
   /// begin_step() after the first step with s_.lane_measure: on the lanes, the channels measured,
-  /// σ, the scheduled parameters and the sample (each lane's noise drawn by its case when due).
+  /// σ, the scheduled parameters and the sample (each lane's noise drawn when due).
   void measure_lanes(std::int64_t k, double t, Run& r) const;
   /// measure_lanes() on NM channels (0: s_.n_meas, read at run time).
   template <std::size_t NM>

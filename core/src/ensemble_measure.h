@@ -84,8 +84,7 @@ void LaneEnsemble<Batch>::measure_lanes_n(std::int64_t k, double t, Run& r) cons
     for (std::size_t l = 0; l < W && j != r.noise_j; ++l)
       if (r.active[l])
         for (std::size_t c = 0; c < nm; ++c)
-          r.noise[c * W + l] =
-              r.cases[l]->noise(static_cast<int>(c), static_cast<std::uint64_t>(j));
+          r.noise[c * W + l] = s_.noise_draws[c * W + l](static_cast<std::uint64_t>(j));
     r.noise_j = j;
   }
   const bool states = s_.n_controller > 0;  // their observer reads the measurement every step

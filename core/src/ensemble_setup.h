@@ -14,6 +14,7 @@
 #include "vsclab/core/ensemble.h"
 #include "vsclab/core/lanes.h"
 #include "vsclab/core/metrics.h"
+#include "vsclab/core/sensor.h"
 
 namespace vsclab::detail {
 
@@ -80,6 +81,9 @@ struct EnsembleSetup {
   /// quantization step (0: none); `quantized`: some lane's step is positive.
   std::vector<double> sensor_exact, quant_step;
   bool quantized = false;
+  /// With lane_measure, each lane's noise draw of each measured channel ([c · W + l]:
+  /// Sensor::noise_draw), which the engine draws from at the channel's noise sample numbers.
+  std::vector<Sensor::NoiseDraw> noise_draws;
   /// With lane_measure, per lane: 1 where the loop has output disturbances (the sensor reads
   /// y + d(t), its case giving d(t): LaneCase::output_disturbances), 0 elsewhere;
   /// `output_disturbed`: some lane has them.

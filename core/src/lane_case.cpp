@@ -46,10 +46,6 @@ const double* LaneCase::output_disturbances(double t) {
   return run_->workspace().d_out.data();
 }
 
-double LaneCase::noise(int c, std::uint64_t j) const {
-  return run_->simulator().loop.sensor.noise(c, j);
-}
-
 void LaneCase::account(std::int64_t k, double t, const double* x) { run_->account(k, t, x); }
 void LaneCase::metric_signals(double t, const double* x) { run_->metric_signals(t, x); }
 const std::vector<double>& LaneCase::aux(double t, const double* x) { return run_->aux(t, x); }

@@ -71,9 +71,6 @@ class LaneCase {
   /// The output disturbances at t (one per channel; the loop has them), as the scalar run's
   /// sensing at t adds them to y (Simulator::Impl::sense).
   const double* output_disturbances(double t);
-  /// The sensor's noise on channel c at its sample number j (Sensor::noise: 0 without noise),
-  /// for a measurement on the lanes (EnsembleSetup::lane_measure).
-  double noise(int c, std::uint64_t j) const;
   /// After the step's first stage: σ, the plant's metric signals, the metrics of step k (the
   /// case's own metrics). For metrics accumulated on the lanes, the pieces: metric_signals(),
   /// then aux() where a lane's metric wants them, progress(), and finish(Metrics) at the end.

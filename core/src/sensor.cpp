@@ -7,21 +7,6 @@
 #include <numbers>
 
 namespace vsclab {
-namespace {
-
-std::uint64_t splitmix64(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-}  // namespace
-
-double counter_uniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
-  const std::uint64_t h = splitmix64(splitmix64(splitmix64(seed) ^ stream) ^ index);
-  return static_cast<double>(h >> 11) * 0x1.0p-53;  // 53 random bits → [0, 1)
-}
 
 const ParamSchema<SensorParams>& SensorParams::schema() {
   using P = SensorParams;
@@ -73,16 +58,27 @@ void Sensor::check_channels(int channels) const {
   check("quantization_step", p_.quantization_step);
 }
 
-double Sensor::noise(int channel, std::uint64_t j) const {
+Sensor::NoiseDraw Sensor::noise_draw(int channel) const {
   const auto seed = static_cast<std::uint64_t>(p_.seed);
   const auto c = static_cast<std::uint64_t>(channel);
-  if (noise_ == Noise::Uniform)
-    return at(p_.amplitude, channel) * (2.0 * counter_uniform(seed, 2 * c, j) - 1.0);
-  if (noise_ == Noise::Gaussian)  // Box–Muller on two independent counter streams
-    return at(p_.std_dev, channel) *
-           box_muller(counter_uniform(seed, 2 * c, j), counter_uniform(seed, 2 * c + 1, j));
-  return 0.0;
+  NoiseDraw d;
+  if (noise_ == Noise::Uniform) {
+    d.kind = NoiseDraw::Kind::Uniform;
+    d.scale = at(p_.amplitude, channel);
+  } else if (noise_ == Noise::Gaussian) {  // Box–Muller on two independent counter streams
+    d.kind = NoiseDraw::Kind::Gaussian;
+    d.scale = at(p_.std_dev, channel);
+  }
+  // counter_key(seed, 2c) and, for the Gaussian's second stream, counter_key(seed, 2c + 1), the
+  // seed hashed once: Sensor::noise hashes no more than before the keys (uniform 3, Gaussian 5).
+  if (d.kind == NoiseDraw::Kind::None) return d;
+  const std::uint64_t hashed = splitmix64(seed);
+  d.key1 = splitmix64(hashed ^ (2 * c));
+  if (d.kind == NoiseDraw::Kind::Gaussian) d.key2 = splitmix64(hashed ^ (2 * c + 1));
+  return d;
 }
+
+double Sensor::noise(int channel, std::uint64_t j) const { return noise_draw(channel)(j); }
 
 double Sensor::with_noise(int channel, double y, double n) const {
   double v = y + n;

@@ -84,6 +84,39 @@ TEST(coreSensor, CounterUniformIsInUnitInterval) {
   EXPECT_NE(counter_uniform(1, 2, 3), counter_uniform(1, 3, 3));
 }
 
+// The hash the noise is drawn from, written out here from SplitMix64's published constants: the
+// keyed form (a stream's key hashed once, counter_key) gives the same bits as the three-level
+// hash, and every channel's NoiseDraw gives Sensor::noise's values (uniform and Gaussian, with
+// per-channel scales).
+TEST(coreSensor, CounterDrawsAreTheSplitMix64HashOfSeedStreamAndIndex) {
+  const auto mix = [](std::uint64_t z) {
+    z += 0x9e3779b97f4a7c15ULL;
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  };
+  for (const std::uint64_t seed : {0ULL, 1ULL, 987654321ULL})
+    for (const std::uint64_t stream : {0ULL, 1ULL, 6ULL})
+      for (std::uint64_t j = 0; j < 50; j += 7) {
+        const double want = static_cast<double>(mix(mix(mix(seed) ^ stream) ^ j) >> 11) * 0x1p-53;
+        EXPECT_EQ(counter_uniform(seed, stream, j), want);
+        EXPECT_EQ(counter_uniform_keyed(counter_key(seed, stream), j), want);
+      }
+  const Sensor u({.noise = "uniform", .amplitude = {0.5, 2.0}, .seed = 7});
+  const Sensor g({.noise = "gaussian", .std_dev = {0.3, 1.5}, .seed = 8});
+  for (const int c : {0, 1})
+    for (std::uint64_t j = 0; j < 100; ++j) {
+      const double uw = (c == 0 ? 0.5 : 2.0) * (2.0 * counter_uniform(7, 2 * c, j) - 1.0);
+      const double gw = (c == 0 ? 0.3 : 1.5) *
+                        box_muller(counter_uniform(8, 2 * c, j), counter_uniform(8, 2 * c + 1, j));
+      EXPECT_EQ(u.noise(c, j), uw);
+      EXPECT_EQ(u.noise_draw(c)(j), uw);
+      EXPECT_EQ(g.noise(c, j), gw);
+      EXPECT_EQ(g.noise_draw(c)(j), gw);
+    }
+  EXPECT_EQ(Sensor().noise_draw(0)(5), 0.0);
+}
+
 TEST(coreSensor, UniformNoiseStatistics) {
   const double a = 0.4;
   const Moments m = noise_moments(Sensor({.noise = "uniform", .amplitude = {a}, .seed = 11}));

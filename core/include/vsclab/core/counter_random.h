@@ -10,8 +10,30 @@
 
 namespace vsclab {
 
+/// SplitMix64's output function (Steele, Lea and Flood 2014): a bijective 64-bit hash.
+inline std::uint64_t splitmix64(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+/// The key of stream `stream` of `seed`: counter_uniform(seed, stream, j) is
+/// counter_uniform_keyed(counter_key(seed, stream), j), so that a caller drawing many indices of
+/// one stream hashes its seed and stream once.
+inline std::uint64_t counter_key(std::uint64_t seed, std::uint64_t stream) {
+  return splitmix64(splitmix64(seed) ^ stream);
+}
+
+/// Uniform in [0, 1) from a stream's key: 53 bits of splitmix64(key ^ index).
+inline double counter_uniform_keyed(std::uint64_t key, std::uint64_t index) {
+  return static_cast<double>(splitmix64(key ^ index) >> 11) * 0x1.0p-53;
+}
+
 /// Uniform in [0, 1): 53 bits of a SplitMix64 hash of (seed, stream, index).
-double counter_uniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t index);
+inline double counter_uniform(std::uint64_t seed, std::uint64_t stream, std::uint64_t index) {
+  return counter_uniform_keyed(counter_key(seed, stream), index);
+}
 
 /// A standard normal variate from two independent uniforms in [0, 1) (Box–Muller):
 /// √(−2 ln(1 − u1)) cos(2π u2); 1 − u1 is in (0, 1], so the logarithm is finite.

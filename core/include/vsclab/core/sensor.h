@@ -56,6 +56,22 @@ class Sensor {
   /// The noise n_c,j of channel `c`'s sample `j` (0 without noise): a pure function of (seed,
   /// c, j), so a caller that holds a noise sample over several measurements may draw it once.
   double noise(int c, std::uint64_t j) const;
+  /// Channel c's noise as counter draws (counter_random.h), its streams' keys hashed once:
+  /// noise(c, j) is noise_draw(c)(j). An ensemble keeps one per lane and channel.
+  struct NoiseDraw {
+    enum class Kind { None, Uniform, Gaussian };
+    Kind kind = Kind::None;
+    double scale = 0.0;                ///< the amplitude (uniform) or the standard deviation
+    std::uint64_t key1 = 0, key2 = 0;  ///< the keys of the channel's streams 2c and 2c + 1
+    /// n_c,j: amplitude · (2u − 1), or std_dev · box_muller(u1, u2), or 0.
+    double operator()(std::uint64_t j) const {
+      if (kind == Kind::Uniform) return scale * (2.0 * counter_uniform_keyed(key1, j) - 1.0);
+      if (kind == Kind::Gaussian)
+        return scale * box_muller(counter_uniform_keyed(key1, j), counter_uniform_keyed(key2, j));
+      return 0.0;
+    }
+  };
+  NoiseDraw noise_draw(int c) const;
   /// Q_c(y + n): the measurement of `y` with the noise value `n`; measure(c, j, y) is
   /// with_noise(c, y, noise(c, j)) for a sensor that is not exact().
   double with_noise(int c, double y, double n) const;
