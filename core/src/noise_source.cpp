@@ -1,7 +1,9 @@
 #include "vsclab/core/sources/noise_source.h"
 
 #include <cmath>
-#include <numbers>
+#include <memory>
+#include <span>
+#include <vector>
 
 #include "vsclab/core/catalog.h"
 #include "vsclab/core/counter_random.h"
@@ -45,16 +47,49 @@ const ParamSchema<NoiseSourceParams>& NoiseSourceParams::schema() {
 NoiseSource::NoiseSource(const Params& p)
     : Source(kName, 0), p_(p), gaussian_(p.distribution == "gaussian") {
   Params::schema().validate(p_);
+  key1_ = counter_key(static_cast<std::uint64_t>(p_.seed), kStreamU1);
+  key2_ = counter_key(static_cast<std::uint64_t>(p_.seed), kStreamU2);
 }
 
-SourceValue NoiseSource::do_evaluate(double t) const {
-  const auto seed = static_cast<std::uint64_t>(p_.seed);
+double NoiseSource::value(double t) const {
   const std::uint64_t j = hold_index(t, p_.period_s);
-  const double u1 = counter_uniform(seed, kStreamU1, j);  // [0, 1)
-  if (!gaussian_) return {p_.mean + p_.amplitude * (2.0 * u1 - 1.0), 0.0, 0.0};
+  const double u1 = counter_uniform_keyed(key1_, j);  // [0, 1)
+  if (!gaussian_) return p_.mean + p_.amplitude * (2.0 * u1 - 1.0);
   // Box–Muller on two independent streams.
-  const double z = box_muller(u1, counter_uniform(seed, kStreamU2, j));
-  return {p_.mean + p_.std_dev * z, 0.0, 0.0};
+  const double z = box_muller(u1, counter_uniform_keyed(key2_, j));
+  return p_.mean + p_.std_dev * z;
+}
+
+namespace {
+
+/// W noise sources side by side: each lane's value(t) (its own period, seed, distribution and
+/// scale), without a call through its case; ṙ = r̈ = 0 (derivative_order() is 0).
+class LaneNoise final : public LaneSource {
+ public:
+  explicit LaneNoise(std::vector<const NoiseSource*> lanes) : lanes_(std::move(lanes)) {}
+  void evaluate(double t, double* value, double* d1, double* d2) const override {
+    for (std::size_t l = 0; l < lanes_.size(); ++l) {
+      value[l] = lanes_[l]->value(t);
+      if (d1) d1[l] = 0.0;
+      if (d2) d2[l] = 0.0;
+    }
+  }
+
+ private:
+  std::vector<const NoiseSource*> lanes_;
+};
+
+}  // namespace
+
+std::unique_ptr<const LaneSource> NoiseSource::do_make_lanes(std::span<const Source* const> lanes,
+                                                             LaneArch) const {
+  std::vector<const NoiseSource*> typed;
+  for (const Source* s : lanes) {
+    const auto* n = dynamic_cast<const NoiseSource*>(s);
+    if (!n) return nullptr;
+    typed.push_back(n);
+  }
+  return std::make_unique<LaneNoise>(std::move(typed));
 }
 
 namespace builtin {

@@ -1,9 +1,10 @@
 // The sources' lane evaluation (Source::make_lanes, lane_batch.h's LaneSourceImpl): W sources of
 // one built-in type with parameters of their own, evaluated side by side, give, lane by lane, the
 // bits of each one's evaluate() — r, ṙ and r̈ — at times before, on and after each lane's own
-// switching instants (AVX2, 4 lanes, and AVX-512, 8 lanes, where the CPU has them); so do sums
-// of such sources. Another type among the lanes, a type without a lane path (table, noise), a
-// sum with such a term or sums of other shapes give none.
+// switching instants (AVX2, 4 lanes, and AVX-512, 8 lanes, where the CPU has them); so do noise
+// sources, each lane with its own distribution, period and seed, and sums of such sources.
+// Another type among the lanes, a table (no lane path), a sum with one or sums of other shapes
+// give none.
 
 #include <gtest/gtest.h>
 
@@ -101,6 +102,15 @@ TEST(LaneSources, EveryLaneGivesItsSourcesOwnBits) {
                                                                .phase_rad = 6.0 * u[1],
                                                                .offset = u[2]});
     });
+    expect_type(arch, "noise", [](std::size_t l, const std::vector<double>& u) {
+      return std::make_shared<NoiseSource>(
+          NoiseSourceParams{.distribution = l % 2 == 0 ? "uniform" : "gaussian",
+                            .amplitude = 1.0 + u[0],
+                            .std_dev = 0.5 + u[1],
+                            .period_s = 0.01 * (1.0 + static_cast<double>(l)),
+                            .seed = static_cast<std::int64_t>(3 * l + 1),
+                            .mean = u[2]});
+    });
     expect_type(arch, "sum", [](std::size_t l, const std::vector<double>& u) {
       return std::make_shared<SumSource>(std::vector<std::shared_ptr<const Source>>{
           std::make_shared<ConstantSource>(ConstantSourceParams{.value = u[0]}),
@@ -132,10 +142,9 @@ TEST(LaneSources, OtherTypesOrTypesWithoutLanesGiveNoLanes) {
   lanes[w - 1] = &step;
   EXPECT_EQ(lanes[0]->make_lanes(lanes, arch), nullptr);  // another type
   const TableSource table(TableSourceParams{.times_s = {0.0, 1.0}, .values = {0.0, 2.0}});
-  const NoiseSource noise;
   const SumSource with_table(
       {std::make_shared<SineSource>(), std::make_shared<TableSource>(table.params())});
-  for (const Source* s : std::vector<const Source*>{&table, &noise, &with_table})
+  for (const Source* s : std::vector<const Source*>{&table, &with_table})
     EXPECT_EQ(s->make_lanes(std::vector<const Source*>(w, s), arch), nullptr) << s->type_name();
   // Sums: the same number of terms, each term's lanes of one type.
   const SumSource sum({std::make_shared<SineSource>(), std::make_shared<StepSource>()});

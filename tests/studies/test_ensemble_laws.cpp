@@ -151,8 +151,8 @@ TEST(Ensemble, SurfacesMeasureBothChannelsOnTheLanesAndGiveTheirScalarBits) {
 // Sources on the lanes (ensemble_sources.toml): input disturbances, references and output
 // disturbances with parameters drawn per case (sines; a chirp whose sweep ends inside the run in
 // some lanes, a ramp and a step at times of each lane's own; square waves, and a reference and an
-// output disturbance per channel; a sum as the reference). Every ensemble evaluates them on the
-// lanes (LaneSource).
+// output disturbance per channel; a sum as the reference and noise as the output disturbance).
+// Every ensemble evaluates them on the lanes (LaneSource).
 TEST(Ensemble, SourcesRunOnTheLanesAndGiveTheirScalarBits) {
   if (test::archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
   const PreparedStudy ps = test::load_data("ensemble_sources");

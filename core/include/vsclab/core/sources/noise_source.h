@@ -40,11 +40,17 @@ class NoiseSource final : public Source {
   static constexpr const char* kName = "noise";
   explicit NoiseSource(const Params& p = {});
   const Params& params() const { return p_; }
+  /// n(t): evaluate(t).value, which W noise sources side by side (make_lanes) evaluate lane by
+  /// lane, each with its own parameters.
+  double value(double t) const;
 
  private:
-  SourceValue do_evaluate(double t) const override;
+  SourceValue do_evaluate(double t) const override { return {value(t), 0.0, 0.0}; }
+  std::unique_ptr<const LaneSource> do_make_lanes(std::span<const Source* const> lanes,
+                                                  LaneArch arch) const override;
   Params p_;
   bool gaussian_;
+  std::uint64_t key1_, key2_;  ///< the keys of its two counter streams (counter_key)
 };
 
 }  // namespace vsclab
