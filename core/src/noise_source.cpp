@@ -60,36 +60,9 @@ double NoiseSource::value(double t) const {
   return p_.mean + p_.std_dev * z;
 }
 
-namespace {
-
-/// W noise sources side by side: each lane's value(t) (its own period, seed, distribution and
-/// scale), without a call through its case; ṙ = r̈ = 0 (derivative_order() is 0).
-class LaneNoise final : public LaneSource {
- public:
-  explicit LaneNoise(std::vector<const NoiseSource*> lanes) : lanes_(std::move(lanes)) {}
-  void evaluate(double t, double* value, double* d1, double* d2) const override {
-    for (std::size_t l = 0; l < lanes_.size(); ++l) {
-      value[l] = lanes_[l]->value(t);
-      if (d1) d1[l] = 0.0;
-      if (d2) d2[l] = 0.0;
-    }
-  }
-
- private:
-  std::vector<const NoiseSource*> lanes_;
-};
-
-}  // namespace
-
 std::unique_ptr<const LaneSource> NoiseSource::do_make_lanes(std::span<const Source* const> lanes,
                                                              LaneArch) const {
-  std::vector<const NoiseSource*> typed;
-  for (const Source* s : lanes) {
-    const auto* n = dynamic_cast<const NoiseSource*>(s);
-    if (!n) return nullptr;
-    typed.push_back(n);
-  }
-  return std::make_unique<LaneNoise>(std::move(typed));
+  return lane_by_lane<NoiseSource>(lanes);
 }
 
 namespace builtin {

@@ -1,10 +1,10 @@
 // The sources' lane evaluation (Source::make_lanes, lane_batch.h's LaneSourceImpl): W sources of
 // one built-in type with parameters of their own, evaluated side by side, give, lane by lane, the
 // bits of each one's evaluate() — r, ṙ and r̈ — at times before, on and after each lane's own
-// switching instants (AVX2, 4 lanes, and AVX-512, 8 lanes, where the CPU has them); so do noise
-// sources, each lane with its own distribution, period and seed, and sums of such sources.
-// Another type among the lanes, a table (no lane path), a sum with one or sums of other shapes
-// give none.
+// switching instants (AVX2, 4 lanes, and AVX-512, 8 lanes, where the CPU has them); so do tables
+// and noise sources, evaluated lane by lane, each lane with its own points or its own
+// distribution, period and seed, and sums of such sources. Another type among the lanes, or sums
+// of other shapes, give none.
 
 #include <gtest/gtest.h>
 
@@ -111,12 +111,23 @@ TEST(LaneSources, EveryLaneGivesItsSourcesOwnBits) {
                             .seed = static_cast<std::int64_t>(3 * l + 1),
                             .mean = u[2]});
     });
+    expect_type(arch, "table", [](std::size_t l, const std::vector<double>& u) {
+      // Each lane its own points (a number of its own), the first at a lane's instant.
+      std::vector<double> times{instant(l)}, values{u[0]};
+      for (std::size_t i = 0; i < 2 + l; ++i) {
+        times.push_back(times.back() + 0.3 + 0.1 * static_cast<double>(i) + u[1] * u[1]);
+        values.push_back(values.back() + u[2] - 0.1 * static_cast<double>(i));
+      }
+      return std::make_shared<TableSource>(TableSourceParams{.times_s = times, .values = values});
+    });
     expect_type(arch, "sum", [](std::size_t l, const std::vector<double>& u) {
       return std::make_shared<SumSource>(std::vector<std::shared_ptr<const Source>>{
           std::make_shared<ConstantSource>(ConstantSourceParams{.value = u[0]}),
           std::make_shared<RampSource>(
               RampSourceParams{.slope_per_s = u[1], .t_start_s = instant(l)}),
-          std::make_shared<SineSource>(SineSourceParams{.amplitude = u[2], .frequency_hz = 2.0})});
+          std::make_shared<SineSource>(SineSourceParams{.amplitude = u[2], .frequency_hz = 2.0}),
+          std::make_shared<TableSource>(
+              TableSourceParams{.times_s = {0.0, 0.5 + u[0] * u[0]}, .values = {u[1], u[2]}})});
     });
     expect_type(arch, "chirp", [](std::size_t l, const std::vector<double>& u) {
       const double t1 = instant(l) > 0.0 ? instant(l) : 0.75 + u[0];
@@ -142,10 +153,10 @@ TEST(LaneSources, OtherTypesOrTypesWithoutLanesGiveNoLanes) {
   lanes[w - 1] = &step;
   EXPECT_EQ(lanes[0]->make_lanes(lanes, arch), nullptr);  // another type
   const TableSource table(TableSourceParams{.times_s = {0.0, 1.0}, .values = {0.0, 2.0}});
-  const SumSource with_table(
-      {std::make_shared<SineSource>(), std::make_shared<TableSource>(table.params())});
-  for (const Source* s : std::vector<const Source*>{&table, &with_table})
-    EXPECT_EQ(s->make_lanes(std::vector<const Source*>(w, s), arch), nullptr) << s->type_name();
+  std::vector<const Source*> tables(w, &table);
+  EXPECT_NE(table.make_lanes(tables, arch), nullptr);
+  tables[1] = &sine;
+  EXPECT_EQ(table.make_lanes(tables, arch), nullptr);  // another type beside tables
   // Sums: the same number of terms, each term's lanes of one type.
   const SumSource sum({std::make_shared<SineSource>(), std::make_shared<StepSource>()});
   const SumSource three({std::make_shared<SineSource>(), std::make_shared<StepSource>(),

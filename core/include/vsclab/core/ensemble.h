@@ -55,8 +55,8 @@ class Ensemble {
   /// and schedules of one shape in every lane) rather than per lane.
   virtual bool samples_on_lanes() const = 0;
   /// Whether every source read inside a step is evaluated on the lanes (Source::make_lanes: every
-  /// lane's source of a slot of one built-in type but table, or sums of such) rather than by each
-  /// lane's case: the input disturbance, and with samples_on_lanes() the references that vary
+  /// lane's source of a slot of one built-in type, or sums of such) rather than by each lane's
+  /// case: the input disturbance, and with samples_on_lanes() the references that vary
   /// and the output disturbances. True for a loop without such sources.
   virtual bool sources_on_lanes() const = 0;
 };

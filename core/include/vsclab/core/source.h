@@ -12,6 +12,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vsclab/core/lanes.h"
@@ -71,6 +72,11 @@ class Source {
 #endif
     return nullptr;
   }
+  /// make_lanes() for a source type S whose evaluation has no batch form (a table's search, a
+  /// noise source's hash): every lane an S, evaluated lane by lane with S's own evaluate() —
+  /// without a call through each lane's case — or null.
+  template <class S>
+  static std::unique_ptr<const LaneSource> lane_by_lane(std::span<const Source* const> lanes);
 
  private:
   virtual SourceValue do_evaluate(double t) const = 0;
@@ -81,5 +87,36 @@ class Source {
   std::string type_name_;
   int derivative_order_;
 };
+
+namespace detail {
+/// Source::lane_by_lane's LaneSource: W sources of type S, each evaluated on its own.
+template <class S>
+class LaneByLaneSource final : public LaneSource {
+ public:
+  explicit LaneByLaneSource(std::vector<const S*> lanes) : lanes_(std::move(lanes)) {}
+  void evaluate(double t, double* value, double* d1, double* d2) const override {
+    for (std::size_t l = 0; l < lanes_.size(); ++l) {
+      const SourceValue v = lanes_[l]->evaluate(t);
+      value[l] = v.value;
+      if (d1) d1[l] = v.d1;
+      if (d2) d2[l] = v.d2;
+    }
+  }
+
+ private:
+  std::vector<const S*> lanes_;
+};
+}  // namespace detail
+
+template <class S>
+std::unique_ptr<const LaneSource> Source::lane_by_lane(std::span<const Source* const> lanes) {
+  std::vector<const S*> typed;
+  for (const Source* s : lanes) {
+    const auto* t = dynamic_cast<const S*>(s);
+    if (!t) return nullptr;
+    typed.push_back(t);
+  }
+  return std::make_unique<detail::LaneByLaneSource<S>>(std::move(typed));
+}
 
 }  // namespace vsclab

@@ -40,8 +40,7 @@ class NoiseSource final : public Source {
   static constexpr const char* kName = "noise";
   explicit NoiseSource(const Params& p = {});
   const Params& params() const { return p_; }
-  /// n(t): evaluate(t).value, which W noise sources side by side (make_lanes) evaluate lane by
-  /// lane, each with its own parameters.
+  /// n(t), evaluate(t).value (W noise sources side by side evaluate lane by lane: make_lanes).
   double value(double t) const;
 
  private:

@@ -49,6 +49,11 @@ class TableSource final : public Source {
 
  private:
   SourceValue do_evaluate(double t) const override;
+  /// W tables side by side: each lane's own evaluate() (Source::lane_by_lane).
+  std::unique_ptr<const LaneSource> do_make_lanes(std::span<const Source* const> lanes,
+                                                  LaneArch) const override {
+    return lane_by_lane<TableSource>(lanes);
+  }
   Params p_;
   std::vector<double> times_s_, values_;
 };
