@@ -73,7 +73,7 @@ class CaseRun {
     const Sensor& sensor = m_.loop.sensor;
     if (sensor.exact()) return sensor.measure(static_cast<int>(c), j, y);
     ChannelClock& clock = clocks_[c];
-    if (j != clock.drawn_j) clock.drawn_j = j, clock.drawn = sensor.noise(static_cast<int>(c), j);
+    if (j != clock.drawn_j) clock.drawn_j = j, clock.drawn = clock.draw(j);
     return sensor.with_noise(static_cast<int>(c), y, clock.drawn);
   }
   /// The references at t (w.ref), first in each step.

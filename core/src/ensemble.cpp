@@ -215,7 +215,7 @@ void set_lane_measure(detail::EnsembleSetup& s, LaneArch arch) {
           s.lane_measure && clock.every == s.sensor_every && clock.noise_every == s.noise_every;
       const std::vector<double>& q = loop.sensor.params().quantization_step;
       s.quant_step[ch * w + l] = q.size() == 1 ? q[0] : q.at(ch);
-      s.noise_draws[ch * w + l] = loop.sensor.noise_draw(static_cast<int>(ch));
+      s.noise_draws[ch * w + l] = clock.draw;
       s.quantized = s.quantized || s.quant_step[ch * w + l] > 0.0;
     }
     s.dout_lane.push_back(loop.output_disturbance.empty() ? 0.0 : 1.0);

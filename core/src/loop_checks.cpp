@@ -158,6 +158,7 @@ Schedule schedule_of(const ClosedLoop& loop, const RunSettings& s) {
     clock.every = ts > 0.0 ? multiple_of_step(ts, h, "sensor", "sample_period_s") : 1;
     clock.noise_every = tn > 0.0 ? multiple_of_step(tn, h, "sensor", "noise_period_s") : 0;
     clock.to_noise = clock.noise_every;
+    clock.draw = loop.sensor.noise_draw(c);
     g.sensor.push_back(clock);
   }
   g.decimation = s.record_period_s > 0.0

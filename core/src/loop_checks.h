@@ -18,8 +18,10 @@ namespace vsclab::detail {
 struct ChannelClock {
   std::int64_t every = 1, noise_every = 0;
   std::int64_t to_sample = 0, to_noise = 0, noise_j = 0, sample_j = 0;
-  /// The last noise sample drawn for this channel, its number and value: a sample held over
-  /// several measurements (noise_period_s) is drawn once (Sensor::noise is a pure function).
+  /// The channel's noise as counter draws (Sensor::noise_draw, its keys hashed once per
+  /// Simulator), and the last noise sample drawn, its number and value: a sample held over
+  /// several measurements (noise_period_s) is drawn once (the draw is a pure function).
+  Sensor::NoiseDraw draw;
   std::uint64_t drawn_j = std::numeric_limits<std::uint64_t>::max();
   double drawn = 0.0;
 

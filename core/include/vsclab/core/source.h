@@ -57,12 +57,8 @@ class Source {
   template <class S>
   static std::unique_ptr<const LaneSource> lanes_of_type(std::span<const Source* const> lanes,
                                                          LaneArch arch) {
-    std::vector<const S*> typed;
-    for (const Source* s : lanes) {
-      const auto* t = dynamic_cast<const S*>(s);
-      if (!t) return nullptr;
-      typed.push_back(t);
-    }
+    const std::vector<const S*> typed = all_of_type<S>(lanes);
+    if (typed.empty()) return nullptr;
     const std::span<const S* const> all(typed);
 #if VSCLAB_HAVE_LANES
     if (arch == LaneArch::Avx2) return make_lane_source<S, LaneArch::Avx2>(all);
@@ -79,6 +75,17 @@ class Source {
   static std::unique_ptr<const LaneSource> lane_by_lane(std::span<const Source* const> lanes);
 
  private:
+  /// Every lane as an S, or none when a lane is not one.
+  template <class S>
+  static std::vector<const S*> all_of_type(std::span<const Source* const> lanes) {
+    std::vector<const S*> typed;
+    for (const Source* s : lanes) {
+      const auto* t = dynamic_cast<const S*>(s);
+      if (!t) return {};
+      typed.push_back(t);
+    }
+    return typed;
+  }
   virtual SourceValue do_evaluate(double t) const = 0;
   virtual std::unique_ptr<const LaneSource> do_make_lanes(std::span<const Source* const>,
                                                           LaneArch) const {
@@ -110,12 +117,8 @@ class LaneByLaneSource final : public LaneSource {
 
 template <class S>
 std::unique_ptr<const LaneSource> Source::lane_by_lane(std::span<const Source* const> lanes) {
-  std::vector<const S*> typed;
-  for (const Source* s : lanes) {
-    const auto* t = dynamic_cast<const S*>(s);
-    if (!t) return nullptr;
-    typed.push_back(t);
-  }
+  std::vector<const S*> typed = all_of_type<S>(lanes);
+  if (typed.empty()) return nullptr;
   return std::make_unique<detail::LaneByLaneSource<S>>(std::move(typed));
 }
 
