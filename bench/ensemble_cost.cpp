@@ -9,7 +9,8 @@
 //   ratio_ensemble/test2/<arch>    the fused loop and the ensemble alternating within every
 //                                  iteration: ratio = ensemble per case-step / fused per step
 //   allocs_ensemble/test2/<arch>   allocations per step of the ensemble's loop: (allocs(2N) −
-//                                  allocs(N)) / N for whole runs of N and 2N steps
+//                                  allocs(N)) / N for whole runs of N and 2N steps, after one
+//                                  unmeasured run of each
 // <arch> is avx2 (W = 4) and avx512 (W = 8), each where the CPU has it.
 
 #include <chrono>
@@ -125,6 +126,11 @@ void allocations(benchmark::State& state, LaneArch arch) {
   const auto eh = ensemble_of(copies(half, arch), arch);
   const auto ef = ensemble_of(copies(full, arch), arch);
   std::uint64_t a_n = 0, a_2n = 0;
+  // One run of each first: the end-of-run spectrum keeps per-thread buffers (lane_spectrum.h)
+  // and plans per length, which grow once to the longest window the thread has seen. Counted
+  // in the measured runs, that growth is once per thread, not per step.
+  benchmark::DoNotOptimize(ef->run());
+  benchmark::DoNotOptimize(eh->run());
   for (auto _ : state) {
     a_n = allocations_during([&] { benchmark::DoNotOptimize(eh->run()); });
     a_2n = allocations_during([&] { benchmark::DoNotOptimize(ef->run()); });
