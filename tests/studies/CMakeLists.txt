@@ -35,6 +35,10 @@ add_test(NAME LaneCos.EnsembleGivesScalarBitsWithStdCosPerLane
   COMMAND test_studies --gtest_filter=Ensemble.*)
 set_tests_properties(LaneCos.EnsembleGivesScalarBitsWithStdCosPerLane
   PROPERTIES ENVIRONMENT VSCLAB_LANE_COS=std)
+# The scratch folders of passing tests are removed (cli_support.h, ScratchFolders).
+add_test(NAME Tests.ScratchFoldersOfPassingTestsAreRemoved
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scratch_cleanup.sh $<TARGET_FILE:test_studies>
+          FalsifySection.BadOnesAreRefusedWithExit2AtTheirLocation ${CMAKE_CURRENT_BINARY_DIR}/scratch_cleanup)
 # `vsclab analyze` (issue #16): its own executable.
 vsclab_test(test_analyze test_analyze.cpp test_analyze_orbits.cpp)
 target_link_libraries(test_analyze PRIVATE nlohmann_json::nlohmann_json)

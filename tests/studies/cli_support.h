@@ -1,15 +1,19 @@
 #pragma once
 // Helpers of the study tests that run the vsclab CLI and look at the files it writes.
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
+#include <vector>
 
 namespace vsclab_test {
 
@@ -21,12 +25,44 @@ inline std::string slurp(const std::filesystem::path& p) {
   return os.str();
 }
 
-/// An empty folder <tmp>/vsclab_<suite>_<what>_<pid>.
+/// The scratch folders this test process made, removed when it exits if none of its tests
+/// failed. They are kept when one failed (its messages name the files), and always when the
+/// environment sets VSCLAB_KEEP_SCRATCH. Only the process that made them removes them: a
+/// forked child that exits normally does not.
+class ScratchFolders {
+ public:
+  static ScratchFolders& instance() {
+    ::testing::UnitTest::GetInstance();  // constructed first, so destroyed after this
+    static ScratchFolders folders;
+    return folders;
+  }
+  void add(const std::filesystem::path& d) { made_.push_back(d); }
+  ScratchFolders(const ScratchFolders&) = delete;
+  ScratchFolders& operator=(const ScratchFolders&) = delete;
+  ~ScratchFolders() {
+    if (::getpid() != owner_ || std::getenv("VSCLAB_KEEP_SCRATCH") ||
+        ::testing::UnitTest::GetInstance()->Failed())
+      return;
+    for (const auto& d : made_) {
+      std::error_code ec;
+      std::filesystem::remove_all(d, ec);
+    }
+  }
+
+ private:
+  ScratchFolders() = default;
+  pid_t owner_ = ::getpid();
+  std::vector<std::filesystem::path> made_;
+};
+
+/// An empty folder <tmp>/vsclab_<suite>_<what>_<pid>, removed at the end of the process
+/// (ScratchFolders).
 inline std::filesystem::path scratch(const std::string& suite, const std::string& what) {
   const auto d = std::filesystem::temp_directory_path() /
                  ("vsclab_" + suite + "_" + what + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
   std::filesystem::create_directories(d);
+  ScratchFolders::instance().add(d);
   return d;
 }
 
