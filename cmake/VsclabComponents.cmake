@@ -49,14 +49,15 @@ endfunction()
 # nothing.
 #
 #   vsclab_lane_components(<target> HEADERS <header>... [BLOCKS <type>...] [CONTROLLERS <type>...]
-#                          [SURFACES <type>...])
-#       the lane path of <target>'s blocks (calc_t, fused_block.h), laws (sample_t, lanes.h) and
-#       surfaces (sigma_t, surface.h),
+#                          [SURFACES <type>...] [SIGNAL_SOURCES <type>...])
+#       the lane path of <target>'s blocks (calc_t, fused_block.h), laws (sample_t, lanes.h),
+#       surfaces (sigma_t, surface.h) and signal sources (value_t, fused_source.h),
 #       named by their C++ types (qualified: example::Twisting): writes the two units into the
 #       build tree and compiles them. Each includes lane_batch.h, then the HEADERS (where the
 #       templates are defined; relative to the current source directory), and instantiates
-#       make_lane_block<B, Arch> for each block, make_lane_controller<C, Arch> for each law and
-#       make_lane_surface<S, Arch> for each surface.
+#       make_lane_block<B, Arch> for each block, make_lane_controller<C, Arch> for each law,
+#       make_lane_surface<S, Arch> for each surface and make_lane_source<S, Arch> for each
+#       source.
 #   vsclab_lane_units(<target> <dir>)
 #       the same for units written by hand: <dir>/lanes_avx2.cpp and <dir>/lanes_avx512.cpp
 #       (vsclab_core's, which also instantiate the ensemble engine).

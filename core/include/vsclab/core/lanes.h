@@ -3,7 +3,8 @@
 /// Lanes: W cases of the same chain evaluated side by side, one SIMD lane per case (the
 /// ensemble path, ensemble.h). This header has no SIMD types: a block's lane evaluation is
 /// compiled per instruction set in its library's per-architecture units (core/src/lanes_*.cpp,
-/// plants/src/lanes_*.cpp) and reached through the small LaneBlock interface below.
+/// and those vsclab_lane_components generates in the build tree for the other libraries) and
+/// reached through the small LaneBlock interface below.
 ///
 /// Layout: a lane array of n values holds value i of lane l at [i * W + l] (structure of
 /// arrays: the W lanes of one value are contiguous, one SIMD register).
