@@ -308,6 +308,22 @@ TEST_P(BadTuneSection, IsRefusedWithExit2AtItsLocation) {
   EXPECT_FALSE(std::filesystem::exists(out / "vsc2/evaluations.csv"));
 }
 
+// A bound its parameter does not accept in the second [[tune]] is refused before the first tune
+// runs: no evaluation of either is written.
+TEST(Tuning, ABadBoundInALaterTuneIsRefusedBeforeTheFirstRuns) {
+  const BadTune b{"later_tune", "budget = 16\nbatch = 8\nseed = 2\n",
+                  "budget = 16\nbatch = 8\nseed = 2\n\n[[tune]]\nname = \"vsc2_b\"\n"
+                  "training = \"train\"\n"
+                  "variables = [{ key = \"controller.beta\", min = 0.3, max = 0.95 }]\n"
+                  "objective = { metric = \"max_abs_error\", statistic = \"p95\" }\n"
+                  "optimizer = \"cmaes\"\nbudget = 16\nbatch = 8\nseed = 3\n",
+                  "the bound 0.3 is not a value"};
+  const auto out = expect_refused("tune_pantograph.toml", "bad_later_tune", b);
+  EXPECT_FALSE(std::filesystem::exists(out / "vsc2/evaluations.csv"));
+  EXPECT_FALSE(std::filesystem::exists(out / "vsc2/journal"));
+  EXPECT_FALSE(std::filesystem::exists(out / "vsc2_b/evaluations.csv"));
+}
+
 /// The rows of a CSV file (its header first), each split at its commas.
 std::vector<std::vector<std::string>> csv_rows(const std::filesystem::path& file) {
   std::vector<std::vector<std::string>> rows;

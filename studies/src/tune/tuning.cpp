@@ -60,20 +60,26 @@ TuningOutcome tune_study(const std::filesystem::path& path, const Catalog& catal
     const FalsifyProblem box(*falsify, falsify->falsifies.at(tc.adversarial.falsify_index),
                              catalog);
   }
+  // Every tune's problem is built before the first runs: a bound its parameter does not accept
+  // (a ConfigError of the TuningProblem) in any [[tune]] stops the study before anything runs.
+  std::vector<std::unique_ptr<TuningProblem>> problems;
+  for (const TuneConfig& tc : st.tunes)
+    problems.push_back(std::make_unique<TuningProblem>(st, tc, catalog));
   TuningOutcome outcome;
   std::vector<TuneRun> runs;
   std::vector<std::vector<std::string>> figures;
   // The report of an earlier tuning in this folder goes first: an interrupted one leaves none.
   if (writer) std::filesystem::remove(out / "tuning.md");
-  for (const TuneConfig& tc : st.tunes) {
+  for (std::size_t i = 0; i < st.tunes.size(); ++i) {
+    const TuneConfig& tc = st.tunes[i];
     const std::filesystem::path dir = out / tc.name;
     if (writer) {
       if (options.fresh) std::filesystem::remove_all(dir);
       std::filesystem::create_directories(dir);
     }
     tp.barrier();  // the folder is ready before any process writes a journal into it
-    TuningProblem problem(st, tc, catalog);
-    runs.push_back(run_tuning(problem, falsify.get(), catalog, dir, options));
+    runs.push_back(run_tuning(*problems[i], falsify.get(), catalog, dir, options));
+    problems[i].reset();  // its cases' simulators are not needed any more
     if (runs.back().interrupted) {
       outcome.interrupted = true;
       return outcome;
