@@ -175,7 +175,8 @@ class PluginLoader {
 };
 
 /// The built-in catalog, the program's own components, then the plug-ins of --plugin and of the
-/// `plugins` key of `study` (the study file of `run`, `tune` or `analyze`; "" for none).
+/// `plugins` key of `study` (the study file of `run`, `tune`, `analyze` or `falsify`; "" for
+/// none).
 Catalog make_catalog(const CliOptions& options, const CliArgs& a, const std::string& study) {
   Catalog catalog = make_builtin_catalog();
   catalog.set_origin(kLinkedOrigin);
