@@ -50,21 +50,22 @@ TuningOutcome tune_study(const std::filesystem::path& path, const Catalog& catal
   SingleProcess single;
   CaseTransport& tp = options.transport ? *options.transport : single;
   const bool writer = tp.rank() == 0;  // under mpirun every process tunes, rank 0 writes
-  // Adversarial tunes falsify their designs: the study loaded for it, once.
+  // Every [[tune]] is checked before the first one runs, so that a mistake in any of them stops
+  // the study before anything is simulated: its problem is built (a bound its parameter does not
+  // accept is a ConfigError of the TuningProblem), and an adversarial tune's box too (its faces
+  // are values the base run accepts). Adversarial tunes falsify their designs: the study loaded
+  // for it, once.
   std::unique_ptr<FalsifyStudy> falsify;
-  for (const TuneConfig& tc : st.tunes) {
-    if (!tc.is_adversarial()) continue;
-    if (!falsify)
-      falsify = std::make_unique<FalsifyStudy>(load_falsify_study(path, catalog, overrides));
-    // Its box's faces are values the base run accepts (a ConfigError), before anything runs.
-    const FalsifyProblem box(*falsify, falsify->falsifies.at(tc.adversarial.falsify_index),
-                             catalog);
-  }
-  // Every tune's problem is built before the first runs: a bound its parameter does not accept
-  // (a ConfigError of the TuningProblem) in any [[tune]] stops the study before anything runs.
   std::vector<std::unique_ptr<TuningProblem>> problems;
-  for (const TuneConfig& tc : st.tunes)
+  for (const TuneConfig& tc : st.tunes) {
+    if (tc.is_adversarial()) {
+      if (!falsify)
+        falsify = std::make_unique<FalsifyStudy>(load_falsify_study(path, catalog, overrides));
+      const FalsifyProblem box(*falsify, falsify->falsifies.at(tc.adversarial.falsify_index),
+                               catalog);
+    }
     problems.push_back(std::make_unique<TuningProblem>(st, tc, catalog));
+  }
   TuningOutcome outcome;
   std::vector<TuneRun> runs;
   std::vector<std::vector<std::string>> figures;
