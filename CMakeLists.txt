@@ -19,7 +19,7 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(VsclabComponents)
 include(VsclabPch)
-# Unity build (docs/development.md, "Build time"): each library's, program's and test
+# Unity build (docs/development.md, "The unity build"): each library's, program's and test
 # executable's sources compiled in batches, one compiler run per batch. Most of vsclab's units
 # are small, and most of their compile time was the headers (Eigen, fmt, Boost, the standard
 # library), parsed once per batch instead of once per file. Units with options of their own (the

@@ -10,7 +10,7 @@
 namespace vsclab::bench {
 
 /// time_per_step: seconds per integration step (the console shows it with an SI prefix, e.g.
-/// "236n"; the JSON holds seconds); steps_per_s: its inverse. `steps` is the total over all
+/// "255.019ns"; the JSON holds seconds); steps_per_s: its inverse. `steps` is the total over all
 /// iterations of the case.
 inline void set_step_counters(benchmark::State& state, double steps) {
   state.counters["time_per_step"] =

@@ -1,8 +1,8 @@
 // Ensemble stepping (ensemble.h): the cost per case-step of W cases of Test 2's chain stepped in
 // lockstep, one SIMD lane per case, against the hand-fused single-case loop (fused_test2.h).
 //   ensemble/test2/<arch>          W copies of paper.toml's test2      time_per_case_step
-//   ensemble/robust/<arch>         the first W cases of robustness.toml's vsc2 base (random
-//                                  catenaries and speeds: the lanes' cosines differ)
+//   ensemble/robust/<arch>         the first W cases of robustness.toml's sweep on the vsc2 base
+//                                  (one speed; each lane its own random catenary and noise seed)
 //   ensemble/scheduled/<arch>      the first W cases of certified_design.toml's sweep of the
 //                                  speed-scheduled 2-VSC (gain schedules on the lanes)
 //   alone/scheduled                its first 8 cases one at a time: the scalar path's cost

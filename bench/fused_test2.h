@@ -7,9 +7,10 @@
 ///   Integrator → FirstOrderLag (τ) → SecondOrderActuator (eq. 6) → Saturation,
 ///   Suboptimal2Vsc (eq. 16) sampled every step with its first-difference extremum detection,
 ///   odeint's runge_kutta4 with the command held over the step,
-/// and the same sampling order as Simulator::Impl::integrate: at t_k = t0 + k h, output y(t_k),
-/// sensor (noise-free), controller sample, then the step [t_k, t_k + h]. So the trajectory is
-/// the framework's to rounding (tests/bench/test_fused.cpp checks 1e-9 relative at every step).
+/// and the same sampling order as the simulator's step loop (step_loop.h): at t_k = t0 + k h,
+/// output y(t_k), sensor (noise-free), controller sample, then the step [t_k, t_k + h]. So the
+/// trajectory is the framework's to rounding (tests/bench/test_fused.cpp checks 1e-9 relative at
+/// every step).
 ///
 /// Stacked state (the framework's layout [plant | actuator | filters]):
 ///   x = [x_c, ẋ_c, x2, ẋ2, x3, ẋ3 | f, ḟ | integrator | lag]   (m, m/s | N, N/s | N | N)
