@@ -262,8 +262,8 @@ TEST(analysisPredictions, SampledRelayChattersFromTheSamplingAlone) {
   EXPECT_FALSE(check_harmonic_balance(c, p, s));
   ASSERT_FALSE(p.sampled.empty());
   const analysis::SampledOrbit* seen = nullptr;
-  // Many orbits coexist (N = 1 … 24 here); the simulation settles on one of them, from its
-  // initial state.
+  // Many orbits coexist (N = 2 … 24 here, after the screen drops N = 1); the simulation settles
+  // on one of them, from its initial state.
   for (const auto& o : p.sampled) {
     EXPECT_LT(o.spectral_radius, 1.0);
     if (rel(o.omega_rad_s, s.omega_rad_s) < 1e-3) seen = &o;
