@@ -94,6 +94,40 @@ add_library(vsclab_studies
   src/cli/search_command.cpp
   src/cli/stop_signals.cpp)
 add_library(vsclab::studies ALIAS vsclab_studies)
+# The unity batches (VSCLAB_UNITY_BUILD) in two tiers, so that a batch never joins a file that
+# only the commands need to one that every user of the library needs. The commands' tier is what
+# leads to pagmo2 (make_optimizer and what calls it, up to the command line). A program that does
+# not tune or falsify, such as most test executables, then pulls none of its objects from the
+# static library, and with --as-needed does not load pagmo2 (with TBB and Boost.Serialization),
+# whose static initialisation takes about 50 ms at the start of every process that loads it
+# (docs/development.md, "The unity build"). In CMake's default batches the loader's batch
+# shared objects with the falsification's run, which pulled the optimizers.
+set(vsclab_studies_commands
+  src/tune/tuning_problem.cpp src/tune/adversarial.cpp src/tune/tuning_batch.cpp
+  src/tune/tuning_run.cpp src/tune/optimizer.cpp src/tune/optimizer_pagmo.cpp
+  src/tune/tuned_study.cpp src/tune/tuning_outputs.cpp src/tune/tuning_figures.cpp
+  src/tune/tuning_report.cpp src/tune/tuning.cpp src/tune/tune_command.cpp
+  src/falsify/falsify_problem.cpp src/falsify/falsify_run.cpp src/falsify/falsify_outputs.cpp
+  src/falsify/falsify.cpp src/falsify/falsify_command.cpp
+  src/cli/cli.cpp src/cli/catalog_listing.cpp src/cli/run_command.cpp src/cli/search_command.cpp
+  src/cli/stop_signals.cpp)
+if(CMAKE_UNITY_BUILD)
+  get_target_property(sources vsclab_studies SOURCES)
+  list(REMOVE_ITEM sources ${vsclab_studies_commands})
+  set_target_properties(vsclab_studies PROPERTIES UNITY_BUILD_MODE GROUP)
+  foreach(tier IN ITEMS library commands)
+    set(files ${sources})
+    if(tier STREQUAL "commands")
+      set(files ${vsclab_studies_commands})
+    endif()
+    set(i 0)
+    foreach(src IN LISTS files)
+      math(EXPR batch "${i} / 8")
+      set_source_files_properties(${src} PROPERTIES UNITY_GROUP "${tier}_${batch}")
+      math(EXPR i "${i} + 1")
+    endforeach()
+  endforeach()
+endif()
 vsclab_precompile_headers(vsclab_studies TOML)
 vsclab_warnings(vsclab_studies)
 set_target_properties(vsclab_studies PROPERTIES EXPORT_NAME studies DEFINE_SYMBOL "")

@@ -11,8 +11,11 @@ vsclab_test(test_core
   test_spectrum.cpp
   test_fused_block.cpp
   test_jacobians.cpp
+  test_start_up.cpp
 )
 vsclab_precompile_headers(test_core GTEST)
+# test_start_up.cpp: a shared vsclab_studies loads pagmo2 with itself.
+target_compile_definitions(test_core PRIVATE VSCLAB_SHARED_LIBS=$<BOOL:${BUILD_SHARED_LIBS}>)
 vsclab_test(test_simulator
   test_simulator.cpp
   test_simulator_config.cpp
