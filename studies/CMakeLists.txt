@@ -5,7 +5,19 @@ find_package(CLI11 REQUIRED)
 # the public headers (optimizer_pagmo.cpp only), so vsclab::studies's users do not need it.
 find_package(Pagmo REQUIRED)
 
-add_library(vsclab_studies
+# The sources in two tiers: what every user of the library needs (study files, sweeps,
+# execution, outputs, certificates, the analysis, and the tune's and falsification's
+# configurations, which the loader checks), and the commands (the tune's and the falsification's
+# runs, the optimizers, the command line). The unity build (VSCLAB_UNITY_BUILD) batches each tier
+# apart, eight files a batch: a batch is one object of the static library, and a program takes
+# the objects it uses. In CMake's default batches the loader's batch also held the
+# falsification's run, so every program that loads a study, most test executables among them,
+# took the optimizers and, with them, loaded pagmo2 (with TBB and Boost.Serialization), whose
+# static initialisation costs about 50 ms at the start of a process. Now only a program that
+# tunes or falsifies loads it (docs/development.md, "The unity build"; checked by the test
+# StartUp.AProgramThatDoesNotTuneDoesNotLoadPagmo). A file that leads to make_optimizer belongs
+# to the commands.
+set(vsclab_studies_library
   # study files resolved into runs: the TOML layers, [defaults], extends, --set, the schemas
   src/study/builtin.cpp
   src/study/case_layer.cpp
@@ -51,10 +63,26 @@ add_library(vsclab_studies
   src/outputs/report.cpp
   src/outputs/report_sweeps.cpp
   src/outputs/report_text.cpp
-  # `vsclab tune`: design variables, scenario sets, objectives, the optimizers (pagmo2), its files
+  # `vsclab tune` and `vsclab falsify`: their tables as the loader checks them
   src/tune/tune_config.cpp
   src/tune/tune_objective.cpp
   src/tune/tuning_study.cpp
+  src/falsify/falsify_config.cpp
+  # certified design: scenario-approach certificates, [[specification]]s and their tallies
+  src/certify/certificate.cpp
+  src/certify/specification.cpp
+  src/certify/specification_config.cpp
+  src/certify/certificate_report.cpp
+  # `vsclab analyze`: the chattering analysis of a study's runs, its files and figures
+  src/analyze/analysis_config.cpp
+  src/analyze/run_analysis.cpp
+  src/analyze/analysis_outputs.cpp
+  src/analyze/prediction_rows.cpp
+  src/analyze/report_predictions.cpp
+  src/analyze/analysis_figures.cpp
+  src/analyze/analyze_command.cpp)
+set(vsclab_studies_commands
+  # `vsclab tune`: the design cases, the search, the optimizers (pagmo2), its files
   src/tune/tuning_problem.cpp
   src/tune/adversarial.cpp
   src/tune/tuning_batch.cpp
@@ -67,61 +95,25 @@ add_library(vsclab_studies
   src/tune/tuning_report.cpp
   src/tune/tuning.cpp
   src/tune/tune_command.cpp
-  # certified design: scenario-approach certificates, [[specification]]s and their tallies
-  src/certify/certificate.cpp
-  src/certify/specification.cpp
-  src/certify/specification_config.cpp
-  src/certify/certificate_report.cpp
   # `vsclab falsify`: worst-case search over a sweep's box (pagmo2 through the tune's optimizer)
-  src/falsify/falsify_config.cpp
   src/falsify/falsify_problem.cpp
   src/falsify/falsify_run.cpp
   src/falsify/falsify_outputs.cpp
   src/falsify/falsify.cpp
   src/falsify/falsify_command.cpp
-  # `vsclab analyze`: the chattering analysis of a study's runs, its files and figures
-  src/analyze/analysis_config.cpp
-  src/analyze/run_analysis.cpp
-  src/analyze/analysis_outputs.cpp
-  src/analyze/prediction_rows.cpp
-  src/analyze/report_predictions.cpp
-  src/analyze/analysis_figures.cpp
-  src/analyze/analyze_command.cpp
   # the command line: its options, `list`/`describe`, `run`
   src/cli/cli.cpp
   src/cli/catalog_listing.cpp
   src/cli/run_command.cpp
   src/cli/search_command.cpp
   src/cli/stop_signals.cpp)
+add_library(vsclab_studies ${vsclab_studies_library} ${vsclab_studies_commands})
 add_library(vsclab::studies ALIAS vsclab_studies)
-# The unity batches (VSCLAB_UNITY_BUILD) in two tiers, so that a batch never joins a file that
-# only the commands need to one that every user of the library needs. The commands' tier is what
-# leads to pagmo2 (make_optimizer and what calls it, up to the command line). A program that does
-# not tune or falsify, such as most test executables, then pulls none of its objects from the
-# static library, and with --as-needed does not load pagmo2 (with TBB and Boost.Serialization),
-# whose static initialisation takes about 50 ms at the start of every process that loads it
-# (docs/development.md, "The unity build"). In CMake's default batches the loader's batch
-# shared objects with the falsification's run, which pulled the optimizers.
-set(vsclab_studies_commands
-  src/tune/tuning_problem.cpp src/tune/adversarial.cpp src/tune/tuning_batch.cpp
-  src/tune/tuning_run.cpp src/tune/optimizer.cpp src/tune/optimizer_pagmo.cpp
-  src/tune/tuned_study.cpp src/tune/tuning_outputs.cpp src/tune/tuning_figures.cpp
-  src/tune/tuning_report.cpp src/tune/tuning.cpp src/tune/tune_command.cpp
-  src/falsify/falsify_problem.cpp src/falsify/falsify_run.cpp src/falsify/falsify_outputs.cpp
-  src/falsify/falsify.cpp src/falsify/falsify_command.cpp
-  src/cli/cli.cpp src/cli/catalog_listing.cpp src/cli/run_command.cpp src/cli/search_command.cpp
-  src/cli/stop_signals.cpp)
 if(CMAKE_UNITY_BUILD)
-  get_target_property(sources vsclab_studies SOURCES)
-  list(REMOVE_ITEM sources ${vsclab_studies_commands})
   set_target_properties(vsclab_studies PROPERTIES UNITY_BUILD_MODE GROUP)
   foreach(tier IN ITEMS library commands)
-    set(files ${sources})
-    if(tier STREQUAL "commands")
-      set(files ${vsclab_studies_commands})
-    endif()
     set(i 0)
-    foreach(src IN LISTS files)
+    foreach(src IN LISTS vsclab_studies_${tier})
       math(EXPR batch "${i} / 8")
       set_source_files_properties(${src} PROPERTIES UNITY_GROUP "${tier}_${batch}")
       math(EXPR i "${i} + 1")

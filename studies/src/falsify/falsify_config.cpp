@@ -18,7 +18,7 @@
 namespace vsclab::loader {
 namespace {
 
-const std::vector<std::string> kOptimizers = {"cmaes", "de", "random"};
+const std::vector<std::string> kFalsifiers = {"cmaes", "de", "random"};
 
 const SweepConfig& find_sweep(const TableReader& get, const std::string& name, const Study& st) {
   std::vector<std::string> names;
@@ -98,10 +98,10 @@ void read_objective(const TableReader& get, const PreparedStudy& ps, const Sweep
 
 void read_search(const TableReader& get, FalsifyConfig& fc, std::uint64_t study_seed) {
   fc.optimizer = get.str("optimizer", false, fc.optimizer);
-  if (std::find(kOptimizers.begin(), kOptimizers.end(), fc.optimizer) == kOptimizers.end())
+  if (std::find(kFalsifiers.begin(), kFalsifiers.end(), fc.optimizer) == kFalsifiers.end())
     throw ConfigError(fmt::format("{}: {}: optimizer = \"{}\" is not a falsifier{}; falsifiers: {}",
                                   get.loc(get.node("optimizer")), get.context(), fc.optimizer,
-                                  did_you_mean(fc.optimizer, kOptimizers), join(kOptimizers)));
+                                  did_you_mean(fc.optimizer, kFalsifiers), join(kFalsifiers)));
   const bool population = fc.optimizer != "random";
   fc.batch = static_cast<std::size_t>(get.whole("batch", 10, population ? 5 : 1, 4096));
   fc.budget = static_cast<std::size_t>(get.whole("budget", 100, 1, 1000000));
