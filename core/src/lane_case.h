@@ -5,7 +5,7 @@
 /// controller, metrics, divergence report — done by its own objects with the scalar run's code
 /// (case_run.h), behind calls compiled for the baseline instruction set (lane_case.cpp). The
 /// engine writes the chain's signals of the case's lane into the buffers below and reads the
-/// command from cmd().
+/// command from them (signals().cmd).
 
 #include <atomic>
 #include <cstdint>
@@ -57,11 +57,12 @@ class LaneCase {
   /// The stacked state's initial value (its Chain's layout; the controller's states are set at
   /// its first sample).
   void initial_state(double* x) const;
-  /// Step k at t with y_true() set: references, output disturbance, sensor, controller sample.
+  /// Step k at t with signals().y_true set: references, output disturbance, sensor, controller
+  /// sample.
   void begin_step(std::int64_t k, double t, double* x);
   /// begin_step() without the controller's sample: true when it is due at step k. Then either
   /// sample() samples the case's own law, or controller_inputs() prepares what a lane sample
-  /// of the laws (LaneController) reads: sigma() and gains().
+  /// of the laws (LaneController) reads: signals().sigma and signals().gains.
   bool measure(std::int64_t k, double t);
   void sample(std::int64_t k, double t, double* x);
   void controller_inputs(double t);

@@ -38,7 +38,7 @@ TEST(Ensemble, ImplicitLawsSampleOnTheLanesAndGiveTheirScalarBits) {
 // References of every kind of source, a lane's own in each lane (one ensemble holds a sine, a
 // step, a ramp and a square wave; another a table, a sum with a chirp, a constant source and a
 // number); a law on the measurement against sines of their own; a schedule on the reference
-// while the reference moves. Each lane's case gives its r_0(t) (LaneCase::reference0).
+// while the reference moves. Each lane's case gives its references at t (LaneCase::references).
 TEST(Ensemble, VaryingReferencesMeasureOnTheLanesAndGiveTheirScalarBits) {
   if (test::archs().empty()) GTEST_SKIP() << "no lane path on this CPU or build";
   const PreparedStudy ps = test::load_data("ensemble_references");

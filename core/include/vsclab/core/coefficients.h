@@ -10,11 +10,11 @@
 /// compile. A brace list matched to the enumeration by position, where a missing entry is
 /// silently zero, cannot be written this way.
 /// \code
-///   struct LagCoefficientNames {
+///   struct FirstOrderLagCoefficientNames {
 ///     enum : std::size_t { kGain, kInvTau, kCoefficients };
 ///   };
 ///   class FirstOrderLag final : public FusedBlock<FirstOrderLag, Filter>,
-///                               public LaneCoefficients<LagCoefficientNames> {
+///                               public LaneCoefficients<FirstOrderLagCoefficientNames> {
 ///     ...  // calc_t reads c[kGain], c[kInvTau]: the enumerators are the class's names
 ///   };
 ///   // in the constructor:

@@ -21,7 +21,7 @@ namespace vsclab {
 struct CaseRecord {
   std::size_t index = 0;     ///< index of the run in Study::runs
   std::string run;           ///< its name
-  std::string fingerprint;   ///< of the run's whole configuration (case_fingerprint)
+  std::string fingerprint;   ///< of the run's whole configuration (fingerprint_of)
   double wall_time_s = 0.0;  ///< how long it took (not written to any result file)
   RunResult result;
   /// Recorded (t, value) of the signals a convergence table compares with a reference run.
