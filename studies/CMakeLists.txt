@@ -10,9 +10,10 @@ find_package(Pagmo REQUIRED)
 # configurations, which the loader checks), and the commands (the tune's and the falsification's
 # runs, the optimizers, the command line). The unity build (VSCLAB_UNITY_BUILD) batches each tier
 # apart, eight files a batch: a batch is one object of the static library, and a program takes
-# the objects it uses. In CMake's default batches the loader's batch also held the
-# falsification's run, so every program that loads a study, most test executables among them,
-# took the optimizers and, with them, loaded pagmo2 (with TBB and Boost.Serialization), whose
+# the objects it uses. In CMake's default batches the built-in catalog's batch held the
+# loader, which reads [[specification]]s, and the specifications' batch held the falsification's
+# run, so every program that uses the catalog, every test executable among them, took the
+# optimizers and, with them, loaded pagmo2 (with TBB and Boost.Serialization), whose
 # static initialisation costs about 50 ms at the start of a process. Now only a program that
 # tunes or falsifies loads it (docs/development.md, "The unity build"; checked by the test
 # StartUp.AProgramThatDoesNotTuneDoesNotLoadPagmo). A file that leads to make_optimizer belongs
