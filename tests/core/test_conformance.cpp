@@ -102,11 +102,8 @@ INSTANTIATE_TEST_SUITE_P(Conformance, EntryConformance, ::testing::ValuesIn(all_
 
 TEST(ConformanceCatalog, EveryRegistryHasComponentsWithDescriptions) {
   const Catalog& c = catalog();
-  EXPECT_FALSE(c.plants.entries().empty());
-  EXPECT_FALSE(c.actuators.entries().empty());
-  EXPECT_FALSE(c.filters.entries().empty());
-  EXPECT_FALSE(c.controllers.entries().empty());
   auto check = [](const auto& registry) {
+    EXPECT_FALSE(registry.entries().empty()) << registry.kind();
     for (const auto& [key, e] : registry.entries()) {
       EXPECT_EQ(key, e.name);
       EXPECT_FALSE(e.description.empty()) << registry.kind() << "/" << key;
@@ -117,6 +114,8 @@ TEST(ConformanceCatalog, EveryRegistryHasComponentsWithDescriptions) {
   check(c.actuators);
   check(c.filters);
   check(c.controllers);
+  check(c.sources);
+  check(c.surfaces);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -80,7 +80,6 @@ TEST(coreSensor, CounterUniformIsInUnitInterval) {
   }
   EXPECT_LT(lo, 1e-3);
   EXPECT_GT(hi, 1.0 - 1e-3);
-  EXPECT_EQ(counter_uniform(1, 2, 3), counter_uniform(1, 2, 3));
   EXPECT_NE(counter_uniform(1, 2, 3), counter_uniform(1, 3, 3));
 }
 

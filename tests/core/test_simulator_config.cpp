@@ -5,7 +5,9 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
@@ -166,12 +168,37 @@ TEST(simulatorRecord, DecimationKeepsEveryNthAndTheLastRow) {
 }
 
 TEST(simulatorRecord, RunWithoutSinkGivesTheSameMetrics) {
-  const Simulator sim(msd_loop({.x0_m = 1.0}, passive(0.0)), settings(1.0, 1e-3));
+  // With exceedances and an error profile too, so that every list of the metrics has entries.
+  RunSettings rs = settings(1.0, 1e-3);
+  rs.exceed_band = 0.05;
+  rs.profile_window_s = 0.1;
+  const Simulator sim(msd_loop({.x0_m = 1.0}, passive(0.0)), rs);
   MemorySink sink;
   const RunResult a = sim.run(&sink), b = sim.run();
-  EXPECT_EQ(a.metrics.rms_error, b.metrics.rms_error);
-  EXPECT_EQ(a.steps, 1000);
-  EXPECT_EQ(b.t_stop_s, 1.0);
+  ASSERT_FALSE(sink.rows.empty());
+  for (const RunResult* r : {&a, &b}) {
+    EXPECT_TRUE(r->ok) << r->reason;
+    EXPECT_EQ(r->steps, 1000);
+    EXPECT_EQ(r->t_stop_s, 1.0);
+  }
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  for (const MetricDescription& m : sim.metric_descriptions())
+    EXPECT_EQ(bits(a.metrics.value(m.name)), bits(b.metrics.value(m.name))) << m.name;
+  ASSERT_FALSE(a.metrics.exceedances.empty());
+  ASSERT_EQ(a.metrics.exceedances.size(), b.metrics.exceedances.size());
+  for (std::size_t i = 0; i < a.metrics.exceedances.size(); ++i) {
+    const Exceedance &x = a.metrics.exceedances[i], &y = b.metrics.exceedances[i];
+    EXPECT_EQ(bits(x.t_start_s), bits(y.t_start_s)) << i;
+    EXPECT_EQ(bits(x.t_end_s), bits(y.t_end_s)) << i;
+    EXPECT_EQ(bits(x.t_peak_s), bits(y.t_peak_s)) << i;
+    EXPECT_EQ(bits(x.peak_abs_error), bits(y.peak_abs_error)) << i;
+  }
+  ASSERT_EQ(a.metrics.profile.size(), 10u);
+  ASSERT_EQ(a.metrics.profile.size(), b.metrics.profile.size());
+  for (std::size_t i = 0; i < a.metrics.profile.size(); ++i) {
+    EXPECT_EQ(bits(a.metrics.profile[i].max_abs_error), bits(b.metrics.profile[i].max_abs_error));
+    EXPECT_EQ(bits(a.metrics.profile[i].rms_error), bits(b.metrics.profile[i].rms_error));
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -320,28 +320,29 @@ TEST(coreSources, EverySourceIsInTheCatalogWithItsSchema) {
     for (const auto& s : specs) out.push_back(s.name);
     return out;
   };
-  auto expect_entry = [&](const std::string& name, const std::vector<ParamSpec>& specs, int order) {
+  // Each entry's parameters, written out here: the registry's list is its schema's (add_component
+  // copies it), so comparing the two would compare a list with itself.
+  using Names = std::vector<std::string>;
+  auto expect_entry = [&](const std::string& name, const Names& params, int order) {
     ASSERT_TRUE(catalog.sources.contains(name)) << name;
     const auto& e = catalog.sources.at(name);
     EXPECT_FALSE(e.description.empty()) << name;
-    EXPECT_EQ(names_of(e.params), names_of(specs)) << name;
+    EXPECT_EQ(names_of(e.params), params) << name;
     if (order < 0) return;  // no default
     const auto s = catalog.sources.create(name);
     EXPECT_EQ(s->type_name(), name);
     EXPECT_EQ(s->derivative_order(), order) << name;
   };
-  expect_entry("constant", ConstantSourceParams::schema().specs(), 2);
-  expect_entry("step", StepSourceParams::schema().specs(), 2);
-  expect_entry("ramp", RampSourceParams::schema().specs(), 2);
-  expect_entry("sine", SineSourceParams::schema().specs(), 2);
-  expect_entry("chirp", ChirpSourceParams::schema().specs(), 2);
-  expect_entry("square", SquareSourceParams::schema().specs(), 2);
-  expect_entry("noise", NoiseSourceParams::schema().specs(), 0);
-  expect_entry("table", TableSourceParams::schema().specs(), -1);
+  expect_entry("constant", {"value"}, 2);
+  expect_entry("step", {"initial_value", "final_value", "t_step_s"}, 2);
+  expect_entry("ramp", {"initial_value", "slope_per_s", "t_start_s"}, 2);
+  expect_entry("sine", {"amplitude", "frequency_hz", "phase_rad", "offset"}, 2);
+  expect_entry("chirp", {"amplitude", "f0_hz", "f1_hz", "t1_s", "phase_rad", "offset"}, 2);
+  expect_entry("square", {"amplitude", "frequency_hz", "duty", "phase_rad", "offset"}, 2);
+  expect_entry("noise", {"distribution", "amplitude", "std_dev", "period_s", "seed", "mean"}, 0);
+  expect_entry("table", {"times_s", "values", "file"}, -1);
   EXPECT_EQ(catalog.sources.at("table").rules.size(), 4u);
   expect_entry("sum", {}, -1);
-  EXPECT_EQ(names_of(SineSourceParams::schema().specs()),
-            (std::vector<std::string>{"amplitude", "frequency_hz", "phase_rad", "offset"}));
   // The factory builds from a study's parameters: a sine with A = 2 at its peak.
   const auto s = catalog.sources.create("sine", {{"amplitude", 2.0}, {"frequency_hz", 0.25}});
   EXPECT_NEAR(s->evaluate(1.0).value, 2.0, 1e-15);

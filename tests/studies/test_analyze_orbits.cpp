@@ -228,9 +228,13 @@ TEST_F(AnalyzeChatteringStudy, TheChatteringStudy) {
   }
   EXPECT_EQ(passing, 1);
   // The relay without the pre-filter: clipped by f_c <= 0, every prediction says so.
+  std::size_t clipped = 0;
   for (const char* method : {"harmonic_balance", "lprs", "sampled_orbits"})
-    for (const auto& o : runs.at("smc1_mid")[method])
+    for (const auto& o : runs.at("smc1_mid")[method]) {
       EXPECT_TRUE(o["reaches_saturation"]) << method;
+      ++clipped;
+    }
+  EXPECT_EQ(clipped, 3u) << "one prediction of each kind for smc1_mid";
   // The textbook relay: its orbit is neutrally stable (the double integrator) and its amplitude
   // wanders; half σ's peak-to-peak over the window is the envelope's largest, 29 % above the
   // LPRS, while the median period's amplitude is within 2 % of it (docs/chattering.md §10b).

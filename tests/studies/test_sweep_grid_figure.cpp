@@ -263,7 +263,10 @@ TEST(SweepGridFigure, StatisticsReduceEachCellsCases) {
       if (row.at("base") == "slow")
         z[{std::stod(row.at("controller.K")), 10.0 * std::stod(row.at("reference.amplitude"))}]
             .push_back(std::stod(row.at("max_abs_error")));
-    for (const auto& r : data_block(slurp(out / "figures" / "map.dat"), 0)) {
+    ASSERT_EQ(z.size(), 12u) << stat;
+    const auto cells = data_block(slurp(out / "figures" / "map.dat"), 0);
+    ASSERT_EQ(cells.size(), 12u) << stat << ": one row per cell of the 4 x 3 grid";
+    for (const auto& r : cells) {
       const auto& v = z.at({r[0], r[1]});
       ASSERT_EQ(v.size(), 2u);
       const double want = stat == "min" ? std::min(v[0], v[1]) : 0.5 * (v[0] + v[1]);

@@ -21,6 +21,11 @@ with_avx=$(objdump -d --no-show-raw-insn -C "$1" |
        /:\tv[a-z0-9]+( |$)/ { if (fn != last) { print fn; last = fn } }')
 total=$(printf '%s\n' "$with_avx" | grep -c . || true)
 leaks=$(printf '%s\n' "$with_avx" | grep . | grep -v -E 'xsimd::(avx2|avx512f)|\(vsclab::LaneArch\)[12]' || true)
+if [ "$total" -eq 0 ]; then
+  # A lanes-enabled library has lane units, so an empty list means the disassembly was not read.
+  echo "check_lane_isa.sh: $1: no function with AVX instructions found (is it a lanes build?)"
+  exit 1
+fi
 if [ -n "$leaks" ]; then
   echo "check_lane_isa.sh: $1: functions with AVX instructions whose name has no instruction set:"
   printf '%s\n' "$leaks"
