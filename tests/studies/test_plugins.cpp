@@ -20,6 +20,8 @@
 #include "vsclab/core/lanes.h"
 #include "vsclab/core/plugin.h"
 #include "vsclab/studies/builtin.h"
+#include "vsclab/studies/runner.h"
+#include "vsclab/studies/study.h"
 
 namespace {
 
@@ -125,6 +127,16 @@ TEST(Plugins, APluginsLawRunsInLanesWithItsScalarBitsAndOneWithoutLanesInTheScal
     const std::string lanes = sweep_table(plugin, law, dir, true);
     EXPECT_NE(lanes.find("w_007"), std::string::npos) << lanes;
     EXPECT_EQ(lanes, sweep_table(plugin, law, dir, false));
+    // The same study in this process, with the plug-ins' catalog: the sweep's 8 cases went in
+    // lanes (the twisting law sampled on them, the constant law lane by lane), so the tables
+    // above compare the lanes with the scalar path. The base run writes signals: scalar.
+    vsclab::RunOptions o;
+    o.plots = false;
+    o.quiet = true;
+    o.threads = 1;
+    const vsclab::StudyOutcome run =
+        vsclab::run_study(vsclab::load_study(dir / "s.toml", c), dir / "in_process", o);
+    EXPECT_EQ(run.in_lanes, arch == vsclab::LaneArch::Scalar ? 0u : 8u);
   }
   fs::remove_all(dir);
 }

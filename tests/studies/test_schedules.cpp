@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "cli_support.h"
+#include "vsclab/core/lanes.h"
 #include "vsclab/studies/builtin.h"
+#include "vsclab/studies/runner.h"
 #include "vsclab/studies/study.h"
 #include "vsclab/studies/tuning.h"
 
@@ -91,6 +93,16 @@ TEST(Schedules, AFlatScheduleInLanesGivesTheFixedGainsBitsOnTheSameStreams) {
   EXPECT_EQ(a, rows_without_names(d / "out/sweep_b.csv"));
   // The same bytes without lanes.
   EXPECT_EQ(slurp(d / "out/sweep_b.csv"), slurp(d / "out_scalar/sweep_b.csv"));
+  // And the first of them did go in lanes, the same study run in this process: 8 of each sweep's
+  // 9 cases (groups of 8, or of 4 on AVX2; the ninth, alone in its group, runs in the scalar
+  // path, as do the base runs, which write their signals).
+  vsclab::RunOptions opt;
+  opt.plots = false;
+  opt.quiet = true;
+  opt.threads = 2;
+  const vsclab::StudyOutcome o = vsclab::run_study(
+      vsclab::load_study(d / "s.toml", vsclab::builtin_catalog()), d / "in_process", opt);
+  EXPECT_EQ(o.in_lanes, vsclab::best_lane_arch() == vsclab::LaneArch::Scalar ? 0u : 16u);
   fs::remove_all(d);
 }
 
