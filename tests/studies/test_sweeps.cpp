@@ -337,6 +337,7 @@ struct BadSweep {
   const char* from;  ///< replaced in sweep_study() by `to`
   const char* to;
   const char* expect;
+  const char* key;  ///< where the message says the mistake is: the table and the key
 };
 
 class BadSweeps : public ::testing::TestWithParam<BadSweep> {};
@@ -353,6 +354,7 @@ TEST_P(BadSweeps, RefusedWithAMessageNamingTheKey) {
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find(b.expect), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("mc.toml:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(b.key), std::string::npos) << e.what();
   }
 }
 
@@ -360,59 +362,71 @@ INSTANTIATE_TEST_SUITE_P(
     Sweep, BadSweeps,
     ::testing::Values(
         BadSweep{"unknown_base", "bases = [\"vsc2\", \"smc1\"]", "bases = [\"vsc2\", \"smc\"]",
-                 "bases = \"smc\" is not a [[run]] of this study (did you mean \"smc1\"?)"},
+                 "bases = \"smc\" is not a [[run]] of this study (did you mean \"smc1\"?)",
+                 "sweep \"robust\": bases"},
         BadSweep{"base_twice", "bases = [\"vsc2\", \"smc1\"]", "bases = [\"vsc2\", \"vsc2\"]",
-                 "bases lists \"vsc2\" twice"},
+                 "bases lists \"vsc2\" twice", "sweep \"robust\": bases"},
         BadSweep{"unknown_distribution", "{ uniform_rel = 0.2 }", "{ uniform_relative = 0.2 }",
-                 "unknown key \"uniform_relative\" (did you mean \"uniform_rel\"?)"},
+                 "unknown key \"uniform_relative\" (did you mean \"uniform_rel\"?)",
+                 "random.\"plant.mc0_kg\""},
         BadSweep{"spread_too_large", "{ uniform_rel = 0.2 }", "{ uniform_rel = 1.5 }",
-                 "random.\"plant.mc0_kg\": uniform_rel = 1.5 must be in [0, 1)"},
+                 "random.\"plant.mc0_kg\": uniform_rel = 1.5 must be in [0, 1)",
+                 "random.\"plant.mc0_kg\""},
         BadSweep{"two_distributions", "{ uniform_rel = 0.2 }",
-                 "{ uniform_rel = 0.2, normal = [1, 2] }", "two distributions"},
+                 "{ uniform_rel = 0.2, normal = [1, 2] }", "two distributions",
+                 "random.\"plant.mc0_kg\""},
         BadSweep{"no_draws", "draws = 5\n", "",
-                 "draws = (missing) must be an integer in [1, 100000]"},
+                 "draws = (missing) must be an integer in [1, 100000]", "sweep \"robust\": draws"},
         BadSweep{"zero_draws", "draws = 5\n", "draws = 0\n",
-                 "draws = 0 must be an integer in [1, 100000]"},
+                 "draws = 0 must be an integer in [1, 100000]", "sweep \"robust\": draws"},
         BadSweep{"integers_not_integers", "integers = [1, 1000000]", "integers = [1.5, 10]",
-                 "must be two integers"},
+                 "must be two integers", "random.\"sensor.seed\""},
         BadSweep{"low_above_high", "integers = [1, 1000000]", "integers = [10, 1]",
-                 "low must be <= high"},
+                 "low must be <= high", "random.\"sensor.seed\""},
         BadSweep{"grid_and_random", "\"plant.mc0_kg\" = { uniform_rel = 0.2 }",
                  "\"plant.v_max_m_s\" = { uniform_rel = 0.2 }",
-                 "\"plant.v_max_m_s\" is both a grid key and a random key"},
+                 "\"plant.v_max_m_s\" is both a grid key and a random key", "\"plant.v_max_m_s\""},
         BadSweep{"relative_on_a_choice", "\"plant.mc0_kg\" = { uniform_rel = 0.2 }",
                  "\"plant.contact\" = { uniform_rel = 0.2 }",
-                 "needs a real parameter of the base run \"vsc2\"; this one is not a real number"},
+                 "needs a real parameter of the base run \"vsc2\"; this one is not a real number",
+                 "random.\"plant.contact\""},
         BadSweep{"relative_on_no_key", "\"plant.mc0_kg\" = { uniform_rel = 0.2 }",
-                 "\"plant.mc9_kg\" = { uniform_rel = 0.2 }", "the run has no such key"},
+                 "\"plant.mc9_kg\" = { uniform_rel = 0.2 }", "the run has no such key",
+                 "random.\"plant.mc9_kg\""},
         BadSweep{"random_key_typo", "\"sensor.seed\" = { integers", "\"sensor.sed\" = { integers",
-                 "unknown key \"sed\""},
-        BadSweep{"negative_seed", "seed = 11", "seed = -1", "seed = -1 must be an integer >= 0"},
+                 "unknown key \"sed\"", "sensor.sed"},
+        BadSweep{"negative_seed", "seed = 11", "seed = -1", "seed = -1 must be an integer >= 0",
+                 "[study]: seed"},
         BadSweep{"map_x_not_a_key", "x = \"plant.v_max_m_s\"", "x = \"plant.span_m\"",
-                 "x = \"plant.span_m\" is not a key of sweep \"robust\""},
+                 "x = \"plant.span_m\" is not a key of sweep \"robust\"", "figure \"map\": x"},
         BadSweep{"map_unknown_sweep", "sweep = \"robust\"\nx", "sweep = \"robst\"\nx",
-                 "sweep = \"robst\" is not a sweep of this study"},
+                 "sweep = \"robst\" is not a sweep of this study", "figure \"map\": sweep"},
         BadSweep{"map_unknown_metric", "y = \"max_abs_error\"", "y = \"max_abs_eror\"",
-                 "(did you mean \"max_abs_error\"?)"},
+                 "(did you mean \"max_abs_error\"?)", "figure \"map\": y"},
         BadSweep{"time_figure_of_a_signal_less_case", "[[figure]]\nname = \"map\"",
                  "[[figure]]\nname = \"t\"\nruns = [\"robust_003\"]\nsignals = "
                  "[\"y\"]\n[[figure]]\nname = \"map\"",
-                 "run \"robust_003\" is a case of sweep \"robust\", which writes no signals"},
+                 "run \"robust_003\" is a case of sweep \"robust\", which writes no signals",
+                 "figure \"t\": run \"robust_003\""},
         BadSweep{"bad_flag", "signals = false", "signals = \"no\"",
-                 "signals = \"no\" must be true or false"},
+                 "signals = \"no\" must be true or false", "sweep \"robust\": signals"},
         BadSweep{"truncated_uniform", "{ uniform_rel = 0.2 }", "{ uniform_rel = 0.2, min = 1.0 }",
                  "min and max truncate a normal draw (normal, normal_rel); uniform_rel is "
-                 "bounded by its own parameters"},
+                 "bounded by its own parameters",
+                 "random.\"plant.mc0_kg\""},
         BadSweep{"min_above_max", "{ uniform_rel = 0.2 }",
-                 "{ normal_rel = 0.2, min = 9.0, max = 8.0 }", "min = 9 must be < max = 8"},
+                 "{ normal_rel = 0.2, min = 9.0, max = 8.0 }", "min = 9 must be < max = 8",
+                 "random.\"plant.mc0_kg\""},
         BadSweep{"truncated_without_probability", "{ uniform_rel = 0.2 }",
                  "{ normal = [7.5, 0.125], min = 20.0 }",
-                 "the truncated normal cannot be drawn: [20, inf] is 100 standard deviations"},
+                 "the truncated normal cannot be drawn: [20, inf] is 100 standard deviations",
+                 "random.\"plant.mc0_kg\""},
         BadSweep{"relative_truncation_without_probability", "{ uniform_rel = 0.2 }",
                  "{ normal_rel = 0.001, max = 1.0 }",
-                 "the truncated normal cannot be drawn for the base run \"vsc2\""},
+                 "the truncated normal cannot be drawn for the base run \"vsc2\"",
+                 "random.\"plant.mc0_kg\""},
         BadSweep{"bound_not_a_number", "{ uniform_rel = 0.2 }", "{ normal_rel = 0.2, min = \"0\" }",
-                 "min = \"0\" must be a finite number"}),
+                 "min = \"0\" must be a finite number", "random.\"plant.mc0_kg\""}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
