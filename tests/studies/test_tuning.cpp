@@ -17,6 +17,7 @@
 
 #include "../test_constants.h"
 #include "cli_support.h"
+#include "pareto_check.h"
 #include "vsclab/studies/builtin.h"
 #include "vsclab/studies/runner.h"
 #include "vsclab/studies/study.h"
@@ -25,8 +26,12 @@
 namespace {
 
 using vsclab_test::cli;
+using vsclab_test::csv_fields;
+using vsclab_test::dominates;
+using vsclab_test::front_and_knee;
 using vsclab_test::scratch;
 using vsclab_test::slurp;
+using vsclab_test::Terms;
 
 using vsclab_test::kData;
 
@@ -263,17 +268,11 @@ TEST(Tuning, Nsga2GivesANonDominatedFrontWithItsKnee) {
   EXPECT_EQ(line,
             "evaluation,controller.V,controller.beta,p95(max_abs_error),"
             "mean(command_tv_per_s),knee");
-  std::vector<std::array<double, 2>> front;
+  std::vector<Terms> front;
   std::set<int> front_rows;
   int knees = 0, knee = -1;
-  const auto fields = [](const std::string& row) {
-    std::vector<std::string> f;
-    std::stringstream ss(row);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    return f;
-  };
   while (std::getline(csv, line)) {
-    const std::vector<std::string> f = fields(line);
+    const std::vector<std::string> f = csv_fields(line);
     ASSERT_EQ(f.size(), 6u) << line;
     front.push_back({std::stod(f[3]), std::stod(f[4])});
     front_rows.insert(std::stoi(f[0]));
@@ -281,50 +280,12 @@ TEST(Tuning, Nsga2GivesANonDominatedFrontWithItsKnee) {
   }
   EXPECT_GE(front.size(), 2u);
   EXPECT_EQ(knees, 1);
-  const auto dominates = [](const std::array<double, 2>& a, const std::array<double, 2>& b) {
-    return a[0] <= b[0] && a[1] <= b[1] && (a[0] < b[0] || a[1] < b[1]);
-  };
   for (const auto& a : front)
     for (const auto& b : front) EXPECT_FALSE(dominates(a, b)) << "a front point dominates another";
-  // The front and its knee again, from every evaluation: the feasible designs no other feasible
-  // one dominates (a repeated design once), and the one nearest the ideal point with each
-  // objective scaled to [0, 1] over the front (docs/tuning.md).
-  std::istringstream all(slurp(dir / "out/vsc2/evaluations.csv"));
-  std::getline(all, line);
-  ASSERT_EQ(fields(line).at(4), "p95(max_abs_error)");
-  ASSERT_EQ(fields(line).at(5), "mean(command_tv_per_s)");
-  ASSERT_EQ(fields(line).at(12), "feasible");
-  std::vector<std::pair<int, std::array<double, 2>>> feasible;
-  while (std::getline(all, line)) {
-    const std::vector<std::string> f = fields(line);
-    if (f.at(12) == "1") feasible.push_back({std::stoi(f[0]), {std::stod(f[4]), std::stod(f[5])}});
-  }
-  ASSERT_FALSE(feasible.empty());
-  std::vector<std::pair<int, std::array<double, 2>>> expected;
-  for (const auto& [i, a] : feasible) {
-    bool out = false;
-    for (const auto& [j, b] : feasible) out = out || dominates(b, a);
-    for (const auto& [j, b] : expected) out = out || b == a;
-    if (!out) expected.push_back({i, a});
-  }
-  std::set<int> expected_rows;
-  std::array<double, 2> lo{vsclab_test::kInf, vsclab_test::kInf}, hi{-lo[0], -lo[1]};
-  for (const auto& [i, a] : expected) {
-    expected_rows.insert(i);
-    for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], a[k]), hi[k] = std::max(hi[k], a[k]);
-  }
+  // The same front and knee from every evaluation.
+  const auto [expected_rows, expected_knee] = front_and_knee(dir / "out/vsc2/evaluations.csv");
   EXPECT_EQ(front_rows, expected_rows);
-  int nearest = -1;
-  double best = vsclab_test::kInf;
-  for (const auto& [i, a] : expected) {
-    double d2 = 0.0;
-    for (int k = 0; k < 2; ++k) {
-      const double z = hi[k] > lo[k] ? (a[k] - lo[k]) / (hi[k] - lo[k]) : 0.0;
-      d2 += z * z;
-    }
-    if (d2 < best) best = d2, nearest = i;
-  }
-  EXPECT_EQ(knee, nearest);
+  EXPECT_EQ(knee, expected_knee);
 }
 
 struct BadTune {
