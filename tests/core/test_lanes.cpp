@@ -33,16 +33,36 @@ namespace {
 
 using vsclab_test::pseudo_random;
 
-/// The defaults of `specs`, every real parameter scaled by 1 + 0.1 (lane + 1) (lane 0: × 1.1):
-/// W blocks of one type that differ in every coefficient.
-ParamMap lane_params(const std::vector<ParamSpec>& specs, int lane) {
+/// The defaults of component `name` of `reg`, every real parameter scaled by 1 + 0.1 (lane + 1)
+/// (lane 0: × 1.1), and one whose default is 0 set to 0.01 (lane + 1) (or its negative, as its
+/// range allows) where the component still builds with it (the pantograph's b_c(s) ≥ 0 refuses
+/// a third harmonic beside the default second): W components of one type that differ in their
+/// real coefficients. List parameters keep their defaults.
+template <class I>
+ParamMap lane_params(const Registry<I>& reg, const std::string& name, int lane) {
   ParamMap m;
-  for (const ParamSpec& s : specs)
+  std::vector<std::pair<std::string, double>> zero;
+  for (const ParamSpec& s : reg.at(name).params)
     if (s.type == ParamType::Real) {
-      const double d = std::get<double>(s.default_value);
+      const double d = std::get<double>(s.default_value), step = 0.01 * (lane + 1);
+      if (d == 0.0) {
+        if (s.range.contains(step) || s.range.contains(-step))
+          zero.push_back({s.name, s.range.contains(step) ? step : -step});
+        continue;
+      }
       const double v = d * (1.0 + 0.1 * (lane + 1));
       if (s.range.contains(v)) m.emplace(s.name, v);
     }
+  for (const auto& [key, v] : zero) {
+    ParamMap with = m;
+    with.insert_or_assign(key, v);
+    try {
+      reg.create(name, with);
+      m = std::move(with);
+    } catch (const ConfigError&) {
+      // the component's own rules refuse it: this parameter keeps its default
+    }
+  }
   return m;
 }
 
@@ -69,7 +89,7 @@ int check_registry(const Registry<I>& reg, LaneArch arch) {
     std::vector<std::unique_ptr<const I>> owned;
     std::vector<const ContinuousBlock*> lanes;
     for (int l = 0; l < W; ++l) {
-      owned.push_back(reg.create(name, lane_params(e.params, l)));
+      owned.push_back(reg.create(name, lane_params(reg, name, l)));
       lanes.push_back(owned.back().get());
     }
     const auto lb = lanes[0]->make_lanes(lanes, arch);
@@ -194,9 +214,10 @@ int check_laws(const Registry<Controller>& reg, LaneArch arch) {
   const auto w = static_cast<std::size_t>(W);
   int with_lanes = 0;
   for (const auto& [name, e] : reg.entries()) {
-    const std::vector<ParamSpec>& specs = e.params;  // (Clang 14 captures no structured binding)
-    const Laws made = make_laws(
-        reg, name, w, [&specs](std::size_t l) { return lane_params(specs, static_cast<int>(l)); });
+    const std::string law = name;  // (Clang 14 captures no structured binding)
+    const Laws made = make_laws(reg, name, w, [&reg, &law](std::size_t l) {
+      return lane_params(reg, law, static_cast<int>(l));
+    });
     const std::vector<const Controller*>& laws = made.lanes;
     const auto lc = laws[0]->make_lanes(laws, arch);
     if (!lc) continue;
