@@ -135,6 +135,15 @@ TEST_F(Specification, GridSweepGetsCountsAndNoCertificate) {
   EXPECT_NE(section.find("no certificate"), std::string::npos) << section;
   EXPECT_EQ(section.find("random_only"), std::string::npos) << "checked on a sweep not listed";
   EXPECT_EQ(section.find(" ε "), std::string::npos) << section;
+  // The counts row "| open_loop | N | k | ρ |", against the raw metrics of the grid's cases.
+  const Expected e = settled(*ps_, *outcome_, "grid", "open_loop", 0.01);
+  ASSERT_EQ(e.n, 3u);
+  const std::regex row("\\| open_loop \\| ([0-9]+) \\| ([0-9]+) \\| ([-0-9.e]+) \\|\n");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(section, m, row)) << section;
+  EXPECT_EQ(std::stoul(m[1]), e.n);
+  EXPECT_EQ(std::stoul(m[2]), e.k);
+  EXPECT_NEAR(std::stod(m[3]), e.least, 5e-4 * std::abs(e.least) + 1e-12);  // 4 digits
 }
 
 TEST(SpecificationTuning, TuningReportCertifiesTheStartOnTheValidationSet) {
