@@ -276,8 +276,11 @@ TEST(SweepStats, PerBaseStatisticsMatchTheTable) {
     double sum = 0.0;
     for (double x : v) sum += x;
     EXPECT_DOUBLE_EQ(s.mean, sum / static_cast<double>(v.size()));
-    EXPECT_LE(s.p5, s.median);
-    EXPECT_LE(s.median, s.p95);
+    // quantile() itself against hand-computed values: QuantilesInterpolateBetweenOrderStatistics.
+    EXPECT_DOUBLE_EQ(s.p5, quantile(v, 0.05));
+    EXPECT_DOUBLE_EQ(s.p95, quantile(v, 0.95));
+    EXPECT_LT(s.p5, s.median);
+    EXPECT_LT(s.median, s.p95);
   }
   // The 2-VSC regulates far more tightly than the first-order SMC here: the statistics say so.
   EXPECT_LT(stats[0].metrics[0].p95, stats[1].metrics[0].p5);
