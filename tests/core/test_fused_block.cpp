@@ -13,11 +13,14 @@
 #include <string>
 #include <vector>
 
+#include "vsclab/core/actuators/ideal_gain.h"
 #include "vsclab/core/actuators/second_order.h"
 #include "vsclab/core/catalog.h"
 #include "vsclab/core/coefficients.h"
 #include "vsclab/core/filter.h"
 #include "vsclab/core/filters/first_order_lag.h"
+#include "vsclab/core/filters/integrator.h"
+#include "vsclab/core/filters/transfer_function.h"
 #include "vsclab/plants/double_integrator.h"
 #include "vsclab/plants/mass_spring_damper.h"
 #include "vsclab/studies/builtin.h"
@@ -115,6 +118,19 @@ TEST(coreFusedBlock, BuiltinBlocksGiveTheirEquationsByHand) {
   // ẋ = (1.2 − 0.2)/0.5 = 2.
   expect_hand_values(FirstOrderLag({.tau_s = 0.5, .gain = 3.0}), {0.2}, {0.4}, {0.2}, {2.0},
                      "first_order_lag");
+  // Integrator, ẋ = K u, y = x, with K = 3 at x = 0.2, u = 0.4:  ẋ = 1.2.
+  expect_hand_values(Integrator({.gain = 3.0}), {0.2}, {0.4}, {0.2}, {1.2}, "integrator");
+  // Ideal gain, y = K u, no state, with K = 2.5 at u = 0.4:  y = 1.
+  expect_hand_values(IdealGain({.gain = 2.5}), {}, {0.4}, {1.0}, {}, "ideal_gain");
+  // Transfer function (s + 3)/(s² + 3s + 2) in controllable canonical form, x0 = U/(s² + 3s + 2)
+  // and x1 = ẋ0: y = 3 x0 + x1, ẋ1 = u − 2 x0 − 3 x1. At x = (0.5, −0.2), u = 1:
+  // y = 1.5 − 0.2 = 1.3, ẋ = (−0.2, 1 − 1 + 0.6) = (−0.2, 0.6).
+  expect_hand_values(TransferFunction({.numerator = {1.0, 3.0}, .denominator = {1.0, 3.0, 2.0}}),
+                     {0.5, -0.2}, {1.0}, {1.3}, {-0.2, 0.6}, "transfer_function");
+  // Biproper and not monic: (4s + 2)/(2s + 8) = 2 − 7/(s + 4): y = 2u − 7x, ẋ = u − 4x. At
+  // x = 0.1, u = 0.5: y = 1 − 0.7 = 0.3, ẋ = 0.5 − 0.4 = 0.1.
+  expect_hand_values(TransferFunction({.numerator = {4.0, 2.0}, .denominator = {2.0, 8.0}}), {0.1},
+                     {0.5}, {0.3}, {0.1}, "transfer_function biproper");
 }
 
 // make_coefficients<N>(at<I>(v)...) (coefficients.h): every index once, or no compilation.
