@@ -181,12 +181,16 @@ TEST_P(BlockConformance, EvaluationIsFiniteAndDeterministic) {
 }
 
 TEST_P(BlockConformance, ExplicitDefaultsBuildTheSameBlock) {
+  // Every default through a ParamValue and the factory's from_map, as a study file gives it,
+  // builds the block the defaults build. (The spec's default is read from the struct's, by the
+  // same member pointer, so the two cannot differ; what is checked is the round trip of each
+  // parameter type.)
   const Component& c = GetParam();
   ParamMap m;
   for (const auto& s : specs_of(c)) m.emplace(s.name, s.default_value);
   const auto a = make_block(c), b = make_block(c, m);
   const Evaluation ea = evaluate(*a, 0.0), eb = evaluate(*b, 0.0);
-  EXPECT_EQ(ea.x0, eb.x0) << c << ": the spec defaults differ from the struct defaults";
+  EXPECT_EQ(ea.x0, eb.x0) << c << ": the defaults given explicitly build another block";
   EXPECT_EQ(ea.dx, eb.dx) << c;
   EXPECT_EQ(ea.y, eb.y) << c;
 }
