@@ -36,8 +36,8 @@ using vsclab_test::pseudo_random;
 /// The defaults of component `name` of `reg`, every real parameter scaled by 1 + 0.1 (lane + 1)
 /// (lane 0: × 1.1), and one whose default is 0 set to 0.01 (lane + 1) (or its negative, as its
 /// range allows) where the component still builds with it (the pantograph's b_c(s) ≥ 0 refuses
-/// a third harmonic beside the default second): W components of one type that differ in their
-/// real coefficients. List parameters keep their defaults.
+/// any b_c2 beside its b_c0 = b_c1): W components of one type that differ in their real
+/// coefficients. List parameters keep their defaults.
 template <class I>
 ParamMap lane_params(const Registry<I>& reg, const std::string& name, int lane) {
   ParamMap m;
