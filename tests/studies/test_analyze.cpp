@@ -139,7 +139,7 @@ TEST_F(Analyze, BadAnalysisTableRefusedAtItsKey) {
        "s.toml:20:8: [analysis]: runs: \"relai\" is not a run of the study (did you mean "
        "\"relay\"?)"},
       {"[analysis]\nruns = [\"pi\"]\n",
-       "s.toml:19:1: [analysis]: run \"pi\": pi acts on the measurement, not on sigma"},
+       "s.toml:20:8: [analysis]: runs: run \"pi\": pi acts on the measurement, not on sigma"},
       {"[analysis]\nsweeps = [\"gains\"]\n",
        "s.toml:20:10: [analysis]: sweeps: \"gains\" is not a sweep of the study"},
       {"[analysis]\nomega_min_rad_s = 10.0\nomega_max_rad_s = 1.0\n",
@@ -149,6 +149,18 @@ TEST_F(Analyze, BadAnalysisTableRefusedAtItsKey) {
        "s.toml:20:18: [analysis]: sampled_orbits = 1 must be true or false"},
   };
   for (const Bad& b : cases) expect_refused(study(std::string(kStudy) + "\n" + b.table), b.message);
+}
+
+TEST_F(Analyze, RunRefusesAnAnalysisTableNamingARunItCannotPredict) {
+  // `vsclab run` writes the predictions into report.md: the same table mistake is refused there,
+  // before anything runs. (The run was left out of the report, and the study exited 0.)
+  const fs::path f = study(std::string(kStudy) + "\n[analysis]\nruns = [\"pi\"]\n");
+  const auto r = cli("run " + f.string() + " --out " + out().string() + " -q --no-plots");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("s.toml:20:8: [analysis]: runs: run \"pi\": pi acts on the measurement"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(out()));
 }
 
 TEST_F(Analyze, AnalysisKeysSetFromTheCommandLine) {

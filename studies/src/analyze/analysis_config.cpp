@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 
+#include "analyze/run_analysis.h"
 #include "study/study_file.h"
 #include "study/toml_reader.h"
 #include "vsclab/core/error.h"
@@ -89,6 +90,15 @@ AnalysisConfig read_table(const loader::TableReader& g, const PreparedStudy& ps)
   c.runs_given = g.node("runs") || g.node("sweeps");
   if (c.runs_given && c.runs.empty())
     throw ConfigError(fmt::format("{}: {}: runs and sweeps name no run", c.location, kTable));
+  // A run named here that the analysis cannot predict is a mistake in the table, for `vsclab
+  // analyze` and for the report of `vsclab run` alike (which would otherwise leave it out).
+  const char* key = g.node("runs") ? "runs" : "sweeps";
+  for (const std::size_t i : c.runs)
+    if (const auto why = no_describing_function(ps.simulators[i]))
+      throw ConfigError(fmt::format(
+          "{}: {}: {}: run \"{}\": {}; the analysis needs a law on sigma with one (smc1, vsc2, "
+          "super_twisting, ...)",
+          g.loc(g.node(key)), kTable, key, ps.study.runs[i].name, *why));
   analysis::FrequencyBand band;
   // Absent: 0, the default resolved per run (frequency_band.h).
   band.omega_min_rad_s = g.num("omega_min_rad_s", 0.0, Range::positive());

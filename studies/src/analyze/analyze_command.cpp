@@ -28,12 +28,8 @@ std::vector<std::size_t> selected_runs(const PreparedStudy& ps, const AnalysisCo
   for (std::size_t i = 0; i < ps.study.runs.size(); ++i) {
     const bool named = std::find(c.runs.begin(), c.runs.end(), i) != c.runs.end();
     if (c.runs_given && !named) continue;
+    // A named run without a describing function is refused by read_analysis_config.
     const auto why = no_describing_function(ps.simulators[i]);
-    if (why && c.runs_given)
-      throw ConfigError(
-          fmt::format("{}: [analysis]: run \"{}\": {}; the analysis needs a law on "
-                      "sigma with one (smc1, vsc2, super_twisting, ...)",
-                      c.location, ps.study.runs[i].name, *why));
     if (why) {
       RunAnalysis r;
       r.name = ps.study.runs[i].name;
