@@ -62,16 +62,19 @@ const ParamSchema<PantographParams>& PantographParams::schema() {
 
 Pantograph::Pantograph(const Params& p) : Base(kName, kStates, kInputs, kOutputs, false), p_(p) {
   Params::schema().validate(p_);
-  // The equivalent parameters of eq. (1) must never vanish (the paper's assumption).
+  // The equivalent parameters of eq. (1) must never vanish (the paper's assumption). The
+  // message names the three keys with their values, whichever of them was set.
   auto check = [&](const char* key, double p0, double p1, double p2, bool strict,
                    const char* what) {
     const double worst = p0 - std::fabs(p1) - std::fabs(p2);
-    if (strict ? !(worst > 0.0) : !(worst >= 0.0))
-      throw ParamError(
-          kName, key, fmt::format("{}", p0),
-          fmt::format("must satisfy {} - |{}1| - |{}2| {} 0 so that {} along the span (here {})",
-                      key, std::string(key).substr(0, 2), std::string(key).substr(0, 2),
-                      strict ? ">" : ">=", what, worst));
+    if (strict ? !(worst > 0.0) : !(worst >= 0.0)) {
+      std::string k1 = key, k2 = key;
+      k1[2] = '1', k2[2] = '2';  // mc0_kg -> mc1_kg, mc2_kg
+      throw ParamError(kName, key, fmt::format("{}", p0),
+                       fmt::format("must satisfy {} - |{}| - |{}| {} 0 so that {} along the span "
+                                   "(here {} - |{}| - |{}| = {})",
+                                   key, k1, k2, strict ? ">" : ">=", what, p0, p1, p2, worst));
+    }
   };
   check("mc0_kg", p_.mc0_kg, p_.mc1_kg, p_.mc2_kg, true, "m_c(s) > 0");
   check("bc0_N_s_per_m", p_.bc0_N_s_per_m, p_.bc1_N_s_per_m, p_.bc2_N_s_per_m, false,

@@ -203,7 +203,15 @@ TEST(Pantograph, ParametersAreValidated) {
   }
   PantographParams mc;
   mc.mc1_kg = 200.0;  // m_c(s) = 195 + 200 cos(.) vanishes
-  EXPECT_THROW(Pantograph{mc}, ParamError);
+  try {
+    Pantograph p(mc);
+    FAIL() << "a vanishing catenary mass was accepted";
+  } catch (const ParamError& e) {
+    // The three keys and their values, whichever of them was set.
+    EXPECT_STREQ(e.what(),
+                 "pantograph: mc0_kg = 195 must satisfy mc0_kg - |mc1_kg| - |mc2_kg| > 0 so that "
+                 "m_c(s) > 0 along the span (here 195 - |200| - |0| = -5)");
+  }
   PantographParams fc;
   fc.initial_wire_force_N = -200.0;  // pulls harder than the preload: no equilibrium in contact
   try {
