@@ -210,6 +210,23 @@ TEST_F(Cli, HelpEverywhere) {
   EXPECT_EQ(run("").code, 2);
 }
 
+TEST_F(Cli, AnUnknownCommandIsNamedWithTheCommands) {
+  // CLI11 alone says "A subcommand is required".
+  const std::pair<std::string, std::string> cases[] = {{"rnu s.toml", "rnu"},
+                                                       {"--plugin run.so lst", "lst"}};
+  for (const auto& [args, word] : cases) {
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_NE(r.out.find("vsclab: error: \"" + word +
+                         "\" is not a command; commands: run (or sweep), tune, analyze, "
+                         "falsify, list, describe (vsclab --help)"),
+              std::string::npos)
+        << args << ": " << r.out;
+  }
+  // A command is left to CLI11's own message: what it lacks.
+  EXPECT_NE(run("run").out.find("study is required"), std::string::npos);
+}
+
 TEST_F(Cli, ValidStudyWritesCompleteResults) {
   const Result r = run_study(study(kController));
   ASSERT_EQ(r.code, 0) << r.out;

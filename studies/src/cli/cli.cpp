@@ -195,6 +195,29 @@ Catalog make_catalog(const CliOptions& options, const CliArgs& a, const std::str
   return catalog;
 }
 
+/// When the first word of the command line that is neither an option nor --plugin's file is no
+/// command of `app`, the message that says so and lists the commands ("" otherwise): CLI11
+/// reports it only as "A subcommand is required".
+std::string unknown_command(const CLI::App& app, int argc, char** argv) {
+  const auto commands = app.get_subcommands([](const CLI::App*) { return true; });
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--plugin") {
+      ++i;
+      continue;
+    }
+    if (word.empty() || word[0] == '-') continue;
+    std::string names;
+    for (const CLI::App* c : commands) {
+      if (c->check_name(word)) return "";
+      names += (names.empty() ? "" : ", ") + c->get_name();
+      for (const std::string& alias : c->get_aliases()) names += " (or " + alias + ")";
+    }
+    return fmt::format("\"{}\" is not a command; commands: {} (vsclab --help)", word, names);
+  }
+  return "";
+}
+
 }  // namespace
 
 int cli_main(int argc, char** argv, const CliOptions& options) {
@@ -204,6 +227,10 @@ int cli_main(int argc, char** argv, const CliOptions& options) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (const std::string message = unknown_command(app, argc, argv); !message.empty()) {
+      fmt::print(stderr, "vsclab: error: {}\n", message);
+      return 2;
+    }
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
