@@ -118,6 +118,8 @@ const BadStudy kBad[] = {
     {"no_study_table", "[[run]]\nname = \"r\"\n", "missing the [study] table"},
     {"no_study_name", "[study]\ndescription = \"x\"\n", "missing required key \"name\""},
     {"no_runs", "[study]\nname = \"s\"\n", "at least one [[run]]"},
+    {"run_as_one_table", "[study]\nname = \"s\"\n[run]\nname = \"r\"\n",
+     "s.toml:3:1: run must be an array of tables ([[run]], one per run)"},
     {"unknown_section", "[study]\nname = \"s\"\n[[runs]]\nname = \"r\"\n", "did you mean \"run\""},
     {"no_plant_type",
      "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\ncontroller = { type = \"pi\" }\n",

@@ -132,7 +132,10 @@ void StudyFile::read_study_table(Study& st) const {
 
 void StudyFile::index_runs() {
   const toml::node* runs = doc_.get("run");
-  if (!runs || !runs->is_array_of_tables() || runs->as_array()->empty())
+  if (runs && !runs->is_array_of_tables())  // [run], or run = ...: at its place in the file
+    throw ConfigError(fmt::format("{}: run must be an array of tables ([[run]], one per run)",
+                                  root_.where(*runs)));
+  if (!runs || runs->as_array()->empty())
     throw ConfigError(fmt::format("{}: a study needs at least one [[run]] table", source_));
   for (const auto& n : *runs->as_array()) {
     const toml::table& t = *n.as_table();
