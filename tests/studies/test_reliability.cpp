@@ -120,6 +120,16 @@ const BadStudy kBad[] = {
     {"no_runs", "[study]\nname = \"s\"\n", "at least one [[run]]"},
     {"run_as_one_table", "[study]\nname = \"s\"\n[run]\nname = \"r\"\n",
      "s.toml:3:1: run must be an array of tables ([[run]], one per run)"},
+    {"list_with_a_string",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"double_integrator\", x0 = "
+     "[\"a\", 1] }\ncontroller = { type = \"vsc2\" }\n",
+     "s.toml:5:39: run \"r\", plant (double_integrator): x0 = [ 'a', 1 ] must be a list of "
+     "numbers"},
+    {"table_for_a_number",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"double_integrator\" }\n"
+     "sensor = { seed = { a = 1 } }\ncontroller = { type = \"vsc2\" }\n",
+     "s.toml:6:12: run \"r\", sensor: seed = {...} must be a number, a string, true or false, or a "
+     "list of numbers"},
     {"unknown_section", "[study]\nname = \"s\"\n[[runs]]\nname = \"r\"\n", "did you mean \"run\""},
     {"no_plant_type",
      "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\ncontroller = { type = \"pi\" }\n",

@@ -67,13 +67,15 @@ ParamValue to_param(const toml::node& n, const std::string& loc, const std::stri
       else if (auto d = e.as_floating_point())
         xs.push_back(d->get());
       else
-        throw ConfigError(fmt::format("{}: {}: {} must be a list of numbers", loc, context, key));
+        throw ConfigError(fmt::format("{}: {}: {} = {} must be a list of numbers", loc, context,
+                                      key, node_text(n)));
     }
     return xs;
   }
-  throw ConfigError(
-      fmt::format("{}: {}: {} has a value type that is not supported here (a table or a date)", loc,
-                  context, key));
+  throw ConfigError(fmt::format(
+      "{}: {}: {} = {} must be a number, a string, true or false, or a list of numbers (a table or "
+      "a date is no parameter value)",
+      loc, context, key, node_text(n)));
 }
 
 void unknown_key(const std::string& loc, const std::string& context, const std::string& key,
@@ -132,7 +134,8 @@ std::vector<std::string> TableReader::strs(std::string_view key, bool required) 
     return {};
   }
   const auto not_strings = [&] {
-    return ConfigError(fmt::format("{}: {}: {} must be a list of strings", loc(n), context_, key));
+    return ConfigError(fmt::format("{}: {}: {} = {} must be a list of strings", loc(n), context_,
+                                   key, node_text(*n)));
   };
   if (!n->is_array()) throw not_strings();
   std::vector<std::string> out;
