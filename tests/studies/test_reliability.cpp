@@ -125,6 +125,10 @@ const BadStudy kBad[] = {
      "[\"a\", 1] }\ncontroller = { type = \"vsc2\" }\n",
      "s.toml:5:39: run \"r\", plant (double_integrator): x0 = [ 'a', 1 ] must be a list of "
      "numbers"},
+    {"string_for_a_component",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = \"mass_spring_damper\"\n"
+     "controller = { type = \"vsc2\" }\n",
+     "s.toml:5:9: run \"r\": plant = \"mass_spring_damper\" must be a table, { key = value, ... }"},
     {"table_for_a_number",
      "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = { type = \"double_integrator\" }\n"
      "sensor = { seed = { a = 1 } }\ncontroller = { type = \"vsc2\" }\n",

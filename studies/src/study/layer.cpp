@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "study/toml_reader.h"
 #include "vsclab/core/error.h"
 
 namespace vsclab::loader {
@@ -18,7 +19,8 @@ const toml::table* Layer::subtable(std::string_view key, std::string_view contex
   const toml::node* n = table->get(key);
   if (!n) return nullptr;
   if (!n->is_table())
-    throw ConfigError(fmt::format("{}: {}: \"{}\" must be a table", where(*n), context, key));
+    throw ConfigError(fmt::format("{}: {}: {} = {} must be a table, {{ key = value, ... }}",
+                                  where(*n), context, key, node_text(*n)));
   return n->as_table();
 }
 
