@@ -302,11 +302,13 @@ FigureConfig FigureReader::read(const toml::table& t, std::set<std::string>& nam
   f.name = g.str("name", true);
   g.set_context(fmt::format("figure \"{}\"", f.name));
   if (!safe_file_name(f.name))
-    throw ConfigError(fmt::format("{}: {}: name must be non-empty without '/', '\\', '.' or spaces",
-                                  g.loc(&t), g.context()));
+    throw ConfigError(fmt::format(
+        "{}: {}: name = \"{}\" must be non-empty without '/', '\\', '.' or spaces (it names the "
+        "figure's files)",
+        g.loc(g.node("name")), g.context(), f.name));
   if (!names.insert(f.name).second)
-    throw ConfigError(
-        fmt::format("{}: {}: a figure with this name already exists", g.loc(&t), g.context()));
+    throw ConfigError(fmt::format("{}: {}: name = \"{}\": a figure with this name already exists",
+                                  g.loc(g.node("name")), g.context(), f.name));
   f.kind = g.str("kind", false, "time");
   f.title = g.str("title", false);
   if (f.kind == "time")

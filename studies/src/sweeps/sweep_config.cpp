@@ -216,8 +216,10 @@ void read_header(const StudyFile& file, const toml::table& t, SweepConfig& sc) {
   const TableReader get(root, t, fmt::format("sweep \"{}\"", sc.name));
   const std::string& ctx = get.context();
   if (!safe_file_name(sc.name))
-    throw ConfigError(fmt::format("{}: {}: name must be non-empty without '/', '\\', '.' or spaces",
-                                  root.where(t), ctx));
+    throw ConfigError(fmt::format(
+        "{}: {}: name = \"{}\" must be non-empty without '/', '\\', '.' or spaces (it names the "
+        "sweep's files)",
+        get.loc(get.node("name")), ctx, sc.name));
   read_bases(file, t, get, sc);
   sc.select = get.str("select", false);
   sc.allow_failures = get.flag("allow_failures", sc.allow_failures);
