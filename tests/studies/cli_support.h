@@ -25,6 +25,18 @@ inline std::string slurp(const std::filesystem::path& p) {
   return os.str();
 }
 
+/// The rows of a CSV file (its header first), each split at its commas ({} for a missing file).
+inline std::vector<std::vector<std::string>> csv_rows(const std::filesystem::path& file) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(slurp(file));
+  for (std::string line; std::getline(in, line);) {
+    rows.emplace_back();
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) rows.back().push_back(cell);
+  }
+  return rows;
+}
+
 /// The scratch folders this test process made, removed when it exits if none of its tests
 /// failed. They are kept when one failed (its messages name the files), and always when the
 /// environment sets VSCLAB_KEEP_SCRATCH. Only the process that made them removes them: a

@@ -18,14 +18,6 @@
 
 namespace vsclab_test {
 
-/// A CSV row's fields.
-inline std::vector<std::string> csv_fields(const std::string& row) {
-  std::vector<std::string> f;
-  std::stringstream ss(row);
-  for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-  return f;
-}
-
 using Terms = std::array<double, 2>;
 
 inline bool dominates(const Terms& a, const Terms& b) {
@@ -36,15 +28,16 @@ inline bool dominates(const Terms& a, const Terms& b) {
 /// the feasible designs no other feasible one dominates (a repeated design once), and the one
 /// nearest the ideal point with each term scaled to [0, 1] over the front (docs/tuning.md).
 inline std::pair<std::set<int>, int> front_and_knee(const std::filesystem::path& evaluations) {
-  std::istringstream all(slurp(evaluations));
-  std::string line;
-  std::getline(all, line);
-  EXPECT_EQ(csv_fields(line).at(4), "p95(max_abs_error)");
-  EXPECT_EQ(csv_fields(line).at(5), "mean(command_tv_per_s)");
-  EXPECT_EQ(csv_fields(line).at(12), "feasible");
+  const auto rows_of_file = csv_rows(evaluations);
+  EXPECT_FALSE(rows_of_file.empty());
+  if (rows_of_file.empty()) return {};
+  const std::vector<std::string>& header = rows_of_file[0];
+  EXPECT_EQ(header.at(4), "p95(max_abs_error)");
+  EXPECT_EQ(header.at(5), "mean(command_tv_per_s)");
+  EXPECT_EQ(header.at(12), "feasible");
   std::vector<std::pair<int, Terms>> feasible, front;
-  while (std::getline(all, line)) {
-    const std::vector<std::string> f = csv_fields(line);
+  for (std::size_t r = 1; r < rows_of_file.size(); ++r) {
+    const std::vector<std::string>& f = rows_of_file[r];
     if (f.at(12) == "1") feasible.push_back({std::stoi(f[0]), {std::stod(f[4]), std::stod(f[5])}});
   }
   EXPECT_FALSE(feasible.empty());

@@ -127,13 +127,14 @@ const BadStudy kBad[] = {
      "numbers"},
     {"figure_name_with_a_space",
      "[study]\nname = \"s\"\n[[figure]]\nname = \"my fig\"\nruns = [\"r\"]\nsignals = [\"y\"]\n",
-     "s.toml:4:8: figure \"my fig\": name = \"my fig\" must be non-empty without '/', '\\', '.' or "
-     "spaces",
+     "s.toml:4:8: [[figure]]: name = \"my fig\" must be non-empty without '/', '\\', '.' or "
+     "spaces (it names the figure's files)",
      true},
     {"sweep_name_with_a_space",
      "[study]\nname = \"s\"\n[[sweep]]\nname = \"a b\"\nbase = \"r\"\ndraws = 2\n[sweep.random]\n"
      "\"plant.mass_kg\" = { uniform_rel = 0.1 }\n",
-     "s.toml:4:8: sweep \"a b\": name = \"a b\" must be non-empty without '/', '\\', '.' or spaces",
+     "s.toml:4:8: [[sweep]]: name = \"a b\" must be non-empty without '/', '\\', '.' or spaces "
+     "(it names the sweep's files)",
      true},
     {"string_for_a_component",
      "[study]\nname = \"s\"\n[[run]]\nname = \"r\"\nplant = \"mass_spring_damper\"\n"

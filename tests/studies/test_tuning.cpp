@@ -26,7 +26,7 @@
 namespace {
 
 using vsclab_test::cli;
-using vsclab_test::csv_fields;
+using vsclab_test::csv_rows;
 using vsclab_test::dominates;
 using vsclab_test::front_and_knee;
 using vsclab_test::scratch;
@@ -262,18 +262,17 @@ TEST(Tuning, Nsga2GivesANonDominatedFrontWithItsKnee) {
   opt.threads = 2;
   const auto o = vsclab::tune_study(file, vsclab::make_builtin_catalog(), {}, dir / "out", opt);
   ASSERT_EQ(o.tunes.size(), 1u);
-  std::istringstream csv(slurp(dir / "out/vsc2/pareto.csv"));
-  std::string line;
-  std::getline(csv, line);
-  EXPECT_EQ(line,
-            "evaluation,controller.V,controller.beta,p95(max_abs_error),"
-            "mean(command_tv_per_s),knee");
+  const auto pareto = csv_rows(dir / "out/vsc2/pareto.csv");
+  ASSERT_FALSE(pareto.empty());
+  EXPECT_EQ(pareto[0],
+            (std::vector<std::string>{"evaluation", "controller.V", "controller.beta",
+                                      "p95(max_abs_error)", "mean(command_tv_per_s)", "knee"}));
   std::vector<Terms> front;
   std::set<int> front_rows;
   int knees = 0, knee = -1;
-  while (std::getline(csv, line)) {
-    const std::vector<std::string> f = csv_fields(line);
-    ASSERT_EQ(f.size(), 6u) << line;
+  for (std::size_t r = 1; r < pareto.size(); ++r) {
+    const std::vector<std::string>& f = pareto[r];
+    ASSERT_EQ(f.size(), 6u) << r;
     front.push_back({std::stod(f[3]), std::stod(f[4])});
     front_rows.insert(std::stoi(f[0]));
     if (f[5] == "1") ++knees, knee = std::stoi(f[0]);
@@ -330,18 +329,6 @@ TEST(Tuning, ABadBoundInALaterTuneIsRefusedBeforeTheFirstRuns) {
   EXPECT_FALSE(std::filesystem::exists(out / "vsc2/evaluations.csv"));
   EXPECT_FALSE(std::filesystem::exists(out / "vsc2/journal"));
   EXPECT_FALSE(std::filesystem::exists(out / "vsc2_b/evaluations.csv"));
-}
-
-/// The rows of a CSV file (its header first), each split at its commas.
-std::vector<std::vector<std::string>> csv_rows(const std::filesystem::path& file) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(slurp(file));
-  for (std::string line; std::getline(in, line);) {
-    rows.emplace_back();
-    std::istringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) rows.back().push_back(cell);
-  }
-  return rows;
 }
 
 TEST(Tuning, AdversarialRoundsTrainOnTheWorstScenarioFoundAndStopWithoutAViolation) {

@@ -72,12 +72,7 @@ Specification read_specification(const Layer& root, const toml::table& t, const 
   TableReader get(root, t, "[[specification]]");
   Specification sp;
   sp.location = get.loc(nullptr);
-  sp.name = get.str("name", true);
-  if (!safe_file_name(sp.name))
-    throw ConfigError(fmt::format(
-        "{}: [[specification]]: name = \"{}\" must be a non-empty name without '/', '\\', '.' "
-        "or blanks",
-        get.loc(get.node("name")), sp.name));
+  sp.name = get.file_name("name", "it names the specification's rows and files");
   get.set_context(fmt::format("specification \"{}\"", sp.name));
   sp.beta = get.num("beta", sp.beta, Range::open(0.0, 1.0));
   sp.epsilon = get.num("epsilon", sp.epsilon, Range::open(0.0, 1.0));

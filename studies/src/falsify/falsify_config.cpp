@@ -119,12 +119,7 @@ FalsifyConfig read_falsify(const StudyFile& file, const toml::table& t, const Pr
   TableReader get(root, t, "[[falsify]]");
   FalsifyConfig fc;
   fc.location = get.loc(nullptr);
-  fc.name = get.str("name", true);
-  if (!safe_file_name(fc.name))
-    throw ConfigError(fmt::format(
-        "{}: [[falsify]]: name = \"{}\" must be a non-empty name without '/', '\\', '.' or "
-        "blanks (it names a folder)",
-        get.loc(get.node("name")), fc.name));
+  fc.name = get.file_name("name", "it names a folder");
   get.set_context(fmt::format("falsify \"{}\"", fc.name));
   fc.sweep = get.str("sweep", true);
   const SweepConfig& sc = find_sweep(get, fc.sweep, ps.study);

@@ -299,13 +299,8 @@ void FigureReader::read_sweep_figure(const toml::table& t, const TableReader& g,
 FigureConfig FigureReader::read(const toml::table& t, std::set<std::string>& names) const {
   TableReader g(file_.root(), t, "[[figure]]");
   FigureConfig f;
-  f.name = g.str("name", true);
+  f.name = g.file_name("name", "it names the figure's files");
   g.set_context(fmt::format("figure \"{}\"", f.name));
-  if (!safe_file_name(f.name))
-    throw ConfigError(fmt::format(
-        "{}: {}: name = \"{}\" must be non-empty without '/', '\\', '.' or spaces (it names the "
-        "figure's files)",
-        g.loc(g.node("name")), g.context(), f.name));
   if (!names.insert(f.name).second)
     throw ConfigError(fmt::format("{}: {}: name = \"{}\": a figure with this name already exists",
                                   g.loc(g.node("name")), g.context(), f.name));

@@ -139,11 +139,8 @@ void StudyFile::index_runs() {
     throw ConfigError(fmt::format("{}: a study needs at least one [[run]] table", source_));
   for (const auto& n : *runs->as_array()) {
     const toml::table& t = *n.as_table();
-    const std::string name = TableReader(root_, t, "[[run]]").str("name", true);
-    if (!safe_file_name(name))
-      throw ConfigError(fmt::format(
-          "{}: [[run]] name = \"{}\" must be non-empty without '/', '\\', '.' or spaces",
-          root_.where(t), name));
+    const std::string name =
+        TableReader(root_, t, "[[run]]").file_name("name", "it names the run's files");
     if (run_tables_.count(name))
       throw ConfigError(
           fmt::format("{}: a run named \"{}\" is already defined", root_.where(t), name));

@@ -127,6 +127,15 @@ std::string TableReader::str(std::string_view key, bool required, std::string de
   return n->as_string()->get();
 }
 
+std::string TableReader::file_name(std::string_view key, std::string_view what) const {
+  std::string name = str(key, true);
+  if (!safe_file_name(name))
+    throw ConfigError(
+        fmt::format("{}: {}: {} = \"{}\" must be non-empty without '/', '\\', '.' or spaces ({})",
+                    loc(node(key)), context_, key, name, what));
+  return name;
+}
+
 std::vector<std::string> TableReader::strs(std::string_view key, bool required) const {
   const toml::node* n = node(key);
   if (!n) {

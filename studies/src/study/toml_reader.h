@@ -69,6 +69,9 @@ class TableReader {
   std::string loc(const toml::node* n) const;
 
   std::string str(std::string_view key, bool required, std::string def = {}) const;
+  /// The required string `key` that names files or a folder (`what` says which): non-empty,
+  /// without '/', '\\', '.' or spaces (safe_file_name), else a ConfigError at the key.
+  std::string file_name(std::string_view key, std::string_view what) const;
   std::vector<std::string> strs(std::string_view key, bool required) const;
   /// A number (an integer is taken as a real) inside `r`; `def` if absent.
   double num(std::string_view key, double def, Range r) const;

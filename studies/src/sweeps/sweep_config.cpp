@@ -215,11 +215,6 @@ void read_header(const StudyFile& file, const toml::table& t, SweepConfig& sc) {
   const Layer& root = file.root();
   const TableReader get(root, t, fmt::format("sweep \"{}\"", sc.name));
   const std::string& ctx = get.context();
-  if (!safe_file_name(sc.name))
-    throw ConfigError(fmt::format(
-        "{}: {}: name = \"{}\" must be non-empty without '/', '\\', '.' or spaces (it names the "
-        "sweep's files)",
-        get.loc(get.node("name")), ctx, sc.name));
   read_bases(file, t, get, sc);
   sc.select = get.str("select", false);
   sc.allow_failures = get.flag("allow_failures", sc.allow_failures);
@@ -251,7 +246,7 @@ SweepTable read_sweep_table(const StudyFile& file, const toml::table& t) {
               "streams", "signals", "select", "stats", "allow_failures", "seed"});
   SweepTable s;
   SweepConfig& sc = s.config;
-  sc.name = TableReader(root, t, "[[sweep]]").str("name", true);
+  sc.name = TableReader(root, t, "[[sweep]]").file_name("name", "it names the sweep's files");
   s.location = root.where(t);
   read_header(file, t, sc);
   const std::string ctx = fmt::format("sweep \"{}\"", sc.name);

@@ -337,12 +337,7 @@ TuneConfig read_tune(const StudyFile& file, const toml::table& t, const Prepared
   TableReader get(root, t, "[[tune]]");
   TuneConfig tc;
   tc.location = get.loc(nullptr);
-  tc.name = get.str("name", true);
-  if (!safe_file_name(tc.name))
-    throw ConfigError(
-        fmt::format("{}: [[tune]]: name = \"{}\" must be a non-empty name without "
-                    "'/', '\\', '.' or blanks (it names a folder)",
-                    get.loc(get.node("name")), tc.name));
+  tc.name = get.file_name("name", "it names a folder");
   get.set_context(fmt::format("tune \"{}\"", tc.name));
   const Study& st = ps.study;
   tc.training = get.str("training", true);
