@@ -20,10 +20,14 @@ const ParamSchema<FirstOrderSmcParams>& FirstOrderSmcParams::schema() {
   return s;
 }
 
+FirstOrderSmc::Coefficients<double> FirstOrderSmc::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kK>(p.K), at<kPhi>(p.phi), at<kU0>(p.u0));
+}
+
 FirstOrderSmc::FirstOrderSmc(const Params& p)
     : Controller(kName, 1, 1, 0, 0, ControllerInput::SlidingVariable), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kK>(p_.K), at<kPhi>(p_.phi), at<kU0>(p_.u0));
+  set_coefficients(coefficients_of(p_));
 }
 
 void FirstOrderSmc::do_sample(const ControllerSample& s, Span, ConstSpan, Span u) const {

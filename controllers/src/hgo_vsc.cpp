@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include "vsclab/core/catalog.h"
@@ -42,9 +43,9 @@ const HgoVscParams& validated(const HgoVscParams& p) {  // before the base class
 }
 }  // namespace
 
-HgoVsc::HgoVsc(const Params& p)
-    : Controller(kName, 1, 1, 0, static_cast<int>(validated(p).order)), p_(p) {
-  const auto rho = static_cast<std::size_t>(p_.order);
+HgoVsc::Coefficients<double> HgoVsc::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  const auto rho = static_cast<std::size_t>(p.order);
   auto size_rule = [&](const char* key, const std::vector<double>& v, std::size_t n,
                        bool empty_ok) {
     if (v.size() != n && !(empty_ok && v.empty()))
@@ -52,43 +53,49 @@ HgoVsc::HgoVsc(const Params& p)
                        fmt::format("must have {} entries for order = {}{}", n, rho,
                                    empty_ok ? " (or be empty)" : ""));
   };
-  size_rule("observer_alphas", p_.observer_alphas, rho, true);
-  size_rule("sliding_poles", p_.sliding_poles, rho - 1, false);
-  size_rule("estimate_bounds", p_.estimate_bounds, rho, true);
+  size_rule("observer_alphas", p.observer_alphas, rho, true);
+  size_rule("sliding_poles", p.sliding_poles, rho - 1, false);
+  size_rule("estimate_bounds", p.estimate_bounds, rho, true);
   // Observer gains α_i / ε^i.
-  std::vector<double> alpha = p_.observer_alphas;
+  std::vector<double> alpha = p.observer_alphas;
   if (alpha.empty()) {  // binomial: (s + 1)^ρ
     double b = 1.0;
     for (std::size_t i = 1; i <= rho; ++i)
       alpha.push_back(b = b * static_cast<double>(rho - i + 1) / static_cast<double>(i));
   }
+  std::vector<double> l;
   for (std::size_t i = 0; i < rho; ++i)
-    l_.push_back(alpha[i] / std::pow(p_.epsilon_s, static_cast<double>(i + 1)));
+    l.push_back(alpha[i] / std::pow(p.epsilon_s, static_cast<double>(i + 1)));
   // Π (s − p_j) = s^(ρ−1) + c_{ρ−1} s^(ρ−2) + … + c_1: poly[k] is the coefficient of s^k.
   std::vector<double> poly{1.0};
-  for (double pole : p_.sliding_poles) {
+  for (double pole : p.sliding_poles) {
     std::vector<double> next(poly.size() + 1, 0.0);
     for (std::size_t k = 0; k < poly.size(); ++k) next[k + 1] += poly[k], next[k] -= pole * poly[k];
     poly = next;
   }
-  c_.assign(poly.begin(), poly.end() - 1);  // c_1..c_{ρ−1} = coefficients of s^0..s^(ρ−2)
-  bounds_ = p_.estimate_bounds.empty()
-                ? std::vector<double>(rho, std::numeric_limits<double>::infinity())
-                : p_.estimate_bounds;
+  const std::vector<double> cs(poly.begin(), poly.end() - 1);  // c_1..c_{ρ−1}: s^0..s^(ρ−2)
+  const std::vector<double> b =
+      p.estimate_bounds.empty() ? std::vector<double>(rho, std::numeric_limits<double>::infinity())
+                                : p.estimate_bounds;
   const auto at_or_0 = [](const std::vector<double>& v, std::size_t i) {
     return i < v.size() ? v[i] : 0.0;
   };
-  const auto& l = l_;
-  const auto& cs = c_;
-  const auto& b = bounds_;
-  set_coefficients(at<kL0>(at_or_0(l, 0)), at<kL0 + 1>(at_or_0(l, 1)), at<kL0 + 2>(at_or_0(l, 2)),
-                   at<kL0 + 3>(at_or_0(l, 3)), at<kL0 + 4>(at_or_0(l, 4)),
-                   at<kL0 + 5>(at_or_0(l, 5)), at<kC0>(at_or_0(cs, 0)), at<kC0 + 1>(at_or_0(cs, 1)),
-                   at<kC0 + 2>(at_or_0(cs, 2)), at<kC0 + 3>(at_or_0(cs, 3)),
-                   at<kC0 + 4>(at_or_0(cs, 4)), at<kB0>(at_or_0(b, 0)), at<kB0 + 1>(at_or_0(b, 1)),
-                   at<kB0 + 2>(at_or_0(b, 2)), at<kB0 + 3>(at_or_0(b, 3)),
-                   at<kB0 + 4>(at_or_0(b, 4)), at<kB0 + 5>(at_or_0(b, 5)), at<kMu>(p_.mu),
-                   at<kU0>(p_.u0), at<kK>(p_.K), at<kOrder>(static_cast<double>(rho)));
+  return by_name(at<kL0>(at_or_0(l, 0)), at<kL0 + 1>(at_or_0(l, 1)), at<kL0 + 2>(at_or_0(l, 2)),
+                 at<kL0 + 3>(at_or_0(l, 3)), at<kL0 + 4>(at_or_0(l, 4)), at<kL0 + 5>(at_or_0(l, 5)),
+                 at<kC0>(at_or_0(cs, 0)), at<kC0 + 1>(at_or_0(cs, 1)), at<kC0 + 2>(at_or_0(cs, 2)),
+                 at<kC0 + 3>(at_or_0(cs, 3)), at<kC0 + 4>(at_or_0(cs, 4)), at<kB0>(at_or_0(b, 0)),
+                 at<kB0 + 1>(at_or_0(b, 1)), at<kB0 + 2>(at_or_0(b, 2)), at<kB0 + 3>(at_or_0(b, 3)),
+                 at<kB0 + 4>(at_or_0(b, 4)), at<kB0 + 5>(at_or_0(b, 5)), at<kMu>(p.mu),
+                 at<kU0>(p.u0), at<kK>(p.K), at<kOrder>(static_cast<double>(rho)));
+}
+
+HgoVsc::HgoVsc(const Params& p)
+    : Controller(kName, 1, 1, 0, static_cast<int>(validated(p).order)), p_(p) {
+  set_coefficients(coefficients_of(p_));
+  const auto rho = static_cast<std::ptrdiff_t>(p_.order);
+  const auto c = coefficients().begin();
+  l_.assign(c + kL0, c + kL0 + rho);
+  c_.assign(c + kC0, c + kC0 + rho - 1);
 }
 
 std::vector<std::string> HgoVsc::state_names() const {

@@ -19,10 +19,15 @@ const ParamSchema<ImplicitFirstOrderSmcParams>& ImplicitFirstOrderSmcParams::sch
   return s;
 }
 
+ImplicitFirstOrderSmc::Coefficients<double> ImplicitFirstOrderSmc::coefficients_of(
+    const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kK>(p.K), at<kG>(p.g), at<kU0>(p.u0));
+}
+
 ImplicitFirstOrderSmc::ImplicitFirstOrderSmc(const Params& p)
     : Controller(kName, 1, 1, 0, 0, ControllerInput::SlidingVariable), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kK>(p_.K), at<kG>(p_.g), at<kU0>(p_.u0));
+  set_coefficients(coefficients_of(p_));
 }
 
 void ImplicitFirstOrderSmc::do_sample(const ControllerSample& s, Span, ConstSpan, Span u) const {

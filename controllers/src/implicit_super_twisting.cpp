@@ -20,13 +20,16 @@ const ParamSchema<ImplicitSuperTwistingParams>& ImplicitSuperTwistingParams::sch
   return s;
 }
 
+ImplicitSuperTwisting::Coefficients<double> ImplicitSuperTwisting::coefficients_of(
+    const Params& p) {
+  Params::schema().validate(p);
+  const SuperTwistingGains gains = super_twisting_gains(p.C, p.lambda, p.alpha);
+  return by_name(at<kLambda>(gains.lambda), at<kAlpha>(gains.alpha), at<kG>(p.g), at<kU0>(p.u0));
+}
+
 ImplicitSuperTwisting::ImplicitSuperTwisting(const Params& p)
     : Controller(kName, 1, 1, 1, 0, ControllerInput::SlidingVariable), p_(p) {
-  Params::schema().validate(p_);
-  const SuperTwistingGains gains = super_twisting_gains(p_.C, p_.lambda, p_.alpha);
-  lambda_ = gains.lambda;
-  alpha_ = gains.alpha;
-  set_coefficients(at<kLambda>(lambda_), at<kAlpha>(alpha_), at<kG>(p_.g), at<kU0>(p_.u0));
+  set_coefficients(coefficients_of(p_));
 }
 
 void ImplicitSuperTwisting::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {

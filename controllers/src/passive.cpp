@@ -11,9 +11,13 @@ const ParamSchema<PassiveParams>& PassiveParams::schema() {
   return s;
 }
 
+Passive::Coefficients<double> Passive::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kU0>(p.u0));
+}
+
 Passive::Passive(const Params& p) : Controller(kName, 1, 1, 0, 0), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kU0>(p_.u0));
+  set_coefficients(coefficients_of(p_));
 }
 
 void Passive::do_sample(const ControllerSample& s, Span, ConstSpan, Span u) const {

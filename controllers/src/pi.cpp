@@ -25,10 +25,14 @@ const ParamSchema<PiParams>& PiParams::schema() {
   return s;
 }
 
+Pi::Coefficients<double> Pi::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kKp>(p.kp), at<kKi>(p.ki), at<kU0>(p.u0), at<kUmin>(p.u_min),
+                 at<kUmax>(p.u_max), at<kClamping>(p.anti_windup == "clamping" ? 1.0 : 0.0));
+}
+
 Pi::Pi(const Params& p) : Controller(kName, 1, 1, 1, 0), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kKp>(p_.kp), at<kKi>(p_.ki), at<kU0>(p_.u0), at<kUmin>(p_.u_min),
-                   at<kUmax>(p_.u_max), at<kClamping>(p_.anti_windup == "clamping" ? 1.0 : 0.0));
+  set_coefficients(coefficients_of(p_));
 }
 
 void Pi::do_reset(const ControllerSample&, Span m, Span) const { m[0] = 0.0; }

@@ -16,10 +16,14 @@ const ParamSchema<Suboptimal2VscParams>& Suboptimal2VscParams::schema() {
   return s;
 }
 
+Suboptimal2Vsc::Coefficients<double> Suboptimal2Vsc::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kV>(p.V), at<kBeta>(p.beta));
+}
+
 Suboptimal2Vsc::Suboptimal2Vsc(const Params& p)
     : Controller(kName, 1, 1, 3, 0, ControllerInput::SlidingVariable), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kV>(p_.V), at<kBeta>(p_.beta));
+  set_coefficients(coefficients_of(p_));
 }
 
 void Suboptimal2Vsc::do_reset(const ControllerSample& first, Span m, Span) const {

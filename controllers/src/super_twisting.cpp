@@ -21,13 +21,15 @@ SuperTwistingGains super_twisting_gains(double C, double lambda, double alpha) {
   return {lambda > 0.0 ? lambda : 1.5 * std::sqrt(C), alpha > 0.0 ? alpha : 1.1 * C};
 }
 
+SuperTwisting::Coefficients<double> SuperTwisting::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  const SuperTwistingGains gains = super_twisting_gains(p.C, p.lambda, p.alpha);
+  return by_name(at<kU0>(p.u0), at<kLambda>(gains.lambda), at<kAlpha>(gains.alpha));
+}
+
 SuperTwisting::SuperTwisting(const Params& p)
     : Controller(kName, 1, 1, 1, 0, ControllerInput::SlidingVariable), p_(p) {
-  Params::schema().validate(p_);
-  const SuperTwistingGains gains = super_twisting_gains(p_.C, p_.lambda, p_.alpha);
-  lambda_ = gains.lambda;
-  alpha_ = gains.alpha;
-  set_coefficients(at<kU0>(p_.u0), at<kLambda>(lambda_), at<kAlpha>(alpha_));
+  set_coefficients(coefficients_of(p_));
 }
 
 void SuperTwisting::do_sample(const ControllerSample& s, Span m, ConstSpan, Span u) const {
@@ -36,7 +38,7 @@ void SuperTwisting::do_sample(const ControllerSample& s, Span m, ConstSpan, Span
 
 std::optional<DescribingFunction> SuperTwisting::do_describing_function() const {
   const double kappa = 2.0 * std::tgamma(1.25) / (std::sqrt(std::numbers::pi) * std::tgamma(1.75));
-  const double lambda = lambda_, alpha = alpha_;
+  const double lambda = coefficients()[kLambda], alpha = coefficients()[kAlpha];
   auto n = [kappa, lambda, alpha](double a, double omega) {
     return std::complex<double>(kappa * lambda / std::sqrt(a),
                                 -4.0 * alpha / (std::numbers::pi * a * omega));

@@ -18,11 +18,15 @@ const ParamSchema<ChirpSourceParams>& ChirpSourceParams::schema() {
   return s;
 }
 
+ChirpSource::Coefficients<double> ChirpSource::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kAmplitude>(p.amplitude), at<kF0>(p.f0_hz), at<kF1>(p.f1_hz), at<kT1>(p.t1_s),
+                 at<kPhase>(p.phase_rad), at<kOffset>(p.offset),
+                 at<kRate>((p.f1_hz - p.f0_hz) / p.t1_s));
+}
+
 ChirpSource::ChirpSource(const Params& p) : FusedSource(kName, 2), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kAmplitude>(p_.amplitude), at<kF0>(p_.f0_hz), at<kF1>(p_.f1_hz),
-                   at<kT1>(p_.t1_s), at<kPhase>(p_.phase_rad), at<kOffset>(p_.offset),
-                   at<kRate>((p_.f1_hz - p_.f0_hz) / p_.t1_s));
+  set_coefficients(coefficients_of(p_));
 }
 
 namespace builtin {

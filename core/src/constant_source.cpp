@@ -11,9 +11,13 @@ const ParamSchema<ConstantSourceParams>& ConstantSourceParams::schema() {
   return s;
 }
 
+ConstantSource::Coefficients<double> ConstantSource::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kValue>(p.value));
+}
+
 ConstantSource::ConstantSource(const Params& p) : FusedSource(kName, 2), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kValue>(p_.value));
+  set_coefficients(coefficients_of(p_));
 }
 
 namespace builtin {

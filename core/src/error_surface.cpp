@@ -14,9 +14,14 @@ const ParamSchema<ErrorSurfaceParams>& ErrorSurfaceParams::schema() {
   return s;
 }
 
+ErrorSurface::Coefficients<double> ErrorSurface::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return {};
+}
+
 ErrorSurface::ErrorSurface(const Params& p)
     : Surface(kName, 1), p_(p), c_(static_cast<std::size_t>(p.channel)) {
-  Params::schema().validate(p_);
+  set_coefficients(coefficients_of(p_));
 }
 
 std::unique_ptr<const LaneSurface> ErrorSurface::do_make_lanes(

@@ -15,9 +15,13 @@ const ParamSchema<FirstOrderLagParams>& FirstOrderLagParams::schema() {
   return s;
 }
 
+FirstOrderLag::Coefficients<double> FirstOrderLag::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kGain>(p.gain), at<kInvTau>(1.0 / p.tau_s));
+}
+
 FirstOrderLag::FirstOrderLag(const Params& p) : Base(kName, 1, 1, 1, false), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kGain>(p_.gain), at<kInvTau>(1.0 / p_.tau_s));
+  set_coefficients(coefficients_of(p_));
 }
 
 namespace builtin {

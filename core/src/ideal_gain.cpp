@@ -12,9 +12,13 @@ const ParamSchema<IdealGainParams>& IdealGainParams::schema() {
   return s;
 }
 
+IdealGain::Coefficients<double> IdealGain::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kGain>(p.gain));
+}
+
 IdealGain::IdealGain(const Params& p) : Base(kName, 0, 1, 1, true), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kGain>(p_.gain));
+  set_coefficients(coefficients_of(p_));
 }
 
 namespace builtin {

@@ -14,9 +14,13 @@ const ParamSchema<IntegratorParams>& IntegratorParams::schema() {
   return s;
 }
 
+Integrator::Coefficients<double> Integrator::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kGain>(p.gain));
+}
+
 Integrator::Integrator(const Params& p) : Base(kName, 1, 1, 1, false), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kGain>(p_.gain));
+  set_coefficients(coefficients_of(p_));
 }
 
 namespace builtin {

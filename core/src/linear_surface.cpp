@@ -18,9 +18,13 @@ const ParamSchema<LinearSurfaceParams>& LinearSurfaceParams::schema() {
   return s;
 }
 
+LinearSurface::Coefficients<double> LinearSurface::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return p.c;
+}
+
 LinearSurface::LinearSurface(const Params& p) : Surface(kName, 1), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(p_.c);
+  set_coefficients(coefficients_of(p_));
 }
 
 std::unique_ptr<const LaneSurface> LinearSurface::do_make_lanes(

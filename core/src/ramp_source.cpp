@@ -16,10 +16,14 @@ const ParamSchema<RampSourceParams>& RampSourceParams::schema() {
   return s;
 }
 
+RampSource::Coefficients<double> RampSource::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kInitial>(p.initial_value), at<kSlope>(p.slope_per_s),
+                 at<kTStart>(p.t_start_s));
+}
+
 RampSource::RampSource(const Params& p) : FusedSource(kName, 2), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kInitial>(p_.initial_value), at<kSlope>(p_.slope_per_s),
-                   at<kTStart>(p_.t_start_s));
+  set_coefficients(coefficients_of(p_));
 }
 
 namespace builtin {

@@ -17,9 +17,13 @@ const ParamSchema<SecondOrderActuatorParams>& SecondOrderActuatorParams::schema(
   return s;
 }
 
+SecondOrderActuator::Coefficients<double> SecondOrderActuator::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kOmega>(p.omega_n_rad_s), at<kZeta>(p.zeta), at<kGain>(p.gain));
+}
+
 SecondOrderActuator::SecondOrderActuator(const Params& p) : Base(kName, 2, 1, 1, false), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kOmega>(p_.omega_n_rad_s), at<kZeta>(p_.zeta), at<kGain>(p_.gain));
+  set_coefficients(coefficients_of(p_));
 }
 
 namespace builtin {

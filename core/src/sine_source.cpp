@@ -16,11 +16,14 @@ const ParamSchema<SineSourceParams>& SineSourceParams::schema() {
   return s;
 }
 
+SineSource::Coefficients<double> SineSource::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kAmplitude>(p.amplitude), at<kOmega>(2.0 * std::numbers::pi * p.frequency_hz),
+                 at<kPhase>(p.phase_rad), at<kOffset>(p.offset));
+}
+
 SineSource::SineSource(const Params& p) : FusedSource(kName, 2), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kAmplitude>(p_.amplitude),
-                   at<kOmega>(2.0 * std::numbers::pi * p_.frequency_hz), at<kPhase>(p_.phase_rad),
-                   at<kOffset>(p_.offset));
+  set_coefficients(coefficients_of(p_));
 }
 
 namespace builtin {

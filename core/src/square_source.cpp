@@ -19,11 +19,14 @@ const ParamSchema<SquareSourceParams>& SquareSourceParams::schema() {
   return s;
 }
 
+SquareSource::Coefficients<double> SquareSource::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kAmplitude>(p.amplitude), at<kFrequency>(p.frequency_hz), at<kDuty>(p.duty),
+                 at<kPhaseCycles>(p.phase_rad / (2.0 * std::numbers::pi)), at<kOffset>(p.offset));
+}
+
 SquareSource::SquareSource(const Params& p) : FusedSource(kName, 2), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kAmplitude>(p_.amplitude), at<kFrequency>(p_.frequency_hz),
-                   at<kDuty>(p_.duty), at<kPhaseCycles>(p_.phase_rad / (2.0 * std::numbers::pi)),
-                   at<kOffset>(p_.offset));
+  set_coefficients(coefficients_of(p_));
 }
 
 namespace builtin {

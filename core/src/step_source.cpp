@@ -15,10 +15,13 @@ const ParamSchema<StepSourceParams>& StepSourceParams::schema() {
   return s;
 }
 
+StepSource::Coefficients<double> StepSource::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kInitial>(p.initial_value), at<kFinal>(p.final_value), at<kTStep>(p.t_step_s));
+}
+
 StepSource::StepSource(const Params& p) : FusedSource(kName, 2), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kInitial>(p_.initial_value), at<kFinal>(p_.final_value),
-                   at<kTStep>(p_.t_step_s));
+  set_coefficients(coefficients_of(p_));
 }
 
 namespace builtin {

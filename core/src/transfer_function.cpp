@@ -28,31 +28,36 @@ const TransferFunctionParams& validated(const TransferFunctionParams& p) {
 }
 }  // namespace
 
-TransferFunction::TransferFunction(const Params& p)
-    : Base(kName, static_cast<int>(validated(p).denominator.size() - 1), 1, 1,
-           validated(p).numerator.size() == p.denominator.size() && p.numerator.front() != 0.0),
-      p_(p) {
-  if (p_.denominator.front() == 0.0)
-    throw ParamError(kName, "denominator", to_string(p_.denominator),
+TransferFunction::Coefficients<double> TransferFunction::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  if (p.denominator.front() == 0.0)
+    throw ParamError(kName, "denominator", to_string(p.denominator),
                      "must have a non-zero leading coefficient a0");
-  if (p_.numerator.size() > p_.denominator.size())
-    throw ParamError(kName, "numerator", to_string(p_.numerator),
+  if (p.numerator.size() > p.denominator.size())
+    throw ParamError(kName, "numerator", to_string(p.numerator),
                      "must not have more coefficients than the denominator (the transfer function "
                      "must be proper)");
-  const std::size_t n = p_.denominator.size() - 1;
-  const double a0 = p_.denominator.front();
+  const std::size_t n = p.denominator.size() - 1;
+  const double a0 = p.denominator.front();
   std::vector<double> b(n + 1, 0.0);  // padded numerator, normalised by a0
-  for (std::size_t i = 0; i < p_.numerator.size(); ++i)
-    b[n + 1 - p_.numerator.size() + i] = p_.numerator[i] / a0;
+  for (std::size_t i = 0; i < p.numerator.size(); ++i)
+    b[n + 1 - p.numerator.size() + i] = p.numerator[i] / a0;
   std::vector<double> a(n);
-  for (std::size_t i = 0; i < n; ++i) a[i] = p_.denominator[i + 1] / a0;  // a1..an
+  for (std::size_t i = 0; i < n; ++i) a[i] = p.denominator[i + 1] / a0;  // a1..an
   // [b0, a1..an, c_0..c_{n-1}]: state x_i (i = 0..n-1) carries s^i of the canonical realisation;
   // y = Σ (b_{n-i} − a_{n-i} b0) x_i + b0 u.
   std::vector<double> c(2 * n + 1);
   c[0] = b[0];
   for (std::size_t i = 0; i < n; ++i) c[1 + i] = a[i];
   for (std::size_t i = 0; i < n; ++i) c[1 + n + i] = b[n - i] - a[n - 1 - i] * b[0];
-  set_coefficients(std::move(c));
+  return c;
+}
+
+TransferFunction::TransferFunction(const Params& p)
+    : Base(kName, static_cast<int>(validated(p).denominator.size() - 1), 1, 1,
+           validated(p).numerator.size() == p.denominator.size() && p.numerator.front() != 0.0),
+      p_(p) {
+  set_coefficients(coefficients_of(p_));
 }
 
 double TransferFunction::dc_gain() const {

@@ -47,8 +47,13 @@ class Twisting final : public vsclab::Controller,
   static constexpr const char* kName = "twisting";
   explicit Twisting(const Params& p)
       : Controller(kName, 1, 1, 1, 0, vsclab::ControllerInput::SlidingVariable), p_(p) {
-    Params::schema().validate(p_);  // every field's range and the rule r2 < r1
-    set_coefficients(vsclab::at<kR1>(p_.r1), vsclab::at<kR2>(p_.r2));
+    set_coefficients(coefficients_of(p_));
+  }
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses: what the
+  /// registry gives for a parameter map without building the law.
+  static Coefficients<double> coefficients_of(const Params& p) {
+    Params::schema().validate(p);  // every field's range and the rule r2 < r1
+    return by_name(vsclab::at<kR1>(p.r1), vsclab::at<kR2>(p.r2));
   }
   std::vector<std::string> memory_names() const override { return {"sigma_prev"}; }
 

@@ -16,10 +16,14 @@ const ParamSchema<DoubleIntegratorParams>& DoubleIntegratorParams::schema() {
   return s;
 }
 
+DoubleIntegrator::Coefficients<double> DoubleIntegrator::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kGain>(p.gain));
+}
+
 DoubleIntegrator::DoubleIntegrator(const Params& p)
     : Base(kName, kStates, kInputs, kOutputs, false), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kGain>(p_.gain));
+  set_coefficients(coefficients_of(p_));
 }
 
 namespace builtin {

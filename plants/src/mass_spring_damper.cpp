@@ -20,11 +20,15 @@ const ParamSchema<MassSpringDamperParams>& MassSpringDamperParams::schema() {
   return s;
 }
 
+MassSpringDamper::Coefficients<double> MassSpringDamper::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  return by_name(at<kDisturbance>(p.disturbance_N), at<kDamping>(p.damping_N_s_per_m),
+                 at<kStiffness>(p.stiffness_N_per_m), at<kMass>(p.mass_kg));
+}
+
 MassSpringDamper::MassSpringDamper(const Params& p)
     : Base(kName, kStates, kInputs, kOutputs, false), p_(p) {
-  Params::schema().validate(p_);
-  set_coefficients(at<kDisturbance>(p_.disturbance_N), at<kDamping>(p_.damping_N_s_per_m),
-                   at<kStiffness>(p_.stiffness_N_per_m), at<kMass>(p_.mass_kg));
+  set_coefficients(coefficients_of(p_));
 }
 
 namespace builtin {

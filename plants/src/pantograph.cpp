@@ -60,50 +60,6 @@ const ParamSchema<PantographParams>& PantographParams::schema() {
   return s;
 }
 
-Pantograph::Pantograph(const Params& p) : Base(kName, kStates, kInputs, kOutputs, false), p_(p) {
-  Params::schema().validate(p_);
-  // The equivalent parameters of eq. (1) must never vanish (the paper's assumption). The
-  // message names the three keys with their values, whichever of them was set.
-  auto check = [&](const char* key, double p0, double p1, double p2, bool strict,
-                   const char* what) {
-    const double worst = p0 - std::fabs(p1) - std::fabs(p2);
-    if (strict ? !(worst > 0.0) : !(worst >= 0.0)) {
-      std::string k1 = key, k2 = key;
-      k1[2] = '1', k2[2] = '2';  // mc0_kg -> mc1_kg, mc2_kg
-      throw ParamError(kName, key, fmt::format("{}", p0),
-                       fmt::format("must satisfy {} - |{}| - |{}| {} 0 so that {} along the span "
-                                   "(here {} - |{}| - |{}| = {})",
-                                   key, k1, k2, strict ? ">" : ">=", what, p0, p1, p2, worst));
-    }
-  };
-  check("mc0_kg", p_.mc0_kg, p_.mc1_kg, p_.mc2_kg, true, "m_c(s) > 0");
-  check("bc0_N_s_per_m", p_.bc0_N_s_per_m, p_.bc1_N_s_per_m, p_.bc2_N_s_per_m, false,
-        "b_c(s) >= 0");
-  check("kc0_N_per_m", p_.kc0_N_per_m, p_.kc1_N_per_m, p_.kc2_N_per_m, true, "k_c(s) > 0");
-  unilateral_ = p_.contact == "unilateral";
-  accel_ = p_.t_ramp_s > 0.0 ? p_.v_max_m_s / p_.t_ramp_s : 0.0;
-  wave_ = 2.0 * std::numbers::pi / p_.span_m;
-  set_coefficients(
-      at<kK1>(p_.k1_N_per_m), at<kB1>(p_.b1_N_s_per_m), at<kM2>(p_.m2_kg), at<kK2>(p_.k2_N_per_m),
-      at<kB2>(p_.b2_N_s_per_m), at<kM3>(p_.m3_kg), at<kK3>(p_.k3_N_per_m), at<kB3>(p_.b3_N_s_per_m),
-      at<kPreload>(p_.preload_N), at<kMc0>(p_.mc0_kg), at<kMc1>(p_.mc1_kg), at<kMc2>(p_.mc2_kg),
-      at<kBc0>(p_.bc0_N_s_per_m), at<kBc1>(p_.bc1_N_s_per_m), at<kBc2>(p_.bc2_N_s_per_m),
-      at<kKc0>(p_.kc0_N_per_m), at<kKc1>(p_.kc1_N_per_m), at<kKc2>(p_.kc2_N_per_m),
-      at<kWave>(wave_), at<kS0>(p_.s0_m), at<kVmax>(p_.v_max_m_s), at<kTramp>(p_.t_ramp_s),
-      at<kAccel>(accel_), at<kUnilateral>(unilateral_ ? 1.0 : 0.0));
-  if (p_.initial_state == "equilibrium") {
-    const auto z = equilibrium(p_.s0_m, p_.initial_wire_force_N);
-    if (unilateral_ && !(contact_force_raw(z) > 0.0))
-      throw ParamError(
-          kName, "initial_wire_force_N", fmt::format("{}", p_.initial_wire_force_N),
-          fmt::format(
-              "gives no static equilibrium in contact (lambda = {} N); it must be > -preload_N",
-              contact_force_raw(z)));
-  }
-}
-
-double Pantograph::speed_m_s(double t) const { return speed_t(coefficients(), t); }
-
 namespace {
 // The bodies of position_m() and catenary() (aux signals, operating-point checks, tests). The
 // evaluation itself, calc_t<T> in pantograph_calc.h, computes the same position and eq. (1) on
@@ -122,11 +78,73 @@ namespace {
           p.bc0_N_s_per_m + p.bc1_N_s_per_m * c1 + p.bc2_N_s_per_m * c2,
           p.kc0_N_per_m + p.kc1_N_per_m * c1 + p.kc2_N_per_m * c2};
 }
+
+/// Static balance of the pantograph of `p` at position s (the catenary wave number 2π/L)
+/// with constant wire force f_c (Pantograph::equilibrium).
+std::vector<double> equilibrium_at(const PantographParams& p, double wave, double s, double fc) {
+  // Static balance of (2)–(4) in contact: K q = [0, f_c, F] for q = [x_c, x2, x3].
+  const CatenaryPoint c = catenary_at(p, wave, s);
+  const double k1 = p.k1_N_per_m, k2 = p.k2_N_per_m, k3 = p.k3_N_per_m;
+  Eigen::Matrix3d K;
+  K << c.k_c + k1, -k1, 0.0, -k1, k1 + k2, -k2, 0.0, -k2, k2 + k3;
+  const Eigen::Vector3d q = K.partialPivLu().solve(Eigen::Vector3d(0.0, fc, p.preload_N));
+  return {q[0], 0.0, q[1], 0.0, q[2], 0.0};
+}
 }  // namespace
 
-double Pantograph::position_m(double t) const { return position_at(p_, accel_, t); }
+Pantograph::Coefficients<double> Pantograph::coefficients_of(const Params& p) {
+  Params::schema().validate(p);
+  // The equivalent parameters of eq. (1) must never vanish (the paper's assumption). The
+  // message names the three keys with their values, whichever of them was set.
+  auto check = [&](const char* key, double p0, double p1, double p2, bool strict,
+                   const char* what) {
+    const double worst = p0 - std::fabs(p1) - std::fabs(p2);
+    if (strict ? !(worst > 0.0) : !(worst >= 0.0)) {
+      std::string k1 = key, k2 = key;
+      k1[2] = '1', k2[2] = '2';  // mc0_kg -> mc1_kg, mc2_kg
+      throw ParamError(kName, key, fmt::format("{}", p0),
+                       fmt::format("must satisfy {} - |{}| - |{}| {} 0 so that {} along the span "
+                                   "(here {} - |{}| - |{}| = {})",
+                                   key, k1, k2, strict ? ">" : ">=", what, p0, p1, p2, worst));
+    }
+  };
+  check("mc0_kg", p.mc0_kg, p.mc1_kg, p.mc2_kg, true, "m_c(s) > 0");
+  check("bc0_N_s_per_m", p.bc0_N_s_per_m, p.bc1_N_s_per_m, p.bc2_N_s_per_m, false, "b_c(s) >= 0");
+  check("kc0_N_per_m", p.kc0_N_per_m, p.kc1_N_per_m, p.kc2_N_per_m, true, "k_c(s) > 0");
+  const bool unilateral = p.contact == "unilateral";
+  const double wave = 2.0 * std::numbers::pi / p.span_m;
+  const Coefficients<double> c = by_name(
+      at<kK1>(p.k1_N_per_m), at<kB1>(p.b1_N_s_per_m), at<kM2>(p.m2_kg), at<kK2>(p.k2_N_per_m),
+      at<kB2>(p.b2_N_s_per_m), at<kM3>(p.m3_kg), at<kK3>(p.k3_N_per_m), at<kB3>(p.b3_N_s_per_m),
+      at<kPreload>(p.preload_N), at<kMc0>(p.mc0_kg), at<kMc1>(p.mc1_kg), at<kMc2>(p.mc2_kg),
+      at<kBc0>(p.bc0_N_s_per_m), at<kBc1>(p.bc1_N_s_per_m), at<kBc2>(p.bc2_N_s_per_m),
+      at<kKc0>(p.kc0_N_per_m), at<kKc1>(p.kc1_N_per_m), at<kKc2>(p.kc2_N_per_m), at<kWave>(wave),
+      at<kS0>(p.s0_m), at<kVmax>(p.v_max_m_s), at<kTramp>(p.t_ramp_s),
+      at<kAccel>(p.t_ramp_s > 0.0 ? p.v_max_m_s / p.t_ramp_s : 0.0),
+      at<kUnilateral>(unilateral ? 1.0 : 0.0));
+  if (p.initial_state == "equilibrium") {
+    const auto z = equilibrium_at(p, wave, p.s0_m, p.initial_wire_force_N);
+    if (unilateral && !(contact_force_raw(p, z) > 0.0))
+      throw ParamError(
+          kName, "initial_wire_force_N", fmt::format("{}", p.initial_wire_force_N),
+          fmt::format(
+              "gives no static equilibrium in contact (lambda = {} N); it must be > -preload_N",
+              contact_force_raw(p, z)));
+  }
+  return c;
+}
 
-CatenaryPoint Pantograph::catenary(double s) const { return catenary_at(p_, wave_, s); }
+Pantograph::Pantograph(const Params& p) : Base(kName, kStates, kInputs, kOutputs, false), p_(p) {
+  set_coefficients(coefficients_of(p_));
+}
+
+double Pantograph::speed_m_s(double t) const { return speed_t(coefficients(), t); }
+
+double Pantograph::position_m(double t) const { return position_at(p_, coefficients()[kAccel], t); }
+
+CatenaryPoint Pantograph::catenary(double s) const {
+  return catenary_at(p_, coefficients()[kWave], s);
+}
 
 // The one-case instantiation, in the unit that emits the vtable (the key function aux_names()
 // is here): FusedBlock's hooks, compiled here, inline it — the simulator's per-stage call.
@@ -137,13 +155,7 @@ template void Pantograph::calc_t<Dual>(const Coefficients<Dual>&, double, const 
                                        Dual*, Dual*);
 
 std::vector<double> Pantograph::equilibrium(double s, double fc) const {
-  // Static balance of (2)–(4) in contact: K q = [0, f_c, F] for q = [x_c, x2, x3].
-  const CatenaryPoint c = catenary(s);
-  const double k1 = p_.k1_N_per_m, k2 = p_.k2_N_per_m, k3 = p_.k3_N_per_m;
-  Eigen::Matrix3d K;
-  K << c.k_c + k1, -k1, 0.0, -k1, k1 + k2, -k2, 0.0, -k2, k2 + k3;
-  const Eigen::Vector3d q = K.partialPivLu().solve(Eigen::Vector3d(0.0, fc, p_.preload_N));
-  return {q[0], 0.0, q[1], 0.0, q[2], 0.0};
+  return equilibrium_at(p_, coefficients()[kWave], s, fc);
 }
 
 void Pantograph::do_initial_state(Span z0) const {
@@ -162,7 +174,7 @@ void Pantograph::do_metric_signals(double t, ConstSpan z, ConstSpan y, Span out)
 std::optional<std::string> Pantograph::do_operating_point_problem(double t, ConstSpan z,
                                                                   ConstSpan) const {
   const double lambda = contact_force_raw(z);
-  if (!unilateral_ || lambda > 0.0) return std::nullopt;
+  if (coefficients()[kUnilateral] == 0.0 || lambda > 0.0) return std::nullopt;
   return fmt::format(
       "the contact is open at the operating point: lambda = k1 (x2 - x_c) + b1 (xdot2 - xdot_c) "
       "= {} N at s = {} m, t = {} s must be > 0 (eq. 4 has no linearisation there)",

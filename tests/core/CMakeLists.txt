@@ -46,6 +46,7 @@ vsclab_lane_components(test_lanes HEADERS decay_blocks.h
   BLOCKS vsclab::test::NamedDecay vsclab::test::OwnDecay)
 vsclab_test(test_conformance
   test_conformance.cpp
+  test_conformance_coefficients.cpp
   test_conformance_params.cpp
   test_param_rules.cpp
 )

@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <memory>
 #include <ostream>
 #include <stdexcept>
@@ -128,6 +129,19 @@ inline std::unique_ptr<const ContinuousBlock> make_block(const Component& c,
   if (c.kind == "actuators") return cat.actuators.create(c.name, m);
   if (c.kind == "filters") return cat.filters.create(c.name, m);
   throw std::logic_error("not a block kind: " + c.kind);
+}
+
+/// The registry's coefficients of a parameter map for component `c` (Entry::coefficients), an
+/// empty function for a component without a lane path.
+inline const std::function<std::vector<double>(const ParamMap&)>& coefficients_of_params(
+    const Component& c) {
+  const Catalog& cat = catalog();
+  if (c.kind == "plants") return cat.plants.at(c.name).coefficients.of_params;
+  if (c.kind == "actuators") return cat.actuators.at(c.name).coefficients.of_params;
+  if (c.kind == "filters") return cat.filters.at(c.name).coefficients.of_params;
+  if (c.kind == "sources") return cat.sources.at(c.name).coefficients.of_params;
+  if (c.kind == "surfaces") return cat.surfaces.at(c.name).coefficients.of_params;
+  return cat.controllers.at(c.name).coefficients.of_params;
 }
 
 /// Builds any component (the result is discarded).

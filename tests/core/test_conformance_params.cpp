@@ -141,6 +141,16 @@ TEST_P(ParamConformance, BadValueIsRefusedNamingTheParameter) {
     if (p.label == "typo") {
       EXPECT_NE(m.find("did you mean"), std::string::npos) << m;
     }
+    // A component with a lane path: the registry's coefficients of the map are refused with the
+    // same message (test_conformance_coefficients.cpp).
+    if (const auto& of_params = coefficients_of_params(p.component)) {
+      try {
+        of_params({{p.param, p.bad}});
+        ADD_FAILURE() << "coefficients.of_params accepted what the factory refused: " << m;
+      } catch (const ConfigError& e) {
+        EXPECT_EQ(std::string(e.what()), m);
+      }
+    }
   } catch (const std::exception& e) {
     ADD_FAILURE() << p.component << "." << p.param << ": not a ConfigError: " << e.what();
   }

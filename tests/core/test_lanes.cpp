@@ -25,7 +25,7 @@
 namespace vsclab {
 
 test::NamedDecay::NamedDecay(double a, double b) : Base("named_decay", 1, 1, 1, false) {
-  set_coefficients(at<kB>(b), at<kA>(a));  // by name, in any order
+  set_coefficients(by_name(at<kB>(b), at<kA>(a)));  // by name, in any order
 }
 test::OwnDecay::OwnDecay(double a, double b) : Base("own_decay", 1, 1, 1, false), c_{a, b} {}
 

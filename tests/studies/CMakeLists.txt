@@ -35,6 +35,11 @@ add_test(NAME LaneCos.EnsembleGivesScalarBitsWithStdCosPerLane
   COMMAND test_studies --gtest_filter=Ensemble.*)
 set_tests_properties(LaneCos.EnsembleGivesScalarBitsWithStdCosPerLane
   PROPERTIES ENVIRONMENT VSCLAB_LANE_COS=std)
+# The conformance suite on the catalog with the example's law loaded as a plug-in
+# (conformance_test_support.h reads VSCLAB_PLUGINS): its entry, its law and its coefficients.
+add_test(NAME Conformance.WithTheTwistingPlugin COMMAND test_conformance)
+set_tests_properties(Conformance.WithTheTwistingPlugin
+  PROPERTIES ENVIRONMENT VSCLAB_PLUGINS=$<TARGET_FILE:twisting_plugin>)
 # The scratch folders of passing tests are removed (cli_support.h, ScratchFolders).
 add_test(NAME Tests.ScratchFoldersOfPassingTestsAreRemoved
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scratch_cleanup.sh $<TARGET_FILE:test_studies>

@@ -3,7 +3,7 @@
 namespace vsclab::test {
 
 DrivenPlant::DrivenPlant(double gain) : Base("driven", kStates, kInputs, kOutputs, false) {
-  set_coefficients(at<kGain>(gain));
+  set_coefficients(by_name(at<kGain>(gain)));
 }
 
 }  // namespace vsclab::test

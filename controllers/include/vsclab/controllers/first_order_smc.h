@@ -44,6 +44,8 @@ class FirstOrderSmc final : public Controller,
   using Params = FirstOrderSmcParams;
   static constexpr const char* kName = "smc1";
   explicit FirstOrderSmc(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   /// K may follow a gain schedule (gain_schedule.h).
   std::vector<SchedulableParameter> schedulable_parameters() const override;

@@ -63,6 +63,8 @@ class HgoVsc final : public Controller, public LaneCoefficients<HgoVscCoefficien
   using Params = HgoVscParams;
   static constexpr const char* kName = "hgo_vsc";
   explicit HgoVsc(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   /// Observer gains α_i / ε^i, i = 1..ρ.
   const std::vector<double>& observer_gains() const { return l_; }
@@ -108,7 +110,7 @@ class HgoVsc final : public Controller, public LaneCoefficients<HgoVscCoefficien
   void do_derivatives(double t, ConstSpan x, ConstSpan measured, ConstSpan reference, ConstSpan u,
                       Span dx) const override;
   Params p_;
-  std::vector<double> l_, c_, bounds_;
+  std::vector<double> l_, c_;  ///< the coefficients' observer gains and sliding coefficients
 };
 
 }  // namespace vsclab

@@ -58,6 +58,8 @@ class ImplicitFirstOrderSmc final : public Controller,
   using Params = ImplicitFirstOrderSmcParams;
   static constexpr const char* kName = "smc1_implicit";
   explicit ImplicitFirstOrderSmc(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
 
   // The lane path (lanes.h): one sample for one case and for W lanes.

@@ -60,9 +60,11 @@ class ImplicitSuperTwisting final : public Controller,
   using Params = ImplicitSuperTwistingParams;
   static constexpr const char* kName = "super_twisting_implicit";
   explicit ImplicitSuperTwisting(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
-  double lambda() const { return lambda_; }
-  double alpha() const { return alpha_; }
+  double lambda() const { return coefficients()[kLambda]; }
+  double alpha() const { return coefficients()[kAlpha]; }
   std::vector<std::string> memory_names() const override { return {"w"}; }
 
   // The lane path (lanes.h): one sample for one case and for W lanes (memory m = [w]).
@@ -94,7 +96,6 @@ class ImplicitSuperTwisting final : public Controller,
   void do_reset(const ControllerSample&, Span memory, Span) const override { memory[0] = 0.0; }
   void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
   Params p_;
-  double lambda_, alpha_;
 };
 
 }  // namespace vsclab

@@ -24,6 +24,8 @@ class Passive final : public Controller, public LaneCoefficients<PassiveCoeffici
   using Params = PassiveParams;
   static constexpr const char* kName = "passive";
   explicit Passive(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
 
   // The lane path (lanes.h): one sample for one case and for W lanes.

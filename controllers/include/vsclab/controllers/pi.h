@@ -39,6 +39,8 @@ class Pi final : public Controller, public LaneCoefficients<PiCoefficientNames> 
   using Params = PiParams;
   static constexpr const char* kName = "pi";
   explicit Pi(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   std::vector<std::string> memory_names() const override { return {"integral"}; }
   /// kp and ki may follow a gain schedule (gain_schedule.h).

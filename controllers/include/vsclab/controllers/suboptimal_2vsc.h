@@ -55,6 +55,8 @@ class Suboptimal2Vsc final : public Controller,
   using Params = Suboptimal2VscParams;
   static constexpr const char* kName = "vsc2";
   explicit Suboptimal2Vsc(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   std::vector<std::string> memory_names() const override { return {"e_prev", "e_M", "last_sign"}; }
   /// V and beta may follow a gain schedule (gain_schedule.h).

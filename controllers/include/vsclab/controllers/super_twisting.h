@@ -64,9 +64,11 @@ class SuperTwisting final : public Controller,
   using Params = SuperTwistingParams;
   static constexpr const char* kName = "super_twisting";
   explicit SuperTwisting(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
-  double lambda() const { return lambda_; }
-  double alpha() const { return alpha_; }
+  double lambda() const { return coefficients()[kLambda]; }
+  double alpha() const { return coefficients()[kAlpha]; }
   std::vector<std::string> memory_names() const override { return {"w"}; }
 
   // The lane path (lanes.h): one sample for one case and for W lanes.
@@ -88,7 +90,6 @@ class SuperTwisting final : public Controller,
   void do_sample(const ControllerSample& s, Span memory, ConstSpan x, Span u) const override;
   std::optional<DescribingFunction> do_describing_function() const override;
   Params p_;
-  double lambda_, alpha_;
 };
 
 }  // namespace vsclab

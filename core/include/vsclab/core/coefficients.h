@@ -5,10 +5,14 @@
 /// case (T = double), for W lanes (T a SIMD batch) and on dual numbers (dual.h).
 ///
 /// A component derives from LaneCoefficients<Names>, where Names holds the enumeration of its
-/// coefficients, ending in kCoefficients, and fills them by name in its constructor: each value
-/// with the enumerator it belongs to, every enumerator exactly once, or the component does not
-/// compile. A brace list matched to the enumeration by position, where a missing entry is
-/// silently zero, cannot be written this way.
+/// coefficients, ending in kCoefficients. It computes them from its parameters in one static
+/// function, `coefficients_of(const Params&)`, which refuses (ParamError) every parameter set its
+/// constructor refuses, and which the constructor calls: so the registry can give the
+/// coefficients of a parameter map without building the component (Registry's
+/// Entry::coefficients, add_component), the same numbers the component evaluates with. It fills
+/// them by name: each value with the enumerator it belongs to, every enumerator exactly once
+/// (by_name), or the component does not compile. A brace list matched to the enumeration by
+/// position, where a missing entry is silently zero, cannot be written this way.
 /// \code
 ///   struct FirstOrderLagCoefficientNames {
 ///     enum : std::size_t { kGain, kInvTau, kCoefficients };
@@ -16,9 +20,14 @@
 ///   class FirstOrderLag final : public FusedBlock<FirstOrderLag, Filter>,
 ///                               public LaneCoefficients<FirstOrderLagCoefficientNames> {
 ///     ...  // calc_t reads c[kGain], c[kInvTau]: the enumerators are the class's names
+///     static Coefficients<double> coefficients_of(const Params& p);
 ///   };
+///   FirstOrderLag::Coefficients<double> FirstOrderLag::coefficients_of(const Params& p) {
+///     Params::schema().validate(p);  // and any check of the constructor's own
+///     return by_name(at<kGain>(p.gain), at<kInvTau>(1.0 / p.tau_s));
+///   }
 ///   // in the constructor:
-///   set_coefficients(at<kGain>(p_.gain), at<kInvTau>(1.0 / p_.tau_s));
+///   set_coefficients(coefficients_of(p_));
 /// \endcode
 /// A component whose number of coefficients is its own (a transfer function's, from its order)
 /// derives from LaneCoefficientVector instead: its coefficients are a std::vector, laid out by
@@ -92,11 +101,14 @@ class LaneCoefficients : public Names {
 
  protected:
   LaneCoefficients() = default;
-  /// Every coefficient by name, each once (make_coefficients): call it in the constructor.
+  /// The coefficients from every one by name, each once (make_coefficients): what
+  /// `coefficients_of` returns.
   template <std::size_t... I>
-  void set_coefficients(CoefficientAt<I>... c) {
-    c_ = make_coefficients<Names::kCoefficients>(c...);
+  static Coefficients<double> by_name(CoefficientAt<I>... c) {
+    return make_coefficients<Names::kCoefficients>(c...);
   }
+  /// Call it in the constructor, with `coefficients_of(params)`.
+  void set_coefficients(const Coefficients<double>& c) { c_ = c; }
 
  private:
   Coefficients<double> c_{};
@@ -115,7 +127,8 @@ class LaneCoefficientVector {
 
  protected:
   LaneCoefficientVector() = default;
-  /// All of them, in the component's layout: call it in the constructor.
+  /// All of them, in the component's layout: call it in the constructor, with
+  /// `coefficients_of(params)`.
   void set_coefficients(std::vector<double> c) { c_ = std::move(c); }
 
  private:

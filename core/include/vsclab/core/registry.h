@@ -4,6 +4,7 @@
 /// Components are added by explicit registration functions (see catalog.h), never by static
 /// self-registration objects, which linkers drop from static libraries.
 
+#include <concepts>
 #include <functional>
 #include <map>
 #include <memory>
@@ -38,6 +39,15 @@ class Registry {
     bool composite = false;
     /// Has no default: a user must give some parameters (a `table` source needs its points).
     bool needs_parameters = false;
+    /// A component with a lane path: its coefficients (coefficients.h); both functions empty
+    /// for a component without one.
+    struct Coefficients {
+      /// Of a parameter map, without building the component: the numbers a component built
+      /// from the map evaluates with, and a ConfigError for every map its factory refuses.
+      std::function<std::vector<double>(const ParamMap&)> of_params;
+      /// Of a component built by this entry's factory.
+      std::function<std::vector<double>(const Interface&)> of_component;
+    } coefficients;
   };
 
   /// `kind` is the plural used in listings and messages ("plants", "controllers").
@@ -90,10 +100,21 @@ void check_component_name(std::string_view kind, std::string_view name, std::str
 /// it has no default and needs some parameters (a table of points).
 enum class Defaults { Build, None };
 
+/// Whether C has a lane path (coefficients.h: LaneCoefficients, LaneCoefficientVector).
+template <class C>
+constexpr bool has_lane_coefficients() {
+  if constexpr (requires { C::kLanes; })
+    return C::kLanes;
+  else
+    return false;
+}
+
 /// Registers a component class `C` that has `using Params = ...;` with a static
 /// `Params::schema()` and a constructor `C(const Params&)`, under `name`. Its schema must carry
 /// that name, and with Defaults::Build a default-built `C` must report it as its type_name()
-/// (check_component_name); a default that does not build is refused then.
+/// (check_component_name); a default that does not build is refused then. A `C` with a lane path
+/// must have `static Coefficients<double> coefficients_of(const Params&)` (coefficients.h), which
+/// gives the entry's `coefficients`.
 template <class C, class Interface>
 void add_component(Registry<Interface>& r, std::string name, std::string description,
                    Defaults defaults = Defaults::Build) {
@@ -118,6 +139,22 @@ void add_component(Registry<Interface>& r, std::string name, std::string descrip
   e.factory = [](const ParamMap& m) -> std::unique_ptr<const Interface> {
     return std::make_unique<C>(P::schema().from_map(m));
   };
+  if constexpr (has_lane_coefficients<C>()) {
+    using Numbers = typename C::template Coefficients<double>;
+    static_assert(
+        requires(const P& p) {
+          { C::coefficients_of(p) } -> std::same_as<Numbers>;
+        },
+        "a component with a lane path needs static Coefficients<double> coefficients_of(const "
+        "Params&), which its constructor calls (coefficients.h)");
+    const auto numbers = [](const Numbers& c) { return std::vector<double>(c.begin(), c.end()); };
+    e.coefficients.of_params = [numbers](const ParamMap& m) {
+      return numbers(C::coefficients_of(P::schema().from_map(m)));
+    };
+    e.coefficients.of_component = [numbers](const Interface& i) {
+      return numbers(dynamic_cast<const C&>(i).coefficients());
+    };
+  }
   r.add(std::move(e));
 }
 

@@ -37,6 +37,8 @@ class DoubleIntegrator final : public FusedBlock<DoubleIntegrator, Plant>,
   /// The sizes: x = [x1, x2], u, y = [x1, x2] (the lanes evaluate with them known to the compiler).
   static constexpr std::size_t kStates = 2, kInputs = 1, kOutputs = 2;
   explicit DoubleIntegrator(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   std::vector<std::string> state_names() const override { return {"x1", "x2"}; }
   std::vector<PlantOutput> outputs() const override {

@@ -40,6 +40,8 @@ class MassSpringDamper final : public FusedBlock<MassSpringDamper, Plant>,
   /// The sizes: x = [x, v], u = F, y = [x, v] (the lanes evaluate with them known to the compiler).
   static constexpr std::size_t kStates = 2, kInputs = 1, kOutputs = 2;
   explicit MassSpringDamper(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   std::vector<std::string> state_names() const override { return {"x", "v"}; }
   std::vector<PlantOutput> outputs() const override {

@@ -111,6 +111,9 @@ class Pantograph final : public FusedBlock<Pantograph, Plant>,
   /// known to the compiler, lane_batch.h).
   static constexpr std::size_t kStates = 6, kInputs = 1, kOutputs = 1;
   explicit Pantograph(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses (its
+  /// catenary along the span and, with initial_state = equilibrium, the contact there).
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   std::vector<PlantOutput> outputs() const override {
     return {{"lambda", "N", "contact force, eq. (4)"}};
@@ -133,8 +136,10 @@ class Pantograph final : public FusedBlock<Pantograph, Plant>,
   double position_m(double t) const;
   CatenaryPoint catenary(double s_m) const;
   /// The raw contact force k1 (x2 − x_c) + b1 (ẋ2 − ẋ_c), before the max of (4).
-  double contact_force_raw(ConstSpan z) const {
-    return p_.k1_N_per_m * (z[2] - z[0]) + p_.b1_N_s_per_m * (z[3] - z[1]);
+  double contact_force_raw(ConstSpan z) const { return contact_force_raw(p_, z); }
+  /// The same for the pantograph of `p`.
+  static double contact_force_raw(const Params& p, ConstSpan z) {
+    return p.k1_N_per_m * (z[2] - z[0]) + p.b1_N_s_per_m * (z[3] - z[1]);
   }
   /// Static equilibrium at position s with constant wire force f_c (velocities 0).
   std::vector<double> equilibrium(double s_m, double wire_force_N) const;
@@ -174,7 +179,9 @@ class Pantograph final : public FusedBlock<Pantograph, Plant>,
   template <class T>
   static T speed_t(const Coefficients<T>& c, double t);
   /// Lanes of one pass share the contact model (unilateral or bilateral).
-  bool lanes_compatible(const Pantograph& other) const { return unilateral_ == other.unilateral_; }
+  bool lanes_compatible(const Pantograph& other) const {
+    return coefficients()[kUnilateral] == other.coefficients()[kUnilateral];
+  }
 
  private:
   void do_initial_state(Span z0) const override;
@@ -187,9 +194,6 @@ class Pantograph final : public FusedBlock<Pantograph, Plant>,
   void do_metric_signals(double t, ConstSpan z, ConstSpan y, Span out) const override;
 
   Params p_;
-  bool unilateral_;
-  double accel_;  ///< v_max / t_ramp
-  double wave_;   ///< 2π / L
 };
 
 }  // namespace vsclab

@@ -25,6 +25,8 @@ class IdealGain final : public FusedBlock<IdealGain, Actuator>,
   using Params = IdealGainParams;
   static constexpr const char* kName = "ideal_gain";
   explicit IdealGain(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.
   /// y = K u; no state.

@@ -38,6 +38,8 @@ class SecondOrderActuator final : public FusedBlock<SecondOrderActuator, Actuato
   using Params = SecondOrderActuatorParams;
   static constexpr const char* kName = "second_order";
   explicit SecondOrderActuator(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   std::vector<std::string> state_names() const override { return {"f", "f_dot"}; }
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.

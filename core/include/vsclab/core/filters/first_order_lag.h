@@ -29,6 +29,8 @@ class FirstOrderLag final : public FusedBlock<FirstOrderLag, Filter>,
   using Params = FirstOrderLagParams;
   static constexpr const char* kName = "first_order_lag";
   explicit FirstOrderLag(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.
   /// y = x, ẋ = (K u − x)/τ (`y` or `dx` null when not wanted).

@@ -28,6 +28,8 @@ class Integrator final : public FusedBlock<Integrator, Filter>,
   using Params = IntegratorParams;
   static constexpr const char* kName = "integrator";
   explicit Integrator(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.
   /// y = x, ẋ = K u (`y` or `dx` null when not wanted).

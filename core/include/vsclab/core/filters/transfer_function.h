@@ -37,6 +37,8 @@ class TransferFunction final : public FusedBlock<TransferFunction, Filter>,
   /// higher one runs in the scalar path.
   static constexpr int kMaxLaneOrder = 16;
   explicit TransferFunction(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   /// G(0) as the limit s → 0: ±inf when poles at the origin remain after cancelling
   /// common factors s^k, 0 when zeros do.

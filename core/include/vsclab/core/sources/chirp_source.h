@@ -41,6 +41,8 @@ class ChirpSource final : public FusedSource<ChirpSource>,
   using Params = ChirpSourceParams;
   static constexpr const char* kName = "chirp";
   explicit ChirpSource(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   /// kRate is (f1 − f0) / t1 [Hz/s]. The cycles elapsed since t = 0 (∫ f), the frequency f and
   /// its rate ḟ on the three pieces: before 0 (the same in every lane), on the sweep and after

@@ -23,6 +23,8 @@ class ConstantSource final : public FusedSource<ConstantSource>,
   using Params = ConstantSourceParams;
   static constexpr const char* kName = "constant";
   explicit ConstantSource(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   template <class T>
   static BasicSourceValue<T> value_t(const Coefficients<T>& c, double) {

@@ -31,6 +31,8 @@ class RampSource final : public FusedSource<RampSource>,
   using Params = RampSourceParams;
   static constexpr const char* kName = "ramp";
   explicit RampSource(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   template <class T>
   static BasicSourceValue<T> value_t(const Coefficients<T>& c, double t) {

@@ -33,6 +33,8 @@ class SineSource final : public FusedSource<SineSource>,
   using Params = SineSourceParams;
   static constexpr const char* kName = "sine";
   explicit SineSource(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   /// kOmega is ω = 2π frequency_hz [rad/s].
   template <class T>

@@ -35,6 +35,8 @@ class SquareSource final : public FusedSource<SquareSource>,
   using Params = SquareSourceParams;
   static constexpr const char* kName = "square";
   explicit SquareSource(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   /// kPhaseCycles is φ / (2π), the phase in periods.
   template <class T>

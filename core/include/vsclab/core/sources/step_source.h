@@ -32,6 +32,8 @@ class StepSource final : public FusedSource<StepSource>,
   using Params = StepSourceParams;
   static constexpr const char* kName = "step";
   explicit StepSource(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   template <class T>
   static BasicSourceValue<T> value_t(const Coefficients<T>& c, double t) {

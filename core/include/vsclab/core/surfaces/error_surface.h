@@ -24,6 +24,8 @@ class ErrorSurface final : public Surface, public LaneCoefficientVector {
   using Params = ErrorSurfaceParams;
   static constexpr const char* kName = "error";
   explicit ErrorSurface(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   /// σ = y_c − r_c on T (double for one case, a batch for W lanes; lane_batch.h).
   template <class T>

@@ -28,6 +28,8 @@ class LinearSurface final : public Surface, public LaneCoefficientVector {
   using Params = LinearSurfaceParams;
   static constexpr const char* kName = "linear";
   explicit LinearSurface(const Params& p = {});
+  /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
+  static Coefficients<double> coefficients_of(const Params& p);
   const Params& params() const { return p_; }
   /// σ = Σ c_i (y_i − r_i) on T (double for one case, a batch for W lanes; lane_batch.h).
   template <class T>
