@@ -79,6 +79,9 @@ namespace {
           p.kc0_N_per_m + p.kc1_N_per_m * c1 + p.kc2_N_per_m * c2};
 }
 
+/// The catenary's wave number 2π/L of eq. (1).
+double wave_number(const PantographParams& p) { return 2.0 * std::numbers::pi / p.span_m; }
+
 /// Static balance of the pantograph of `p` at position s (the catenary wave number 2π/L)
 /// with constant wire force f_c (Pantograph::equilibrium).
 std::vector<double> equilibrium_at(const PantographParams& p, double wave, double s, double fc) {
@@ -112,7 +115,7 @@ Pantograph::Coefficients<double> Pantograph::coefficients_of(const Params& p) {
   check("bc0_N_s_per_m", p.bc0_N_s_per_m, p.bc1_N_s_per_m, p.bc2_N_s_per_m, false, "b_c(s) >= 0");
   check("kc0_N_per_m", p.kc0_N_per_m, p.kc1_N_per_m, p.kc2_N_per_m, true, "k_c(s) > 0");
   const bool unilateral = p.contact == "unilateral";
-  const double wave = 2.0 * std::numbers::pi / p.span_m;
+  const double wave = wave_number(p);
   const Coefficients<double> c = by_name(
       at<kK1>(p.k1_N_per_m), at<kB1>(p.b1_N_s_per_m), at<kM2>(p.m2_kg), at<kK2>(p.k2_N_per_m),
       at<kB2>(p.b2_N_s_per_m), at<kM3>(p.m3_kg), at<kK3>(p.k3_N_per_m), at<kB3>(p.b3_N_s_per_m),
@@ -158,12 +161,12 @@ std::vector<double> Pantograph::equilibrium(double s, double fc) const {
   return equilibrium_at(p_, coefficients()[kWave], s, fc);
 }
 
-void Pantograph::do_initial_state(Span z0) const {
+void Pantograph::initial_state_of(const Params& p, Span z0) {
   std::vector<double> z(6, 0.0);
-  if (p_.initial_state == "equilibrium")
-    z = equilibrium(p_.s0_m, p_.initial_wire_force_N);
-  else if (p_.initial_state == "custom")
-    z = p_.z0;
+  if (p.initial_state == "equilibrium")
+    z = equilibrium_at(p, wave_number(p), p.s0_m, p.initial_wire_force_N);
+  else if (p.initial_state == "custom")
+    z = p.z0;
   std::copy(z.begin(), z.end(), z0.begin());
 }
 

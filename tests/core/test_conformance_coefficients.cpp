@@ -1,9 +1,10 @@
 // Conformance of the coefficients (coefficients.h): for every component of the catalog with a
 // lane path, the registry's coefficients of a parameter map (Entry::coefficients.of_params,
 // built without the component) must be the bits of the component built from that map
-// (of_component), and must be refused, with the factory's own message, wherever the factory
-// refuses the map: for the defaults, for each parameter moved off its default, and for each
-// check a constructor makes beyond its schema's fields.
+// (of_component), and for a block so must its initial state (Entry::initial_state_of against
+// ContinuousBlock::initial_state); both must be refused, with the factory's own message,
+// wherever the factory refuses the map: for the defaults, for each parameter moved off its
+// default, and for each check a constructor makes beyond its schema's fields.
 
 #include <gtest/gtest.h>
 
@@ -33,33 +34,57 @@ decltype(auto) with_registry(const Component& c, F&& f) {
   return f(cat.controllers);
 }
 
-/// What one map gives: the coefficients, or the message of the ConfigError that refused it.
+/// What one map gives: the coefficients and, for a block, the initial state; or the message of
+/// the ConfigError that refused it.
 struct Outcome {
   std::optional<std::vector<double>> coefficients;
+  std::optional<std::vector<double>> initial_state;  ///< a block's
   std::string refused;
+  std::string state_refused;  ///< from_params: the message of initial_state_of's refusal
 };
 
-/// The component built by the factory from `m`: its coefficients (of_component).
+/// The component built by the factory from `m`: its coefficients (of_component) and, for a
+/// block, its initial state.
 Outcome from_component(const Component& c, const ParamMap& m) {
   return with_registry(c, [&](const auto& r) {
     const auto& entry = r.at(c.name);
+    Outcome out;
     try {
       const auto built = entry.factory(m);
-      return Outcome{entry.coefficients.of_component(*built), ""};
+      out.coefficients = entry.coefficients.of_component(*built);
+      if constexpr (requires(Span x0) { built->initial_state(x0); }) {
+        std::vector<double> x0(static_cast<std::size_t>(built->num_states()));
+        built->initial_state(x0);
+        out.initial_state = x0;
+      }
     } catch (const ConfigError& e) {
-      return Outcome{std::nullopt, e.what()};
+      out.refused = e.what();
     }
+    return out;
   });
 }
 
-/// The registry's coefficients of `m`, without building the component (of_params).
-Outcome from_params(const Component& c, const ParamMap& m) {
+/// The registry's coefficients of `m` and, for a block, its initial state (num_states entries),
+/// without building the component.
+Outcome from_params(const Component& c, const ParamMap& m, std::size_t num_states) {
   return with_registry(c, [&](const auto& r) {
+    const auto& entry = r.at(c.name);
+    Outcome out;
     try {
-      return Outcome{r.at(c.name).coefficients.of_params(m), ""};
+      out.coefficients = entry.coefficients.of_params(m);
     } catch (const ConfigError& e) {
-      return Outcome{std::nullopt, e.what()};
+      out.refused = e.what();
     }
+    if (entry.initial_state_of) {
+      try {
+        std::vector<double> x0(num_states);
+        entry.initial_state_of(m, x0);
+        out.initial_state = x0;
+      } catch (const ConfigError& e) {
+        out.state_refused = e.what();
+      }
+    }
+    return out;
   });
 }
 
@@ -91,18 +116,36 @@ std::vector<Component> lane_components() {
 /// Whether the two ways agree on `m`; returns whether the factory built the component.
 bool expect_agree(const Component& c, const ParamMap& m, const std::string& what) {
   SCOPED_TRACE(what);
-  const Outcome built = from_component(c, m), computed = from_params(c, m);
+  const Outcome built = from_component(c, m);
+  // Where the factory refuses, the block's size is unknown: room for any (what a refusal
+  // leaves unwritten).
+  const std::size_t num_states = built.initial_state ? built.initial_state->size() : 64;
+  const Outcome computed = from_params(c, m, num_states);
+  const bool is_block = c.kind == "plants" || c.kind == "actuators" || c.kind == "filters";
+  EXPECT_EQ(computed.initial_state || !computed.state_refused.empty(), is_block)
+      << "the entry of a block with a lane path has initial_state_of, and only such an entry";
   if (built.coefficients) {
     EXPECT_TRUE(computed.coefficients)
         << "of_params refused what the factory built: " << computed.refused;
     if (computed.coefficients) {
       EXPECT_TRUE(same_bits(*computed.coefficients, *built.coefficients));
     }
+    if (is_block) {
+      EXPECT_TRUE(computed.initial_state)
+          << "initial_state_of refused what the factory built: " << computed.state_refused;
+      if (computed.initial_state && built.initial_state) {
+        EXPECT_TRUE(same_bits(*computed.initial_state, *built.initial_state)) << "initial state";
+      }
+    }
     return true;
   }
   EXPECT_FALSE(computed.coefficients)
       << "of_params accepted what the factory refused: " << built.refused;
   EXPECT_EQ(computed.refused, built.refused);
+  if (is_block) {
+    EXPECT_FALSE(computed.initial_state) << "initial_state_of accepted what the factory refused";
+    EXPECT_EQ(computed.state_refused, built.refused);
+  }
   return false;
 }
 

@@ -51,6 +51,7 @@
 /// output() alone compiles to the output code alone. Plug-ins may use either way, or override
 /// the hooks themselves; without the lane path a case runs in the scalar path.
 
+#include <algorithm>
 #include <vector>
 
 #include "vsclab/core/block.h"
@@ -127,6 +128,15 @@ class FusedBlock : public Interface {
       eval(t, x, u, y, nullptr);
     else if (dx)
       eval(t, x, u, nullptr, dx);
+  }
+  /// Derived::initial_state_of(params(), x0) where the block has it (every registered block
+  /// with a lane path: add_component), else zeros, as ContinuousBlock's default. A block may
+  /// override it still.
+  void do_initial_state(Span x0) const override {
+    if constexpr (requires(const Derived& d) { Derived::initial_state_of(d.params(), x0); })
+      Derived::initial_state_of(self().params(), x0);
+    else
+      std::fill(x0.begin(), x0.end(), 0.0);
   }
   void do_output(double t, ConstSpan x, ConstSpan u, Span y) const final {
     eval(t, x.data(), u.data(), y.data(), nullptr);

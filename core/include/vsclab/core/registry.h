@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "vsclab/core/params.h"
+#include "vsclab/core/span.h"
 
 namespace vsclab {
 
@@ -48,6 +49,10 @@ class Registry {
       /// Of a component built by this entry's factory.
       std::function<std::vector<double>(const Interface&)> of_component;
     } coefficients;
+    /// A block with a lane path: its state at the start of a run for a parameter map, into a
+    /// span of its number of states, without building it, and a ConfigError for every map its
+    /// factory refuses (empty for other components).
+    std::function<void(const ParamMap&, Span)> initial_state_of;
   };
 
   /// `kind` is the plural used in listings and messages ("plants", "controllers").
@@ -114,7 +119,8 @@ constexpr bool has_lane_coefficients() {
 /// that name, and with Defaults::Build a default-built `C` must report it as its type_name()
 /// (check_component_name); a default that does not build is refused then. A `C` with a lane path
 /// must have `static Coefficients<double> coefficients_of(const Params&)` (coefficients.h), which
-/// gives the entry's `coefficients`.
+/// gives the entry's `coefficients`, and a block with one `static void initial_state_of(const
+/// Params&, Span x0)`, which gives its `initial_state_of`.
 template <class C, class Interface>
 void add_component(Registry<Interface>& r, std::string name, std::string description,
                    Defaults defaults = Defaults::Build) {
@@ -154,6 +160,17 @@ void add_component(Registry<Interface>& r, std::string name, std::string descrip
     e.coefficients.of_component = [numbers](const Interface& i) {
       return numbers(dynamic_cast<const C&>(i).coefficients());
     };
+    if constexpr (requires(const C& c, Span x0) { c.initial_state(x0); }) {  // a block
+      static_assert(
+          requires(const P& p, Span x0) { C::initial_state_of(p, x0); },
+          "a block with a lane path needs static void initial_state_of(const Params&, Span), "
+          "which FusedBlock's do_initial_state calls (fused_block.h)");
+      e.initial_state_of = [](const ParamMap& m, Span x0) {
+        const P p = P::schema().from_map(m);
+        C::coefficients_of(p);  // the constructor's checks
+        C::initial_state_of(p, x0);
+      };
+    }
   }
   r.add(std::move(e));
 }

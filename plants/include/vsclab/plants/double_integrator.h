@@ -39,6 +39,8 @@ class DoubleIntegrator final : public FusedBlock<DoubleIntegrator, Plant>,
   explicit DoubleIntegrator(const Params& p = {});
   /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
   static Coefficients<double> coefficients_of(const Params& p);
+  /// Its state at the start of a run for `p` (accepted by coefficients_of), into x0.
+  static void initial_state_of(const Params& p, Span x0) { x0[0] = p.x0[0], x0[1] = p.x0[1]; }
   const Params& params() const { return p_; }
   std::vector<std::string> state_names() const override { return {"x1", "x2"}; }
   std::vector<PlantOutput> outputs() const override {
@@ -55,7 +57,6 @@ class DoubleIntegrator final : public FusedBlock<DoubleIntegrator, Plant>,
   }
 
  private:
-  void do_initial_state(Span x0) const override { x0[0] = p_.x0[0], x0[1] = p_.x0[1]; }
   Params p_;
 };
 

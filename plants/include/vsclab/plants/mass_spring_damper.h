@@ -42,6 +42,11 @@ class MassSpringDamper final : public FusedBlock<MassSpringDamper, Plant>,
   explicit MassSpringDamper(const Params& p = {});
   /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
   static Coefficients<double> coefficients_of(const Params& p);
+  /// Its state at the start of a run for `p` (accepted by coefficients_of), into x0.
+  static void initial_state_of(const Params& p, Span x0) {
+    x0[0] = p.x0_m;
+    x0[1] = p.v0_m_s;
+  }
   const Params& params() const { return p_; }
   std::vector<std::string> state_names() const override { return {"x", "v"}; }
   std::vector<PlantOutput> outputs() const override {
@@ -58,10 +63,6 @@ class MassSpringDamper final : public FusedBlock<MassSpringDamper, Plant>,
   }
 
  private:
-  void do_initial_state(Span x0) const override {
-    x0[0] = p_.x0_m;
-    x0[1] = p_.v0_m_s;
-  }
   Params p_;
 };
 

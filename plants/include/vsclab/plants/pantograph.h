@@ -114,6 +114,9 @@ class Pantograph final : public FusedBlock<Pantograph, Plant>,
   /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses (its
   /// catenary along the span and, with initial_state = equilibrium, the contact there).
   static Coefficients<double> coefficients_of(const Params& p);
+  /// Its state at the start of a run for `p` (accepted by coefficients_of), into z0 (6 entries):
+  /// the static equilibrium, rest or z0, as `initial_state` says.
+  static void initial_state_of(const Params& p, Span z0);
   const Params& params() const { return p_; }
   std::vector<PlantOutput> outputs() const override {
     return {{"lambda", "N", "contact force, eq. (4)"}};
@@ -184,7 +187,6 @@ class Pantograph final : public FusedBlock<Pantograph, Plant>,
   }
 
  private:
-  void do_initial_state(Span z0) const override;
   void do_aux(double t, ConstSpan z, ConstSpan u, Span out) const override;
   /// Unilateral contact with λ ≤ 0 at z: the max of (4) is not differentiable at λ = 0 and the
   /// open contact's linearisation (λ ≡ 0) is not the loop's (σ would not depend on f_c).

@@ -2,6 +2,8 @@
 /// \file ideal_gain.h
 /// Ideal actuator  f = K u  (no dynamics). Test 1 of the paper ("the actuator is a pure gain").
 
+#include <algorithm>
+
 #include "vsclab/core/actuator.h"
 #include "vsclab/core/coefficients.h"
 #include "vsclab/core/fused_block.h"
@@ -27,6 +29,8 @@ class IdealGain final : public FusedBlock<IdealGain, Actuator>,
   explicit IdealGain(const Params& p = {});
   /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
   static Coefficients<double> coefficients_of(const Params& p);
+  /// Its state at the start of a run: zero.
+  static void initial_state_of(const Params&, Span x0) { std::fill(x0.begin(), x0.end(), 0.0); }
   const Params& params() const { return p_; }
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.
   /// y = K u; no state.

@@ -10,6 +10,7 @@
 /// pantograph's studies state. The defaults are neutral: ω_n = 1 rad/s and ζ = 1/√2 (the
 /// Butterworth damping: no resonance peak, |G(jω_n)| = 1/√2).
 
+#include <algorithm>
 #include <numbers>
 
 #include "vsclab/core/actuator.h"
@@ -40,6 +41,8 @@ class SecondOrderActuator final : public FusedBlock<SecondOrderActuator, Actuato
   explicit SecondOrderActuator(const Params& p = {});
   /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
   static Coefficients<double> coefficients_of(const Params& p);
+  /// Its state at the start of a run: zero.
+  static void initial_state_of(const Params&, Span x0) { std::fill(x0.begin(), x0.end(), 0.0); }
   const Params& params() const { return p_; }
   std::vector<std::string> state_names() const override { return {"f", "f_dot"}; }
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.

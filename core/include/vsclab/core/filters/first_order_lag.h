@@ -31,6 +31,8 @@ class FirstOrderLag final : public FusedBlock<FirstOrderLag, Filter>,
   explicit FirstOrderLag(const Params& p = {});
   /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
   static Coefficients<double> coefficients_of(const Params& p);
+  /// Its state at the start of a run for `p` (accepted by coefficients_of), into x0.
+  static void initial_state_of(const Params& p, Span x0) { x0[0] = p.initial_output; }
   const Params& params() const { return p_; }
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.
   /// y = x, ẋ = (K u − x)/τ (`y` or `dx` null when not wanted).
@@ -41,7 +43,6 @@ class FirstOrderLag final : public FusedBlock<FirstOrderLag, Filter>,
   }
 
  private:
-  void do_initial_state(Span x0) const override { x0[0] = p_.initial_output; }
   Params p_;
 };
 

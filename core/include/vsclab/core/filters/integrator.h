@@ -30,6 +30,8 @@ class Integrator final : public FusedBlock<Integrator, Filter>,
   explicit Integrator(const Params& p = {});
   /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
   static Coefficients<double> coefficients_of(const Params& p);
+  /// Its state at the start of a run for `p` (accepted by coefficients_of), into x0.
+  static void initial_state_of(const Params& p, Span x0) { x0[0] = p.initial_output; }
   const Params& params() const { return p_; }
   // The lane path (fused_block.h): one evaluation for one case and for W lanes.
   /// y = x, ẋ = K u (`y` or `dx` null when not wanted).
@@ -40,7 +42,6 @@ class Integrator final : public FusedBlock<Integrator, Filter>,
   }
 
  private:
-  void do_initial_state(Span x0) const override { x0[0] = p_.initial_output; }
   Params p_;
 };
 

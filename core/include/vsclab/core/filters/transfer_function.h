@@ -10,6 +10,7 @@
 /// A numerator shorter than the denominator is padded with leading zeros; a longer one
 /// (improper) is refused. Zero initial state. Direct feedthrough when b0 ≠ 0.
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -39,6 +40,8 @@ class TransferFunction final : public FusedBlock<TransferFunction, Filter>,
   explicit TransferFunction(const Params& p = {});
   /// The coefficients of `p` (coefficients.h), refusing what the constructor refuses.
   static Coefficients<double> coefficients_of(const Params& p);
+  /// Its state at the start of a run: zero.
+  static void initial_state_of(const Params&, Span x0) { std::fill(x0.begin(), x0.end(), 0.0); }
   const Params& params() const { return p_; }
   /// G(0) as the limit s → 0: ±inf when poles at the origin remain after cancelling
   /// common factors s^k, 0 when zeros do.
