@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -40,14 +39,11 @@ vsclab::FalsifyOutcome falsify(const fs::path& out, int threads) {
 
 /// The rows of evaluations.csv of one search: u0 and the value column.
 std::vector<std::pair<double, double>> rows_of(const fs::path& csv, const std::string& search) {
-  std::istringstream in(slurp(csv));
-  std::string line;
-  std::getline(in, line);  // evaluation,search,batch,controller.u0,plant.mass_kg,<value>,...
+  // evaluation,search,batch,controller.u0,plant.mass_kg,<value>,...
+  const auto rows = vsclab_test::csv_rows(csv);
   std::vector<std::pair<double, double>> out;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const std::vector<std::string>& f = rows[r];
     if (f.size() == 8 && f[1] == search) out.emplace_back(std::stod(f[3]), std::stod(f[5]));
   }
   return out;

@@ -162,6 +162,17 @@ const BadStudy kBad[] = {
      "[study]\nname = \"s\"\n[[run]]\nname = \"a\"\nextends = \"b\"\n[[run]]\nname = "
      "\"b\"\nextends = \"a\"\n",
      "cycle"},
+    {"extends_not_a_name",
+     "[study]\nname = \"s\"\n[[run]]\nname = \"a\"\nextends = 5\nplant = { type = "
+     "\"mass_spring_damper\" }\ncontroller = { type = \"pi\" }\n",
+     "s.toml:5:11: run \"a\": extends = 5 must be the name of another run"},
+    {"grid_value_not_a_list",
+     "[study]\nname = \"s\"\n[[sweep]]\nname = \"g\"\nbase = \"r\"\n[sweep.grid]\n"
+     "\"controller.kp\" = 5\n",
+     "s.toml:7:19: sweep \"g\": grid.\"controller.kp\" = 5 must be a non-empty list of values",
+     true},
+    {"study_plugin_missing", "[study]\nname = \"s\"\nplugins = [\"libnothing.so\"]\n",
+     "s.toml:3:12: [study] plugins: \"libnothing.so\": plug-in ", true},
     {"eval_window_after_end", "[study]\nname = \"s\"\n[defaults]\nt_eval_start_s = 1.0\n",
      "t_eval_start_s = 1", true},
     {"period_not_multiple",

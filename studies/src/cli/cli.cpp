@@ -185,11 +185,12 @@ Catalog make_catalog(const CliOptions& options, const CliArgs& a, const std::str
   PluginLoader plugins(catalog);
   for (const auto& p : a.plugin_files) plugins.load(p);
   if (!study.empty())
-    for (const auto& p : study_plugins(study)) {
+    for (const StudyPlugin& p : study_plugin_entries(study)) {
       try {
-        plugins.load(p);
+        plugins.load(p.path);
       } catch (const ConfigError& e) {
-        throw ConfigError(fmt::format("{}: [study] plugins: {}", study, e.what()));
+        throw ConfigError(
+            fmt::format("{}: [study] plugins: \"{}\": {}", p.where, p.written, e.what()));
       }
     }
   return catalog;

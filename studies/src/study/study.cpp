@@ -68,18 +68,26 @@ PreparedStudy load_study_file(loader::StudyFile& file, const Catalog& catalog) {
   return ps;
 }
 
-std::vector<std::filesystem::path> study_plugins(const std::filesystem::path& file) {
-  std::vector<std::filesystem::path> out;
+std::vector<StudyPlugin> study_plugin_entries(const std::filesystem::path& file) {
+  std::vector<StudyPlugin> out;
   try {
     const toml::table doc = toml::parse_file(file.string());
     if (const toml::array* a = doc["study"]["plugins"].as_array())
       for (const auto& e : *a)
         if (const auto* s = e.as_string()) {
           std::filesystem::path p(s->get());
-          out.push_back(p.is_absolute() ? p : file.parent_path() / p);
+          const toml::source_position at = e.source().begin;
+          out.push_back({p.is_absolute() ? p : file.parent_path() / p, s->get(),
+                         fmt::format("{}:{}:{}", file.string(), at.line, at.column)});
         }
   } catch (const toml::parse_error&) {
   }
+  return out;
+}
+
+std::vector<std::filesystem::path> study_plugins(const std::filesystem::path& file) {
+  std::vector<std::filesystem::path> out;
+  for (const StudyPlugin& p : study_plugin_entries(file)) out.push_back(p.path);
   return out;
 }
 

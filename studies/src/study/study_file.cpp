@@ -223,7 +223,8 @@ std::vector<Layer> StudyFile::file_layers(const std::string& name) const {
     const toml::node* e = t->get("extends");
     if (!e) break;
     if (!e->is_string())
-      throw ConfigError(fmt::format("{}: extends must be a run name", root_.where(*e)));
+      throw ConfigError(fmt::format("{}: run \"{}\": extends = {} must be the name of another run",
+                                    root_.where(*e), cur, node_text(*e)));
     const std::string parent = e->as_string()->get();
     if (!run_tables_.count(parent))
       throw ConfigError(fmt::format(

@@ -169,8 +169,8 @@ void read_grid(const Layer& root, const toml::node& g, const std::string& ctx, S
     const std::string key(k.str());
     s.config.keys.push_back(key);
     if (!v.is_array() || v.as_array()->empty())
-      throw ConfigError(fmt::format("{}: {}: grid.\"{}\" must be a non-empty list of values",
-                                    root.where(v), ctx, key));
+      throw ConfigError(fmt::format("{}: {}: grid.\"{}\" = {} must be a non-empty list of values",
+                                    root.where(v), ctx, key, node_text(v)));
     s.grid.emplace_back();
     s.shown.emplace_back();
     for (const auto& e : *v.as_array()) {

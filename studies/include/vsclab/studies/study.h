@@ -33,4 +33,13 @@ PreparedStudy load_study_text(const std::string& text, const std::string& source
 /// does this before load_study).
 std::vector<std::filesystem::path> study_plugins(const std::filesystem::path& file);
 
+/// One of study_plugins(): its path, the value as the file writes it, and where the file writes
+/// it ("study.toml:3:12"), for a message about that plug-in.
+struct StudyPlugin {
+  std::filesystem::path path;
+  std::string written;
+  std::string where;
+};
+std::vector<StudyPlugin> study_plugin_entries(const std::filesystem::path& file);
+
 }  // namespace vsclab
