@@ -15,6 +15,7 @@
 #include <string>
 #include <thread>
 
+#include "../test_constants.h"
 #include "cli_support.h"
 
 namespace {
@@ -284,5 +285,28 @@ INSTANTIATE_TEST_SUITE_P(Study, BadStudies, ::testing::ValuesIn(kBad),
                          [](const ::testing::TestParamInfo<BadStudy>& i) {
                            return std::string(i.param.name);
                          });
+
+TEST(OutputFolder, UnderAFileIsRefusedNamingTheFileForEveryCommand) {
+  // --out inside a path whose parent is a file: each command that writes a folder says which
+  // folder and which part of its path is a file (exit code 1, an error that is not the study's),
+  // and writes nothing.
+  const fs::path d = rel_scratch("out_under_a_file");
+  std::ofstream(d / "afile") << "not a folder\n";
+  const fs::path out = d / "afile" / "out";
+  const std::string data = vsclab_test::kData.string() + "/";
+  for (const std::string& command :
+       {"run " + data + "sweep_small.toml", "tune " + data + "tune_msd.toml",
+        "falsify " + data + "falsify_msd.toml", "analyze " + data + "analysis_features.toml"}) {
+    SCOPED_TRACE(command);
+    std::string msg;
+    EXPECT_EQ(run_cli(command + " --out " + out.string() + " --no-plots --quiet", &msg), 1);
+    EXPECT_NE(msg.find("cannot create the output folder " + out.string() + ": " +
+                       (d / "afile").string() + " is a file, not a folder"),
+              std::string::npos)
+        << msg;
+  }
+  EXPECT_EQ(slurp(d / "afile"), "not a folder\n");
+  fs::remove_all(d);
+}
 
 }  // namespace

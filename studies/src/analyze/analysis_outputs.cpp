@@ -12,6 +12,7 @@
 #include "analyze/prediction_rows.h"
 #include "outputs/report_text.h"
 #include "vsclab/core/csv_writer.h"
+#include "vsclab/studies/output_files.h"
 
 namespace vsclab {
 namespace {
@@ -306,7 +307,7 @@ std::string analysis_table(const std::vector<RunAnalysis>& runs) {
 
 void write_analysis_outputs(const fs::path& out, const std::string& study_name,
                             const std::vector<RunAnalysis>& runs) {
-  fs::create_directories(out);
+  create_output_folder(out);
   {
     std::ofstream j(out / "analysis.json");
     j << analysis_json(study_name, runs).dump(2) << "\n";

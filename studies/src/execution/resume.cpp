@@ -3,13 +3,14 @@
 #include <string>
 
 #include "vsclab/studies/journal.h"
+#include "vsclab/studies/output_files.h"
 
 namespace vsclab {
 
 bool prepare_folder(const Study& st, const std::filesystem::path& out, bool fresh,
                     CaseTransport& tp) {
   const std::filesystem::path journal_dir = out / "journal";
-  std::filesystem::create_directories(out);
+  create_output_folder(out);
   std::error_code ec;
   const bool can_resume = !fresh && !std::filesystem::exists(out / "summary.json", ec) &&
                           std::filesystem::is_directory(journal_dir, ec);

@@ -56,12 +56,15 @@ FalsifyOutcome falsify_study(const std::filesystem::path& path, const Catalog& c
   CaseTransport& tp = options.transport ? *options.transport : single;
   const bool writer = tp.rank() == 0;  // under mpirun every process searches, rank 0 writes
   // The report of an earlier search in this folder goes first: an interrupted one leaves none.
-  if (writer) std::filesystem::remove(out / "falsify.md");
+  if (writer) {
+    create_output_folder(out);
+    std::filesystem::remove(out / "falsify.md");
+  }
   for (const FalsifyProblem& p : problems) {
     const std::filesystem::path dir = out / p.config().name;
     if (writer) {
       if (options.fresh) std::filesystem::remove_all(dir);
-      std::filesystem::create_directories(dir);
+      create_output_folder(dir);
     }
     tp.barrier();  // the folder is ready before any process writes a journal into it
     const FalsifyRun run = run_falsify(p, dir, options);

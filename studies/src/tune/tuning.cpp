@@ -70,13 +70,16 @@ TuningOutcome tune_study(const std::filesystem::path& path, const Catalog& catal
   std::vector<TuneRun> runs;
   std::vector<std::vector<std::string>> figures;
   // The report of an earlier tuning in this folder goes first: an interrupted one leaves none.
-  if (writer) std::filesystem::remove(out / "tuning.md");
+  if (writer) {
+    create_output_folder(out);
+    std::filesystem::remove(out / "tuning.md");
+  }
   for (std::size_t i = 0; i < st.tunes.size(); ++i) {
     const TuneConfig& tc = st.tunes[i];
     const std::filesystem::path dir = out / tc.name;
     if (writer) {
       if (options.fresh) std::filesystem::remove_all(dir);
-      std::filesystem::create_directories(dir);
+      create_output_folder(dir);
     }
     tp.barrier();  // the folder is ready before any process writes a journal into it
     runs.push_back(run_tuning(*problems[i], falsify.get(), catalog, dir, options));

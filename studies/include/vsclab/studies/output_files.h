@@ -13,4 +13,8 @@ namespace vsclab {
 /// std::runtime_error naming the file if it cannot be written.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
+/// Creates the output folder `dir` and its parents. Throws std::runtime_error naming the folder
+/// and why it cannot be made: the part of its path that is a file, or the system's reason.
+void create_output_folder(const std::filesystem::path& dir);
+
 }  // namespace vsclab
