@@ -4,7 +4,11 @@
 // (of_component), and for a block so must its initial state (Entry::initial_state_of against
 // ContinuousBlock::initial_state); both must be refused, with the factory's own message,
 // wherever the factory refuses the map: for the defaults, for each parameter moved off its
-// default, and for each check a constructor makes beyond its schema's fields.
+// default, for a few keys moved together, and for each check a constructor makes beyond its
+// schema's fields. Both ways call the component's coefficients_of: what this catches is a
+// constructor that changes its numbers after it, a check left in the constructor, or an entry
+// wired to another function; the formulas themselves are vouched for by the committed results,
+// which regenerate byte-identical.
 
 #include <gtest/gtest.h>
 
@@ -207,8 +211,8 @@ TEST_P(CoefficientConformance, EachParameterMovedGivesTheBuiltComponentsBitsOrIt
       ++moved;
       built += expect_agree(c, {{s.name, value}}, s.name + " " + label + " = " + to_string(value));
     }
-  // Every lane component has a parameter that moves its coefficients and still builds (a law's
-  // u0, a block's gain or time constant): the comparisons above are not all refusals.
+  // Every lane component has a parameter whose move still builds (a law's u0, a block's gain or
+  // time constant, the error surface's channel): the comparisons above are not all refusals.
   EXPECT_GT(built, 0) << moved << " values tried";
 }
 
@@ -254,20 +258,21 @@ TEST(ConformanceCoefficients, EveryBuiltInComponentWithALanePathHasThem) {
   EXPECT_EQ(found, expected);
 }
 
-/// Parameter sets that pass every field's own range but that a constructor refuses: the rules
-/// between keys and the checks a component makes itself.
-struct RefusedCase {
+/// A parameter map of one component, named for the test.
+struct MapCase {
   Component component;
   std::string label;
   ParamMap params;
 };
 
-std::vector<RefusedCase> refused_cases() {
+/// Parameter sets that pass every field's own range but that the factory refuses: one rule
+/// between keys of a schema (the PI's) and the checks components make themselves.
+std::vector<MapCase> refused_cases() {
   return {
       {{"plants", "pantograph"}, "mass_vanishes", {{"mc1_kg", 1000.0}}},
       {{"plants", "pantograph"}, "damping_negative", {{"bc2_N_s_per_m", 1000.0}}},
       {{"plants", "pantograph"}, "stiffness_vanishes", {{"kc1_N_per_m", 1.0e9}}},
-      {{"plants", "pantograph"}, "no_contact_at_rest", {{"initial_wire_force_N", -1.0e6}}},
+      {{"plants", "pantograph"}, "no_contact_at_equilibrium", {{"initial_wire_force_N", -1.0e6}}},
       {{"controllers", "hgo_vsc"}, "alphas_size", {{"observer_alphas", std::vector{1.0}}}},
       {{"controllers", "hgo_vsc"}, "poles_size", {{"sliding_poles", std::vector<double>{}}}},
       {{"controllers", "hgo_vsc"}, "bounds_size", {{"estimate_bounds", std::vector{1.0}}}},
@@ -280,20 +285,68 @@ std::vector<RefusedCase> refused_cases() {
   };
 }
 
-class CoefficientRefusals : public ::testing::TestWithParam<RefusedCase> {};
+/// Parameter sets that build only with several keys moved together, which the one-key moves
+/// above never reach: the pantograph's custom initial state and its bilateral equilibrium, the
+/// HGO-VSC at orders 1 and 3, a transfer function of order 3.
+std::vector<MapCase> combined_cases() {
+  return {
+      {{"plants", "pantograph"},
+       "custom_initial_state",
+       {{"initial_state", std::string("custom")},
+        {"z0", std::vector{0.01, -0.2, 0.03, 0.4, 0.05, -0.6}}}},
+      {{"plants", "pantograph"},
+       "bilateral_equilibrium_at_a_support",
+       {{"contact", std::string("bilateral")}, {"s0_m", 0.0}, {"initial_wire_force_N", -80.0}}},
+      {{"controllers", "hgo_vsc"},
+       "order_1",
+       {{"order", std::int64_t{1}}, {"sliding_poles", std::vector<double>{}}}},
+      {{"controllers", "hgo_vsc"},
+       "order_3",
+       {{"order", std::int64_t{3}},
+        {"sliding_poles", std::vector{-30.0, -70.0}},
+        {"observer_alphas", std::vector{3.0, 3.5, 1.25}},
+        {"estimate_bounds", std::vector{1.0, 2.0, 3.0}}}},
+      {{"filters", "transfer_function"},
+       "order_3",
+       {{"numerator", std::vector{2.0, 0.5, 3.0}},
+        {"denominator", std::vector{4.0, 1.0, 2.0, 5.0}}}},
+  };
+}
+
+std::string map_case_name(const ::testing::TestParamInfo<MapCase>& info) {
+  return sanitize(info.param.component.name + "_" + info.param.label);
+}
+
+class CoefficientRefusals : public ::testing::TestWithParam<MapCase> {};
 
 TEST_P(CoefficientRefusals, AreTheFactorysOwn) {
-  const RefusedCase& rc = GetParam();
-  ASSERT_TRUE(has_coefficients(rc.component));
-  const Outcome built = from_component(rc.component, rc.params);
+  const MapCase& mc = GetParam();
+  ASSERT_TRUE(has_coefficients(mc.component));
+  const Outcome built = from_component(mc.component, mc.params);
   ASSERT_FALSE(built.coefficients) << "the case's premise: the factory refuses it";
-  EXPECT_FALSE(expect_agree(rc.component, rc.params, rc.label));
+  EXPECT_FALSE(expect_agree(mc.component, mc.params, mc.label));
 }
 
 INSTANTIATE_TEST_SUITE_P(Conformance, CoefficientRefusals, ::testing::ValuesIn(refused_cases()),
-                         [](const ::testing::TestParamInfo<RefusedCase>& info) {
-                           return sanitize(info.param.component.name + "_" + info.param.label);
-                         });
+                         map_case_name);
+
+class CoefficientCombinations : public ::testing::TestWithParam<MapCase> {};
+
+TEST_P(CoefficientCombinations, GiveTheBuiltComponentsBits) {
+  const MapCase& mc = GetParam();
+  ASSERT_TRUE(has_coefficients(mc.component));
+  const Outcome built = from_component(mc.component, mc.params);
+  ASSERT_TRUE(built.coefficients) << "the case's premise: the factory builds it: " << built.refused;
+  EXPECT_TRUE(expect_agree(mc.component, mc.params, mc.label));
+  // Not the defaults' numbers: the keys moved them.
+  const Outcome defaults = from_component(mc.component, {});
+  EXPECT_FALSE(same_bits(*built.coefficients, *defaults.coefficients) &&
+               same_bits(built.initial_state.value_or(std::vector<double>{}),
+                         defaults.initial_state.value_or(std::vector<double>{})));
+}
+
+INSTANTIATE_TEST_SUITE_P(Conformance, CoefficientCombinations,
+                         ::testing::ValuesIn(combined_cases()), map_case_name);
 
 }  // namespace
 }  // namespace vsclab

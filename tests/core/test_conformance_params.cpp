@@ -142,7 +142,9 @@ TEST_P(ParamConformance, BadValueIsRefusedNamingTheParameter) {
       EXPECT_NE(m.find("did you mean"), std::string::npos) << m;
     }
     // A component with a lane path: the registry's coefficients of the map are refused with the
-    // same message (test_conformance_coefficients.cpp).
+    // same message. The schema refuses these values (above), in from_map, which both ways call:
+    // this shows that of_params goes through it; the constructors' own checks are
+    // test_conformance_coefficients.cpp's.
     if (const auto& of_params = coefficients_of_params(p.component)) {
       try {
         of_params({{p.param, p.bad}});

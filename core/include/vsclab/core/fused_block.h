@@ -26,8 +26,14 @@
 ///   class Integrator final : public FusedBlock<Integrator, Filter>,
 ///                            public LaneCoefficients<IntegratorCoefficientNames> {
 ///    public:
-///     // in the constructor, by name (a missing one does not compile):
-///     //   set_coefficients(at<kGain>(p_.gain));
+///     // by name (a missing one does not compile), with every check of the constructor, which
+///     // calls it: set_coefficients(coefficients_of(p_));
+///     static Coefficients<double> coefficients_of(const Params& p) {
+///       Params::schema().validate(p);
+///       return by_name(at<kGain>(p.gain));
+///     }
+///     // the state at the start of a run (do_initial_state below calls it)
+///     static void initial_state_of(const Params& p, Span x0) { x0[0] = p.initial_output; }
 ///     template <class T>
 ///     static void calc_t(const Coefficients<T>& c, double t, const T* x, const T* u, T* y, T* dx)
 ///     {
@@ -133,10 +139,15 @@ class FusedBlock : public Interface {
   /// with a lane path: add_component), else zeros, as ContinuousBlock's default. A block may
   /// override it still.
   void do_initial_state(Span x0) const override {
-    if constexpr (requires(const Derived& d) { Derived::initial_state_of(d.params(), x0); })
+    if constexpr (requires { &Derived::initial_state_of; }) {
+      static_assert(
+          requires(const Derived& d) { Derived::initial_state_of(d.params(), x0); },
+          "a block's initial_state_of(const Params&, Span) is called with its params(): "
+          "declare const Params& params() const");
       Derived::initial_state_of(self().params(), x0);
-    else
+    } else {
       std::fill(x0.begin(), x0.end(), 0.0);
+    }
   }
   void do_output(double t, ConstSpan x, ConstSpan u, Span y) const final {
     eval(t, x.data(), u.data(), y.data(), nullptr);

@@ -6,7 +6,8 @@
 /// The lanes share t; what differs from lane to lane is in the coefficients.
 ///
 /// A source type S derives from FusedSource<S> and from LaneCoefficients<Names>
-/// (coefficients.h), fills its coefficients by name in its constructor and writes
+/// (coefficients.h), computes its coefficients by name in `static Coefficients<double>
+/// coefficients_of(const Params&)`, which its constructor calls (coefficients.h), and writes
 /// \code
 ///   template <class T>
 ///   static BasicSourceValue<T> value_t(const Coefficients<T>& c, double t);
