@@ -16,6 +16,7 @@ or the override), the key, the value and the rule. Ctrl-C interrupts a long run 
 (KeyboardInterrupt). docs/python.md is the guide.
 """
 
+import numbers as _numbers
 import os as _os
 import types as _types
 
@@ -50,7 +51,9 @@ def list(kind=None):  # noqa: A001 (the API's name, as `vsclab list`)
 
 
 def list_text(kind=""):
-    """The text `vsclab list [KIND]` prints."""
+    """The text `vsclab list [KIND]` prints; ConfigError for an unknown kind, as ``list``."""
+    if kind and kind not in KINDS:
+        raise ConfigError(f"list_text: unknown kind {kind!r}; known: {', '.join(KINDS)}")
     return _vsclab._list_text(kind)
 
 
@@ -91,8 +94,13 @@ def _sets(set):  # noqa: A002 (the CLI's --set)
 
 
 def _jobs(jobs):
-    if jobs is None or int(jobs) <= 0:
+    """`jobs`: None or 0 for one thread per hardware thread, else a positive integer."""
+    if jobs is None or (isinstance(jobs, _numbers.Integral) and not isinstance(jobs, bool)
+                        and int(jobs) == 0):
         return max(1, _os.cpu_count() or 1)
+    if isinstance(jobs, bool) or not isinstance(jobs, _numbers.Integral) or int(jobs) < 0:
+        raise ConfigError(f"jobs = {jobs!r} must be None, 0 (one thread per hardware thread) or "
+                          "a positive integer")
     return int(jobs)
 
 
@@ -199,7 +207,7 @@ def simulate(plant, controller, actuator="ideal_gain", filters=(), name="run", j
     """One run without a study file: returns its RunResult (signals and metrics).
 
     `plant`, `controller` and `actuator` are a component name or a dict {"type": NAME,
-    PARAM: VALUE, ...}; `filters` a list of them. Any other keyword is a key of the run
+    PARAM: VALUE, ...}; `filters` a list of them (one name or dict alone is a list of one). Any other keyword is a key of the run
     (`help(vsclab.components.run)`: t_end_s, step_s, stepper, reference, ...), or a table of it
     (sensor, saturation, disturbance as dicts). The run is a study {"run": [{...}]} read by
     Study.from_dict, validated as a study file is.
@@ -207,6 +215,8 @@ def simulate(plant, controller, actuator="ideal_gain", filters=(), name="run", j
     run = {"name": name, "plant": _component(plant, "plant"),
            "controller": _component(controller, "controller"),
            "actuator": _component(actuator, "actuator")}
+    if isinstance(filters, (str, dict)):
+        filters = [filters]
     if filters:
         run["filters"] = [_component(f, "filter") for f in filters]
     run.update(keys)

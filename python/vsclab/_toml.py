@@ -16,10 +16,17 @@ from ._vsclab import ConfigError
 _BARE_KEY = re.compile(r"^[A-Za-z0-9_-]+$")
 
 
+def _string(s):
+    """A TOML basic string: JSON's escapes (TOML's own) for the quote, the backslash and the
+    control characters, every other character as itself (TOML has no surrogate pairs, which
+    JSON's ASCII form writes for a character beyond U+FFFF), DEL escaped as TOML asks."""
+    return json.dumps(s, ensure_ascii=False).replace("\x7f", "\\u007f")
+
+
 def _key(k, path):
     if not isinstance(k, str):
         raise ConfigError(f"{path}: key {k!r} is a {type(k).__name__}; keys must be strings")
-    return k if _BARE_KEY.match(k) else json.dumps(k)
+    return k if _BARE_KEY.match(k) else _string(k)
 
 
 def _is_table(v):
@@ -44,7 +51,7 @@ def _value(v, path):
             return "inf" if f > 0 else "-inf"
         return repr(f)
     if isinstance(v, str):
-        return json.dumps(v)
+        return _string(v)
     if isinstance(v, dict):
         items = ", ".join(f"{_key(k, path)} = {_value(x, f'{path}.{k}')}" for k, x in v.items())
         return "{ " + items + " }" if items else "{}"

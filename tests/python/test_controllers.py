@@ -177,8 +177,9 @@ def test_a_sweep_on_two_threads_and_on_the_lane_path(registered):
         assert r.in_lanes == (5 if ensemble else 0)
         assert np.array_equal(r["base"].data, serial["base"].data)
         for name, run in serial.runs.items():
-            assert all((math.isnan(a) and math.isnan(b)) or a == b
-                       for a, b in zip(r[name].metrics.values(), run.metrics.values())), name
+            assert run.metrics and r[name].metrics.keys() == run.metrics.keys(), name
+            assert all((math.isnan(v) and math.isnan(r[name].metrics[k])) or
+                       r[name].metrics[k] == v for k, v in run.metrics.items()), name
     # derivatives(): the integral, a continuous state, grows by h (r - y_m) over each step
     # h = 1e-4 s, with the measurement (sampled at every step) and the reference held
     base = serial["base"]

@@ -175,6 +175,27 @@ def test_simulate_is_the_study_run_it_stands_for():
         vsclab.simulate(plant=3, controller="pi")
 
 
+def test_argument_mistakes_are_named_or_taken_as_meant(tmp_path):
+    with pytest.raises(vsclab.ConfigError, match="list_text: unknown kind 'widgets'"):
+        vsclab.list_text("widgets")
+    study = vsclab.Study.from_dict(msd_dict(), set=["defaults.t_end_s=0.05"])
+    for bad in ("x", -1, 2.5, True):
+        with pytest.raises(vsclab.ConfigError, match=r"jobs = .* must be None, 0 \(one thread"):
+            study.run(jobs=bad)
+    # one filter alone is a list of one (not its name's letters)
+    one = vsclab.simulate("mass_spring_damper", "pi", filters="first_order_lag", t_end_s=0.05)
+    listed = vsclab.simulate("mass_spring_damper", "pi", filters=["first_order_lag"],
+                             t_end_s=0.05)
+    assert "filter1" in one.columns and np.array_equal(one.data, listed.data)
+    # a character beyond U+FFFF, and DEL, in a string: TOML text without surrogate escapes
+    d = msd_dict()
+    d["study"]["description"] = "\u03c3 and \U0001d70e \x7f"
+    d["defaults"]["t_end_s"] = 0.05
+    vsclab.Study.from_dict(d).run(out=tmp_path / "text", plots=False)
+    with open(tmp_path / "text" / "summary.json", encoding="utf-8") as f:
+        assert json.load(f)["description"] == "\u03c3 and \U0001d70e \x7f"
+
+
 # --- sweeps as tables -------------------------------------------------------------------------
 
 def sweep_study():
@@ -192,7 +213,7 @@ def test_sweep_table_is_the_sweep_csv(tmp_path):
     assert len(table) == 6 and a.dtype.names[:4] == ("case", "base", "draw", "controller.kp")
     with open(tmp_path / "sweep_gain.csv", newline="") as f:
         rows = list(csv.DictReader(f))
-    assert list(rows[0]) == list(a.dtype.names)
+    assert len(rows) == len(a) and list(rows[0]) == list(a.dtype.names)
     for row, rec in zip(rows, a):
         for k, v in row.items():
             if a.dtype[k].kind == "f":  # "" for a metric the case lacks, "nan" for NaN
@@ -339,7 +360,7 @@ def test_ctrl_c_interrupts_a_long_run_cleanly(tmp_path, law):
     assert time.monotonic() - t0 < 5
     left = sorted(os.listdir(out))
     assert "summary.json" not in left and "report.md" not in left
-    assert not any(f.endswith(".csv") or f.endswith(".json") for f in left), left
+    assert not any(f.endswith((".csv", ".json", ".part")) for f in left), left
 
 
 # --- the example notebook is its script -----------------------------------------------------
