@@ -305,6 +305,14 @@ TEST(OutputFolder, UnderAFileIsRefusedNamingTheFileForEveryCommand) {
               std::string::npos)
         << msg;
   }
+  // The folder itself a file.
+  std::string msg;
+  EXPECT_EQ(run_cli("run " + data + "sweep_small.toml --out " + (d / "afile").string() +
+                        " --no-plots --quiet",
+                    &msg),
+            1);
+  EXPECT_NE(msg.find((d / "afile").string() + " is a file, not a folder"), std::string::npos)
+      << msg;
   EXPECT_EQ(slurp(d / "afile"), "not a folder\n");
   fs::remove_all(d);
 }

@@ -14,6 +14,7 @@
 #include "analyze/analysis_outputs.h"
 #include "analyze/run_analysis.h"
 #include "vsclab/core/error.h"
+#include "vsclab/studies/output_files.h"
 #include "vsclab/studies/study.h"
 
 namespace vsclab {
@@ -121,6 +122,7 @@ int analyze_command(const AnalyzeArgs& args, const Catalog& catalog) {
         if (!args.quiet)
           fmt::print("analyze {}: {} run(s) with a describing function ({} without) -> {}\n",
                      ps.study.name, analysed, skipped, out_of(ps.study.name).string());
+        check_output_folder(out_of(ps.study.name));  // before the analysis, not after it
       });
   const fs::path out = out_of(a.study.study.name);
   const std::vector<std::string> pngs = write_study_analysis(a, out, !args.no_plots);

@@ -17,4 +17,8 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
 /// and why it cannot be made: the part of its path that is a file, or the system's reason.
 void create_output_folder(const std::filesystem::path& dir);
 
+/// Throws create_output_folder's error where a part of `dir`'s path is a file, without creating
+/// anything: for a command that writes its folder only at its end (`vsclab analyze`).
+void check_output_folder(const std::filesystem::path& dir);
+
 }  // namespace vsclab
