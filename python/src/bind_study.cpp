@@ -31,8 +31,12 @@ namespace {
 std::shared_ptr<StudyHandle> load_file(const std::string& file,
                                        const std::vector<std::string>& sets) {
   py::gil_scoped_release release;
+  // Loaded by the path as given (summary.json's `source`, as `vsclab run` writes it), read again
+  // by `analyze`, `tune` and `run(out=...)` by its absolute path, so that a chdir since does
+  // not lose it.
+  PreparedStudy ps = load_study(file, *session_catalog(), sets);
   return std::make_shared<StudyHandle>(
-      StudyHandle{load_study(file, *session_catalog(), sets), file, "", "", sets});
+      StudyHandle{std::move(ps), std::filesystem::absolute(file).string(), "", "", sets});
 }
 
 std::shared_ptr<StudyHandle> load_text(const std::string& text, const std::string& source_name,

@@ -13,7 +13,7 @@ namespace vsclab::python {
 
 struct StudyHandle {
   PreparedStudy study;
-  std::string file;               ///< the study file; "" for a study given as text
+  std::string file;               ///< the study file's absolute path; "" for a study given as text
   std::string text;               ///< the text of a study given as text
   std::string source_name;        ///< what messages call a study given as text
   std::vector<std::string> sets;  ///< the overrides it was loaded with

@@ -186,6 +186,9 @@ class Study:
         best_fitness, objective, feasible, validation_objective, tuned_toml (the text of
         tuned.toml: ``Study.from_toml(t["tuned_toml"])`` runs it). With `out`, the files of
         `vsclab tune --out OUT --fresh`. Ctrl-C stops it cleanly (KeyboardInterrupt)."""
+        if progress is not None and not callable(progress):
+            raise ConfigError(f"tune: progress = {progress!r} must be None or a callable "
+                              "progress(tune, done, total, best)")
         d = _vsclab._tune(self._h, _sets(set), "" if out is None else _os.fspath(out),
                           _jobs(jobs), bool(plots), progress)
         return d["tunes"]

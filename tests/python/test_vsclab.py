@@ -187,6 +187,8 @@ def test_argument_mistakes_are_named_or_taken_as_meant(tmp_path):
     listed = vsclab.simulate("mass_spring_damper", "pi", filters=["first_order_lag"],
                              t_end_s=0.05)
     assert "filter1" in one.columns and np.array_equal(one.data, listed.data)
+    with pytest.raises(vsclab.ConfigError, match="tune: progress = 3 must be None or a callable"):
+        study.tune(progress=3)
     # a character beyond U+FFFF, and DEL, in a string: TOML text without surrogate escapes
     d = msd_dict()
     d["study"]["description"] = "\u03c3 and \U0001d70e \x7f"
@@ -194,6 +196,21 @@ def test_argument_mistakes_are_named_or_taken_as_meant(tmp_path):
     vsclab.Study.from_dict(d).run(out=tmp_path / "text", plots=False)
     with open(tmp_path / "text" / "summary.json", encoding="utf-8") as f:
         assert json.load(f)["description"] == "\u03c3 and \U0001d70e \x7f"
+    # a study loaded by a relative path is found again after a chdir (run(out=...) reads its
+    # file again), and its summary names the file as it was given, as `vsclab run` does
+    cwd = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        rel = vsclab.Study.load("studies/msd_pi.toml", set=["defaults.t_end_s=0.05"])
+    finally:
+        os.chdir(cwd)
+    os.chdir(tmp_path)
+    try:
+        rel.run(out=tmp_path / "rel", plots=False)
+    finally:
+        os.chdir(cwd)
+    with open(tmp_path / "rel" / "summary.json", encoding="utf-8") as f:
+        assert json.load(f)["source"] == "studies/msd_pi.toml"
 
 
 # --- sweeps as tables -------------------------------------------------------------------------
