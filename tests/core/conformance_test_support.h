@@ -7,7 +7,6 @@
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
-#include <functional>
 #include <memory>
 #include <ostream>
 #include <stdexcept>
@@ -112,14 +111,21 @@ inline std::string sanitize(const std::string& s) {
   return out;
 }
 
-inline const std::vector<ParamSpec>& specs_of(const Component& c) {
+/// f(registry) with the typed registry of `c`'s kind.
+template <class F>
+decltype(auto) with_registry(const Component& c, F&& f) {
   const Catalog& cat = catalog();
-  if (c.kind == "plants") return cat.plants.at(c.name).params;
-  if (c.kind == "actuators") return cat.actuators.at(c.name).params;
-  if (c.kind == "filters") return cat.filters.at(c.name).params;
-  if (c.kind == "sources") return cat.sources.at(c.name).params;
-  if (c.kind == "surfaces") return cat.surfaces.at(c.name).params;
-  return cat.controllers.at(c.name).params;
+  if (c.kind == "plants") return f(cat.plants);
+  if (c.kind == "actuators") return f(cat.actuators);
+  if (c.kind == "filters") return f(cat.filters);
+  if (c.kind == "sources") return f(cat.sources);
+  if (c.kind == "surfaces") return f(cat.surfaces);
+  return f(cat.controllers);
+}
+
+inline const std::vector<ParamSpec>& specs_of(const Component& c) {
+  return with_registry(
+      c, [&](const auto& r) -> const std::vector<ParamSpec>& { return r.at(c.name).params; });
 }
 
 inline std::unique_ptr<const ContinuousBlock> make_block(const Component& c,
@@ -131,29 +137,9 @@ inline std::unique_ptr<const ContinuousBlock> make_block(const Component& c,
   throw std::logic_error("not a block kind: " + c.kind);
 }
 
-/// The registry's coefficients of a parameter map for component `c` (Entry::coefficients), an
-/// empty function for a component without a lane path.
-inline const std::function<std::vector<double>(const ParamMap&)>& coefficients_of_params(
-    const Component& c) {
-  const Catalog& cat = catalog();
-  if (c.kind == "plants") return cat.plants.at(c.name).coefficients.of_params;
-  if (c.kind == "actuators") return cat.actuators.at(c.name).coefficients.of_params;
-  if (c.kind == "filters") return cat.filters.at(c.name).coefficients.of_params;
-  if (c.kind == "sources") return cat.sources.at(c.name).coefficients.of_params;
-  if (c.kind == "surfaces") return cat.surfaces.at(c.name).coefficients.of_params;
-  return cat.controllers.at(c.name).coefficients.of_params;
-}
-
 /// Builds any component (the result is discarded).
 inline void make_any(const Component& c, const ParamMap& m) {
-  if (c.kind == "controllers")
-    catalog().controllers.create(c.name, m);
-  else if (c.kind == "sources")
-    catalog().sources.create(c.name, m);
-  else if (c.kind == "surfaces")
-    catalog().surfaces.create(c.name, m);
-  else
-    make_block(c, m);
+  with_registry(c, [&](const auto& r) { r.create(c.name, m); });
 }
 
 }  // namespace vsclab

@@ -26,18 +26,6 @@
 namespace vsclab {
 namespace {
 
-/// Calls f(registry) with the typed registry of `c`'s kind.
-template <class F>
-decltype(auto) with_registry(const Component& c, F&& f) {
-  const Catalog& cat = catalog();
-  if (c.kind == "plants") return f(cat.plants);
-  if (c.kind == "actuators") return f(cat.actuators);
-  if (c.kind == "filters") return f(cat.filters);
-  if (c.kind == "sources") return f(cat.sources);
-  if (c.kind == "surfaces") return f(cat.surfaces);
-  return f(cat.controllers);
-}
-
 /// What one map gives: the coefficients and, for a block, the initial state; or the message of
 /// the ConfigError that refused it.
 struct Outcome {

@@ -145,7 +145,9 @@ TEST_P(ParamConformance, BadValueIsRefusedNamingTheParameter) {
     // same message. The schema refuses these values (above), in from_map, which both ways call:
     // this shows that of_params goes through it; the constructors' own checks are
     // test_conformance_coefficients.cpp's.
-    if (const auto& of_params = coefficients_of_params(p.component)) {
+    const auto of_params = with_registry(
+        p.component, [&](const auto& r) { return r.at(p.component.name).coefficients.of_params; });
+    if (of_params) {
       try {
         of_params({{p.param, p.bad}});
         ADD_FAILURE() << "coefficients.of_params accepted what the factory refused: " << m;

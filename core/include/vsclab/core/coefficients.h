@@ -40,6 +40,16 @@
 
 namespace vsclab {
 
+/// Whether C has a lane path: its `kLanes` (LaneCoefficients, LaneCoefficientVector below, or a
+/// class's own), false without one.
+template <class C>
+constexpr bool has_lane_coefficients() {
+  if constexpr (requires { C::kLanes; })
+    return C::kLanes;
+  else
+    return false;
+}
+
 /// The value of the coefficient with index I.
 template <std::size_t I>
 struct CoefficientAt {

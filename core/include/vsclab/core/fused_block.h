@@ -98,12 +98,7 @@ class FusedBlock : public Interface {
   using Base = FusedBlock;
 
  private:
-  static constexpr bool has_lanes() {
-    if constexpr (requires { Derived::kLanes; })
-      return Derived::kLanes;
-    else
-      return false;
-  }
+  static constexpr bool has_lanes() { return has_lane_coefficients<Derived>(); }
   static constexpr bool has_jacobian() {
     if constexpr (requires { Derived::kJacobian; })
       return has_lanes() && Derived::kJacobian;

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "vsclab/core/coefficients.h"
 #include "vsclab/core/params.h"
 #include "vsclab/core/span.h"
 
@@ -104,15 +105,6 @@ void check_component_name(std::string_view kind, std::string_view name, std::str
 /// Whether a component's default parameters build it (add_component checks that they do), or
 /// it has no default and needs some parameters (a table of points).
 enum class Defaults { Build, None };
-
-/// Whether C has a lane path (coefficients.h: LaneCoefficients, LaneCoefficientVector).
-template <class C>
-constexpr bool has_lane_coefficients() {
-  if constexpr (requires { C::kLanes; })
-    return C::kLanes;
-  else
-    return false;
-}
 
 /// Registers a component class `C` that has `using Params = ...;` with a static
 /// `Params::schema()` and a constructor `C(const Params&)`, under `name`. Its schema must carry
